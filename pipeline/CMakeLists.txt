@@ -31,7 +31,7 @@ pedis_add_domain(pedis_render render DEPENDS pedis_geometry VTK::CommonCore VTK:
 get_target_property(_render_sources pedis_render SOURCES)
 list(FILTER _render_sources EXCLUDE REGEX "OffscreenRenderer\\.cpp$")
 set_target_properties(pedis_render PROPERTIES SOURCES "${_render_sources}")
-pedis_add_domain(pedis_io io DEPENDS pedis_render PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${OpenCV_LIBS})
+pedis_add_domain(pedis_io io DEPENDS pedis_render PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS})
 pedis_add_domain(pedis_measurement measurement DEPENDS pedis_io
   PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${OpenCV_LIBS})
 pedis_add_domain(pedis_surface surface DEPENDS pedis_io pedis_measurement

@@ -19,6 +19,7 @@
 #include "core/Session.h"
 #include "workflows/StageRegistry.h"
 #include "core/Versions.h"
+#include "io/CloudIO.h"
 #include "io/MeshIO.h"
 #include "render/OffscreenRenderer.h"
 #include "render/VtkConvert.h"
@@ -26,6 +27,7 @@
 #include "core/AtomicFile.h"
 #include "measurement/MeasureFootStage.h"
 #include "reconstruction/DepthClouds.h"
+#include "reconstruction/FeetRegistration.h"
 #include "simulation/RgbdSession.h"
 #include "simulation/colour/ColourFeetSession.h"
 #include "simulation/wound/WoundSession.h"
@@ -181,6 +183,25 @@ void writeResults(const core::Pipeline& pipeline, const QString& dir, const QJso
                         QJsonDocument(measurements).toJson(QJsonDocument::Indented));
 }
 
+/// Writes every point cloud the stages produced into `dir`/clouds as PLY (with normals): a
+/// stage's single cloud as <stage>.ply, per-camera clouds as <stage>_<camera>.ply, the
+/// registered feet as <stage>_left.ply and <stage>_right.ply.
+void writeClouds(const core::Pipeline& pipeline, const QString& dir) {
+    const QString folder = QDir(dir).filePath("clouds");
+    if (!QDir().mkpath(folder)) throw Error(QStringLiteral("cannot create the folder '%1'; check the path and that you may write there").arg(folder));
+    const auto file = [&](const QString& name) { return QDir(folder).filePath(name + ".ply"); };
+    for (const QString& id : pipeline.stageIds()) {
+        const auto r = pipeline.result(id);
+        if (auto c = std::dynamic_pointer_cast<const geometry::CloudData>(r)) io::writeCloud(c->cloud, file(id));
+        if (auto c = std::dynamic_pointer_cast<const reconstruction::CameraClouds>(r))
+            for (std::size_t i = 0; i < c->clouds.size(); ++i) io::writeCloud(c->clouds[i], file(id + "_" + c->cameras[i]));
+        if (auto f = std::dynamic_pointer_cast<const reconstruction::FeetClouds>(r)) {
+            io::writeCloud(f->left, file(id + "_left"));
+            io::writeCloud(f->right, file(id + "_right"));
+        }
+    }
+}
+
 int cmdRun(const QStringList& args) {
     QCommandLineParser p;
     p.addPositionalArgument("pipeline", "foot (RGB-D capture), mesh or wound");
@@ -189,6 +210,7 @@ int cmdRun(const QStringList& args) {
     p.addOption({"snapshot", "Render the displayed mesh to a PNG with no display.", "png"});
     p.addOption({"json", "Print the stage table as JSON."});
     p.addOption({"out", "Write the results: <foot>.ply and .stl meshes, measurements.json.", "dir"});
+    p.addOption({"clouds", "With --out: also every stage's point clouds as DIR/clouds/<stage>.ply."});
     parseOrThrow(p, "run", args);
     if (p.positionalArguments().size() != 1)
         throw UsageError_{QStringLiteral("run: name one pipeline (%1)").arg(workflows::pipelineIds().join(", "))};
@@ -257,6 +279,7 @@ int cmdRun(const QStringList& args) {
         session->save(p.value("session"));
     }
     if (p.isSet("out")) writeResults(pipeline, p.value("out"), rows);
+    if (p.isSet("out") && p.isSet("clouds")) writeClouds(pipeline, p.value("out"));
     if (!firstFailure.isEmpty()) throw Error(firstFailure);
     if (p.isSet("snapshot")) {
         // Meshes when the pipeline made them, otherwise the clouds.

@@ -889,6 +889,13 @@ QString FootMeasurements::summary() const {
 // ---------------------------------------------------------------------------------------------
 // measurements.json
 
+namespace {
+// A girth's section plane (point in mm, unit normal; world frame), for drawing and for checks.
+QJsonObject planeJson(const GirthResult& g) {
+    return QJsonObject{{"point", toArray(g.planePoint_mm)}, {"normal", toArray(g.planeNormal)}};
+}
+}  // namespace
+
 QJsonObject toJson(const FootMeasurements& m) {
     const FootLandmarks& l = m.landmarks;
     QJsonObject landmarks{
@@ -922,6 +929,10 @@ QJsonObject toJson(const FootMeasurements& m) {
         {"side", footSideName(l.side)},
         {"foot_axis_angle_deg", l.axisAngle_deg},
         {"foot_breadth_max", m.maxBreadth_mm},
+        {"girth_planes",
+         QJsonObject{{"ball_girth", planeJson(m.ballGirth)},
+                     {"instep_girth", planeJson(m.instepGirth)},
+                     {"short_heel_girth", planeJson(m.shortHeelGirth)}}},
         {"warnings", QJsonArray::fromStringList(m.warnings)},
     };
 }

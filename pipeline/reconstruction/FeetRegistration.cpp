@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <pcl/features/normal_3d.h>
+#include <pcl/filters/radius_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_cloud.h>
@@ -63,6 +64,8 @@ Pn::Ptr withNormals(const Xyz::ConstPtr& in, double radius) {
     }
     return out;
 }
+
+pcl::PointXYZ p2xyz(const pcl::PointNormal& p) { return pcl::PointXYZ(p.x, p.y, p.z); }
 
 Pn::Ptr asPn(const Xyz& in) {
     Pn::Ptr out(new Pn);
@@ -205,10 +208,25 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
     // Merge the full-resolution views with their corrections; the platform and reflections
     // are cut again in the corrected (reference) frame.
     Xyz::Ptr all(new Xyz);
+    std::vector<int> viewOf;  // which view each merged point came from (normal orientation)
     for (std::size_t i = 0; i < n; ++i)
         for (const auto& p : transformed(views[i].points_mm, corr[i]))
-            if (p.y() >= o.minHeight_mm) all->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+            if (p.y() >= o.minHeight_mm) {
+                all->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+                viewOf.push_back(int(i));
+            }
     Xyz::Ptr thin = voxel(all, o.outputVoxel_mm);
+    if (o.outlierMinNeighbours > 0 && !thin->empty()) {
+        // Stray points (reflections the IR mask missed, mixed pixels) are isolated: the hole
+        // filling takes the top and the sole from the extreme points, so drop them first.
+        pcl::RadiusOutlierRemoval<pcl::PointXYZ> ror;
+        ror.setInputCloud(thin);
+        ror.setRadiusSearch(o.outlierRadius_mm);
+        ror.setMinNeighborsInRadius(o.outlierMinNeighbours);
+        Xyz::Ptr kept(new Xyz);
+        ror.filter(*kept);
+        thin = kept;
+    }
 
     geometry::PointCloud out;
     out.frame = QStringLiteral("world");
@@ -226,27 +244,39 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
     } else if (!thin->empty()) {
         result = *withNormals(thin, std::max(3.0 * o.outputVoxel_mm, 4.0));
     }
-    // Outward normals. A surface point faces the cameras that see it: orient each normal towards
-    // the (registered) camera centre it faces most squarely. Where no camera faces it (the sole,
-    // the cut top), fall back to: away from the foot's vertical axis, downwards on the sole.
+    // Outward normals. A camera sees only surface that faces it, so the true normal of a point
+    // makes a positive cosine with the direction to the (registered) centre of the camera whose
+    // view it came from. After merging and smoothing a point has no single view: its nearest
+    // merged input points vote, each with the cosine towards its own camera. Where there are no
+    // camera centres (clouds from elsewhere), normals point away from the foot's centroid,
+    // downwards near the sole.
     std::vector<Eigen::Vector3f> centres;
     for (std::size_t i = 0; i < viewpoints_mm.size() && i < n; ++i)
         centres.push_back((corr[i].cast<float>() * viewpoints_mm[i].homogeneous()).head<3>());
+    const bool byCamera = centres.size() == n && !all->empty();
+    pcl::KdTreeFLANN<pcl::PointXYZ> origin;
+    if (byCamera) origin.setInputCloud(all);
     Eigen::Vector3f c = Eigen::Vector3f::Zero();
     for (const auto& p : result) c += Eigen::Vector3f(p.x, p.y, p.z);
     if (!result.empty()) c /= float(result.size());
+    constexpr int kVoters = 8;
+    std::vector<int> idx(kVoters);
+    std::vector<float> d2(kVoters);
     for (const auto& p : result) {
         Eigen::Vector3f q(p.x, p.y, p.z), nrm(p.normal_x, p.normal_y, p.normal_z);
         if (!q.allFinite() || !nrm.allFinite() || nrm.norm() < 1e-6) continue;
         nrm.normalize();
-        float facing = 0;  // signed cosine towards the camera seen most squarely
-        for (const auto& centre : centres) {
-            const float cosine = nrm.dot((centre - q).normalized());
-            if (std::abs(cosine) > std::abs(facing)) facing = cosine;
+        float vote = 0;
+        if (byCamera) {
+            const int found = origin.nearestKSearch(p2xyz(p), kVoters, idx, d2);
+            for (int k = 0; k < found; ++k)
+                vote += nrm.dot((centres[std::size_t(viewOf[std::size_t(idx[std::size_t(k)])])] - q).normalized());
+        } else {
+            const Eigen::Vector3f away = q.y() < 3 * o.minHeight_mm + 3 ? Eigen::Vector3f(-Eigen::Vector3f::UnitY())
+                                                                        : Eigen::Vector3f(q - c);
+            vote = nrm.dot(away);
         }
-        Eigen::Vector3f away = q - c;
-        if (q.y() < 3 * o.minHeight_mm + 3) away = -Eigen::Vector3f::UnitY();
-        if (std::abs(facing) > 0.3f ? facing < 0 : nrm.dot(away) < 0) nrm = -nrm;
+        if (vote < 0) nrm = -nrm;
         out.points_mm.push_back(q);
         out.normals.push_back(nrm);
     }

@@ -61,6 +61,8 @@ struct RegisterFeetOptions : SplitFeetOptions {
     int maxIterations = 50;          ///< per round
     double minOverlap = 0.1;         ///< fraction of a view within fine distance of the model after ICP
     double outputVoxel_mm = 1.0;     ///< merged cloud leaf before MLS (0: none)
+    double outlierRadius_mm = 3;     ///< isolated points: fewer neighbours than this within it
+    int outlierMinNeighbours = 6;    ///< (0: keep every point)
     bool smooth = true;              ///< MLS smoothing of the merged foot
     double mlsRadius_mm = 5.0;       ///< MLS search radius
     int mlsOrder = 2;                ///< MLS polynomial order
@@ -96,6 +98,11 @@ struct RegisterFeetOptions : SplitFeetOptions {
                "Fewer of a view's points close to the model after ICP: the view is not corrected");
         b.real("output_voxel_mm", &RegisterFeetOptions::outputVoxel_mm, "mm", 0, 10,
                "Voxel-grid leaf of the merged foot before smoothing (0: none)");
+        b.real("outlier_radius_mm", &RegisterFeetOptions::outlierRadius_mm, "mm", 0.5, 50,
+               "Neighbourhood radius of the isolated-point removal on the merged foot");
+        b.integer("outlier_min_neighbours", &RegisterFeetOptions::outlierMinNeighbours, "points", 0, 1000,
+                  "Merged points with fewer neighbours within outlier_radius_mm are dropped (stray "
+                  "reflections would otherwise set the top and the sole of the hole filling; 0: off)");
         b.flag("smooth", &RegisterFeetOptions::smooth, "Moving-least-squares smoothing of the merged foot");
         b.real("mls_radius_mm", &RegisterFeetOptions::mlsRadius_mm, "mm", 0.5, 50,
                "Search radius of the moving least squares");

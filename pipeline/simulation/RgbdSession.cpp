@@ -140,6 +140,12 @@ void writeRgbdSession(const QString& dir, const RgbdSimOptions& o, std::uint64_t
     }
     gt["calibration"] = QJsonObject{{"cameras", cams}, {"tower_marks", marks}};
     gt["phantom"] = feet.description;
+    // The exact surfaces (world frame, mm), for surface-distance checks of reconstructions.
+    QDir(dir).mkpath("ground_truth");
+    io::writeMesh(feet.left, QDir(dir).filePath("ground_truth/left.ply"));
+    io::writeMesh(feet.right, QDir(dir).filePath("ground_truth/right.ply"));
+    gt["surfaces"] = QJsonObject{{"left", "ground_truth/left.ply"}, {"right", "ground_truth/right.ply"},
+                                 {"frame", "world"}, {"units", "mm"}};
     writeFileAtomically(QDir(dir).filePath("ground_truth.json"),
                         QJsonDocument(gt).toJson(QJsonDocument::Indented));
 

@@ -166,8 +166,10 @@ geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const Pois
     fill->SetInputData(render::meshToPolyData(largestComponent(weld(mesh)), false).poly);
     fill->SetHoleSize(30.0);
     fill->Update();
-    geometry::TriangleMesh closed = render::toTriangleMesh(fill->GetOutput(), cloud.frame);
-    return largestComponent(weld(closed));
+    geometry::TriangleMesh closed = largestComponent(weld(render::toTriangleMesh(fill->GetOutput(), cloud.frame)));
+    if (o.clampToPlatform)
+        for (auto& v : closed.vertices_mm) v.y() = std::max(v.y(), float(o.platformY_mm));
+    return closed;
 }
 
 QString PoissonStage::title() const { return QCoreApplication::translate("Stages", "Poisson mesh"); }

@@ -12,7 +12,14 @@ struct PoissonOptions {
     int depth = 8;                 ///< §4.5: Poisson octree depth
     double samplesPerNode = 2.0;   ///< PCL Poisson: points per octree node (noise tolerance)
     int normalNeighbours = 20;     ///< k for normals when the cloud has none
-    bool reorientNormals = true;   ///< point normals away from the foot's long axis
+    /// Re-orient normals by the foot-shape heuristic even when the cloud brings its own (the
+    /// registration orients them towards the cameras that saw each point, which is more
+    /// reliable); clouds without normals always get the heuristic.
+    bool reorientNormals = false;
+    /// A standing foot cannot reach below the platform: vertices below platform_y_mm (world
+    /// frame) are moved up onto it (Poisson overshoots where the sole had no points).
+    bool clampToPlatform = true;
+    double platformY_mm = 0;
     static void describe(core::OptionBinder<PoissonOptions>& b) {
         b.real("voxel_mm", &PoissonOptions::voxel_mm, "mm", 0.2, 10, "Voxel-grid leaf size before meshing");
         b.integer("depth", &PoissonOptions::depth, "", 5, 11, "Poisson octree depth (RGB-D document §4.5: 8)");
@@ -21,7 +28,13 @@ struct PoissonOptions {
         b.integer("normal_neighbours", &PoissonOptions::normalNeighbours, "", 5, 100,
                   "Neighbours for normal estimation when the cloud has no normals");
         b.flag("reorient_normals", &PoissonOptions::reorientNormals,
-               "Orient normals away from the foot's long axis (top and sole: up and down)");
+               "Re-orient the cloud's normals away from the foot's long axis (top and sole: up and "
+               "down); off: keep the normals the registration oriented towards the cameras");
+        b.flag("clamp_to_platform", &PoissonOptions::clampToPlatform,
+               "Move vertices below the platform up onto it (the foot stands on it; Poisson "
+               "overshoots under the arch where the sole had no points)");
+        b.real("platform_y_mm", &PoissonOptions::platformY_mm, "mm", -1000, 1000,
+               "Height of the platform plane in the world frame (the rig's world has it at 0)");
     }
 };
 

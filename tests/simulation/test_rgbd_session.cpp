@@ -37,7 +37,10 @@ private slots:
         simulation::writeRgbdSession(b.filePath("s"), o, 11);
         simulation::writeRgbdSession(c.filePath("s"), o, 12);
         const auto da = digests(a.filePath("s")), db = digests(b.filePath("s")), dc = digests(c.filePath("s"));
-        QCOMPARE(da.size(), 1 + 1 + 2 * 4 * 2 * 2);  // session, ground truth, 2 captures x 4 cams x 2 frames x 2 images
+        // session, ground truth (json and the two exact foot surfaces), 2 captures x 4 cams x
+        // 2 frames x 2 images
+        QCOMPARE(da.size(), 1 + 3 + 2 * 4 * 2 * 2);
+        QVERIFY(da.contains("ground_truth/left.ply") && da.contains("ground_truth/right.ply"));
         QCOMPARE(da, db);  // same seed: identical bytes
         QVERIFY(da["frames/camera_1/depth_000.png"] != dc["frames/camera_1/depth_000.png"]);
 

@@ -42,22 +42,24 @@ private slots:
         QCOMPARE(filled.size(), sides_.size() + r.topPoints + r.bottomPoints);
         QVERIFY_THROWS_EXCEPTION(Error, surface::fillHoles(geometry::PointCloud{}, {}));
     }
-    void meshesWatertightAndCloseToThePhantom() {
-        // The side points carry the phantom's own normals (as views oriented towards their
-        // cameras would); the inserted top and sole points get theirs from the filling.
-        surface::PoissonOptions o;
-        o.reorientNormals = false;
-        const auto mesh = surface::poissonMesh(surface::fillHoles(sides_, {}), o);
-        const auto report = surface::checkMesh(mesh);
-        QVERIFY2(report.watertight(), qPrintable(report.summary()));
+    // 95th percentiles of the mesh-to-phantom distance: over the whole mesh, and above 12 mm.
+    std::pair<float, float> distanceToPhantom(const geometry::TriangleMesh& mesh) const {
         pcl::PointCloud<pcl::PointXYZ>::Ptr ref(new pcl::PointCloud<pcl::PointXYZ>);
-        for (const auto& v : phantom_.vertices_mm) ref->push_back({v.x(), v.y(), v.z()});
+        // The phantom's surface, not only its vertices (1.5 mm apart): a barycentric grid of
+        // points on every triangle.
+        for (const auto& t : phantom_.triangles)
+            for (int i = 0; i <= 4; ++i)
+                for (int j = 0; i + j <= 4; ++j) {
+                    const Eigen::Vector3f p = (float(i) * phantom_.vertices_mm[std::size_t(t[0])] +
+                                               float(j) * phantom_.vertices_mm[std::size_t(t[1])] +
+                                               float(4 - i - j) * phantom_.vertices_mm[std::size_t(t[2])]) / 4.f;
+                    ref->push_back({p.x(), p.y(), p.z()});
+                }
         pcl::KdTreeFLANN<pcl::PointXYZ> tree;
         tree.setInputCloud(ref);
-        std::vector<float> d;
+        std::vector<float> d, above;
         std::vector<int> idx(1);
         std::vector<float> d2(1);
-        std::vector<float> above;  // away from the sole, which the document fills with parabolas
         for (const auto& v : mesh.vertices_mm) {
             tree.nearestKSearch(pcl::PointXYZ{v.x(), v.y(), v.z()}, 1, idx, d2);
             d.push_back(std::sqrt(d2[0]));
@@ -65,12 +67,31 @@ private slots:
         }
         std::sort(d.begin(), d.end());
         std::sort(above.begin(), above.end());
-        const float p95 = d[std::size_t(0.95 * double(d.size()))];
-        const float p95Above = above[std::size_t(0.95 * double(above.size()))];
-        qInfo("Poisson mesh: %zu triangles; 95th percentile distance to the phantom %.2f mm above "
-              "12 mm, %.2f mm overall (the parabola sole of §4.4 stands off a flat weight-bearing sole)",
-              mesh.triangles.size(), double(p95Above), double(p95));
+        return {d[std::size_t(0.95 * double(d.size()))], above[std::size_t(0.95 * double(above.size()))]};
+    }
+    void meshesWatertightAndCloseToThePhantom() {
+        // The side points carry the phantom's own normals (as views oriented towards their
+        // cameras would); the inserted top and sole points get theirs from the filling.
+        surface::PoissonOptions o;
+        QVERIFY(!o.reorientNormals);  // the cloud's normals are kept by default
+        surface::HoleFillOptions parabola;
+        parabola.soleModel = QStringLiteral("parabola");
+        const auto mesh = surface::poissonMesh(surface::fillHoles(sides_, {}), o);
+        const auto meshParabola = surface::poissonMesh(surface::fillHoles(sides_, parabola), o);
+        const auto report = surface::checkMesh(mesh);
+        QVERIFY2(report.watertight(), qPrintable(report.summary()));
+        QVERIFY(surface::checkMesh(meshParabola).watertight());
+        const auto [p95, p95Above] = distanceToPhantom(mesh);
+        const auto [p95Parabola, p95AboveParabola] = distanceToPhantom(meshParabola);
+        qInfo("Poisson mesh: %zu triangles; 95th percentile distance to the phantom: sole on the "
+              "platform %.2f mm overall, %.2f mm above 12 mm; the document's parabola sole %.2f mm "
+              "overall, %.2f mm above 12 mm",
+              mesh.triangles.size(), double(p95), double(p95Above), double(p95Parabola),
+              double(p95AboveParabola));
         QVERIFY2(p95Above <= 1.5f, "surface distance above 1.5 mm");
+        QVERIFY2(p95 <= 1.5f, "surface distance, sole included, above 1.5 mm");
+        QVERIFY2(p95 < p95Parabola, "the platform sole should follow a standing foot better than the parabola");
+        for (const auto& v : mesh.vertices_mm) QVERIFY(v.y() >= 0);  // nothing below the platform
         QVERIFY_THROWS_EXCEPTION(Error, surface::poissonMesh(geometry::PointCloud{}, {}));
     }
 };
