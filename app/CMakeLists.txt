@@ -8,7 +8,8 @@ target_link_libraries(pedis PRIVATE pedis_app)
 pedis_vtk_autoinit(pedis)
 
 # pedis-cli: QtCore only, headless rendering through OSMesa.
-add_library(pedis_cli_commands STATIC cli/CliCommands.cpp)
+file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_library(pedis_cli_commands STATIC ${_cli_sources})
 target_include_directories(pedis_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pedis_cli_commands PUBLIC pedis_pipeline pedis_offscreen VTK::RenderingCore)
 add_executable(pedis-cli cli_main.cpp)

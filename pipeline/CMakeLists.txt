@@ -48,18 +48,30 @@ pedis_add_domain(pedis_calibration calibration DEPENDS pedis_acquisition
   PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${OpenCV_LIBS})
 pedis_add_domain(pedis_reconstruction reconstruction DEPENDS pedis_acquisition pedis_surface
   PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS})
+# Colour-camera foot rig (line-grid document): line-grid calibration, HSI segmentation,
+# reconstruction by projection, Hoppe surface.
+pedis_add_domain(pedis_colourfoot colourfoot DEPENDS pedis_acquisition pedis_surface pedis_measurement
+  PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS} opencv_calib3d)
+# Wound document: chessboard calibration, two-view reconstruction, ArUco scale, meshing, 3D
+# measurements (wound), and the Wound Viewer's segmentation and tissue classes (woundtissue).
+pedis_add_domain(pedis_woundtissue woundtissue DEPENDS pedis_io
+  PRIVATE_LIBS ${OpenCV_LIBS} opencv_ml)
+pedis_add_domain(pedis_wound wound DEPENDS pedis_acquisition pedis_surface pedis_woundtissue
+  PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS} opencv_calib3d
+  opencv_features2d opencv_video opencv_aruco)
 pedis_add_domain(pedis_workflows workflows DEPENDS pedis_surface pedis_acquisition pedis_reconstruction
-  PRIVATE_LIBS ${PEDIS_VTK_PRIVATE})
+  pedis_colourfoot pedis_wound pedis_woundtissue PRIVATE_LIBS ${PEDIS_VTK_PRIVATE})
 
 add_library(pedis_pipeline INTERFACE)
-target_link_libraries(pedis_pipeline INTERFACE pedis_workflows pedis_reconstruction pedis_calibration pedis_surface pedis_measurement
+target_link_libraries(pedis_pipeline INTERFACE pedis_workflows pedis_colourfoot pedis_wound
+  pedis_woundtissue pedis_reconstruction pedis_calibration pedis_surface pedis_measurement
   pedis_simulation pedis_sim_colour pedis_sim_wound pedis_acquisition pedis_io pedis_render
   pedis_geometry pedis_core)
 
 # The pipeline must never pull in Qt's GUI modules.
 foreach(_t pedis_core pedis_geometry pedis_render pedis_io pedis_measurement pedis_surface
         pedis_simulation pedis_sim_colour pedis_sim_wound pedis_acquisition pedis_calibration
-        pedis_reconstruction pedis_workflows)
+        pedis_reconstruction pedis_colourfoot pedis_wound pedis_woundtissue pedis_workflows)
   get_target_property(_type ${_t} TYPE)
   if(_type STREQUAL "INTERFACE_LIBRARY")
     continue()

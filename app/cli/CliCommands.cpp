@@ -469,8 +469,10 @@ int cmdSimulate(const QStringList& args) {
 
 }  // namespace
 
+void printLine(const QString& text) { out(text); }
+
 const QList<Command>& commands() {
-    static const QList<Command> list = {
+    static const QList<Command> list = QList<Command>{
         {"version", "Print the versions of Pedis and its libraries.", "[--json]", cmdVersion},
         {"workflows", "List the pipelines (foot, mesh, wound) and their stages.", "[--json]", cmdWorkflows},
         {"stages", "List every stage type with its options (defaults, units, ranges).",
@@ -486,7 +488,7 @@ const QList<Command>& commands() {
          cmdMeasure},
         {"snapshot", "Render a mesh to a PNG with no display.",
          "MESH --out PNG [--width PX] [--height PX]", cmdSnapshot},
-    };
+    } + colourFootCommands() + woundCommands();
     return list;
 }
 

@@ -22,6 +22,14 @@ struct Command {
 };
 
 const QList<Command>& commands();
+
+/// Commands of the colour-camera foot rig (ColourFootCommands.cpp) and of the wound review
+/// (WoundCommands.cpp), listed after the general ones.
+QList<Command> colourFootCommands();
+QList<Command> woundCommands();
+
+/// Shared helpers of the command files.
+void printLine(const QString& text);  ///< one line on stdout
 QString helpText();
 
 }  // namespace pedis::cli
