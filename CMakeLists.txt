@@ -20,7 +20,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersCore FiltersGeneral FiltersSources FiltersModeling FiltersGeometry
   IOGeometry IOPLY IOImage IOXML
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
-  InteractionStyle InteractionWidgets)
+  InteractionStyle InteractionWidgets ImagingHybrid)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

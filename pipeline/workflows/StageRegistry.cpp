@@ -5,6 +5,10 @@
 #include "acquisition/RgbdCapture.h"
 #include "measurement/MeasureFootStage.h"
 #include "calibration/TowerCalibration.h"
+#include "colourfoot/HoppeSurface.h"
+#include "colourfoot/HsiSegmentation.h"
+#include "colourfoot/LineGridCalibration.h"
+#include "colourfoot/VisualHull.h"
 #include "reconstruction/DepthClouds.h"
 #include "reconstruction/FeetRegistration.h"
 #include "reconstruction/FootStages.h"
@@ -13,6 +17,14 @@
 #include "surface/HoleFilling.h"
 #include "surface/MeshStages.h"
 #include "surface/PoissonMesh.h"
+#include "wound/ChessboardCalibration.h"
+#include "wound/DenseStereo.h"
+#include "wound/MarkerScale.h"
+#include "wound/TwoViewReconstruction.h"
+#include "wound/WoundMeasurement.h"
+#include "wound/WoundMesh.h"
+#include "woundtissue/WoundSegmentation.h"
+#include "woundtissue/WoundTissue.h"
 
 namespace pedis::workflows {
 namespace {
@@ -40,6 +52,20 @@ const std::map<QString, Factory>& registry() {
         entry<surface::PoissonStage>(),
         entry<measurement::MeasureFootStage>(),
         entry<simulation::PlaceFootStage>(),
+        entry<colourfoot::LineGridCalibrationStage>(),
+        entry<colourfoot::HsiSegmentationStage>(),
+        entry<colourfoot::CarveStage>(),
+        entry<colourfoot::HullFootStage>(),
+        entry<colourfoot::HoppeStage>(),
+        entry<wound::ChessboardCalibrationStage>(),
+        entry<wound::TwoViewStage>(),
+        entry<wound::MarkerScaleStage>(),
+        entry<wound::DenseStereoStage>(),
+        entry<wound::WoundMeshStage>(),
+        entry<wound::WoundMeasureStage>(),
+        entry<woundtissue::LoadWoundPhotoStage>(),
+        entry<woundtissue::SegmentWoundStage>(),
+        entry<woundtissue::WoundTissueStage>(),
     };
     return factories;
 }

@@ -15,7 +15,7 @@ QList<WorkflowInfo> workflows() {
     };
 }
 
-QStringList pipelineIds() { return {"foot", "foot-mesh", "mesh", "wound"}; }
+QStringList pipelineIds() { return {"foot", "foot-color", "foot-mesh", "mesh", "wound"}; }
 
 void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
     if (id == "foot") {
@@ -43,6 +43,24 @@ void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
         }
         return;
     }
+    if (id == "foot-color") {
+        // Line-grid document: line-grid calibration (§2.2), HSI segmentation on blue (§2.3, §3.2),
+        // reconstruction by projection through all five cameras, the sole camera included
+        // (§2.4.1), then per foot (in parallel): surface voxels, Hoppe surface (§2.4.3), the
+        // RGB-D document's eight measurements.
+        pipeline.addStage("calibration", createStage("calibration.linegrid"));
+        pipeline.addStage("silhouettes", createStage("segmentation.hsi_background"));
+        pipeline.addStage("hull", createStage("reconstruction.carve"),
+                          {{"calibration", "calibration"}, {"silhouettes", "silhouettes"}});
+        for (const QString foot : {QStringLiteral("left"), QStringLiteral("right")}) {
+            pipeline.addStage(foot, createStage("reconstruction.hull_foot"), {{"hull", "hull"}});
+            pipeline.setOptions(foot, {{"foot", foot}});
+            pipeline.addStage(foot + "_mesh", createStage("surface.hoppe"), {{"cloud", foot}});
+            pipeline.addStage(foot + "_measure", createStage("measurement.foot"), {{"mesh", foot + "_mesh"}});
+            pipeline.setOptions(foot + "_measure", {{"side", foot}});
+        }
+        return;
+    }
     if (id == "foot-mesh") {  // a foot mesh file: stand it on the platform and measure it
         pipeline.addStage("load", createStage("io.load_mesh"));
         pipeline.addStage("check", createStage("surface.mesh_check"), {{"mesh", "load"}});
@@ -50,7 +68,16 @@ void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
         pipeline.addStage("measure", createStage("measurement.foot"), {{"mesh", "place"}});
         return;
     }
-    if (id == "mesh" || id == "wound") {
+    if (id == "wound") {  // ulcer document ch. 2-3: calibration, two views, marker scale, mesh, measurements
+        pipeline.addStage("calibration", createStage("wound.calibrate_chessboard"));
+        pipeline.addStage("two_view", createStage("wound.two_view"), {{"calibration", "calibration"}});
+        pipeline.addStage("scale", createStage("wound.marker_scale"), {{"reconstruction", "two_view"}});
+        pipeline.addStage("dense", createStage("wound.dense_stereo"), {{"reconstruction", "scale"}});
+        pipeline.addStage("mesh", createStage("wound.mesh"), {{"reconstruction", "dense"}});
+        pipeline.addStage("measure", createStage("wound.measure"), {{"reconstruction", "dense"}, {"mesh", "mesh"}});
+        return;
+    }
+    if (id == "mesh") {
         pipeline.addStage("load", createStage("io.load_mesh"));
         pipeline.addStage("check", createStage("surface.mesh_check"), {{"mesh", "load"}});
         return;
@@ -61,17 +88,23 @@ void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
 
 QStringList displayStages(const QString& id) {
     if (id == "foot") return {"clouds", "left_mesh", "right_mesh"};
+    if (id == "foot-color") return {"left_mesh", "right_mesh"};
     if (id == "foot-mesh") return {"place"};
+    if (id == "wound") return {"mesh"};
     return {"load"};
 }
 
 QList<QPair<QString, QString>> inputOptions(const QString& id) {
     if (id == "foot") return {{"tower", "session"}, {"capture", "session"}};
+    if (id == "foot-color") return {{"calibration", "session"}, {"silhouettes", "session"}};
+    if (id == "wound")
+        return {{"calibration", "session"}, {"two_view", "session"}, {"scale", "session"}, {"measure", "session"}};
     return {{"load", "path"}};
 }
 
 QString pipelineForSessionKind(const QString& kind) {
     if (kind == "foot-rgbd") return QStringLiteral("foot");
+    if (kind == "foot-color") return QStringLiteral("foot-color");
     if (pipelineIds().contains(kind)) return kind;  // sessions saved from a pipeline
     return QStringLiteral("mesh");
 }

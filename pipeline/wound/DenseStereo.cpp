@@ -1,0 +1,164 @@
+#include "DenseStereo.h"
+
+#include <QCoreApplication>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/Error.h"
+#include "wound/WoundCv.h"
+
+namespace pedis::wound {
+
+TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseStereoOptions& o) {
+    if (o.method == QLatin1String("none")) return r;
+    if (r.outlineMask.isEmpty())
+        throw Error(QStringLiteral("dense stereo: no wound outline for the ROI; give the outline to the two-view stage or "
+                                   "set dense.method=none"));
+    const geometry::Intrinsics& cam = r.intrinsics;
+    const cv::Size size(cam.width, cam.height);
+    const cv::Mat K = cameraMatrix(cam), D = distortion(cam);
+    cv::Mat g1, g2;
+    cv::cvtColor(readPhoto(r.photo1), g1, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(readPhoto(r.photo2), g2, cv::COLOR_BGR2GRAY);
+    const cv::Mat colour1 = readPhoto(r.photo1);
+    cv::Mat Rm(3, 3, CV_64F), T(3, 1, CV_64F);
+    for (int i = 0; i < 3; ++i) {
+        T.at<double>(i) = r.T_camera2_camera1.translation()(i);
+        for (int j = 0; j < 3; ++j) Rm.at<double>(i, j) = r.T_camera2_camera1.linear()(i, j);
+    }
+    // Rectification (p_2 = R p_1 + T, OpenCV's convention): R1 turns camera 1 into rectified camera 1.
+    cv::Mat R1, R2, P1, P2, Q;
+    cv::stereoRectify(K, D, K, D, size, Rm, T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, -1, size);
+    const bool vertical = std::abs(P2.at<double>(1, 3)) > std::abs(P2.at<double>(0, 3));
+    cv::Mat m1x, m1y, m2x, m2y, r1, r2, mask, roiR;
+    cv::initUndistortRectifyMap(K, D, R1, P1, size, CV_32FC1, m1x, m1y);
+    cv::initUndistortRectifyMap(K, D, R2, P2, size, CV_32FC1, m2x, m2y);
+    cv::remap(g1, r1, m1x, m1y, cv::INTER_LINEAR);
+    cv::remap(g2, r2, m2x, m2y, cv::INTER_LINEAR);
+    mask = readMask(r.outlineMask, size);
+    {
+        const double area = cv::countNonZero(mask);
+        const int margin = std::max(3, int(std::lround(o.roiMarginPercent / 100.0 * std::sqrt(4 * area / M_PI))));
+        cv::dilate(mask, mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * margin + 1, 2 * margin + 1)));
+        cv::remap(mask, roiR, m1x, m1y, cv::INTER_NEAREST);
+    }
+    Eigen::Matrix<double, 3, 4> P1e, P2e;
+    Eigen::Matrix3d R1e;
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 4; ++j) {
+            P1e(i, j) = P1.at<double>(i, j);
+            P2e(i, j) = P2.at<double>(i, j);
+        }
+        for (int j = 0; j < 3; ++j) R1e(i, j) = R1.at<double>(i, j);
+    }
+    // Disparity range (along the rectified axis) from the KLT points.
+    std::vector<double> disp;
+    for (const auto& p : r.points_camera1) {
+        const Eigen::Vector3d q = R1e * p;
+        const Eigen::Vector2d a = (P1e * q.homogeneous()).hnormalized(), b = (P2e * q.homogeneous()).hnormalized();
+        disp.push_back(vertical ? a.y() - b.y() : a.x() - b.x());
+    }
+    if (disp.size() < 10) throw Error(QStringLiteral("dense stereo: too few points to bound the disparity search"));
+    std::sort(disp.begin(), disp.end());
+    const double lo = disp[disp.size() / 50], hi = disp[disp.size() - 1 - disp.size() / 50];
+    const bool flip = lo < 0 && hi <= 0;
+    if (lo < 0 && hi > 0)
+        throw Error(QStringLiteral("dense stereo: the disparities change sign over the wound; the pose is not usable for "
+                                   "rectification (set dense.method=none)"));
+    double dMin = flip ? -hi : lo, dMax = flip ? -lo : hi;
+    const double span = dMax - dMin;
+    dMin = std::max(0.0, dMin - o.disparityMargin * span - 8);
+    dMax = dMax + o.disparityMargin * span + 8;
+    // Work images: the matching axis horizontal (transpose) and disparities positive (flip).
+    const auto orient = [&](const cv::Mat& in) {
+        cv::Mat out = in;
+        if (vertical) out = in.t();
+        if (flip) cv::flip(out, out, 1);
+        return out;
+    };
+    cv::Mat a = orient(r1), b = orient(r2), roi = orient(roiR);
+    const cv::Rect box = cv::boundingRect(roi);
+    if (box.area() == 0) throw Error(QStringLiteral("dense stereo: the wound ROI falls outside the rectified photo"));
+    const int x0 = std::max(0, box.x - int(std::ceil(dMax)) - 1), x1 = box.x + box.width;
+    const cv::Rect crop(x0, box.y, x1 - x0, box.height);
+    const int minD = int(std::floor(dMin));
+    const int numD = ((int(std::ceil(dMax)) - minD) / 16 + 1) * 16;
+    const int bs = o.blockSize_px | 1;
+    auto sgbm = cv::StereoSGBM::create(minD, numD, bs, 8 * bs * bs, 32 * bs * bs, 1, 0, o.uniqueness, 100, 2,
+                                       cv::StereoSGBM::MODE_SGBM);
+    cv::Mat dispC;
+    sgbm->compute(a(crop), b(crop), dispC);
+    // Back to rectified photo-1 coordinates, triangulated with P1, P2 (eq. 2.51), then camera 1.
+    TwoViewReconstruction out = r;
+    if (!o.keepKlt) {
+        out.points_camera1.clear();
+        out.pixels1.clear();
+        out.pixels2.clear();
+        out.colours.clear();
+    }
+    const int W = a.cols;
+    std::vector<cv::Point3d> lifted;
+    const std::size_t first = out.points_camera1.size();
+    for (int y = 0; y < crop.height; y += o.step_px)
+        for (int x = 0; x < crop.width; x += o.step_px) {
+            const int xa = x + crop.x, ya = y + crop.y;
+            if (!roi.at<uchar>(ya, xa)) continue;
+            const short dv = dispC.at<short>(y, x);
+            if (dv < minD * 16) continue;  // invalid
+            const double d = dv / 16.0;
+            double u1 = flip ? W - 1 - xa : xa, u2 = flip ? W - 1 - (xa - d) : xa - d;  // along the axis
+            double v1 = ya;
+            Eigen::Vector2d p1r, p2r;
+            if (vertical) {
+                p1r = {v1, u1};
+                p2r = {v1, u2};
+            } else {
+                p1r = {u1, v1};
+                p2r = {u2, v1};
+            }
+            Eigen::Matrix4d A;
+            A.row(0) = p1r.x() * P1e.row(2) - P1e.row(0);
+            A.row(1) = p1r.y() * P1e.row(2) - P1e.row(1);
+            A.row(2) = p2r.x() * P2e.row(2) - P2e.row(0);
+            A.row(3) = p2r.y() * P2e.row(2) - P2e.row(1);
+            const Eigen::Vector4d X = Eigen::JacobiSVD<Eigen::Matrix4d>(A, Eigen::ComputeFullV).matrixV().col(3);
+            if (std::abs(X(3)) < 1e-12) continue;
+            const Eigen::Vector3d p = R1e.transpose() * X.hnormalized();  // rectified -> camera 1
+            if (p.z() <= 0 || (r.T_camera2_camera1 * p).z() <= 0) continue;
+            const Eigen::Matrix3d Ke = cam.K();
+            out.points_camera1.push_back(p);
+            out.pixels1.push_back((Ke * p).hnormalized());
+            out.pixels2.push_back((Ke * (r.T_camera2_camera1 * p)).hnormalized());
+            lifted.emplace_back(p.x(), p.y(), p.z());
+        }
+    if (lifted.size() < 50)
+        throw Error(QStringLiteral("dense stereo: only %1 pixels of the wound ROI were matched; check focus and light, or "
+                                   "set dense.method=none").arg(lifted.size()));
+    std::vector<cv::Point2d> px;
+    cv::projectPoints(lifted, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K, D, px);
+    out.colours.resize(first);
+    for (const auto& q : px) {
+        const int u = std::clamp(int(std::lround(q.x)), 0, size.width - 1), v = std::clamp(int(std::lround(q.y)), 0, size.height - 1);
+        const cv::Vec3b c = colour1.at<cv::Vec3b>(v, u);
+        out.colours.push_back({c[2], c[1], c[0]});
+    }
+    out.densePoints = int(out.points_camera1.size());
+    out.stereoPoints = int(lifted.size());
+    return out;
+}
+
+QString DenseStereoStage::title() const {
+    return QCoreApplication::translate("Stages", "Dense matching along the epipolar lines");
+}
+
+std::shared_ptr<const TwoViewReconstruction> DenseStereoStage::compute(core::StageContext& ctx) const {
+    auto in = ctx.input<TwoViewReconstruction>("reconstruction");
+    auto out = std::make_shared<TwoViewReconstruction>(denseStereo(*in, options_));
+    ctx.progress(1.0, QStringLiteral("%1 points (%2 from semi-global matching)").arg(out->densePoints).arg(out->stereoPoints));
+    return out;
+}
+
+}  // namespace pedis::wound

@@ -1,0 +1,51 @@
+#pragma once
+// Dense matching along the epipolar lines once the pose is known: a second densification (after
+// the document's KLT densification, §2.8) for the wound's smooth, weakly textured parts (necrosis,
+// peri-wound skin) where corners are too few. Both photos are rectified with the pose
+// (cv::stereoRectify), matched by semi-global matching (cv::StereoSGBM: a smoothness prior
+// carries the match across low texture), and each pixel of the wound ROI is triangulated (§2.9).
+//
+//   DenseStereoOptions o;                            // every 2nd pixel of the ROI
+//   TwoViewReconstruction dense = denseStereo(scaled, o);   // points replaced, same frame/units
+//
+// Method "none" passes the reconstruction through (the KLT points only).
+#include "core/Stage.h"
+#include "wound/WoundData.h"
+
+namespace pedis::wound {
+
+struct DenseStereoOptions {
+    QString method = QStringLiteral("sgbm");  ///< "sgbm" or "none"
+    int step_px = 2;               ///< one point every step pixels of the ROI
+    int blockSize_px = 5;          ///< SGBM matching window
+    int uniqueness = 5;            ///< SGBM uniqueness ratio (%)
+    double roiMarginPercent = 45;  ///< ROI: outline + this % of the wound's equivalent diameter
+    double disparityMargin = 0.25; ///< disparity search: the KLT points' range widened by this fraction
+    bool keepKlt = false;          ///< also keep the KLT points
+    static void describe(core::OptionBinder<DenseStereoOptions>& b) {
+        using O = DenseStereoOptions;
+        b.choice("method", &O::method, {QStringLiteral("sgbm"), QStringLiteral("none")},
+                 "sgbm: semi-global matching of the rectified photos in the ROI; none: keep the KLT points (§2.8)");
+        b.integer("step_px", &O::step_px, "px", 1, 16, "One triangulated point every step pixels of the ROI");
+        b.integer("block_size_px", &O::blockSize_px, "px", 3, 21, "Side of the SGBM matching window (odd)");
+        b.integer("uniqueness", &O::uniqueness, "%", 0, 50, "SGBM: the best match must beat the second by this margin");
+        b.real("roi_margin_percent", &O::roiMarginPercent, "%", 5, 400,
+               "ROI: the outline plus this % of the wound's equivalent diameter (§2.8)");
+        b.real("disparity_margin", &O::disparityMargin, "", 0, 5,
+               "Disparity search range: the KLT points' range widened by this fraction on each side");
+        b.flag("keep_klt", &O::keepKlt, "Keep the KLT points beside the dense ones");
+    }
+};
+
+/// Throws pedis::Error without an outline (the ROI) or when the rectified search fails.
+TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseStereoOptions& options);
+
+class DenseStereoStage : public core::TypedStage<DenseStereoStage, DenseStereoOptions, TwoViewReconstruction> {
+public:
+    QString typeName() const override { return QStringLiteral("wound.dense_stereo"); }
+    QString title() const override;
+    QList<core::InputPort> inputs() const override { return {core::port<TwoViewReconstruction>("reconstruction")}; }
+    std::shared_ptr<const TwoViewReconstruction> compute(core::StageContext& ctx) const override;
+};
+
+}  // namespace pedis::wound

@@ -1,0 +1,56 @@
+#include "WoundCv.h"
+
+#include <QFileInfo>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/Error.h"
+
+namespace pedis::wound {
+
+cv::Mat cameraMatrix(const geometry::Intrinsics& c) {
+    cv::Mat K = cv::Mat::eye(3, 3, CV_64F);
+    K.at<double>(0, 0) = c.fx;
+    K.at<double>(1, 1) = c.fy;
+    K.at<double>(0, 2) = c.cx;
+    K.at<double>(1, 2) = c.cy;
+    return K;
+}
+
+cv::Mat distortion(const geometry::Intrinsics& c) {
+    return (cv::Mat_<double>(1, 5) << c.k1, c.k2, c.p1, c.p2, c.k3);
+}
+
+cv::Mat readPhoto(const QString& path) {
+    if (!QFileInfo::exists(path))
+        throw Error(QStringLiteral("the photo '%1' does not exist; check the session folder").arg(path));
+    cv::Mat img = cv::imread(path.toStdString(), cv::IMREAD_COLOR);
+    if (img.empty()) throw Error(QStringLiteral("the photo '%1' is not a readable image (JPEG or PNG)").arg(path));
+    return img;
+}
+
+cv::Mat readMask(const QString& path, const cv::Size& size) {
+    if (!QFileInfo::exists(path))
+        throw Error(QStringLiteral("the wound outline '%1' does not exist; segment photo 1 first").arg(path));
+    cv::Mat m = cv::imread(path.toStdString(), cv::IMREAD_GRAYSCALE);
+    if (m.empty()) throw Error(QStringLiteral("the wound outline '%1' is not a readable image").arg(path));
+    if (m.size() != size)
+        throw Error(QStringLiteral("the wound outline '%1' is %2x%3 px, photo 1 is %4x%5 px; use the mask of photo 1")
+                        .arg(path).arg(m.cols).arg(m.rows).arg(size.width).arg(size.height));
+    cv::threshold(m, m, 127, 255, cv::THRESH_BINARY);
+    if (cv::countNonZero(m) < 20)
+        throw Error(QStringLiteral("the wound outline '%1' is empty; draw or segment the wound edge first").arg(path));
+    return m;
+}
+
+void checkNotTouchingBorder(const cv::Mat& m, const QString& path) {
+    const int b = 2;
+    const bool touches = cv::countNonZero(m.rowRange(0, b)) || cv::countNonZero(m.rowRange(m.rows - b, m.rows)) ||
+                         cv::countNonZero(m.colRange(0, b)) || cv::countNonZero(m.colRange(m.cols - b, m.cols));
+    if (touches)
+        throw Error(QStringLiteral("the wound touches the photo border in '%1': part of it is outside the photo; "
+                                   "take the photo again with the whole wound and some skin round it in view")
+                        .arg(path));
+}
+
+}  // namespace pedis::wound

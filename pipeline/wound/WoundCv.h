@@ -1,0 +1,20 @@
+#pragma once
+// Private to pipeline/wound/*.cpp (includes OpenCV): conversions and checked image reading.
+#include <QString>
+#include <opencv2/core.hpp>
+
+#include "geometry/Camera.h"
+
+namespace pedis::wound {
+
+cv::Mat cameraMatrix(const geometry::Intrinsics& c);  ///< K, CV_64F
+cv::Mat distortion(const geometry::Intrinsics& c);    ///< (k1, k2, p1, p2, k3), CV_64F
+/// Colour photo (BGR); throws pedis::Error for a missing or unreadable file.
+cv::Mat readPhoto(const QString& path);
+/// 8-bit mask (0 / 255) of `size`; throws pedis::Error when missing, unreadable, empty or of
+/// another size.
+cv::Mat readMask(const QString& path, const cv::Size& size);
+/// Throws pedis::Error when the mask touches the photo border (the wound is cut off).
+void checkNotTouchingBorder(const cv::Mat& mask, const QString& path);
+
+}  // namespace pedis::wound

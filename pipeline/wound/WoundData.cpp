@@ -1,0 +1,183 @@
+#include "WoundData.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <cmath>
+
+#include "core/AtomicFile.h"
+#include "core/Error.h"
+
+namespace pedis::wound {
+namespace {
+
+QJsonObject readJsonFile(const QString& path, const QString& what) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        throw Error(QStringLiteral("%1 '%2' cannot be read; check the path").arg(what, path));
+    QJsonParseError err;
+    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &err);
+    if (err.error != QJsonParseError::NoError || !doc.isObject())
+        throw Error(QStringLiteral("%1 '%2' is not valid JSON (%3)").arg(what, path, err.errorString()));
+    return doc.object();
+}
+
+QJsonArray numbers(const std::vector<double>& v) {
+    QJsonArray a;
+    for (double x : v) a.append(x);
+    return a;
+}
+
+}  // namespace
+
+QString CameraCalibration::summary() const {
+    return QStringLiteral("camera %1x%2 px, fx %3 px, rms %4 px from %5 photos")
+        .arg(intrinsics.width).arg(intrinsics.height).arg(intrinsics.fx, 0, 'f', 1)
+        .arg(rms_px, 0, 'f', 3).arg(images.size());
+}
+
+QJsonObject toJson(const CameraCalibration& c) {
+    geometry::Camera cam;
+    cam.name = QStringLiteral("phone");
+    cam.serial = QStringLiteral("chessboard-calibrated");
+    cam.intrinsics = c.intrinsics;
+    QJsonObject json = geometry::toJson(cam);
+    json["calibration"] = QJsonObject{
+        {"method", "chessboard (OpenCV findChessboardCorners, cornerSubPix, calibrateCamera)"},
+        {"rms_px", c.rms_px},
+        {"per_view_rms_px", numbers(c.perViewRms_px)},
+        {"images", QJsonArray::fromStringList(c.images)},
+        {"rejected", QJsonArray::fromStringList(c.rejected)},
+        {"pattern", QJsonObject{{"inner_corners", QJsonArray{c.cols, c.rows}}, {"square_mm", c.square_mm}}},
+    };
+    return json;
+}
+
+CameraCalibration calibrationFromJson(const QJsonObject& json) {
+    CameraCalibration c;
+    c.intrinsics = geometry::cameraFromJson(json).intrinsics;
+    const QJsonObject cal = json.value("calibration").toObject();
+    c.rms_px = cal.value("rms_px").toDouble();
+    for (const auto& v : cal.value("per_view_rms_px").toArray()) c.perViewRms_px.push_back(v.toDouble());
+    for (const auto& v : cal.value("images").toArray()) c.images << v.toString();
+    for (const auto& v : cal.value("rejected").toArray()) c.rejected << v.toString();
+    const QJsonObject pattern = cal.value("pattern").toObject();
+    const QJsonArray inner = pattern.value("inner_corners").toArray();
+    if (inner.size() == 2) {
+        c.cols = inner[0].toInt();
+        c.rows = inner[1].toInt();
+    }
+    c.square_mm = pattern.value("square_mm").toDouble(10);
+    if (c.intrinsics.fx <= 0 || c.intrinsics.fy <= 0)
+        throw Error(QStringLiteral("camera file: fx_px and fy_px must be positive"));
+    return c;
+}
+
+CameraCalibration readCameraFile(const QString& path) {
+    CameraCalibration c = calibrationFromJson(readJsonFile(path, QStringLiteral("camera file")));
+    c.source = QFileInfo(path).absoluteFilePath();
+    return c;
+}
+
+void writeCameraFile(const CameraCalibration& c, const QString& path) {
+    writeFileAtomically(path, QJsonDocument(toJson(c)).toJson(QJsonDocument::Indented));
+}
+
+QJsonObject TwoViewReconstruction::statsJson() const {
+    return QJsonObject{{"corners", corners},
+                       {"tracked", tracked},
+                       {"inliers", inliers},
+                       {"dense_points", densePoints},
+                       {"dense_corners", denseCorners},
+                       {"dense_tracked", denseTracked},
+                       {"dense_epipolar", denseEpipolar},
+                       {"triangulated", triangulated},
+                       {"stereo_points", stereoPoints},
+                       {"rotation_deg", rotationDeg},
+                       {"median_parallax_deg", medianParallaxDeg},
+                       {"reprojection_rms_px", reprojectionRms_px},
+                       {"essential", essentialMethod},
+                       {"scale_factor", scaleFactor},
+                       {"marker_side_spread", markerSideSpread},
+                       {"pose_difference_deg", poseDifferenceDeg},
+                       {"marker_side_measured", markerSideMeasured},
+                       {"T_camera2_camera1", geometry::matrixToJson(T_camera2_camera1.matrix())}};
+}
+
+QString TwoViewReconstruction::summary() const {
+    return QStringLiteral("%1 points (%2), %3 inliers, rotation %4 deg")
+        .arg(points_camera1.size())
+        .arg(metric() ? QStringLiteral("mm, scale from the marker") : QStringLiteral("relative units"))
+        .arg(inliers).arg(rotationDeg, 0, 'f', 1);
+}
+
+QJsonObject WoundMeasurements::toJson() const {
+    QJsonObject j{{"scale_source", metric ? "marker" : "none"},
+                  {"relative", QJsonObject{{"length_to_width", lengthToWidth},
+                                           {"depth_to_length", depthToLength}}},
+                  {"reconstruction", reconstruction}};
+    if (!metric) {
+        j["message"] = message;
+        return j;
+    }
+    j["area_cm2"] = area_cm2;
+    j["perimeter_mm"] = perimeter_mm;
+    j["length_mm"] = length_mm;
+    j["width_mm"] = width_mm;
+    j["max_depth_mm"] = maxDepth_mm;
+    j["volume_cm3"] = volume_cm3;
+    j["lw_cm2"] = lw_cm2;
+    j["kundin_area_cm2"] = kundin_cm2;
+    j["bed_area_cm2"] = bedArea_cm2;
+    j["reference_rms_mm"] = referenceRms_mm;
+    return j;
+}
+
+QString WoundMeasurements::summary() const {
+    if (!metric) return QStringLiteral("relative shape only: ") + message;
+    return QStringLiteral("area %1 cm2, depth %2 mm, volume %3 cm3, %4 x %5 mm")
+        .arg(area_cm2, 0, 'f', 2).arg(maxDepth_mm, 0, 'f', 1).arg(volume_cm3, 0, 'f', 2)
+        .arg(length_mm, 0, 'f', 1).arg(width_mm, 0, 'f', 1);
+}
+
+WoundSessionFiles readWoundSession(const QString& folder) {
+    const QDir dir(folder);
+    const QJsonObject s = readJsonFile(dir.filePath("session.json"), QStringLiteral("wound session"));
+    WoundSessionFiles w;
+    w.folder = QFileInfo(folder).absoluteFilePath();
+    const QJsonObject capture = s.value("capture").toObject();
+    for (const auto& p : capture.value("photos").toArray()) {
+        const QString file = p.isObject() ? p.toObject().value("file").toString() : p.toString();
+        if (!file.isEmpty()) w.photos << dir.absoluteFilePath(file);
+    }
+    if (w.photos.size() < 2)
+        throw Error(QStringLiteral("wound session '%1' names %2 photo(s); the two-view reconstruction "
+                                   "needs two photos of the wound from angles 10-20 degrees apart (§2.3)")
+                        .arg(folder).arg(w.photos.size()));
+    const QJsonObject cal = capture.value("calibration").toObject();
+    const QJsonArray files = cal.value("files").toArray();
+    if (!files.isEmpty())
+        w.calibrationFolder = QFileInfo(dir.absoluteFilePath(files.first().toString())).absolutePath();
+    else if (dir.exists("calibration"))
+        w.calibrationFolder = dir.absoluteFilePath("calibration");
+    const QJsonArray inner = cal.value("inner_corners").toArray();
+    if (inner.size() == 2) {
+        w.cols = inner[0].toInt(9);
+        w.rows = inner[1].toInt(6);
+    }
+    w.square_mm = cal.value("square_mm").toDouble(10);
+    const QJsonObject marker = capture.value("marker").toObject();
+    w.hasMarker = !marker.isEmpty() && marker.value("side_mm").toDouble() > 0;
+    if (w.hasMarker) {
+        w.markerDictionary = marker.value("dictionary").toString(w.markerDictionary);
+        w.markerId = marker.value("id").toInt();
+        w.markerSide_mm = marker.value("side_mm").toDouble();
+    }
+    const QString outline = dir.absoluteFilePath("masks/photo_1_outline.png");
+    if (QFileInfo::exists(outline)) w.outline1 = outline;
+    return w;
+}
+
+}  // namespace pedis::wound

@@ -1,0 +1,67 @@
+#include "WoundWorkflow.h"
+
+#include <QDir>
+#include <QJsonDocument>
+
+#include "core/AtomicFile.h"
+#include "core/Error.h"
+#include "io/CloudIO.h"
+#include "io/MeshIO.h"
+#include "wound/WoundCv.h"
+#include "wound/WoundData.h"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace pedis::wound {
+
+QStringList writeWoundResults(const core::Pipeline& pipeline, const QString& dir) {
+    if (!QDir().mkpath(dir))
+        throw Error(QStringLiteral("cannot create the output folder '%1'; check the path and that you may write there").arg(dir));
+    QStringList written;
+    const auto result = [&](const QString& id) { return pipeline.hasStage(id) ? pipeline.result(id) : nullptr; };
+    if (auto m = std::dynamic_pointer_cast<const WoundMeasurements>(result("measure"))) {
+        QJsonObject j = m->toJson();
+        if (auto cal = std::dynamic_pointer_cast<const CameraCalibration>(result("calibration")))
+            j["camera"] = toJson(*cal);
+        j["frame"] = QStringLiteral("camera_1: OpenCV frame of the first photo's camera, mm");
+        writeFileAtomically(QDir(dir).filePath("wound.json"), QJsonDocument(j).toJson(QJsonDocument::Indented));
+        written << QDir(dir).filePath("wound.json");
+    }
+    if (auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(result("mesh"))) {
+        io::writeMesh(mesh->mesh, QDir(dir).filePath("wound_mesh.ply"));
+        written << QDir(dir).filePath("wound_mesh.ply");
+    }
+    if (auto r = std::dynamic_pointer_cast<const TwoViewReconstruction>(result("dense"))) {
+        geometry::PointCloud c;
+        c.frame = QStringLiteral("camera_1");
+        for (const auto& p : r->points_camera1) c.points_mm.push_back(p.cast<float>());
+        c.colors = r->colours;
+        io::writeCloud(c, QDir(dir).filePath("wound_cloud.ply"));
+        written << QDir(dir).filePath("wound_cloud.ply");
+        // Overlay: photo 1 with the reconstructed points (green) and the outline used (yellow).
+        cv::Mat photo = cv::imread(r->photo1.toStdString(), cv::IMREAD_COLOR);
+        if (!photo.empty() && !r->points_camera1.empty()) {
+            std::vector<cv::Point3d> pts;
+            for (const auto& p : r->points_camera1) pts.emplace_back(p.x(), p.y(), p.z());
+            std::vector<cv::Point2d> px;
+            cv::projectPoints(pts, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cameraMatrix(r->intrinsics),
+                              distortion(r->intrinsics), px);
+            for (const auto& q : px) cv::circle(photo, q, 1, cv::Scalar(0, 255, 0), cv::FILLED);
+            if (!r->outlineMask.isEmpty()) {
+                const cv::Mat m = cv::imread(r->outlineMask.toStdString(), cv::IMREAD_GRAYSCALE);
+                if (m.size() == photo.size()) {
+                    std::vector<std::vector<cv::Point>> contours;
+                    cv::findContours(m > 127, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+                    cv::drawContours(photo, contours, -1, cv::Scalar(0, 255, 255), 1);
+                }
+            }
+            const QString overlay = QDir(dir).filePath("wound_points_overlay.png");
+            if (cv::imwrite(overlay.toStdString(), photo)) written << overlay;
+        }
+    }
+    return written;
+}
+
+}  // namespace pedis::wound
