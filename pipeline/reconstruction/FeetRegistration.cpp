@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QStringList>
 #include <cmath>
+#include <future>
 
 #include <pcl/features/normal_3d.h>
 #include <pcl/filters/radius_outlier_removal.h>
@@ -105,11 +106,16 @@ bool alignCoarseThenFine(Icp& icp, const CloudPtr& source, const CloudPtr& targe
                          const RegisterFeetOptions& o, Eigen::Matrix4f& T) {
     icp.setInputSource(source);
     icp.setInputTarget(target);
-    icp.setMaximumIterations(o.maxIterations);
-    icp.setTransformationEpsilon(1e-10);
-    icp.setEuclideanFitnessEpsilon(1e-8);
+
+    // Converged when a step moves the view by less than 0.01 mm (the epsilon is squared, mm^2)
+    // or the mean squared pair distance changes by less than 1e-6 mm^2: below the depth noise.
+    icp.setTransformationEpsilon(1e-4);
+    icp.setEuclideanFitnessEpsilon(1e-6);
     bool converged = true;
-    for (double d : {o.maxCorrespondence_mm, o.fineCorrespondence_mm}) {
+    for (const auto& [d, iterations] : {std::pair{o.maxCorrespondence_mm, o.coarseIterations},
+                                        std::pair{o.fineCorrespondence_mm, o.maxIterations}}) {
+        if (iterations <= 0) continue;
+        icp.setMaximumIterations(iterations);
         icp.setMaxCorrespondenceDistance(d);
         typename std::remove_reference_t<decltype(*source)> aligned;
         icp.align(aligned, T);
@@ -361,11 +367,22 @@ FeetClouds registerFeet(const CameraClouds& clouds, const RegisterFeetOptions& o
         for (std::size_t i = 0; i < clouds.cameras.size() && i < clouds.viewpoints_mm.size(); ++i)
             if (clouds.cameras[i] == cam) viewpoints.push_back(clouds.viewpoints_mm[i]);
     if (viewpoints.size() != split.cameras.size()) viewpoints.clear();
-    out.left = registerFoot(split.left, split.cameras, QStringLiteral("left"), o, out.diagnostics, cancelled,
-                            viewpoints);
+    // The two feet are independent: the right one on a second thread, the left one here.
+    std::vector<ViewRegistration> rightDiagnostics;
+    auto right = std::async(std::launch::async, [&] {
+        return registerFoot(split.right, split.cameras, QStringLiteral("right"), o, rightDiagnostics,
+                            cancelled, viewpoints);
+    });
+    try {
+        out.left = registerFoot(split.left, split.cameras, QStringLiteral("left"), o, out.diagnostics,
+                                cancelled, viewpoints);
+    } catch (...) {
+        try { right.get(); } catch (...) {}  // let the other foot finish before unwinding
+        throw;
+    }
     if (progress) progress(0.55);
-    out.right = registerFoot(split.right, split.cameras, QStringLiteral("right"), o, out.diagnostics,
-                             cancelled, viewpoints);
+    out.right = right.get();
+    out.diagnostics.insert(out.diagnostics.end(), rightDiagnostics.begin(), rightDiagnostics.end());
     if (progress) progress(1.0);
     return out;
 }

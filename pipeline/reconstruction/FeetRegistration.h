@@ -58,9 +58,10 @@ struct RegisterFeetOptions : SplitFeetOptions {
     bool pointToPlane = true;        ///< IterativeClosestPointWithNormals instead of point-to-point
     double maxCorrespondence_mm = 10;  ///< first ICP round
     double fineCorrespondence_mm = 3;  ///< second ICP round
-    int maxIterations = 50;          ///< per round
+    int coarseIterations = 10;       ///< first round (calibration already close)
+    int maxIterations = 50;          ///< second (fine) round
     double minOverlap = 0.1;         ///< fraction of a view within fine distance of the model after ICP
-    double outputVoxel_mm = 1.0;     ///< merged cloud leaf before MLS (0: none)
+    double outputVoxel_mm = 1.5;     ///< merged cloud leaf before MLS (0: none): the mesh's leaf
     double outlierRadius_mm = 3;     ///< isolated points: fewer neighbours than this within it
     int outlierMinNeighbours = 6;    ///< (0: keep every point)
     bool smooth = true;              ///< MLS smoothing of the merged foot
@@ -92,8 +93,11 @@ struct RegisterFeetOptions : SplitFeetOptions {
                "Largest point pair distance in the first ICP round");
         b.real("fine_correspondence_mm", &RegisterFeetOptions::fineCorrespondence_mm, "mm", 0.2, 100,
                "Largest point pair distance in the second ICP round and for the fitness");
+        b.integer("coarse_iterations", &RegisterFeetOptions::coarseIterations, "", 0, 1000,
+                  "ICP iterations of the first round at max_correspondence_mm (the calibration "
+                  "already places the views within a few mm; 0: skip the round)");
         b.integer("max_iterations", &RegisterFeetOptions::maxIterations, "", 1, 1000,
-                  "ICP iterations per round");
+                  "ICP iterations of the second round at fine_correspondence_mm");
         b.real("min_overlap", &RegisterFeetOptions::minOverlap, "", 0, 1,
                "Fewer of a view's points close to the model after ICP: the view is not corrected");
         b.real("output_voxel_mm", &RegisterFeetOptions::outputVoxel_mm, "mm", 0, 10,
