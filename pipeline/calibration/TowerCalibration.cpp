@@ -406,6 +406,7 @@ QJsonObject toJson(const TowerCalibration& cal) {
     return QJsonObject{{"method", "tower"},
                        {"units", "mm"},
                        {"mean_residual_mm", cal.meanResidual_mm},
+                       {"mean_error_mm", cal.meanResidual_mm},  // the name of the foot issue's schema
                        {"cameras", cams}};
 }
 

@@ -1,3 +1,7 @@
 pedis_add_test(test_feet_registration SOURCES reconstruction/test_feet_registration.cpp
   LIBS pedis_pipeline VTK::FiltersCore VTK::CommonDataModel LABEL integration)
 pedis_add_test(test_split_feet SOURCES reconstruction/test_split_feet.cpp LIBS pedis_pipeline LABEL unit)
+# The foot issue's acceptance over 10 seeds through pedis-cli (about 3 minutes on 2 cores).
+pedis_add_test(test_foot_rgbd_accuracy SOURCES reconstruction/test_foot_rgbd_accuracy.cpp
+  LIBS pedis_pipeline pedis_pcl LABEL integration)
+set_tests_properties(test_foot_rgbd_accuracy PROPERTIES TIMEOUT 1200)
