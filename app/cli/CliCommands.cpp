@@ -13,6 +13,7 @@
 #include <QTextStream>
 #include <cstdio>
 #include <unistd.h>
+#include <limits>
 #include <optional>
 
 #include "core/Pipeline.h"
@@ -167,6 +168,11 @@ void writeResults(const core::Pipeline& pipeline, const QString& dir, const QJso
     QJsonObject timings;
     for (const auto& row : stageRows)
         timings[row.toObject()["stage"].toString()] = row.toObject()["duration_ms"];
+    QJsonObject timeline;  // [started, finished] ms from the first stage's start
+    for (const auto& row : stageRows)
+        if (row.toObject().contains("started_ms"))
+            timeline[row.toObject()["stage"].toString()] =
+                QJsonArray{row.toObject()["started_ms"], row.toObject()["finished_ms"]};
     for (const QString& foot : {QStringLiteral("left"), QStringLiteral("right")}) {
         if (auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(pipeline.result(foot + "_mesh"))) {
             io::writeMesh(mesh->mesh, QDir(dir).filePath(foot + ".ply"));
@@ -179,6 +185,7 @@ void writeResults(const core::Pipeline& pipeline, const QString& dir, const QJso
     if (auto cal = std::dynamic_pointer_cast<const calibration::TowerCalibration>(pipeline.result("calibration")))
         measurements["calibration"] = calibration::toJson(*cal);
     measurements["timings_ms"] = timings;
+    measurements["timeline_ms"] = timeline;
     writeFileAtomically(QDir(dir).filePath("measurements.json"),
                         QJsonDocument(measurements).toJson(QJsonDocument::Indented));
 }
@@ -202,6 +209,9 @@ void writeClouds(const core::Pipeline& pipeline, const QString& dir) {
     }
 }
 
+int runPipeline(const QCommandLineParser& p, const QString& workflow,
+                const std::function<void(core::Pipeline&)>& build);
+
 int cmdRun(const QStringList& args) {
     QCommandLineParser p;
     p.addPositionalArgument("pipeline", "foot (RGB-D capture), mesh or wound");
@@ -215,12 +225,21 @@ int cmdRun(const QStringList& args) {
     if (p.positionalArguments().size() != 1)
         throw UsageError_{QStringLiteral("run: name one pipeline (%1)").arg(workflows::pipelineIds().join(", "))};
     const QString workflow = p.positionalArguments().first();
+    return runPipeline(p, workflow, [&](core::Pipeline& pipeline) {
+        try {
+            workflows::buildWorkflow(workflow, pipeline);
+        } catch (const Error& e) {
+            throw UsageError_{QStringLiteral("run: ") + e.message()};
+        }
+    });
+}
+
+/// Builds a pipeline with `build`, applies the session's and --set options, runs it and
+/// reports as `run` does (--json, --out, --clouds, --snapshot, --session).
+int runPipeline(const QCommandLineParser& p, const QString& workflow,
+                const std::function<void(core::Pipeline&)>& build) {
     core::Pipeline pipeline;
-    try {
-        workflows::buildWorkflow(workflow, pipeline);
-    } catch (const Error& e) {
-        throw UsageError_{QStringLiteral("run: ") + e.message()};
-    }
+    build(pipeline);
     std::optional<core::Session> session;
     if (p.isSet("session")) {
         const QString dir = p.value("session");
@@ -233,7 +252,8 @@ int cmdRun(const QStringList& args) {
         }
         // A capture session is its own input.
         for (const auto& [stage, key] : workflows::inputOptions(workflow))
-            if (key == "session" && pipeline.stage(stage).options().value(key).toString().isEmpty())
+            // (always this folder: a copied or moved session must not read its original).
+            if (key == "session")
                 pipeline.setOptions(stage, {{key, QFileInfo(dir).absoluteFilePath()}});
     }
     for (const QString& assignment : p.values("set")) {
@@ -261,13 +281,21 @@ int cmdRun(const QStringList& args) {
 
     QJsonArray rows;
     QString firstFailure;
+    qint64 firstStart = std::numeric_limits<qint64>::max();
+    for (const QString& id : pipeline.stageIds())
+        if (pipeline.state(id).startedAtMs >= 0) firstStart = std::min(firstStart, pipeline.state(id).startedAtMs);
     for (const QString& id : pipeline.stageIds()) {
         const core::StageState st = pipeline.state(id);
-        rows.append(QJsonObject{{"stage", id},
-                                {"type", pipeline.stage(id).typeName()},
-                                {"status", core::statusName(st.status)},
-                                {"duration_ms", st.durationMs},
-                                {"message", st.message}});
+        QJsonObject row{{"stage", id},
+                        {"type", pipeline.stage(id).typeName()},
+                        {"status", core::statusName(st.status)},
+                        {"duration_ms", st.durationMs},
+                        {"message", st.message}};
+        if (st.startedAtMs >= 0) {  // relative to the first stage's start: the critical path
+            row["started_ms"] = st.startedAtMs - firstStart;
+            row["finished_ms"] = st.finishedAtMs - firstStart;
+        }
+        rows.append(row);
         if (st.status != core::StageStatus::Done && firstFailure.isEmpty())
             firstFailure = QStringLiteral("stage '%1' %2: %3")
                                .arg(id, core::statusName(st.status), st.message);
@@ -278,9 +306,10 @@ int cmdRun(const QStringList& args) {
             session->setStageOptions(id, pipeline.stage(id).options());
         session->save(p.value("session"));
     }
+    // A failed run writes nothing: the results of an earlier good run stay as they were.
+    if (!firstFailure.isEmpty()) throw Error(firstFailure);
     if (p.isSet("out")) writeResults(pipeline, p.value("out"), rows);
     if (p.isSet("out") && p.isSet("clouds")) writeClouds(pipeline, p.value("out"));
-    if (!firstFailure.isEmpty()) throw Error(firstFailure);
     if (p.isSet("snapshot")) {
         // Meshes when the pipeline made them, otherwise the clouds.
         std::vector<geometry::TriangleMesh> meshes;
@@ -295,6 +324,38 @@ int cmdRun(const QStringList& args) {
         if (!p.isSet("json")) out(QStringLiteral("snapshot written to %1").arg(p.value("snapshot")));
     }
     return Success;
+}
+
+int cmdReconstruct(const QStringList& args) {
+    QCommandLineParser p;
+    p.addOption({"cloud", "A view: a PLY or PCD cloud, optionally ',POSE' (4x4 T_world_view file). Repeat per view.",
+                 "file[,pose]"});
+    p.addOption({"units", "Units of the cloud and pose files: mm (default) or m.", "mm|m", "mm"});
+    p.addOption({"foot", "Which feet the clouds hold: both (split at x = 0, the left foot on +X), left or right.",
+                 "both|left|right", "both"});
+    p.addOption({"set", "Set a stage option (repeatable), e.g. register.voxel_mm=3.", "stage.key=value"});
+    p.addOption({"json", "Print the stage table as JSON."});
+    p.addOption({"out", "Write <foot>.ply and .stl meshes and measurements.json here.", "dir"});
+    p.addOption({"clouds", "With --out: also every stage's point clouds as DIR/clouds/<stage>.ply."});
+    p.addOption({"snapshot", "Render the meshes to a PNG with no display.", "png"});
+    p.addOption({"session", "Read stage options from a session folder and save them back.", "dir"});
+    parseOrThrow(p, "reconstruct", args);
+    if (!p.isSet("cloud") || !p.isSet("out"))
+        throw UsageError_{QStringLiteral("reconstruct: give one --cloud FILE[,POSE] per view and --out DIR")};
+    const QString feet = p.value("foot"), units = p.value("units");
+    if (!QStringList{"both", "left", "right"}.contains(feet))
+        throw UsageError_{QStringLiteral("reconstruct: --foot must be both, left or right")};
+    if (units != "mm" && units != "m")
+        throw UsageError_{QStringLiteral("reconstruct: --units must be mm or m")};
+    return runPipeline(p, QStringLiteral("clouds"), [&](core::Pipeline& pipeline) {
+        // The foot issue's stages 5-8 on clouds from another rig ("clouds" workflow; one branch
+        // when the clouds hold one foot).
+        pipeline.addStage("clouds", workflows::createStage("io.load_clouds"));
+        pipeline.setOptions("clouds", {{"files", p.values("cloud").join(';')}, {"units", units}});
+        pipeline.addStage("register", workflows::createStage("reconstruction.register_feet"), {{"clouds", "clouds"}});
+        pipeline.setOptions("register", {{"feet", feet}});
+        workflows::addFootBranches(pipeline, feet == "both" ? QStringList{"left", "right"} : QStringList{feet});
+    });
 }
 
 int cmdMeasure(const QStringList& args) {
@@ -479,6 +540,9 @@ const QList<Command>& commands() {
          "[--json]", cmdStages},
         {"run", "Run a pipeline (foot, mesh, wound) headless, as the GUI does.",
          "PIPELINE [--set stage.key=value]... [--session DIR] [--out DIR] [--snapshot PNG] [--json]", cmdRun},
+        {"reconstruct", "Register, close, mesh and measure foot point clouds from another rig.",
+         "--cloud FILE[,POSE] [--cloud ...] [--units mm|m] [--foot both|left|right] --out DIR [--set stage.key=value]... [--json]",
+         cmdReconstruct},
         {"simulate", "Write a simulated capture (phantom, rig, noise, ground truth) as a session.",
          "foot-rgbd|foot-color|wound --out DIR [--seed N] [--frames N] [--phantom MESH [--phantom-pose 4x4]] "
          "[--foot-length-mm L] [--set key=value]...",

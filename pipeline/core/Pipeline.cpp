@@ -1,5 +1,7 @@
 #include "Pipeline.h"
 
+#include <QElapsedTimer>
+
 #include <QEventLoop>
 #include <QMutex>
 #include <QPointer>
@@ -8,6 +10,15 @@
 #include <QWaitCondition>
 
 namespace pedis::core {
+namespace {
+// Milliseconds on the monotonic clock (the reference of QElapsedTimer).
+qint64 monotonicMs() {
+    QElapsedTimer t;
+    t.start();
+    return t.msecsSinceReference();
+}
+}  // namespace
+
 
 QString statusName(StageStatus s) {
     switch (s) {
@@ -229,8 +240,7 @@ void Pipeline::startTask(Node& n) {
         ++shared->running;
     }
     pool_->start([=]() {
-        QElapsedTimer timer;
-        timer.start();
+        const qint64 startedAt = monotonicMs();
         shared->post([=] { onTaskStarted(id, generation); });
         DataPtr result;
         StageStatus status = StageStatus::Done;
@@ -263,8 +273,8 @@ void Pipeline::startTask(Node& n) {
                 message = QStringLiteral("failed with an unknown error (please report it with the session)");
             }
         }
-        const qint64 ms = timer.elapsed();
-        shared->post([=] { onTaskEnded(id, generation, result, status, message, ms); });
+        const qint64 finishedAt = monotonicMs();
+        shared->post([=] { onTaskEnded(id, generation, result, status, message, startedAt, finishedAt); });
         QMutexLocker lock(&shared->mutex);
         if (--shared->running == 0) shared->allDone.wakeAll();
     });
@@ -285,12 +295,16 @@ void Pipeline::onTaskProgress(const QString& id, quint64 generation, double frac
 }
 
 void Pipeline::onTaskEnded(const QString& id, quint64 generation, DataPtr result,
-                           StageStatus status, const QString& message, qint64 durationMs) {
+                           StageStatus status, const QString& message, qint64 startedAtMs,
+                           qint64 finishedAtMs) {
+    const qint64 durationMs = finishedAtMs - startedAtMs;
     Node& n = *nodes_[id];
     const bool current = n.generation == generation;
     if (current) {
         n.cancel.reset();
         n.state.durationMs = durationMs;
+        n.state.startedAtMs = startedAtMs;
+        n.state.finishedAtMs = finishedAtMs;
         if (status == StageStatus::Done) {
             n.result = result;
             n.state.progress = 1.0;

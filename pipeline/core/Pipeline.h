@@ -28,6 +28,8 @@ struct StageState {
     StageStatus status = StageStatus::Idle;
     double progress = 0.0;      ///< [0, 1], monotone within one run
     qint64 durationMs = -1;     ///< of the last finished run, -1 when none
+    qint64 startedAtMs = -1;    ///< of the last finished run, on the monotonic clock of
+    qint64 finishedAtMs = -1;   ///< QElapsedTimer's reference, ms (critical paths)
     QString message;            ///< last progress message or the failure reason
 };
 
@@ -79,7 +81,7 @@ private:
     void onTaskStarted(const QString& id, quint64 generation);
     void onTaskProgress(const QString& id, quint64 generation, double fraction, const QString& msg);
     void onTaskEnded(const QString& id, quint64 generation, DataPtr result, StageStatus status,
-                     const QString& message, qint64 durationMs);
+                     const QString& message, qint64 startedAtMs, qint64 finishedAtMs);
     void finishIfIdle();
 
     QThreadPool* pool_;

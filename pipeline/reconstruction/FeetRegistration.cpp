@@ -315,8 +315,9 @@ SplitFeet splitFeet(const CameraClouds& clouds, const SplitFeetOptions& o) {
             ++kept;
             if (std::abs(p.x()) < o.midGap_mm / 2) ++mid;
             const bool outside = std::abs(p.x()) > half || std::abs(p.z()) > half;
-            auto& dst = p.x() >= 0 ? l : r;
-            if (outside) ++(p.x() >= 0 ? leftOutside : rightOutside);
+            const bool toLeft = o.feet == QLatin1String("both") ? p.x() >= 0 : o.feet == QLatin1String("left");
+            auto& dst = toLeft ? l : r;
+            if (outside) ++(toLeft ? leftOutside : rightOutside);
             dst.points_mm.push_back(p);
             if (cloud.colors.size() == cloud.size()) dst.colors.push_back(cloud.colors[i]);
         }
@@ -333,6 +334,13 @@ SplitFeet splitFeet(const CameraClouds& clouds, const SplitFeetOptions& o) {
         throw Error(tr("Split into feet: no foot found on the platform (%1 points above it inside "
                        "the effective area); ask the subject to stand on the platform's centre.")
                         .arg(kept));
+    if (o.feet != QLatin1String("both")) {
+        if (std::max(nl, nr) < std::size_t(o.minFootPoints))
+            throw Error(tr("Split into feet: the %1 foot has only %2 points (at least %3 needed); "
+                           "check the clouds and their units.")
+                            .arg(o.feet).arg(std::max(nl, nr)).arg(o.minFootPoints));
+        return out;
+    }
     if (nl < std::size_t(o.minFootPoints) || nr < std::size_t(o.minFootPoints))
         throw Error(tr("Split into feet: only one foot found - the %1 foot has %2 points (at least "
                        "%3 needed); ask the subject to stand with both feet on the platform, the "
@@ -368,14 +376,18 @@ FeetClouds registerFeet(const CameraClouds& clouds, const RegisterFeetOptions& o
             if (clouds.cameras[i] == cam) viewpoints.push_back(clouds.viewpoints_mm[i]);
     if (viewpoints.size() != split.cameras.size()) viewpoints.clear();
     // The two feet are independent: the right one on a second thread, the left one here.
+    // A foot left out by the `feet` option stays empty.
+    const bool withLeft = o.feet != QLatin1String("right"), withRight = o.feet != QLatin1String("left");
     std::vector<ViewRegistration> rightDiagnostics;
     auto right = std::async(std::launch::async, [&] {
-        return registerFoot(split.right, split.cameras, QStringLiteral("right"), o, rightDiagnostics,
-                            cancelled, viewpoints);
+        return withRight ? registerFoot(split.right, split.cameras, QStringLiteral("right"), o,
+                                        rightDiagnostics, cancelled, viewpoints)
+                         : geometry::PointCloud{};
     });
     try {
-        out.left = registerFoot(split.left, split.cameras, QStringLiteral("left"), o, out.diagnostics,
-                                cancelled, viewpoints);
+        if (withLeft)
+            out.left = registerFoot(split.left, split.cameras, QStringLiteral("left"), o, out.diagnostics,
+                                    cancelled, viewpoints);
     } catch (...) {
         try { right.get(); } catch (...) {}  // let the other foot finish before unwinding
         throw;

@@ -20,8 +20,15 @@ struct SplitFeetOptions {
     double maxMidFraction = 0.01;   ///< fraction of the points tolerated inside that band
     double maxOutsideFraction = 0.01;  ///< fraction of a foot tolerated in the margin band
     int minFootPoints = 500;        ///< fewer points on one side: that foot is missing
+    /// "both": the rig's two feet, split at x = 0; "left" or "right": every point is that foot
+    /// (clouds of one foot from another rig); no split, no mid-line check.
+    QString feet = QStringLiteral("both");
 
     static void describe(core::OptionBinder<SplitFeetOptions>& b) {
+        b.choice("feet", &SplitFeetOptions::feet,
+                 {QStringLiteral("both"), QStringLiteral("left"), QStringLiteral("right")},
+                 "both: two feet split at the platform's mid-plane x = 0; left or right: the clouds "
+                 "hold that foot only (e.g. from another rig)");
         b.real("min_height_mm", &SplitFeetOptions::minHeight_mm, "mm", -50, 50,
                "Points below this height are the platform or its reflection and are dropped");
         b.real("effective_area_mm", &SplitFeetOptions::effectiveArea_mm, "mm", 100, 1000,
@@ -69,6 +76,10 @@ struct RegisterFeetOptions : SplitFeetOptions {
     int mlsOrder = 2;                ///< MLS polynomial order
 
     static void describe(core::OptionBinder<RegisterFeetOptions>& b) {
+        b.choice("feet", &RegisterFeetOptions::feet,
+                 {QStringLiteral("both"), QStringLiteral("left"), QStringLiteral("right")},
+                 "both: two feet split at the platform's mid-plane x = 0; left or right: the clouds "
+                 "hold that foot only (e.g. from another rig)");
         b.real("min_height_mm", &RegisterFeetOptions::minHeight_mm, "mm", -50, 50,
                "Points below this height are the platform or its reflection and are dropped");
         b.real("effective_area_mm", &RegisterFeetOptions::effectiveArea_mm, "mm", 100, 1000,

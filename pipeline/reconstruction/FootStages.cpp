@@ -1,5 +1,7 @@
 #include "FootStages.h"
 
+#include "core/Error.h"
+
 #include <QCoreApplication>
 
 #include "calibration/TowerCalibration.h"
@@ -34,6 +36,10 @@ std::shared_ptr<const geometry::CloudData> SelectFootStage::compute(core::StageC
     auto feet = ctx.input<FeetClouds>("feet");
     auto out = std::make_shared<geometry::CloudData>();
     out->cloud = options_.foot == "left" ? feet->left : feet->right;
+    if (out->cloud.points_mm.empty())
+        throw Error(QCoreApplication::translate("Stages", "There is no %1 foot in this capture (the "
+                                                "registration's 'feet' option leaves it out).")
+                        .arg(options_.foot));
     out->source = options_.foot;
     ctx.progress(1.0);
     return out;

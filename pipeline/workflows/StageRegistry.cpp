@@ -5,6 +5,7 @@
 #include "acquisition/RgbdCapture.h"
 #include "measurement/MeasureFootStage.h"
 #include "calibration/TowerCalibration.h"
+#include "reconstruction/CloudFiles.h"
 #include "reconstruction/DepthClouds.h"
 #include "reconstruction/FeetRegistration.h"
 #include "reconstruction/FootStages.h"
@@ -29,6 +30,7 @@ const std::map<QString, Factory>& registry() {
     static const std::map<QString, Factory> factories = {
         entry<acquisition::AverageFramesStage>(),
         entry<reconstruction::DepthToCloudsStage>(),
+        entry<reconstruction::LoadCloudsStage>(),
         entry<calibration::TowerCalibrationStage>(),
         entry<reconstruction::ApplyCalibrationStage>(),
         entry<reconstruction::ReflectionFilterStage>(),

@@ -15,7 +15,20 @@ QList<WorkflowInfo> workflows() {
     };
 }
 
-QStringList pipelineIds() { return {"foot", "foot-mesh", "mesh", "wound"}; }
+QStringList pipelineIds() { return {"foot", "clouds", "foot-mesh", "mesh", "wound"}; }
+
+void addFootBranches(core::Pipeline& pipeline, const QStringList& feet) {
+    // Each foot on its own branch after "register" (the branches run in parallel): hole
+    // filling (§4.4), Poisson (§4.5), the eight measurements (§4.6).
+    for (const QString& foot : feet) {
+        pipeline.addStage(foot, createStage("reconstruction.select_foot"), {{"feet", "register"}});
+        pipeline.setOptions(foot, {{"foot", foot}});
+        pipeline.addStage(foot + "_filled", createStage("surface.fill_holes"), {{"cloud", foot}});
+        pipeline.addStage(foot + "_mesh", createStage("surface.poisson"), {{"cloud", foot + "_filled"}});
+        pipeline.addStage(foot + "_measure", createStage("measurement.foot"), {{"mesh", foot + "_mesh"}});
+        pipeline.setOptions(foot + "_measure", {{"side", foot}});
+    }
+}
 
 void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
     if (id == "foot") {
@@ -33,14 +46,13 @@ void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
         pipeline.addStage("clouds", createStage("reconstruction.depth_to_clouds"),
                           {{"capture", "reflections"}});
         pipeline.addStage("register", createStage("reconstruction.register_feet"), {{"clouds", "clouds"}});
-        for (const QString foot : {QStringLiteral("left"), QStringLiteral("right")}) {
-            pipeline.addStage(foot, createStage("reconstruction.select_foot"), {{"feet", "register"}});
-            pipeline.setOptions(foot, {{"foot", foot}});
-            pipeline.addStage(foot + "_filled", createStage("surface.fill_holes"), {{"cloud", foot}});
-            pipeline.addStage(foot + "_mesh", createStage("surface.poisson"), {{"cloud", foot + "_filled"}});
-            pipeline.addStage(foot + "_measure", createStage("measurement.foot"), {{"mesh", foot + "_mesh"}});
-            pipeline.setOptions(foot + "_measure", {{"side", foot}});
-        }
+        addFootBranches(pipeline, {QStringLiteral("left"), QStringLiteral("right")});
+        return;
+    }
+    if (id == "clouds") {  // point clouds from another rig: registration to measurements
+        pipeline.addStage("clouds", createStage("io.load_clouds"));
+        pipeline.addStage("register", createStage("reconstruction.register_feet"), {{"clouds", "clouds"}});
+        addFootBranches(pipeline, {QStringLiteral("left"), QStringLiteral("right")});
         return;
     }
     if (id == "foot-mesh") {  // a foot mesh file: stand it on the platform and measure it
@@ -60,13 +72,14 @@ void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
 }
 
 QStringList displayStages(const QString& id) {
-    if (id == "foot") return {"clouds", "left_mesh", "right_mesh"};
+    if (id == "foot" || id == "clouds") return {"clouds", "left_mesh", "right_mesh"};
     if (id == "foot-mesh") return {"place"};
     return {"load"};
 }
 
 QList<QPair<QString, QString>> inputOptions(const QString& id) {
     if (id == "foot") return {{"tower", "session"}, {"capture", "session"}};
+    if (id == "clouds") return {{"clouds", "files"}};
     return {{"load", "path"}};
 }
 

@@ -25,6 +25,10 @@ QList<WorkflowInfo> workflows();
 QStringList pipelineIds();
 /// Adds the stages of pipeline `id` to an empty pipeline. Throws pedis::Error for an unknown id.
 void buildWorkflow(const QString& id, core::Pipeline& pipeline);
+
+/// The per-foot branches of the RGB-D foot pipeline after a stage "register"
+/// (reconstruction.register_feet): <foot>, <foot>_filled, <foot>_mesh, <foot>_measure.
+void addFootBranches(core::Pipeline& pipeline, const QStringList& feet);
 /// The stages whose results are shown in the 3D view, in the order they become available.
 QStringList displayStages(const QString& id);
 /// The stage options that name the pipeline's input: {stage, key}; for "foot" the session folder

@@ -5,3 +5,6 @@ pedis_add_test(test_split_feet SOURCES reconstruction/test_split_feet.cpp LIBS p
 pedis_add_test(test_foot_rgbd_accuracy SOURCES reconstruction/test_foot_rgbd_accuracy.cpp
   LIBS pedis_pipeline pedis_pcl LABEL integration)
 set_tests_properties(test_foot_rgbd_accuracy PROPERTIES TIMEOUT 1200)
+# pedis-cli reconstruct on clouds from another rig, one foot alone, and the bad inputs.
+pedis_add_test(test_reconstruct_cli SOURCES reconstruction/test_reconstruct_cli.cpp
+  LIBS pedis_pipeline LABEL integration)

@@ -1,0 +1,158 @@
+// pedis-cli reconstruct (foot issue): clouds from "another rig" (the simulated rig's camera
+// clouds moved into their camera frames, in metres, with pose files) give the measurements of
+// `run foot` on the same capture; one foot alone; and the capture's bad inputs end with a clear
+// message and leave earlier results untouched.
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <Eigen/Geometry>
+
+#include "core/AtomicFile.h"
+#include "io/CloudIO.h"
+#include "io/Images.h"
+
+using namespace pedis;
+
+namespace {
+
+struct Run {
+    int code;
+    QString err;
+};
+
+Run cli(const QStringList& args) {
+    QProcess p;
+    p.start(PEDIS_CLI, args);
+    if (!p.waitForFinished(600000)) return {-1, "timeout"};
+    return {p.exitCode(), QString::fromUtf8(p.readAllStandardError())};
+}
+
+QJsonObject readJson(const QString& path) { return QJsonDocument::fromJson(readWholeFile(path)).object(); }
+
+const QStringList kKeys = {"foot_length", "foot_width", "ball_girth", "instep_girth", "short_heel_girth",
+                           "metatarsus_height", "tarsus_height", "talus_height"};
+
+}  // namespace
+
+class TestReconstructCli : public QObject {
+    Q_OBJECT
+    QTemporaryDir tmp_;
+    QString session_, reference_;
+    QStringList views_;       // FILE,POSE per camera (metres, camera frames)
+    QStringList leftViews_;   // the left foot's points only
+
+private slots:
+    void initTestCase() {
+        session_ = tmp_.filePath("s");
+        reference_ = tmp_.filePath("a");
+        Run r = cli({"simulate", "foot-rgbd", "--out", session_, "--seed", "3", "--frames", "8"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = cli({"run", "foot", "--session", session_, "--out", reference_, "--clouds"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        // Each calibrated camera cloud back into its camera frame, in metres, with T_world_camera.
+        const QJsonArray cams = readJson(reference_ + "/measurements.json")["calibration"].toObject()["cameras"].toArray();
+        QCOMPARE(cams.size(), 4);
+        for (const auto& c : cams) {
+            const QString name = c.toObject()["camera"].toString();
+            Eigen::Matrix4d T;
+            const QJsonArray rows = c.toObject()["T_world_camera_mm"].toArray();
+            for (int i = 0; i < 4; ++i)
+                for (int j = 0; j < 4; ++j) T(i, j) = rows[i].toArray()[j].toDouble();
+            const Eigen::Matrix4d inv = T.inverse();
+            geometry::PointCloud world = io::readCloud(reference_ + "/clouds/clouds_" + name + ".ply");
+            geometry::PointCloud cam, camLeft;
+            cam.frame = camLeft.frame = name;
+            for (const auto& p : world.points_mm) {
+                const Eigen::Vector3f q = (inv * p.cast<double>().homogeneous()).head<3>().cast<float>() / 1000.f;
+                cam.points_mm.push_back(q);
+                if (p.x() > 0) camLeft.points_mm.push_back(q);
+            }
+            const QString cloud = tmp_.filePath(name + ".pcd.ply"), left = tmp_.filePath(name + "_left.ply");
+            io::writeCloud(cam, cloud);
+            io::writeCloud(camLeft, left);
+            QString pose;
+            for (int i = 0; i < 4; ++i)
+                for (int j = 0; j < 4; ++j) pose += QString::number(j == 3 && i < 3 ? T(i, j) / 1000 : T(i, j), 'g', 17) + (j == 3 ? "\n" : " ");
+            const QString poseFile = tmp_.filePath(name + "_pose.txt");
+            writeFileAtomically(poseFile, pose.toUtf8());
+            views_ << cloud + "," + poseFile;
+            leftViews_ << left + "," + poseFile;
+        }
+    }
+    void cloudsFromAnotherRigMeasureLikeTheRig() {
+        QStringList args{"reconstruct", "--units", "m", "--out", tmp_.filePath("b")};
+        for (const QString& v : views_) args << "--cloud" << v;
+        const Run r = cli(args);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject a = readJson(reference_ + "/measurements.json"), b = readJson(tmp_.filePath("b/measurements.json"));
+        for (const QString foot : {"left", "right"}) {
+            QVERIFY(QFile::exists(tmp_.filePath("b/" + foot + ".stl")));
+            for (const QString& k : kKeys)
+                QVERIFY2(std::abs(b[foot].toObject()[k].toDouble() - a[foot].toObject()[k].toDouble()) < 0.5,
+                         qPrintable(foot + " " + k));
+        }
+    }
+    void oneFootAlone() {
+        QStringList args{"reconstruct", "--units", "m", "--foot", "left", "--out", tmp_.filePath("c")};
+        for (const QString& v : leftViews_) args << "--cloud" << v;
+        const Run r = cli(args);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(QFile::exists(tmp_.filePath("c/left.ply")));
+        QVERIFY(!QFile::exists(tmp_.filePath("c/right.ply")));
+        const QJsonObject a = readJson(reference_ + "/measurements.json"), c = readJson(tmp_.filePath("c/measurements.json"));
+        QVERIFY(!c.contains("right"));
+        for (const QString& k : kKeys)
+            QVERIFY2(std::abs(c["left"].toObject()[k].toDouble() - a["left"].toObject()[k].toDouble()) < 0.5, qPrintable(k));
+        // Both feet asked of clouds that hold one: the message says which foot is missing.
+        QStringList both{"reconstruct", "--units", "m", "--out", tmp_.filePath("d")};
+        for (const QString& v : leftViews_) both << "--cloud" << v;
+        const Run rb = cli(both);
+        QCOMPARE(rb.code, 1);
+        QVERIFY2(rb.err.contains("only one foot"), qPrintable(rb.err));
+    }
+    void badCloudsAreClearErrors() {
+        Run r = cli({"reconstruct", "--cloud", tmp_.filePath("missing.ply"), "--out", tmp_.filePath("e")});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("missing.ply") && r.err.contains("no such"), qPrintable(r.err));
+        geometry::PointCloud nan;
+        nan.points_mm.assign(100, Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN()));
+        io::writeCloud(nan, tmp_.filePath("nan.ply"));
+        r = cli({"reconstruct", "--cloud", tmp_.filePath("nan.ply"), "--out", tmp_.filePath("e")});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("no finite point"), qPrintable(r.err));
+        r = cli({"reconstruct", "--cloud", tmp_.filePath("nan.ply")});
+        QCOMPARE(r.code, 2);  // usage: no --out
+        QVERIFY(!QFile::exists(tmp_.filePath("e/measurements.json")));
+    }
+    void badCapturesAreClearErrorsAndKeepEarlierResults() {
+        const QByteArray before = readWholeFile(reference_ + "/measurements.json");
+        // A camera with no frames.
+        const QString noFrames = tmp_.filePath("s_noframes");
+        QVERIFY(QProcess::execute("cp", {"-r", session_, noFrames}) == 0);
+        for (const QString& f : QDir(noFrames + "/frames/camera_2").entryList({"depth_*.png"}))
+            QVERIFY(QFile::remove(noFrames + "/frames/camera_2/" + f));
+        Run r = cli({"run", "foot", "--session", noFrames, "--out", reference_});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("camera_2: no depth frames"), qPrintable(r.err));
+        // All depth invalid in one camera.
+        const QString blank = tmp_.filePath("s_blank");
+        QVERIFY(QProcess::execute("cp", {"-r", session_, blank}) == 0);
+        for (const QString& f : QDir(blank + "/frames/camera_3").entryList({"depth_*.png"})) {
+            io::DepthImage d = io::readDepthPng(blank + "/frames/camera_3/" + f);
+            std::fill(d.pixels.begin(), d.pixels.end(), 0);
+            io::writePng(blank + "/frames/camera_3/" + f, d);
+        }
+        r = cli({"run", "foot", "--session", blank, "--out", reference_});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("camera_3: every depth pixel is invalid"), qPrintable(r.err));
+        QCOMPARE(readWholeFile(reference_ + "/measurements.json"), before);  // nothing overwritten
+    }
+};
+
+QTEST_GUILESS_MAIN(TestReconstructCli)
+#include "test_reconstruct_cli.moc"
