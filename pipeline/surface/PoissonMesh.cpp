@@ -5,7 +5,6 @@
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
-#include <pcl/surface/poisson.h>
 
 #include <vtkFillHolesFilter.h>
 #include <vtkNew.h>
@@ -14,10 +13,10 @@
 #include <QCoreApplication>
 #include <array>
 #include <map>
-#include <mutex>
 #include <numeric>
 
 #include "core/Error.h"
+#include "surface/PoissonWorker.h"
 #include "render/VtkConvert.h"
 
 namespace pedis::surface {
@@ -136,27 +135,16 @@ geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const Pois
     if (clean->size() < 100)
         throw Error(QStringLiteral("meshing: only %1 points with valid normals; check the registration")
                         .arg(clean->size()));
-    pcl::Poisson<pcl::PointNormal> poisson;
-    poisson.setInputCloud(clean);
-    poisson.setDepth(o.depth);
-    poisson.setSamplesPerNode(float(o.samplesPerNode));
-    poisson.setManifold(true);
-    pcl::PolygonMesh result;
-    {
-        // PCL's Poisson (Kazhdan's code) keeps static state: two reconstructions at once crash.
-        // The feet branches run in parallel up to here; the reconstructions themselves take turns.
-        static std::mutex poissonMutex;
-        std::lock_guard lock(poissonMutex);
-        poisson.reconstruct(result);
-    }
-    pcl::PointCloud<pcl::PointXYZ> verts;
-    pcl::fromPCLPointCloud2(result.cloud, verts);
+    // PCL's Poisson, both feet at once: the second one in a worker process (PoissonWorker.h).
+    PoissonInput input;
+    input.depth = o.depth;
+    input.samplesPerNode = float(o.samplesPerNode);
+    for (const auto& p : *clean) input.points.push_back({p.x, p.y, p.z, p.normal_x, p.normal_y, p.normal_z});
+    const PoissonOutput result = poissonAnywhere(input);
     geometry::TriangleMesh mesh;
     mesh.frame = cloud.frame;
-    for (const auto& v : verts) mesh.vertices_mm.emplace_back(v.x, v.y, v.z);
-    for (const auto& poly : result.polygons)
-        for (std::size_t k = 1; k + 1 < poly.vertices.size(); ++k)  // fan-triangulate polygons
-            mesh.triangles.emplace_back(int(poly.vertices[0]), int(poly.vertices[k]), int(poly.vertices[k + 1]));
+    for (const auto& v : result.vertices) mesh.vertices_mm.emplace_back(v[0], v[1], v[2]);
+    for (const auto& t : result.triangles) mesh.triangles.emplace_back(t[0], t[1], t[2]);
     if (mesh.triangles.empty())
         throw Error(QStringLiteral("meshing: Poisson reconstruction gave no surface (%1 points); "
                                    "check the normals and the hole filling").arg(clean->size()));

@@ -10,6 +10,9 @@
 #include "surface/HoleFilling.h"
 #include "surface/MeshStages.h"
 #include "surface/PoissonMesh.h"
+#include "surface/PoissonWorker.h"
+
+#include <future>
 
 using namespace pedis;
 
@@ -93,6 +96,22 @@ private slots:
         QVERIFY2(p95 < p95Parabola, "the platform sole should follow a standing foot better than the parabola");
         for (const auto& v : mesh.vertices_mm) QVERIFY(v.y() >= 0);  // nothing below the platform
         QVERIFY_THROWS_EXCEPTION(Error, surface::poissonMesh(geometry::PointCloud{}, {}));
+    }
+    void twoReconstructionsAtOnceGiveTheSameMesh() {
+        // PCL's Poisson must take turns in one process: a second reconstruction at the same time
+        // runs in a worker process. Both, and the in-process one, give the same mesh.
+        const auto filled = surface::fillHoles(sides_, {});
+        surface::PoissonInput in;
+        for (std::size_t i = 0; i < filled.size(); i += 2)
+            in.points.push_back({filled.points_mm[i].x(), filled.points_mm[i].y(), filled.points_mm[i].z(),
+                                 filled.normals[i].x(), filled.normals[i].y(), filled.normals[i].z()});
+        in.depth = 7;
+        auto a = std::async(std::launch::async, [&] { return surface::poissonAnywhere(in); });
+        auto b = std::async(std::launch::async, [&] { return surface::poissonAnywhere(in); });
+        const surface::PoissonOutput ra = a.get(), rb = b.get(), rc = surface::poissonInProcess(in);
+        QVERIFY(ra.triangles.size() > 1000);
+        QVERIFY(ra.vertices == rb.vertices && ra.triangles == rb.triangles);
+        QVERIFY(ra.vertices == rc.vertices && ra.triangles == rc.triangles);
     }
 };
 
