@@ -209,12 +209,14 @@ void writeClouds(const core::Pipeline& pipeline, const QString& dir) {
     }
 }
 
-int runPipeline(const QCommandLineParser& p, const QString& workflow,
+int runPipeline(const QCommandLineParser& p, const QString& workflow, const QString& sessionDir,
                 const std::function<void(core::Pipeline&)>& build);
 
 int cmdRun(const QStringList& args) {
     QCommandLineParser p;
-    p.addPositionalArgument("pipeline", "foot (RGB-D capture), mesh or wound");
+    p.addPositionalArgument("pipeline|session", "foot (RGB-D capture), mesh or wound; or a session folder "
+                            "(its kind chooses the pipeline unless --pipeline is given)");
+    p.addOption({"pipeline", "The pipeline, when the argument is a session folder (foot-rgbd = foot).", "id"});
     p.addOption({"set", "Set a stage option (repeatable), e.g. load.path=foot.stl.", "stage.key=value"});
     p.addOption({"session", "Read stage options from a session folder and save them back.", "dir"});
     p.addOption({"snapshot", "Render the displayed mesh to a PNG with no display.", "png"});
@@ -224,8 +226,20 @@ int cmdRun(const QStringList& args) {
     parseOrThrow(p, "run", args);
     if (p.positionalArguments().size() != 1)
         throw UsageError_{QStringLiteral("run: name one pipeline (%1)").arg(workflows::pipelineIds().join(", "))};
-    const QString workflow = p.positionalArguments().first();
-    return runPipeline(p, workflow, [&](core::Pipeline& pipeline) {
+    QString workflow = p.positionalArguments().first(), sessionDir = p.value("session");
+    if (QFileInfo::exists(QDir(workflow).filePath(core::Session::kFileName))) {
+        // `run SESSION [--pipeline ID]`, the form of the foot issue.
+        if (p.isSet("session"))
+            throw UsageError_{QStringLiteral("run: give the session either as the argument or with --session")};
+        sessionDir = workflow;
+        workflow = p.isSet("pipeline") ? p.value("pipeline")
+                                       : workflows::pipelineForSessionKind(core::Session::load(sessionDir).kind());
+    } else if (p.isSet("pipeline")) {
+        throw UsageError_{QStringLiteral("run: --pipeline goes with a session folder as the argument ('%1' is not one)")
+                              .arg(workflow)};
+    }
+    if (workflow == QLatin1String("foot-rgbd")) workflow = QStringLiteral("foot");  // the issue's name
+    return runPipeline(p, workflow, sessionDir, [&](core::Pipeline& pipeline) {
         try {
             workflows::buildWorkflow(workflow, pipeline);
         } catch (const Error& e) {
@@ -236,13 +250,13 @@ int cmdRun(const QStringList& args) {
 
 /// Builds a pipeline with `build`, applies the session's and --set options, runs it and
 /// reports as `run` does (--json, --out, --clouds, --snapshot, --session).
-int runPipeline(const QCommandLineParser& p, const QString& workflow,
+int runPipeline(const QCommandLineParser& p, const QString& workflow, const QString& sessionDir,
                 const std::function<void(core::Pipeline&)>& build) {
     core::Pipeline pipeline;
     build(pipeline);
     std::optional<core::Session> session;
-    if (p.isSet("session")) {
-        const QString dir = p.value("session");
+    if (!sessionDir.isEmpty()) {
+        const QString dir = sessionDir;
         session = QFileInfo::exists(QDir(dir).filePath(core::Session::kFileName))
                       ? core::Session::load(dir)
                       : core::Session::create(workflow);
@@ -304,7 +318,7 @@ int runPipeline(const QCommandLineParser& p, const QString& workflow,
     if (session) {
         for (const QString& id : pipeline.stageIds())
             session->setStageOptions(id, pipeline.stage(id).options());
-        session->save(p.value("session"));
+        session->save(sessionDir);
     }
     // A failed run writes nothing: the results of an earlier good run stay as they were.
     if (!firstFailure.isEmpty()) throw Error(firstFailure);
@@ -347,7 +361,7 @@ int cmdReconstruct(const QStringList& args) {
         throw UsageError_{QStringLiteral("reconstruct: --foot must be both, left or right")};
     if (units != "mm" && units != "m")
         throw UsageError_{QStringLiteral("reconstruct: --units must be mm or m")};
-    return runPipeline(p, QStringLiteral("clouds"), [&](core::Pipeline& pipeline) {
+    return runPipeline(p, QStringLiteral("clouds"), p.value("session"), [&](core::Pipeline& pipeline) {
         // The foot issue's stages 5-8 on clouds from another rig ("clouds" workflow; one branch
         // when the clouds hold one foot).
         pipeline.addStage("clouds", workflows::createStage("io.load_clouds"));

@@ -52,7 +52,9 @@ private slots:
         reference_ = tmp_.filePath("a");
         Run r = cli({"simulate", "foot-rgbd", "--out", session_, "--seed", "3", "--frames", "8"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
-        r = cli({"run", "foot", "--session", session_, "--out", reference_, "--clouds"});
+        // The foot issue's form: run SESSION --pipeline foot-rgbd (the accuracy test uses
+        // run foot --session).
+        r = cli({"run", session_, "--pipeline", "foot-rgbd", "--out", reference_, "--clouds"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         // Each calibrated camera cloud back into its camera frame, in metres, with T_world_camera.
         const QJsonArray cams = readJson(reference_ + "/measurements.json")["calibration"].toObject()["cameras"].toArray();
