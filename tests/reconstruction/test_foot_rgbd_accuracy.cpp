@@ -3,9 +3,6 @@
 // (simulate, then run foot --out). Per seed: calibration residual, the eight measurements
 // against the phantom's exact values, watertight meshes and the surface distance to the exact
 // surfaces. Prints the table of the README. PEDIS_ACCURACY_SEEDS overrides the seed count.
-#include <pcl/kdtree/kdtree_flann.h>
-#include <pcl/point_types.h>
-
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -17,6 +14,7 @@
 #include <map>
 #include <numeric>
 
+#include "SurfaceDistance.h"
 #include "core/AtomicFile.h"
 #include "io/MeshIO.h"
 #include "surface/MeshStages.h"
@@ -37,36 +35,6 @@ int runCli(const QStringList& args, QString* err) {
 }
 
 QJsonObject readJson(const QString& path) { return QJsonDocument::fromJson(readWholeFile(path)).object(); }
-
-// 95th percentile of the distances from the mesh's vertices to the exact surface (dense
-// barycentric samples of its triangles), over all vertices and over those above `above_mm`.
-std::pair<double, double> p95Distance(const geometry::TriangleMesh& mesh, const geometry::TriangleMesh& exact,
-                                      float above_mm) {
-    pcl::PointCloud<pcl::PointXYZ>::Ptr ref(new pcl::PointCloud<pcl::PointXYZ>);
-    for (const auto& t : exact.triangles)
-        for (int i = 0; i <= 3; ++i)
-            for (int j = 0; i + j <= 3; ++j) {
-                const Eigen::Vector3f p = (float(i) * exact.vertices_mm[std::size_t(t[0])] +
-                                           float(j) * exact.vertices_mm[std::size_t(t[1])] +
-                                           float(3 - i - j) * exact.vertices_mm[std::size_t(t[2])]) / 3.f;
-                ref->push_back({p.x(), p.y(), p.z()});
-            }
-    pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-    tree.setInputCloud(ref);
-    std::vector<double> all, high;
-    std::vector<int> idx(1);
-    std::vector<float> d2(1);
-    for (const auto& v : mesh.vertices_mm) {
-        tree.nearestKSearch(pcl::PointXYZ{v.x(), v.y(), v.z()}, 1, idx, d2);
-        all.push_back(std::sqrt(double(d2[0])));
-        if (v.y() > above_mm) high.push_back(all.back());
-    }
-    const auto p95 = [](std::vector<double> d) {
-        std::sort(d.begin(), d.end());
-        return d.empty() ? 0.0 : d[std::size_t(0.95 * double(d.size() - 1))];
-    };
-    return {p95(all), p95(high)};
-}
 
 struct Stats {
     std::vector<double> v;
@@ -130,7 +98,7 @@ private slots:
             const auto report = surface::checkMesh(mesh);
             QVERIFY2(report.watertight(), qPrintable(foot + ": " + report.summary()));
             const auto [all, seen] =
-                p95Distance(mesh, io::readMesh(session + "/ground_truth/" + foot + ".ply"), 12.f);
+                test::p95Distance(mesh, io::readMesh(session + "/ground_truth/" + foot + ".ply"), 12.f);
             p95All_.v.push_back(all);
             p95Seen_.v.push_back(seen);
             line += QStringLiteral(" | p95 %1/%2 |").arg(all, 0, 'f', 2).arg(seen, 0, 'f', 2);

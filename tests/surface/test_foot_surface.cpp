@@ -6,6 +6,7 @@
 #include <QtTest>
 #include <algorithm>
 
+#include "SurfaceDistance.h"
 #include "simulation/FootPhantom.h"
 #include "surface/HoleFilling.h"
 #include "surface/MeshStages.h"
@@ -46,31 +47,8 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(Error, surface::fillHoles(geometry::PointCloud{}, {}));
     }
     // 95th percentiles of the mesh-to-phantom distance: over the whole mesh, and above 12 mm.
-    std::pair<float, float> distanceToPhantom(const geometry::TriangleMesh& mesh) const {
-        pcl::PointCloud<pcl::PointXYZ>::Ptr ref(new pcl::PointCloud<pcl::PointXYZ>);
-        // The phantom's surface, not only its vertices (1.5 mm apart): a barycentric grid of
-        // points on every triangle.
-        for (const auto& t : phantom_.triangles)
-            for (int i = 0; i <= 4; ++i)
-                for (int j = 0; i + j <= 4; ++j) {
-                    const Eigen::Vector3f p = (float(i) * phantom_.vertices_mm[std::size_t(t[0])] +
-                                               float(j) * phantom_.vertices_mm[std::size_t(t[1])] +
-                                               float(4 - i - j) * phantom_.vertices_mm[std::size_t(t[2])]) / 4.f;
-                    ref->push_back({p.x(), p.y(), p.z()});
-                }
-        pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-        tree.setInputCloud(ref);
-        std::vector<float> d, above;
-        std::vector<int> idx(1);
-        std::vector<float> d2(1);
-        for (const auto& v : mesh.vertices_mm) {
-            tree.nearestKSearch(pcl::PointXYZ{v.x(), v.y(), v.z()}, 1, idx, d2);
-            d.push_back(std::sqrt(d2[0]));
-            if (v.y() > 12) above.push_back(d.back());
-        }
-        std::sort(d.begin(), d.end());
-        std::sort(above.begin(), above.end());
-        return {d[std::size_t(0.95 * double(d.size()))], above[std::size_t(0.95 * double(above.size()))]};
+    std::pair<double, double> distanceToPhantom(const geometry::TriangleMesh& mesh) const {
+        return test::p95Distance(mesh, phantom_, 12.f);
     }
     void meshesWatertightAndCloseToThePhantom() {
         // The side points carry the phantom's own normals (as views oriented towards their
@@ -91,8 +69,8 @@ private slots:
               "overall, %.2f mm above 12 mm",
               mesh.triangles.size(), double(p95), double(p95Above), double(p95Parabola),
               double(p95AboveParabola));
-        QVERIFY2(p95Above <= 1.5f, "surface distance above 1.5 mm");
-        QVERIFY2(p95 <= 1.5f, "surface distance, sole included, above 1.5 mm");
+        QVERIFY2(p95Above <= 1.5, "surface distance above 1.5 mm");
+        QVERIFY2(p95 <= 1.5, "surface distance, sole included, above 1.5 mm");
         QVERIFY2(p95 < p95Parabola, "the platform sole should follow a standing foot better than the parabola");
         for (const auto& v : mesh.vertices_mm) QVERIFY(v.y() >= 0);  // nothing below the platform
         QVERIFY_THROWS_EXCEPTION(Error, surface::poissonMesh(geometry::PointCloud{}, {}));
