@@ -20,8 +20,15 @@ struct SplitFeetOptions {
     double maxMidFraction = 0.01;   ///< fraction of the points tolerated inside that band
     double maxOutsideFraction = 0.01;  ///< fraction of a foot tolerated in the margin band
     int minFootPoints = 500;        ///< fewer points on one side: that foot is missing
+    /// "both": the rig's two feet, split at x = 0; "left" or "right": every point is that foot
+    /// (clouds of one foot from another rig); no split, no mid-line check.
+    QString feet = QStringLiteral("both");
 
     static void describe(core::OptionBinder<SplitFeetOptions>& b) {
+        b.choice("feet", &SplitFeetOptions::feet,
+                 {QStringLiteral("both"), QStringLiteral("left"), QStringLiteral("right")},
+                 "both: two feet split at the platform's mid-plane x = 0; left or right: the clouds "
+                 "hold that foot only (e.g. from another rig)");
         b.real("min_height_mm", &SplitFeetOptions::minHeight_mm, "mm", -50, 50,
                "Points below this height are the platform or its reflection and are dropped");
         b.real("effective_area_mm", &SplitFeetOptions::effectiveArea_mm, "mm", 100, 1000,
@@ -58,9 +65,10 @@ struct RegisterFeetOptions : SplitFeetOptions {
     bool pointToPlane = true;        ///< IterativeClosestPointWithNormals instead of point-to-point
     double maxCorrespondence_mm = 10;  ///< first ICP round
     double fineCorrespondence_mm = 3;  ///< second ICP round
-    int maxIterations = 50;          ///< per round
+    int coarseIterations = 10;       ///< first round (calibration already close)
+    int maxIterations = 50;          ///< second (fine) round
     double minOverlap = 0.1;         ///< fraction of a view within fine distance of the model after ICP
-    double outputVoxel_mm = 1.0;     ///< merged cloud leaf before MLS (0: none)
+    double outputVoxel_mm = 1.5;     ///< merged cloud leaf before MLS (0: none): the mesh's leaf
     double outlierRadius_mm = 3;     ///< isolated points: fewer neighbours than this within it
     int outlierMinNeighbours = 6;    ///< (0: keep every point)
     bool smooth = true;              ///< MLS smoothing of the merged foot
@@ -68,6 +76,10 @@ struct RegisterFeetOptions : SplitFeetOptions {
     int mlsOrder = 2;                ///< MLS polynomial order
 
     static void describe(core::OptionBinder<RegisterFeetOptions>& b) {
+        b.choice("feet", &RegisterFeetOptions::feet,
+                 {QStringLiteral("both"), QStringLiteral("left"), QStringLiteral("right")},
+                 "both: two feet split at the platform's mid-plane x = 0; left or right: the clouds "
+                 "hold that foot only (e.g. from another rig)");
         b.real("min_height_mm", &RegisterFeetOptions::minHeight_mm, "mm", -50, 50,
                "Points below this height are the platform or its reflection and are dropped");
         b.real("effective_area_mm", &RegisterFeetOptions::effectiveArea_mm, "mm", 100, 1000,
@@ -92,8 +104,11 @@ struct RegisterFeetOptions : SplitFeetOptions {
                "Largest point pair distance in the first ICP round");
         b.real("fine_correspondence_mm", &RegisterFeetOptions::fineCorrespondence_mm, "mm", 0.2, 100,
                "Largest point pair distance in the second ICP round and for the fitness");
+        b.integer("coarse_iterations", &RegisterFeetOptions::coarseIterations, "", 0, 1000,
+                  "ICP iterations of the first round at max_correspondence_mm (the calibration "
+                  "already places the views within a few mm; 0: skip the round)");
         b.integer("max_iterations", &RegisterFeetOptions::maxIterations, "", 1, 1000,
-                  "ICP iterations per round");
+                  "ICP iterations of the second round at fine_correspondence_mm");
         b.real("min_overlap", &RegisterFeetOptions::minOverlap, "", 0, 1,
                "Fewer of a view's points close to the model after ICP: the view is not corrected");
         b.real("output_voxel_mm", &RegisterFeetOptions::outputVoxel_mm, "mm", 0, 10,

@@ -9,6 +9,7 @@
 #include "colourfoot/HsiSegmentation.h"
 #include "colourfoot/LineGridCalibration.h"
 #include "colourfoot/VisualHull.h"
+#include "reconstruction/CloudFiles.h"
 #include "reconstruction/DepthClouds.h"
 #include "reconstruction/FeetRegistration.h"
 #include "reconstruction/FootStages.h"
@@ -41,6 +42,7 @@ const std::map<QString, Factory>& registry() {
     static const std::map<QString, Factory> factories = {
         entry<acquisition::AverageFramesStage>(),
         entry<reconstruction::DepthToCloudsStage>(),
+        entry<reconstruction::LoadCloudsStage>(),
         entry<calibration::TowerCalibrationStage>(),
         entry<reconstruction::ApplyCalibrationStage>(),
         entry<reconstruction::ReflectionFilterStage>(),

@@ -21,10 +21,15 @@ struct WorkflowInfo {
 
 /// The workflows a clinician chooses between (GUI menu).
 QList<WorkflowInfo> workflows();
-/// Pipeline ids: "foot", "foot-mesh", "mesh", "wound".
+/// Pipeline ids: "foot" (RGB-D capture), "clouds" (point clouds from another rig), "foot-color"
+/// (colour-camera capture), "foot-mesh", "mesh", "wound" (photos of an ulcer).
 QStringList pipelineIds();
 /// Adds the stages of pipeline `id` to an empty pipeline. Throws pedis::Error for an unknown id.
 void buildWorkflow(const QString& id, core::Pipeline& pipeline);
+
+/// The per-foot branches of the RGB-D foot pipeline after a stage "register"
+/// (reconstruction.register_feet): <foot>, <foot>_filled, <foot>_mesh, <foot>_measure.
+void addFootBranches(core::Pipeline& pipeline, const QStringList& feet);
 /// The stages whose results are shown in the 3D view, in the order they become available.
 QStringList displayStages(const QString& id);
 /// The stage options that name the pipeline's input: {stage, key}; for "foot" the session folder

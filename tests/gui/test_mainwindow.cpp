@@ -37,7 +37,8 @@ private slots:
         QVERIFY(w.pipeline()->stageIds().contains("left_measure") && w.pipeline()->stageIds().contains("right_mesh"));
         w.setWorkflow("wound");
         QCOMPARE(w.workflow(), QString("wound"));
-        QCOMPARE(w.pipeline()->stageIds(), QStringList({"load", "check"}));
+        // The wound pipeline: calibration, two views, scale, dense matching, mesh, measurements.
+        QVERIFY(w.pipeline()->stageIds().contains("two_view") && w.pipeline()->stageIds().contains("measure"));
     }
 
     void frenchCatalogueChangesMainMenu() {
