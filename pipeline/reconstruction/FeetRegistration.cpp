@@ -11,6 +11,7 @@
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+#include <pcl/common/transforms.h>
 #include <pcl/registration/icp.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/surface/mls.h>
@@ -144,6 +145,15 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
     std::vector<Eigen::Matrix4d> corr(n, Eigen::Matrix4d::Identity());
     std::vector<bool> done(n, false);
     Xyz::Ptr model(new Xyz(*down[ref]));
+    // Point-to-plane: every view's normals once (they move with the view), the model's as the
+    // union of its aligned views' (no re-estimation as the model grows).
+    const double normalRadius = std::max(3.0 * o.voxel_mm, 4.0);
+    std::vector<Pn::Ptr> downN(n);
+    Pn::Ptr modelN(new Pn);
+    if (o.pointToPlane) {
+        for (std::size_t i = 0; i < n; ++i) downN[i] = withNormals(down[i], normalRadius);
+        *modelN = *downN[ref];
+    }
     done[ref] = true;
     QStringList merged{cameras[ref]};
     {
@@ -152,7 +162,6 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
         r.points = views[ref].size(), r.overlap = 1;
         diag.push_back(r);
     }
-    const double normalRadius = std::max(3.0 * o.voxel_mm, 4.0);
     for (std::size_t step = 1; step < n; ++step) {
         if (cancelled && cancelled()) throw CancelledError();
         pcl::KdTreeFLANN<pcl::PointXYZ> modelTree;
@@ -178,8 +187,7 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
         bool converged = true;
         if (o.pointToPlane) {
             pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal> icp;
-            converged = alignCoarseThenFine(icp, withNormals(down[next], normalRadius),
-                                            withNormals(model, normalRadius), o, T);
+            converged = alignCoarseThenFine(icp, downN[next], modelN, o, T);
         } else {
             pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
             converged = alignCoarseThenFine(icp, down[next], model, o, T);
@@ -202,9 +210,15 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
         if (r.converged && r.overlap >= o.minOverlap) {
             corr[next] = T.cast<double>();
             *model += moved;
+            if (o.pointToPlane) {
+                Pn movedN;
+                pcl::transformPointCloudWithNormals(*downN[next], movedN, T);
+                *modelN += movedN;
+            }
         } else {
             r.converged = false;  // left where the calibration put it
             *model += *down[next];
+            if (o.pointToPlane) *modelN += *downN[next];
         }
         r.correction = corr[next];
         merged << cameras[next];
