@@ -324,7 +324,10 @@ void MainWindow::showAbout() {
     QMessageBox::about(
         this, tr("About Pedis"),
         tr("<h3>Pedis %1</h3><p>Foot scanning and skin-ulcer review workstation.</p>"
-           "<p>Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.</p>")
+           "<p>Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.</p>"
+           "<p>The default wound segmentation is learned from the Foot Ulcer Segmentation "
+           "Challenge data (Wang et al., FUSeg, MICCAI 2021), licensed CC BY-NC 4.0: "
+           "non-commercial use.</p>")
             .arg(v.pedis, v.qt, v.vtk, v.pcl, v.opencv, v.eigen));
 }
 
