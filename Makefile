@@ -2,6 +2,8 @@
 BUILD_DIR ?= build
 CMAKE_FLAGS ?=
 JOBS ?= $(shell nproc)
+# ccache hits across clones: paths below the checkout's parent are hashed relative to it.
+export CCACHE_BASEDIR ?= $(abspath $(CURDIR)/..)
 
 .PHONY: all deps configure build run test package clean format
 

@@ -274,7 +274,7 @@ void Pipeline::startTask(Node& n) {
             }
         }
         const qint64 finishedAt = monotonicMs();
-        shared->post([=] { onTaskEnded(id, generation, result, status, message, startedAt, finishedAt); });
+        shared->post([=, this] { onTaskEnded(id, generation, result, status, message, startedAt, finishedAt); });
         QMutexLocker lock(&shared->mutex);
         if (--shared->running == 0) shared->allDone.wakeAll();
     });

@@ -119,14 +119,9 @@ TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseSte
                 p1r = {u1, v1};
                 p2r = {u2, v1};
             }
-            Eigen::Matrix4d A;
-            A.row(0) = p1r.x() * P1e.row(2) - P1e.row(0);
-            A.row(1) = p1r.y() * P1e.row(2) - P1e.row(1);
-            A.row(2) = p2r.x() * P2e.row(2) - P2e.row(0);
-            A.row(3) = p2r.y() * P2e.row(2) - P2e.row(1);
-            const Eigen::Vector4d X = Eigen::JacobiSVD<Eigen::Matrix4d>(A, Eigen::ComputeFullV).matrixV().col(3);
-            if (std::abs(X(3)) < 1e-12) continue;
-            const Eigen::Vector3d p = R1e.transpose() * X.hnormalized();  // rectified -> camera 1
+            Eigen::Vector3d rectified;
+            if (!triangulateLinear(P1e, P2e, p1r, p2r, rectified)) continue;
+            const Eigen::Vector3d p = R1e.transpose() * rectified;  // rectified -> camera 1
             if (p.z() <= 0 || (r.T_camera2_camera1 * p).z() <= 0) continue;
             const Eigen::Matrix3d Ke = cam.K();
             out.points_camera1.push_back(p);

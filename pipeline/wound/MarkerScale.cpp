@@ -235,14 +235,8 @@ TwoViewReconstruction applyMarkerScale(const TwoViewReconstruction& in, const Ma
         for (std::size_t i = 0; i < r.pixels1.size(); ++i) {
             const Eigen::Vector2d& x1 = r.pixels1[i];
             const Eigen::Vector2d& x2 = r.pixels2[i];
-            Eigen::Matrix4d A;
-            A.row(0) = x1.x() * Q1.row(2) - Q1.row(0);
-            A.row(1) = x1.y() * Q1.row(2) - Q1.row(1);
-            A.row(2) = x2.x() * Q2.row(2) - Q2.row(0);
-            A.row(3) = x2.y() * Q2.row(2) - Q2.row(1);
-            const Eigen::Vector4d X = Eigen::JacobiSVD<Eigen::Matrix4d>(A, Eigen::ComputeFullV).matrixV().col(3);
-            if (std::abs(X(3)) < 1e-12) continue;
-            const Eigen::Vector3d p = X.hnormalized();
+            Eigen::Vector3d p;
+            if (!triangulateLinear(Q1, Q2, x1, x2, p)) continue;
             const Eigen::Vector3d p2 = T21 * p;
             if (p.z() <= 0 || p2.z() <= 0) continue;
             const double e1 = ((Q1 * p.homogeneous()).hnormalized() - x1).squaredNorm();

@@ -1,5 +1,9 @@
 #include "WoundCv.h"
 
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <cmath>
+
 #include <QFileInfo>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -51,6 +55,19 @@ void checkNotTouchingBorder(const cv::Mat& m, const QString& path) {
         throw Error(QStringLiteral("the wound touches the photo border in '%1': part of it is outside the photo; "
                                    "take the photo again with the whole wound and some skin round it in view")
                         .arg(path));
+}
+
+bool triangulateLinear(const Eigen::Matrix<double, 3, 4>& P1, const Eigen::Matrix<double, 3, 4>& P2,
+                       const Eigen::Vector2d& x1, const Eigen::Vector2d& x2, Eigen::Vector3d& point) {
+    Eigen::Matrix4d A;
+    A.row(0) = x1.x() * P1.row(2) - P1.row(0);
+    A.row(1) = x1.y() * P1.row(2) - P1.row(1);
+    A.row(2) = x2.x() * P2.row(2) - P2.row(0);
+    A.row(3) = x2.y() * P2.row(2) - P2.row(1);
+    const Eigen::Vector4d X = Eigen::JacobiSVD<Eigen::Matrix4d>(A, Eigen::ComputeFullV).matrixV().col(3);
+    if (std::abs(X(3)) < 1e-12) return false;
+    point = X.hnormalized();
+    return true;
 }
 
 }  // namespace pedis::wound

@@ -1,6 +1,7 @@
 #pragma once
 // Private to pipeline/wound/*.cpp (includes OpenCV): conversions and checked image reading.
 #include <QString>
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include "geometry/Camera.h"
@@ -16,5 +17,10 @@ cv::Mat readPhoto(const QString& path);
 cv::Mat readMask(const QString& path, const cv::Size& size);
 /// Throws pedis::Error when the mask touches the photo border (the wound is cut off).
 void checkNotTouchingBorder(const cv::Mat& mask, const QString& path);
+/// Linear triangulation (§2.9, eq. 2.47-2.51): the point seen at pixel x1 through the 3x4
+/// projection P1 and at x2 through P2, in the frame both projections map from; false when the
+/// solution lies at infinity.
+bool triangulateLinear(const Eigen::Matrix<double, 3, 4>& P1, const Eigen::Matrix<double, 3, 4>& P2,
+                       const Eigen::Vector2d& x1, const Eigen::Vector2d& x2, Eigen::Vector3d& point);
 
 }  // namespace pedis::wound
