@@ -24,6 +24,7 @@
 #include "wound/TwoViewReconstruction.h"
 #include "wound/WoundMeasurement.h"
 #include "wound/WoundMesh.h"
+#include "wound/WoundTissueStage.h"
 #include "woundtissue/WoundSegmentation.h"
 #include "woundtissue/WoundTissue.h"
 
@@ -65,6 +66,7 @@ const std::map<QString, Factory>& registry() {
         entry<wound::DenseStereoStage>(),
         entry<wound::WoundMeshStage>(),
         entry<wound::WoundMeasureStage>(),
+        entry<wound::ReconstructionTissueStage>(),
         entry<woundtissue::LoadWoundPhotoStage>(),
         entry<woundtissue::SegmentWoundStage>(),
         entry<woundtissue::WoundTissueStage>(),

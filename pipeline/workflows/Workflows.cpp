@@ -87,6 +87,7 @@ void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
         pipeline.addStage("dense", createStage("wound.dense_stereo"), {{"reconstruction", "scale"}});
         pipeline.addStage("mesh", createStage("wound.mesh"), {{"reconstruction", "dense"}});
         pipeline.addStage("measure", createStage("wound.measure"), {{"reconstruction", "dense"}, {"mesh", "mesh"}});
+        pipeline.addStage("tissue", createStage("wound.tissue"), {{"reconstruction", "two_view"}});
         return;
     }
     if (id == "mesh") {

@@ -6,9 +6,11 @@
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "io/CloudIO.h"
+#include "io/Images.h"
 #include "io/MeshIO.h"
 #include "wound/WoundCv.h"
 #include "wound/WoundData.h"
+#include "woundtissue/WoundTissue.h"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -26,8 +28,28 @@ QStringList writeWoundResults(const core::Pipeline& pipeline, const QString& dir
         if (auto cal = std::dynamic_pointer_cast<const CameraCalibration>(result("calibration")))
             j["camera"] = toJson(*cal);
         j["frame"] = QStringLiteral("camera_1: OpenCV frame of the first photo's camera, mm");
+        if (auto t = std::dynamic_pointer_cast<const woundtissue::WoundTissueData>(result("tissue"))) {
+            // Shares of the outline's pixels in photo 1 (sum 1); the WBP score (domain.md).
+            j["tissue"] = QJsonObject{{"granulation", t->result.granulation}, {"slough", t->result.slough},
+                                      {"necrosis", t->result.necrosis}, {"other", t->result.other}};
+            j["wbp_tissue"] = t->result.wbp;
+            j["exudate_score"] = t->exudateScore;  // entered by the clinician, 0 = not assessed
+        }
         writeFileAtomically(QDir(dir).filePath("wound.json"), QJsonDocument(j).toJson(QJsonDocument::Indented));
         written << QDir(dir).filePath("wound.json");
+    }
+    if (auto t = std::dynamic_pointer_cast<const woundtissue::WoundTissueData>(result("tissue"));
+        t && !t->result.labels.empty()) {
+        // The tissue map in the legend's colours: granulation red, slough yellow, necrosis
+        // black, other white; transparent outside the wound (RGBA PNG).
+        const io::GrayImage& l = t->result.labels;
+        cv::Mat map(l.height, l.width, CV_8UC4, cv::Scalar(0, 0, 0, 0));
+        const cv::Vec4b colour[5] = {{0, 0, 0, 0}, {40, 40, 220, 255}, {40, 220, 240, 255}, {20, 20, 20, 255},
+                                     {245, 245, 245, 255}};  // BGRA
+        for (int v = 0; v < l.height; ++v)
+            for (int u = 0; u < l.width; ++u) map.at<cv::Vec4b>(v, u) = colour[std::min<int>(l.at(u, v), 4)];
+        const QString path = QDir(dir).filePath("wound_tissue.png");
+        if (cv::imwrite(path.toStdString(), map)) written << path;
     }
     if (auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(result("mesh"))) {
         io::writeMesh(mesh->mesh, QDir(dir).filePath("wound_mesh.ply"));

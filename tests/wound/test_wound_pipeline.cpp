@@ -55,7 +55,7 @@ private slots:
         QCOMPARE(workflows::pipelineForSessionKind("wound"), QStringLiteral("wound"));
         core::Pipeline p;
         workflows::buildWorkflow("wound", p);
-        QCOMPARE(p.stageIds(), (QStringList{"calibration", "two_view", "scale", "dense", "mesh", "measure"}));
+        QCOMPARE(p.stageIds(), (QStringList{"calibration", "two_view", "scale", "dense", "mesh", "measure", "tissue"}));
         for (const auto& [stage, key] : workflows::inputOptions("wound")) QVERIFY(p.setOptions(stage, {{key, session_}}).isEmpty());
         runAll(p);
         const QString out = tmp_.filePath("out");
@@ -68,6 +68,14 @@ private slots:
         QCOMPARE(j["scale_source"].toString(), QStringLiteral("marker"));
         for (const char* key : {"area_cm2", "perimeter_mm", "length_mm", "width_mm", "max_depth_mm", "volume_cm3", "kundin_area_cm2"})
             QVERIFY2(j[key].toDouble() > 0 && std::abs(j[key].toDouble() / gt[key].toDouble() - 1) < 0.15, key);
+        // Tissue fractions within 5 points of the simulator's (the wound issue's acceptance), the
+        // WBP score as the truth's, and the tissue map written.
+        const QJsonObject tissue = j["tissue"].toObject(), gtTissue = gt["tissue"].toObject();
+        for (const char* key : {"granulation", "slough", "necrosis", "other"})
+            QVERIFY2(std::abs(tissue[key].toDouble() - gtTissue[key].toDouble()) <= 0.05,
+                     qPrintable(QStringLiteral("%1: %2 vs %3").arg(key).arg(tissue[key].toDouble()).arg(gtTissue[key].toDouble())));
+        QCOMPARE(j["wbp_tissue"].toString(), gt["wbp_tissue"].toString());
+        QVERIFY(files.contains(out + "/wound_tissue.png"));
         const QJsonObject rec = j["reconstruction"].toObject();
         for (const char* key : {"corners", "tracked", "inliers", "dense_points"}) QVERIFY2(rec[key].toInt() > 0, key);
         QVERIFY(rec["inliers"].toInt() <= rec["tracked"].toInt() && rec["tracked"].toInt() <= rec["corners"].toInt());
