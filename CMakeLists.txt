@@ -13,7 +13,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 include(GNUInstallDirs)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test LinguistTools)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets PrintSupport Test LinguistTools)
 # Only modules with no Qt5 dependency (never GUISupportQt: it is built for Qt5).
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonColor CommonTransforms
@@ -36,6 +36,8 @@ endforeach()
 target_include_directories(pedis_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
 target_link_libraries(pedis_pcl INTERFACE ${FLANN_LIBRARIES} Eigen3::Eigen)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+# DICOM export of wound photos (Debian libdcmtk-dev); its headers stay in io/export's .cpp files.
+find_package(DCMTK REQUIRED CONFIG)
 
 # Bound library-internal threading: the pipeline's QThreadPool owns the cores.
 add_compile_definitions(EIGEN_DONT_PARALLELIZE)

@@ -59,11 +59,14 @@ pedis_add_domain(pedis_woundtissue woundtissue DEPENDS pedis_io
 pedis_add_domain(pedis_wound wound DEPENDS pedis_acquisition pedis_surface pedis_woundtissue
   PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS} opencv_calib3d
   opencv_features2d opencv_video opencv_aruco)
+# Reports' and exports' data (io/export): a session's record, CSV/JSON/FHIR, DICOM (DCMTK private).
+pedis_add_domain(pedis_export io/export DEPENDS pedis_io pedis_measurement
+  PRIVATE_LIBS DCMTK::dcmdata)
 pedis_add_domain(pedis_workflows workflows DEPENDS pedis_surface pedis_acquisition pedis_reconstruction
   pedis_colourfoot pedis_wound pedis_woundtissue PRIVATE_LIBS ${PEDIS_VTK_PRIVATE})
 
 add_library(pedis_pipeline INTERFACE)
-target_link_libraries(pedis_pipeline INTERFACE pedis_workflows pedis_colourfoot pedis_wound
+target_link_libraries(pedis_pipeline INTERFACE pedis_workflows pedis_export pedis_colourfoot pedis_wound
   pedis_woundtissue pedis_reconstruction pedis_calibration pedis_surface pedis_measurement
   pedis_simulation pedis_sim_colour pedis_sim_wound pedis_acquisition pedis_io pedis_render
   pedis_geometry pedis_core)
@@ -71,7 +74,7 @@ target_link_libraries(pedis_pipeline INTERFACE pedis_workflows pedis_colourfoot 
 # The pipeline must never pull in Qt's GUI modules.
 foreach(_t pedis_core pedis_geometry pedis_render pedis_io pedis_measurement pedis_surface
         pedis_simulation pedis_sim_colour pedis_sim_wound pedis_acquisition pedis_calibration
-        pedis_reconstruction pedis_colourfoot pedis_wound pedis_woundtissue pedis_workflows)
+        pedis_reconstruction pedis_colourfoot pedis_wound pedis_woundtissue pedis_workflows pedis_export)
   get_target_property(_type ${_t} TYPE)
   if(_type STREQUAL "INTERFACE_LIBRARY")
     continue()

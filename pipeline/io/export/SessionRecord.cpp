@@ -1,0 +1,136 @@
+#include "SessionRecord.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+
+#include "core/AtomicFile.h"
+#include "core/Error.h"
+
+namespace pedis::exports {
+namespace {
+
+QJsonObject readJson(const QString& path) {
+    QJsonParseError err{};
+    const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(path), &err);
+    if (err.error != QJsonParseError::NoError || !doc.isObject())
+        throw Error(QStringLiteral("'%1' is not valid JSON (%2 at offset %3); rewrite it with "
+                                   "'pedis-cli run SESSION --out DIR'")
+                        .arg(path, err.errorString())
+                        .arg(err.offset));
+    return doc.object();
+}
+
+bool holdsResults(const QDir& dir) {
+    return dir.exists("measurements.json") || dir.exists("wound.json");
+}
+
+void addRows(SessionRecord& r, const QString& group, const QJsonObject& values,
+             const QList<measurement::MeasurementDefinition>& table) {
+    for (const auto& d : table)
+        if (values.value(d.key).isDouble()) r.rows.append(MeasurementRow{group, d, values.value(d.key).toDouble()});
+}
+
+}  // namespace
+
+SessionRecord loadSessionRecord(const QString& sessionFolder, const QString& resultsFolder) {
+    const QDir session(sessionFolder);
+    if (!QFileInfo(sessionFolder).isDir() || !session.exists("session.json"))
+        throw Error(QStringLiteral("'%1' is not a session folder (no session.json); give the folder "
+                                   "of a visit's capture")
+                        .arg(sessionFolder));
+    const QJsonObject s = readJson(session.filePath("session.json"));
+    SessionRecord r;
+    r.folder = session.absolutePath();
+    r.kind = s.value("kind").toString();
+    r.sessionId = s.value("session_id").toString();
+    const QJsonObject patient = s.value("patient").toObject(), visit = s.value("visit").toObject();
+    r.patient = {s.value("patient_id").toString(), s.value("visit_id").toString(),
+                 patient.value("name").toString(), patient.value("birth_date").toString(),
+                 patient.value("sex").toString(), visit.value("date").toString()};
+    if (!r.patient.birthDate.isEmpty() && !QDate::fromString(r.patient.birthDate, Qt::ISODate).isValid())
+        throw Error(QStringLiteral("session.json: patient birth_date '%1' is not a date; write it "
+                                   "as YYYY-MM-DD")
+                        .arg(r.patient.birthDate));
+    if (!r.patient.visitDate.isEmpty() && !QDate::fromString(r.patient.visitDate, Qt::ISODate).isValid())
+        throw Error(QStringLiteral("session.json: visit date '%1' is not a date; write it as YYYY-MM-DD")
+                        .arg(r.patient.visitDate));
+
+    QDir results(resultsFolder.isEmpty() ? session.filePath("results") : resultsFolder);
+    if (resultsFolder.isEmpty() && !holdsResults(results)) results = session;
+    if (!holdsResults(results))
+        throw Error(QStringLiteral("'%1' holds no results (measurements.json or wound.json); run "
+                                   "'pedis-cli run %2 --out %2/results' first")
+                        .arg(results.path(), sessionFolder));
+    r.resultsFolder = results.absolutePath();
+
+    if (results.exists("wound.json")) {
+        r.kind = QStringLiteral("wound");
+        const QJsonObject w = readJson(results.filePath("wound.json"));
+        if (w.value("scale_source").toString() == QLatin1String("none"))
+            r.notes << QStringLiteral("Relative shape only: no metric scale (%1). No value in mm, "
+                                      "cm2 or cm3 is given.")
+                           .arg(w.value("message").toString());
+        addRows(r, QStringLiteral("wound"), w, measurement::woundMeasurementDefinitions());
+        if (results.exists("wound_mesh.ply")) r.meshFiles << results.absoluteFilePath("wound_mesh.ply");
+        const QJsonArray photos = s.value("capture").toObject().value("photos").toArray();
+        if (!photos.isEmpty()) {
+            const QJsonValue p = photos.first();
+            const QString file = p.isObject() ? p.toObject().value("file").toString() : p.toString();
+            if (!file.isEmpty() && session.exists(file)) r.photo = session.absoluteFilePath(file);
+        }
+        if (session.exists("masks/photo_1_outline.png"))
+            r.outlineMask = session.absoluteFilePath("masks/photo_1_outline.png");
+    } else {
+        const QJsonObject m = readJson(results.filePath("measurements.json"));
+        for (const QString foot : {QStringLiteral("left"), QStringLiteral("right")}) {
+            if (!m.value(foot).isObject()) continue;
+            addRows(r, foot, m.value(foot).toObject(), measurement::footMeasurementDefinitions());
+            for (const QString ext : {QStringLiteral(".ply"), QStringLiteral(".stl")})
+                if (results.exists(foot + ext)) {
+                    r.meshFiles << results.absoluteFilePath(foot + ext);
+                    break;
+                }
+        }
+        if (r.rows.isEmpty())
+            throw Error(QStringLiteral("'%1' has no foot measurements; run 'pedis-cli run %2 --out "
+                                       "%2/results' again")
+                            .arg(results.filePath("measurements.json"), sessionFolder));
+    }
+    return r;
+}
+
+SessionRecord anonymised(const SessionRecord& record) {
+    SessionRecord r = record;
+    r.patient = PatientInfo{};
+    r.patient.visitDate = record.patient.visitDate;  // a date alone identifies nobody
+    r.sessionId.clear();
+    r.anonymisedRecord = true;
+    return r;
+}
+
+FollowUpSeries followUpFromJson(const QJsonObject& json) {
+    FollowUpSeries s;
+    s.label = json.value("label").toString();
+    s.unit = json.value("unit").toString();
+    const QJsonArray points = json.value("points").toArray();
+    if (points.isEmpty())
+        throw Error(QStringLiteral("follow-up series: no \"points\"; give [{\"date\": \"YYYY-MM-DD\", "
+                                   "\"value\": number}, ...]"));
+    for (const auto& v : points) {
+        const QJsonObject p = v.toObject();
+        const QDate d = QDate::fromString(p.value("date").toString(), Qt::ISODate);
+        if (!d.isValid())
+            throw Error(QStringLiteral("follow-up series: date '%1' is not YYYY-MM-DD")
+                            .arg(p.value("date").toString()));
+        if (!p.value("value").isDouble())
+            throw Error(QStringLiteral("follow-up series: the value of %1 is not a number")
+                            .arg(d.toString(Qt::ISODate)));
+        s.dates.push_back(d);
+        s.values.push_back(p.value("value").toDouble());
+    }
+    return s;
+}
+
+}  // namespace pedis::exports
