@@ -1,17 +1,26 @@
+# pedis_report: the visit's PDF report (QPdfWriter, QtGui), linked by both executables.
+add_library(pedis_report STATIC report/Report.cpp)
+target_include_directories(pedis_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pedis_report PUBLIC pedis_pipeline Qt6::Gui)
+
 # pedis_app: the GUI's main window and wiring (a library so the GUI tests can drive it).
 add_library(pedis_app STATIC MainWindow.cpp Translations.cpp ${CMAKE_SOURCE_DIR}/resources/pedis.qrc)
 target_include_directories(pedis_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pedis_app PUBLIC pedis_widgets pedis_pipeline Qt6::Widgets)
+target_link_libraries(pedis_app PUBLIC pedis_widgets pedis_pipeline pedis_report Qt6::Widgets Qt6::PrintSupport)
 
 add_executable(pedis main.cpp)
 target_link_libraries(pedis PRIVATE pedis_app)
 pedis_vtk_autoinit(pedis)
 
-# pedis-cli: QtCore only, headless rendering through OSMesa.
+# pedis-cli: QtCore, plus QtGui on the offscreen platform for `report`; headless rendering
+# through OSMesa.
 file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_library(pedis_cli_commands STATIC ${_cli_sources})
 target_include_directories(pedis_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pedis_cli_commands PUBLIC pedis_pipeline pedis_offscreen VTK::RenderingCore)
+target_link_libraries(pedis_cli_commands PUBLIC pedis_pipeline pedis_report pedis_offscreen VTK::RenderingCore)
+# The commands create the renderers: VTK's OpenGL factories must be registered in their sources
+# (autoinit on the executable alone, whose main() includes no VTK header, renders nothing).
+pedis_vtk_autoinit(pedis_cli_commands)
 add_executable(pedis-cli cli_main.cpp)
 target_link_libraries(pedis-cli PRIVATE pedis_cli_commands)
 pedis_link_offscreen(pedis-cli)

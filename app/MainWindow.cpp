@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include <QActionGroup>
+#include <algorithm>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDateTime>
@@ -12,6 +13,8 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QPrintDialog>
+#include <QPrinter>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
@@ -25,9 +28,15 @@
 #include "core/Versions.h"
 #include "geometry/Mesh.h"
 #include "io/MeshIO.h"
+#include "io/export/SessionRecord.h"
+#include "report/Report.h"
 #include "reconstruction/DepthClouds.h"
 #include "render/VtkConvert.h"
 #include "workflows/Workflows.h"
+
+#include <vtkCamera.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
 
 namespace pedis::app {
 
@@ -116,6 +125,16 @@ void MainWindow::buildMenus() {
         const QString dir = QFileDialog::getExistingDirectory(this, tr("Save session in folder"));
         if (!dir.isEmpty()) saveSessionTo(dir);
     });
+    file->addSeparator();
+    file->addSeparator();
+    file->addAction(tr("&Report as PDF..."), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Report as PDF"), QString(), tr("PDF (*.pdf)"));
+        if (path.isEmpty()) return;
+        const QString error = writeReport(path);
+        if (!error.isEmpty()) QMessageBox::warning(this, tr("Report"), error);
+        else log(tr("Report written to %1").arg(QDir::toNativeSeparators(path)));
+    });
+    file->addAction(tr("&Print report..."), QKeySequence::Print, this, [this] { printReport(); });
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -290,6 +309,83 @@ bool MainWindow::saveSessionTo(const QString& folder) {
     addRecent(session_->folder());
     log(tr("Saved session %1").arg(QDir::toNativeSeparators(session_->folder())));
     return true;
+}
+
+QImage MainWindow::viewSnapshot(const std::vector<geometry::TriangleMesh>& meshes,
+                                const Eigen::Vector3d& direction, const Eigen::Vector3d& up) {
+    const QStringList items = view_->items();
+    QList<bool> visible;
+    for (const QString& item : items) {
+        visible << view_->isItemVisible(item);
+        view_->setItemVisible(item, false);
+    }
+    vtkNew<vtkCamera> saved;
+    vtkCamera* camera = view_->renderer()->GetActiveCamera();
+    saved->DeepCopy(camera);
+    for (std::size_t i = 0; i < meshes.size(); ++i) view_->showMesh(QStringLiteral("report-%1").arg(i), meshes[i]);
+    view_->renderer()->ResetCamera();
+    double focal[3];
+    camera->GetFocalPoint(focal);
+    const Eigen::Vector3d d = direction.normalized() * camera->GetDistance();
+    camera->SetPosition(focal[0] + d.x(), focal[1] + d.y(), focal[2] + d.z());
+    camera->SetViewUp(up.x(), up.y(), up.z());
+    view_->renderer()->ResetCamera();
+    const QImage image = view_->grabImage();
+    for (std::size_t i = 0; i < meshes.size(); ++i) view_->removeItem(QStringLiteral("report-%1").arg(i));
+    for (int i = 0; i < items.size(); ++i) view_->setItemVisible(items[i], visible[i]);
+    camera->DeepCopy(saved);
+    view_->update();
+    return image;
+}
+
+namespace {
+render::RgbaImage toRgba(const QImage& source) {
+    const QImage img = source.convertToFormat(QImage::Format_RGBA8888);
+    render::RgbaImage out;
+    out.width = img.width();
+    out.height = img.height();
+    out.rgba.resize(std::size_t(out.width) * out.height * 4);
+    for (int y = 0; y < out.height; ++y)
+        std::copy_n(img.constScanLine(y), std::size_t(out.width) * 4, out.rgba.data() + std::size_t(y) * out.width * 4);
+    return out;
+}
+}  // namespace
+
+QString MainWindow::writeReport(const QString& pdfPath, bool anonymise) {
+    if (!session_ || session_->folder().isEmpty())
+        return tr("Open or save a session first: the report is of a visit's session.");
+    const report::SnapshotFunction snapshot = [this](const auto& meshes, const report::SnapshotView& v, int, int) {
+        return toRgba(viewSnapshot(meshes, v.direction, v.up));
+    };
+    try {
+        report::ReportOptions o;
+        o.anonymise = anonymise;
+        o.overwrite = true;  // the file dialog already asked before replacing a file
+        report::writeVisitReport(exports::loadSessionRecord(session_->folder()), o, snapshot, pdfPath);
+    } catch (const Error& e) {
+        return e.message();
+    }
+    return {};
+}
+
+void MainWindow::printReport() {
+    if (!session_ || session_->folder().isEmpty()) {
+        QMessageBox::warning(this, tr("Print report"), tr("Open or save a session first: the report is of a visit's session."));
+        return;
+    }
+    try {
+        const exports::SessionRecord record = exports::loadSessionRecord(session_->folder());
+        QPrinter printer(QPrinter::HighResolution);
+        QPrintDialog dialog(&printer, this);
+        if (dialog.exec() != QDialog::Accepted) return;
+        const report::SnapshotFunction snapshot = [this](const auto& meshes, const report::SnapshotView& v, int, int) {
+            return toRgba(viewSnapshot(meshes, v.direction, v.up));
+        };
+        report::paintVisitReport(printer, record, {}, snapshot);
+        log(tr("Report sent to the printer %1").arg(printer.printerName()));
+    } catch (const Error& e) {
+        QMessageBox::warning(this, tr("Print report"), e.message());
+    }
 }
 
 QStringList MainWindow::recentSessions() const {

@@ -5,7 +5,12 @@
 #include <memory>
 #include <optional>
 
+#include <Eigen/Core>
+#include <QImage>
+#include <vector>
+
 #include "core/Session.h"
+#include "geometry/Mesh.h"
 
 class QActionGroup;
 class QLabel;
@@ -43,6 +48,9 @@ public:
     /// Saves to `folder`; asks before replacing another session there. Returns success.
     bool saveSessionTo(const QString& folder);
     QStringList recentSessions() const;
+    /// Writes the open session's visit report (File > Report as PDF); the 3D snapshots are taken
+    /// in the 3D view. Returns "" or, when there is no session or no results, what to do.
+    QString writeReport(const QString& pdfPath, bool anonymise = false);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -59,6 +67,11 @@ private:
     void log(const QString& text);
     void showAbout();
     void chooseLanguage(const QString& code);
+    void printReport();
+    /// The meshes alone in the 3D view, seen along `direction` with `up` up (the report's
+    /// snapshots); the view's items and camera are restored afterwards.
+    QImage viewSnapshot(const std::vector<geometry::TriangleMesh>& meshes, const Eigen::Vector3d& direction,
+                        const Eigen::Vector3d& up);
 
     QString workflow_;
     QString pipelineId_;

@@ -1,12 +1,24 @@
 // pedis-cli: the headless face of Pedis. Exit 0 success, 1 failure, 2 usage error.
+#include <QByteArray>
 #include <QCoreApplication>
+#include <QGuiApplication>
 #include <QTextStream>
+#include <memory>
 
 #include "cli/CliCommands.h"
 #include "core/Error.h"
 
 int main(int argc, char** argv) {
-    QCoreApplication app(argc, argv);
+    // `report` paints with QtGui (QPdfWriter, fonts): a QGuiApplication on the offscreen
+    // platform, so that it runs with no display; every other command needs QtCore only.
+    std::unique_ptr<QCoreApplication> gui;
+    if (argc > 1 && qstrcmp(argv[1], "report") == 0) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+        gui = std::make_unique<QGuiApplication>(argc, argv);
+    } else {
+        gui = std::make_unique<QCoreApplication>(argc, argv);
+    }
+    QCoreApplication& app = *gui;
     QCoreApplication::setApplicationName("pedis");
     QCoreApplication::setOrganizationName("pedis");
     QCoreApplication::setApplicationVersion(PEDIS_VERSION);

@@ -27,6 +27,8 @@ const QList<Command>& commands();
 /// (WoundCommands.cpp), listed after the general ones.
 QList<Command> colourFootCommands();
 QList<Command> woundCommands();
+/// The visit's PDF report and standard exports (ReportCommands.cpp).
+QList<Command> reportCommands();
 
 /// Shared helpers of the command files.
 void printLine(const QString& text);  ///< one line on stdout

@@ -1,0 +1,155 @@
+// pedis-cli commands of the visit's report and standard exports (issue #7 parts 4-5):
+//   pedis-cli report SESSION --out FILE.pdf [--anonymise] [--follow-up SERIES.json] [--results DIR]
+//   pedis-cli export measurements|fhir|dicom|mesh SESSION --out FILE|DIR [--format F] [--anonymise]
+// `report` needs a QGuiApplication; cli_main.cpp creates one on the offscreen platform for it.
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include "CliCommands.h"
+#include "core/AtomicFile.h"
+#include "core/Error.h"
+#include "io/export/DicomExport.h"
+#include "io/export/Exports.h"
+#include "render/OffscreenRenderer.h"
+#include "render/VtkConvert.h"
+#include "report/Report.h"
+
+namespace pedis::cli {
+namespace {
+
+void parseArgs(QCommandLineParser& p, const QString& name, const QStringList& args) {
+    QStringList full = args;
+    full.prepend(QStringLiteral("pedis-cli ") + name);
+    if (!p.parse(full))
+        throw UsageError_{QStringLiteral("%1: %2 (see 'pedis-cli %1 --help')").arg(name, p.errorText())};
+}
+
+/// Headless snapshot through OSMesa: meshes in their own colours (grey when none), framed to fit.
+render::RgbaImage renderHeadless(const std::vector<geometry::TriangleMesh>& meshes,
+                                 const report::SnapshotView& view, int w, int h) {
+    render::OffscreenRenderer r(w, h);
+    r.renderer()->SetBackground(0.16, 0.18, 0.22);
+    for (const auto& m : meshes) r.renderer()->AddActor(render::makeMeshActor(m));
+    r.renderer()->ResetCamera();
+    vtkCamera* cam = r.renderer()->GetActiveCamera();
+    double focal[3];
+    cam->GetFocalPoint(focal);
+    const double distance = cam->GetDistance();
+    const Eigen::Vector3d d = view.direction.normalized();
+    cam->SetPosition(focal[0] + d.x() * distance, focal[1] + d.y() * distance, focal[2] + d.z() * distance);
+    cam->SetViewUp(view.up.x(), view.up.y(), view.up.z());
+    r.renderer()->ResetCamera();
+    r.renderer()->ResetCameraClippingRange();
+    return r.render();
+}
+
+exports::SessionRecord recordFrom(const QCommandLineParser& p, const QString& cmd, int positional = 0) {
+    if (p.positionalArguments().size() <= positional)
+        throw UsageError_{QStringLiteral("%1: name the session folder (see 'pedis-cli %1 --help')").arg(cmd)};
+    return exports::loadSessionRecord(p.positionalArguments().at(positional), p.value("results"));
+}
+
+int cmdReport(const QStringList& args) {
+    QCommandLineParser p;
+    p.addPositionalArgument("session", "The visit's session folder.");
+    p.addOption({"out", "PDF file to write (an existing file is kept unless --overwrite).", "file.pdf"});
+    p.addOption({"anonymise", "No name or identifier in the report."});
+    p.addOption({"follow-up", "A series to plot: {\"label\", \"unit\", \"points\": [{\"date\", \"value\"}]}.", "series.json"});
+    p.addOption({"results", "Folder of the result files (default SESSION/results, else SESSION).", "dir"});
+    p.addOption({"overwrite", "Replace an existing PDF."});
+    p.addOption({"json", "Print the pages and where each figure is (page fractions)."});
+    parseArgs(p, "report", args);
+    if (!p.isSet("out")) throw UsageError_{QStringLiteral("report: give --out FILE.pdf")};
+    if (p.positionalArguments().size() != 1) throw UsageError_{QStringLiteral("report: name one session folder")};
+    const exports::SessionRecord record = recordFrom(p, "report");
+    report::ReportOptions o;
+    o.anonymise = p.isSet("anonymise");
+    o.overwrite = p.isSet("overwrite");
+    if (p.isSet("follow-up")) {
+        QJsonParseError err{};
+        const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(p.value("follow-up")), &err);
+        if (!doc.isObject())
+            throw Error(QStringLiteral("follow-up series '%1' is not a JSON object (%2)").arg(p.value("follow-up"), err.errorString()));
+        o.followUp = exports::followUpFromJson(doc.object());
+    }
+    const report::ReportSummary s = report::writeVisitReport(record, o, renderHeadless, p.value("out"));
+    if (p.isSet("json")) {
+        QJsonArray figures;
+        for (const auto& f : s.figures)
+            figures.append(QJsonObject{{"what", f.what}, {"page", f.page},
+                                       {"x", f.pageFraction.x()}, {"y", f.pageFraction.y()},
+                                       {"width", f.pageFraction.width()}, {"height", f.pageFraction.height()}});
+        printLine(QString::fromUtf8(QJsonDocument(QJsonObject{{"pdf", p.value("out")}, {"pages", s.pages},
+                                                              {"figures", figures},
+                                                              {"measurements", QJsonArray::fromStringList(s.measurementNames)}})
+                                        .toJson(QJsonDocument::Indented)).trimmed());
+    } else {
+        printLine(QStringLiteral("report written to %1 (%2 page(s), %3 measurement(s))")
+                      .arg(p.value("out")).arg(s.pages).arg(s.measurementNames.size()));
+    }
+    return Success;
+}
+
+int cmdExport(const QStringList& args) {
+    QCommandLineParser p;
+    p.addPositionalArgument("what", "measurements, fhir, dicom or mesh");
+    p.addPositionalArgument("session", "The visit's session folder.");
+    p.addOption({"out", "File to write (a folder for mesh).", "path"});
+    p.addOption({"format", "measurements: csv or json; mesh: stl, ply or obj.", "f"});
+    p.addOption({"anonymise", "Strip names and identifiers (patient, visit, session)."});
+    p.addOption({"results", "Folder of the result files (default SESSION/results, else SESSION).", "dir"});
+    p.addOption({"overwrite", "Replace existing files."});
+    parseArgs(p, "export", args);
+    const QStringList pos = p.positionalArguments();
+    const QStringList kinds{"measurements", "fhir", "dicom", "mesh"};
+    if (pos.size() != 2 || !kinds.contains(pos.first()))
+        throw UsageError_{QStringLiteral("export: give one of %1 and a session folder, e.g. 'pedis-cli "
+                                         "export fhir visit-1 --out visit-1.fhir.json'").arg(kinds.join(", "))};
+    if (!p.isSet("out")) throw UsageError_{QStringLiteral("export %1: give --out").arg(pos.first())};
+    const exports::SessionRecord record = recordFrom(p, "export", 1);
+    exports::ExportOptions o;
+    o.anonymise = p.isSet("anonymise");
+    o.overwrite = p.isSet("overwrite");
+    const QString what = pos.first(), out = p.value("out");
+    QStringList written;
+    if (what == "measurements") {
+        const QString format = p.value("format").isEmpty() ? QFileInfo(out).suffix().toLower() : p.value("format");
+        if (format == "csv") exports::writeExportFile(out, exports::measurementsCsv(record, o), o);
+        else if (format == "json") exports::writeExportFile(out, exports::measurementsJson(record, o), o);
+        else throw UsageError_{QStringLiteral("export measurements: --format csv or json (or an .csv/.json file name)")};
+        written << out;
+    } else if (what == "fhir") {
+        exports::writeExportFile(out, exports::fhirObservationBundle(record, o), o);
+        written << out;
+    } else if (what == "dicom") {
+        exports::writeDicomPhoto(record, out, o);
+        written << out;
+    } else {
+        if (!p.isSet("format")) throw UsageError_{QStringLiteral("export mesh: give --format stl, ply or obj")};
+        written = exports::exportMeshes(record, out, p.value("format"), o);
+    }
+    for (const QString& f : written) printLine(QStringLiteral("written: ") + f);
+    return Success;
+}
+
+}  // namespace
+
+QList<Command> reportCommands() {
+    return {
+        {"report", "PDF report of a visit: patient, 3D snapshots, measurements with definitions, wound photo and tissue.",
+         "SESSION --out FILE.pdf [--anonymise] [--follow-up SERIES.json] [--results DIR] [--overwrite] [--json]", cmdReport},
+        {"export", "Standard exports: measurements CSV/JSON, wound FHIR Observations, DICOM photo, meshes.",
+         "measurements|fhir|dicom|mesh SESSION --out FILE|DIR [--format csv|json|stl|ply|obj] [--anonymise] "
+         "[--results DIR] [--overwrite]", cmdExport},
+    };
+}
+
+}  // namespace pedis::cli
