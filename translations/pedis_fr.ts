@@ -268,6 +268,42 @@
         <translation>Enregistrer la session dans un dossier</translation>
     </message>
     <message>
+        <source>&amp;Report as PDF...</source>
+        <translation>&amp;Rapport en PDF...</translation>
+    </message>
+    <message>
+        <source>&amp;Print report...</source>
+        <translation>&amp;Imprimer le rapport...</translation>
+    </message>
+    <message>
+        <source>Report as PDF</source>
+        <translation>Rapport en PDF</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>Rapport</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>Rapport écrit dans %1</translation>
+    </message>
+    <message>
+        <source>Open or save a session first: the report is of a visit&apos;s session.</source>
+        <translation>Ouvrez ou enregistrez d&apos;abord une session : le rapport porte sur la session d&apos;une visite.</translation>
+    </message>
+    <message>
+        <source>Print report</source>
+        <translation>Imprimer le rapport</translation>
+    </message>
+    <message>
+        <source>Report sent to the printer %1</source>
+        <translation>Rapport envoyé à l&apos;imprimante %1</translation>
+    </message>
+    <message>
         <source>Save session &amp;as...</source>
         <translation>Enregistrer la session &amp;sous...</translation>
     </message>

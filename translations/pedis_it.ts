@@ -268,6 +268,42 @@
         <translation>Salva sessione nella cartella</translation>
     </message>
     <message>
+        <source>&amp;Report as PDF...</source>
+        <translation>&amp;Rapporto in PDF...</translation>
+    </message>
+    <message>
+        <source>&amp;Print report...</source>
+        <translation>Stam&amp;pa rapporto...</translation>
+    </message>
+    <message>
+        <source>Report as PDF</source>
+        <translation>Rapporto in PDF</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>Rapporto</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>Rapporto scritto in %1</translation>
+    </message>
+    <message>
+        <source>Open or save a session first: the report is of a visit&apos;s session.</source>
+        <translation>Aprire o salvare prima una sessione: il rapporto riguarda la sessione di una visita.</translation>
+    </message>
+    <message>
+        <source>Print report</source>
+        <translation>Stampa rapporto</translation>
+    </message>
+    <message>
+        <source>Report sent to the printer %1</source>
+        <translation>Rapporto inviato alla stampante %1</translation>
+    </message>
+    <message>
         <source>Save session &amp;as...</source>
         <translation>Salva sessione &amp;con nome...</translation>
     </message>

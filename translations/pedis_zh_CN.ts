@@ -267,6 +267,42 @@
         <translation>将会话保存到文件夹</translation>
     </message>
     <message>
+        <source>&amp;Report as PDF...</source>
+        <translation>导出报告为 PDF(&amp;R)...</translation>
+    </message>
+    <message>
+        <source>&amp;Print report...</source>
+        <translation>打印报告(&amp;P)...</translation>
+    </message>
+    <message>
+        <source>Report as PDF</source>
+        <translation>导出报告为 PDF</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>报告</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>报告已写入 %1</translation>
+    </message>
+    <message>
+        <source>Open or save a session first: the report is of a visit&apos;s session.</source>
+        <translation>请先打开或保存会话：报告针对一次就诊的会话。</translation>
+    </message>
+    <message>
+        <source>Print report</source>
+        <translation>打印报告</translation>
+    </message>
+    <message>
+        <source>Report sent to the printer %1</source>
+        <translation>报告已发送到打印机 %1</translation>
+    </message>
+    <message>
         <source>Save session &amp;as...</source>
         <translation>会话另存为(&amp;A)...</translation>
     </message>

@@ -217,7 +217,10 @@ void drawTable(Layout& l, QPainter& p, const exports::SessionRecord& r, ReportSu
     }
     if (foot)
         l.text(QStringLiteral("Girths are the convex-hull perimeters of the planar sections (a tape "
-                              "bridges concavities). Weight-bearing: standing on the platform."),
+                              "bridges concavities). ") +
+                   (r.kind.startsWith(QLatin1String("foot-"))
+                        ? QStringLiteral("Weight-bearing: standing on the scanner's platform.")
+                        : QStringLiteral("Weight-bearing: not known (measured on an imported mesh).")),
                9);
     l.skip(l.px(4));
 }
