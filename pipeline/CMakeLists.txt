@@ -62,6 +62,10 @@ pedis_add_domain(pedis_wound wound DEPENDS pedis_acquisition pedis_surface pedis
 pedis_add_domain(pedis_workflows workflows DEPENDS pedis_surface pedis_acquisition pedis_reconstruction
   pedis_colourfoot pedis_wound pedis_woundtissue PRIVATE_LIBS ${PEDIS_VTK_PRIVATE})
 
+# Patient records and follow-up queries (QtCore + QtSql only; SQLite and PostgreSQL drivers).
+# Not part of pedis_pipeline: linked by its users (pedis-cli, the widgets, the records tests).
+pedis_add_domain(pedis_records records DEPENDS pedis_core Qt6::Sql)
+
 add_library(pedis_pipeline INTERFACE)
 target_link_libraries(pedis_pipeline INTERFACE pedis_workflows pedis_colourfoot pedis_wound
   pedis_woundtissue pedis_reconstruction pedis_calibration pedis_surface pedis_measurement
@@ -71,7 +75,7 @@ target_link_libraries(pedis_pipeline INTERFACE pedis_workflows pedis_colourfoot 
 # The pipeline must never pull in Qt's GUI modules.
 foreach(_t pedis_core pedis_geometry pedis_render pedis_io pedis_measurement pedis_surface
         pedis_simulation pedis_sim_colour pedis_sim_wound pedis_acquisition pedis_calibration
-        pedis_reconstruction pedis_colourfoot pedis_wound pedis_woundtissue pedis_workflows)
+        pedis_reconstruction pedis_colourfoot pedis_wound pedis_woundtissue pedis_workflows pedis_records)
   get_target_property(_type ${_t} TYPE)
   if(_type STREQUAL "INTERFACE_LIBRARY")
     continue()
