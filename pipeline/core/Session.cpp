@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QUuid>
@@ -11,6 +12,7 @@
 
 #include "AtomicFile.h"
 #include "Error.h"
+#include "SessionAutosave.h"
 
 namespace pedis::core {
 namespace {
@@ -114,8 +116,23 @@ void Session::save(const QString& folder, Overwrite overwrite) {
         doc_["modified_utc"] = nowUtc();
         doc_["written_by"] = QCoreApplication::applicationVersion();
     }
+    const QString previousAutosave = SessionAutosave::pathFor(*this);  // old folder, or unsaved
     writeFileAtomically(path, QJsonDocument(doc_).toJson(QJsonDocument::Indented));
     folder_ = QFileInfo(folder).absoluteFilePath();
+    // Saved cleanly: the autosaves are obsolete (a failure to remove one is harmless: recovery
+    // compares it with session.json).
+    QFile::remove(SessionAutosave::pathFor(*this));
+    QFile::remove(previousAutosave);
+}
+
+Session Session::fromDocument(QJsonObject doc, const QString& folder) {
+    migrate(doc);
+    if (doc.value("session_id").toString().isEmpty())
+        throw Error(QStringLiteral("the document has no session_id; it is not a Pedis session"));
+    Session s;
+    s.doc_ = doc;
+    s.folder_ = folder.isEmpty() ? QString() : QFileInfo(folder).absoluteFilePath();
+    return s;
 }
 
 QString Session::id() const { return doc_.value("session_id").toString(); }

@@ -27,10 +27,15 @@ public:
     /// (missing folder, not a session, corrupt JSON with its offset, written by a newer Pedis).
     static Session load(const QString& folder);
 
+    /// A session from a document (migrated) that belongs to `folder` but is not saved there yet:
+    /// an autosaved copy being recovered (SessionAutosave). Throws pedis::Error like load().
+    static Session fromDocument(QJsonObject doc, const QString& folder);
+
     enum class Overwrite { Refuse, Allow };
     /// Writes session.json atomically into `folder` (created if needed). Saving over the same
     /// session is an ordinary save; a folder that holds a different session is refused unless
-    /// `overwrite` is Allow (the user confirmed). Throws pedis::Error.
+    /// `overwrite` is Allow (the user confirmed). After the write, the session's autosave
+    /// (SessionAutosave) is removed. Throws pedis::Error.
     void save(const QString& folder, Overwrite overwrite = Overwrite::Refuse);
 
     QString folder() const { return folder_; }   ///< empty until loaded or saved

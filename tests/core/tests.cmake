@@ -1,3 +1,4 @@
 pedis_add_test(test_options SOURCES core/test_options.cpp LIBS pedis_pipeline LABEL unit)
 pedis_add_test(test_pipeline SOURCES core/test_pipeline.cpp LIBS pedis_pipeline LABEL unit)
 pedis_add_test(test_session SOURCES core/test_session.cpp LIBS pedis_pipeline LABEL unit)
+pedis_add_test(test_autosave SOURCES core/test_autosave.cpp LIBS pedis_pipeline LABEL unit)
