@@ -570,7 +570,7 @@ const QList<Command>& commands() {
          cmdMeasure},
         {"snapshot", "Render a mesh to a PNG with no display.",
          "MESH --out PNG [--width PX] [--height PX]", cmdSnapshot},
-    } + colourFootCommands() + woundCommands();
+    } + colourFootCommands() + woundCommands() + recordsCommands();
     return list;
 }
 

@@ -27,6 +27,8 @@ const QList<Command>& commands();
 /// (WoundCommands.cpp), listed after the general ones.
 QList<Command> colourFootCommands();
 QList<Command> woundCommands();
+/// Patient records and follow-up (RecordsCommands.cpp).
+QList<Command> recordsCommands();
 
 /// Shared helpers of the command files.
 void printLine(const QString& text);  ///< one line on stdout
