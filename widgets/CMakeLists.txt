@@ -5,3 +5,9 @@ target_link_libraries(pedis_widgets
   PUBLIC Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL pedis_pipeline
   PRIVATE VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
           VTK::FiltersSources VTK::FiltersCore VTK::CommonColor)
+
+# The follow-up chart of the records (Qt Charts): its own library, so that the other widgets do
+# not pull in Qt Charts and Qt SQL.
+add_library(pedis_followup_chart STATIC FollowUpChart.cpp)
+target_include_directories(pedis_followup_chart PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pedis_followup_chart PUBLIC Qt6::Widgets Qt6::Charts pedis_records)

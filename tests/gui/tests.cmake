@@ -4,3 +4,4 @@ pedis_add_test(test_mainwindow SOURCES gui/test_mainwindow.cpp LIBS pedis_app LA
 add_test(NAME gui_opens_simulated_capture
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/check_run.sh $<TARGET_FILE:pedis-cli> $<TARGET_FILE:pedis>)
 set_tests_properties(gui_opens_simulated_capture PROPERTIES LABELS gui TIMEOUT 300)
+pedis_add_test(test_followup_chart SOURCES gui/test_followup_chart.cpp LIBS pedis_followup_chart LABEL gui)

@@ -1,0 +1,66 @@
+// FollowUpChart under Xvfb: the series' points in display units, the axes covering them, the
+// 4-week reduction under the chart, and an empty series.
+#include <QChart>
+#include <QLineSeries>
+#include <QValueAxis>
+#include <QtTest>
+
+#include "FollowUpChart.h"
+
+using namespace pedis;
+
+class TestFollowUpChart : public QObject {
+    Q_OBJECT
+  private slots:
+    void showsASeries() {
+        records::Series s;
+        s.metric = "wound_area_mm2";
+        s.unit = "mm2";
+        const QList<std::pair<int, double>> plan = {{0, 2000}, {14, 1600}, {27, 1100}, {56, 300}};
+        int n = 0;
+        for (const auto& [day, v] : plan) {
+            records::SeriesPoint p;
+            p.visitNumber = ++n;
+            p.visitId = QString::number(n);
+            p.date = QDate(2026, 1, 5).addDays(day);
+            p.value = v;
+            s.points << p;
+        }
+        s = records::makeSeries(s);
+        widgets::FollowUpChart chart;
+        chart.resize(640, 420);
+        chart.setSeries(s);
+        chart.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&chart));
+        QCOMPARE(chart.line()->count(), 4);
+        QCOMPARE(chart.line()->at(2), QPointF(27, 11.0));  // cm2
+        auto* y = qobject_cast<QValueAxis*>(chart.chart()->axes(Qt::Vertical).first());
+        auto* x = qobject_cast<QValueAxis*>(chart.chart()->axes(Qt::Horizontal).first());
+        QVERIFY(y->min() <= 3.0 && y->max() >= 20.0);
+        QVERIFY(x->min() <= 0 && x->max() >= 56);
+        QVERIFY(y->titleText().contains("cm²"));
+        QVERIFY2(chart.summary().contains("45.0 %") && chart.summary().contains("day 27"),
+                 qPrintable(chart.summary()));
+        QVERIFY2(chart.summary().contains("-85.0 %"), qPrintable(chart.summary()));  // 20 -> 3 cm2
+        // Something was drawn: the grabbed image is not one flat colour.
+        const QImage img = chart.grab().toImage();
+        QSet<QRgb> colours;
+        for (int yy = 0; yy < img.height(); yy += 7)
+            for (int xx = 0; xx < img.width(); xx += 7) colours.insert(img.pixel(xx, yy));
+        QVERIFY(colours.size() > 3);
+    }
+
+    void emptySeries() {
+        widgets::FollowUpChart chart;
+        records::Series s;
+        s.metric = "foot_length_mm";
+        s.unit = "mm";
+        chart.setSeries(s);
+        QCOMPARE(chart.line()->count(), 0);
+        QVERIFY(chart.summary().contains("No values"));
+        QCOMPARE(widgets::FollowUpChart::displayUnit("mm3").second, 0.001);
+    }
+};
+
+QTEST_MAIN(TestFollowUpChart)
+#include "test_followup_chart.moc"

@@ -1,0 +1,104 @@
+#include "FollowUpChart.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QLabel>
+#include <QLegend>
+#include <QLineSeries>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <algorithm>
+#include <cmath>
+
+namespace pedis::widgets {
+
+FollowUpChart::FollowUpChart(QWidget* parent)
+    : QWidget(parent),
+      view_(new QChartView(this)),
+      line_(new QLineSeries),
+      summary_(new QLabel(this)) {
+    auto* chart = new QChart;
+    chart->legend()->hide();
+    chart->addSeries(line_);
+    auto* x = new QValueAxis;
+    auto* y = new QValueAxis;
+    x->setTitleText(tr("days since the first visit"));
+    x->setLabelFormat("%d");
+    chart->addAxis(x, Qt::AlignBottom);
+    chart->addAxis(y, Qt::AlignLeft);
+    line_->attachAxis(x);
+    line_->attachAxis(y);
+    line_->setPointsVisible(true);
+    line_->setPointLabelsVisible(true);
+    line_->setPointLabelsClipping(false);
+    view_->setChart(chart);
+    view_->setRenderHint(QPainter::Antialiasing);
+    summary_->setWordWrap(true);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(view_, 1);
+    layout->addWidget(summary_);
+    setSeries({});
+}
+
+std::pair<QString, double> FollowUpChart::displayUnit(const QString& unit) {
+    if (unit == "mm2") return {QStringLiteral("cm²"), 0.01};
+    if (unit == "mm3") return {QStringLiteral("cm³"), 0.001};
+    return {unit, 1.0};
+}
+
+QChart* FollowUpChart::chart() const {
+    return view_->chart();
+}
+QString FollowUpChart::summary() const {
+    return summary_->text();
+}
+
+void FollowUpChart::setSeries(const records::Series& s) {
+    const auto [unit, factor] = displayUnit(s.unit);
+    QList<QPointF> points;
+    double lo = 0, hi = 1, last = 1;
+    for (const records::SeriesPoint& p : s.points) {
+        points << QPointF(p.day, p.value * factor);
+        lo = points.size() == 1 ? p.value * factor : std::min(lo, p.value * factor);
+        hi = points.size() == 1 ? p.value * factor : std::max(hi, p.value * factor);
+        last = std::max(last, double(p.day));
+    }
+    line_->replace(points);
+    line_->setPointLabelsFormat(QStringLiteral("@yPoint"));
+    auto* x = qobject_cast<QValueAxis*>(chart()->axes(Qt::Horizontal).value(0));
+    auto* y = qobject_cast<QValueAxis*>(chart()->axes(Qt::Vertical).value(0));
+    const double margin = std::max((hi - lo) * 0.15, std::abs(hi) * 0.05 + 1e-6);
+    x->setRange(0, std::max(28.0, last) + 2);
+    x->setTickCount(std::min(9, int(std::max(28.0, last) / 7) + 2));
+    y->setRange(std::max(0.0, lo - margin), hi + margin);
+    const QString side = s.side.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(s.side);
+    y->setTitleText(QStringLiteral("%1%2 [%3]").arg(s.metric, side, unit));
+    chart()->setTitle(s.metric.isEmpty() ? QString() : QStringLiteral("%1%2").arg(s.metric, side));
+
+    QStringList lines;
+    if (s.points.isEmpty()) {
+        lines << tr("No values recorded for this metric yet.");
+    } else {
+        const records::SeriesPoint& lastPoint = s.points.last();
+        lines << tr("%n visit(s); last: %1 %2 on day %3", nullptr, int(s.points.size()))
+                     .arg(lastPoint.value * factor, 0, 'f', 2)
+                     .arg(unit)
+                     .arg(lastPoint.day);
+        if (lastPoint.changeFromBaselinePct)
+            lines.last() +=
+                tr(", %1 % from the first visit").arg(*lastPoint.changeFromBaselinePct, 0, 'f', 1);
+    }
+    if (s.areaReduction4w) {
+        const records::AreaReduction4w& r = *s.areaReduction4w;
+        lines << (r.available ? tr("Area reduction at 4 weeks (day %1): %2 % (%3 the %4 % "
+                                   "predictor of healing)")
+                                    .arg(r.day)
+                                    .arg(r.reductionPct, 0, 'f', 1)
+                                    .arg(r.meetsThreshold ? tr("meets") : tr("below"))
+                                    .arg(records::AreaReduction4w::kHealingThresholdPct)
+                              : tr("Area reduction at 4 weeks: not available (%1)").arg(r.reason));
+    }
+    summary_->setText(lines.join('\n'));
+}
+
+}  // namespace pedis::widgets

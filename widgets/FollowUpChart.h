@@ -1,0 +1,39 @@
+#pragma once
+// A follow-up series over visits as a line chart (Qt Charts): x = days since the first visit,
+// y = the metric (wound area and volume shown in cm2 / cm3, everything else in its stored
+// unit), each point labelled with its value, and the last change and the area reduction at
+// 4 weeks under the chart. Shows records::Series as computed by the pipeline; no arithmetic
+// beyond the display unit.
+#include <QWidget>
+#include <utility>
+
+#include "records/FollowUp.h"
+
+class QLabel;
+class QChart;
+class QChartView;
+class QLineSeries;
+
+namespace pedis::widgets {
+
+class FollowUpChart : public QWidget {
+    Q_OBJECT
+  public:
+    explicit FollowUpChart(QWidget* parent = nullptr);
+
+    void setSeries(const records::Series& series);
+    /// Display unit and factor from the stored unit (mm2 -> cm2: 0.01, mm3 -> cm3: 0.001).
+    static std::pair<QString, double> displayUnit(const QString& storedUnit);
+
+    QChart* chart() const;
+    QLineSeries* line() const { return line_; }
+    /// The text under the chart (4-week reduction, or why there is nothing to show).
+    QString summary() const;
+
+  private:
+    QChartView* view_;
+    QLineSeries* line_;
+    QLabel* summary_;
+};
+
+}  // namespace pedis::widgets
