@@ -21,7 +21,7 @@ function(pedis_records_suite name)
   get_test_property(${name} ENVIRONMENT _env)
   list(FILTER _env EXCLUDE REGEX "^PEDIS_TEST_BACKEND=")
   set_tests_properties(${name}_postgres PROPERTIES LABELS integration TIMEOUT 300
-    FIXTURES_REQUIRED pedis_postgres
+    FIXTURES_REQUIRED pedis_postgres SKIP_REGULAR_EXPRESSION "PostgreSQL tests skipped"
     ENVIRONMENT "${_env};PEDIS_TEST_BACKEND=postgres;PEDIS_TEST_PG_DIR=${PEDIS_PG_DIR}")
 endfunction()
 
