@@ -217,8 +217,8 @@ int seriesCmd(RecordsDb& db, const QStringList& args) {
         print(toJson(s));
         return Success;
     }
-    printLine(QStringLiteral("%1 %2 (%3), %4 visit(s)")
-                  .arg(s.metric, s.side, s.unit)
+    printLine(QStringLiteral("%1%2 (%3), %4 visit(s)")
+                  .arg(s.metric, s.side.isEmpty() ? QString() : " " + s.side, s.unit)
                   .arg(s.points.size()));
     for (const SeriesPoint& pt2 : s.points)
         printLine(QStringLiteral("visit %1  %2  day %3  %4  vs previous %5 %  vs baseline %6 %")

@@ -91,8 +91,8 @@ Scan readSessionResults(const QString& sessionFolder, const QString& resultsFold
     if (!QFileInfo::exists(file))
         throw Error(
             QStringLiteral("'%1' is missing: run the %2 pipeline on the session first "
-                           "('pedis-cli run SESSION --out DIR', then give DIR as the results "
-                           "folder)")
+                           "('pedis-cli run SESSION --out DIR'), then give DIR as the results "
+                           "folder (scan add --results DIR)")
                 .arg(file, scan.kind));
     scan.resultsFile = file;
     const QJsonObject json = readJson(file);
