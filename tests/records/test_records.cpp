@@ -1,18 +1,19 @@
 // Patient records on the backend chosen by PEDIS_TEST_BACKEND (sqlite or postgres): create,
 // read, update; session import; migrations from schema 1; two connections writing at once;
 // the follow-up series; no patient data in logs or messages; the records CLI.
+#include <sys/stat.h>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
 #include <QSet>
+#include <QSettings>
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <atomic>
 #include <functional>
-#include <sys/stat.h>
 #include <thread>
 #include <tuple>
 
@@ -97,6 +98,31 @@ class TestRecords : public QObject {
     void initTestCase() {
         PEDIS_REQUIRE_BACKEND();
         qInfo() << "backend:" << (test::usePostgres() ? "PostgreSQL" : "SQLite");
+    }
+
+    void connectionSettings() {
+        const QString ini = tmp_.filePath("prefs.ini");
+        {
+            QSettings prefs(ini, QSettings::IniFormat);
+            ConnectionSettings::parsePostgres("db.clinic:5433/pedis", "nurse1").toSettings(prefs);
+        }
+        QSettings prefs(ini, QSettings::IniFormat);
+        const ConnectionSettings back = ConnectionSettings::fromSettings(prefs);
+        QCOMPARE(back.backend, ConnectionSettings::Backend::PostgreSQL);
+        QCOMPARE(back.host, QString("db.clinic"));
+        QCOMPARE(back.port, 5433);
+        QCOMPARE(back.database, QString("pedis"));
+        QCOMPARE(back.user, QString("nurse1"));
+        QCOMPARE(back.passwordEnv, QString("PEDIS_PG_PASSWORD"));
+        for (const QString& key : prefs.allKeys())
+            QVERIFY2(!key.contains("password", Qt::CaseInsensitive) || key.endsWith("password_env"),
+                     qPrintable(key));
+        QCOMPARE(ConnectionSettings::parsePostgres("h/db", "u").port, 5432);
+        QVERIFY_THROWS_EXCEPTION(Error, ConnectionSettings::parsePostgres("h:99999/db", "u"));
+        QVERIFY_THROWS_EXCEPTION(Error, ConnectionSettings::parsePostgres("nohost", "u"));
+        prefs.setValue("records/backend", "oracle");
+        QVERIFY_THROWS_EXCEPTION(Error, ConnectionSettings::fromSettings(prefs));
+        QVERIFY(ConnectionSettings::defaultSqlitePath().endsWith("/records.sqlite"));
     }
 
     void createReadUpdate() {
