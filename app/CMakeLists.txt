@@ -17,7 +17,7 @@ pedis_vtk_autoinit(pedis)
 file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_library(pedis_cli_commands STATIC ${_cli_sources})
 target_include_directories(pedis_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pedis_cli_commands PUBLIC pedis_pipeline pedis_report pedis_offscreen VTK::RenderingCore)
+target_link_libraries(pedis_cli_commands PUBLIC pedis_pipeline pedis_report pedis_records pedis_offscreen VTK::RenderingCore)
 # The commands create the renderers: VTK's OpenGL factories must be registered in their sources
 # (autoinit on the executable alone, whose main() includes no VTK header, renders nothing).
 pedis_vtk_autoinit(pedis_cli_commands)

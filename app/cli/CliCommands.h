@@ -29,6 +29,8 @@ QList<Command> colourFootCommands();
 QList<Command> woundCommands();
 /// The visit's PDF report and standard exports (ReportCommands.cpp).
 QList<Command> reportCommands();
+/// Patient records and follow-up (RecordsCommands.cpp).
+QList<Command> recordsCommands();
 
 /// Shared helpers of the command files.
 void printLine(const QString& text);  ///< one line on stdout
