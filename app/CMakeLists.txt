@@ -17,6 +17,8 @@ target_link_libraries(pedis-cli PRIVATE pedis_cli_commands)
 pedis_link_offscreen(pedis-cli)
 
 install(TARGETS pedis pedis-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The wound segmentation's default knowledge (learned from FUSeg, CC BY-NC 4.0: ATTRIBUTION.md).
+# The wound segmentation's default knowledge and U-Net (learned from FUSeg, CC BY-NC 4.0:
+# ATTRIBUTION.md).
 install(FILES ${CMAKE_SOURCE_DIR}/resources/wound/fuseg_knowledge.json
+  ${CMAKE_SOURCE_DIR}/resources/wound/fuseg_unet.onnx
   ${CMAKE_SOURCE_DIR}/resources/wound/ATTRIBUTION.md DESTINATION ${CMAKE_INSTALL_DATADIR}/pedis/wound)

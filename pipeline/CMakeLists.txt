@@ -54,8 +54,9 @@ pedis_add_domain(pedis_colourfoot colourfoot DEPENDS pedis_acquisition pedis_sur
   PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS} opencv_calib3d VTK::ImagingHybrid)
 # Wound document: chessboard calibration, two-view reconstruction, ArUco scale, meshing, 3D
 # measurements (wound), and the Wound Viewer's segmentation and tissue classes (woundtissue).
+# opencv_dnn (no Qt dependency) runs the shipped wound U-Net (resources/wound/fuseg_unet.onnx).
 pedis_add_domain(pedis_woundtissue woundtissue DEPENDS pedis_io
-  PRIVATE_LIBS ${OpenCV_LIBS} opencv_ml)
+  PRIVATE_LIBS ${OpenCV_LIBS} opencv_ml opencv_dnn)
 pedis_add_domain(pedis_wound wound DEPENDS pedis_acquisition pedis_surface pedis_woundtissue
   PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS} opencv_calib3d
   opencv_features2d opencv_video opencv_aruco)

@@ -46,11 +46,18 @@ woundtissue::SegmentOptions segmentOptionsFrom(const QCommandLineParser& p, cons
     }
     if (p.isSet("method")) values.insert("method", p.value("method"));
     if (p.isSet("knowledge")) values.insert("knowledge_file", p.value("knowledge"));
+    if (p.isSet("net")) values.insert("net_file", p.value("net"));
     if (const QString err = core::applyVariantMap(o, values); !err.isEmpty())
         throw UsageError_{QStringLiteral("wound %1: %2").arg(cmd, err)};
     if (const QString err = o.validate(); !err.isEmpty())
         throw UsageError_{QStringLiteral("wound %1: %2").arg(cmd, err)};
     return o;
+}
+
+// The knowledge file when the method uses it (method net needs only its network file).
+std::shared_ptr<const woundtissue::WoundKnowledge> knowledgeFor(const woundtissue::SegmentOptions& o) {
+    if (!woundtissue::methodUsesKnowledge(o.method)) return std::make_shared<const woundtissue::WoundKnowledge>();
+    return woundtissue::loadWoundKnowledgeCached(woundtissue::resolveKnowledgePath(o.knowledgeFile));
 }
 
 int woundTrain(const QStringList& args) {
@@ -106,8 +113,9 @@ int woundEval(const QStringList& args) {
     p.addOption({"masks", "Folder of reference 0/255 masks.", "dir"});
     p.addOption({"first", "Index of the first pair (name order).", "n", "0"});
     p.addOption({"count", "Number of pairs (-1 = all).", "n", "-1"});
-    p.addOption({"method", "forest, knowledge, gradient or combined.", "m"});
+    p.addOption({"method", "net (default), forest, knowledge, gradient or combined.", "m"});
     p.addOption({"knowledge", "Knowledge file (default: the shipped one).", "file"});
+    p.addOption({"net", "Method net: ONNX network (default: the shipped one).", "file"});
     p.addOption({"set", "Segmentation option, e.g. theta=0.6.", "key=value"});
     p.addOption({"json", "Print JSON."});
     parseWoundArgs(p, "eval", args);
@@ -118,7 +126,7 @@ int woundEval(const QStringList& args) {
     woundtissue::pairImagesAndMasks(p.value("images"), p.value("masks"), &images, &masks,
                                     intOption(p, "first", "eval", 0, 1 << 30),
                                     intOption(p, "count", "eval", -1, 1 << 30));
-    const auto k = woundtissue::loadWoundKnowledgeCached(woundtissue::resolveKnowledgePath(o.knowledgeFile));
+    const auto k = knowledgeFor(o);
     woundtissue::EvaluationSummary s;
     QElapsedTimer timer;
     timer.start();
@@ -144,8 +152,9 @@ int woundSegment(const QStringList& args) {
     p.addPositionalArgument("image", "Wound photo (PNG or JPEG).");
     p.addOption({"out", "Mask PNG to write (255 inside the wound).", "mask"});
     p.addOption({"tissue", "Also write the tissue label PNG (0 outside, 1-4).", "png"});
-    p.addOption({"method", "forest, knowledge, gradient or combined.", "m"});
+    p.addOption({"method", "net (default), forest, knowledge, gradient or combined.", "m"});
     p.addOption({"knowledge", "Knowledge file (default: the shipped one).", "file"});
+    p.addOption({"net", "Method net: ONNX network (default: the shipped one).", "file"});
     p.addOption({"set", "Segmentation option, e.g. theta=0.6.", "key=value"});
     p.addOption({"exudate", "Exudate score 1-3 entered by the clinician (0 = not assessed).", "n", "0"});
     p.addOption({"json", "Print JSON."});
@@ -153,7 +162,7 @@ int woundSegment(const QStringList& args) {
     if (p.positionalArguments().size() != 1 || !p.isSet("out"))
         throw UsageError_{QStringLiteral("wound segment: give IMAGE --out MASK.png")};
     const woundtissue::SegmentOptions o = segmentOptionsFrom(p, "segment");
-    const auto k = woundtissue::loadWoundKnowledgeCached(woundtissue::resolveKnowledgePath(o.knowledgeFile));
+    const auto k = knowledgeFor(o);
     const io::RgbImage photo = io::readRgbImage(p.positionalArguments().first());
     const io::GrayImage mask = woundtissue::segmentWound(photo, *k, o);
     io::writePng(p.value("out"), mask);
@@ -194,7 +203,7 @@ QList<Command> woundCommands() {
     return woundReconstructionCommands() + QList<Command>{
         {"wound", "2D wound segmentation and tissue: learn the knowledge, evaluate, segment a photo.",
          "train --images DIR --masks DIR --out FILE [--first N] [--count N] [--no-forest] | "
-         "eval --images DIR --masks DIR [--method M] [--knowledge FILE] [--json] | "
+         "eval --images DIR --masks DIR [--method M] [--knowledge FILE] [--net FILE.onnx] [--json] | "
          "segment IMAGE --out MASK.png [--tissue LABELS.png] [--method M] [--exudate 1-3] [--json]",
          cmdWoundSegmentation},
     };

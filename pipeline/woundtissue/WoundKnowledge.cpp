@@ -355,8 +355,8 @@ std::shared_ptr<const WoundKnowledge> loadWoundKnowledgeCached(const QString& pa
     return k;
 }
 
-QString defaultKnowledgePath() {
-    const QString name = QStringLiteral("wound/fuseg_knowledge.json");
+QString findWoundResource(const QString& fileName) {
+    const QString name = QStringLiteral("wound/") + fileName;
     QStringList roots;
     const QString env = qEnvironmentVariable("PEDIS_RESOURCE_DIR");
     if (!env.isEmpty()) roots << env;
@@ -374,6 +374,8 @@ QString defaultKnowledgePath() {
     }
     return {};
 }
+
+QString defaultKnowledgePath() { return findWoundResource(QStringLiteral("fuseg_knowledge.json")); }
 
 QString resolveKnowledgePath(const QString& path) {
     if (!path.isEmpty()) {

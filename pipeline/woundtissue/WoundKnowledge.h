@@ -111,6 +111,10 @@ WoundKnowledge loadWoundKnowledge(const QString& path);
 /// Loads once per (path, modification time) and shares the result between stages and threads.
 std::shared_ptr<const WoundKnowledge> loadWoundKnowledgeCached(const QString& path);
 
+/// A shipped file of resources/wound (`fileName` without folder): searched beside the executable's
+/// folder and its parents (build tree), in ../share/pedis/wound (installed), and in
+/// $PEDIS_RESOURCE_DIR/wound. Returns "" when none is found.
+QString findWoundResource(const QString& fileName);
 /// The shipped knowledge file (resources/wound/fuseg_knowledge.json): searched beside the
 /// executable's folder and its parents (build tree), in ../share/pedis/wound (installed), and in
 /// $PEDIS_RESOURCE_DIR/wound. Returns "" when none is found.

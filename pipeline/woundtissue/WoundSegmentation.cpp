@@ -8,19 +8,31 @@
 
 #include "CvInternal.h"
 #include "ForestRuntime.h"
+#include "WoundNet.h"
 #include "core/Error.h"
 
 namespace pedis::woundtissue {
 
 void SegmentOptions::describe(core::OptionBinder<SegmentOptions>& b) {
     b.choice("method", &SegmentOptions::method,
-             {QStringLiteral("forest"), QStringLiteral("knowledge"), QStringLiteral("gradient"),
-              QStringLiteral("combined")},
-             "forest: random forest on colour and texture (learned, the default); knowledge: the "
-             "colour-knowledge cellular network (ulcer document eq. 1.1); gradient: blue/green "
-             "gradients with the 5x5 matrix C (§1.4.1); combined: knowledge grown by gradient");
+             {QStringLiteral("net"), QStringLiteral("forest"), QStringLiteral("knowledge"),
+              QStringLiteral("gradient"), QStringLiteral("combined")},
+             "net: the learned U-Net (ONNX, OpenCV dnn; the default, best on FUSeg); forest: "
+             "random forest on colour and texture; knowledge: the colour-knowledge cellular network "
+             "(ulcer document eq. 1.1); gradient: blue/green gradients with the 5x5 matrix C "
+             "(§1.4.1); combined: knowledge grown by gradient");
     b.text("knowledge_file", &SegmentOptions::knowledgeFile,
            "Knowledge file from 'pedis-cli wound train'; empty = the shipped FUSeg knowledge");
+    b.text("net_file", &SegmentOptions::netFile,
+           "Net: ONNX network from tools/wound/train_unet.py; empty = the shipped FUSeg U-Net");
+    b.integer("net_input_px", &SegmentOptions::netInputPx, "px", 8, 2048,
+              "Net: side of the square input the network was trained at (multiple of 8)");
+    b.real("net_threshold", &SegmentOptions::netThreshold, "", 0, 1,
+           "Net: wound where the network's probability exceeds it");
+    b.flag("net_flips", &SegmentOptions::netFlips,
+           "Net: average the probability over the photo and its three flips (4x the run time)");
+    b.real("net_min_area_percent", &SegmentOptions::netMinAreaPercent, "%", 0, 50,
+           "Net: clean-up drops wound components smaller than this share of the photo");
     b.integer("neighbourhood_n", &SegmentOptions::neighbourhoodN, "px", 1, 51,
               "Eq. 1.1 N: side of the neighbourhood counted (odd; the document gives no value)");
     b.real("theta", &SegmentOptions::theta, "", 0, 1,
@@ -50,6 +62,8 @@ void SegmentOptions::describe(core::OptionBinder<SegmentOptions>& b) {
 QString SegmentOptions::validate() const {
     if (neighbourhoodN % 2 == 0)
         return QStringLiteral("neighbourhood_n must be odd (got %1); use %2").arg(neighbourhoodN).arg(neighbourhoodN + 1);
+    if (netInputPx % 8 != 0)
+        return QStringLiteral("net_input_px must be a multiple of 8 (got %1)").arg(netInputPx);
     if (rho >= neighbourhoodN * neighbourhoodN)
         return QStringLiteral("rho (%1) must be below neighbourhood_n^2 (%2), otherwise no pixel can be wound")
             .arg(rho).arg(neighbourhoodN * neighbourhoodN);
@@ -166,7 +180,15 @@ cv::Mat forestMask(const cv::Mat& rgb, const WoundKnowledge& k, const SegmentOpt
     return full > thr;
 }
 
+cv::Mat netMask(const io::RgbImage& photo, const SegmentOptions& o) {
+    const auto net = loadWoundNetCached(resolveWoundNetPath(o.netFile));
+    std::vector<float> p = net->probability(photo, o.netInputPx, o.netFlips);
+    return cv::Mat(photo.height, photo.width, CV_32F, p.data()) > o.netThreshold;  // copies
+}
+
 }  // namespace
+
+bool methodUsesKnowledge(const QString& method) { return method != QLatin1String("net"); }
 
 io::GrayImage segmentWound(const io::RgbImage& photo, const WoundKnowledge& k, const SegmentOptions& o) {
     checkPhoto(photo);
@@ -186,11 +208,14 @@ io::GrayImage segmentWound(const io::RgbImage& photo, const WoundKnowledge& k, c
         mask = km | (gradientMask(rgb, o) & grown);
     } else if (o.method == QLatin1String("forest")) {
         mask = forestMask(rgb, k, o);
+    } else if (o.method == QLatin1String("net")) {
+        mask = netMask(photo, o);
     } else {
-        throw Error(QStringLiteral("wound segmentation: unknown method '%1'; choose forest, knowledge, "
-                                   "gradient or combined").arg(o.method));
+        throw Error(QStringLiteral("wound segmentation: unknown method '%1'; choose net, forest, "
+                                   "knowledge, gradient or combined").arg(o.method));
     }
-    return detail::toGray(detail::cleanUp(mask, o.openRadiusPx, o.closeRadiusPx, o.fillHoles, o.minAreaPercent));
+    const double minArea = o.method == QLatin1String("net") ? o.netMinAreaPercent : o.minAreaPercent;
+    return detail::toGray(detail::cleanUp(mask, o.openRadiusPx, o.closeRadiusPx, o.fillHoles, minArea));
 }
 
 SegmentationMaps documentMaps(const io::RgbImage& photo, const WoundKnowledge& k, const SegmentOptions& o) {
@@ -249,9 +274,13 @@ QString SegmentWoundStage::title() const {
 
 std::shared_ptr<const WoundMaskData> SegmentWoundStage::compute(core::StageContext& ctx) const {
     const auto photo = ctx.input<WoundPhotoData>("photo");
-    ctx.progress(0.0, QCoreApplication::translate("Stages", "loading the wound knowledge"));
-    const QString path = resolveKnowledgePath(options_.knowledgeFile);
-    const auto knowledge = loadWoundKnowledgeCached(path);
+    const bool usesKnowledge = methodUsesKnowledge(options_.method);
+    ctx.progress(0.0, usesKnowledge ? QCoreApplication::translate("Stages", "loading the wound knowledge")
+                                    : QCoreApplication::translate("Stages", "loading the wound network"));
+    const QString path = usesKnowledge ? resolveKnowledgePath(options_.knowledgeFile)
+                                       : resolveWoundNetPath(options_.netFile);
+    const auto knowledge = usesKnowledge ? loadWoundKnowledgeCached(path)
+                                         : std::make_shared<const WoundKnowledge>();
     ctx.throwIfCancelled();
     ctx.progress(0.2, QCoreApplication::translate("Stages", "segmenting (%1)").arg(options_.method));
     auto out = std::make_shared<WoundMaskData>();

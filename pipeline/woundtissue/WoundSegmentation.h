@@ -14,12 +14,15 @@
 //   over a larger window, thresholded, and the enclosed regions filled.
 // - combined: the knowledge mask grown by the gradient mask where the two touch (the gradient
 //   finds the edge zone where the colour is less typical).
-// - forest (default): a random forest (OpenCV ml RTrees) on colour (CIELAB, HSV) and texture
-//   features at several scales plus the colour membership g, learned by `pedis-cli wound train`.
+// - forest: a random forest (OpenCV ml RTrees) on colour (CIELAB, HSV) and texture features at
+//   several scales plus the colour membership g, learned by `pedis-cli wound train`.
+// - net (default): a compact U-Net (WoundNet.h) trained by tools/wound/train_unet.py, shipped as
+//   resources/wound/fuseg_unet.onnx and run through OpenCV dnn; probability > net_threshold.
 //   The document's colour knowledge alone scores far below the target on full-foot photos
 //   (README, resources/wound/ATTRIBUTION.md).
 // Every method ends with the same morphological clean-up (OpenCV): opening, closing, holes
-// filled, components smaller than min_area_percent of the photo removed.
+// filled, components smaller than min_area_percent of the photo removed (net_min_area_percent
+// for the net, whose small components are mostly real small wounds).
 //
 // The output mask is 8-bit, 255 inside the wound, in the photo's pixel frame (same width and
 // height as the input photo): the wound measurement stages take it as the 2D outline.
@@ -33,8 +36,13 @@
 namespace pedis::woundtissue {
 
 struct SegmentOptions {
-    QString method = QStringLiteral("forest");  ///< knowledge, gradient, combined or forest
+    QString method = QStringLiteral("net");  ///< net, forest, knowledge, gradient or combined
     QString knowledgeFile;      ///< "" = the shipped resources/wound/fuseg_knowledge.json
+    QString netFile;            ///< net: ONNX file; "" = the shipped resources/wound/fuseg_unet.onnx
+    int netInputPx = 128;       ///< net: input side the network was trained at (px, multiple of 8)
+    double netThreshold = 0.5;  ///< net: wound where the probability exceeds it
+    bool netFlips = true;       ///< net: average the photo's four flips (4x the run time)
+    double netMinAreaPercent = 0.02;  ///< net: clean-up drops smaller components (% of the photo)
     int neighbourhoodN = 5;     ///< eq. 1.1 N (odd); the document gives no value
     double theta = 0.5;         ///< eq. 1.1 cell threshold on g (membership in [0, 1])
     int rho = 12;               ///< eq. 1.1 automaton threshold, pixels of the N x N window
@@ -74,8 +82,12 @@ private:
     double diceSum_ = 0, iouSum_ = 0;
 };
 
-/// Segments `photo` (RGB). Throws pedis::Error for an empty photo, invalid options, or a
-/// knowledge file without the forest model when method = forest.
+/// True when `method` needs the knowledge file (every method but net).
+bool methodUsesKnowledge(const QString& method);
+
+/// Segments `photo` (RGB). Throws pedis::Error for an empty photo, invalid options, a knowledge
+/// file without the forest model when method = forest, or a missing or unreadable network file
+/// when method = net (`knowledge` is not used then and may be empty).
 io::GrayImage segmentWound(const io::RgbImage& photo, const WoundKnowledge& knowledge,
                            const SegmentOptions& options);
 
@@ -102,7 +114,8 @@ struct WoundPhotoData : core::Data {
 /// The wound outline of one photo: 8-bit, 255 inside, same size as the photo.
 struct WoundMaskData : core::Data {
     io::GrayImage mask;
-    QString method, knowledgeFile, photoPath;
+    QString method, photoPath;
+    QString knowledgeFile;  ///< the knowledge file used, or the network file for method net
     std::uint64_t woundPixels = 0;
     double woundShare() const;  ///< of the photo's pixels
     QString summary() const override;

@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
         double best = -1, bestThr = 0.5;
         for (double thr : {0.5, 0.6, 0.65, 0.7, 0.75, 0.8}) {
             SegmentOptions o;
+            o.method = "forest";
             o.forestThreshold = thr;
             EvaluationSummary s;
             for (int i = 0; i < tuneImages.size(); ++i)
@@ -64,7 +65,7 @@ int main(int argc, char** argv) {
         out << "chosen forest threshold " << bestThr << "\n";
         if (!value("--out").isEmpty()) saveWoundKnowledge(k, value("--out"));
     }
-    for (const QString method : {"forest", "knowledge", "combined", "gradient"}) {
+    for (const QString method : {"net", "forest", "knowledge", "combined", "gradient"}) {
         SegmentOptions o;
         o.method = method;
         EvaluationSummary s;

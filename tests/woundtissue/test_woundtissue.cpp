@@ -240,6 +240,7 @@ private slots:
         QCOMPARE(back.forest.trees, 8);
         const Synthetic s = makeSynthetic(8);
         SegmentOptions o;
+        o.method = "forest";
         QCOMPARE(segmentWound(s.photo, back, o).pixels, segmentWound(s.photo, knowledge_, o).pixels);
         // Deterministic training: the same photos give the same file.
         TrainOptions t;
@@ -269,6 +270,7 @@ private slots:
         WoundKnowledge colourOnly = knowledge_;
         colourOnly.forest = {};
         SegmentOptions o;
+        o.method = "forest";
         QVERIFY_THROWS_EXCEPTION(Error, segmentWound(makeSynthetic(1).photo, colourOnly, o));
         QVERIFY_THROWS_EXCEPTION(Error, resolveKnowledgePath(tmp_.filePath("missing.json")));
         QVERIFY_THROWS_EXCEPTION(Error, trainWoundKnowledge(images_, masks_.mid(1), TrainOptions{}));
@@ -327,7 +329,7 @@ private slots:
         auto seg = std::make_unique<SegmentWoundStage>();
         const QVariantMap defaults = seg->options();
         QCOMPARE(defaults.value("gradient_threshold").toDouble(), 0.75);
-        QCOMPARE(defaults.value("method").toString(), QString("forest"));
+        QCOMPARE(defaults.value("method").toString(), QString("net"));  // the learned U-Net
         QVERIFY(defaults.contains("theta") && defaults.contains("rho") && defaults.contains("neighbourhood_n"));
         QVERIFY(!seg->setOptions({{"neighbourhood_n", 4}}).isEmpty() || !seg->validate().isEmpty());
 

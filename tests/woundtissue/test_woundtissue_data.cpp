@@ -65,13 +65,14 @@ private slots:
         QVERIFY(k.training.lastImage < QFileInfo(heldImages_.first()).fileName());  // disjoint
         QVERIFY(!k.forest.empty());
         SegmentOptions o;
+        o.method = "forest";
         const EvaluationSummary forest = evaluate(k, o, heldImages_, heldMasks_);
         o.method = "knowledge";
         const EvaluationSummary colour = evaluate(k, o, heldImages_, heldMasks_);
         o.method = "combined";
         const EvaluationSummary combined = evaluate(k, o, heldImages_, heldMasks_);
         // Issue #8 asks dice_mean >= 0.70 of the best shipped method (FUSeg's best published
-        // 0.888). Honest bars at the measured figures (README): see the report.
+        // 0.888): that is the net (test_woundnet_data). Honest bars at the forest's figures.
         QVERIFY2(forest.diceMean >= FOREST_DICE_BAR, qPrintable(QString::number(forest.diceMean)));
         QVERIFY2(forest.dicePooled >= FOREST_POOLED_BAR, qPrintable(QString::number(forest.dicePooled)));
         // The document's colour knowledge alone is far below on full-foot photos.
@@ -93,6 +94,7 @@ private slots:
         const WoundKnowledge k = trainWoundKnowledge(images, masks, t);
         qInfo("knowledge from 30 FUSeg photos in %.1f s", timer.elapsed() / 1000.0);
         SegmentOptions o;
+        o.method = "forest";
         const EvaluationSummary s = evaluate(k, o, heldImages_.mid(0, 30), heldMasks_.mid(0, 30));
         QVERIFY2(s.dicePooled > 0.30, qPrintable(QString::number(s.dicePooled)));
         QVERIFY2(s.diceMean > 0.33, qPrintable(QString::number(s.diceMean)));

@@ -100,6 +100,7 @@ private slots:
             for (double& t : truth) t /= n;
             // On the exact outline, and on the segmented one.
             SegmentOptions so;
+            so.method = "forest";  // the forest of the knowledge learned on simulated photos
             const io::GrayImage segmented = segmentWound(photo, knowledge_, so);
             for (const io::GrayImage* mask : {&outline, &segmented}) {
                 const TissueResult r = classifyTissue(photo, *mask, TissueOptions{});

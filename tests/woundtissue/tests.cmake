@@ -10,3 +10,8 @@ pedis_add_test(test_woundtissue_data SOURCES woundtissue/test_woundtissue_data.c
 add_executable(bench_woundtissue_fuseg woundtissue/bench_woundtissue_fuseg.cpp)
 target_link_libraries(bench_woundtissue_fuseg PRIVATE pedis_woundtissue)
 target_compile_definitions(bench_woundtissue_fuseg PRIVATE PEDIS_SHARED_DATA="${PEDIS_SHARED_DATA}")
+# The learned U-Net (method net, resources/wound/fuseg_unet.onnx from tools/wound/train_unet.py).
+pedis_add_test(test_woundnet SOURCES woundtissue/test_woundnet.cpp
+  LIBS pedis_woundtissue LABEL unit)
+pedis_add_test(test_woundnet_data SOURCES woundtissue/test_woundnet_data.cpp
+  LIBS pedis_woundtissue LABEL data)
