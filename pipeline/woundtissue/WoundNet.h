@@ -16,7 +16,7 @@
 namespace pedis::woundtissue {
 
 class WoundNet {
-public:
+  public:
     /// Reads an ONNX file. Throws pedis::Error naming the file when it is missing, is not an ONNX
     /// model OpenCV can read, or does not map a 1x3xHxW image to a 1x1xHxW map.
     static std::shared_ptr<const WoundNet> load(const QString& path);
@@ -26,13 +26,14 @@ public:
     /// (the photo's own pixel frame). `inputPx`: the network's input side (px, multiple of 8).
     /// `flips`: average over the photo and its horizontal, vertical and double flips.
     /// Deterministic; safe to call from several threads (runs are serialised).
-    std::vector<float> probability(const io::RgbImage& photo, int inputPx, bool flips = false) const;
+    std::vector<float> probability(const io::RgbImage& photo, int inputPx,
+                                   bool flips = false) const;
 
     QString path() const;
 
     struct Impl;
 
-private:
+  private:
     explicit WoundNet(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> impl_;
 };

@@ -34,8 +34,10 @@ io::RgbImage syntheticPhoto(int w, int h) {
             const double x = (u - 0.55 * w) / (0.18 * w), y = (v - 0.5 * h) / (0.15 * h);
             const double q = x * x + y * y;
             double R = 200 + n, G = 150 + n, B = 125 + n;  // skin
-            if (q < 1) R = 150 + n, G = 30 + n, B = 35 + n;         // granulation
-            else if (q < 1.3) R = 210 + n, G = 185 + n, B = 100 + n;  // slough rim
+            if (q < 1)
+                R = 150 + n, G = 30 + n, B = 35 + n;  // granulation
+            else if (q < 1.3)
+                R = 210 + n, G = 185 + n, B = 100 + n;  // slough rim
             const std::size_t i = 3 * (std::size_t(v) * w + u);
             p.pixels[i] = std::uint8_t(std::clamp(R, 0.0, 255.0));
             p.pixels[i + 1] = std::uint8_t(std::clamp(G, 0.0, 255.0));
@@ -49,10 +51,11 @@ class TestWoundNet : public QObject {
     Q_OBJECT
     QTemporaryDir tmp_;
 
-private slots:
+  private slots:
     void shippedNetworkIsFound() {
         QVERIFY2(QFileInfo::exists(kShippedNet), "resources/wound/fuseg_unet.onnx is missing");
-        QVERIFY2(QFileInfo(kShippedNet).size() < 4 * 1024 * 1024, "the shipped network should stay small");
+        QVERIFY2(QFileInfo(kShippedNet).size() < 4 * 1024 * 1024,
+                 "the shipped network should stay small");
         // Found from the build tree the same way as the knowledge file.
         const QString found = defaultWoundNetPath();
         QVERIFY2(!found.isEmpty(), "defaultWoundNetPath() found nothing");
@@ -80,7 +83,8 @@ private slots:
         io::RgbImage mirrored = photo;
         for (int v = 0; v < photo.height; ++v)
             for (int u = 0; u < photo.width; ++u)
-                for (int c = 0; c < 3; ++c) mirrored.at(u, v, c) = photo.at(photo.width - 1 - u, v, c);
+                for (int c = 0; c < 3; ++c)
+                    mirrored.at(u, v, c) = photo.at(photo.width - 1 - u, v, c);
         const std::vector<float> a = net->probability(photo, 128, true);
         const std::vector<float> b = net->probability(mirrored, 128, true);
         const std::vector<float> plain = net->probability(photo, 128, false);
@@ -92,7 +96,8 @@ private slots:
                 worst = std::max(worst, double(std::abs(a[i] - b[i + photo.width - 1 - 2 * u])));
                 change = std::max(change, double(std::abs(a[i] - plain[i])));
             }
-        qInfo("flip average: mirror asymmetry %.2e, largest change from the plain run %.3f", worst, change);
+        qInfo("flip average: mirror asymmetry %.2e, largest change from the plain run %.3f", worst,
+              change);
         QVERIFY(worst < 1e-4);
         QVERIFY(change > 1e-4);  // the flips are really averaged
     }
@@ -110,14 +115,18 @@ private slots:
         QCOMPARE(m1.height, 300);
         QCOMPARE(m1.channels, 1);
         QVERIFY(m1.pixels == m2.pixels);
-        QVERIFY(std::all_of(m1.pixels.begin(), m1.pixels.end(), [](auto p) { return p == 0 || p == 255; }));
+        QVERIFY(std::all_of(m1.pixels.begin(), m1.pixels.end(),
+                            [](auto p) { return p == 0 || p == 255; }));
         // The mask is the probability above net_threshold, then cleaned up.
-        const auto count = [](const io::GrayImage& m) { return std::count(m.pixels.begin(), m.pixels.end(), 255); };
+        const auto count = [](const io::GrayImage& m) {
+            return std::count(m.pixels.begin(), m.pixels.end(), 255);
+        };
         o.netThreshold = 1.0;
         QCOMPARE(count(segmentWound(photo, none, o)), 0);
         o.netThreshold = 0.0;
         const auto nearlyAll = count(segmentWound(photo, none, o));
-        QVERIFY2(nearlyAll > 0.99 * 400 * 300 && nearlyAll > count(m1), qPrintable(QString::number(nearlyAll)));
+        QVERIFY2(nearlyAll > 0.99 * 400 * 300 && nearlyAll > count(m1),
+                 qPrintable(QString::number(nearlyAll)));
         // The default file is found when net_file is empty.
         o = SegmentOptions{};
         o.method = "net";
@@ -130,8 +139,9 @@ private slots:
             WoundNet::load(missing);
             QFAIL("a missing file was accepted");
         } catch (const Error& e) {
-            QVERIFY2(e.message().contains("does not exist") && e.message().contains("train_unet.py"),
-                     qPrintable(e.message()));
+            QVERIFY2(
+                e.message().contains("does not exist") && e.message().contains("train_unet.py"),
+                qPrintable(e.message()));
         }
         const QString junk = tmp_.filePath("junk.onnx");
         {
@@ -143,7 +153,8 @@ private slots:
             WoundNet::load(junk);
             QFAIL("a text file was accepted as a network");
         } catch (const Error& e) {
-            QVERIFY2(e.message().contains("cannot be read as an ONNX model"), qPrintable(e.message()));
+            QVERIFY2(e.message().contains("cannot be read as an ONNX model"),
+                     qPrintable(e.message()));
         }
         // Through segmentWound and the options.
         SegmentOptions o;
@@ -162,7 +173,8 @@ private slots:
         p.addStage("photo", std::make_unique<LoadWoundPhotoStage>());
         p.addStage("segment", std::make_unique<SegmentWoundStage>(), {{"photo", "photo"}});
         QCOMPARE(p.setOptions("photo", {{"path", photoPath}}), QString());
-        QCOMPARE(p.setOptions("segment", {{"method", "net"}, {"net_file", kShippedNet}}), QString());
+        QCOMPARE(p.setOptions("segment", {{"method", "net"}, {"net_file", kShippedNet}}),
+                 QString());
         p.run();
         QVERIFY(p.waitForFinished(30000));
         QCOMPARE(p.state("segment").status, core::StageStatus::Done);
@@ -176,7 +188,8 @@ private slots:
         p.run();
         p.waitForFinished(30000);
         QCOMPARE(p.state("segment").status, core::StageStatus::Failed);
-        QVERIFY2(p.state("segment").message.contains("does not exist"), qPrintable(p.state("segment").message));
+        QVERIFY2(p.state("segment").message.contains("does not exist"),
+                 qPrintable(p.state("segment").message));
     }
 
     void cliSegmentsWithTheNet() {
@@ -192,8 +205,8 @@ private slots:
         QCOMPARE(m.width, 300);
         QCOMPARE(m.height, 200);
         // A missing network: exit 1 with the message, and the earlier mask is left as it was.
-        p.start(QStringLiteral(PEDIS_CLI), {"wound", "segment", photo, "--out", mask, "--method", "net",
-                                            "--net", tmp_.filePath("gone.onnx")});
+        p.start(QStringLiteral(PEDIS_CLI), {"wound", "segment", photo, "--out", mask, "--method",
+                                            "net", "--net", tmp_.filePath("gone.onnx")});
         QVERIFY(p.waitForFinished(60000));
         QCOMPARE(p.exitCode(), 1);
         QVERIFY(p.readAllStandardError().contains("does not exist"));

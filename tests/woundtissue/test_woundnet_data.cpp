@@ -27,7 +27,7 @@ const QString kShippedNet = QStringLiteral(PEDIS_SOURCE_DIR "/resources/wound/fu
 class TestWoundNetData : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     void heldOutFusegDice() {
         if (!QFileInfo::exists(kData + "/images")) QSKIP("../shared/data/wounds is absent");
         QStringList images, masks;
@@ -46,12 +46,16 @@ private slots:
         QElapsedTimer t;
         t.start();
         for (int i = 0; i < images.size(); ++i)
-            s.add(compareMasks(segmentWound(io::readRgbImage(images[i]), none, o), io::readGrayImage(masks[i])));
+            s.add(compareMasks(segmentWound(io::readRgbImage(images[i]), none, o),
+                               io::readGrayImage(masks[i])));
         s.finish();
         s.secondsPerImage = t.elapsed() / 1000.0 / s.images;
-        qInfo("FUSeg held-out 500-599, net: dice_mean %.3f, dice_pooled %.3f, iou_mean %.3f, precision %.3f, "
-              "recall %.3f, %d images, %.3f s/image",
-              s.diceMean, s.dicePooled, s.iouMean, s.precision, s.recall, s.images, s.secondsPerImage);
+        qInfo(
+            "FUSeg held-out 500-599, net: dice_mean %.3f, dice_pooled %.3f, iou_mean %.3f, "
+            "precision %.3f, "
+            "recall %.3f, %d images, %.3f s/image",
+            s.diceMean, s.dicePooled, s.iouMean, s.precision, s.recall, s.images,
+            s.secondsPerImage);
         QVERIFY2(s.diceMean >= NET_DICE_BAR, qPrintable(QString::number(s.diceMean)));
         QVERIFY2(s.dicePooled >= NET_POOLED_BAR, qPrintable(QString::number(s.dicePooled)));
     }
