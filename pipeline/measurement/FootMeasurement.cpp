@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 #include <unordered_map>
 
+#include "FootReview.h"
 #include "MeshSection.h"
 #include "core/Error.h"
 
@@ -543,7 +544,7 @@ AxisResult footAxis(const TriangleMesh& mesh, FootSide side, const LandmarkOptio
 /// The closed loop of the section nearest (summed distance) to `nears`, with its lengths;
 /// invalid when that loop's lowest point is above `maxLowest_mm` (y, mm).
 GirthResult girthNear(const TriangleMesh& mesh, const Vector3d& point, const Vector3d& normal,
-                      std::initializer_list<Vector3d> nears, double maxLowest_mm = kInf) {
+                      const std::vector<Vector3d>& nears, double maxLowest_mm = kInf) {
     GirthResult g;
     g.planePoint_mm = point;
     if (!(normal.norm() > 1e-12) || !allFinite(normal) || !allFinite(point)) return g;
@@ -868,7 +869,13 @@ FootMeasurements measureFoot(const TriangleMesh& foot_world, const FootLandmarks
 
 GirthResult girthOfSection(const TriangleMesh& mesh, const Eigen::Vector3d& planePoint_mm,
                            const Eigen::Vector3d& planeNormal, const Eigen::Vector3d& near_mm) {
-    return girthNear(mesh, planePoint_mm, planeNormal, {near_mm});
+    return girthNear(mesh, planePoint_mm, planeNormal, std::vector<Vector3d>{near_mm});
+}
+
+GirthResult girthOfSection(const TriangleMesh& mesh, const Eigen::Vector3d& planePoint_mm,
+                           const Eigen::Vector3d& planeNormal,
+                           const std::vector<Eigen::Vector3d>& near_mm, double maxLowest_mm) {
+    return girthNear(mesh, planePoint_mm, planeNormal, near_mm, maxLowest_mm);
 }
 
 QString FootMeasurements::summary() const {

@@ -11,3 +11,5 @@ target_link_libraries(bench_girth PRIVATE pedis_pipeline)
 target_include_directories(bench_girth PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bench_girth PRIVATE PEDIS_SHARED_DATA="${PEDIS_SHARED_DATA}")
 pedis_vtk_autoinit(bench_girth)
+# The foot review: definitions, recomputation from moved landmarks, overrides, session files.
+pedis_add_test(test_foot_review SOURCES measurement/test_foot_review.cpp LIBS pedis_pipeline LABEL unit)
