@@ -7,6 +7,7 @@
 #include <QScopedValueRollback>
 #include <QScreen>
 #include <QSurfaceFormat>
+#include <QToolTip>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -17,6 +18,7 @@
 
 #include <vtkActor.h>
 #include <vtkAutoInit.h>
+#include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellPicker.h>
@@ -35,7 +37,9 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
 #include <vtkStaticCellLocator.h>
+#include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
 #include "render/VtkConvert.h"
@@ -60,6 +64,7 @@ const QColor kDefaultCloudColor(90, 170, 235);  // light blue
 const QColor kDefaultBackground(38, 44, 52);    // dark slate
 constexpr double kPickTolerance = 0.002;        // minimum, fraction of viewport diagonal
 constexpr int kClickSlopPx = 3;                 // logical px between press and release
+constexpr double kHandleGrabPx = 10;            // logical px from a handle's centre
 
 const char* vtkKeySym(int qtKey) {
     // clang-format off
@@ -88,6 +93,20 @@ struct VtkView::Impl {
         vtkSmartPointer<vtkStaticCellLocator> locator;  ///< meshes: built on the first pick
         bool locatorBuilt = false;
         std::vector<qint64> cellToTriangle;
+    };
+
+    struct HandleProp {
+        QString group;
+        QString snapItem;
+        ViewHandle handle;
+        vtkSmartPointer<vtkSphereSource> sphere;
+        vtkSmartPointer<vtkActor> actor;
+        vtkSmartPointer<vtkBillboardTextActor3D> text;
+    };
+    struct Drag {
+        HandleProp* prop = nullptr;
+        Eigen::Vector3d from = Eigen::Vector3d::Zero();
+        bool moved = false;
     };
 
     explicit Impl(VtkView* view) : q(view) {
@@ -203,6 +222,57 @@ struct VtkView::Impl {
         return code;
     }
 
+    HandleProp* findHandle(const QString& group, const QString& id) {
+        for (auto& h : handles)
+            if (h->group == group && h->handle.id == id) return h.get();
+        return nullptr;
+    }
+
+    /// Logical widget pixels of a world point (origin top-left).
+    QPointF toScreen(const Eigen::Vector3d& w) {
+        syncSize();
+        renderer->SetWorldPoint(w.x(), w.y(), w.z(), 1.0);
+        renderer->WorldToDisplay();
+        const double* d = renderer->GetDisplayPoint();
+        const double dpr = q->devicePixelRatioF();
+        const int* size = window->GetSize();
+        return {d[0] / dpr, (size[1] - 1 - d[1]) / dpr};
+    }
+
+    /// The handle drawn nearest to `pos` (logical px) within kHandleGrabPx, if any.
+    HandleProp* handleAt(const QPointF& pos) {
+        HandleProp* best = nullptr;
+        double bestD = kHandleGrabPx;
+        for (auto& h : handles) {
+            if (!h->actor->GetVisibility()) continue;
+            const QPointF s = toScreen(h->handle.world_mm);
+            const double dist = std::hypot(s.x() - pos.x(), s.y() - pos.y());
+            if (dist <= bestD) bestD = dist, best = h.get();
+        }
+        return best;
+    }
+
+    void placeHandle(HandleProp& h, const Eigen::Vector3d& w) {
+        h.handle.world_mm = w;
+        h.sphere->SetCenter(w.x(), w.y(), w.z());
+        h.text->SetPosition(w.x(), w.y(), w.z());
+        q->update();
+    }
+
+    void removeHandles(const QString& group) {
+        withContext([&] {
+            for (auto& h : handles)
+                if (h->group == group) {
+                    renderer->RemoveActor(h->actor);
+                    renderer->RemoveActor(h->text);
+                }
+        });
+        if (drag && drag->prop->group == group) drag.reset();
+        handles.erase(std::remove_if(handles.begin(), handles.end(),
+                                     [&](const auto& h) { return h->group == group; }),
+                      handles.end());
+    }
+
     Item* find(const QString& name) {
         auto it =
             std::find_if(items.begin(), items.end(), [&](const Item& i) { return i.name == name; });
@@ -259,6 +329,8 @@ struct VtkView::Impl {
     unsigned long renderObserver = 0;
 
     std::vector<Item> items;
+    std::vector<std::unique_ptr<HandleProp>> handles;
+    std::optional<Drag> drag;
     QSurface* surface = nullptr;  ///< the surface Qt made current for initializeGL
     QMetaObject::Connection contextDestroyed;
     bool glReady = false;
@@ -405,6 +477,127 @@ void VtkView::showCloud(const QString& name, const geometry::PointCloud& cloud, 
     d_->put(std::move(item));
 }
 
+void VtkView::showPolyline(const QString& name, const std::vector<Eigen::Vector3d>& points_mm,
+                           bool closed, QColor color, double lineWidthPx) {
+    vtkNew<vtkPoints> pts;
+    for (const auto& p : points_mm) pts->InsertNextPoint(p.x(), p.y(), p.z());
+    vtkNew<vtkCellArray> lines;
+    const vtkIdType n = static_cast<vtkIdType>(points_mm.size());
+    if (n >= 2) {
+        lines->InsertNextCell(closed ? n + 1 : n);
+        for (vtkIdType i = 0; i < n; ++i) lines->InsertCellPoint(i);
+        if (closed) lines->InsertCellPoint(0);
+    }
+    Impl::Item item;
+    item.name = name;
+    item.poly = vtkSmartPointer<vtkPolyData>::New();
+    item.poly->SetPoints(pts);
+    item.poly->SetLines(lines);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(item.poly);
+    mapper->ScalarVisibilityOff();
+    item.actor = vtkSmartPointer<vtkActor>::New();
+    item.actor->SetMapper(mapper);
+    item.actor->PickableOff();
+    vtkProperty* prop = item.actor->GetProperty();
+    prop->SetColor(color.redF(), color.greenF(), color.blueF());
+    prop->SetLineWidth(float(lineWidthPx * devicePixelRatioF()));
+    prop->SetLighting(false);
+    d_->put(std::move(item));
+}
+
+void VtkView::showPolygon(const QString& name, const std::vector<Eigen::Vector3d>& points_mm,
+                          QColor color, double opacity) {
+    vtkNew<vtkPoints> pts;
+    for (const auto& p : points_mm) pts->InsertNextPoint(p.x(), p.y(), p.z());
+    vtkNew<vtkCellArray> polys;
+    if (points_mm.size() >= 3) {
+        polys->InsertNextCell(static_cast<vtkIdType>(points_mm.size()));
+        for (vtkIdType i = 0; i < static_cast<vtkIdType>(points_mm.size()); ++i)
+            polys->InsertCellPoint(i);
+    }
+    Impl::Item item;
+    item.name = name;
+    item.poly = vtkSmartPointer<vtkPolyData>::New();
+    item.poly->SetPoints(pts);
+    item.poly->SetPolys(polys);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(item.poly);
+    mapper->ScalarVisibilityOff();
+    item.actor = vtkSmartPointer<vtkActor>::New();
+    item.actor->SetMapper(mapper);
+    item.actor->PickableOff();
+    vtkProperty* prop = item.actor->GetProperty();
+    prop->SetColor(color.redF(), color.greenF(), color.blueF());
+    prop->SetOpacity(std::clamp(opacity, 0.0, 1.0));
+    prop->SetLighting(false);
+    prop->BackfaceCullingOff();
+    d_->put(std::move(item));
+}
+
+void VtkView::setHandles(const QString& group, const QList<ViewHandle>& handles,
+                         const QString& snapItem, double radius_mm) {
+    d_->removeHandles(group);
+    for (const ViewHandle& h : handles) {
+        auto prop = std::make_unique<Impl::HandleProp>();
+        prop->group = group;
+        prop->snapItem = snapItem;
+        prop->handle = h;
+        prop->sphere = vtkSmartPointer<vtkSphereSource>::New();
+        prop->sphere->SetRadius(radius_mm);
+        prop->sphere->SetThetaResolution(16);
+        prop->sphere->SetPhiResolution(12);
+        vtkNew<vtkPolyDataMapper> mapper;
+        mapper->SetInputConnection(prop->sphere->GetOutputPort());
+        prop->actor = vtkSmartPointer<vtkActor>::New();
+        prop->actor->SetMapper(mapper);
+        prop->actor->PickableOff();
+        prop->actor->SetUseBounds(false);
+        const QColor c = h.color.isValid() ? h.color : QColor(255, 200, 40);
+        prop->actor->GetProperty()->SetColor(c.redF(), c.greenF(), c.blueF());
+        prop->text = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+        prop->text->SetInput(h.label.toUtf8().constData());
+        prop->text->PickableOff();
+        prop->text->SetUseBounds(false);
+        prop->text->SetDisplayOffset(int(8 * devicePixelRatioF()), int(6 * devicePixelRatioF()));
+        vtkTextProperty* tp = prop->text->GetTextProperty();
+        tp->SetFontSize(int(std::lround(13 * devicePixelRatioF())));
+        tp->SetBold(true);
+        tp->SetColor(1, 1, 1);
+        tp->SetBackgroundColor(0, 0, 0);
+        tp->SetBackgroundOpacity(0.5);
+        d_->placeHandle(*prop, h.world_mm);
+        d_->renderer->AddActor(prop->actor);
+        d_->renderer->AddActor(prop->text);
+        d_->handles.push_back(std::move(prop));
+    }
+    if (!handles.isEmpty()) setMouseTracking(true);  // hover tooltips
+    update();
+}
+
+void VtkView::moveHandle(const QString& group, const QString& id, const Eigen::Vector3d& world_mm) {
+    if (Impl::HandleProp* h = d_->findHandle(group, id)) d_->placeHandle(*h, world_mm);
+}
+
+std::optional<Eigen::Vector3d> VtkView::handlePosition(const QString& group,
+                                                       const QString& id) const {
+    if (Impl::HandleProp* h = d_->findHandle(group, id)) return h->handle.world_mm;
+    return std::nullopt;
+}
+
+std::optional<QPoint> VtkView::handleScreenPosition(const QString& group, const QString& id) const {
+    if (Impl::HandleProp* h = d_->findHandle(group, id))
+        return d_->toScreen(h->handle.world_mm).toPoint();
+    return std::nullopt;
+}
+
+QStringList VtkView::handleGroups() const {
+    QStringList groups;
+    for (const auto& h : d_->handles)
+        if (!groups.contains(h->group)) groups << h->group;
+    return groups;
+}
+
 void VtkView::removeItem(const QString& name) {
     auto& items = d_->items;
     auto it = std::find_if(items.begin(), items.end(),
@@ -438,6 +631,7 @@ void VtkView::clear() {
         for (const auto& i : d_->items) d_->renderer->RemoveActor(i.actor);
     });
     d_->items.clear();
+    for (const QString& g : handleGroups()) d_->removeHandles(g);
     update();
 }
 
@@ -513,6 +707,13 @@ QImage VtkView::grabImage() {
 }
 
 void VtkView::mousePressEvent(QMouseEvent* e) {
+    if (e->button() == Qt::LeftButton && e->modifiers() == Qt::NoModifier)
+        if (Impl::HandleProp* h = d_->handleAt(e->position())) {
+            d_->drag = Impl::Drag{h, h->handle.world_mm, false};
+            QToolTip::hideText();
+            e->accept();
+            return;
+        }
     d_->setMouseInfo(e->position(), e->modifiers());
     if (!forwardButtonPress(e)) return QOpenGLWidget::mousePressEvent(e);
     e->accept();
@@ -543,12 +744,37 @@ bool VtkView::forwardButtonPress(QMouseEvent* e) {
 }
 
 void VtkView::mouseMoveEvent(QMouseEvent* e) {
+    if (d_->drag) {
+        Impl::HandleProp* h = d_->drag->prop;
+        const auto hit = pickAt(e->position().toPoint());
+        if (hit && hit->item == h->snapItem) {
+            d_->placeHandle(*h, hit->world_mm);
+            d_->drag->moved = true;
+            emit handleDragged(h->group, h->handle.id, hit->world_mm);
+        }
+        e->accept();
+        return;
+    }
+    if (e->buttons() == Qt::NoButton && !d_->handles.empty()) {
+        if (Impl::HandleProp* h = d_->handleAt(e->position()))
+            QToolTip::showText(e->globalPosition().toPoint(), h->handle.toolTip, this);
+        else
+            QToolTip::hideText();
+    }
     d_->setMouseInfo(e->position(), e->modifiers());
     d_->forward(vtkCommand::MouseMoveEvent, e);
     e->accept();
 }
 
 void VtkView::mouseReleaseEvent(QMouseEvent* e) {
+    if (d_->drag && e->button() == Qt::LeftButton) {
+        const Impl::Drag drag = *std::exchange(d_->drag, std::nullopt);
+        if (drag.moved)
+            emit handleReleased(drag.prop->group, drag.prop->handle.id, drag.from,
+                                drag.prop->handle.world_mm);
+        e->accept();
+        return;
+    }
     d_->setMouseInfo(e->position(), e->modifiers());
     switch (e->button()) {
         case Qt::LeftButton: {

@@ -36,6 +36,15 @@ struct PickResult {
     qint64 pointId = -1;  ///< index of the picked cell's vertex nearest to the hit
 };
 
+/// A labelled handle the user can drag over a mesh item (e.g. a landmark). World frame, mm.
+struct ViewHandle {
+    QString id;       ///< unique within its group, e.g. "P6"
+    QString label;    ///< drawn beside the handle
+    Eigen::Vector3d world_mm = Eigen::Vector3d::Zero();
+    QColor color;
+    QString toolTip;  ///< shown when the mouse rests on the handle
+};
+
 class VtkView : public QOpenGLWidget {
     Q_OBJECT
   public:
@@ -58,6 +67,12 @@ class VtkView : public QOpenGLWidget {
     /// Same for a point cloud; `pointSizePx` is in logical (device-independent) pixels.
     void showCloud(const QString& name, const pedis::geometry::PointCloud& cloud, QColor color = {},
                    double pointSizePx = 2.0);
+    /// A polyline (e.g. a girth's section curve), mm in the items' frame; never picked.
+    void showPolyline(const QString& name, const std::vector<Eigen::Vector3d>& points_mm,
+                      bool closed, QColor color, double lineWidthPx = 2.0);
+    /// A filled planar polygon (e.g. a girth plane), translucent; never picked.
+    void showPolygon(const QString& name, const std::vector<Eigen::Vector3d>& points_mm,
+                     QColor color, double opacity = 0.25);
     void removeItem(const QString& name);
     void setItemVisible(const QString& name, bool visible);
     bool isItemVisible(const QString& name) const;
@@ -77,6 +92,20 @@ class VtkView : public QOpenGLWidget {
     void setPickingEnabled(bool enabled);
     bool isPickingEnabled() const;
 
+    /// Shows the handles of `group` (replacing that group's handles) as spheres of
+    /// `radius_mm` with their labels. A handle dragged with the left button follows the
+    /// surface of item `snapItem` under the mouse (it never leaves it) and emits handleDragged,
+    /// then handleReleased. An empty list removes the group.
+    void setHandles(const QString& group, const QList<ViewHandle>& handles,
+                    const QString& snapItem, double radius_mm = 2.5);
+    /// Moves one handle (no signal).
+    void moveHandle(const QString& group, const QString& id, const Eigen::Vector3d& world_mm);
+    /// Handle position (world mm), nullopt when there is no such handle.
+    std::optional<Eigen::Vector3d> handlePosition(const QString& group, const QString& id) const;
+    /// Where a handle is drawn, in logical pixels of the widget (nullopt when unknown).
+    std::optional<QPoint> handleScreenPosition(const QString& group, const QString& id) const;
+    QStringList handleGroups() const;
+
     /// The rendered frame, in device pixels.
     QImage grabImage();
 
@@ -85,6 +114,11 @@ class VtkView : public QOpenGLWidget {
     /// Emitted after mouse, wheel or key interaction changed the camera (not after resetCamera()
     /// or programmatic camera changes).
     void cameraChanged();
+    /// A handle moves with the mouse to `world_mm` on its snap item (during the drag).
+    void handleDragged(const QString& group, const QString& id, const Eigen::Vector3d& world_mm);
+    /// The drag ended; `from_mm` is where the handle was when it was grabbed.
+    void handleReleased(const QString& group, const QString& id, const Eigen::Vector3d& from_mm,
+                        const Eigen::Vector3d& to_mm);
 
   protected:
     void initializeGL() override;
