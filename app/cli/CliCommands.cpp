@@ -26,6 +26,7 @@
 #include "render/VtkConvert.h"
 #include "calibration/TowerCalibration.h"
 #include "core/AtomicFile.h"
+#include "measurement/FootReview.h"
 #include "measurement/MeasureFootStage.h"
 #include "reconstruction/DepthClouds.h"
 #include "reconstruction/FeetRegistration.h"
@@ -385,6 +386,9 @@ int cmdMeasure(const QStringList& args) {
                  "mode", "auto"});
     p.addOption({"set", "Landmark or measurement option, e.g. instep_fraction=0.55.", "key=value"});
     p.addOption({"json", "Print measurements.json for this foot."});
+    p.addOption({"review", "Apply the landmarks moved and values typed in the GUI, from this session "
+                 "folder's landmarks.json and measurements.json (use --place none with a mesh "
+                 "exported from that session).", "dir"});
     parseOrThrow(p, "measure", args);
     if (p.positionalArguments().size() != 1)
         throw UsageError_{QStringLiteral("measure: give one foot mesh file")};
@@ -413,6 +417,38 @@ int cmdMeasure(const QStringList& args) {
             throw Error(QStringLiteral("stage '%1' %2: %3").arg(id, core::statusName(st.status), st.message));
     }
     const auto m = std::dynamic_pointer_cast<const measurement::FootMeasurementData>(pipeline.result("measure"));
+    if (p.isSet("review")) {  // the orthotist's edits, recomputed on this mesh
+        const QString side = measurement::footSideName(m->measurements.landmarks.side);
+        const auto readObject = [](const QString& path) {
+            if (!QFileInfo::exists(path)) return QJsonObject();
+            QJsonParseError e;
+            const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(path), &e);
+            if (!doc.isObject())
+                throw Error(QStringLiteral("%1 is not a JSON object (%2); fix or remove it").arg(path, e.errorString()));
+            return doc.object();
+        };
+        const QDir dir(p.value("review"));
+        const QJsonObject l = readObject(dir.filePath("landmarks.json"));
+        const QJsonObject r = readObject(dir.filePath("measurements.json"));
+        if (!l.contains(side) && !r.value(side).toObject().contains("overrides"))
+            throw Error(QStringLiteral("measure: %1 has no review of the %2 foot (landmarks.json or "
+                                       "measurements.json with overrides)").arg(dir.path(), side));
+        measurement::MeasureFootOptions options;
+        core::applyVariantMap(options, pipeline.stage("measure").options());
+        auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(pipeline.result("place"));
+        measurement::FootReview review = measurement::FootReview::fromAutomatic(m->measurements);
+        measurement::applySavedReview(review, mesh->mesh, l.value(side).toObject(),
+                                      r.value(side).toObject(), options);
+        const QByteArray json = measurement::reviewMeasurementsJson({{side, review}});
+        if (p.isSet("json")) {
+            out(QString::fromUtf8(json).trimmed());
+        } else {
+            for (const auto& d : measurement::footMeasurementDefinitions())
+                out(QStringLiteral("%1 %2: %3 mm%4").arg(side, d.key).arg(review.value(d.key), 0, 'f', 1)
+                        .arg(review.isOverridden(d.key) ? " (edited)" : review.isRecomputed(d.key) ? " (recomputed)" : ""));
+        }
+        return Success;
+    }
     if (p.isSet("json")) {
         out(jsonText(QJsonObject{{"units", "mm"},
                                  {measurement::footSideName(m->measurements.landmarks.side),
