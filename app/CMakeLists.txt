@@ -1,5 +1,5 @@
 # pedis_app: the GUI's main window and wiring (a library so the GUI tests can drive it).
-add_library(pedis_app STATIC MainWindow.cpp Translations.cpp ${CMAKE_SOURCE_DIR}/resources/pedis.qrc)
+add_library(pedis_app STATIC MainWindow.cpp FootReviewController.cpp Translations.cpp ${CMAKE_SOURCE_DIR}/resources/pedis.qrc)
 target_include_directories(pedis_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pedis_app PUBLIC pedis_widgets pedis_pipeline Qt6::Widgets)
 

@@ -8,6 +8,9 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QItemSelectionModel>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -16,15 +19,24 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
+#include <QUndoCommand>
+#include <QUndoStack>
 
-#include "Translations.h"
+#include "FootReviewController.h"
+#include "MeasurementTable.h"
+#include "OptionsForm.h"
 #include "StageListView.h"
+#include "Translations.h"
 #include "VtkView.h"
+#include "core/AtomicFile.h"
+#include "core/Error.h"
 #include "core/Pipeline.h"
 #include "core/PipelineModel.h"
 #include "core/Versions.h"
 #include "geometry/Mesh.h"
 #include "io/MeshIO.h"
+#include "measurement/FootReview.h"
+#include "measurement/MeasureFootStage.h"
 #include "reconstruction/DepthClouds.h"
 #include "render/VtkConvert.h"
 #include "workflows/Workflows.h"
@@ -33,7 +45,33 @@ namespace pedis::app {
 
 namespace {
 constexpr int kMaxRecent = 8;
+
+/// A change of a stage's options (the form's "Apply and re-run"), undoable.
+class OptionsCommand : public QUndoCommand {
+  public:
+    OptionsCommand(MainWindow* w, QString stage, QVariantMap before, QVariantMap after)
+        : w_(w), stage_(std::move(stage)), before_(std::move(before)), after_(std::move(after)) {
+        setText(MainWindow::tr("Change options of %1").arg(stage_));
+    }
+    void redo() override { w_->applyStageOptions(stage_, after_); }
+    void undo() override { w_->applyStageOptions(stage_, before_); }
+
+  private:
+    MainWindow* w_;
+    QString stage_;
+    QVariantMap before_, after_;
+};
+
+QJsonObject readJsonObject(const QString& path) {
+    QJsonParseError err;
+    const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(path), &err);
+    if (err.error != QJsonParseError::NoError || !doc.isObject())
+        throw Error(MainWindow::tr("%1 is not a JSON object (%2 at offset %3); fix or remove it.")
+                        .arg(QDir::toNativeSeparators(path), err.errorString())
+                        .arg(err.offset));
+    return doc.object();
 }
+}  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setObjectName("MainWindow");
@@ -42,6 +80,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     view_ = new widgets::VtkView(this);
     view_->setObjectName("view3d");
     setCentralWidget(view_);
+    undo_ = new QUndoStack(this);
     buildDocks();
     buildMenus();
 
@@ -83,6 +122,26 @@ void MainWindow::buildDocks() {
     logDock->setObjectName("logDock");
     logDock->setWidget(logPanel_);
     addDockWidget(Qt::BottomDockWidgetArea, logDock);
+
+    optionsForm_ = new widgets::OptionsForm(this);
+    auto* optionsDock = new QDockWidget(tr("Stage options"), this);
+    optionsDock->setObjectName("optionsDock");
+    optionsDock->setWidget(optionsForm_);
+    addDockWidget(Qt::LeftDockWidgetArea, optionsDock);
+    connect(optionsForm_, &widgets::OptionsForm::applyRequested, this,
+            &MainWindow::changeStageOptions);
+
+    table_ = new widgets::MeasurementTable(this);
+    table_->setObjectName("measurementTable");
+    auto* tableDock = new QDockWidget(tr("Measurements"), this);
+    tableDock->setObjectName("measurementsDock");
+    tableDock->setWidget(table_);
+    addDockWidget(Qt::RightDockWidgetArea, tableDock);
+    review_ = new FootReviewController(view_, table_, undo_, this);
+    connect(review_, &FootReviewController::message, this, [this](const QString& text) {
+        statusLabel_->setText(text);
+        if (!text.contains(QLatin1String(" ms"))) log(text);  // drag timings: status bar only
+    });
 }
 
 void MainWindow::buildMenus() {
@@ -117,7 +176,39 @@ void MainWindow::buildMenus() {
         if (!dir.isEmpty()) saveSessionTo(dir);
     });
     file->addSeparator();
+    QMenu* exportMenu = file->addMenu(tr("&Export"));
+    exportMenu->addAction(tr("Foot &meshes..."), QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] {
+        QString filter;
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("Export foot meshes (the file name is the folder; one file per foot)"), {},
+            tr("STL (*.stl);;PLY (*.ply);;OBJ (*.obj)"), &filter,
+            QFileDialog::DontConfirmOverwrite);
+        if (path.isEmpty()) return;
+        const QString ext = filter.startsWith("PLY")   ? "ply"
+                            : filter.startsWith("OBJ") ? "obj"
+                                                       : "stl";
+        exportMeshes(QFileInfo(path).absolutePath(), ext);
+    });
+    exportMenu->addAction(tr("Measurements (CSV, JSON)..."),
+                          QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E), this, [this] {
+                              const QString path =
+                                  QFileDialog::getSaveFileName(this, tr("Export measurements"), {},
+                                                               tr("CSV (*.csv);;JSON (*.json)"));
+                              if (!path.isEmpty()) exportMeasurements(path);
+                          });
+    file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->setObjectName("editMenu");
+    QAction* undoAction = undo_->createUndoAction(this, tr("&Undo"));
+    undoAction->setShortcut(QKeySequence::Undo);
+    QAction* redoAction = undo_->createRedoAction(this, tr("&Redo"));
+    redoAction->setShortcut(QKeySequence::Redo);
+    edit->addAction(undoAction);
+    edit->addAction(redoAction);
+    edit->addSeparator();
+    edit->addAction(table_->resetAction());
 
     QMenu* wf = menuBar()->addMenu(tr("&Workflow"));
     workflowGroup_ = new QActionGroup(this);
@@ -167,6 +258,9 @@ void MainWindow::setWorkflow(const QString& id) {
 }
 
 void MainWindow::rebuildPipeline() {
+    review_->clear();
+    undo_->clear();
+    optionsForm_->setOptions({}, tr("no stage"), {}, {});
     stageList_->setModel(nullptr);
     model_.reset();
     pipeline_ = std::make_unique<core::Pipeline>();
@@ -178,6 +272,12 @@ void MainWindow::rebuildPipeline() {
         }
     model_ = std::make_unique<core::PipelineModel>(pipeline_.get());
     stageList_->setModel(model_.get());
+    connect(stageList_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+            [this](const QModelIndex& current) {
+                const QStringList ids = pipeline_->stageIds();
+                if (current.isValid() && current.row() < ids.size())
+                    showStageOptions(ids[current.row()]);
+            });
     connect(pipeline_.get(), &core::Pipeline::logMessage, this, &MainWindow::log);
     connect(pipeline_.get(), &core::Pipeline::stageStateChanged, this, &MainWindow::updateProgress);
     connect(pipeline_.get(), &core::Pipeline::stageFinished, this,
@@ -214,6 +314,7 @@ void MainWindow::openMesh(const QString& path) {
 }
 
 void MainWindow::onStageFinished(const QString& id) {
+    onFootMeasured(id);
     if (!workflows::displayStages(pipelineId_).contains(id)) return;
     const auto shown = pipeline_->result(id);
     if (auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(shown)) {
@@ -254,6 +355,7 @@ bool MainWindow::openSession(const QString& folder) {
     pipelineId_ = workflows::pipelineForSessionKind(kind);
     for (QAction* a : workflowGroup_->actions()) a->setChecked(a->data().toString() == workflow_);
     rebuildPipeline();
+    loadReview(session_->folder());
     bool hasInput = true;
     for (const auto& [stage, key] : workflows::inputOptions(pipelineId_)) {
         if (key == "session" && pipeline_->stage(stage).options().value(key).toString().isEmpty())
@@ -287,9 +389,152 @@ bool MainWindow::saveSessionTo(const QString& folder) {
         QMessageBox::warning(this, tr("Save session"), e.message());
         return false;
     }
+    try {
+        saveReview(session_->folder());
+    } catch (const Error& e) {
+        QMessageBox::warning(this, tr("Save session"), e.message());
+        return false;
+    }
     addRecent(session_->folder());
     log(tr("Saved session %1").arg(QDir::toNativeSeparators(session_->folder())));
     return true;
+}
+
+void MainWindow::onFootMeasured(const QString& id) {
+    auto m =
+        std::dynamic_pointer_cast<const measurement::FootMeasurementData>(pipeline_->result(id));
+    if (!m) return;
+    // The measured mesh: "<side>_mesh" in the capture pipelines, "place" for a mesh file.
+    const QString meshStage =
+        id == QLatin1String("measure") ? QStringLiteral("place") : id.chopped(8) + "_mesh";
+    auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(pipeline_->result(meshStage));
+    if (!mesh) return;
+    if (!view_->items().contains(meshStage == "place" ? QStringLiteral("mesh") : meshStage))
+        onStageFinished(meshStage);  // the mesh is drawn before its handles
+    measurement::MeasureFootOptions all;
+    core::applyVariantMap(all, pipeline_->stage(id).options());
+    const QString side = measurement::footSideName(m->measurements.landmarks.side);
+    review_->setFoot(side, mesh, meshStage == "place" ? QStringLiteral("mesh") : meshStage,
+                     m->measurements, all);
+}
+
+void MainWindow::showStageOptions(const QString& stageId) {
+    const core::Stage& st = pipeline_->stage(stageId);
+    optionsForm_->setOptions(stageId, st.title(), st.optionSchema(), st.options());
+}
+
+void MainWindow::changeStageOptions(const QString& stageId, const QVariantMap& values) {
+    const QVariantMap all = pipeline_->stage(stageId).options();
+    QVariantMap before;
+    for (auto it = values.begin(); it != values.end(); ++it)
+        before.insert(it.key(), all.value(it.key()));
+    // Checked first so that a refused value leaves no undo entry.
+    QString error;
+    for (const auto& spec : pipeline_->stage(stageId).optionSchema())
+        if (values.contains(spec.key)) {
+            core::coerceOption(spec, values.value(spec.key), &error);
+            if (!error.isEmpty()) break;
+        }
+    if (!error.isEmpty()) {
+        QMessageBox::warning(this, tr("Stage options"), error);
+        return;
+    }
+    undo_->push(new OptionsCommand(this, stageId, before, values));
+}
+
+void MainWindow::applyStageOptions(const QString& stageId, const QVariantMap& values) {
+    const QString err = pipeline_->setOptions(stageId, values);
+    if (!err.isEmpty()) {
+        QMessageBox::warning(this, tr("Stage options"), err);
+        return;
+    }
+    if (optionsForm_->stageId() == stageId) showStageOptions(stageId);
+    log(tr("Options of %1 changed; re-running from there.").arg(stageId));
+    runPipeline();
+}
+
+bool MainWindow::exportMeshes(const QString& folder, const QString& format, bool ask) {
+    const QString ext = format.toLower();
+    if (!io::meshExtensions().contains(ext)) {
+        QMessageBox::warning(this, tr("Export meshes"),
+                             tr("'%1' is not a mesh format; choose stl, ply or obj.").arg(format));
+        return false;
+    }
+    QStringList files;
+    for (const QString& side : review_->feet().keys())
+        if (review_->mesh(side)) files << QDir(folder).filePath(side + "." + ext);
+    if (files.isEmpty()) {
+        QMessageBox::information(this, tr("Export meshes"),
+                                 tr("No foot has been measured yet: run the pipeline first."));
+        return false;
+    }
+    QStringList existing;
+    for (const QString& f : files)
+        if (QFileInfo::exists(f)) existing << QDir::toNativeSeparators(f);
+    if (!existing.isEmpty()) {
+        if (!ask) return false;
+        if (QMessageBox::question(
+                this, tr("Replace files?"),
+                tr("These files exist:\n%1\n\nReplace them?").arg(existing.join('\n')),
+                QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel) != QMessageBox::Yes)
+            return false;
+    }
+    try {
+        if (!QDir().mkpath(folder))
+            throw Error(tr("cannot create the folder %1; check the path and your rights")
+                            .arg(QDir::toNativeSeparators(folder)));
+        for (const QString& side : review_->feet().keys())
+            io::writeMesh(review_->mesh(side)->mesh, QDir(folder).filePath(side + "." + ext));
+    } catch (const Error& e) {
+        QMessageBox::warning(this, tr("Export meshes"), e.message());
+        return false;
+    }
+    log(tr("Exported %1").arg(files.join(", ")));
+    return true;
+}
+
+bool MainWindow::exportMeasurements(const QString& path) {
+    if (review_->feet().isEmpty()) {
+        QMessageBox::information(this, tr("Export measurements"),
+                                 tr("No foot has been measured yet: run the pipeline first."));
+        return false;
+    }
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix != "csv" && suffix != "json") {
+        QMessageBox::warning(this, tr("Export measurements"),
+                             tr("Choose a file ending in .csv or .json."));
+        return false;
+    }
+    try {
+        writeFileAtomically(path, suffix == "csv"
+                                      ? measurement::measurementsCsv(review_->feet())
+                                      : measurement::reviewMeasurementsJson(review_->feet()));
+    } catch (const Error& e) {
+        QMessageBox::warning(this, tr("Export measurements"), e.message());
+        return false;
+    }
+    log(tr("Exported %1").arg(QDir::toNativeSeparators(path)));
+    return true;
+}
+
+void MainWindow::saveReview(const QString& folder) {
+    if (review_->feet().isEmpty()) return;
+    writeFileAtomically(QDir(folder).filePath("landmarks.json"),
+                        measurement::landmarksJson(review_->feet()));
+    writeFileAtomically(QDir(folder).filePath("measurements.json"),
+                        measurement::reviewMeasurementsJson(review_->feet()));
+}
+
+void MainWindow::loadReview(const QString& folder) {
+    const QString lPath = QDir(folder).filePath("landmarks.json");
+    const QString mPath = QDir(folder).filePath("measurements.json");
+    try {
+        const QJsonObject l = QFileInfo::exists(lPath) ? readJsonObject(lPath) : QJsonObject();
+        const QJsonObject m = QFileInfo::exists(mPath) ? readJsonObject(mPath) : QJsonObject();
+        review_->setSavedReview(l, m);
+    } catch (const Error& e) {
+        log(tr("The saved landmarks were not read: %1").arg(e.message()));
+    }
 }
 
 QStringList MainWindow::recentSessions() const {

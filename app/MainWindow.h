@@ -13,17 +13,22 @@ class QMenu;
 class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
+class QUndoStack;
 
 namespace pedis::core {
 class Pipeline;
 class PipelineModel;
 }  // namespace pedis::core
 namespace pedis::widgets {
+class MeasurementTable;
+class OptionsForm;
 class StageListView;
 class VtkView;
 }  // namespace pedis::widgets
 
 namespace pedis::app {
+
+class FootReviewController;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -44,6 +49,22 @@ public:
     bool saveSessionTo(const QString& folder);
     QStringList recentSessions() const;
 
+    /// Writes each measured foot's mesh as <folder>/<side>.<format> (stl, ply or obj; world
+    /// frame, mm). Asks before replacing existing files when `ask`; returns success.
+    bool exportMeshes(const QString& folder, const QString& format, bool ask = true);
+    /// Writes the reviewed measurements to `path`: .csv or .json (measurements.json schema).
+    bool exportMeasurements(const QString& path);
+    /// Applies stage options through the undo stack and re-runs from that stage.
+    void changeStageOptions(const QString& stageId, const QVariantMap& values);
+    /// Applied by the undo command: sets the options and re-runs.
+    void applyStageOptions(const QString& stageId, const QVariantMap& values);
+
+    FootReviewController* review() const { return review_; }
+    widgets::MeasurementTable* measurementTable() const { return table_; }
+    widgets::OptionsForm* optionsForm() const { return optionsForm_; }
+    QUndoStack* undoStack() const { return undo_; }
+    widgets::StageListView* stageList() const { return stageList_; }
+
 protected:
     void closeEvent(QCloseEvent* event) override;
 
@@ -57,6 +78,10 @@ private:
     void addRecent(const QString& folder);
     void refreshRecentMenu();
     void log(const QString& text);
+    void showStageOptions(const QString& stageId);
+    void onFootMeasured(const QString& id);
+    void saveReview(const QString& folder);
+    void loadReview(const QString& folder);
     void showAbout();
     void chooseLanguage(const QString& code);
 
@@ -73,6 +98,10 @@ private:
     QLabel* statusLabel_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QActionGroup* workflowGroup_ = nullptr;
+    QUndoStack* undo_ = nullptr;
+    widgets::MeasurementTable* table_ = nullptr;
+    widgets::OptionsForm* optionsForm_ = nullptr;
+    FootReviewController* review_ = nullptr;
 };
 
 }  // namespace pedis::app

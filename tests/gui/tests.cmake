@@ -4,3 +4,7 @@ pedis_add_test(test_mainwindow SOURCES gui/test_mainwindow.cpp LIBS pedis_app LA
 add_test(NAME gui_opens_simulated_capture
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/check_run.sh $<TARGET_FILE:pedis-cli> $<TARGET_FILE:pedis>)
 set_tests_properties(gui_opens_simulated_capture PROPERTIES LABELS gui TIMEOUT 300)
+# The foot review end to end on a simulated capture: drag a landmark, undo, override, options,
+# export, save and re-open.
+pedis_add_test(test_foot_review_gui SOURCES gui/test_foot_review_gui.cpp LIBS pedis_app LABEL gui)
+add_dependencies(test_foot_review_gui pedis-cli)

@@ -1,0 +1,262 @@
+#include "FootReviewController.h"
+
+#include <QElapsedTimer>
+#include <QJsonDocument>
+#include <QUndoCommand>
+#include <QUndoStack>
+
+#include "MeasurementTable.h"
+#include "VtkView.h"
+#include "core/Error.h"
+
+namespace pedis::app {
+
+using measurement::FootReview;
+using measurement::RemeasureMode;
+
+namespace {
+
+QColor girthColor(const QString& key) {
+    if (key == QLatin1String("ball_girth")) return {255, 140, 0};
+    if (key == QLatin1String("instep_girth")) return {0, 200, 230};
+    return {230, 60, 200};
+}
+
+QString sideName(const QString& side) {
+    return side == QLatin1String("left") ? FootReviewController::tr("left")
+                                         : FootReviewController::tr("right");
+}
+
+class LandmarkCommand : public QUndoCommand {
+  public:
+    LandmarkCommand(FootReviewController* c, QString side, const QString& key,
+                    measurement::FootLandmarks before, measurement::FootLandmarks after)
+        : c_(c), side_(std::move(side)), before_(std::move(before)), after_(std::move(after)) {
+        setText(FootReviewController::tr("Move %1 (%2 foot)").arg(key, sideName(side_)));
+    }
+    void redo() override { c_->applyLandmarks(side_, after_); }
+    void undo() override { c_->applyLandmarks(side_, before_); }
+
+  private:
+    FootReviewController* c_;
+    QString side_;
+    measurement::FootLandmarks before_, after_;
+};
+
+class OverrideCommand : public QUndoCommand {
+  public:
+    OverrideCommand(FootReviewController* c, QString side, QString key,
+                    std::optional<double> before, std::optional<double> after)
+        : c_(c), side_(std::move(side)), key_(std::move(key)), before_(before), after_(after) {
+        const QString name = measurement::footMeasurementDefinition(key_).name;
+        setText(after ? FootReviewController::tr("Set %1 (%2 foot)").arg(name, sideName(side_))
+                      : FootReviewController::tr("Reset %1 to automatic (%2 foot)")
+                            .arg(name, sideName(side_)));
+    }
+    void redo() override { c_->applyOverride(side_, key_, after_); }
+    void undo() override { c_->applyOverride(side_, key_, before_); }
+
+  private:
+    FootReviewController* c_;
+    QString side_, key_;
+    std::optional<double> before_, after_;
+};
+
+}  // namespace
+
+FootReviewController::FootReviewController(widgets::VtkView* view, widgets::MeasurementTable* table,
+                                           QUndoStack* undo, QObject* parent)
+    : QObject(parent), view_(view), table_(table), undo_(undo) {
+    connect(view_, &widgets::VtkView::handleDragged, this, &FootReviewController::onDragged);
+    connect(view_, &widgets::VtkView::handleReleased, this,
+            [this](const QString& side, const QString& key, const Eigen::Vector3d&,
+                   const Eigen::Vector3d& to) { moveLandmark(side, key, to); });
+    connect(table_, &widgets::MeasurementTable::overrideRequested, this,
+            &FootReviewController::overrideMeasurement);
+    connect(table_, &widgets::MeasurementTable::resetRequested, this,
+            &FootReviewController::resetMeasurement);
+    refreshTable();
+}
+
+void FootReviewController::setFoot(const QString& side,
+                                   std::shared_ptr<const geometry::MeshData> mesh,
+                                   const QString& meshItem,
+                                   const measurement::FootMeasurements& automatic,
+                                   const measurement::MeasureOptions& options) {
+    // Edits of this foot made before the pipeline measured it again are kept, like a session's.
+    QJsonObject landmarks, measurements;
+    if (feet_.contains(side)) {
+        const QMap<QString, FootReview> one{{side, feet_.value(side)}};
+        landmarks =
+            QJsonDocument::fromJson(measurement::landmarksJson(one)).object()[side].toObject();
+        measurements = QJsonDocument::fromJson(measurement::reviewMeasurementsJson(one))
+                           .object()[side]
+                           .toObject();
+    } else {
+        landmarks = savedLandmarks_.value(side).toObject();
+        measurements = savedMeasurements_.value(side).toObject();
+    }
+    data_[side] = Foot{std::move(mesh), meshItem, options};
+    FootReview review = FootReview::fromAutomatic(automatic);
+    try {
+        measurement::applySavedReview(review, data_[side].mesh->mesh, landmarks, measurements,
+                                      options);
+    } catch (const Error& e) {
+        review = FootReview::fromAutomatic(automatic);
+        emit message(tr("%1 foot: the saved landmarks and values were not applied: %2")
+                         .arg(sideName(side), e.message()));
+    }
+    feet_[side] = std::move(review);
+    drawFoot(side, {"ball_girth", "instep_girth", "short_heel_girth"});
+    drawHandles(side);
+    refreshTable();
+    emit changed();
+}
+
+void FootReviewController::clear() {
+    for (const QString& side : feet_.keys()) view_->setHandles(side, {}, {});
+    feet_.clear();
+    data_.clear();
+    savedLandmarks_ = {};
+    savedMeasurements_ = {};
+    refreshTable();
+    emit changed();
+}
+
+void FootReviewController::setSavedReview(const QJsonObject& landmarks,
+                                          const QJsonObject& measurements) {
+    savedLandmarks_ = landmarks;
+    savedMeasurements_ = measurements;
+}
+
+std::shared_ptr<const geometry::MeshData> FootReviewController::mesh(const QString& side) const {
+    return data_.contains(side) ? data_[side].mesh : nullptr;
+}
+
+void FootReviewController::moveLandmark(const QString& side, const QString& key,
+                                        const Eigen::Vector3d& to_mm) {
+    if (!feet_.contains(side)) return;
+    // The drag moved the landmark already (interactive values); the command starts from the
+    // landmarks before the drag.
+    measurement::FootLandmarks before =
+        dragStart_ && dragStartSide_ == side ? *dragStart_ : feet_[side].measurements.landmarks;
+    dragStart_.reset();
+    measurement::FootLandmarks after;
+    try {
+        after = measurement::withLandmarkMoved(before, key, to_mm);
+    } catch (const Error& e) {
+        emit message(e.message());
+        applyLandmarks(side, before);
+        return;
+    }
+    undo_->push(new LandmarkCommand(this, side, key, std::move(before), std::move(after)));
+}
+
+void FootReviewController::overrideMeasurement(const QString& side, const QString& key,
+                                               double value_mm) {
+    if (!feet_.contains(side)) return;
+    const FootReview& r = feet_[side];
+    const std::optional<double> before =
+        r.isOverridden(key) ? std::optional<double>(r.overrides_mm.value(key)) : std::nullopt;
+    undo_->push(new OverrideCommand(this, side, key, before, value_mm));
+}
+
+void FootReviewController::resetMeasurement(const QString& side, const QString& key) {
+    if (!feet_.contains(side) || !feet_[side].isOverridden(key)) return;
+    undo_->push(
+        new OverrideCommand(this, side, key, feet_[side].overrides_mm.value(key), std::nullopt));
+}
+
+void FootReviewController::applyLandmarks(const QString& side,
+                                          const measurement::FootLandmarks& landmarks) {
+    if (!feet_.contains(side)) return;
+    FootReview& r = feet_[side];
+    try {
+        r.measurements =
+            measurement::measureFoot(data_[side].mesh->mesh, landmarks, data_[side].options);
+    } catch (const Error& e) {
+        emit message(e.message());
+    }
+    for (const auto& d : measurement::footLandmarkDefinitions())
+        view_->moveHandle(side, d.key,
+                          measurement::landmarkPosition(r.measurements.landmarks, d.key));
+    drawFoot(side, {"ball_girth", "instep_girth", "short_heel_girth"});
+    refreshTable();
+    emit changed();
+}
+
+void FootReviewController::applyOverride(const QString& side, const QString& key,
+                                         std::optional<double> value_mm) {
+    if (!feet_.contains(side)) return;
+    if (value_mm)
+        feet_[side].overrides_mm[key] = *value_mm;
+    else
+        feet_[side].overrides_mm.remove(key);
+    refreshTable();
+    emit changed();
+}
+
+void FootReviewController::onDragged(const QString& side, const QString& key,
+                                     const Eigen::Vector3d& pos_mm) {
+    if (!feet_.contains(side)) return;
+    QElapsedTimer t;
+    t.start();
+    FootReview& r = feet_[side];
+    if (!dragStart_ || dragStartSide_ != side) {
+        dragStart_ = r.measurements.landmarks;
+        dragStartSide_ = side;
+    }
+    try {
+        r.measurements =
+            measurement::remeasureWithLandmark(data_[side].mesh->mesh, r.measurements, key, pos_mm,
+                                               data_[side].options, RemeasureMode::Interactive);
+    } catch (const Error&) {
+        return;  // e.g. P3 over P4 for a moment; the release reports it
+    }
+    lastDragMs_ = t.nsecsElapsed() / 1e6;
+    drawFoot(side, measurement::measurementsDependingOn(key, data_[side].options));
+    refreshTable();
+    emit message(tr("%1 on the %2 foot: measurements recomputed in %3 ms")
+                     .arg(key, sideName(side), QString::number(lastDragMs_, 'f', 1)));
+}
+
+void FootReviewController::drawFoot(const QString& side, const QStringList& keys) {
+    const FootReview& r = feet_[side];
+    for (const QString& key : keys) {
+        const measurement::GirthResult* g = measurement::girthResult(r.measurements, key);
+        if (!g) continue;
+        const QString curve = side + "_girth_" + key, plane = side + "_plane_" + key;
+        if (!g->valid) {
+            view_->removeItem(curve);
+            view_->removeItem(plane);
+            continue;
+        }
+        view_->showPolyline(curve, g->curve_mm, true, girthColor(key), 3.0);
+        view_->showPolygon(plane, measurement::girthPlanePatch(*g, 15.0), girthColor(key), 0.2);
+    }
+}
+
+void FootReviewController::drawHandles(const QString& side) {
+    const FootReview& r = feet_[side];
+    QList<widgets::ViewHandle> handles;
+    for (const auto& d : measurement::footLandmarkDefinitions()) {
+        QStringList names;
+        for (const QString& m : measurement::measurementsDependingOn(d.key, data_[side].options))
+            names << measurement::footMeasurementDefinition(m).name;
+        widgets::ViewHandle h;
+        h.id = d.key;
+        h.label = d.label;
+        h.world_mm = measurement::landmarkPosition(r.measurements.landmarks, d.key);
+        h.color = d.key == QLatin1String("toe") ? QColor(120, 220, 120) : QColor(255, 200, 40);
+        h.toolTip = tr("%1 (%2 foot): %3\n%4\nUsed by: %5\nDrag to move it on the surface.")
+                        .arg(d.label, sideName(side), d.name, d.definition, names.join(", "));
+        handles << h;
+    }
+    view_->setHandles(side, handles, data_[side].meshItem);
+}
+
+void FootReviewController::refreshTable() {
+    table_->setFeet(feet_);
+}
+
+}  // namespace pedis::app

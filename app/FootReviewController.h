@@ -1,0 +1,86 @@
+#pragma once
+// Wiring of the foot review (issue #6, foot workflow parts 7-9): the landmarks P1-P8 (and the
+// longest toe tip) as handles in the 3D view, girth planes and section curves, live
+// recomputation while a handle is dragged, overrides, the measurement table, undo/redo of every
+// edit, and the session files landmarks.json / measurements.json. Every computation is
+// measurement::remeasureWithLandmark & co. (pipeline/measurement); this class only connects.
+#include <QJsonObject>
+#include <QMap>
+#include <QObject>
+#include <memory>
+#include <optional>
+
+#include "geometry/Mesh.h"
+#include "measurement/FootReview.h"
+
+class QUndoStack;
+
+namespace pedis::widgets {
+class MeasurementTable;
+class VtkView;
+}  // namespace pedis::widgets
+
+namespace pedis::app {
+
+class FootReviewController : public QObject {
+    Q_OBJECT
+  public:
+    FootReviewController(widgets::VtkView* view, widgets::MeasurementTable* table, QUndoStack* undo,
+                         QObject* parent = nullptr);
+
+    /// A foot measured by the pipeline; `meshItem` names its mesh in the 3D view. Landmarks
+    /// moved and values typed before (same session, or a saved review, see setSavedReview) are
+    /// applied again.
+    void setFoot(const QString& side, std::shared_ptr<const geometry::MeshData> mesh,
+                 const QString& meshItem, const measurement::FootMeasurements& automatic,
+                 const measurement::MeasureOptions& options);
+    /// Forgets every foot and the saved review (new pipeline).
+    void clear();
+    /// The landmarks.json and measurements.json objects of a session, applied to each foot when
+    /// the pipeline delivers it.
+    void setSavedReview(const QJsonObject& landmarks, const QJsonObject& measurements);
+
+    const QMap<QString, measurement::FootReview>& feet() const { return feet_; }
+    std::shared_ptr<const geometry::MeshData> mesh(const QString& side) const;
+
+    /// Undoable edits (QUndoStack). Positions are world mm; values mm. A move after a drag
+    /// undoes to the landmarks from before the drag.
+    void moveLandmark(const QString& side, const QString& key, const Eigen::Vector3d& to_mm);
+    void overrideMeasurement(const QString& side, const QString& key, double value_mm);
+    void resetMeasurement(const QString& side, const QString& key);
+
+    /// Applied by the undo commands (no undo entry).
+    void applyLandmarks(const QString& side, const measurement::FootLandmarks& landmarks);
+    void applyOverride(const QString& side, const QString& key, std::optional<double> value_mm);
+
+    /// Milliseconds of the last recomputation while dragging (-1 before any).
+    double lastDragRemeasureMs() const { return lastDragMs_; }
+
+  signals:
+    void changed();
+    void message(const QString& text);
+
+  private:
+    struct Foot {
+        std::shared_ptr<const geometry::MeshData> mesh;
+        QString meshItem;
+        measurement::MeasureOptions options;
+    };
+    void drawFoot(const QString& side, const QStringList& girthKeys);
+    void drawHandles(const QString& side);
+    void refreshTable();
+    void onDragged(const QString& side, const QString& key, const Eigen::Vector3d& pos_mm);
+
+    widgets::VtkView* view_;
+    widgets::MeasurementTable* table_;
+    QUndoStack* undo_;
+    QMap<QString, Foot> data_;
+    QMap<QString, measurement::FootReview> feet_;
+    QJsonObject savedLandmarks_, savedMeasurements_;
+    double lastDragMs_ = -1;
+    /// Landmarks of the foot being dragged, as they were when the drag began.
+    std::optional<measurement::FootLandmarks> dragStart_;
+    QString dragStartSide_;
+};
+
+}  // namespace pedis::app

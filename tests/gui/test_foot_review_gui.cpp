@@ -1,0 +1,234 @@
+// The orthotist's review under Xvfb, end to end on a simulated RGB-D capture of both feet: the
+// pipeline runs in the main window, the landmarks appear as handles, P6 is dragged with QTest
+// mouse events on the 3D view (the instep girth follows while dragging), undo/redo, an override
+// and its reset in the measurement table, a stage option changed in the generated form and
+// undone, export of meshes and measurements, save and re-open of the session.
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QMenuBar>
+#include <QProcess>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+#include <cmath>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include "FootReviewController.h"
+#include "MainWindow.h"
+#include "MeasurementTable.h"
+#include "OptionsForm.h"
+#include "StageListView.h"
+#include "VtkView.h"
+#include "core/Pipeline.h"
+#include "io/MeshIO.h"
+
+using namespace pedis;
+
+namespace {
+
+QString gSession;  // simulated capture, made once
+
+void dragWithMoves(QWidget* w, QPoint from, QPoint to, int steps,
+                   const std::function<void(int)>& afterStep = {}) {
+    QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, from);
+    for (int i = 1; i <= steps; ++i) {
+        const QPointF p = QPointF(from) + (QPointF(to - from) * i) / steps;
+        QMouseEvent move(QEvent::MouseMove, p, w->mapToGlobal(p), Qt::NoButton, Qt::LeftButton,
+                         Qt::NoModifier);
+        QApplication::sendEvent(w, &move);
+        if (afterStep) afterStep(i);
+    }
+    QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, to);
+}
+
+double instep(const app::MainWindow& w, const QString& side = "right") {
+    return w.review()->feet().value(side).value("instep_girth");
+}
+
+bool runAndWait(app::MainWindow& w) {
+    return w.pipeline()->waitForFinished(240000) && w.review()->feet().contains("left") &&
+           w.review()->feet().contains("right");
+}
+
+/// Looks straight down on the right foot's instep point, toes up the screen.
+void lookDownOn(widgets::VtkView* view, const Eigen::Vector3d& p) {
+    vtkCamera* c = view->renderer()->GetActiveCamera();
+    c->SetFocalPoint(p.x(), p.y(), p.z());
+    c->SetPosition(p.x(), p.y() + 400, p.z());
+    c->SetViewUp(0, 0, 1);
+    c->SetViewAngle(30);
+    view->renderer()->ResetCameraClippingRange();
+    view->update();
+}
+
+}  // namespace
+
+class TestFootReviewGui : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("pedis-test");
+        QCoreApplication::setApplicationName("pedis-test-review");
+        static QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        gSession = dir.filePath("visit");
+        QProcess sim;
+        sim.start(PEDIS_CLI, {"simulate", "foot-rgbd", "--out", gSession, "--frames", "5", "--set",
+                              "voxel_mm=2"});
+        QVERIFY(sim.waitForFinished(240000));
+        QVERIFY2(sim.exitCode() == 0, sim.readAllStandardError().constData());
+    }
+
+    void reviewEndToEnd() {
+        QElapsedTimer clock;
+        clock.start();
+        QTemporaryDir out;
+        app::MainWindow w;
+        w.resize(1500, 950);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openSession(gSession));
+        QVERIFY2(runAndWait(w), "the foot pipeline did not measure both feet");
+        qInfo("pipeline: %.1f s", clock.elapsed() / 1000.0);
+        widgets::VtkView* view = w.view();
+        QVERIFY(view->handleGroups().contains("left") && view->handleGroups().contains("right"));
+        for (const char* item :
+             {"right_girth_ball_girth", "right_plane_instep_girth", "left_girth_short_heel_girth"})
+            QVERIFY2(view->items().contains(item), item);
+        widgets::MeasurementTable* table = w.measurementTable();
+        QCOMPARE(table->cellSource("right", "instep_girth"), QString("automatic"));
+        QVERIFY(table->item(table->rowOf("ball_girth"), 0)->toolTip().contains("metatarsale"));
+
+        // Drag P6 of the right foot 25 px up the screen (towards the toes) on the 3D view.
+        const double before = instep(w);
+        const Eigen::Vector3d p6 = *view->handlePosition("right", "P6");
+        lookDownOn(view, p6);
+        QTest::qWait(50);
+        const QPoint from = *view->handleScreenPosition("right", "P6");
+        const QString shownBefore = table->cellText("right", "instep_girth");
+        QStringList shownWhileDragging;
+        dragWithMoves(view, from, from + QPoint(0, -25), 10,
+                      [&](int) { shownWhileDragging << table->cellText("right", "instep_girth"); });
+        QVERIFY2(shownWhileDragging.last() != shownBefore,
+                 qPrintable("the table did not follow the drag: " + shownWhileDragging.join(" ")));
+        QVERIFY(w.review()->lastDragRemeasureMs() >= 0);
+        qInfo("recomputation while dragging: %.1f ms", w.review()->lastDragRemeasureMs());
+        QCOMPARE(w.undoStack()->count(), 1);
+        const Eigen::Vector3d moved = *view->handlePosition("right", "P6");
+        QVERIFY2((moved - p6).norm() > 3 && moved.z() > p6.z(),
+                 qPrintable(QString("P6 moved by %1 mm").arg((moved - p6).norm())));
+        const double after = instep(w);
+        QVERIFY2(std::abs(after - before) > 0.1,
+                 qPrintable(QString("instep girth %1 -> %2 mm").arg(before).arg(after)));
+        QCOMPARE(table->cellSource("right", "instep_girth"), QString("recomputed"));
+        QCOMPARE(w.review()->feet()["left"].value("instep_girth"),
+                 w.review()->feet()["left"].automatic.instepGirth.convex_mm);  // other foot
+
+        // Undo (Edit menu, Ctrl+Z) restores the value; redo moves it again.
+        QAction* undoAction = nullptr;
+        for (QAction* a : w.menuBar()->findChild<QMenu*>("editMenu")->actions())
+            if (a->shortcut() == QKeySequence(QKeySequence::Undo)) undoAction = a;
+        QVERIFY(undoAction && undoAction->isEnabled());
+        undoAction->trigger();
+        QCOMPARE(instep(w), before);
+        QVERIFY((*view->handlePosition("right", "P6") - p6).norm() < 1e-9);
+        QCOMPARE(table->cellSource("right", "instep_girth"), QString("automatic"));
+        w.undoStack()->redo();
+        QCOMPARE(instep(w), after);
+
+        // Override by typing in the table, reset to automatic, undo the reset.
+        const int ballRow = table->rowOf("ball_girth");
+        table->item(ballRow, widgets::MeasurementTable::LeftColumn)->setText("231.5");
+        QCOMPARE(w.review()->feet()["left"].value("ball_girth"), 231.5);
+        QCOMPARE(table->cellSource("left", "ball_girth"), QString("edited"));
+        QVERIFY(table->item(ballRow, widgets::MeasurementTable::LeftColumn)->font().bold());
+        table->setCurrentCell(ballRow, widgets::MeasurementTable::LeftColumn);
+        table->resetAction()->trigger();
+        QCOMPARE(table->cellSource("left", "ball_girth"), QString("automatic"));
+        QCOMPARE(w.review()->feet()["left"].value("ball_girth"),
+                 w.review()->feet()["left"].automatic.ballGirth.convex_mm);
+        w.undoStack()->undo();
+        QCOMPARE(w.review()->feet()["left"].value("ball_girth"), 231.5);
+        table->item(ballRow, widgets::MeasurementTable::LeftColumn)->setText("abc");  // refused
+        QCOMPARE(w.review()->feet()["left"].value("ball_girth"), 231.5);
+
+        // A stage option from the generated form, re-run from there, undone.
+        const int row = int(w.pipeline()->stageIds().indexOf("right_measure"));
+        w.stageList()->setCurrentIndex(w.stageList()->model()->index(row, 0));
+        widgets::OptionsForm* form = w.optionsForm();
+        QCOMPARE(form->stageId(), QString("right_measure"));
+        auto* step = qobject_cast<QDoubleSpinBox*>(form->editor("instep_step_mm"));
+        QVERIFY(step && step->suffix() == " mm" && step->toolTip().contains("Range"));
+        step->setValue(2.0);
+        QTest::mouseClick(form->applyButton(), Qt::LeftButton);
+        QVERIFY(w.pipeline()->waitForFinished(120000));
+        QCOMPARE(w.pipeline()->stage("right_measure").options().value("instep_step_mm").toDouble(),
+                 2.0);
+        QTRY_VERIFY(w.review()->feet().contains("right"));
+        // The moved P6 survived the re-run.
+        QVERIFY((*view->handlePosition("right", "P6") - moved).norm() < 1e-9);
+        w.undoStack()->undo();
+        QVERIFY(w.pipeline()->waitForFinished(120000));
+        QCOMPARE(w.pipeline()->stage("right_measure").options().value("instep_step_mm").toDouble(),
+                 1.0);
+        QTRY_COMPARE(instep(w), after);
+
+        // Export.
+        QVERIFY(w.exportMeshes(out.filePath("meshes"), "obj", false));
+        for (const char* side : {"left", "right"}) {
+            const auto m = io::readMesh(out.filePath(QString("meshes/%1.obj").arg(side)));
+            QCOMPARE(m.triangles.size(), w.review()->mesh(side)->mesh.triangles.size());
+        }
+        QVERIFY(!w.exportMeshes(out.filePath("meshes"), "obj", false));  // never replaced unasked
+        QVERIFY(w.exportMeasurements(out.filePath("m.csv")));
+        QVERIFY(w.exportMeasurements(out.filePath("m.json")));
+        QFile csv(out.filePath("m.csv"));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(csv.readAll());
+        QVERIFY(text.contains("left,ball_girth,C1,Ball girth,231.50,"));
+        QVERIFY(
+            text.contains(QString("right,instep_girth,C2,Instep girth,%1,").arg(after, 0, 'f', 2)));
+
+        // Save the session, re-open it in a new window: landmarks and overrides come back.
+        QVERIFY(w.saveSessionTo(gSession));
+        QVERIFY(QFile::exists(gSession + "/landmarks.json"));
+        // The same review reproduced on the command line from the exported mesh.
+        QVERIFY(w.exportMeshes(out.filePath("ply"), "ply", false));
+        QProcess cli;
+        cli.start(PEDIS_CLI, {"measure", out.filePath("ply/right.ply"), "--place", "none", "--foot",
+                              "right", "--review", gSession, "--json"});
+        QVERIFY(cli.waitForFinished(120000));
+        QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+        const QJsonObject reviewed = QJsonDocument::fromJson(cli.readAllStandardOutput()).object();
+        const double cliInstep = reviewed["right"]["reported"]["instep_girth"].toDouble();
+        QVERIFY2(std::abs(cliInstep - after) < 1e-3,
+                 qPrintable(QString("pedis-cli %1 mm, GUI %2 mm").arg(cliInstep).arg(after)));
+        QCOMPARE(reviewed["right"]["edited_landmarks"].toArray(), QJsonArray({"P6"}));
+        app::MainWindow w2;
+        w2.resize(1200, 800);
+        w2.show();
+        QVERIFY(w2.openSession(gSession));
+        QVERIFY(runAndWait(w2));
+        QVERIFY((*w2.view()->handlePosition("right", "P6") - moved).norm() < 1e-6);
+        QVERIFY(std::abs(instep(w2) - after) < 1e-6);
+        QCOMPARE(w2.review()->feet()["left"].value("ball_girth"), 231.5);
+        QCOMPARE(w2.measurementTable()->cellSource("left", "ball_girth"), QString("edited"));
+        QCOMPARE(w2.measurementTable()->cellSource("right", "instep_girth"), QString("recomputed"));
+        qInfo("whole review: %.1f s", clock.elapsed() / 1000.0);
+    }
+};
+
+int main(int argc, char** argv) {
+    widgets::VtkView::setDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    TestFootReviewGui t;
+    return QTest::qExec(&t, argc, argv);
+}
+#include "test_foot_review_gui.moc"
