@@ -2,6 +2,145 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr">
 <context>
+    <name>FootDefinitions</name>
+    <message>
+        <source>Foot length</source>
+        <translation>Longueur du pied</translation>
+    </message>
+    <message>
+        <source>From the pternion (rearmost heel point, P4) to the tip of the longest toe, parallel to the foot axis (P4 to the tip of the second toe, P3); standing, weight on both feet.</source>
+        <translation>Du pternion (point le plus postérieur du talon, P4) à l&apos;extrémité de l&apos;orteil le plus long, parallèlement à l&apos;axe du pied (de P4 à l&apos;extrémité du deuxième orteil, P3) ; debout, poids sur les deux pieds.</translation>
+    </message>
+    <message>
+        <source>Foot width</source>
+        <translation>Largeur du pied</translation>
+    </message>
+    <message>
+        <source>Distance across the foot axis between the metatarsale tibiale (P1, 1st metatarsal head) and the metatarsale fibulare (P2, 5th metatarsal head).</source>
+        <translation>Distance, perpendiculairement à l&apos;axe du pied, entre le métatarsien tibial (P1, tête du 1er métatarsien) et le métatarsien fibulaire (P2, tête du 5e métatarsien).</translation>
+    </message>
+    <message>
+        <source>Ball girth</source>
+        <translation>Tour de métatarse</translation>
+    </message>
+    <message>
+        <source>Tape round the foot over the metatarsale tibiale (P1) and fibulare (P2), in the plane through P1, P2 and the dorsal point P5; the tape bridges the arch (convex hull of the section).</source>
+        <translation>Ruban autour du pied passant par le métatarsien tibial (P1) et fibulaire (P2), dans le plan de P1, P2 et du point dorsal P5 ; le ruban enjambe la voûte (enveloppe convexe de la section).</translation>
+    </message>
+    <message>
+        <source>Instep girth</source>
+        <translation>Tour de cou-de-pied</translation>
+    </message>
+    <message>
+        <source>Shortest tape through the instep point (P6, dorsal prominence of the middle cuneiform) and round the sole, across the foot axis (convex hull of the section).</source>
+        <translation>Ruban le plus court passant par le point du cou-de-pied (P6, saillie dorsale du cunéiforme intermédiaire) et autour de la plante, en travers de l&apos;axe du pied (enveloppe convexe de la section).</translation>
+    </message>
+    <message>
+        <source>Short heel girth</source>
+        <translation>Tour de talon court</translation>
+    </message>
+    <message>
+        <source>Tape round the back of the heel (P4) and over the ankle-instep junction (P8), in the plane through P4 and P8 across the foot axis.</source>
+        <translation>Ruban autour de l&apos;arrière du talon (P4) et par la jonction cheville-cou-de-pied (P8), dans le plan de P4 et P8 perpendiculaire à l&apos;axe du pied.</translation>
+    </message>
+    <message>
+        <source>Height of metatarsus</source>
+        <translation>Hauteur du métatarse</translation>
+    </message>
+    <message>
+        <source>Height above the platform of the dorsal point over the metatarsal heads (P5).</source>
+        <translation>Hauteur au-dessus de la plate-forme du point dorsal situé au-dessus des têtes métatarsiennes (P5).</translation>
+    </message>
+    <message>
+        <source>Height of tarsus</source>
+        <translation>Hauteur du tarse</translation>
+    </message>
+    <message>
+        <source>Height above the platform of the instep point (P6).</source>
+        <translation>Hauteur au-dessus de la plate-forme du point du cou-de-pied (P6).</translation>
+    </message>
+    <message>
+        <source>Height of talus</source>
+        <translation>Hauteur du talus</translation>
+    </message>
+    <message>
+        <source>Height above the platform of the highest point of the talus region (P7).</source>
+        <translation>Hauteur au-dessus de la plate-forme du point le plus haut de la région du talus (P7).</translation>
+    </message>
+    <message>
+        <source>Metatarsale tibiale</source>
+        <translation>Métatarsien tibial</translation>
+    </message>
+    <message>
+        <source>Most medial prominence of the 1st metatarsal head.</source>
+        <translation>Saillie la plus médiale de la tête du 1er métatarsien.</translation>
+    </message>
+    <message>
+        <source>Metatarsale fibulare</source>
+        <translation>Métatarsien fibulaire</translation>
+    </message>
+    <message>
+        <source>Most lateral prominence of the 5th metatarsal head.</source>
+        <translation>Saillie la plus latérale de la tête du 5e métatarsien.</translation>
+    </message>
+    <message>
+        <source>Tip of the second toe</source>
+        <translation>Extrémité du deuxième orteil</translation>
+    </message>
+    <message>
+        <source>Front end of the foot axis.</source>
+        <translation>Extrémité avant de l&apos;axe du pied.</translation>
+    </message>
+    <message>
+        <source>Pternion</source>
+        <translation>Pternion</translation>
+    </message>
+    <message>
+        <source>Rearmost point of the heel; rear end of the foot axis.</source>
+        <translation>Point le plus postérieur du talon ; extrémité arrière de l&apos;axe du pied.</translation>
+    </message>
+    <message>
+        <source>Metatarsus point</source>
+        <translation>Point du métatarse</translation>
+    </message>
+    <message>
+        <source>Dorsal point over the metatarsal heads (height H1).</source>
+        <translation>Point dorsal au-dessus des têtes métatarsiennes (hauteur H1).</translation>
+    </message>
+    <message>
+        <source>Instep point</source>
+        <translation>Point du cou-de-pied</translation>
+    </message>
+    <message>
+        <source>Dorsal prominence of the middle cuneiform (height H2, instep girth).</source>
+        <translation>Saillie dorsale du cunéiforme intermédiaire (hauteur H2, tour de cou-de-pied).</translation>
+    </message>
+    <message>
+        <source>Talus point</source>
+        <translation>Point du talus</translation>
+    </message>
+    <message>
+        <source>Highest point of the talus region (height H3).</source>
+        <translation>Point le plus haut de la région du talus (hauteur H3).</translation>
+    </message>
+    <message>
+        <source>Ankle-instep junction</source>
+        <translation>Jonction cheville-cou-de-pied</translation>
+    </message>
+    <message>
+        <source>Where the instep meets the front of the leg (short heel girth).</source>
+        <translation>Là où le cou-de-pied rejoint l&apos;avant de la jambe (tour de talon court).</translation>
+    </message>
+    <message>
+        <source>Tip of the longest toe</source>
+        <translation>Extrémité de l&apos;orteil le plus long</translation>
+    </message>
+    <message>
+        <source>Front end of the foot length.</source>
+        <translation>Extrémité avant de la longueur du pied.</translation>
+    </message>
+</context>
+<context>
     <name>Measurement</name>
     <message numerus="yes">
         <source> (%n warning(s))</source>
@@ -9,6 +148,30 @@
             <numerusform> (%n avertissement)</numerusform>
             <numerusform> (%n avertissements)</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Unknown landmark &apos;%1&apos;; known landmarks: %2.</source>
+        <translation>Repère « %1 » inconnu ; repères connus : %2.</translation>
+    </message>
+    <message>
+        <source>Unknown measurement &apos;%1&apos;; known measurements: %2.</source>
+        <translation>Mesure « %1 » inconnue ; mesures connues : %2.</translation>
+    </message>
+    <message>
+        <source>Landmarks: P3 (second toe tip) and P4 (pternion) are on one vertical line, so they define no foot axis. Move one of them along the foot.</source>
+        <translation>Repères : P3 (extrémité du deuxième orteil) et P4 (pternion) sont sur une même verticale et ne définissent donc pas d&apos;axe du pied. Déplacez l&apos;un d&apos;eux le long du pied.</translation>
+    </message>
+    <message>
+        <source>Landmark %1: the new position is not a finite point. Place it on the mesh.</source>
+        <translation>Repère %1 : la nouvelle position n&apos;est pas un point fini. Placez-le sur le maillage.</translation>
+    </message>
+    <message>
+        <source>landmarks.json: &apos;%1&apos; is not an array [x, y, z] of numbers (mm). Fix or remove the file to start from the detected landmarks.</source>
+        <translation>landmarks.json : « %1 » n&apos;est pas un tableau [x, y, z] de nombres (mm). Corrigez ou supprimez le fichier pour repartir des repères détectés.</translation>
+    </message>
+    <message>
+        <source>measurements.json: override &apos;%1&apos; is not a positive number of mm. Fix or remove it.</source>
+        <translation>measurements.json : la valeur saisie « %1 » n&apos;est pas un nombre positif de mm. Corrigez-la ou supprimez-la.</translation>
     </message>
 </context>
 <context>
@@ -153,6 +316,90 @@
         <source>Poisson mesh</source>
         <translation>Maillage de Poisson</translation>
     </message>
+    <message>
+        <source>Hoppe surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HSI segmentation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Line-grid calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reconstruction by projection</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Surface voxels of one foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load point clouds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>choose the cloud files (PLY or PCD), one per view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no %1 foot in this capture (the registration&apos;s &apos;feet&apos; option leaves it out).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate the camera (chessboard)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dense matching along the epipolar lines</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scale from the marker</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reconstruct from two photos</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measure the wound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mesh the wound region</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load wound photo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wound segmentation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading the wound knowledge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>segmenting (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no wound found; check the photo or draw the outline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tissue classes and WBP score</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classifying wound tissue</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -199,6 +446,47 @@
     <message>
         <source>Simulated RGB-D rig (4 x SR300, 640 x 480, 30 fps per camera)</source>
         <translation>Dispositif RGB-D simulé (4 x SR300, 640 x 480, 30 fps par caméra)</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::FootReviewController</name>
+    <message>
+        <source>left</source>
+        <translation>gauche</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>droit</translation>
+    </message>
+    <message>
+        <source>Move %1 (%2 foot)</source>
+        <translation>Déplacer %1 (pied %2)</translation>
+    </message>
+    <message>
+        <source>Set %1 (%2 foot)</source>
+        <translation>Saisir %1 (pied %2)</translation>
+    </message>
+    <message>
+        <source>Reset %1 to automatic (%2 foot)</source>
+        <translation>Remettre %1 en automatique (pied %2)</translation>
+    </message>
+    <message>
+        <source>%1 foot: the saved landmarks and values were not applied: %2</source>
+        <translation>Pied %1 : les repères et valeurs enregistrés n&apos;ont pas été appliqués : %2</translation>
+    </message>
+    <message>
+        <source>%1 on the %2 foot: measurements recomputed in %3 ms</source>
+        <translation>%1 du pied %2 : mesures recalculées en %3 ms</translation>
+    </message>
+    <message>
+        <source>%1 (%2 foot): %3
+%4
+Used by: %5
+Drag to move it on the surface.</source>
+        <translation>%1 (pied %2) : %3
+%4
+Utilisé par : %5
+Faites-le glisser pour le déplacer sur la surface.</translation>
     </message>
 </context>
 <context>
@@ -372,16 +660,122 @@ Remplacer la session contenue dans ce dossier ? Cette action est irréversible.<
         <translation>À propos de Pedis</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Foot scanning and skin-ulcer review workstation.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Poste de travail pour la numérisation du pied et l&apos;examen des ulcères cutanés.&lt;/p&gt;&lt;p&gt;Conçu avec Qt %2, VTK %3, PCL %4, OpenCV %5 et Eigen %6.&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
         <source>The language will change the next time Pedis starts.</source>
         <translation>La langue changera au prochain démarrage de Pedis.</translation>
+    </message>
+    <message>
+        <source>Change options of %1</source>
+        <translation>Modifier les options de %1</translation>
+    </message>
+    <message>
+        <source>%1 is not a JSON object (%2 at offset %3); fix or remove it.</source>
+        <translation>%1 n&apos;est pas un objet JSON (%2 à la position %3) ; corrigez-le ou supprimez-le.</translation>
+    </message>
+    <message>
+        <source>Stage options</source>
+        <translation>Options de l&apos;étape</translation>
+    </message>
+    <message>
+        <source>Measurements</source>
+        <translation>Mesures</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Exporter</translation>
+    </message>
+    <message>
+        <source>Foot &amp;meshes...</source>
+        <translation>&amp;Maillages des pieds...</translation>
+    </message>
+    <message>
+        <source>Export foot meshes (the file name is the folder; one file per foot)</source>
+        <translation>Exporter les maillages des pieds (le nom de fichier indique le dossier ; un fichier par pied)</translation>
+    </message>
+    <message>
+        <source>STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
+        <translation>STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
+    </message>
+    <message>
+        <source>Measurements (CSV, JSON)...</source>
+        <translation>Mesures (CSV, JSON)...</translation>
+    </message>
+    <message>
+        <source>Export measurements</source>
+        <translation>Exporter les mesures</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv);;JSON (*.json)</source>
+        <translation>CSV (*.csv);;JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>É&amp;dition</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rétablir</translation>
+    </message>
+    <message>
+        <source>no stage</source>
+        <translation>aucune étape</translation>
+    </message>
+    <message>
+        <source>Options of %1 changed; re-running from there.</source>
+        <translation>Options de %1 modifiées ; nouvelle exécution à partir de cette étape.</translation>
+    </message>
+    <message>
+        <source>Export meshes</source>
+        <translation>Exporter les maillages</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a mesh format; choose stl, ply or obj.</source>
+        <translation>« %1 » n&apos;est pas un format de maillage ; choisissez stl, ply ou obj.</translation>
+    </message>
+    <message>
+        <source>No foot has been measured yet: run the pipeline first.</source>
+        <translation>Aucun pied n&apos;a encore été mesuré : lancez d&apos;abord le traitement.</translation>
+    </message>
+    <message>
+        <source>Replace files?</source>
+        <translation>Remplacer les fichiers ?</translation>
+    </message>
+    <message>
+        <source>These files exist:
+%1
+
+Replace them?</source>
+        <translation>Ces fichiers existent :
+%1
+
+Les remplacer ?</translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1; check the path and your rights</source>
+        <translation>impossible de créer le dossier %1 ; vérifiez le chemin et vos droits</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Exporté : %1</translation>
+    </message>
+    <message>
+        <source>Choose a file ending in .csv or .json.</source>
+        <translation>Choisissez un fichier se terminant par .csv ou .json.</translation>
+    </message>
+    <message>
+        <source>The saved landmarks were not read: %1</source>
+        <translation>Les repères enregistrés n&apos;ont pas été lus : %1</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Foot scanning and skin-ulcer review workstation.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.&lt;/p&gt;&lt;p&gt;The default wound segmentation is learned from the Foot Ulcer Segmentation Challenge data (Wang et al., FUSeg, MICCAI 2021), licensed CC BY-NC 4.0: non-commercial use.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Poste de numérisation du pied et de suivi des ulcères cutanés.&lt;/p&gt;&lt;p&gt;Construit avec Qt %2, VTK %3, PCL %4, OpenCV %5 et Eigen %6.&lt;/p&gt;&lt;p&gt;La segmentation des plaies par défaut est apprise sur les données du Foot Ulcer Segmentation Challenge (Wang et al., FUSeg, MICCAI 2021), sous licence CC BY-NC 4.0 : usage non commercial.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -622,6 +1016,10 @@ Remplacer la session contenue dans ce dossier ? Cette action est irréversible.<
         <source>Split into feet: the %1 foot reaches outside the %2 mm effective area (%3 of its %4 points); ask the subject to stand on the platform&apos;s centre.</source>
         <translation>Séparation des pieds : le pied %1 déborde de la zone utile de %2 mm (%3 de ses %4 points) ; demandez au sujet de se placer au centre de la plateforme.</translation>
     </message>
+    <message>
+        <source>Split into feet: the %1 foot has only %2 points (at least %3 needed); check the clouds and their units.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>pedis::reconstruction::FeetClouds</name>
@@ -643,6 +1041,84 @@ Remplacer la session contenue dans ce dossier ? Cette action est irréversible.<
     <message>
         <source>mls_radius_mm must be at least twice output_voxel_mm</source>
         <translation>mls_radius_mm doit être au moins le double de output_voxel_mm</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::MeasurementTable</name>
+    <message>
+        <source>Measurement</source>
+        <translation>Mesure</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Gauche</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Droit</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Unité</translation>
+    </message>
+    <message>
+        <source>Double-click a value to type it by hand; Delete resets it to the computed value. Bold on a tinted cell: edited by hand; italic: recomputed from moved landmarks.</source>
+        <translation>Double-cliquez sur une valeur pour la saisir à la main ; Suppr la remet à la valeur calculée. Gras sur fond teinté : saisie à la main ; italique : recalculée à partir de repères déplacés.</translation>
+    </message>
+    <message>
+        <source>Reset to automatic</source>
+        <translation>Remettre en automatique</translation>
+    </message>
+    <message>
+        <source>Edited by hand (computed: %1 %2)</source>
+        <translation>Saisie à la main (calculée : %1 %2)</translation>
+    </message>
+    <message>
+        <source>Recomputed from moved landmarks</source>
+        <translation>Recalculée à partir de repères déplacés</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>Automatique</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a positive number of millimetres; type e.g. 231.5.</source>
+        <translation>« %1 » n&apos;est pas un nombre positif de millimètres ; tapez par exemple 231,5.</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::OptionsForm</name>
+    <message>
+        <source>Select a stage in the stage list to change its options.</source>
+        <translation>Sélectionnez une étape dans la liste pour modifier ses options.</translation>
+    </message>
+    <message>
+        <source>Defaults</source>
+        <translation>Valeurs par défaut</translation>
+    </message>
+    <message>
+        <source>Put every option of this stage back to its default (not applied until Apply and re-run).</source>
+        <translation>Remet chaque option de cette étape à sa valeur par défaut (appliqué seulement par « Appliquer et relancer »).</translation>
+    </message>
+    <message>
+        <source>Apply and re-run</source>
+        <translation>Appliquer et relancer</translation>
+    </message>
+    <message>
+        <source>Use these options and re-run this stage and the stages after it.</source>
+        <translation>Utiliser ces options et relancer cette étape et les suivantes.</translation>
+    </message>
+    <message>
+        <source>Range</source>
+        <translation>Plage</translation>
+    </message>
+    <message>
+        <source>%1: this stage has no options.</source>
+        <translation>%1 : cette étape n&apos;a pas d&apos;options.</translation>
+    </message>
+    <message>
+        <source>Options of %1</source>
+        <translation>Options de %1</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,145 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="it">
 <context>
+    <name>FootDefinitions</name>
+    <message>
+        <source>Foot length</source>
+        <translation>Lunghezza del piede</translation>
+    </message>
+    <message>
+        <source>From the pternion (rearmost heel point, P4) to the tip of the longest toe, parallel to the foot axis (P4 to the tip of the second toe, P3); standing, weight on both feet.</source>
+        <translation>Dal pternion (punto più posteriore del tallone, P4) alla punta del dito più lungo, parallelamente all&apos;asse del piede (da P4 alla punta del secondo dito, P3); in piedi, peso su entrambi i piedi.</translation>
+    </message>
+    <message>
+        <source>Foot width</source>
+        <translation>Larghezza del piede</translation>
+    </message>
+    <message>
+        <source>Distance across the foot axis between the metatarsale tibiale (P1, 1st metatarsal head) and the metatarsale fibulare (P2, 5th metatarsal head).</source>
+        <translation>Distanza, perpendicolare all&apos;asse del piede, tra il metatarsale tibiale (P1, testa del 1° metatarso) e il metatarsale fibulare (P2, testa del 5° metatarso).</translation>
+    </message>
+    <message>
+        <source>Ball girth</source>
+        <translation>Circonferenza metatarsale</translation>
+    </message>
+    <message>
+        <source>Tape round the foot over the metatarsale tibiale (P1) and fibulare (P2), in the plane through P1, P2 and the dorsal point P5; the tape bridges the arch (convex hull of the section).</source>
+        <translation>Metro a nastro attorno al piede sul metatarsale tibiale (P1) e fibulare (P2), nel piano per P1, P2 e il punto dorsale P5; il nastro scavalca l&apos;arco (inviluppo convesso della sezione).</translation>
+    </message>
+    <message>
+        <source>Instep girth</source>
+        <translation>Circonferenza del collo del piede</translation>
+    </message>
+    <message>
+        <source>Shortest tape through the instep point (P6, dorsal prominence of the middle cuneiform) and round the sole, across the foot axis (convex hull of the section).</source>
+        <translation>Nastro più corto che passa per il punto del collo del piede (P6, prominenza dorsale del cuneiforme intermedio) e attorno alla pianta, trasversale all&apos;asse del piede (inviluppo convesso della sezione).</translation>
+    </message>
+    <message>
+        <source>Short heel girth</source>
+        <translation>Circonferenza corta del tallone</translation>
+    </message>
+    <message>
+        <source>Tape round the back of the heel (P4) and over the ankle-instep junction (P8), in the plane through P4 and P8 across the foot axis.</source>
+        <translation>Nastro attorno al retro del tallone (P4) e sulla giunzione caviglia-collo del piede (P8), nel piano per P4 e P8 trasversale all&apos;asse del piede.</translation>
+    </message>
+    <message>
+        <source>Height of metatarsus</source>
+        <translation>Altezza del metatarso</translation>
+    </message>
+    <message>
+        <source>Height above the platform of the dorsal point over the metatarsal heads (P5).</source>
+        <translation>Altezza sopra la piattaforma del punto dorsale sopra le teste metatarsali (P5).</translation>
+    </message>
+    <message>
+        <source>Height of tarsus</source>
+        <translation>Altezza del tarso</translation>
+    </message>
+    <message>
+        <source>Height above the platform of the instep point (P6).</source>
+        <translation>Altezza sopra la piattaforma del punto del collo del piede (P6).</translation>
+    </message>
+    <message>
+        <source>Height of talus</source>
+        <translation>Altezza dell&apos;astragalo</translation>
+    </message>
+    <message>
+        <source>Height above the platform of the highest point of the talus region (P7).</source>
+        <translation>Altezza sopra la piattaforma del punto più alto della regione dell&apos;astragalo (P7).</translation>
+    </message>
+    <message>
+        <source>Metatarsale tibiale</source>
+        <translation>Metatarsale tibiale</translation>
+    </message>
+    <message>
+        <source>Most medial prominence of the 1st metatarsal head.</source>
+        <translation>Prominenza più mediale della testa del 1° metatarso.</translation>
+    </message>
+    <message>
+        <source>Metatarsale fibulare</source>
+        <translation>Metatarsale fibulare</translation>
+    </message>
+    <message>
+        <source>Most lateral prominence of the 5th metatarsal head.</source>
+        <translation>Prominenza più laterale della testa del 5° metatarso.</translation>
+    </message>
+    <message>
+        <source>Tip of the second toe</source>
+        <translation>Punta del secondo dito</translation>
+    </message>
+    <message>
+        <source>Front end of the foot axis.</source>
+        <translation>Estremità anteriore dell&apos;asse del piede.</translation>
+    </message>
+    <message>
+        <source>Pternion</source>
+        <translation>Pternion</translation>
+    </message>
+    <message>
+        <source>Rearmost point of the heel; rear end of the foot axis.</source>
+        <translation>Punto più posteriore del tallone; estremità posteriore dell&apos;asse del piede.</translation>
+    </message>
+    <message>
+        <source>Metatarsus point</source>
+        <translation>Punto del metatarso</translation>
+    </message>
+    <message>
+        <source>Dorsal point over the metatarsal heads (height H1).</source>
+        <translation>Punto dorsale sopra le teste metatarsali (altezza H1).</translation>
+    </message>
+    <message>
+        <source>Instep point</source>
+        <translation>Punto del collo del piede</translation>
+    </message>
+    <message>
+        <source>Dorsal prominence of the middle cuneiform (height H2, instep girth).</source>
+        <translation>Prominenza dorsale del cuneiforme intermedio (altezza H2, circonferenza del collo del piede).</translation>
+    </message>
+    <message>
+        <source>Talus point</source>
+        <translation>Punto dell&apos;astragalo</translation>
+    </message>
+    <message>
+        <source>Highest point of the talus region (height H3).</source>
+        <translation>Punto più alto della regione dell&apos;astragalo (altezza H3).</translation>
+    </message>
+    <message>
+        <source>Ankle-instep junction</source>
+        <translation>Giunzione caviglia-collo del piede</translation>
+    </message>
+    <message>
+        <source>Where the instep meets the front of the leg (short heel girth).</source>
+        <translation>Dove il collo del piede incontra la parte anteriore della gamba (circonferenza corta del tallone).</translation>
+    </message>
+    <message>
+        <source>Tip of the longest toe</source>
+        <translation>Punta del dito più lungo</translation>
+    </message>
+    <message>
+        <source>Front end of the foot length.</source>
+        <translation>Estremità anteriore della lunghezza del piede.</translation>
+    </message>
+</context>
+<context>
     <name>Measurement</name>
     <message numerus="yes">
         <source> (%n warning(s))</source>
@@ -9,6 +148,30 @@
             <numerusform> (%n avviso)</numerusform>
             <numerusform> (%n avvisi)</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Unknown landmark &apos;%1&apos;; known landmarks: %2.</source>
+        <translation>Punto di repere &apos;%1&apos; sconosciuto; punti noti: %2.</translation>
+    </message>
+    <message>
+        <source>Unknown measurement &apos;%1&apos;; known measurements: %2.</source>
+        <translation>Misura &apos;%1&apos; sconosciuta; misure note: %2.</translation>
+    </message>
+    <message>
+        <source>Landmarks: P3 (second toe tip) and P4 (pternion) are on one vertical line, so they define no foot axis. Move one of them along the foot.</source>
+        <translation>Punti di repere: P3 (punta del secondo dito) e P4 (pternion) sono sulla stessa verticale e quindi non definiscono un asse del piede. Spostane uno lungo il piede.</translation>
+    </message>
+    <message>
+        <source>Landmark %1: the new position is not a finite point. Place it on the mesh.</source>
+        <translation>Punto di repere %1: la nuova posizione non è un punto finito. Posizionalo sulla mesh.</translation>
+    </message>
+    <message>
+        <source>landmarks.json: &apos;%1&apos; is not an array [x, y, z] of numbers (mm). Fix or remove the file to start from the detected landmarks.</source>
+        <translation>landmarks.json: &apos;%1&apos; non è un array [x, y, z] di numeri (mm). Correggi o elimina il file per ripartire dai punti rilevati.</translation>
+    </message>
+    <message>
+        <source>measurements.json: override &apos;%1&apos; is not a positive number of mm. Fix or remove it.</source>
+        <translation>measurements.json: il valore inserito &apos;%1&apos; non è un numero positivo di mm. Correggilo o rimuovilo.</translation>
     </message>
 </context>
 <context>
@@ -153,6 +316,90 @@
         <source>Poisson mesh</source>
         <translation>Mesh di Poisson</translation>
     </message>
+    <message>
+        <source>Hoppe surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HSI segmentation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Line-grid calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reconstruction by projection</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Surface voxels of one foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load point clouds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>choose the cloud files (PLY or PCD), one per view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no %1 foot in this capture (the registration&apos;s &apos;feet&apos; option leaves it out).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate the camera (chessboard)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dense matching along the epipolar lines</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scale from the marker</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reconstruct from two photos</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measure the wound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mesh the wound region</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load wound photo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wound segmentation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading the wound knowledge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>segmenting (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no wound found; check the photo or draw the outline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tissue classes and WBP score</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classifying wound tissue</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -199,6 +446,47 @@
     <message>
         <source>Simulated RGB-D rig (4 x SR300, 640 x 480, 30 fps per camera)</source>
         <translation>Sistema RGB-D simulato (4 x SR300, 640 x 480, 30 fps per telecamera)</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::FootReviewController</name>
+    <message>
+        <source>left</source>
+        <translation>sinistro</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>destro</translation>
+    </message>
+    <message>
+        <source>Move %1 (%2 foot)</source>
+        <translation>Sposta %1 (piede %2)</translation>
+    </message>
+    <message>
+        <source>Set %1 (%2 foot)</source>
+        <translation>Imposta %1 (piede %2)</translation>
+    </message>
+    <message>
+        <source>Reset %1 to automatic (%2 foot)</source>
+        <translation>Riporta %1 al valore automatico (piede %2)</translation>
+    </message>
+    <message>
+        <source>%1 foot: the saved landmarks and values were not applied: %2</source>
+        <translation>Piede %1: i punti e i valori salvati non sono stati applicati: %2</translation>
+    </message>
+    <message>
+        <source>%1 on the %2 foot: measurements recomputed in %3 ms</source>
+        <translation>%1 del piede %2: misure ricalcolate in %3 ms</translation>
+    </message>
+    <message>
+        <source>%1 (%2 foot): %3
+%4
+Used by: %5
+Drag to move it on the surface.</source>
+        <translation>%1 (piede %2): %3
+%4
+Usato da: %5
+Trascinalo per spostarlo sulla superficie.</translation>
     </message>
 </context>
 <context>
@@ -372,16 +660,122 @@ Sostituire la sessione in questa cartella? L&apos;operazione non può essere ann
         <translation>Informazioni su Pedis</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Foot scanning and skin-ulcer review workstation.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Postazione di lavoro per la scansione del piede e la valutazione delle ulcere cutanee.&lt;/p&gt;&lt;p&gt;Realizzato con Qt %2, VTK %3, PCL %4, OpenCV %5 ed Eigen %6.&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>Language</source>
         <translation>Lingua</translation>
     </message>
     <message>
         <source>The language will change the next time Pedis starts.</source>
         <translation>La lingua cambierà al prossimo avvio di Pedis.</translation>
+    </message>
+    <message>
+        <source>Change options of %1</source>
+        <translation>Modifica le opzioni di %1</translation>
+    </message>
+    <message>
+        <source>%1 is not a JSON object (%2 at offset %3); fix or remove it.</source>
+        <translation>%1 non è un oggetto JSON (%2 alla posizione %3); correggilo o eliminalo.</translation>
+    </message>
+    <message>
+        <source>Stage options</source>
+        <translation>Opzioni della fase</translation>
+    </message>
+    <message>
+        <source>Measurements</source>
+        <translation>Misure</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Esporta</translation>
+    </message>
+    <message>
+        <source>Foot &amp;meshes...</source>
+        <translation>&amp;Mesh dei piedi...</translation>
+    </message>
+    <message>
+        <source>Export foot meshes (the file name is the folder; one file per foot)</source>
+        <translation>Esporta le mesh dei piedi (il nome del file indica la cartella; un file per piede)</translation>
+    </message>
+    <message>
+        <source>STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
+        <translation>STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
+    </message>
+    <message>
+        <source>Measurements (CSV, JSON)...</source>
+        <translation>Misure (CSV, JSON)...</translation>
+    </message>
+    <message>
+        <source>Export measurements</source>
+        <translation>Esporta le misure</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv);;JSON (*.json)</source>
+        <translation>CSV (*.csv);;JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Modifica</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annulla</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Ripeti</translation>
+    </message>
+    <message>
+        <source>no stage</source>
+        <translation>nessuna fase</translation>
+    </message>
+    <message>
+        <source>Options of %1 changed; re-running from there.</source>
+        <translation>Opzioni di %1 modificate; nuova esecuzione da questa fase.</translation>
+    </message>
+    <message>
+        <source>Export meshes</source>
+        <translation>Esporta le mesh</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a mesh format; choose stl, ply or obj.</source>
+        <translation>&apos;%1&apos; non è un formato di mesh; scegli stl, ply o obj.</translation>
+    </message>
+    <message>
+        <source>No foot has been measured yet: run the pipeline first.</source>
+        <translation>Nessun piede è stato ancora misurato: esegui prima la pipeline.</translation>
+    </message>
+    <message>
+        <source>Replace files?</source>
+        <translation>Sostituire i file?</translation>
+    </message>
+    <message>
+        <source>These files exist:
+%1
+
+Replace them?</source>
+        <translation>Questi file esistono:
+%1
+
+Sostituirli?</translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1; check the path and your rights</source>
+        <translation>impossibile creare la cartella %1; controlla il percorso e i permessi</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Esportato: %1</translation>
+    </message>
+    <message>
+        <source>Choose a file ending in .csv or .json.</source>
+        <translation>Scegli un file che termina con .csv o .json.</translation>
+    </message>
+    <message>
+        <source>The saved landmarks were not read: %1</source>
+        <translation>I punti di repere salvati non sono stati letti: %1</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Foot scanning and skin-ulcer review workstation.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.&lt;/p&gt;&lt;p&gt;The default wound segmentation is learned from the Foot Ulcer Segmentation Challenge data (Wang et al., FUSeg, MICCAI 2021), licensed CC BY-NC 4.0: non-commercial use.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Postazione per la scansione del piede e il monitoraggio delle ulcere cutanee.&lt;/p&gt;&lt;p&gt;Realizzato con Qt %2, VTK %3, PCL %4, OpenCV %5 ed Eigen %6.&lt;/p&gt;&lt;p&gt;La segmentazione predefinita delle ferite è appresa dai dati del Foot Ulcer Segmentation Challenge (Wang et al., FUSeg, MICCAI 2021), con licenza CC BY-NC 4.0: uso non commerciale.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -622,6 +1016,10 @@ Sostituire la sessione in questa cartella? L&apos;operazione non può essere ann
         <source>Split into feet: the %1 foot reaches outside the %2 mm effective area (%3 of its %4 points); ask the subject to stand on the platform&apos;s centre.</source>
         <translation>Separazione dei piedi: il piede %1 esce dall&apos;area utile di %2 mm (%3 dei suoi %4 punti); chiedi al soggetto di posizionarsi al centro della piattaforma.</translation>
     </message>
+    <message>
+        <source>Split into feet: the %1 foot has only %2 points (at least %3 needed); check the clouds and their units.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>pedis::reconstruction::FeetClouds</name>
@@ -643,6 +1041,84 @@ Sostituire la sessione in questa cartella? L&apos;operazione non può essere ann
     <message>
         <source>mls_radius_mm must be at least twice output_voxel_mm</source>
         <translation>mls_radius_mm deve essere almeno il doppio di output_voxel_mm</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::MeasurementTable</name>
+    <message>
+        <source>Measurement</source>
+        <translation>Misura</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Sinistro</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Destro</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Unità</translation>
+    </message>
+    <message>
+        <source>Double-click a value to type it by hand; Delete resets it to the computed value. Bold on a tinted cell: edited by hand; italic: recomputed from moved landmarks.</source>
+        <translation>Fai doppio clic su un valore per inserirlo a mano; Canc lo riporta al valore calcolato. Grassetto su cella colorata: inserito a mano; corsivo: ricalcolato da punti di repere spostati.</translation>
+    </message>
+    <message>
+        <source>Reset to automatic</source>
+        <translation>Ripristina automatico</translation>
+    </message>
+    <message>
+        <source>Edited by hand (computed: %1 %2)</source>
+        <translation>Inserito a mano (calcolato: %1 %2)</translation>
+    </message>
+    <message>
+        <source>Recomputed from moved landmarks</source>
+        <translation>Ricalcolato da punti di repere spostati</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>Automatico</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a positive number of millimetres; type e.g. 231.5.</source>
+        <translation>&apos;%1&apos; non è un numero positivo di millimetri; digita ad esempio 231,5.</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::OptionsForm</name>
+    <message>
+        <source>Select a stage in the stage list to change its options.</source>
+        <translation>Seleziona una fase nell&apos;elenco per modificarne le opzioni.</translation>
+    </message>
+    <message>
+        <source>Defaults</source>
+        <translation>Predefiniti</translation>
+    </message>
+    <message>
+        <source>Put every option of this stage back to its default (not applied until Apply and re-run).</source>
+        <translation>Riporta ogni opzione di questa fase al valore predefinito (applicato solo con «Applica e riesegui»).</translation>
+    </message>
+    <message>
+        <source>Apply and re-run</source>
+        <translation>Applica e riesegui</translation>
+    </message>
+    <message>
+        <source>Use these options and re-run this stage and the stages after it.</source>
+        <translation>Usa queste opzioni e riesegui questa fase e quelle successive.</translation>
+    </message>
+    <message>
+        <source>Range</source>
+        <translation>Intervallo</translation>
+    </message>
+    <message>
+        <source>%1: this stage has no options.</source>
+        <translation>%1: questa fase non ha opzioni.</translation>
+    </message>
+    <message>
+        <source>Options of %1</source>
+        <translation>Opzioni di %1</translation>
     </message>
 </context>
 <context>

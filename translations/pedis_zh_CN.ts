@@ -2,12 +2,175 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>FootDefinitions</name>
+    <message>
+        <source>Foot length</source>
+        <translation>足长</translation>
+    </message>
+    <message>
+        <source>From the pternion (rearmost heel point, P4) to the tip of the longest toe, parallel to the foot axis (P4 to the tip of the second toe, P3); standing, weight on both feet.</source>
+        <translation>从足跟后点（足跟最后点，P4）到最长脚趾尖的距离，平行于足轴（P4 到第二趾尖 P3）；站立，双脚均匀承重。</translation>
+    </message>
+    <message>
+        <source>Foot width</source>
+        <translation>足宽</translation>
+    </message>
+    <message>
+        <source>Distance across the foot axis between the metatarsale tibiale (P1, 1st metatarsal head) and the metatarsale fibulare (P2, 5th metatarsal head).</source>
+        <translation>垂直于足轴方向上，第一跖骨头内侧点（P1）与第五跖骨头外侧点（P2）之间的距离。</translation>
+    </message>
+    <message>
+        <source>Ball girth</source>
+        <translation>跖围</translation>
+    </message>
+    <message>
+        <source>Tape round the foot over the metatarsale tibiale (P1) and fibulare (P2), in the plane through P1, P2 and the dorsal point P5; the tape bridges the arch (convex hull of the section).</source>
+        <translation>软尺绕足一周，经过第一跖骨头内侧点（P1）和第五跖骨头外侧点（P2），位于 P1、P2 与足背点 P5 所在的平面内；软尺跨过足弓（截面的凸包）。</translation>
+    </message>
+    <message>
+        <source>Instep girth</source>
+        <translation>足背围</translation>
+    </message>
+    <message>
+        <source>Shortest tape through the instep point (P6, dorsal prominence of the middle cuneiform) and round the sole, across the foot axis (convex hull of the section).</source>
+        <translation>经过足背点（P6，中间楔骨的背侧突起）并绕过足底、横跨足轴的最短软尺长度（截面的凸包）。</translation>
+    </message>
+    <message>
+        <source>Short heel girth</source>
+        <translation>短跟围</translation>
+    </message>
+    <message>
+        <source>Tape round the back of the heel (P4) and over the ankle-instep junction (P8), in the plane through P4 and P8 across the foot axis.</source>
+        <translation>软尺绕过足跟后部（P4）并经过踝与足背的交界处（P8），位于经过 P4 和 P8、横跨足轴的平面内。</translation>
+    </message>
+    <message>
+        <source>Height of metatarsus</source>
+        <translation>跖骨高度</translation>
+    </message>
+    <message>
+        <source>Height above the platform of the dorsal point over the metatarsal heads (P5).</source>
+        <translation>跖骨头上方足背点（P5）距平台的高度。</translation>
+    </message>
+    <message>
+        <source>Height of tarsus</source>
+        <translation>跗骨高度</translation>
+    </message>
+    <message>
+        <source>Height above the platform of the instep point (P6).</source>
+        <translation>足背点（P6）距平台的高度。</translation>
+    </message>
+    <message>
+        <source>Height of talus</source>
+        <translation>距骨高度</translation>
+    </message>
+    <message>
+        <source>Height above the platform of the highest point of the talus region (P7).</source>
+        <translation>距骨区域最高点（P7）距平台的高度。</translation>
+    </message>
+    <message>
+        <source>Metatarsale tibiale</source>
+        <translation>第一跖骨头内侧点</translation>
+    </message>
+    <message>
+        <source>Most medial prominence of the 1st metatarsal head.</source>
+        <translation>第一跖骨头最内侧的突起。</translation>
+    </message>
+    <message>
+        <source>Metatarsale fibulare</source>
+        <translation>第五跖骨头外侧点</translation>
+    </message>
+    <message>
+        <source>Most lateral prominence of the 5th metatarsal head.</source>
+        <translation>第五跖骨头最外侧的突起。</translation>
+    </message>
+    <message>
+        <source>Tip of the second toe</source>
+        <translation>第二趾尖</translation>
+    </message>
+    <message>
+        <source>Front end of the foot axis.</source>
+        <translation>足轴的前端。</translation>
+    </message>
+    <message>
+        <source>Pternion</source>
+        <translation>足跟后点</translation>
+    </message>
+    <message>
+        <source>Rearmost point of the heel; rear end of the foot axis.</source>
+        <translation>足跟最后方的点；足轴的后端。</translation>
+    </message>
+    <message>
+        <source>Metatarsus point</source>
+        <translation>跖骨点</translation>
+    </message>
+    <message>
+        <source>Dorsal point over the metatarsal heads (height H1).</source>
+        <translation>跖骨头上方的足背点（高度 H1）。</translation>
+    </message>
+    <message>
+        <source>Instep point</source>
+        <translation>足背点</translation>
+    </message>
+    <message>
+        <source>Dorsal prominence of the middle cuneiform (height H2, instep girth).</source>
+        <translation>中间楔骨的背侧突起（高度 H2，足背围）。</translation>
+    </message>
+    <message>
+        <source>Talus point</source>
+        <translation>距骨点</translation>
+    </message>
+    <message>
+        <source>Highest point of the talus region (height H3).</source>
+        <translation>距骨区域的最高点（高度 H3）。</translation>
+    </message>
+    <message>
+        <source>Ankle-instep junction</source>
+        <translation>踝-足背交界点</translation>
+    </message>
+    <message>
+        <source>Where the instep meets the front of the leg (short heel girth).</source>
+        <translation>足背与小腿前侧相接处（短跟围）。</translation>
+    </message>
+    <message>
+        <source>Tip of the longest toe</source>
+        <translation>最长脚趾尖</translation>
+    </message>
+    <message>
+        <source>Front end of the foot length.</source>
+        <translation>足长的前端。</translation>
+    </message>
+</context>
+<context>
     <name>Measurement</name>
     <message numerus="yes">
         <source> (%n warning(s))</source>
         <translation>
             <numerusform>（%n 条警告）</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Unknown landmark &apos;%1&apos;; known landmarks: %2.</source>
+        <translation>未知的标志点“%1”；已知标志点：%2。</translation>
+    </message>
+    <message>
+        <source>Unknown measurement &apos;%1&apos;; known measurements: %2.</source>
+        <translation>未知的测量项“%1”；已知测量项：%2。</translation>
+    </message>
+    <message>
+        <source>Landmarks: P3 (second toe tip) and P4 (pternion) are on one vertical line, so they define no foot axis. Move one of them along the foot.</source>
+        <translation>标志点：P3（第二趾尖）与 P4（足跟后点）位于同一竖直线上，无法确定足轴。请沿足的方向移动其中一个。</translation>
+    </message>
+    <message>
+        <source>Landmark %1: the new position is not a finite point. Place it on the mesh.</source>
+        <translation>标志点 %1：新位置不是有限坐标点。请将其放在网格上。</translation>
+    </message>
+    <message>
+        <source>landmarks.json: &apos;%1&apos; is not an array [x, y, z] of numbers (mm). Fix or remove the file to start from the detected landmarks.</source>
+        <translation>landmarks.json：“%1”不是由数字组成的数组 [x, y, z]（毫米）。请修正或删除该文件，以从检测到的标志点重新开始。</translation>
+    </message>
+    <message>
+        <source>measurements.json: override &apos;%1&apos; is not a positive number of mm. Fix or remove it.</source>
+        <translation>measurements.json：手动值“%1”不是正的毫米数。请修正或删除它。</translation>
     </message>
 </context>
 <context>
@@ -152,6 +315,90 @@
         <source>Poisson mesh</source>
         <translation>泊松网格</translation>
     </message>
+    <message>
+        <source>Hoppe surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HSI segmentation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Line-grid calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reconstruction by projection</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Surface voxels of one foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load point clouds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>choose the cloud files (PLY or PCD), one per view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no %1 foot in this capture (the registration&apos;s &apos;feet&apos; option leaves it out).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate the camera (chessboard)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dense matching along the epipolar lines</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scale from the marker</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reconstruct from two photos</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measure the wound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mesh the wound region</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load wound photo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wound segmentation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading the wound knowledge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>segmenting (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no wound found; check the photo or draw the outline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tissue classes and WBP score</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classifying wound tissue</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -198,6 +445,47 @@
     <message>
         <source>Simulated RGB-D rig (4 x SR300, 640 x 480, 30 fps per camera)</source>
         <translation>模拟 RGB-D 采集装置（4 x SR300，640 x 480，每台相机 30 fps）</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::FootReviewController</name>
+    <message>
+        <source>left</source>
+        <translation>左</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>右</translation>
+    </message>
+    <message>
+        <source>Move %1 (%2 foot)</source>
+        <translation>移动 %1（%2脚）</translation>
+    </message>
+    <message>
+        <source>Set %1 (%2 foot)</source>
+        <translation>设置 %1（%2脚）</translation>
+    </message>
+    <message>
+        <source>Reset %1 to automatic (%2 foot)</source>
+        <translation>将 %1 恢复为自动值（%2脚）</translation>
+    </message>
+    <message>
+        <source>%1 foot: the saved landmarks and values were not applied: %2</source>
+        <translation>%1脚：未应用已保存的标志点和数值：%2</translation>
+    </message>
+    <message>
+        <source>%1 on the %2 foot: measurements recomputed in %3 ms</source>
+        <translation>%2脚的 %1：测量值已在 %3 毫秒内重新计算</translation>
+    </message>
+    <message>
+        <source>%1 (%2 foot): %3
+%4
+Used by: %5
+Drag to move it on the surface.</source>
+        <translation>%1（%2脚）：%3
+%4
+用于：%5
+拖动可在表面上移动它。</translation>
     </message>
 </context>
 <context>
@@ -371,16 +659,122 @@ Replace the session in this folder? This cannot be undone.</source>
         <translation>关于 Pedis</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Foot scanning and skin-ulcer review workstation.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;足部扫描与皮肤溃疡评估工作站。&lt;/p&gt;&lt;p&gt;基于 Qt %2、VTK %3、PCL %4、OpenCV %5 和 Eigen %6 构建。&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>Language</source>
         <translation>语言</translation>
     </message>
     <message>
         <source>The language will change the next time Pedis starts.</source>
         <translation>语言将在下次启动 Pedis 时更改。</translation>
+    </message>
+    <message>
+        <source>Change options of %1</source>
+        <translation>更改 %1 的选项</translation>
+    </message>
+    <message>
+        <source>%1 is not a JSON object (%2 at offset %3); fix or remove it.</source>
+        <translation>%1 不是 JSON 对象（%2，位于偏移 %3）；请修正或删除它。</translation>
+    </message>
+    <message>
+        <source>Stage options</source>
+        <translation>阶段选项</translation>
+    </message>
+    <message>
+        <source>Measurements</source>
+        <translation>测量值</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>导出(&amp;E)</translation>
+    </message>
+    <message>
+        <source>Foot &amp;meshes...</source>
+        <translation>足部网格(&amp;M)...</translation>
+    </message>
+    <message>
+        <source>Export foot meshes (the file name is the folder; one file per foot)</source>
+        <translation>导出足部网格（文件名所在目录即输出目录；每只脚一个文件）</translation>
+    </message>
+    <message>
+        <source>STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
+        <translation>STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
+    </message>
+    <message>
+        <source>Measurements (CSV, JSON)...</source>
+        <translation>测量值（CSV、JSON）...</translation>
+    </message>
+    <message>
+        <source>Export measurements</source>
+        <translation>导出测量值</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv);;JSON (*.json)</source>
+        <translation>CSV (*.csv);;JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>编辑(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>撤销(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>重做(&amp;R)</translation>
+    </message>
+    <message>
+        <source>no stage</source>
+        <translation>无阶段</translation>
+    </message>
+    <message>
+        <source>Options of %1 changed; re-running from there.</source>
+        <translation>%1 的选项已更改；从该阶段重新运行。</translation>
+    </message>
+    <message>
+        <source>Export meshes</source>
+        <translation>导出网格</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a mesh format; choose stl, ply or obj.</source>
+        <translation>“%1”不是网格格式；请选择 stl、ply 或 obj。</translation>
+    </message>
+    <message>
+        <source>No foot has been measured yet: run the pipeline first.</source>
+        <translation>尚未测量任何脚：请先运行处理流程。</translation>
+    </message>
+    <message>
+        <source>Replace files?</source>
+        <translation>替换文件？</translation>
+    </message>
+    <message>
+        <source>These files exist:
+%1
+
+Replace them?</source>
+        <translation>以下文件已存在：
+%1
+
+是否替换？</translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1; check the path and your rights</source>
+        <translation>无法创建文件夹 %1；请检查路径和权限</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>已导出 %1</translation>
+    </message>
+    <message>
+        <source>Choose a file ending in .csv or .json.</source>
+        <translation>请选择以 .csv 或 .json 结尾的文件。</translation>
+    </message>
+    <message>
+        <source>The saved landmarks were not read: %1</source>
+        <translation>未读取已保存的标志点：%1</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Foot scanning and skin-ulcer review workstation.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.&lt;/p&gt;&lt;p&gt;The default wound segmentation is learned from the Foot Ulcer Segmentation Challenge data (Wang et al., FUSeg, MICCAI 2021), licensed CC BY-NC 4.0: non-commercial use.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;足部扫描与皮肤溃疡评估工作站。&lt;/p&gt;&lt;p&gt;基于 Qt %2、VTK %3、PCL %4、OpenCV %5 和 Eigen %6 构建。&lt;/p&gt;&lt;p&gt;默认的伤口分割模型学习自足部溃疡分割挑战赛数据（Wang 等，FUSeg，MICCAI 2021），采用 CC BY-NC 4.0 许可：仅限非商业用途。&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -621,6 +1015,10 @@ Replace the session in this folder? This cannot be undone.</source>
         <source>Split into feet: the %1 foot reaches outside the %2 mm effective area (%3 of its %4 points); ask the subject to stand on the platform&apos;s centre.</source>
         <translation>分离双足：%1足超出 %2 mm 的有效区域（其 %4 个点中有 %3 个）；请让受检者站在平台中央。</translation>
     </message>
+    <message>
+        <source>Split into feet: the %1 foot has only %2 points (at least %3 needed); check the clouds and their units.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>pedis::reconstruction::FeetClouds</name>
@@ -642,6 +1040,84 @@ Replace the session in this folder? This cannot be undone.</source>
     <message>
         <source>mls_radius_mm must be at least twice output_voxel_mm</source>
         <translation>mls_radius_mm 必须至少为 output_voxel_mm 的两倍</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::MeasurementTable</name>
+    <message>
+        <source>Measurement</source>
+        <translation>测量项</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>左</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>右</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>Double-click a value to type it by hand; Delete resets it to the computed value. Bold on a tinted cell: edited by hand; italic: recomputed from moved landmarks.</source>
+        <translation>双击数值可手动输入；按 Delete 恢复为计算值。着色单元格中的粗体：手动编辑；斜体：根据移动后的标志点重新计算。</translation>
+    </message>
+    <message>
+        <source>Reset to automatic</source>
+        <translation>恢复为自动值</translation>
+    </message>
+    <message>
+        <source>Edited by hand (computed: %1 %2)</source>
+        <translation>手动编辑（计算值：%1 %2）</translation>
+    </message>
+    <message>
+        <source>Recomputed from moved landmarks</source>
+        <translation>根据移动后的标志点重新计算</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>自动</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a positive number of millimetres; type e.g. 231.5.</source>
+        <translation>“%1”不是正的毫米数；请输入例如 231.5。</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::OptionsForm</name>
+    <message>
+        <source>Select a stage in the stage list to change its options.</source>
+        <translation>在阶段列表中选择一个阶段以更改其选项。</translation>
+    </message>
+    <message>
+        <source>Defaults</source>
+        <translation>默认值</translation>
+    </message>
+    <message>
+        <source>Put every option of this stage back to its default (not applied until Apply and re-run).</source>
+        <translation>将此阶段的所有选项恢复为默认值（点击“应用并重新运行”后才生效）。</translation>
+    </message>
+    <message>
+        <source>Apply and re-run</source>
+        <translation>应用并重新运行</translation>
+    </message>
+    <message>
+        <source>Use these options and re-run this stage and the stages after it.</source>
+        <translation>使用这些选项并重新运行此阶段及其后续阶段。</translation>
+    </message>
+    <message>
+        <source>Range</source>
+        <translation>范围</translation>
+    </message>
+    <message>
+        <source>%1: this stage has no options.</source>
+        <translation>%1：此阶段没有选项。</translation>
+    </message>
+    <message>
+        <source>Options of %1</source>
+        <translation>%1 的选项</translation>
     </message>
 </context>
 <context>
