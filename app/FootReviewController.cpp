@@ -216,7 +216,7 @@ void FootReviewController::onDragged(const QString& side, const QString& key,
     lastDragMs_ = t.nsecsElapsed() / 1e6;
     drawFoot(side, measurement::measurementsDependingOn(key, data_[side].options));
     refreshTable();
-    emit message(tr("%1 on the %2 foot: measurements recomputed in %3 ms")
+    emit status(tr("%1 on the %2 foot: measurements recomputed in %3 ms")
                      .arg(key, sideName(side), QString::number(lastDragMs_, 'f', 1)));
 }
 

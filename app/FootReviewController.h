@@ -58,7 +58,10 @@ class FootReviewController : public QObject {
 
   signals:
     void changed();
+    /// Something the user should read (also logged).
     void message(const QString& text);
+    /// Transient status (the timing of each drag step): status bar only.
+    void status(const QString& text);
 
   private:
     struct Foot {

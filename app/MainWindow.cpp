@@ -140,8 +140,10 @@ void MainWindow::buildDocks() {
     review_ = new FootReviewController(view_, table_, undo_, this);
     connect(review_, &FootReviewController::message, this, [this](const QString& text) {
         statusLabel_->setText(text);
-        if (!text.contains(QLatin1String(" ms"))) log(text);  // drag timings: status bar only
+        log(text);
     });
+    connect(review_, &FootReviewController::status, this,
+            [this](const QString& text) { statusLabel_->setText(text); });
 }
 
 void MainWindow::buildMenus() {

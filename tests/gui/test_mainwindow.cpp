@@ -46,6 +46,7 @@ private slots:
         {
             app::MainWindow w;
             QCOMPARE(w.menuBar()->actions().first()->text(), QString("&Fichier"));
+            QCOMPARE(w.menuBar()->actions()[1]->text(), QString::fromUtf8("É&dition"));
         }
         QCOMPARE(app::installTranslations("it"), QString("it_IT"));
         {
