@@ -214,6 +214,47 @@ class TestVtkView : public QObject {
         QVERIFY(differs(centrePixel(view->grabImage()), kBackground));
     }
 
+    void handleSlidesOverItsMesh() {
+        auto view = makeView();
+        QVERIFY(view);
+        // The sphere's point facing the camera (which looks down -Z).
+        const Eigen::Vector3d front = kCentre.cast<double>() + Eigen::Vector3d(0, 0, kRadius);
+        pedis::widgets::ViewHandle h;
+        h.id = "H";
+        h.label = "H";
+        h.world_mm = front;
+        h.toolTip = "a handle";
+        view->setHandles("marks", {h}, "sphere", 3.0);
+        QCOMPARE(view->handleGroups(), QStringList({"marks"}));
+        QVERIFY(!view->pickAt(view->rect().center()).value().item.isEmpty());  // not the handle
+        double camBefore[3];
+        view->renderer()->GetActiveCamera()->GetPosition(camBefore);
+        QSignalSpy dragged(view.get(), &VtkView::handleDragged);
+        QSignalSpy released(view.get(), &VtkView::handleReleased);
+        const QPoint from = *view->handleScreenPosition("marks", "H");
+        QVERIFY((from - view->rect().center()).manhattanLength() <= 2);
+        drag(view.get(), from, from + QPoint(40, -30));
+        QVERIFY(dragged.count() >= 5);
+        QCOMPARE(released.count(), 1);
+        const Eigen::Vector3d at = *view->handlePosition("marks", "H");
+        const double r = (at - kCentre.cast<double>()).norm();
+        QVERIFY2(std::abs(r - kRadius) < 2.0, qPrintable(QString::number(r)));  // on the surface
+        QVERIFY(at.x() > front.x() + 5 && at.y() > front.y() + 5);  // right and up
+        QCOMPARE(released.first().at(2).value<Eigen::Vector3d>(), front);
+        QCOMPARE(released.first().at(3).value<Eigen::Vector3d>(), at);
+        double camAfter[3];
+        view->renderer()->GetActiveCamera()->GetPosition(camAfter);
+        QVERIFY(camAfter[0] == camBefore[0] && camAfter[1] == camBefore[1] &&
+                camAfter[2] == camBefore[2]);  // a handle drag does not rotate the view
+        // Dragged off the mesh, it stays at the last surface point.
+        const QPoint now = *view->handleScreenPosition("marks", "H");
+        drag(view.get(), now, QPoint(3, 3));
+        QVERIFY(std::abs((*view->handlePosition("marks", "H") - kCentre.cast<double>()).norm() -
+                         kRadius) < 2.0);
+        view->setHandles("marks", {}, "sphere");
+        QVERIFY(view->handleGroups().isEmpty());
+    }
+
     void picksSurface() {
         auto view = makeView();
         QVERIFY(view);
