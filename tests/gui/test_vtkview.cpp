@@ -239,7 +239,7 @@ class TestVtkView : public QObject {
         const Eigen::Vector3d at = *view->handlePosition("marks", "H");
         const double r = (at - kCentre.cast<double>()).norm();
         QVERIFY2(std::abs(r - kRadius) < 2.0, qPrintable(QString::number(r)));  // on the surface
-        QVERIFY(at.x() > front.x() + 5 && at.y() > front.y() + 5);  // right and up
+        QVERIFY(at.x() > front.x() + 5 && at.y() > front.y() + 5);              // right and up
         QCOMPARE(released.first().at(2).value<Eigen::Vector3d>(), front);
         QCOMPARE(released.first().at(3).value<Eigen::Vector3d>(), at);
         double camAfter[3];
