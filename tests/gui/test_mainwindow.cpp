@@ -31,7 +31,7 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QStringList menus;
         for (QAction* a : w.menuBar()->actions()) menus << a->text();
-        QCOMPARE(menus, QStringList({"&File", "&Workflow", "&Pipeline", "&View", "&Settings", "&Help"}));
+        QCOMPARE(menus, QStringList({"&File", "&Edit", "&Workflow", "&Pipeline", "&View", "&Settings", "&Help"}));
         w.setWorkflow("foot");
         QVERIFY(w.pipeline()->stageIds().contains("calibration"));
         QVERIFY(w.pipeline()->stageIds().contains("left_measure") && w.pipeline()->stageIds().contains("right_mesh"));
@@ -46,6 +46,7 @@ private slots:
         {
             app::MainWindow w;
             QCOMPARE(w.menuBar()->actions().first()->text(), QString("&Fichier"));
+            QCOMPARE(w.menuBar()->actions()[1]->text(), QString::fromUtf8("É&dition"));
         }
         QCOMPARE(app::installTranslations("it"), QString("it_IT"));
         {
