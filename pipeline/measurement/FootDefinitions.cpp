@@ -95,13 +95,15 @@ QString tr(const char* text) {
 }
 
 MeasurementDefinition fromRow(const MeasurementRow& r) {
-    return {QString::fromLatin1(r.key),
-            QString::fromLatin1(r.symbol),
-            QStringLiteral("mm"),
-            tr(r.name),
-            tr(r.definition),
-            QString::fromLatin1(r.landmarks).split(' ', Qt::SkipEmptyParts),
-            r.girth};
+    MeasurementDefinition d;
+    d.key = QString::fromLatin1(r.key);
+    d.symbol = QString::fromLatin1(r.symbol);
+    d.unit = QStringLiteral("mm");
+    d.name = tr(r.name);
+    d.definition = tr(r.definition);
+    d.landmarks = QString::fromLatin1(r.landmarks).split(' ', Qt::SkipEmptyParts);
+    d.girth = r.girth;
+    return d;
 }
 
 QStringList measurementKeys() {

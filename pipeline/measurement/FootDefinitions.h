@@ -12,18 +12,9 @@
 #include <QStringList>
 
 #include "measurement/FootMeasurement.h"
+#include "measurement/MeasurementDefinitions.h"
 
 namespace pedis::measurement {
-
-struct MeasurementDefinition {
-    QString key;            ///< "ball_girth", the key of measurements.json
-    QString symbol;         ///< "C1" (the document's symbol)
-    QString unit;           ///< "mm"
-    QString name;           ///< translated, e.g. "Ball girth"
-    QString definition;     ///< translated, one or two sentences
-    QStringList landmarks;  ///< landmark keys it depends on (P1-P8, "toe")
-    bool girth = false;     ///< a girth (has a plane and a section curve)
-};
 
 struct LandmarkDefinition {
     QString key;         ///< "P1" ... "P8", "toe" (tip of the longest toe)
@@ -32,9 +23,6 @@ struct LandmarkDefinition {
     QString definition;  ///< translated
 };
 
-/// The eight measurements in report order: L, W, C1, C2, C3, H1, H2, H3. Translated with the
-/// language installed when called.
-QList<MeasurementDefinition> footMeasurementDefinitions();
 /// The editable landmarks: P1-P8 and the tip of the longest toe.
 QList<LandmarkDefinition> footLandmarkDefinitions();
 /// The definition of `key`; throws pedis::Error naming the known keys for an unknown one.

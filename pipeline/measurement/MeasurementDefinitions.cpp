@@ -1,34 +1,8 @@
 #include "MeasurementDefinitions.h"
 
-namespace pedis::measurement {
+// The foot table, with its translations and landmark dependencies, is in FootDefinitions.cpp.
 
-const QList<MeasurementDefinition>& footMeasurementDefinitions() {
-    static const QList<MeasurementDefinition> table = {
-        {"foot_length", "Foot length", "mm",
-         "Pternion (rearmost heel point) to the tip of the longest toe, parallel to the foot axis "
-         "(pternion to the tip of the 2nd toe), standing.", ""},
-        {"foot_width", "Foot width", "mm",
-         "Breadth between metatarsale tibiale and metatarsale fibulare, perpendicular to the foot "
-         "axis.", ""},
-        {"ball_girth", "Ball girth", "mm",
-         "Tape round the foot over metatarsale tibiale and metatarsale fibulare (the 1st and 5th "
-         "metatarsal heads); perimeter of the convex hull of the section (a tape bridges the arch).",
-         ""},
-        {"instep_girth", "Instep girth", "mm",
-         "Tape through the instep point (dorsal prominence of the middle cuneiform) and round the "
-         "sole; convex-hull perimeter of the section.", ""},
-        {"short_heel_girth", "Short heel girth", "mm",
-         "Tape round the back of the heel (pternion) and over the ankle-instep junction; "
-         "convex-hull perimeter of the section.", ""},
-        {"metatarsus_height", "Height of metatarsus (H1)", "mm",
-         "Height above the platform of the dorsum over the metatarsal heads (P5).", ""},
-        {"tarsus_height", "Height of tarsus (H2)", "mm",
-         "Height above the platform of the instep point (P6).", ""},
-        {"talus_height", "Height of talus (H3)", "mm",
-         "Height above the platform of the highest point of the talus region (P7).", ""},
-    };
-    return table;
-}
+namespace pedis::measurement {
 
 const QList<MeasurementDefinition>& woundMeasurementDefinitions() {
     static const QList<MeasurementDefinition> table = {
@@ -60,11 +34,11 @@ QString formatMeasurement(double value, const MeasurementDefinition& definition)
     return formatMeasurementValue(value, definition) + QLatin1Char(' ') + definition.unit;
 }
 
-const MeasurementDefinition* findMeasurementDefinition(const QString& key) {
-    for (const auto* table : {&footMeasurementDefinitions(), &woundMeasurementDefinitions()})
-        for (const auto& d : *table)
-            if (d.key == key) return &d;
-    return nullptr;
+std::optional<MeasurementDefinition> findMeasurementDefinition(const QString& key) {
+    for (const auto& table : {footMeasurementDefinitions(), woundMeasurementDefinitions()})
+        for (const auto& d : table)
+            if (d.key == key) return d;
+    return std::nullopt;
 }
 
 }  // namespace pedis::measurement
