@@ -25,6 +25,9 @@
 #include "render/OffscreenRenderer.h"
 #include "render/VtkConvert.h"
 #include "calibration/TowerCalibration.h"
+#include "colourfoot/HsiSegmentation.h"
+#include "colourfoot/LineGridCalibration.h"
+#include "colourfoot/VisualHull.h"
 #include "core/AtomicFile.h"
 #include "measurement/MeasureFootStage.h"
 #include "reconstruction/DepthClouds.h"
@@ -185,6 +188,25 @@ void writeResults(const core::Pipeline& pipeline, const QString& dir, const QJso
     }
     if (auto cal = std::dynamic_pointer_cast<const calibration::TowerCalibration>(pipeline.result("calibration")))
         measurements["calibration"] = calibration::toJson(*cal);
+    // Colour rig: the line-grid calibration, the hull's reprojection check and every view's
+    // silhouette (silhouettes/<camera>.png, 255 = foot) with its overlay on the foot image.
+    if (auto cal = std::dynamic_pointer_cast<const colourfoot::ColourCalibration>(pipeline.result("calibration")))
+        measurements["calibration"] = cal->toJson();
+    if (auto hull = std::dynamic_pointer_cast<const colourfoot::HullData>(pipeline.result("hull")))
+        measurements["hull"] = hull->toJson();
+    if (auto sil = std::dynamic_pointer_cast<const colourfoot::SilhouetteSet>(pipeline.result("silhouettes"))) {
+        const QDir d(dir);
+        if (!d.mkpath("silhouettes") || !d.mkpath("overlays"))
+            throw Error(QStringLiteral("cannot create '%1/silhouettes'; check that you may write there").arg(dir));
+        QJsonArray files;
+        for (const colourfoot::ViewSilhouette& v : sil->views) {
+            io::writePng(d.filePath("silhouettes/" + v.camera + ".png"), v.mask);
+            if (!v.overlay.empty()) io::writePng(d.filePath("overlays/" + v.camera + ".png"), v.overlay);
+            files.append(QJsonObject{{"camera", v.camera}, {"silhouette", "silhouettes/" + v.camera + ".png"},
+                                     {"background_hue_deg", v.backgroundHue_deg}});
+        }
+        measurements["silhouettes"] = files;
+    }
     measurements["timings_ms"] = timings;
     measurements["timeline_ms"] = timeline;
     writeFileAtomically(QDir(dir).filePath("measurements.json"),

@@ -219,7 +219,9 @@ std::shared_ptr<const SilhouetteSet> HsiSegmentationStage::compute(core::StageCo
                             .arg(names[i], rel));
         ViewSilhouette view;
         view.camera = names[i];
-        view.mask = segmentHsi(io::readRgbImage(dir.filePath(rel)), options_, names[i], &view.backgroundHue_deg);
+        const io::RgbImage image = io::readRgbImage(dir.filePath(rel));
+        view.mask = segmentHsi(image, options_, names[i], &view.backgroundHue_deg);
+        view.overlay = silhouetteOverlay(image, view.mask);
         out->views.push_back(std::move(view));
     }
     return out;

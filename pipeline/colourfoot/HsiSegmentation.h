@@ -77,7 +77,8 @@ double maskIoU(const io::GrayImage& a, const io::GrayImage& b);
 
 struct ViewSilhouette {
     QString camera;
-    io::GrayImage mask;  ///< 255 = foot
+    io::GrayImage mask;     ///< 255 = foot
+    io::RgbImage overlay;   ///< the foot image, background darkened, outline in yellow
     double backgroundHue_deg = 0;
 };
 struct SilhouetteSet : core::Data {

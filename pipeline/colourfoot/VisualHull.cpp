@@ -1,5 +1,9 @@
 #include "VisualHull.h"
 
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include <Eigen/Dense>
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -18,6 +22,7 @@ namespace pedis::colourfoot {
 namespace {
 
 bool insideMask(const io::GrayImage& m, double u, double v) {
+    if (!(std::abs(u) < 1e9 && std::abs(v) < 1e9)) return false;
     const int iu = int(std::lround(u)), iv = int(std::lround(v));
     return iu >= 0 && iv >= 0 && iu < m.width && iv < m.height && m.pixels[std::size_t(iv) * m.width + iu] != 0;
 }
@@ -26,10 +31,15 @@ bool insideMask(const io::GrayImage& m, double u, double v) {
 
 std::size_t VoxelGrid::count() const { return std::size_t(std::count(filled.begin(), filled.end(), std::uint8_t(1))); }
 
-VoxelGrid carveVolume(const std::vector<CarveView>& views, const Eigen::AlignedBox3d& box, double s, double minY,
-                      const std::function<bool()>& cancelled) {
+namespace {
+
+// The grid of carveVolume: voxel centres inside `box`, centred in it.
+VoxelGrid emptyGrid(const std::vector<CarveView>& views, const Eigen::AlignedBox3d& box, double s) {
     if (views.empty()) throw Error(QStringLiteral("carving needs at least one calibrated view"));
     if (!(s > 0)) throw Error(QStringLiteral("the voxel size must be positive"));
+    for (const CarveView& v : views)
+        if (!v.silhouette || v.silhouette->empty())
+            throw Error(QStringLiteral("camera %1 has no silhouette; every calibrated camera needs one").arg(v.camera));
     VoxelGrid g;
     g.voxel_mm = s;
     const Eigen::Vector3d size = box.sizes();
@@ -40,30 +50,22 @@ VoxelGrid carveVolume(const std::vector<CarveView>& views, const Eigen::AlignedB
         throw Error(QStringLiteral("the carving volume has %1 million voxels; use larger voxels").arg(total / 1e6, 0, 'f', 0));
     g.origin_mm = box.center() - 0.5 * s * (g.dims - Eigen::Vector3i::Ones()).cast<double>();
     g.filled.assign(std::size_t(total), 0);
+    return g;
+}
+
+// Runs row(j, k) for every row of voxels along x on two threads, slices handed out in turn;
+// `cancelled` polled per slice.
+void forEachRow(const VoxelGrid& g, const std::function<bool()>& cancelled, const std::function<void(int, int)>& row) {
     std::atomic<int> nextSlice{0};
     std::atomic<bool> stop{false};
     const auto worker = [&] {
-        std::vector<Eigen::Vector3d> h(views.size());
         for (int k; (k = nextSlice.fetch_add(1)) < g.dims.z();) {
             if (stop.load()) return;
             if (cancelled && cancelled()) {
                 stop = true;
                 return;
             }
-            for (int j = 0; j < g.dims.y(); ++j) {
-                const Eigen::Vector3d row0 = g.centre(0, j, k);
-                if (!std::isnan(minY) && row0.y() < minY) continue;
-                for (std::size_t c = 0; c < views.size(); ++c) h[c] = views[c].M.leftCols<3>() * row0 + views[c].M.col(3);
-                std::uint8_t* out = &g.filled[g.index(0, j, k)];
-                for (int i = 0; i < g.dims.x(); ++i) {
-                    bool in = true;
-                    for (std::size_t c = 0; c < views.size() && in; ++c) {
-                        const Eigen::Vector3d p = h[c] + double(i) * s * views[c].M.col(0);
-                        in = p.z() > 0 && insideMask(*views[c].silhouette, p.x() / p.z(), p.y() / p.z());
-                    }
-                    out[i] = in ? 1 : 0;
-                }
-            }
+            for (int j = 0; j < g.dims.y(); ++j) row(j, k);
         }
     };
     const unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
@@ -72,6 +74,128 @@ VoxelGrid carveVolume(const std::vector<CarveView>& views, const Eigen::AlignedB
     worker();
     for (auto& t : pool) t.join();
     if (stop.load()) throw CancelledError();
+}
+
+// Per view: for every pixel, the chessboard distance to the nearest pixel of the other class
+// (object pixels: to the nearest background pixel or the image border; background pixels: to
+// the nearest object pixel). Every pixel closer than that to a pixel is of its class.
+std::vector<float> classDistance(const io::GrayImage& m) {
+    const cv::Mat mask(m.height, m.width, CV_8U, const_cast<std::uint8_t*>(m.pixels.data()));
+    cv::Mat padded, in, out, bg;
+    cv::copyMakeBorder(mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+    cv::distanceTransform(padded, in, cv::DIST_C, 3);
+    cv::compare(mask, 0, bg, cv::CMP_EQ);
+    cv::distanceTransform(bg, out, cv::DIST_C, 3);  // no object pixel at all: every distance is huge
+    std::vector<float> d(std::size_t(m.width) * m.height);
+    for (int v = 0; v < m.height; ++v) {
+        const uchar* mk = mask.ptr<uchar>(v);
+        const float* a = in.ptr<float>(v + 1) + 1;
+        const float* b = out.ptr<float>(v);
+        for (int u = 0; u < m.width; ++u) d[std::size_t(v) * m.width + u] = std::min(mk[u] ? a[u] : b[u], 1e6f);
+    }
+    return d;
+}
+
+}  // namespace
+
+VoxelGrid carveVolumeReference(const std::vector<CarveView>& views, const Eigen::AlignedBox3d& box, double s, double minY,
+                               const std::function<bool()>& cancelled) {
+    VoxelGrid g = emptyGrid(views, box, s);
+    forEachRow(g, cancelled, [&](int j, int k) {
+        const Eigen::Vector3d row0 = g.centre(0, j, k);
+        if (!std::isnan(minY) && row0.y() < minY) return;
+        std::uint8_t* out = &g.filled[g.index(0, j, k)];
+        for (int i = 0; i < g.dims.x(); ++i) {
+            bool in = true;
+            for (std::size_t c = 0; c < views.size() && in; ++c) {
+                const Eigen::Vector3d h = views[c].M.leftCols<3>() * row0 + views[c].M.col(3);
+                const Eigen::Vector3d p = h + double(i) * s * views[c].M.col(0);
+                in = p.z() > 0 && insideMask(*views[c].silhouette, p.x() / p.z(), p.y() / p.z());
+            }
+            out[i] = in ? 1 : 0;
+        }
+    });
+    return g;
+}
+
+VoxelGrid carveVolume(const std::vector<CarveView>& views, const Eigen::AlignedBox3d& box, double s, double minY,
+                      const std::function<bool()>& cancelled) {
+    VoxelGrid g = emptyGrid(views, box, s);
+    // Distance images, one view per thread.
+    std::vector<std::vector<float>> dist(views.size());
+    {
+        std::atomic<std::size_t> next{0};
+        const auto work = [&] {
+            for (std::size_t c; (c = next.fetch_add(1)) < views.size();) dist[c] = classDistance(*views[c].silhouette);
+        };
+        std::thread other(work);
+        work();
+        other.join();
+    }
+    const int nx = g.dims.x();
+    // Along a row of voxels each view's projection (u(i), v(i)) is monotonic in i (a ratio of
+    // linear functions with a positive denominator), so when the pixel of voxel i lies d pixels
+    // (chessboard) from the other class and voxel i + n projects less than d - 1 px away, every
+    // voxel in between rounds to a pixel of the same class: its voxels take voxel i's answer
+    // without being projected. Voxel i itself is projected exactly as carveVolumeReference does,
+    // so the result is the same voxel for voxel.
+    forEachRow(g, cancelled, [&](int j, int k) {
+        const Eigen::Vector3d row0 = g.centre(0, j, k);
+        if (!std::isnan(minY) && row0.y() < minY) return;
+        thread_local std::vector<std::uint8_t> rowIn;
+        std::uint8_t* out = &g.filled[g.index(0, j, k)];
+        std::fill(out, out + nx, std::uint8_t(1));
+        for (std::size_t c = 0; c < views.size(); ++c) {
+            const io::GrayImage& m = *views[c].silhouette;
+            const float* d = dist[c].data();
+            const Eigen::Vector3d h = views[c].M.leftCols<3>() * row0 + views[c].M.col(3);
+            const Eigen::Vector3d col0 = views[c].M.col(0);
+            rowIn.assign(std::size_t(nx), 0);
+            double step = 1;  // px per voxel, estimated from the last accepted jump
+            bool any = false;
+            for (int i = 0; i < nx;) {
+                const Eigen::Vector3d p = h + double(i) * s * col0;
+                if (!(p.z() > 0)) {
+                    ++i;
+                    continue;
+                }
+                const double u = p.x() / p.z(), v = p.y() / p.z();
+                if (!(std::abs(u) < 1e9 && std::abs(v) < 1e9)) {
+                    ++i;
+                    continue;
+                }
+                const long iu = std::lround(u), iv = std::lround(v);
+                bool in = false;
+                double reach = 0;  // chessboard distance to the other class
+                if (iu >= 0 && iv >= 0 && iu < m.width && iv < m.height) {
+                    const std::size_t at = std::size_t(iv) * m.width + std::size_t(iu);
+                    in = m.pixels[at] != 0;
+                    reach = d[at];
+                } else {
+                    reach = double(std::max({-iu, iu - (m.width - 1), -iv, iv - (m.height - 1)}));
+                }
+                rowIn[std::size_t(i)] = in;
+                any |= in;
+                const double budget = reach - 1 - 1e-6;
+                int n = budget > 0 ? int(std::min<double>(nx - 1 - i, std::floor(budget / std::max(step, 1e-3)))) : 0;
+                while (n >= 1) {
+                    const Eigen::Vector3d q = h + double(i + n) * s * col0;
+                    if (q.z() > 0 && std::abs(q.x() / q.z() - u) < budget && std::abs(q.y() / q.z() - v) < budget) {
+                        step = std::max(std::abs(q.x() / q.z() - u), std::abs(q.y() / q.z() - v)) / n;
+                        std::fill(rowIn.begin() + i + 1, rowIn.begin() + i + n + 1, std::uint8_t(in));
+                        break;
+                    }
+                    n /= 2;
+                }
+                i += n + 1;
+            }
+            if (!any) {
+                std::fill(out, out + nx, std::uint8_t(0));
+                return;
+            }
+            for (int i = 0; i < nx; ++i) out[i] &= rowIn[std::size_t(i)];
+        }
+    });
     return g;
 }
 
@@ -118,7 +242,7 @@ Eigen::AlignedBox3d silhouetteBoundingVolume(const std::vector<CarveView>& views
     Eigen::AlignedBox3d box(centre - Eigen::Vector3d::Constant(R), centre + Eigen::Vector3d::Constant(R));
     for (int attempt = 0; attempt < 4; ++attempt) {
         const double coarse = box.sizes().maxCoeff() / 48;
-        const VoxelGrid g = carveVolume(views, box, coarse);
+        const VoxelGrid g = carveVolumeReference(views, box, coarse);
         Eigen::Vector3i lo = g.dims, hi = -Eigen::Vector3i::Ones();
         for (int k = 0; k < g.dims.z(); ++k)
             for (int j = 0; j < g.dims.y(); ++j)
@@ -260,6 +384,22 @@ io::GrayImage projectMeshMask(const geometry::TriangleMesh& mesh, const Matrix34
     return out;
 }
 
+io::GrayImage undistortMask(const io::GrayImage& mask, const geometry::Camera& camera) {
+    const geometry::Intrinsics& k = camera.intrinsics;
+    const cv::Mat K = (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+    const cv::Mat dist = (cv::Mat_<double>(5, 1) << k.k1, k.k2, k.p1, k.p2, k.k3);
+    cv::Mat mapX, mapY, out;
+    cv::initUndistortRectifyMap(K, dist, cv::Mat(), K, cv::Size(mask.width, mask.height), CV_32FC1, mapX, mapY);
+    const cv::Mat in(mask.height, mask.width, CV_8U, const_cast<std::uint8_t*>(mask.pixels.data()));
+    cv::remap(in, out, mapX, mapY, cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
+    io::GrayImage g;
+    g.width = out.cols;
+    g.height = out.rows;
+    g.channels = 1;
+    g.pixels.assign(out.datastart, out.dataend);
+    return g;
+}
+
 QString HullData::summary() const {
     double mn = 1;
     for (double x : iou) mn = std::min(mn, x);
@@ -290,6 +430,8 @@ std::shared_ptr<const HullData> CarveStage::compute(core::StageContext& ctx) con
     const auto cal = ctx.input<ColourCalibration>("calibration");
     const auto sil = ctx.input<SilhouetteSet>("silhouettes");
     std::vector<CarveView> views;
+    std::vector<io::GrayImage> undistorted;  // silhouettes of cameras with a lens model
+    undistorted.reserve(cal->cameras.size());
     for (const CameraCalibration& c : cal->cameras) {
         const ViewSilhouette* s = nullptr;
         for (const ViewSilhouette& v : sil->views)
@@ -298,7 +440,12 @@ std::shared_ptr<const HullData> CarveStage::compute(core::StageContext& ctx) con
             throw Error(QStringLiteral("camera %1 is calibrated but has no silhouette; every calibrated camera must "
                                        "have a foot image")
                             .arg(c.camera));
-        views.push_back({c.camera, c.M, &s->mask});
+        if (c.calibrated.intrinsics.hasDistortion()) {
+            undistorted.push_back(undistortMask(s->mask, c.calibrated));
+            views.push_back({c.camera, c.M, &undistorted.back()});
+        } else {
+            views.push_back({c.camera, c.M, &s->mask});
+        }
     }
     for (const ViewSilhouette& v : sil->views) {
         bool found = false;

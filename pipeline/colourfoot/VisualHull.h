@@ -52,12 +52,19 @@ struct VoxelGrid {
 /// for fewer than 2 views or silhouettes that do not intersect.
 Eigen::AlignedBox3d silhouetteBoundingVolume(const std::vector<CarveView>& views, int margin = 2);
 
-/// Carves `box` at `voxel_mm` (voxel centres inside the box). Voxels projecting outside an image
-/// are carved (every camera of the rig sees the working volume). `minY` clips voxels below a
-/// plane y = minY (the platform; NaN: none). `cancelled` is polled per slice. Two threads.
+/// Carves `box` at `voxel_mm` (voxel centres inside the box): a voxel stays when its centre
+/// projects (nearest pixel) inside every silhouette. Voxels projecting outside an image are
+/// carved (every camera of the rig sees the working volume). `minY` clips voxels below a plane
+/// y = minY (the platform; NaN: none). `cancelled` is polled per slice. Two threads. Skips runs
+/// of voxels whose pixels are provably of one class (distance transforms of the silhouettes):
+/// the same voxels as carveVolumeReference, many times faster.
 VoxelGrid carveVolume(const std::vector<CarveView>& views, const Eigen::AlignedBox3d& box, double voxel_mm,
                       double minY = std::numeric_limits<double>::quiet_NaN(),
                       const std::function<bool()>& cancelled = {});
+/// The definition: every voxel projected through every view (early exit per voxel).
+VoxelGrid carveVolumeReference(const std::vector<CarveView>& views, const Eigen::AlignedBox3d& box, double voxel_mm,
+                               double minY = std::numeric_limits<double>::quiet_NaN(),
+                               const std::function<bool()>& cancelled = {});
 
 /// 6-connected components of the filled voxels, largest first: a label per voxel (0 = empty).
 std::vector<int> labelComponents(const VoxelGrid& grid, std::vector<std::size_t>* sizes);
@@ -72,6 +79,10 @@ geometry::PointCloud surfacePoints(const VoxelGrid& grid, const std::vector<int>
 /// The faces between filled and empty voxels as a closed triangle mesh (world): the carved hull
 /// exactly, for reprojection checks.
 geometry::TriangleMesh voxelBoundaryMesh(const VoxelGrid& grid);
+
+/// `mask` resampled (nearest pixel) to the undistorted image of `camera` (OpenCV's model, same
+/// K): what M = K [R | t] of a calibration with distortion projects into.
+io::GrayImage undistortMask(const io::GrayImage& mask, const geometry::Camera& camera);
 
 /// Silhouette of `mesh` through M (w x h px): 255 where a triangle covers the pixel centre.
 io::GrayImage projectMeshMask(const geometry::TriangleMesh& mesh, const Matrix34& M, int width, int height);

@@ -3,7 +3,9 @@
 // against the simulator's ground truth (length and width within 1.5 mm; girths reported).
 #include <QtTest>
 
+#include "../simulation_colour/ColourTestScene.h"
 #include "ColourFootTestUtil.h"
+#include "simulation/colour/ColourRig.h"
 #include "colourfoot/HoppeSurface.h"
 #include "colourfoot/HsiSegmentation.h"
 #include "colourfoot/VisualHull.h"
@@ -57,6 +59,37 @@ private slots:
         } catch (const Error& e) {
             QVERIFY2(e.message().contains("propagate"), qPrintable(e.message()));
         }
+    }
+
+    void fastCarveEqualsReference() {
+        // The distance-transform carve keeps exactly the voxels of the per-voxel definition:
+        // the five rig cameras on the test feet's masks, boxes that fit, that stick out of the
+        // views and that lie partly behind a camera, voxels of 1 and 5 mm.
+        const simulation::colour::ColourRig rig = simulation::colour::defaultColourRig();
+        const test::TestFeet feet = test::testFeet();
+        std::vector<io::GrayImage> masks;
+        masks.reserve(rig.cameras.size());
+        std::vector<CarveView> views;
+        for (const geometry::Camera& c : rig.cameras)
+            masks.push_back(projectMeshMask(feet.both, c.projectionMatrix(), c.intrinsics.width, c.intrinsics.height));
+        for (std::size_t i = 0; i < rig.cameras.size(); ++i) views.push_back({rig.cameras[i].name, rig.cameras[i].projectionMatrix(), &masks[i]});
+        const std::vector<std::pair<Eigen::AlignedBox3d, double>> cases = {
+            {Eigen::AlignedBox3d(Eigen::Vector3d(-160, 0, -150), Eigen::Vector3d(160, 90, 150)), 1.0},
+            {Eigen::AlignedBox3d(Eigen::Vector3d(-700, -300, -900), Eigen::Vector3d(700, 400, 900)), 5.0},
+        };
+        for (const auto& [box, s] : cases) {
+            const VoxelGrid fast = carveVolume(views, box, s), ref = carveVolumeReference(views, box, s);
+            QCOMPARE(fast.dims, ref.dims);
+            std::size_t differ = 0;
+            for (std::size_t i = 0; i < fast.filled.size(); ++i) differ += fast.filled[i] != ref.filled[i];
+            qInfo("box %.0f x %.0f x %.0f mm at %.1f mm: %zu voxels kept, %zu differ", box.sizes().x(), box.sizes().y(),
+                  box.sizes().z(), s, fast.count(), differ);
+            QVERIFY(fast.count() > 1000);
+            QCOMPARE(differ, std::size_t(0));
+        }
+        // Clipped below the platform: the same too.
+        const Eigen::AlignedBox3d box(Eigen::Vector3d(-160, -40, -150), Eigen::Vector3d(160, 90, 150));
+        QVERIFY(carveVolume(views, box, 1.5, 0.0).filled == carveVolumeReference(views, box, 1.5, 0.0).filled);
     }
 
     void silhouettesPerSkinTone() {
@@ -127,6 +160,24 @@ private slots:
             QVERIFY2(std::abs(a.value("foot_length").toDouble() - b.value("foot_length").toDouble()) <= 1.5, qPrintable(foot));
             QVERIFY2(std::abs(a.value("foot_width").toDouble() - b.value("foot_width").toDouble()) <= 1.5, qPrintable(foot));
         }
+        // The interface: "calibration":{"rms_px", "cameras":[..]} and per-view silhouettes.
+        const QJsonObject cal = m.value("calibration").toObject();
+        QVERIFY(cal.contains("rms_px"));
+        QVERIFY2(cal.value("rms_px").toDouble() > 0 && cal.value("rms_px").toDouble() <= 0.3,
+                 qPrintable(QString::number(cal.value("rms_px").toDouble())));
+        const QJsonArray cams = cal.value("cameras").toArray();
+        QCOMPARE(cams.size(), 5);
+        for (int c = 1; c <= 5; ++c) {
+            const QString cam = QStringLiteral("colour_%1").arg(c);
+            const QJsonObject row = cams[c - 1].toObject();
+            QCOMPARE(row.value("name").toString(), cam);
+            QVERIFY2(row.value("rms_px").toDouble() <= 0.3, qPrintable(cam));
+            const io::GrayImage mask = io::readGrayImage(out + "/silhouettes/" + cam + ".png");
+            const io::GrayImage truth = io::readGrayImage(s + "/ground_truth/silhouette_" + cam + ".png");
+            QVERIFY2(maskIoU(mask, truth) >= 0.99, qPrintable(cam));
+            QVERIFY(QFileInfo(out + "/overlays/" + cam + ".png").size() > 1000);
+        }
+        QCOMPARE(m.value("hull").toObject().value("iou").toArray().size(), 5);
     }
 };
 
