@@ -364,12 +364,26 @@ CameraCalibration calibrateCamera(const GridDetection& det, const LineGridPatter
     }
     M = solveProjection(matches, method);
     if (o.refine) M = refineProjection(M, matches);
-    out.M = M;
     out.matches = matches;
     out.rms_px = reprojectionRms(M, matches, &out.max_px);
+    out.linearRms_px = out.rms_px;
+    double k1 = 0, k2 = 0;
+    if (o.distortion == QLatin1String("radial")) {
+        const RadialRefinement r = refineWithRadialDistortion(M, matches, det.width, det.height);
+        M = r.M;
+        k1 = r.k1;
+        k2 = r.k2;
+        out.rms_px = r.rms_px;
+        out.max_px = r.max_px;
+    } else if (o.distortion != QLatin1String("none")) {
+        throw Error(QStringLiteral("unknown lens model '%1'; choose none or radial").arg(o.distortion));
+    }
+    out.M = M;
     const DecomposedProjection d = decomposeProjection(M);
     out.orthonormalityError = d.orthonormalityError;
     out.calibrated = cameraFromProjection(M, det.width, det.height, nominal.name);
+    out.calibrated.intrinsics.k1 = k1;
+    out.calibrated.intrinsics.k2 = k2;
     out.calibrated.serial = nominal.serial;
     return out;
 }
@@ -384,6 +398,7 @@ QJsonObject ColourCalibration::toJson() const {
         QJsonObject o = geometry::toJson(c.calibrated);
         o["rms_px"] = c.rms_px;
         o["max_px"] = c.max_px;
+        o["rms_px_linear"] = c.linearRms_px;
         o["lines"] = c.linesDetected;
         o["intersections_detected"] = c.intersectionsDetected;
         o["intersections_matched"] = int(c.matches.size());

@@ -75,6 +75,7 @@ struct LineGridCalibOptions {
     double initialRadius_px = 12; ///< first matching radius (after the shift vote)
     double maxShift_px = 150;     ///< largest image shift of the nominal pose's prediction
     double minFaceCosine = 0.3;   ///< faces seen more obliquely are not predicted
+    QString distortion = QStringLiteral("none");  ///< or "radial": k1, k2 refined after the DLT
 };
 
 /// One camera's calibration.
@@ -84,7 +85,8 @@ struct CameraCalibration {
     Matrix34 M = Matrix34::Zero();       ///< scaled to m34 = 1
     std::vector<Correspondence> matches;
     int linesDetected = 0, intersectionsDetected = 0;
-    double rms_px = 0, max_px = 0;
+    double rms_px = 0, max_px = 0;  ///< with the distortion model when one was refined
+    double linearRms_px = 0;        ///< of the 12-parameter matrix alone (no distortion)
     double orthonormalityError = 0;
     QString method;
 };
@@ -111,6 +113,9 @@ struct LineGridStageOptions : LineGridDetectOptions, LineGridCalibOptions {
                  "Linear solver: normalised DLT with SVD (default, well conditioned) or the line-grid "
                  "document's m34 = 1 with LU (§2.2.1)");
         b.flag("refine", &LineGridStageOptions::refine, "Minimise the reprojection error after the linear solution");
+        b.choice("distortion", &LineGridStageOptions::distortion, {"none", "radial"},
+                 "Lens model: none (the document's pinhole, §3.1) or radial (k1, k2 refined with OpenCV's "
+                 "calibrateCamera from the linear solution; the silhouettes are then undistorted)");
         b.integer("min_intersections", &LineGridStageOptions::minIntersections, "", 6, 1000,
                   "Fewest matched intersections per camera (§2.2.1: 11 unknowns need 6 points)");
         b.real("match_radius_px", &LineGridStageOptions::matchRadius_px, "px", 0.5, 20,

@@ -1,5 +1,8 @@
 #include "ProjectionMatrix.h"
 
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+
 #include <Eigen/Dense>
 #include <Eigen/SVD>
 #include <cmath>
@@ -221,6 +224,62 @@ Matrix34 refineProjection(const Matrix34& M0, const std::vector<Correspondence>&
     }
     const Matrix34 out = nz.T.inverse() * M * nz.U;
     return reprojectionRms(out, c) <= reprojectionRms(M0, c) ? scaleM34(out) : M0;
+}
+
+Eigen::Vector2d projectDistorted(const Matrix34& M, double k1, double k2, const Eigen::Vector3d& X) {
+    const DecomposedProjection d = decomposeProjection(M);
+    const Eigen::Vector3d c = d.R_camera_world * X + d.t_camera_world_mm;
+    const double x = c.x() / c.z(), y = c.y() / c.z(), r2 = x * x + y * y, f = 1 + k1 * r2 + k2 * r2 * r2;
+    return {d.K(0, 0) * f * x + d.K(0, 2), d.K(1, 1) * f * y + d.K(1, 2)};
+}
+
+RadialRefinement refineWithRadialDistortion(const Matrix34& M, const std::vector<Correspondence>& c, int width,
+                                            int height) {
+    if (c.size() < 8)
+        throw Error(QStringLiteral("the radial distortion refinement needs at least 8 matched points (%1 given)").arg(c.size()));
+    const DecomposedProjection d = decomposeProjection(M);
+    std::vector<std::vector<cv::Point3f>> object(1);
+    std::vector<std::vector<cv::Point2f>> image(1);
+    // Centred on the points' mean (float precision is then ample for mm-sized patterns).
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const Correspondence& x : c) mean += x.world_mm;
+    mean /= double(c.size());
+    for (const Correspondence& x : c) {
+        const Eigen::Vector3d q = x.world_mm - mean;
+        object[0].emplace_back(float(q.x()), float(q.y()), float(q.z()));
+        image[0].emplace_back(float(x.pixel.x()), float(x.pixel.y()));
+    }
+    cv::Mat K = (cv::Mat_<double>(3, 3) << d.K(0, 0), 0, d.K(0, 2), 0, d.K(1, 1), d.K(1, 2), 0, 0, 1);
+    cv::Mat dist = cv::Mat::zeros(5, 1, CV_64F);
+    std::vector<cv::Mat> rvecs, tvecs;
+    const int flags = cv::CALIB_USE_INTRINSIC_GUESS | cv::CALIB_ZERO_TANGENT_DIST | cv::CALIB_FIX_K3;
+    cv::calibrateCamera(object, image, cv::Size(width, height), K, dist, rvecs, tvecs, flags,
+                        cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-12));
+    cv::Mat Rcv;
+    cv::Rodrigues(rvecs[0], Rcv);
+    Eigen::Matrix3d R, Ke;
+    for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k) {
+            R(r, k) = Rcv.at<double>(r, k);
+            Ke(r, k) = K.at<double>(r, k);
+        }
+    const Eigen::Vector3d t = Eigen::Vector3d(tvecs[0].at<double>(0), tvecs[0].at<double>(1), tvecs[0].at<double>(2)) - R * mean;
+    Matrix34 Rt;
+    Rt.leftCols<3>() = R;
+    Rt.col(3) = t;
+    RadialRefinement out;
+    out.M = Ke * Rt;
+    if (out.M(2, 3) != 0) out.M /= out.M(2, 3);
+    out.k1 = dist.at<double>(0);
+    out.k2 = dist.at<double>(1);
+    double sum = 0;
+    for (const Correspondence& x : c) {
+        const double e = (projectDistorted(out.M, out.k1, out.k2, x.world_mm) - x.pixel).norm();
+        sum += e * e;
+        out.max_px = std::max(out.max_px, e);
+    }
+    out.rms_px = std::sqrt(sum / double(c.size()));
+    return out;
 }
 
 DecomposedProjection decomposeProjection(const Matrix34& Min) {

@@ -59,6 +59,23 @@ Matrix34 solveProjection(const std::vector<Correspondence>& c, DltMethod method)
 /// the sum of squared pixel distances. Returns the input if no step improves it.
 Matrix34 refineProjection(const Matrix34& M, const std::vector<Correspondence>& c, int iterations = 20);
 
+/// Optional refinement with radial distortion (the document's §3.1 leaves it out): OpenCV's
+/// calibrateCamera on the (non-coplanar) 3D pattern points of this one view, started from eq. 3
+/// applied to M (CALIB_USE_INTRINSIC_GUESS), estimating fx, fy, cx, cy, k1, k2 and the pose
+/// (tangential terms and k3 fixed at 0). `M` of the result maps world points to *undistorted*
+/// pixels: images are undistorted (k1, k2) before they are compared with M's projections.
+struct RadialRefinement {
+    Matrix34 M = Matrix34::Zero();  ///< K [R | t], scaled to m34 = 1
+    double k1 = 0, k2 = 0;          ///< OpenCV's radial coefficients (normalised image coordinates)
+    double rms_px = 0, max_px = 0;  ///< reprojection error with the distortion applied
+};
+/// `width` x `height`: the image size in px. Throws pedis::Error for fewer than 8 points.
+RadialRefinement refineWithRadialDistortion(const Matrix34& M, const std::vector<Correspondence>& c, int width,
+                                            int height);
+/// Pixel of world point X (mm) through M followed by OpenCV's radial distortion (k1, k2) about
+/// the principal point of eq. 3.
+Eigen::Vector2d projectDistorted(const Matrix34& M, double k1, double k2, const Eigen::Vector3d& X);
+
 /// Root mean square and maximum of the pixel distances between M X and the observed pixels.
 double reprojectionRms(const Matrix34& M, const std::vector<Correspondence>& c, double* max_px = nullptr);
 

@@ -84,6 +84,56 @@ private slots:
         QVERIFY(reprojectionRms(ref, noisy) < 0.3);
     }
 
+    void radialDistortionRefinement() {
+        // A simulated camera (colour_2's exact K, R, t) whose lens bends the image (k1 = -0.25,
+        // k2 = 0.1, about 12 px at the image corners), 150 points of a 3D pattern filling the
+        // view, 0.05 px noise. The 12-parameter matrix alone cannot follow the bending; the
+        // radial refinement brings the RMS down to the noise and recovers k1, k2 and K.
+        const Matrix34 P = test::exactProjection(session_, "colour_2");
+        const DecomposedProjection d = decomposeProjection(P);
+        const double k1 = -0.25, k2 = 0.1;
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> U(-1, 1);
+        std::normal_distribution<double> N(0, 0.05);
+        std::vector<Correspondence> c;
+        const Eigen::Matrix3d Rwc = d.R_camera_world.transpose();
+        while (c.size() < 150) {
+            // Camera-frame points 600-800 mm away filling the 1280 x 960 view, on three planes.
+            const double z = 600 + 100 * std::floor(3 * (U(rng) + 1) / 2.0001);
+            const Eigen::Vector3d cam(U(rng) * 0.38 * z, U(rng) * 0.28 * z, z);
+            const double x = cam.x() / z, y = cam.y() / z, r2 = x * x + y * y, f = 1 + k1 * r2 + k2 * r2 * r2;
+            const Eigen::Vector2d px(d.K(0, 0) * f * x + d.K(0, 2) + N(rng), d.K(1, 1) * f * y + d.K(1, 2) + N(rng));
+            if (px.x() < 0 || px.y() < 0 || px.x() > 1279 || px.y() > 959) continue;
+            c.push_back({Rwc * (cam - d.t_camera_world_mm), px, int(c.size())});
+        }
+        const Matrix34 linear = refineProjection(solveProjection(c, DltMethod::NormalisedSvd), c);
+        const double linearRms = reprojectionRms(linear, c);
+        const RadialRefinement r = refineWithRadialDistortion(linear, c, 1280, 960);
+        const DecomposedProjection dr = decomposeProjection(r.M);
+        qInfo("radial refinement: RMS %.3f px -> %.3f px (max %.3f); k1 %.4f (true %.2f), k2 %.4f (true %.2f), fx %.2f (true %.2f)",
+              linearRms, r.rms_px, r.max_px, r.k1, k1, r.k2, k2, dr.K(0, 0), d.K(0, 0));
+        QVERIFY(linearRms > 1.0);
+        QVERIFY(r.rms_px < 0.08);
+        QVERIFY(r.rms_px < linearRms / 10);
+        QVERIFY(std::abs(r.k1 - k1) < 0.02 && std::abs(r.k2 - k2) < 0.05);
+        QVERIFY((dr.K - d.K).norm() / d.K.norm() < 2e-3);
+        QVERIFY((dr.R_camera_world - d.R_camera_world).norm() < 2e-3);
+        // Without distortion the refinement changes nothing that matters.
+        std::vector<Correspondence> pin = c;
+        for (auto& x : pin) {
+            const Eigen::Vector3d h = P.leftCols<3>() * x.world_mm + P.col(3);
+            x.pixel = h.head<2>() / h.z();
+        }
+        const RadialRefinement r0 = refineWithRadialDistortion(solveProjection(pin, DltMethod::NormalisedSvd), pin, 1280, 960);
+        QVERIFY(r0.rms_px < 1e-3 && std::abs(r0.k1) < 1e-4);
+        try {
+            refineWithRadialDistortion(linear, std::vector<Correspondence>(c.begin(), c.begin() + 5), 1280, 960);
+            QFAIL("5 points accepted");
+        } catch (const Error& e) {
+            QVERIFY2(e.message().contains("at least 8"), qPrintable(e.message()));
+        }
+    }
+
     void degenerateInputIsRefused() {
         const Matrix34 P = test::exactProjection(session_, "colour_2");
         try {
