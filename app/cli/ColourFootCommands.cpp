@@ -5,7 +5,8 @@
 //     segmentation (blue background) or, with --threshold, pixels brighter than T in [0, 1] on a
 //     dark background, cleaned by the same morphology; carving through every view (full
 //     perspective); Hoppe surface. Writes hull.ply, hull.stl, silhouettes/<image>.png,
-//     overlays/<image>.png and carve.json {"views", "iou", "iou_min", "voxels", ...}.
+//     overlays/<image>.png, reprojection/<image>.png (grey: silhouette and hull; red: silhouette
+//     only; blue: hull only) and carve.json {"views", "iou", "iou_min", "voxels", ...}.
 #include "CliCommands.h"
 
 #include <QCommandLineParser>
@@ -35,6 +36,19 @@ void parseColourArgs(QCommandLineParser& p, const QString& name, const QStringLi
     if (!p.parse(full)) throw UsageError_{QStringLiteral("%1: %2 (see 'pedis-cli %1 --help')").arg(name, p.errorText())};
 }
 
+// The carving mask of a grey-threshold view: the silhouette plus the undecided pixels (grey
+// level above `below`, outside the silhouette), which must not carve.
+io::GrayImage withUndecided(const io::GrayImage& silhouette, const io::RgbImage& img, double below) {
+    io::GrayImage m = silhouette;
+    for (int v = 0; v < img.height; ++v)
+        for (int u = 0; u < img.width; ++u) {
+            const double g = img.channels == 3 ? (img.at(u, v, 0) + img.at(u, v, 1) + img.at(u, v, 2)) / (3 * 255.0)
+                                               : img.at(u, v, 0) / 255.0;
+            if (g > below) m.pixels[std::size_t(v) * img.width + u] = 255;
+        }
+    return m;
+}
+
 int cmdCarve(const QStringList& args) {
     QCommandLineParser p;
     p.addOption({"images", "Folder holding the set's images.", "dir"});
@@ -42,6 +56,10 @@ int cmdCarve(const QStringList& args) {
     p.addOption({"threshold", "Silhouettes: grey level above T in [0, 1] is the object (dark background); "
                               "without it the HSI segmentation on a blue background.", "T"});
     p.addOption({"voxel-size", "Voxel edge in the set's unit (default: 1/200 of the bounding box).", "S"});
+    p.addOption({"background-below", "With --threshold: pixels darker than B are background; those between B and T "
+                                     "outside the silhouette (shadowed object, lit cloth) are undecided: they carve "
+                                     "nothing and count in no IoU (default T/2).", "B"});
+    p.addOption({"tolerance", "Views that may see a kept voxel outside their silhouette (default 0).", "K"});
     p.addOption({"out", "Output folder.", "dir"});
     p.addOption({"json", "Print carve.json."});
     parseColourArgs(p, "carve", args);
@@ -55,6 +73,11 @@ int cmdCarve(const QStringList& args) {
     if (!ok || (p.isSet("voxel-size") && !(voxelArg > 0)))
         throw UsageError_{QStringLiteral("carve: --voxel-size must be a positive number")};
 
+    const double backgroundBelow = p.isSet("background-below") ? p.value("background-below").toDouble(&ok) : threshold / 2;
+    if (!ok || (p.isSet("background-below") && (threshold < 0 || backgroundBelow < 0 || backgroundBelow > threshold)))
+        throw UsageError_{QStringLiteral("carve: --background-below goes with --threshold T and must lie in [0, T]")};
+    const int tolerance = p.isSet("tolerance") ? p.value("tolerance").toInt(&ok) : 0;
+    if (!ok || tolerance < 0) throw UsageError_{QStringLiteral("carve: --tolerance must be a whole number of views, 0 or more")};
     QElapsedTimer timer;
     timer.start();
     const std::vector<colourfoot::ParCamera> cams = colourfoot::readMiddleburyPar(p.value("par"));
@@ -64,8 +87,9 @@ int cmdCarve(const QStringList& args) {
                         .arg(p.value("out")));
     colourfoot::SilhouetteOptions so;
     so.rejectBorderTouch = false;  // imported sets may crop their object (the temple's base) at the border
-    std::vector<io::GrayImage> masks;
+    std::vector<io::GrayImage> masks, carveMasks;
     masks.reserve(cams.size());
+    carveMasks.reserve(cams.size());
     std::vector<colourfoot::CarveView> views;
     double eq3Worst = 0;
     for (const colourfoot::ParCamera& c : cams) {
@@ -75,6 +99,7 @@ int cmdCarve(const QStringList& args) {
         const io::RgbImage img = io::readRgbImage(path);
         masks.push_back(threshold >= 0 ? colourfoot::segmentBrightness(img, threshold, so, c.image)
                                        : colourfoot::segmentHsi(img, so, c.image));
+        carveMasks.push_back(threshold >= 0 ? withUndecided(masks.back(), img, backgroundBelow) : masks.back());
         const QString base = QFileInfo(c.image).completeBaseName() + ".png";
         io::writePng(out.filePath("silhouettes/" + base), masks.back());
         io::writePng(out.filePath("overlays/" + base), colourfoot::silhouetteOverlay(img, masks.back()));
@@ -83,18 +108,47 @@ int cmdCarve(const QStringList& args) {
         eq3Worst = std::max({eq3Worst, (d.K - c.K).norm() / c.K.norm(), (d.R_camera_world - c.R_camera_world).norm(),
                              (d.t_camera_world_mm - c.t_camera_world).norm() / std::max(1e-12, c.t_camera_world.norm())});
     }
-    for (std::size_t i = 0; i < cams.size(); ++i) views.push_back({cams[i].image, cams[i].P(), &masks[i]});
+    for (std::size_t i = 0; i < cams.size(); ++i) views.push_back({cams[i].image, cams[i].P(), &carveMasks[i]});
     const Eigen::AlignedBox3d box = colourfoot::silhouetteBoundingVolume(views);
     const double voxel = voxelArg > 0 ? voxelArg : box.sizes().maxCoeff() / 200;
     QElapsedTimer carveTimer;
     carveTimer.start();
     colourfoot::HullData hull;
-    hull.grid = colourfoot::carveVolume(views, box, voxel);
+    hull.grid = colourfoot::carveVolume(views, box, voxel, std::numeric_limits<double>::quiet_NaN(), {}, tolerance);
     hull.carve_s = carveTimer.elapsed() / 1000.0;
     const geometry::TriangleMesh voxels = colourfoot::voxelBoundaryMesh(hull.grid);
+    // The hull's surface: the occupancy contoured halfway between kept and carved voxel centres.
+    const geometry::TriangleMesh surface = colourfoot::occupancySurface(hull.grid);
+    QJsonArray strictIou;
+    if (!QDir().mkpath(out.filePath("reprojection")))
+        throw Error(QStringLiteral("cannot create '%1/reprojection'; check that you may write there").arg(p.value("out")));
     for (std::size_t i = 0; i < views.size(); ++i) {
         hull.cameras.push_back(views[i].camera);
-        hull.iou.push_back(colourfoot::maskIoU(colourfoot::projectMeshMask(voxels, views[i].M, masks[i].width, masks[i].height), masks[i]));
+        const io::GrayImage hullMask = colourfoot::projectMeshMask(surface, views[i].M, masks[i].width, masks[i].height);
+        // IoU over the pixels the view decides: undecided ones (neither silhouette nor
+        // background) count for neither.
+        std::size_t inter = 0, uni = 0;
+        for (std::size_t k = 0; k < masks[i].pixels.size(); ++k) {
+            const bool a = masks[i].pixels[k] != 0, b = hullMask.pixels[k] != 0;
+            if (!a && carveMasks[i].pixels[k]) continue;
+            inter += a && b;
+            uni += a || b;
+        }
+        hull.iou.push_back(uni ? double(inter) / double(uni) : 1.0);
+        strictIou.append(colourfoot::maskIoU(hullMask, masks[i]));
+        // Grey: both; red: silhouette only (carved away by another view); blue: hull only.
+        io::RgbImage diff;
+        diff.width = masks[i].width;
+        diff.height = masks[i].height;
+        diff.channels = 3;
+        diff.pixels.assign(std::size_t(diff.width) * diff.height * 3, 0);
+        for (std::size_t k = 0; k < masks[i].pixels.size(); ++k) {
+            const bool a = masks[i].pixels[k] != 0, b = hullMask.pixels[k] != 0;
+            if (a && b) diff.pixels[3 * k] = diff.pixels[3 * k + 1] = diff.pixels[3 * k + 2] = 160;
+            else if (a) diff.pixels[3 * k] = 255;
+            else if (b) diff.pixels[3 * k + 2] = 255;
+        }
+        io::writePng(out.filePath("reprojection/" + QFileInfo(views[i].camera).completeBaseName() + ".png"), diff);
     }
     colourfoot::HoppeOptions ho;
     ho.sampleSpacing_mm = voxel;
@@ -107,6 +161,10 @@ int cmdCarve(const QStringList& args) {
     io::writeMesh(voxels, out.filePath("hull_voxels.ply"));
     QJsonObject json = hull.toJson();
     json["eq3_max_relative_error"] = eq3Worst;
+    json["iou_against_silhouette"] = strictIou;  // undecided pixels counted as background
+    json["iou_surface"] = QStringLiteral("occupancy contour at 0.5 (halfway between kept and carved voxel centres)");
+    if (threshold >= 0) json["background_below"] = backgroundBelow;
+    json["tolerance"] = tolerance;
     json["images"] = p.value("images");
     json["silhouettes"] = threshold >= 0 ? QStringLiteral("grey level > %1, opening + reconstruction by dilation").arg(threshold)
                                          : QStringLiteral("HSI background segmentation");

@@ -1,5 +1,7 @@
 #include "HoppeSurface.h"
 
+#include "surface/PoissonMesh.h"
+
 #include <vtkContourFilter.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
@@ -282,12 +284,47 @@ geometry::TriangleMesh hoppeSurface(const geometry::PointCloud& cloud, const Hop
 
 QString HoppeStage::title() const { return QCoreApplication::translate("Stages", "Hoppe surface"); }
 
+geometry::TriangleMesh occupancySurface(const VoxelGrid& g) {
+    const Eigen::Vector3i dim = g.dims + Eigen::Vector3i::Constant(2);
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    const Eigen::Vector3d o = g.origin_mm - Eigen::Vector3d::Constant(g.voxel_mm);
+    image->SetOrigin(o.x(), o.y(), o.z());
+    image->SetSpacing(g.voxel_mm, g.voxel_mm, g.voxel_mm);
+    image->SetDimensions(dim.x(), dim.y(), dim.z());
+    vtkNew<vtkFloatArray> values;
+    values->SetName("occupancy");
+    values->SetNumberOfTuples(vtkIdType(dim.x()) * dim.y() * dim.z());
+    float* f = values->GetPointer(0);
+    for (int z = 0; z < dim.z(); ++z)
+        for (int y = 0; y < dim.y(); ++y)
+            for (int x = 0; x < dim.x(); ++x)
+                f[(std::size_t(z) * dim.y() + y) * dim.x() + x] = g.at(x - 1, y - 1, z - 1) ? 1.0f : 0.0f;
+    image->GetPointData()->SetScalars(values);
+    vtkNew<vtkContourFilter> contour;
+    contour->SetInputData(image);
+    contour->SetValue(0, 0.5);
+    contour->ComputeNormalsOff();
+    contour->ComputeScalarsOff();
+    vtkNew<vtkTriangleFilter> tri;
+    tri->SetInputConnection(contour->GetOutputPort());
+    tri->Update();
+    return render::toTriangleMesh(tri->GetOutput(), QStringLiteral("world"));
+}
+
 std::shared_ptr<const geometry::MeshData> HoppeStage::compute(core::StageContext& ctx) const {
     const auto cloud = ctx.input<geometry::CloudData>("cloud");
     ctx.progress(0.1, QStringLiteral("signed distance and contour"));
     auto out = std::make_shared<geometry::MeshData>();
-    out->mesh = hoppeSurface(cloud->cloud, options_);
-    out->source = QStringLiteral("Hoppe surface of %1").arg(cloud->source);
+    if (options_.method == QLatin1String("poisson")) {
+        surface::PoissonOptions po;
+        po.clampToPlatform = options_.clampToPlatform;
+        po.platformY_mm = options_.platformY_mm;
+        out->mesh = surface::poissonMesh(cloud->cloud, po);
+        out->source = QStringLiteral("Poisson surface of %1").arg(cloud->source);
+    } else {
+        out->mesh = hoppeSurface(cloud->cloud, options_);
+        out->source = QStringLiteral("Hoppe surface of %1").arg(cloud->source);
+    }
     return out;
 }
 

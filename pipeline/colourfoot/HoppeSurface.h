@@ -16,12 +16,16 @@
 //
 //   HoppeOptions o;                         // neighbourhood 20 points, spacing 2 mm, normals
 //   geometry::TriangleMesh m = hoppeSurface(cloud_world, o);
+#include "colourfoot/VisualHull.h"
 #include "core/Stage.h"
 #include "geometry/Mesh.h"
 
 namespace pedis::colourfoot {
 
 struct HoppeOptions {
+    /// "hoppe" (the document's §2.4.3) or "poisson": the RGB-D issue's path (surface::poissonMesh
+    /// with its defaults: 1.5 mm voxel grid, depth 8, the cloud's outward normals), for comparison.
+    QString method = QStringLiteral("hoppe");
     int neighbourhoodSize = 20;  ///< points per tangent plane (VTK's default, "reasonable for most uses")
     double sampleSpacing_mm = 2.0;  ///< grid of the signed distance (0: VTK's estimate)
     QString orientation = QStringLiteral("normals");  ///< "normals" (the cloud's) or "propagate" (VTK, MST)
@@ -29,6 +33,9 @@ struct HoppeOptions {
     bool clampToPlatform = true;   ///< vertices below platform_y_mm are moved onto it
     double platformY_mm = 0;
     static void describe(core::OptionBinder<HoppeOptions>& b) {
+        b.choice("method", &HoppeOptions::method, {QStringLiteral("hoppe"), QStringLiteral("poisson")},
+                 "Surface from the hull's surface voxels: Hoppe's signed distance (§2.4.3) or the RGB-D "
+                 "pipeline's Poisson (depth 8), for comparison");
         b.integer("neighbourhood_size", &HoppeOptions::neighbourhoodSize, "points", 4, 200,
                   "Points of each tangent-plane neighbourhood (§2.4.3: the default gives reasonable results)");
         b.real("sample_spacing_mm", &HoppeOptions::sampleSpacing_mm, "mm", 0, 20,
@@ -47,6 +54,11 @@ struct HoppeOptions {
 /// Throws pedis::Error for fewer than 50 points, orientation "normals" on a cloud without
 /// normals, a grid too large, or an empty contour. Deterministic (two threads, fixed split).
 geometry::TriangleMesh hoppeSurface(const geometry::PointCloud& cloud, const HoppeOptions& options);
+
+/// The carved hull's surface: the occupancy (1 inside, 0 carved, 0 around the grid) contoured
+/// at 0.5, halfway between the outermost kept voxel centres and the first carved ones (the
+/// best estimate of where the silhouettes' cones cut the grid). Closed; world frame.
+geometry::TriangleMesh occupancySurface(const VoxelGrid& grid);
 
 class HoppeStage : public core::TypedStage<HoppeStage, HoppeOptions, geometry::MeshData> {
 public:

@@ -76,57 +76,88 @@ void forEachRow(const VoxelGrid& g, const std::function<bool()>& cancelled, cons
     if (stop.load()) throw CancelledError();
 }
 
-// Per view: for every pixel, the chessboard distance to the nearest pixel of the other class
-// (object pixels: to the nearest background pixel or the image border; background pixels: to
-// the nearest object pixel). Every pixel closer than that to a pixel is of its class.
-std::vector<float> classDistance(const io::GrayImage& m) {
-    const cv::Mat mask(m.height, m.width, CV_8U, const_cast<std::uint8_t*>(m.pixels.data()));
-    cv::Mat padded, in, out, bg;
+// Per view, over the image rectangle `roi`: for every pixel, a lower bound of the chessboard
+// distance to the nearest pixel of the other class (object pixels: to the nearest background
+// pixel or the image border; background pixels: to the nearest object pixel), the pixels just
+// outside `roi` counted as the other class. Every pixel closer than that is of its class.
+struct ClassDistance {
+    cv::Rect roi;
+    std::vector<float> d;  ///< roi.width x roi.height
+};
+ClassDistance classDistance(const io::GrayImage& m, const cv::Rect& roi) {
+    if (roi.empty()) return {};
+    const cv::Mat mask = cv::Mat(m.height, m.width, CV_8U, const_cast<std::uint8_t*>(m.pixels.data()))(roi);
+    cv::Mat padded, in, out, bg, bgPadded;
     cv::copyMakeBorder(mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
     cv::distanceTransform(padded, in, cv::DIST_C, 3);
     cv::compare(mask, 0, bg, cv::CMP_EQ);
-    cv::distanceTransform(bg, out, cv::DIST_C, 3);  // no object pixel at all: every distance is huge
-    std::vector<float> d(std::size_t(m.width) * m.height);
-    for (int v = 0; v < m.height; ++v) {
+    cv::copyMakeBorder(bg, bgPadded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+    cv::distanceTransform(bgPadded, out, cv::DIST_C, 3);
+    ClassDistance c;
+    c.roi = roi;
+    c.d.resize(std::size_t(roi.width) * roi.height);
+    for (int v = 0; v < roi.height; ++v) {
         const uchar* mk = mask.ptr<uchar>(v);
         const float* a = in.ptr<float>(v + 1) + 1;
-        const float* b = out.ptr<float>(v);
-        for (int u = 0; u < m.width; ++u) d[std::size_t(v) * m.width + u] = std::min(mk[u] ? a[u] : b[u], 1e6f);
+        const float* b = out.ptr<float>(v + 1) + 1;
+        for (int u = 0; u < roi.width; ++u) c.d[std::size_t(v) * roi.width + u] = mk[u] ? a[u] : b[u];
     }
-    return d;
+    return c;
+}
+
+// The part of the image the box's voxel centres can project to (all of it when the box reaches
+// behind the camera).
+cv::Rect projectedRect(const Matrix34& M, const Eigen::AlignedBox3d& box, int width, int height) {
+    double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
+    for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d X = box.corner(Eigen::AlignedBox3d::CornerType(c));
+        const Eigen::Vector3d p = M.leftCols<3>() * X + M.col(3);
+        if (!(p.z() > 0)) return {0, 0, width, height};
+        u0 = std::min(u0, p.x() / p.z());
+        u1 = std::max(u1, p.x() / p.z());
+        v0 = std::min(v0, p.y() / p.z());
+        v1 = std::max(v1, p.y() / p.z());
+    }
+    const int x0 = int(std::clamp(std::floor(u0) - 2, 0.0, double(width))), y0 = int(std::clamp(std::floor(v0) - 2, 0.0, double(height)));
+    const int x1 = int(std::clamp(std::ceil(u1) + 3, 0.0, double(width))), y1 = int(std::clamp(std::ceil(v1) + 3, 0.0, double(height)));
+    return {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
 }
 
 }  // namespace
 
 VoxelGrid carveVolumeReference(const std::vector<CarveView>& views, const Eigen::AlignedBox3d& box, double s, double minY,
-                               const std::function<bool()>& cancelled) {
+                               const std::function<bool()>& cancelled, int tolerance) {
     VoxelGrid g = emptyGrid(views, box, s);
     forEachRow(g, cancelled, [&](int j, int k) {
         const Eigen::Vector3d row0 = g.centre(0, j, k);
         if (!std::isnan(minY) && row0.y() < minY) return;
         std::uint8_t* out = &g.filled[g.index(0, j, k)];
         for (int i = 0; i < g.dims.x(); ++i) {
-            bool in = true;
-            for (std::size_t c = 0; c < views.size() && in; ++c) {
+            int misses = 0;
+            for (std::size_t c = 0; c < views.size() && misses <= tolerance; ++c) {
                 const Eigen::Vector3d h = views[c].M.leftCols<3>() * row0 + views[c].M.col(3);
                 const Eigen::Vector3d p = h + double(i) * s * views[c].M.col(0);
-                in = p.z() > 0 && insideMask(*views[c].silhouette, p.x() / p.z(), p.y() / p.z());
+                misses += p.z() > 0 && insideMask(*views[c].silhouette, p.x() / p.z(), p.y() / p.z()) ? 0 : 1;
             }
-            out[i] = in ? 1 : 0;
+            out[i] = misses <= tolerance ? 1 : 0;
         }
     });
     return g;
 }
 
 VoxelGrid carveVolume(const std::vector<CarveView>& views, const Eigen::AlignedBox3d& box, double s, double minY,
-                      const std::function<bool()>& cancelled) {
+                      const std::function<bool()>& cancelled, int tolerance) {
     VoxelGrid g = emptyGrid(views, box, s);
     // Distance images, one view per thread.
-    std::vector<std::vector<float>> dist(views.size());
+    std::vector<ClassDistance> dist(views.size());
     {
+        const Eigen::AlignedBox3d centres(g.centre(0, 0, 0), g.centre(g.dims.x() - 1, g.dims.y() - 1, g.dims.z() - 1));
         std::atomic<std::size_t> next{0};
         const auto work = [&] {
-            for (std::size_t c; (c = next.fetch_add(1)) < views.size();) dist[c] = classDistance(*views[c].silhouette);
+            for (std::size_t c; (c = next.fetch_add(1)) < views.size();) {
+                const io::GrayImage& m = *views[c].silhouette;
+                dist[c] = classDistance(m, projectedRect(views[c].M, centres, m.width, m.height));
+            }
         };
         std::thread other(work);
         work();
@@ -143,11 +174,14 @@ VoxelGrid carveVolume(const std::vector<CarveView>& views, const Eigen::AlignedB
         const Eigen::Vector3d row0 = g.centre(0, j, k);
         if (!std::isnan(minY) && row0.y() < minY) return;
         thread_local std::vector<std::uint8_t> rowIn;
+        thread_local std::vector<std::uint16_t> misses;
         std::uint8_t* out = &g.filled[g.index(0, j, k)];
-        std::fill(out, out + nx, std::uint8_t(1));
+        misses.assign(std::size_t(nx), 0);
+        int rowsMissed = 0;  // views that see none of the row inside
         for (std::size_t c = 0; c < views.size(); ++c) {
             const io::GrayImage& m = *views[c].silhouette;
-            const float* d = dist[c].data();
+            const cv::Rect roi = dist[c].roi;
+            const float* d = dist[c].d.data();
             const Eigen::Vector3d h = views[c].M.leftCols<3>() * row0 + views[c].M.col(3);
             const Eigen::Vector3d col0 = views[c].M.col(0);
             rowIn.assign(std::size_t(nx), 0);
@@ -168,9 +202,11 @@ VoxelGrid carveVolume(const std::vector<CarveView>& views, const Eigen::AlignedB
                 bool in = false;
                 double reach = 0;  // chessboard distance to the other class
                 if (iu >= 0 && iv >= 0 && iu < m.width && iv < m.height) {
-                    const std::size_t at = std::size_t(iv) * m.width + std::size_t(iu);
-                    in = m.pixels[at] != 0;
-                    reach = d[at];
+                    in = m.pixels[std::size_t(iv) * m.width + std::size_t(iu)] != 0;
+                    const long ru = iu - roi.x, rv = iv - roi.y;
+                    reach = ru >= 0 && rv >= 0 && ru < roi.width && rv < roi.height
+                                ? d[std::size_t(rv) * roi.width + std::size_t(ru)]
+                                : 1.0;  // outside the rectangle (rounding at its edge): no jump
                 } else {
                     reach = double(std::max({-iu, iu - (m.width - 1), -iv, iv - (m.height - 1)}));
                 }
@@ -189,12 +225,13 @@ VoxelGrid carveVolume(const std::vector<CarveView>& views, const Eigen::AlignedB
                 }
                 i += n + 1;
             }
-            if (!any) {
+            if (!any && ++rowsMissed > tolerance) {
                 std::fill(out, out + nx, std::uint8_t(0));
                 return;
             }
-            for (int i = 0; i < nx; ++i) out[i] &= rowIn[std::size_t(i)];
+            for (int i = 0; i < nx; ++i) misses[std::size_t(i)] += rowIn[std::size_t(i)] ? 0 : 1;
         }
+        for (int i = 0; i < nx; ++i) out[i] = misses[std::size_t(i)] <= tolerance ? 1 : 0;
     });
     return g;
 }

@@ -58,13 +58,15 @@ Eigen::AlignedBox3d silhouetteBoundingVolume(const std::vector<CarveView>& views
 /// y = minY (the platform; NaN: none). `cancelled` is polled per slice. Two threads. Skips runs
 /// of voxels whose pixels are provably of one class (distance transforms of the silhouettes):
 /// the same voxels as carveVolumeReference, many times faster.
+/// `tolerance`: a voxel also stays when at most this many views see it outside their
+/// silhouette (0: the strict intersection of every view's cone).
 VoxelGrid carveVolume(const std::vector<CarveView>& views, const Eigen::AlignedBox3d& box, double voxel_mm,
                       double minY = std::numeric_limits<double>::quiet_NaN(),
-                      const std::function<bool()>& cancelled = {});
-/// The definition: every voxel projected through every view (early exit per voxel).
+                      const std::function<bool()>& cancelled = {}, int tolerance = 0);
+/// The definition: every voxel projected through every view.
 VoxelGrid carveVolumeReference(const std::vector<CarveView>& views, const Eigen::AlignedBox3d& box, double voxel_mm,
                                double minY = std::numeric_limits<double>::quiet_NaN(),
-                               const std::function<bool()>& cancelled = {});
+                               const std::function<bool()>& cancelled = {}, int tolerance = 0);
 
 /// 6-connected components of the filled voxels, largest first: a label per voxel (0 = empty).
 std::vector<int> labelComponents(const VoxelGrid& grid, std::vector<std::size_t>* sizes);

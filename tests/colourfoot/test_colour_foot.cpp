@@ -87,6 +87,13 @@ private slots:
             QVERIFY(fast.count() > 1000);
             QCOMPARE(differ, std::size_t(0));
         }
+        // With a tolerance of one view: the same too, and a superset of the strict hull.
+        {
+            const Eigen::AlignedBox3d box(Eigen::Vector3d(-160, 0, -150), Eigen::Vector3d(160, 90, 150));
+            const VoxelGrid fast = carveVolume(views, box, 2.0, std::nan(""), {}, 1);
+            QVERIFY(fast.filled == carveVolumeReference(views, box, 2.0, std::nan(""), {}, 1).filled);
+            QVERIFY(fast.count() > carveVolume(views, box, 2.0).count());
+        }
         // Clipped below the platform: the same too.
         const Eigen::AlignedBox3d box(Eigen::Vector3d(-160, -40, -150), Eigen::Vector3d(160, 90, 150));
         QVERIFY(carveVolume(views, box, 1.5, 0.0).filled == carveVolumeReference(views, box, 1.5, 0.0).filled);
