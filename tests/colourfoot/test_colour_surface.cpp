@@ -29,9 +29,10 @@ class TestColourSurface : public QObject {
     }
 
   private slots:
+    void initTestCase() { QVERIFY(test::simulateColourSession(tmp_.filePath("s"), 11)); }
+
     void hoppeAgainstPoisson() {
         const QString s = tmp_.filePath("s");
-        QVERIFY(test::simulateColourSession(s, 11));
         QElapsedTimer t;
         t.start();
         QVERIFY(run(s, tmp_.filePath("hoppe"), {}));
@@ -80,6 +81,36 @@ class TestColourSurface : public QObject {
         // Both surfaces approximate the same hull: their distances agree within 2 mm.
         for (std::size_t i = 0; i < 2; ++i)
             QVERIFY(std::abs(p95["hoppe"][i] - p95["poisson"][i]) < 2.0);
+    }
+
+    void radialCalibrationThroughTheWorkflow() {
+        // calibration.distortion=radial end to end: the RMS stays at most the linear one's and the
+        // carve (through undistorted silhouettes) measures the same feet. The simulated lenses
+        // have no distortion, but the pattern fills only the middle of each view, where k1 and k2
+        // trade off: they are printed, not asserted near 0 (see the README).
+        const QString s = tmp_.filePath("s"), out = tmp_.filePath("radial");
+        QVERIFY(QFileInfo::exists(s + "/session.json"));
+        QVERIFY(run(s, out, {"calibration.distortion=radial"}));
+        const QJsonObject m = test::readJsonObject(out + "/measurements.json");
+        const QJsonArray cams = m.value("calibration").toObject().value("cameras").toArray();
+        QCOMPARE(cams.size(), 5);
+        for (const QJsonValue& c : cams) {
+            const QJsonObject o = c.toObject();
+            const QJsonObject k = o.value("intrinsics").toObject();
+            qInfo("%s: RMS %.3f px (linear %.3f), k1 %.5f, k2 %.5f",
+                  qPrintable(o.value("name").toString()), o.value("rms_px").toDouble(),
+                  o.value("rms_px_linear").toDouble(), k.value("k1").toDouble(),
+                  k.value("k2").toDouble());
+            QVERIFY(o.value("rms_px").toDouble() <= 0.3);
+            QVERIFY(o.value("rms_px").toDouble() <= o.value("rms_px_linear").toDouble() + 0.01);
+            QVERIFY(k.contains("k1") && k.contains("k2"));
+        }
+        const QJsonObject gt = test::readJsonObject(s + "/ground_truth.json");
+        for (const QString foot : {QStringLiteral("left"), QStringLiteral("right")})
+            for (const char* key : {"foot_length", "foot_width"})
+                QVERIFY2(std::abs(m.value(foot).toObject().value(key).toDouble() -
+                                  gt.value(foot).toObject().value(key).toDouble()) <= 1.5,
+                         qPrintable(foot + " " + key));
     }
 };
 
