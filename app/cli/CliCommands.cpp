@@ -41,6 +41,14 @@
 #include "wound/WoundWorkflow.h"
 
 namespace pedis::cli {
+void parseOrThrow(QCommandLineParser& parser, const QString& name, const QStringList& args) {
+    QStringList full = args;
+    full.prepend(QStringLiteral("pedis-cli ") + name);
+    if (!parser.parse(full))
+        throw UsageError_{QStringLiteral("%1: %2 (see 'pedis-cli %1 --help')")
+                              .arg(name, parser.errorText())};
+}
+
 namespace {
 
 void out(const QString& text) {
@@ -73,15 +81,6 @@ public:
 private:
     int saved_;
 };
-
-/// Parses `args` with `parser`; throws UsageError_ with the parser's message.
-void parseOrThrow(QCommandLineParser& parser, const QString& name, const QStringList& args) {
-    QStringList full = args;
-    full.prepend(QStringLiteral("pedis-cli ") + name);
-    if (!parser.parse(full))
-        throw UsageError_{QStringLiteral("%1: %2 (see 'pedis-cli %1 --help')")
-                              .arg(name, parser.errorText())};
-}
 
 int cmdVersion(const QStringList& args) {
     QCommandLineParser p;

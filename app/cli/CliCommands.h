@@ -4,6 +4,8 @@
 #include <QStringList>
 #include <functional>
 
+class QCommandLineParser;
+
 namespace pedis::cli {
 
 /// Exit codes of pedis-cli.
@@ -34,6 +36,8 @@ QList<Command> recordsCommands();
 
 /// Shared helpers of the command files.
 void printLine(const QString& text);  ///< one line on stdout
+/// Parses `args` of subcommand `name` with `parser`; throws UsageError_ with the parser's message.
+void parseOrThrow(QCommandLineParser& parser, const QString& name, const QStringList& args);
 QString helpText();
 
 }  // namespace pedis::cli

@@ -30,12 +30,6 @@
 namespace pedis::cli {
 namespace {
 
-void parseColourArgs(QCommandLineParser& p, const QString& name, const QStringList& args) {
-    QStringList full = args;
-    full.prepend(QStringLiteral("pedis-cli ") + name);
-    if (!p.parse(full)) throw UsageError_{QStringLiteral("%1: %2 (see 'pedis-cli %1 --help')").arg(name, p.errorText())};
-}
-
 // The carving mask of a grey-threshold view: the silhouette plus the undecided pixels (grey
 // level above `below`, outside the silhouette), which must not carve.
 io::GrayImage withUndecided(const io::GrayImage& silhouette, const io::RgbImage& img, double below) {
@@ -62,7 +56,7 @@ int cmdCarve(const QStringList& args) {
     p.addOption({"tolerance", "Views that may see a kept voxel outside their silhouette (default 0).", "K"});
     p.addOption({"out", "Output folder.", "dir"});
     p.addOption({"json", "Print carve.json."});
-    parseColourArgs(p, "carve", args);
+    parseOrThrow(p, "carve", args);
     if (!p.isSet("images") || !p.isSet("par") || !p.isSet("out"))
         throw UsageError_{QStringLiteral("carve: give --images DIR, --par FILE_par.txt and --out DIR")};
     bool ok = true;

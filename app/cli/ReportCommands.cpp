@@ -25,13 +25,6 @@
 namespace pedis::cli {
 namespace {
 
-void parseArgs(QCommandLineParser& p, const QString& name, const QStringList& args) {
-    QStringList full = args;
-    full.prepend(QStringLiteral("pedis-cli ") + name);
-    if (!p.parse(full))
-        throw UsageError_{QStringLiteral("%1: %2 (see 'pedis-cli %1 --help')").arg(name, p.errorText())};
-}
-
 /// Headless snapshot through OSMesa: meshes in their own colours (grey when none), framed to fit.
 render::RgbaImage renderHeadless(const std::vector<geometry::TriangleMesh>& meshes,
                                  const report::SnapshotView& view, int w, int h) {
@@ -66,7 +59,7 @@ int cmdReport(const QStringList& args) {
     p.addOption({"results", "Folder of the result files (default SESSION/results, else SESSION).", "dir"});
     p.addOption({"overwrite", "Replace an existing PDF."});
     p.addOption({"json", "Print the pages and where each figure is (page fractions)."});
-    parseArgs(p, "report", args);
+    parseOrThrow(p, "report", args);
     if (!p.isSet("out")) throw UsageError_{QStringLiteral("report: give --out FILE.pdf")};
     if (p.positionalArguments().size() != 1) throw UsageError_{QStringLiteral("report: name one session folder")};
     const exports::SessionRecord record = recordFrom(p, "report");
@@ -107,7 +100,7 @@ int cmdExport(const QStringList& args) {
     p.addOption({"anonymise", "Strip names and identifiers (patient, visit, session)."});
     p.addOption({"results", "Folder of the result files (default SESSION/results, else SESSION).", "dir"});
     p.addOption({"overwrite", "Replace existing files."});
-    parseArgs(p, "export", args);
+    parseOrThrow(p, "export", args);
     const QStringList pos = p.positionalArguments();
     const QStringList kinds{"measurements", "fhir", "dicom", "mesh"};
     if (pos.size() != 2 || !kinds.contains(pos.first()))

@@ -20,13 +20,6 @@
 namespace pedis::cli {
 namespace {
 
-void parseArgs(QCommandLineParser& p, const QString& name, const QStringList& args) {
-    QStringList full = args;
-    full.prepend(QStringLiteral("pedis-cli ") + name);
-    if (!p.parse(full))
-        throw UsageError_{QStringLiteral("%1: %2 (see 'pedis-cli %1 --help')").arg(name, p.errorText())};
-}
-
 QString json(const QJsonObject& o) { return QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented)).trimmed(); }
 
 int cmdCalibrate(const QStringList& args) {
@@ -40,7 +33,7 @@ int cmdCalibrate(const QStringList& args) {
     p.addOption({"fix-aspect-ratio", "Keep fx = fy."});
     p.addOption({"out", "Camera file to write (JSON).", "camera.json"});
     p.addOption({"json", "Print the camera file."});
-    parseArgs(p, "calibrate", args);
+    parseOrThrow(p, "calibrate", args);
     if (p.positionalArguments() != QStringList{"chessboard"})
         throw UsageError_{QStringLiteral("calibrate: the only pattern is 'chessboard' (pedis-cli calibrate chessboard --images DIR --out camera.json)")};
     if (!p.isSet("images") || !p.isSet("out"))
@@ -74,7 +67,7 @@ int cmdMeasureWound(const QStringList& args) {
     p.addOption({"set", "Stage option, e.g. scale.source=none or two_view.essential=eight_point.", "stage.key=value"});
     p.addOption({"out", "Folder for wound.json, wound_mesh.ply and wound_cloud.ply.", "dir"});
     p.addOption({"json", "Print wound.json."});
-    parseArgs(p, "measure-wound", args);
+    parseOrThrow(p, "measure-wound", args);
     if (!p.isSet("session"))
         throw UsageError_{QStringLiteral("measure-wound: give --session DIR (a wound session folder)")};
     core::Pipeline pipeline;

@@ -3,11 +3,16 @@
 // Z heel to toe, X = Y x Z towards the subject's left, sole on y = 0). Each shape is a RIGHT
 // foot (medial side towards +X) unless mirrored with mirrorX().
 #include <Eigen/Geometry>
+#include <QFile>
+#include <QString>
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <vector>
 
 #include "geometry/Mesh.h"
+#include "io/MeshIO.h"
 
 namespace pedis::test {
 
@@ -176,6 +181,41 @@ inline geometry::TriangleMesh mirrorX(geometry::TriangleMesh m) {
     for (auto& v : m.vertices_mm) v.x() = -v.x();
     flipWinding(m);
     return m;
+}
+
+/// Splits every triangle into four at its edge midpoints.
+inline geometry::TriangleMesh subdivide(const geometry::TriangleMesh& m) {
+    geometry::TriangleMesh out;
+    out.vertices_mm = m.vertices_mm;
+    std::map<std::pair<int, int>, int> mid;
+    auto midpoint = [&](int a, int b) {
+        const auto key = std::minmax(a, b);
+        auto [it, inserted] = mid.try_emplace(key, int(out.vertices_mm.size()));
+        if (inserted) out.vertices_mm.push_back(0.5f * (m.vertices_mm[a] + m.vertices_mm[b]));
+        return it->second;
+    };
+    for (const auto& t : m.triangles) {
+        const int ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+        out.triangles.emplace_back(t[0], ab, ca);
+        out.triangles.emplace_back(ab, t[1], bc);
+        out.triangles.emplace_back(ca, bc, t[2]);
+        out.triangles.emplace_back(ab, bc, ca);
+    }
+    return out;
+}
+
+/// The benchmarks' foot of about 200k triangles: `sharedAverageFootStl` (the shared average
+/// foot, turned into the rig's frame) subdivided twice, or a lofted foot when that file is
+/// absent. `what` says which.
+inline geometry::TriangleMesh benchmarkFoot(const QString& sharedAverageFootStl, QString* what) {
+    if (QFile::exists(sharedAverageFootStl)) {
+        geometry::TriangleMesh foot = io::readMesh(sharedAverageFootStl);
+        for (auto& v : foot.vertices_mm) v = Eigen::Vector3f(-v.x(), v.z(), v.y());
+        *what = QStringLiteral("average foot subdivided twice");
+        return subdivide(subdivide(foot));
+    }
+    *what = QStringLiteral("lofted foot (no shared data)");
+    return loftFoot(260, footLikeProfile(), 800, 112, 16);
 }
 
 }  // namespace pedis::test

@@ -15,45 +15,11 @@
 using namespace pedis;
 using namespace pedis::measurement;
 
-namespace {
-
-/// Splits every triangle into four at its edge midpoints.
-geometry::TriangleMesh subdivide(const geometry::TriangleMesh& m) {
-    geometry::TriangleMesh out;
-    out.vertices_mm = m.vertices_mm;
-    std::map<std::pair<int, int>, int> mid;
-    auto midpoint = [&](int a, int b) {
-        const auto key = std::minmax(a, b);
-        auto [it, inserted] = mid.try_emplace(key, int(out.vertices_mm.size()));
-        if (inserted) out.vertices_mm.push_back(0.5f * (m.vertices_mm[a] + m.vertices_mm[b]));
-        return it->second;
-    };
-    for (const auto& t : m.triangles) {
-        const int ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
-        out.triangles.emplace_back(t[0], ab, ca);
-        out.triangles.emplace_back(ab, t[1], bc);
-        out.triangles.emplace_back(ca, bc, t[2]);
-        out.triangles.emplace_back(ab, bc, ca);
-    }
-    return out;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
     QCoreApplication app(argc, argv);
     const QString path = PEDIS_SHARED_DATA "/feet/average_foot_size10.5_mean_minus_1sd.stl";
-    geometry::TriangleMesh foot;
     QString what;
-    if (QFile::exists(path)) {
-        foot = io::readMesh(path);
-        for (auto& v : foot.vertices_mm) v = Eigen::Vector3f(-v.x(), v.z(), v.y());
-        foot = subdivide(subdivide(foot));
-        what = QStringLiteral("average foot subdivided twice");
-    } else {
-        foot = test::loftFoot(260, test::footLikeProfile(), 800, 112, 16);
-        what = QStringLiteral("lofted foot (no shared data)");
-    }
+    const geometry::TriangleMesh foot = test::benchmarkFoot(path, &what);
     std::printf("%s: %zu triangles, %zu vertices\n", qPrintable(what), foot.triangles.size(),
                 foot.vertices_mm.size());
 
