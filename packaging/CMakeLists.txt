@@ -13,6 +13,8 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # runtime dependencies from dpkg-shlibdeps
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1-mesa-dri, qt6-qpa-plugins")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "xvfb")
+# Plugins dpkg-shlibdeps cannot see: the platform plugins, the records' SQLite driver (the
+# default database) and, for a clinic's shared database, the PostgreSQL driver.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1-mesa-dri, qt6-qpa-plugins, libqt6sql6-sqlite")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "xvfb, libqt6sql6-psql")
 include(CPack)

@@ -15,7 +15,7 @@ for f in usr/bin/pedis usr/bin/pedis-cli usr/share/applications/org.pedis.Pedis.
   if [ -e "$work/root/$f" ]; then echo "ok: $f"; else echo "FAIL: $f missing from $deb"; fail=1; fi
 done
 depends=$(dpkg-deb -f "$deb" Depends)
-for lib in libqt6widgets6 libqt6gui6 libqt6core6 libvtk9.1 libosmesa6 libdcmtk17; do
+for lib in libqt6widgets6 libqt6gui6 libqt6core6 libvtk9.1 libosmesa6 libdcmtk17 libqt6sql6-sqlite; do
   if grep -q "$lib" <<<"$depends"; then echo "ok: depends on $lib"; else echo "FAIL: Depends lacks $lib: $depends"; fail=1; fi
 done
 # The installed files alone (clean environment, no build tree on any path) run.
