@@ -477,6 +477,24 @@ void VtkView::showCloud(const QString& name, const geometry::PointCloud& cloud, 
     d_->put(std::move(item));
 }
 
+vtkProperty* VtkView::putOverlay(const QString& name, vtkPolyData* poly, QColor color) {
+    // Drawn flat in one colour and never picked (handles slide over the mesh beneath).
+    Impl::Item item;
+    item.name = name;
+    item.poly = poly;
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(item.poly);
+    mapper->ScalarVisibilityOff();
+    item.actor = vtkSmartPointer<vtkActor>::New();
+    item.actor->SetMapper(mapper);
+    item.actor->PickableOff();
+    vtkProperty* prop = item.actor->GetProperty();
+    prop->SetColor(color.redF(), color.greenF(), color.blueF());
+    prop->SetLighting(false);
+    d_->put(std::move(item));
+    return prop;
+}
+
 void VtkView::showPolyline(const QString& name, const std::vector<Eigen::Vector3d>& points_mm,
                            bool closed, QColor color, double lineWidthPx) {
     vtkNew<vtkPoints> pts;
@@ -488,22 +506,11 @@ void VtkView::showPolyline(const QString& name, const std::vector<Eigen::Vector3
         for (vtkIdType i = 0; i < n; ++i) lines->InsertCellPoint(i);
         if (closed) lines->InsertCellPoint(0);
     }
-    Impl::Item item;
-    item.name = name;
-    item.poly = vtkSmartPointer<vtkPolyData>::New();
-    item.poly->SetPoints(pts);
-    item.poly->SetLines(lines);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(item.poly);
-    mapper->ScalarVisibilityOff();
-    item.actor = vtkSmartPointer<vtkActor>::New();
-    item.actor->SetMapper(mapper);
-    item.actor->PickableOff();
-    vtkProperty* prop = item.actor->GetProperty();
-    prop->SetColor(color.redF(), color.greenF(), color.blueF());
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(pts);
+    poly->SetLines(lines);
+    vtkProperty* prop = putOverlay(name, poly, color);
     prop->SetLineWidth(float(lineWidthPx * devicePixelRatioF()));
-    prop->SetLighting(false);
-    d_->put(std::move(item));
 }
 
 void VtkView::showPolygon(const QString& name, const std::vector<Eigen::Vector3d>& points_mm,
@@ -516,23 +523,12 @@ void VtkView::showPolygon(const QString& name, const std::vector<Eigen::Vector3d
         for (vtkIdType i = 0; i < static_cast<vtkIdType>(points_mm.size()); ++i)
             polys->InsertCellPoint(i);
     }
-    Impl::Item item;
-    item.name = name;
-    item.poly = vtkSmartPointer<vtkPolyData>::New();
-    item.poly->SetPoints(pts);
-    item.poly->SetPolys(polys);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(item.poly);
-    mapper->ScalarVisibilityOff();
-    item.actor = vtkSmartPointer<vtkActor>::New();
-    item.actor->SetMapper(mapper);
-    item.actor->PickableOff();
-    vtkProperty* prop = item.actor->GetProperty();
-    prop->SetColor(color.redF(), color.greenF(), color.blueF());
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(pts);
+    poly->SetPolys(polys);
+    vtkProperty* prop = putOverlay(name, poly, color);
     prop->SetOpacity(std::clamp(opacity, 0.0, 1.0));
-    prop->SetLighting(false);
     prop->BackfaceCullingOff();
-    d_->put(std::move(item));
 }
 
 void VtkView::setHandles(const QString& group, const QList<ViewHandle>& handles,

@@ -23,6 +23,8 @@
 
 #include "geometry/Mesh.h"
 
+class vtkPolyData;
+class vtkProperty;
 class vtkRenderer;
 class vtkRenderWindow;
 
@@ -138,6 +140,8 @@ class VtkView : public QOpenGLWidget {
     void leaveEvent(QEvent* event) override;
 
   private:
+    /// Adds (or replaces) item `name`: `poly` flat in `color`, not pickable; returns its property.
+    vtkProperty* putOverlay(const QString& name, vtkPolyData* poly, QColor color);
     struct Impl;
     std::unique_ptr<Impl> d_;
 };

@@ -339,20 +339,9 @@ WoundKnowledge loadWoundKnowledge(const QString& path) {
 }
 
 std::shared_ptr<const WoundKnowledge> loadWoundKnowledgeCached(const QString& path) {
-    static std::mutex mutex;
-    static std::map<QString, std::pair<QDateTime, std::shared_ptr<const WoundKnowledge>>> cache;
-    const QFileInfo fi(path);
-    const QString key = fi.absoluteFilePath();
-    const QDateTime stamp = fi.lastModified();
-    {
-        std::lock_guard<std::mutex> lock(mutex);
-        auto it = cache.find(key);
-        if (it != cache.end() && it->second.first == stamp) return it->second.second;
-    }
-    auto k = std::make_shared<const WoundKnowledge>(loadWoundKnowledge(path));
-    std::lock_guard<std::mutex> lock(mutex);
-    cache[key] = {stamp, k};
-    return k;
+    return loadCachedByFile<WoundKnowledge>(path, [](const QString& p) {
+        return std::make_shared<const WoundKnowledge>(loadWoundKnowledge(p));
+    });
 }
 
 QString findWoundResource(const QString& fileName) {

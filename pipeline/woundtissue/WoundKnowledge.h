@@ -25,8 +25,12 @@
 #include <QByteArray>
 #include <QString>
 #include <QStringList>
+#include <QDateTime>
+#include <QFileInfo>
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <mutex>
 #include <memory>
 #include <vector>
 
@@ -115,6 +119,27 @@ std::shared_ptr<const WoundKnowledge> loadWoundKnowledgeCached(const QString& pa
 /// folder and its parents (build tree), in ../share/pedis/wound (installed), and in
 /// $PEDIS_RESOURCE_DIR/wound. Returns "" when none is found.
 QString findWoundResource(const QString& fileName);
+
+/// What `load(path)` gives, kept per absolute path while the file's modification time is
+/// unchanged (stages re-run without reading a large resource again). Thread-safe.
+template <class T>
+std::shared_ptr<const T> loadCachedByFile(const QString& path,
+                                          const std::function<std::shared_ptr<const T>(const QString&)>& load) {
+    static std::mutex mutex;
+    static std::map<QString, std::pair<QDateTime, std::shared_ptr<const T>>> cache;
+    const QFileInfo fi(path);
+    const QString key = fi.absoluteFilePath();
+    const QDateTime stamp = fi.lastModified();
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        auto it = cache.find(key);
+        if (it != cache.end() && it->second.first == stamp) return it->second.second;
+    }
+    auto loaded = load(path);
+    std::lock_guard<std::mutex> lock(mutex);
+    cache[key] = {stamp, loaded};
+    return loaded;
+}
 /// The shipped knowledge file (resources/wound/fuseg_knowledge.json): searched beside the
 /// executable's folder and its parents (build tree), in ../share/pedis/wound (installed), and in
 /// $PEDIS_RESOURCE_DIR/wound. Returns "" when none is found.

@@ -128,20 +128,9 @@ std::vector<float> WoundNet::probability(const io::RgbImage& photo, int inputPx,
 }
 
 std::shared_ptr<const WoundNet> loadWoundNetCached(const QString& path) {
-    static std::mutex mutex;
-    static std::map<QString, std::pair<QDateTime, std::shared_ptr<const WoundNet>>> cache;
-    const QFileInfo fi(path);
-    const QString key = fi.absoluteFilePath();
-    const QDateTime stamp = fi.lastModified();
-    {
-        std::lock_guard<std::mutex> lock(mutex);
-        auto it = cache.find(key);
-        if (it != cache.end() && it->second.first == stamp) return it->second.second;
-    }
-    auto n = WoundNet::load(path);
-    std::lock_guard<std::mutex> lock(mutex);
-    cache[key] = {stamp, n};
-    return n;
+    return loadCachedByFile<WoundNet>(path, [](const QString& p) -> std::shared_ptr<const WoundNet> {
+        return WoundNet::load(p);
+    });
 }
 
 QString defaultWoundNetPath() {
