@@ -318,87 +318,87 @@
     </message>
     <message>
         <source>Hoppe surface</source>
-        <translation type="unfinished"></translation>
+        <translation>Surface de Hoppe</translation>
     </message>
     <message>
         <source>HSI segmentation</source>
-        <translation type="unfinished"></translation>
+        <translation>Segmentation HSI</translation>
     </message>
     <message>
         <source>Line-grid calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Étalonnage par grille de lignes</translation>
     </message>
     <message>
         <source>Reconstruction by projection</source>
-        <translation type="unfinished"></translation>
+        <translation>Reconstruction par projection</translation>
     </message>
     <message>
         <source>Surface voxels of one foot</source>
-        <translation type="unfinished"></translation>
+        <translation>Voxels de surface d&apos;un pied</translation>
     </message>
     <message>
         <source>Load point clouds</source>
-        <translation type="unfinished"></translation>
+        <translation>Charger les nuages de points</translation>
     </message>
     <message>
         <source>choose the cloud files (PLY or PCD), one per view</source>
-        <translation type="unfinished"></translation>
+        <translation>choisissez les fichiers de nuages (PLY ou PCD), un par vue</translation>
     </message>
     <message>
         <source>There is no %1 foot in this capture (the registration&apos;s &apos;feet&apos; option leaves it out).</source>
-        <translation type="unfinished"></translation>
+        <translation>Il n&apos;y a pas de pied %1 dans cette acquisition (l&apos;option « pieds » du recalage l&apos;exclut).</translation>
     </message>
     <message>
         <source>Calibrate the camera (chessboard)</source>
-        <translation type="unfinished"></translation>
+        <translation>Étalonner la caméra (damier)</translation>
     </message>
     <message>
         <source>Dense matching along the epipolar lines</source>
-        <translation type="unfinished"></translation>
+        <translation>Appariement dense le long des lignes épipolaires</translation>
     </message>
     <message>
         <source>Scale from the marker</source>
-        <translation type="unfinished"></translation>
+        <translation>Échelle à partir du marqueur</translation>
     </message>
     <message>
         <source>Reconstruct from two photos</source>
-        <translation type="unfinished"></translation>
+        <translation>Reconstruire à partir de deux photos</translation>
     </message>
     <message>
         <source>Measure the wound</source>
-        <translation type="unfinished"></translation>
+        <translation>Mesurer la plaie</translation>
     </message>
     <message>
         <source>Mesh the wound region</source>
-        <translation type="unfinished"></translation>
+        <translation>Mailler la région de la plaie</translation>
     </message>
     <message>
         <source>Load wound photo</source>
-        <translation type="unfinished"></translation>
+        <translation>Charger la photo de la plaie</translation>
     </message>
     <message>
         <source>Wound segmentation</source>
-        <translation type="unfinished"></translation>
+        <translation>Segmentation de la plaie</translation>
     </message>
     <message>
         <source>loading the wound knowledge</source>
-        <translation type="unfinished"></translation>
+        <translation>chargement des connaissances sur les plaies</translation>
     </message>
     <message>
         <source>segmenting (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>segmentation (%1)</translation>
     </message>
     <message>
         <source>no wound found; check the photo or draw the outline</source>
-        <translation type="unfinished"></translation>
+        <translation>aucune plaie trouvée ; vérifiez la photo ou tracez le contour</translation>
     </message>
     <message>
         <source>Tissue classes and WBP score</source>
-        <translation type="unfinished"></translation>
+        <translation>Classes de tissus et score WBP</translation>
     </message>
     <message>
         <source>classifying wound tissue</source>
-        <translation type="unfinished"></translation>
+        <translation>classification des tissus de la plaie</translation>
     </message>
 </context>
 <context>
@@ -1054,7 +1054,7 @@ Les remplacer ?</translation>
     </message>
     <message>
         <source>Split into feet: the %1 foot has only %2 points (at least %3 needed); check the clouds and their units.</source>
-        <translation type="unfinished"></translation>
+        <translation>Séparation des pieds : le pied %1 n&apos;a que %2 points (au moins %3 nécessaires) ; vérifiez les nuages et leurs unités.</translation>
     </message>
 </context>
 <context>

@@ -318,87 +318,87 @@
     </message>
     <message>
         <source>Hoppe surface</source>
-        <translation type="unfinished"></translation>
+        <translation>Superficie di Hoppe</translation>
     </message>
     <message>
         <source>HSI segmentation</source>
-        <translation type="unfinished"></translation>
+        <translation>Segmentazione HSI</translation>
     </message>
     <message>
         <source>Line-grid calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibrazione con griglia di linee</translation>
     </message>
     <message>
         <source>Reconstruction by projection</source>
-        <translation type="unfinished"></translation>
+        <translation>Ricostruzione per proiezione</translation>
     </message>
     <message>
         <source>Surface voxels of one foot</source>
-        <translation type="unfinished"></translation>
+        <translation>Voxel di superficie di un piede</translation>
     </message>
     <message>
         <source>Load point clouds</source>
-        <translation type="unfinished"></translation>
+        <translation>Carica le nuvole di punti</translation>
     </message>
     <message>
         <source>choose the cloud files (PLY or PCD), one per view</source>
-        <translation type="unfinished"></translation>
+        <translation>scegli i file delle nuvole (PLY o PCD), uno per vista</translation>
     </message>
     <message>
         <source>There is no %1 foot in this capture (the registration&apos;s &apos;feet&apos; option leaves it out).</source>
-        <translation type="unfinished"></translation>
+        <translation>In questa acquisizione non c&apos;è il piede %1 (l&apos;opzione &apos;piedi&apos; della registrazione lo esclude).</translation>
     </message>
     <message>
         <source>Calibrate the camera (chessboard)</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibra la fotocamera (scacchiera)</translation>
     </message>
     <message>
         <source>Dense matching along the epipolar lines</source>
-        <translation type="unfinished"></translation>
+        <translation>Corrispondenza densa lungo le linee epipolari</translation>
     </message>
     <message>
         <source>Scale from the marker</source>
-        <translation type="unfinished"></translation>
+        <translation>Scala dal marcatore</translation>
     </message>
     <message>
         <source>Reconstruct from two photos</source>
-        <translation type="unfinished"></translation>
+        <translation>Ricostruisci da due foto</translation>
     </message>
     <message>
         <source>Measure the wound</source>
-        <translation type="unfinished"></translation>
+        <translation>Misura la ferita</translation>
     </message>
     <message>
         <source>Mesh the wound region</source>
-        <translation type="unfinished"></translation>
+        <translation>Crea la mesh della regione della ferita</translation>
     </message>
     <message>
         <source>Load wound photo</source>
-        <translation type="unfinished"></translation>
+        <translation>Carica la foto della ferita</translation>
     </message>
     <message>
         <source>Wound segmentation</source>
-        <translation type="unfinished"></translation>
+        <translation>Segmentazione della ferita</translation>
     </message>
     <message>
         <source>loading the wound knowledge</source>
-        <translation type="unfinished"></translation>
+        <translation>caricamento della conoscenza sulle ferite</translation>
     </message>
     <message>
         <source>segmenting (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>segmentazione (%1)</translation>
     </message>
     <message>
         <source>no wound found; check the photo or draw the outline</source>
-        <translation type="unfinished"></translation>
+        <translation>nessuna ferita trovata; controlla la foto o disegna il contorno</translation>
     </message>
     <message>
         <source>Tissue classes and WBP score</source>
-        <translation type="unfinished"></translation>
+        <translation>Classi di tessuto e punteggio WBP</translation>
     </message>
     <message>
         <source>classifying wound tissue</source>
-        <translation type="unfinished"></translation>
+        <translation>classificazione dei tessuti della ferita</translation>
     </message>
 </context>
 <context>
@@ -1054,7 +1054,7 @@ Sostituirli?</translation>
     </message>
     <message>
         <source>Split into feet: the %1 foot has only %2 points (at least %3 needed); check the clouds and their units.</source>
-        <translation type="unfinished"></translation>
+        <translation>Separazione dei piedi: il piede %1 ha solo %2 punti (ne servono almeno %3); controlla le nuvole e le loro unità.</translation>
     </message>
 </context>
 <context>

@@ -317,87 +317,87 @@
     </message>
     <message>
         <source>Hoppe surface</source>
-        <translation type="unfinished"></translation>
+        <translation>Hoppe 曲面</translation>
     </message>
     <message>
         <source>HSI segmentation</source>
-        <translation type="unfinished"></translation>
+        <translation>HSI 分割</translation>
     </message>
     <message>
         <source>Line-grid calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>线栅标定</translation>
     </message>
     <message>
         <source>Reconstruction by projection</source>
-        <translation type="unfinished"></translation>
+        <translation>投影重建</translation>
     </message>
     <message>
         <source>Surface voxels of one foot</source>
-        <translation type="unfinished"></translation>
+        <translation>单脚表面体素</translation>
     </message>
     <message>
         <source>Load point clouds</source>
-        <translation type="unfinished"></translation>
+        <translation>加载点云</translation>
     </message>
     <message>
         <source>choose the cloud files (PLY or PCD), one per view</source>
-        <translation type="unfinished"></translation>
+        <translation>请选择点云文件（PLY 或 PCD），每个视角一个</translation>
     </message>
     <message>
         <source>There is no %1 foot in this capture (the registration&apos;s &apos;feet&apos; option leaves it out).</source>
-        <translation type="unfinished"></translation>
+        <translation>此次采集中没有%1脚（配准的“feet”选项将其排除）。</translation>
     </message>
     <message>
         <source>Calibrate the camera (chessboard)</source>
-        <translation type="unfinished"></translation>
+        <translation>标定相机（棋盘格）</translation>
     </message>
     <message>
         <source>Dense matching along the epipolar lines</source>
-        <translation type="unfinished"></translation>
+        <translation>沿极线的稠密匹配</translation>
     </message>
     <message>
         <source>Scale from the marker</source>
-        <translation type="unfinished"></translation>
+        <translation>由标记确定尺度</translation>
     </message>
     <message>
         <source>Reconstruct from two photos</source>
-        <translation type="unfinished"></translation>
+        <translation>由两张照片重建</translation>
     </message>
     <message>
         <source>Measure the wound</source>
-        <translation type="unfinished"></translation>
+        <translation>测量伤口</translation>
     </message>
     <message>
         <source>Mesh the wound region</source>
-        <translation type="unfinished"></translation>
+        <translation>对伤口区域进行网格化</translation>
     </message>
     <message>
         <source>Load wound photo</source>
-        <translation type="unfinished"></translation>
+        <translation>加载伤口照片</translation>
     </message>
     <message>
         <source>Wound segmentation</source>
-        <translation type="unfinished"></translation>
+        <translation>伤口分割</translation>
     </message>
     <message>
         <source>loading the wound knowledge</source>
-        <translation type="unfinished"></translation>
+        <translation>正在加载伤口知识</translation>
     </message>
     <message>
         <source>segmenting (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>正在分割（%1）</translation>
     </message>
     <message>
         <source>no wound found; check the photo or draw the outline</source>
-        <translation type="unfinished"></translation>
+        <translation>未找到伤口；请检查照片或手动绘制轮廓</translation>
     </message>
     <message>
         <source>Tissue classes and WBP score</source>
-        <translation type="unfinished"></translation>
+        <translation>组织类别与 WBP 评分</translation>
     </message>
     <message>
         <source>classifying wound tissue</source>
-        <translation type="unfinished"></translation>
+        <translation>正在分类伤口组织</translation>
     </message>
 </context>
 <context>
@@ -1053,7 +1053,7 @@ Replace them?</source>
     </message>
     <message>
         <source>Split into feet: the %1 foot has only %2 points (at least %3 needed); check the clouds and their units.</source>
-        <translation type="unfinished"></translation>
+        <translation>分脚：%1脚只有 %2 个点（至少需要 %3 个）；请检查点云及其单位。</translation>
     </message>
 </context>
 <context>
