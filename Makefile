@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 # ccache hits across clones: paths below the checkout's parent are hashed relative to it.
 export CCACHE_BASEDIR ?= $(abspath $(CURDIR)/..)
 
-.PHONY: all deps configure build run test package clean format
+.PHONY: all deps configure build run test package screenshots clean format
 
 all: build
 
@@ -38,6 +38,10 @@ run: build
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure --timeout 600 -j 2
+
+# The README's pictures of each workflow, drawn under Xvfb from simulated captures.
+screenshots: build
+	bash tools/docs/screenshots.sh $(BUILD_DIR) docs
 
 package: build
 	cd $(BUILD_DIR) && cpack -G DEB
