@@ -1,5 +1,6 @@
 // pedis-cli commands of the visit's report and standard exports (issue #7 parts 4-5):
 //   pedis-cli report SESSION --out FILE.pdf [--anonymise] [--follow-up SERIES.json] [--results DIR]
+//                    [--db FILE|postgresql://USER@HOST:PORT/DB [--patient ID] [--metric area]]
 //   pedis-cli export measurements|fhir|dicom|mesh SESSION --out FILE|DIR [--format F] [--anonymise]
 // `report` needs a QGuiApplication; cli_main.cpp creates one on the offscreen platform for it.
 #include <vtkActor.h>
@@ -12,15 +13,19 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QUrl>
 
 #include "CliCommands.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "io/export/DicomExport.h"
 #include "io/export/Exports.h"
+#include "records/RecordsDb.h"
+#include "records/SessionLink.h"
 #include "render/OffscreenRenderer.h"
 #include "render/VtkConvert.h"
 #include "report/Report.h"
+#include "report/ReportFollowUp.h"
 
 namespace pedis::cli {
 namespace {
@@ -50,6 +55,23 @@ exports::SessionRecord recordFrom(const QCommandLineParser& p, const QString& cm
     return exports::loadSessionRecord(p.positionalArguments().at(positional), p.value("results"));
 }
 
+/// --db: an SQLite file, or postgresql://USER@HOST[:PORT]/DATABASE (the password from
+/// $PEDIS_PG_PASSWORD, PGPASSWORD or ~/.pgpass; one written in the URL is refused).
+records::ConnectionSettings databaseFrom(const QString& spec) {
+    if (!spec.startsWith("postgresql://") && !spec.startsWith("postgres://"))
+        return records::ConnectionSettings::sqlite(spec);
+    const QUrl url(spec, QUrl::StrictMode);
+    const QString db = url.path().mid(1);
+    if (!url.isValid() || url.host().isEmpty() || url.userName().isEmpty() || db.isEmpty() ||
+        db.contains('/'))
+        throw UsageError_{QStringLiteral("report: --db '%1' is not postgresql://USER@HOST:PORT/DATABASE")
+                              .arg(url.toDisplayString(QUrl::RemovePassword))};
+    if (!url.password().isEmpty())
+        throw UsageError_{QStringLiteral("report: do not write the password in --db; set "
+                                         "PEDIS_PG_PASSWORD or use ~/.pgpass")};
+    return records::ConnectionSettings::postgres(url.host(), url.port(5432), db, url.userName());
+}
+
 int cmdReport(const QStringList& args) {
     QCommandLineParser p;
     p.addPositionalArgument("session", "The visit's session folder.");
@@ -57,9 +79,18 @@ int cmdReport(const QStringList& args) {
     p.addOption({"anonymise", "No name or identifier in the report."});
     p.addOption({"follow-up", "A series to plot: {\"label\", \"unit\", \"points\": [{\"date\", \"value\"}]}.", "series.json"});
     p.addOption({"results", "Folder of the result files (default SESSION/results, else SESSION).", "dir"});
+    p.addOption({"db", "Plot the follow-up from the records: an SQLite file or postgresql://USER@HOST:PORT/DB.", "file|url"});
+    p.addOption({"patient", "With --db: the patient (identifier or id); default: the patient the session is attached to.", "id"});
+    p.addOption({"metric", "With --db: area, depth, volume or a stored metric name (default area).", "name"});
+    p.addOption({"side", "With --db and a foot metric: left or right.", "side"});
     p.addOption({"overwrite", "Replace an existing PDF."});
     p.addOption({"json", "Print the pages and where each figure is (page fractions)."});
     parseOrThrow(p, "report", args);
+    if (p.isSet("db") && p.isSet("follow-up"))
+        throw UsageError_{QStringLiteral("report: give --follow-up or --db, not both")};
+    for (const char* o : {"patient", "metric", "side"})
+        if (p.isSet(o) && !p.isSet("db"))
+            throw UsageError_{QStringLiteral("report: --%1 goes with --db").arg(o)};
     if (!p.isSet("out")) throw UsageError_{QStringLiteral("report: give --out FILE.pdf")};
     if (p.positionalArguments().size() != 1) throw UsageError_{QStringLiteral("report: name one session folder")};
     const exports::SessionRecord record = recordFrom(p, "report");
@@ -72,6 +103,19 @@ int cmdReport(const QStringList& args) {
         if (!doc.isObject())
             throw Error(QStringLiteral("follow-up series '%1' is not a JSON object (%2)").arg(p.value("follow-up"), err.errorString()));
         o.followUp = exports::followUpFromJson(doc.object());
+    }
+    if (p.isSet("db")) {
+        const records::RecordsDb db(databaseFrom(p.value("db")));
+        QString patient = p.value("patient");
+        if (patient.isEmpty()) {
+            const auto link = records::scanOfSession(db, p.positionalArguments().first());
+            if (!link)
+                throw UsageError_{QStringLiteral("report: the session is not attached to a patient in "
+                                                 "these records; give --patient ID")};
+            patient = link->patientId;
+        }
+        o.followUp = report::followUpFromRecords(db, patient, p.isSet("metric") ? p.value("metric") : "area",
+                                                 p.value("side"));
     }
     const report::ReportSummary s = report::writeVisitReport(record, o, renderHeadless, p.value("out"));
     if (p.isSet("json")) {
@@ -138,7 +182,8 @@ int cmdExport(const QStringList& args) {
 QList<Command> reportCommands() {
     return {
         {"report", "PDF report of a visit: patient, 3D snapshots, measurements with definitions, wound photo and tissue.",
-         "SESSION --out FILE.pdf [--anonymise] [--follow-up SERIES.json] [--results DIR] [--overwrite] [--json]", cmdReport},
+         "SESSION --out FILE.pdf [--anonymise] [--follow-up SERIES.json | --db FILE|URL [--patient ID] [--metric area]] "
+         "[--results DIR] [--overwrite] [--json]", cmdReport},
         {"export", "Standard exports: measurements CSV/JSON, wound FHIR Observations, DICOM photo, meshes.",
          "measurements|fhir|dicom|mesh SESSION --out FILE|DIR [--format csv|json|stl|ply|obj] [--anonymise] "
          "[--results DIR] [--overwrite]", cmdExport},

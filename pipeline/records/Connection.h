@@ -22,6 +22,9 @@ struct ConnectionSettings {
     /// Name of the environment variable holding the password (never the password itself).
     /// When the variable is unset, libpq reads PGPASSWORD or ~/.pgpass.
     QString passwordEnv = QStringLiteral("PEDIS_PG_PASSWORD");
+    /// A password typed in the preferences: kept in memory only (never in the settings, the
+    /// logs or describe()); when set it is used instead of passwordEnv.
+    QString password;
 
     static ConnectionSettings sqlite(const QString& path);
     static ConnectionSettings postgres(const QString& host, int port, const QString& database,

@@ -309,8 +309,10 @@ void RecordsDb::open() {
         db.setPort(settings_.port);
         db.setDatabaseName(settings_.database);
         db.setUserName(settings_.user);
-        if (!settings_.passwordEnv.isEmpty() &&
-            qEnvironmentVariableIsSet(qPrintable(settings_.passwordEnv)))
+        if (!settings_.password.isEmpty())
+            db.setPassword(settings_.password);
+        else if (!settings_.passwordEnv.isEmpty() &&
+                 qEnvironmentVariableIsSet(qPrintable(settings_.passwordEnv)))
             db.setPassword(qEnvironmentVariable(qPrintable(settings_.passwordEnv)));
         db.setConnectOptions(QStringLiteral("connect_timeout=10"));
         if (!db.open())

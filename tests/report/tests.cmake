@@ -5,3 +5,6 @@ add_dependencies(test_exports pedis-cli)
 pedis_add_test(test_report SOURCES report/test_report.cpp LIBS pedis_pipeline LABEL integration)
 add_dependencies(test_report pedis-cli)
 pedis_add_test(test_report_gui SOURCES report/test_report_gui.cpp LIBS pedis_app LABEL gui)
+# pedis-cli report --db: the follow-up plot from the records (SQLite).
+pedis_add_test(test_report_records SOURCES report/test_report_records.cpp LIBS pedis_pipeline LABEL integration)
+add_dependencies(test_report_records pedis-cli)
