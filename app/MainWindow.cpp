@@ -26,6 +26,11 @@
 #include <QUndoStack>
 
 #include "FootReviewController.h"
+#include "records/PreferencesDialog.h"
+#include "records/RecordsPage.h"
+#include "report/ReportFollowUp.h"
+#include "core/SessionAutosave.h"
+#include "records/SessionLink.h"
 #include "MeasurementTable.h"
 #include "OptionsForm.h"
 #include "StageListView.h"
@@ -71,6 +76,24 @@ class OptionsCommand : public QUndoCommand {
     QVariantMap before_, after_;
 };
 
+MainWindow::RecoveryChoice askRecovery(QWidget* parent, const QString& folder, const QString& utc) {
+    QMessageBox box(QMessageBox::Question, MainWindow::tr("Recover unsaved changes?"),
+                    MainWindow::tr("Pedis found changes autosaved at %1 (UTC) that were never saved, to %2.\n\n"
+                                   "Recover them? The saved session stays as it is until you save.")
+                        .arg(QDateTime::fromString(utc, Qt::ISODateWithMs).toLocalTime().toString(Qt::ISODate),
+                             folder.isEmpty() ? MainWindow::tr("a session never saved")
+                                              : MainWindow::tr("the session in %1").arg(QDir::toNativeSeparators(folder))),
+                    QMessageBox::NoButton, parent);
+    QPushButton* recover = box.addButton(MainWindow::tr("Recover"), QMessageBox::AcceptRole);
+    QPushButton* discard = box.addButton(MainWindow::tr("Discard"), QMessageBox::DestructiveRole);
+    box.addButton(MainWindow::tr("Later"), QMessageBox::RejectRole);
+    box.setDefaultButton(recover);
+    box.exec();
+    return box.clickedButton() == recover   ? MainWindow::RecoveryChoice::Recover
+           : box.clickedButton() == discard ? MainWindow::RecoveryChoice::Discard
+                                            : MainWindow::RecoveryChoice::Later;
+}
+
 QJsonObject readJsonObject(const QString& path) {
     QJsonParseError err;
     const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(path), &err);
@@ -90,6 +113,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     view_->setObjectName("view3d");
     setCentralWidget(view_);
     undo_ = new QUndoStack(this);
+    autosaveSeconds_ = [] {
+        QSettings s;
+        return PreferencesDialog::autosaveSeconds(s);
+    }();
+    autosave_ = new core::SessionAutosave(1000 * std::max(1, autosaveSeconds_), this);
+    connect(autosave_, &core::SessionAutosave::failed, this, [this](const QString& m) { log(tr("Autosave failed: %1").arg(m)); });
     buildDocks();
     buildMenus();
 
@@ -146,6 +175,18 @@ void MainWindow::buildDocks() {
     tableDock->setObjectName("measurementsDock");
     tableDock->setWidget(table_);
     addDockWidget(Qt::RightDockWidgetArea, tableDock);
+    records_ = new RecordsPage(this);
+    auto* recordsDock = new QDockWidget(tr("Records"), this);
+    recordsDock->setObjectName("recordsDock");
+    recordsDock->setWidget(records_);
+    addDockWidget(Qt::RightDockWidgetArea, recordsDock);
+    tabifyDockWidget(tableDock, recordsDock);
+    tableDock->raise();
+    connect(recordsDock, &QDockWidget::visibilityChanged, records_, [this](bool shown) {
+        if (shown) records_->ensureConnected();
+    });
+    connect(records_, &RecordsPage::openSessionRequested, this, [this](const QString& f) { openSession(f); });
+    connect(records_, &RecordsPage::message, this, &MainWindow::log);
     review_ = new FootReviewController(view_, table_, undo_, this);
     connect(review_, &FootReviewController::message, this, [this](const QString& text) {
         statusLabel_->setText(text);
@@ -161,6 +202,7 @@ void MainWindow::buildMenus() {
     file->addAction(tr("&New session"), QKeySequence::New, this, [this] {
         session_.reset();
         rebuildPipeline();
+        sessionOpened();
         log(tr("New session"));
     });
     file->addAction(tr("&Open session..."), QKeySequence::Open, this, [this] {
@@ -251,6 +293,8 @@ void MainWindow::buildMenus() {
     for (QDockWidget* dock : findChildren<QDockWidget*>()) viewMenu->addAction(dock->toggleViewAction());
 
     QMenu* settingsMenu = menuBar()->addMenu(tr("&Settings"));
+    settingsMenu->addAction(tr("&Preferences..."), QKeySequence::Preferences, this, [this] { showPreferences(); })
+        ->setObjectName("preferencesAction");
     QMenu* language = settingsMenu->addMenu(tr("&Language"));
     auto* languageGroup = new QActionGroup(this);
     const QString current = QSettings().value("language").toString();
@@ -275,6 +319,7 @@ void MainWindow::setWorkflow(const QString& id) {
     for (QAction* a : workflowGroup_->actions()) a->setChecked(a->data().toString() == workflow_);
     QSettings().setValue("workflow", workflow_);
     rebuildPipeline();
+    sessionOpened();
 }
 
 void MainWindow::rebuildPipeline() {
@@ -363,13 +408,28 @@ void MainWindow::updateProgress() {
 }
 
 bool MainWindow::openSession(const QString& folder) {
+    bool recovered = false;
     try {
         core::Session s = core::Session::load(folder);
+        // Changes autosaved but never saved (a crash): recover them or not, the user says.
+        if (auto r = core::SessionAutosave::pending(folder)) {
+            const RecoveryChoice c = recoverOnOpen_ ? RecoveryChoice::Recover
+                                     : recoveryPrompt_ ? recoveryPrompt_(r->session.folder(), r->autosavedUtc)
+                                                       : askRecovery(this, r->session.folder(), r->autosavedUtc);
+            if (c == RecoveryChoice::Recover) {
+                s = r->session;
+                recovered = true;
+            } else if (c == RecoveryChoice::Discard) {
+                core::SessionAutosave::discard(r->path);
+            }
+        }
         session_ = std::move(s);
     } catch (const Error& e) {
+        recoverOnOpen_ = false;
         QMessageBox::warning(this, tr("Open session"), e.message());
         return false;
     }
+    recoverOnOpen_ = false;
     const QString kind = session_->kind();
     workflow_ = kind == "wound" ? QStringLiteral("wound") : QStringLiteral("foot");
     pipelineId_ = workflows::pipelineForSessionKind(kind);
@@ -383,6 +443,11 @@ bool MainWindow::openSession(const QString& folder) {
         hasInput = hasInput && !pipeline_->stage(stage).options().value(key).toString().isEmpty();
     }
     addRecent(session_->folder());
+    sessionOpened();
+    if (recovered) {
+        autosave_->markChanged();  // still unsaved: the saved session.json is untouched
+        log(tr("Recovered the autosaved changes; save the session to keep them."));
+    }
     log(tr("Opened session %1").arg(QDir::toNativeSeparators(session_->folder())));
     if (hasInput) runPipeline();
     return true;
@@ -416,6 +481,7 @@ bool MainWindow::saveSessionTo(const QString& folder) {
         return false;
     }
     addRecent(session_->folder());
+    sessionOpened();
     log(tr("Saved session %1").arg(QDir::toNativeSeparators(session_->folder())));
     return true;
 }
@@ -448,6 +514,20 @@ QImage MainWindow::viewSnapshot(const std::vector<geometry::TriangleMesh>& meshe
 }
 
 namespace {
+/// The report's follow-up plot of the wound area from the records, when the session is a wound
+/// scan attached to a patient there; none otherwise (why goes to `log`, without patient data).
+std::optional<exports::FollowUpSeries> recordsFollowUp(RecordsPage* records, const core::Session& s,
+                                                       const std::function<void(const QString&)>& log) {
+    if (!records || s.kind() != "wound" || !records->ensureConnected().isEmpty()) return std::nullopt;
+    try {
+        if (const auto link = records::scanOfSession(*records->db(), s.folder()))
+            return report::followUpFromRecords(*records->db(), link->patientId, "area");
+    } catch (const Error& e) {
+        log(MainWindow::tr("The report has no follow-up plot: %1").arg(e.message()));
+    }
+    return std::nullopt;
+}
+
 render::RgbaImage toRgba(const QImage& source) {
     const QImage img = source.convertToFormat(QImage::Format_RGBA8888);
     render::RgbaImage out;
@@ -470,6 +550,7 @@ QString MainWindow::writeReport(const QString& pdfPath, bool anonymise) {
         report::ReportOptions o;
         o.anonymise = anonymise;
         o.overwrite = true;  // the file dialog already asked before replacing a file
+        o.followUp = recordsFollowUp(records_, *session_, [this](const QString& m) { log(m); });
         report::writeVisitReport(exports::loadSessionRecord(session_->folder()), o, snapshot, pdfPath);
     } catch (const Error& e) {
         return e.message();
@@ -482,18 +563,120 @@ void MainWindow::printReport() {
         QMessageBox::warning(this, tr("Print report"), tr("Open or save a session first: the report is of a visit's session."));
         return;
     }
+    QPrinter printer(QPrinter::HighResolution);
+    if (printSetup_ ? !printSetup_(printer) : QPrintDialog(&printer, this).exec() != QDialog::Accepted) return;
+    const QString error = printReportTo(printer);
+    if (!error.isEmpty()) QMessageBox::warning(this, tr("Print report"), error);
+}
+
+QString MainWindow::printReportTo(QPrinter& printer) {
+    if (!session_ || session_->folder().isEmpty())
+        return tr("Open or save a session first: the report is of a visit's session.");
     try {
         const exports::SessionRecord record = exports::loadSessionRecord(session_->folder());
-        QPrinter printer(QPrinter::HighResolution);
-        QPrintDialog dialog(&printer, this);
-        if (dialog.exec() != QDialog::Accepted) return;
         const report::SnapshotFunction snapshot = [this](const auto& meshes, const report::SnapshotView& v, int, int) {
             return toRgba(viewSnapshot(meshes, v.direction, v.up));
         };
-        report::paintVisitReport(printer, record, {}, snapshot);
-        log(tr("Report sent to the printer %1").arg(printer.printerName()));
+        report::ReportOptions o;
+        o.followUp = recordsFollowUp(records_, *session_, [this](const QString& m) { log(m); });
+        report::paintVisitReport(printer, record, o, snapshot);
+        log(printer.outputFormat() == QPrinter::PdfFormat
+                ? tr("Report printed to %1").arg(QDir::toNativeSeparators(printer.outputFileName()))
+                : tr("Report sent to the printer %1").arg(printer.printerName()));
     } catch (const Error& e) {
-        QMessageBox::warning(this, tr("Print report"), e.message());
+        return e.message();
+    }
+    return {};
+}
+
+void MainWindow::sessionOpened() {
+    autosaving_ = session_ ? &*session_ : nullptr;
+    if (autosave_) autosave_->setSession(autosaving_);
+    if (records_) records_->setOpenSession(session_ ? session_->folder() : QString());
+}
+
+void MainWindow::noteSessionEdit() {
+    if (!session_) return;  // nothing to autosave before a session is opened or saved
+    for (const QString& id : pipeline_->stageIds()) session_->setStageOptions(id, pipeline_->stage(id).options());
+    if (autosaving_ != &*session_) sessionOpened();
+    if (autosaveSeconds_ > 0) autosave_->markChanged();
+}
+
+bool MainWindow::offerRecovery() {
+    QList<core::SessionAutosave::Recovery> found;
+    for (const QString& folder : recentSessions()) {
+        try {
+            if (auto r = core::SessionAutosave::pending(folder)) found << *r;
+        } catch (const Error& e) {
+            log(tr("An autosave was not read: %1").arg(e.message()));
+        }
+    }
+    found += core::SessionAutosave::pendingUnsaved();
+    std::stable_sort(found.begin(), found.end(),
+                     [](const auto& a, const auto& b) { return a.autosavedUtc > b.autosavedUtc; });
+    for (const auto& r : found) {
+        const QString folder = r.session.folder();
+        const RecoveryChoice c = recoveryPrompt_ ? recoveryPrompt_(folder, r.autosavedUtc)
+                                                 : askRecovery(this, folder, r.autosavedUtc);
+        if (c == RecoveryChoice::Later) continue;
+        if (c == RecoveryChoice::Discard) {
+            try {
+                core::SessionAutosave::discard(r.path);
+            } catch (const Error& e) {
+                log(e.message());
+            }
+            continue;
+        }
+        if (!folder.isEmpty()) {
+            recoverOnOpen_ = true;
+            return openSession(folder);
+        }
+        // A session never saved: it becomes the open session, still to be saved.
+        session_ = r.session;
+        workflow_ = session_->kind() == "wound" ? QStringLiteral("wound") : QStringLiteral("foot");
+        pipelineId_ = workflows::pipelineForSessionKind(session_->kind());
+        for (QAction* a : workflowGroup_->actions()) a->setChecked(a->data().toString() == workflow_);
+        rebuildPipeline();
+        sessionOpened();
+        autosave_->markChanged();
+        log(tr("Recovered an autosaved session that was never saved; save it to keep it."));
+        return true;
+    }
+    return false;
+}
+
+void MainWindow::showPreferences() {
+    PreferencesDialog dialog(this);
+    QSettings settings;
+    dialog.load(settings, recordsPassword_);
+    if (dialog.exec() != QDialog::Accepted) return;
+    const QString language = settings.value("language").toString();
+    dialog.save(settings);
+    settings.sync();
+    applyPreferences(dialog.connection().password);
+    if (dialog.language() != language) chooseLanguage(dialog.language());
+}
+
+void MainWindow::applyPreferences(const QString& password) {
+    recordsPassword_ = password;
+    QSettings settings;
+    try {
+        records::ConnectionSettings c = records::ConnectionSettings::fromSettings(settings);
+        c.password = password;
+        const QString error = records_->connectTo(c);
+        if (!error.isEmpty()) log(tr("Records: %1").arg(error));
+    } catch (const Error& e) {
+        log(tr("Records: %1").arg(e.message()));
+    }
+    const int seconds = PreferencesDialog::autosaveSeconds(settings);
+    if (seconds != autosaveSeconds_) {
+        autosave_->autosaveNow();  // pending changes first, at the old pace
+        delete autosave_;
+        autosaveSeconds_ = seconds;
+        autosave_ = new core::SessionAutosave(1000 * std::max(1, seconds), this);
+        connect(autosave_, &core::SessionAutosave::failed, this, [this](const QString& m) { log(tr("Autosave failed: %1").arg(m)); });
+        autosaving_ = nullptr;
+        sessionOpened();
     }
 }
 
@@ -546,6 +729,7 @@ void MainWindow::applyStageOptions(const QString& stageId, const QVariantMap& va
         return;
     }
     if (optionsForm_->stageId() == stageId) showStageOptions(stageId);
+    noteSessionEdit();
     log(tr("Options of %1 changed; re-running from there.").arg(stageId));
     runPipeline();
 }

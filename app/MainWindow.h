@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <QImage>
+#include <functional>
 #include <vector>
 
 #include "core/Session.h"
@@ -16,11 +17,13 @@ class QActionGroup;
 class QLabel;
 class QMenu;
 class QPlainTextEdit;
+class QPrinter;
 class QProgressBar;
 class QPushButton;
 class QUndoStack;
 
 namespace pedis::core {
+class SessionAutosave;
 class Pipeline;
 class PipelineModel;
 }  // namespace pedis::core
@@ -34,6 +37,7 @@ class VtkView;
 namespace pedis::app {
 
 class FootReviewController;
+class RecordsPage;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -67,6 +71,26 @@ public:
     /// Applied by the undo command: sets the options and re-runs.
     void applyStageOptions(const QString& stageId, const QVariantMap& values);
 
+    // Records, preferences, autosave and recovery (issue #7; app/records/).
+    RecordsPage* records() const { return records_; }
+    core::SessionAutosave* autosave() const { return autosave_; }
+    enum class RecoveryChoice { Recover, Discard, Later };
+    /// Asks whether to recover an autosave (folder "" for a session never saved, time in UTC).
+    /// Default: a message box; tests inject an answer.
+    using RecoveryPrompt = std::function<RecoveryChoice(const QString& folder, const QString& autosavedUtc)>;
+    void setRecoveryPrompt(RecoveryPrompt prompt) { recoveryPrompt_ = std::move(prompt); }
+    /// At start-up: offers the autosaves newer than their saved sessions (the recent sessions and
+    /// sessions never saved); a recovered one becomes the open, unsaved session. Returns it.
+    bool offerRecovery();
+    /// Settings > Preferences... (records database, language, autosave interval).
+    void showPreferences();
+    /// Re-reads the preferences: reconnects the records, restarts the autosave timer.
+    void applyPreferences(const QString& password = {});
+    /// Prints the open session's report on `printer` (File > Print report after its dialog).
+    QString printReportTo(QPrinter& printer);
+    /// Replaces File > Print report's dialog (tests: a PDF printer, no dialog). Returns accepted.
+    void setPrintSetup(std::function<bool(QPrinter&)> setup) { printSetup_ = std::move(setup); }
+
     FootReviewController* review() const { return review_; }
     widgets::MeasurementTable* measurementTable() const { return table_; }
     widgets::OptionsForm* optionsForm() const { return optionsForm_; }
@@ -93,6 +117,8 @@ private:
     void showAbout();
     void chooseLanguage(const QString& code);
     void printReport();
+    void noteSessionEdit();
+    void sessionOpened();
     /// The meshes alone in the 3D view, seen along `direction` with `up` up (the report's
     /// snapshots); the view's items and camera are restored afterwards.
     QImage viewSnapshot(const std::vector<geometry::TriangleMesh>& meshes, const Eigen::Vector3d& direction,
@@ -115,6 +141,14 @@ private:
     widgets::MeasurementTable* table_ = nullptr;
     widgets::OptionsForm* optionsForm_ = nullptr;
     FootReviewController* review_ = nullptr;
+    RecordsPage* records_ = nullptr;
+    core::SessionAutosave* autosave_ = nullptr;
+    const core::Session* autosaving_ = nullptr;
+    RecoveryPrompt recoveryPrompt_;
+    std::function<bool(QPrinter&)> printSetup_;
+    QString recordsPassword_;  ///< typed in the preferences; memory only
+    int autosaveSeconds_ = 30;
+    bool recoverOnOpen_ = false;  ///< offerRecovery() chose to recover the session being opened
 };
 
 }  // namespace pedis::app

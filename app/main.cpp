@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
         else
             window.openSession(a);
     }
+    // Autosaves left by a crash: offered once the window is up (opening a session offers its own).
+    if (args.isEmpty()) QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
     if (!screenshot.isEmpty()) {
         // For documentation and checks: grab the window once the pipeline has finished (the
         // pipeline opening the arguments was built above; its run ends in the event loop).

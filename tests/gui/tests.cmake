@@ -9,3 +9,7 @@ pedis_add_test(test_followup_chart SOURCES gui/test_followup_chart.cpp LIBS pedi
 # export, save and re-open.
 pedis_add_test(test_foot_review_gui SOURCES gui/test_foot_review_gui.cpp LIBS pedis_app LABEL gui)
 add_dependencies(test_foot_review_gui pedis-cli)
+# The Records page, the preferences, autosave recovery and printing (issue #7) on SQLite.
+pedis_add_test(test_records_gui SOURCES gui/test_records_gui.cpp LIBS pedis_app LABEL gui)
+add_dependencies(test_records_gui pedis-cli)
+set_tests_properties(test_records_gui PROPERTIES TIMEOUT 600)
