@@ -400,6 +400,18 @@
         <source>classifying wound tissue</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Tissue classes and WBP score of the wound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classifying the wound bed&apos;s tissue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading the wound network</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -813,6 +825,477 @@ Les remplacer ?</translation>
         <source>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Foot scanning and skin-ulcer review workstation.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.&lt;/p&gt;&lt;p&gt;The default wound segmentation is learned from the Foot Ulcer Segmentation Challenge data (Wang et al., FUSeg, MICCAI 2021), licensed CC BY-NC 4.0: non-commercial use.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Poste de numérisation du pied et de suivi des ulcères cutanés.&lt;/p&gt;&lt;p&gt;Construit avec Qt %2, VTK %3, PCL %4, OpenCV %5 et Eigen %6.&lt;/p&gt;&lt;p&gt;La segmentation des plaies par défaut est apprise sur les données du Foot Ulcer Segmentation Challenge (Wang et al., FUSeg, MICCAI 2021), sous licence CC BY-NC 4.0 : usage non commercial.&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Recover unsaved changes?</source>
+        <translation>Récupérer les modifications non enregistrées ?</translation>
+    </message>
+    <message>
+        <source>Pedis found changes autosaved at %1 (UTC) that were never saved, to %2.
+
+Recover them? The saved session stays as it is until you save.</source>
+        <translation>Pedis a trouvé des modifications sauvegardées automatiquement à %1 (UTC) et jamais enregistrées, pour %2.
+
+Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;enregistrez pas.</translation>
+    </message>
+    <message>
+        <source>a session never saved</source>
+        <translation>une session jamais enregistrée</translation>
+    </message>
+    <message>
+        <source>the session in %1</source>
+        <translation>la session dans %1</translation>
+    </message>
+    <message>
+        <source>Recover</source>
+        <translation>Récupérer</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>Abandonner</translation>
+    </message>
+    <message>
+        <source>Later</source>
+        <translation>Plus tard</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Échec de la sauvegarde automatique : %1</translation>
+    </message>
+    <message>
+        <source>Records</source>
+        <translation>Dossiers</translation>
+    </message>
+    <message>
+        <source>&amp;Preferences...</source>
+        <translation>&amp;Préférences...</translation>
+    </message>
+    <message>
+        <source>Recovered the autosaved changes; save the session to keep them.</source>
+        <translation>Modifications sauvegardées automatiquement récupérées ; enregistrez la session pour les conserver.</translation>
+    </message>
+    <message>
+        <source>The report has no follow-up plot: %1</source>
+        <translation>Le rapport n&apos;a pas de courbe de suivi : %1</translation>
+    </message>
+    <message>
+        <source>Report printed to %1</source>
+        <translation>Rapport imprimé dans %1</translation>
+    </message>
+    <message>
+        <source>An autosave was not read: %1</source>
+        <translation>Une sauvegarde automatique n&apos;a pas été lue : %1</translation>
+    </message>
+    <message>
+        <source>Recovered an autosaved session that was never saved; save it to keep it.</source>
+        <translation>Session jamais enregistrée récupérée depuis la sauvegarde automatique ; enregistrez-la pour la conserver.</translation>
+    </message>
+    <message>
+        <source>Records: %1</source>
+        <translation>Dossiers : %1</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>Préférences</translation>
+    </message>
+    <message>
+        <source>Records database</source>
+        <translation>Base des dossiers</translation>
+    </message>
+    <message>
+        <source>SQLite file on this workstation</source>
+        <translation>Fichier SQLite sur ce poste</translation>
+    </message>
+    <message>
+        <source>PostgreSQL database shared by the clinic</source>
+        <translation>Base PostgreSQL partagée par la clinique</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Parcourir...</translation>
+    </message>
+    <message>
+        <source>Not saved: used until Pedis quits. To connect at start-up, put it in ~/.pgpass (mode 0600) or in the environment variable PEDIS_PG_PASSWORD.</source>
+        <translation>Non enregistré : utilisé jusqu&apos;à la fermeture de Pedis. Pour se connecter au démarrage, mettez-le dans ~/.pgpass (mode 0600) ou dans la variable d&apos;environnement PEDIS_PG_PASSWORD.</translation>
+    </message>
+    <message>
+        <source>Test connection</source>
+        <translation>Tester la connexion</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Fichier</translation>
+    </message>
+    <message>
+        <source>Host</source>
+        <translation>Hôte</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Port</translation>
+    </message>
+    <message>
+        <source>Database</source>
+        <translation>Base de données</translation>
+    </message>
+    <message>
+        <source>User</source>
+        <translation>Utilisateur</translation>
+    </message>
+    <message>
+        <source>Password</source>
+        <translation>Mot de passe</translation>
+    </message>
+    <message>
+        <source>General</source>
+        <translation>Général</translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation>Langue du système</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>désactivée</translation>
+    </message>
+    <message>
+        <source>Language (at the next start)</source>
+        <translation>Langue (au prochain démarrage)</translation>
+    </message>
+    <message>
+        <source>Autosave the open session after</source>
+        <translation>Sauvegarder automatiquement la session ouverte après</translation>
+    </message>
+    <message>
+        <source>Records database file</source>
+        <translation>Fichier de la base des dossiers</translation>
+    </message>
+    <message>
+        <source>SQLite (*.sqlite *.db)</source>
+        <translation>SQLite (*.sqlite *.db)</translation>
+    </message>
+    <message>
+        <source>Give the PostgreSQL server&apos;s host name or address.</source>
+        <translation>Indiquez le nom d&apos;hôte ou l&apos;adresse du serveur PostgreSQL.</translation>
+    </message>
+    <message>
+        <source>Give the name of the clinic&apos;s database.</source>
+        <translation>Indiquez le nom de la base de données de la clinique.</translation>
+    </message>
+    <message>
+        <source>Connecting...</source>
+        <translation>Connexion...</translation>
+    </message>
+    <message>
+        <source>Connected to %1 (records schema version %2).</source>
+        <translation>Connecté à %1 (version du schéma des dossiers %2).</translation>
+    </message>
+    <message>
+        <source>Cannot connect: %1</source>
+        <translation>Connexion impossible : %1</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::RecordsPage</name>
+    <message>
+        <source>Search patients</source>
+        <translation>Rechercher des patients</translation>
+    </message>
+    <message>
+        <source>Add patient...</source>
+        <translation>Ajouter un patient...</translation>
+    </message>
+    <message>
+        <source>Visit, scan or note</source>
+        <translation>Visite, scan ou note</translation>
+    </message>
+    <message>
+        <source>Details</source>
+        <translation>Détails</translation>
+    </message>
+    <message>
+        <source>Add visit...</source>
+        <translation>Ajouter une visite...</translation>
+    </message>
+    <message>
+        <source>Add note...</source>
+        <translation>Ajouter une note...</translation>
+    </message>
+    <message>
+        <source>Attach open session</source>
+        <translation>Rattacher la session ouverte</translation>
+    </message>
+    <message>
+        <source>Records the session open in the main window, with its measurements, as a scan of the selected visit.</source>
+        <translation>Enregistre la session ouverte dans la fenêtre principale, avec ses mesures, comme scan de la visite sélectionnée.</translation>
+    </message>
+    <message>
+        <source>Open scan&apos;s session</source>
+        <translation>Ouvrir la session du scan</translation>
+    </message>
+    <message>
+        <source>Wound area</source>
+        <translation>Surface de la plaie</translation>
+    </message>
+    <message>
+        <source>Wound depth</source>
+        <translation>Profondeur de la plaie</translation>
+    </message>
+    <message>
+        <source>Wound volume</source>
+        <translation>Volume de la plaie</translation>
+    </message>
+    <message>
+        <source>Visit A</source>
+        <translation>Visite A</translation>
+    </message>
+    <message>
+        <source>Visit B</source>
+        <translation>Visite B</translation>
+    </message>
+    <message>
+        <source>Wound follow-up</source>
+        <translation>Suivi de la plaie</translation>
+    </message>
+    <message>
+        <source>Foot measurements</source>
+        <translation>Mesures du pied</translation>
+    </message>
+    <message>
+        <source>Compare visits</source>
+        <translation>Comparer des visites</translation>
+    </message>
+    <message>
+        <source>Records: not connected.</source>
+        <translation>Dossiers : non connecté.</translation>
+    </message>
+    <message>
+        <source>Records: cannot connect: %1</source>
+        <translation>Dossiers : connexion impossible : %1</translation>
+    </message>
+    <message>
+        <source>Records: %1</source>
+        <translation>Dossiers : %1</translation>
+    </message>
+    <message>
+        <source>Records database: %1</source>
+        <translation>Base des dossiers : %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <source>Add patient</source>
+        <translation>Ajouter un patient</translation>
+    </message>
+    <message>
+        <source>connect to a records database first (Settings &gt; Preferences)</source>
+        <translation>connectez-vous d&apos;abord à une base des dossiers (Réglages &gt; Préférences)</translation>
+    </message>
+    <message>
+        <source>give the patient&apos;s identifier and family name</source>
+        <translation>indiquez l&apos;identifiant et le nom de famille du patient</translation>
+    </message>
+    <message>
+        <source>Patient added.</source>
+        <translation>Patient ajouté.</translation>
+    </message>
+    <message>
+        <source>Add visit</source>
+        <translation>Ajouter une visite</translation>
+    </message>
+    <message>
+        <source>select a patient first</source>
+        <translation>sélectionnez d&apos;abord un patient</translation>
+    </message>
+    <message>
+        <source>choose the visit&apos;s date</source>
+        <translation>choisissez la date de la visite</translation>
+    </message>
+    <message>
+        <source>Visit %1 added.</source>
+        <translation>Visite %1 ajoutée.</translation>
+    </message>
+    <message>
+        <source>Add note</source>
+        <translation>Ajouter une note</translation>
+    </message>
+    <message>
+        <source>the note is empty</source>
+        <translation>la note est vide</translation>
+    </message>
+    <message>
+        <source>Note added.</source>
+        <translation>Note ajoutée.</translation>
+    </message>
+    <message>
+        <source>Attach session</source>
+        <translation>Rattacher la session</translation>
+    </message>
+    <message>
+        <source>open or save a session first</source>
+        <translation>ouvrez ou enregistrez d&apos;abord une session</translation>
+    </message>
+    <message>
+        <source>select the visit the session belongs to</source>
+        <translation>sélectionnez la visite à laquelle appartient la session</translation>
+    </message>
+    <message>
+        <source>Session attached to the visit.</source>
+        <translation>Session rattachée à la visite.</translation>
+    </message>
+    <message>
+        <source>Records</source>
+        <translation>Dossiers</translation>
+    </message>
+    <message>
+        <source>Visit %1</source>
+        <translation>Visite %1</translation>
+    </message>
+    <message>
+        <source>Wound scan</source>
+        <translation>Scan de la plaie</translation>
+    </message>
+    <message>
+        <source>Foot scan</source>
+        <translation>Scan du pied</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n measurement(s); double-click to open the session</source>
+        <translation>
+            <numerusform>%n mesure ; double-cliquez pour ouvrir la session</numerusform>
+            <numerusform>%n mesures ; double-cliquez pour ouvrir la session</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>Note</translation>
+    </message>
+    <message>
+        <source>Visit %1 (%2)</source>
+        <translation>Visite %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Follow-up</source>
+        <translation>Suivi</translation>
+    </message>
+    <message>
+        <source>Visit</source>
+        <translation>Visite</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Date</translation>
+    </message>
+    <message>
+        <source>Day</source>
+        <translation>Jour</translation>
+    </message>
+    <message>
+        <source>Value [%1]</source>
+        <translation>Valeur [%1]</translation>
+    </message>
+    <message>
+        <source>From previous [%]</source>
+        <translation>Depuis la précédente [%]</translation>
+    </message>
+    <message>
+        <source>From first [%]</source>
+        <translation>Depuis la première [%]</translation>
+    </message>
+    <message>
+        <source>Measurement</source>
+        <translation>Mesure</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Côté</translation>
+    </message>
+    <message>
+        <source>Visit %1
+%2</source>
+        <translation>Visite %1
+%2</translation>
+    </message>
+    <message>
+        <source>Change, last from first [%]</source>
+        <translation>Variation, dernière par rapport à la première [%]</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>gauche</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>droit</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Type</translation>
+    </message>
+    <message>
+        <source>Difference B - A</source>
+        <translation>Différence B - A</translation>
+    </message>
+    <message>
+        <source>Change [%]</source>
+        <translation>Variation [%]</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>Ouvrir la session</translation>
+    </message>
+    <message>
+        <source>the session folder %1 is not there any more; was it moved to another disk?</source>
+        <translation>le dossier de session %1 n&apos;existe plus ; a-t-il été déplacé sur un autre disque ?</translation>
+    </message>
+    <message>
+        <source>YYYY-MM-DD</source>
+        <translation>AAAA-MM-JJ</translation>
+    </message>
+    <message>
+        <source>Identifier (MRN)</source>
+        <translation>Identifiant (IPP)</translation>
+    </message>
+    <message>
+        <source>Family name</source>
+        <translation>Nom de famille</translation>
+    </message>
+    <message>
+        <source>Given name</source>
+        <translation>Prénom</translation>
+    </message>
+    <message>
+        <source>Birth date</source>
+        <translation>Date de naissance</translation>
+    </message>
+    <message>
+        <source>Sex</source>
+        <translation>Sexe</translation>
+    </message>
+    <message>
+        <source>Date of the visit</source>
+        <translation>Date de la visite</translation>
+    </message>
+    <message>
+        <source>Note about the patient:</source>
+        <translation>Note sur le patient :</translation>
+    </message>
+    <message>
+        <source>Note about the selected visit:</source>
+        <translation>Note sur la visite sélectionnée :</translation>
+    </message>
+    <message>
+        <source>Anatomical site (optional, e.g. left heel):</source>
+        <translation>Site anatomique (facultatif, p. ex. talon gauche) :</translation>
+    </message>
 </context>
 <context>
     <name>pedis::core::Pipeline</name>
@@ -1077,6 +1560,44 @@ Les remplacer ?</translation>
     <message>
         <source>mls_radius_mm must be at least twice output_voxel_mm</source>
         <translation>mls_radius_mm doit être au moins le double de output_voxel_mm</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::FollowUpChart</name>
+    <message>
+        <source>days since the first visit</source>
+        <translation>jours depuis la première visite</translation>
+    </message>
+    <message>
+        <source>No values recorded for this metric yet.</source>
+        <translation>Aucune valeur enregistrée pour cette mesure.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n visit(s); last: %1 %2 on day %3</source>
+        <translation>
+            <numerusform>%n visite ; dernière : %1 %2 au jour %3</numerusform>
+            <numerusform>%n visites ; dernière : %1 %2 au jour %3</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, %1 % from the first visit</source>
+        <translation>, %1 % depuis la première visite</translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks (day %1): %2 % (%3 the %4 % predictor of healing)</source>
+        <translation>Réduction de surface à 4 semaines (jour %1) : %2 % (%3 le seuil prédictif de cicatrisation de %4 %)</translation>
+    </message>
+    <message>
+        <source>meets</source>
+        <translation>atteint</translation>
+    </message>
+    <message>
+        <source>below</source>
+        <translation>sous</translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks: not available (%1)</source>
+        <translation>Réduction de surface à 4 semaines : non disponible (%1)</translation>
     </message>
 </context>
 <context>

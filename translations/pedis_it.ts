@@ -400,6 +400,18 @@
         <source>classifying wound tissue</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Tissue classes and WBP score of the wound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classifying the wound bed&apos;s tissue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading the wound network</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -813,6 +825,477 @@ Sostituirli?</translation>
         <source>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Foot scanning and skin-ulcer review workstation.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.&lt;/p&gt;&lt;p&gt;The default wound segmentation is learned from the Foot Ulcer Segmentation Challenge data (Wang et al., FUSeg, MICCAI 2021), licensed CC BY-NC 4.0: non-commercial use.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Postazione per la scansione del piede e il monitoraggio delle ulcere cutanee.&lt;/p&gt;&lt;p&gt;Realizzato con Qt %2, VTK %3, PCL %4, OpenCV %5 ed Eigen %6.&lt;/p&gt;&lt;p&gt;La segmentazione predefinita delle ferite è appresa dai dati del Foot Ulcer Segmentation Challenge (Wang et al., FUSeg, MICCAI 2021), con licenza CC BY-NC 4.0: uso non commerciale.&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Recover unsaved changes?</source>
+        <translation>Recuperare le modifiche non salvate?</translation>
+    </message>
+    <message>
+        <source>Pedis found changes autosaved at %1 (UTC) that were never saved, to %2.
+
+Recover them? The saved session stays as it is until you save.</source>
+        <translation>Pedis ha trovato modifiche salvate automaticamente alle %1 (UTC) e mai salvate, per %2.
+
+Recuperarle? La sessione salvata resta invariata finché non si salva.</translation>
+    </message>
+    <message>
+        <source>a session never saved</source>
+        <translation>una sessione mai salvata</translation>
+    </message>
+    <message>
+        <source>the session in %1</source>
+        <translation>la sessione in %1</translation>
+    </message>
+    <message>
+        <source>Recover</source>
+        <translation>Recupera</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>Scarta</translation>
+    </message>
+    <message>
+        <source>Later</source>
+        <translation>Più tardi</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Salvataggio automatico non riuscito: %1</translation>
+    </message>
+    <message>
+        <source>Records</source>
+        <translation>Cartelle</translation>
+    </message>
+    <message>
+        <source>&amp;Preferences...</source>
+        <translation>&amp;Preferenze...</translation>
+    </message>
+    <message>
+        <source>Recovered the autosaved changes; save the session to keep them.</source>
+        <translation>Modifiche salvate automaticamente recuperate; salvare la sessione per conservarle.</translation>
+    </message>
+    <message>
+        <source>The report has no follow-up plot: %1</source>
+        <translation>Il referto non ha il grafico di follow-up: %1</translation>
+    </message>
+    <message>
+        <source>Report printed to %1</source>
+        <translation>Referto stampato in %1</translation>
+    </message>
+    <message>
+        <source>An autosave was not read: %1</source>
+        <translation>Un salvataggio automatico non è stato letto: %1</translation>
+    </message>
+    <message>
+        <source>Recovered an autosaved session that was never saved; save it to keep it.</source>
+        <translation>Recuperata una sessione mai salvata dal salvataggio automatico; salvarla per conservarla.</translation>
+    </message>
+    <message>
+        <source>Records: %1</source>
+        <translation>Cartelle: %1</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>Preferenze</translation>
+    </message>
+    <message>
+        <source>Records database</source>
+        <translation>Database delle cartelle</translation>
+    </message>
+    <message>
+        <source>SQLite file on this workstation</source>
+        <translation>File SQLite su questa postazione</translation>
+    </message>
+    <message>
+        <source>PostgreSQL database shared by the clinic</source>
+        <translation>Database PostgreSQL condiviso dalla clinica</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Sfoglia...</translation>
+    </message>
+    <message>
+        <source>Not saved: used until Pedis quits. To connect at start-up, put it in ~/.pgpass (mode 0600) or in the environment variable PEDIS_PG_PASSWORD.</source>
+        <translation>Non salvata: usata finché Pedis resta aperto. Per connettersi all&apos;avvio, inserirla in ~/.pgpass (modo 0600) o nella variabile d&apos;ambiente PEDIS_PG_PASSWORD.</translation>
+    </message>
+    <message>
+        <source>Test connection</source>
+        <translation>Verifica connessione</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>File</translation>
+    </message>
+    <message>
+        <source>Host</source>
+        <translation>Host</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Porta</translation>
+    </message>
+    <message>
+        <source>Database</source>
+        <translation>Database</translation>
+    </message>
+    <message>
+        <source>User</source>
+        <translation>Utente</translation>
+    </message>
+    <message>
+        <source>Password</source>
+        <translation>Password</translation>
+    </message>
+    <message>
+        <source>General</source>
+        <translation>Generale</translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation>Predefinita di sistema</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>disattivato</translation>
+    </message>
+    <message>
+        <source>Language (at the next start)</source>
+        <translation>Lingua (al prossimo avvio)</translation>
+    </message>
+    <message>
+        <source>Autosave the open session after</source>
+        <translation>Salva automaticamente la sessione aperta dopo</translation>
+    </message>
+    <message>
+        <source>Records database file</source>
+        <translation>File del database delle cartelle</translation>
+    </message>
+    <message>
+        <source>SQLite (*.sqlite *.db)</source>
+        <translation>SQLite (*.sqlite *.db)</translation>
+    </message>
+    <message>
+        <source>Give the PostgreSQL server&apos;s host name or address.</source>
+        <translation>Indicare il nome host o l&apos;indirizzo del server PostgreSQL.</translation>
+    </message>
+    <message>
+        <source>Give the name of the clinic&apos;s database.</source>
+        <translation>Indicare il nome del database della clinica.</translation>
+    </message>
+    <message>
+        <source>Connecting...</source>
+        <translation>Connessione...</translation>
+    </message>
+    <message>
+        <source>Connected to %1 (records schema version %2).</source>
+        <translation>Connesso a %1 (versione dello schema delle cartelle %2).</translation>
+    </message>
+    <message>
+        <source>Cannot connect: %1</source>
+        <translation>Connessione impossibile: %1</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::RecordsPage</name>
+    <message>
+        <source>Search patients</source>
+        <translation>Cerca pazienti</translation>
+    </message>
+    <message>
+        <source>Add patient...</source>
+        <translation>Aggiungi paziente...</translation>
+    </message>
+    <message>
+        <source>Visit, scan or note</source>
+        <translation>Visita, scansione o nota</translation>
+    </message>
+    <message>
+        <source>Details</source>
+        <translation>Dettagli</translation>
+    </message>
+    <message>
+        <source>Add visit...</source>
+        <translation>Aggiungi visita...</translation>
+    </message>
+    <message>
+        <source>Add note...</source>
+        <translation>Aggiungi nota...</translation>
+    </message>
+    <message>
+        <source>Attach open session</source>
+        <translation>Allega la sessione aperta</translation>
+    </message>
+    <message>
+        <source>Records the session open in the main window, with its measurements, as a scan of the selected visit.</source>
+        <translation>Registra la sessione aperta nella finestra principale, con le sue misure, come scansione della visita selezionata.</translation>
+    </message>
+    <message>
+        <source>Open scan&apos;s session</source>
+        <translation>Apri la sessione della scansione</translation>
+    </message>
+    <message>
+        <source>Wound area</source>
+        <translation>Area della ferita</translation>
+    </message>
+    <message>
+        <source>Wound depth</source>
+        <translation>Profondità della ferita</translation>
+    </message>
+    <message>
+        <source>Wound volume</source>
+        <translation>Volume della ferita</translation>
+    </message>
+    <message>
+        <source>Visit A</source>
+        <translation>Visita A</translation>
+    </message>
+    <message>
+        <source>Visit B</source>
+        <translation>Visita B</translation>
+    </message>
+    <message>
+        <source>Wound follow-up</source>
+        <translation>Follow-up della ferita</translation>
+    </message>
+    <message>
+        <source>Foot measurements</source>
+        <translation>Misure del piede</translation>
+    </message>
+    <message>
+        <source>Compare visits</source>
+        <translation>Confronta visite</translation>
+    </message>
+    <message>
+        <source>Records: not connected.</source>
+        <translation>Cartelle: non connesso.</translation>
+    </message>
+    <message>
+        <source>Records: cannot connect: %1</source>
+        <translation>Cartelle: connessione impossibile: %1</translation>
+    </message>
+    <message>
+        <source>Records: %1</source>
+        <translation>Cartelle: %1</translation>
+    </message>
+    <message>
+        <source>Records database: %1</source>
+        <translation>Database delle cartelle: %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Add patient</source>
+        <translation>Aggiungi paziente</translation>
+    </message>
+    <message>
+        <source>connect to a records database first (Settings &gt; Preferences)</source>
+        <translation>connettersi prima a un database delle cartelle (Impostazioni &gt; Preferenze)</translation>
+    </message>
+    <message>
+        <source>give the patient&apos;s identifier and family name</source>
+        <translation>indicare l&apos;identificativo e il cognome del paziente</translation>
+    </message>
+    <message>
+        <source>Patient added.</source>
+        <translation>Paziente aggiunto.</translation>
+    </message>
+    <message>
+        <source>Add visit</source>
+        <translation>Aggiungi visita</translation>
+    </message>
+    <message>
+        <source>select a patient first</source>
+        <translation>selezionare prima un paziente</translation>
+    </message>
+    <message>
+        <source>choose the visit&apos;s date</source>
+        <translation>scegliere la data della visita</translation>
+    </message>
+    <message>
+        <source>Visit %1 added.</source>
+        <translation>Visita %1 aggiunta.</translation>
+    </message>
+    <message>
+        <source>Add note</source>
+        <translation>Aggiungi nota</translation>
+    </message>
+    <message>
+        <source>the note is empty</source>
+        <translation>la nota è vuota</translation>
+    </message>
+    <message>
+        <source>Note added.</source>
+        <translation>Nota aggiunta.</translation>
+    </message>
+    <message>
+        <source>Attach session</source>
+        <translation>Allega sessione</translation>
+    </message>
+    <message>
+        <source>open or save a session first</source>
+        <translation>aprire o salvare prima una sessione</translation>
+    </message>
+    <message>
+        <source>select the visit the session belongs to</source>
+        <translation>selezionare la visita a cui appartiene la sessione</translation>
+    </message>
+    <message>
+        <source>Session attached to the visit.</source>
+        <translation>Sessione allegata alla visita.</translation>
+    </message>
+    <message>
+        <source>Records</source>
+        <translation>Cartelle</translation>
+    </message>
+    <message>
+        <source>Visit %1</source>
+        <translation>Visita %1</translation>
+    </message>
+    <message>
+        <source>Wound scan</source>
+        <translation>Scansione della ferita</translation>
+    </message>
+    <message>
+        <source>Foot scan</source>
+        <translation>Scansione del piede</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n measurement(s); double-click to open the session</source>
+        <translation>
+            <numerusform>%n misura; doppio clic per aprire la sessione</numerusform>
+            <numerusform>%n misure; doppio clic per aprire la sessione</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>Nota</translation>
+    </message>
+    <message>
+        <source>Visit %1 (%2)</source>
+        <translation>Visita %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Follow-up</source>
+        <translation>Follow-up</translation>
+    </message>
+    <message>
+        <source>Visit</source>
+        <translation>Visita</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Data</translation>
+    </message>
+    <message>
+        <source>Day</source>
+        <translation>Giorno</translation>
+    </message>
+    <message>
+        <source>Value [%1]</source>
+        <translation>Valore [%1]</translation>
+    </message>
+    <message>
+        <source>From previous [%]</source>
+        <translation>Dalla precedente [%]</translation>
+    </message>
+    <message>
+        <source>From first [%]</source>
+        <translation>Dalla prima [%]</translation>
+    </message>
+    <message>
+        <source>Measurement</source>
+        <translation>Misura</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Lato</translation>
+    </message>
+    <message>
+        <source>Visit %1
+%2</source>
+        <translation>Visita %1
+%2</translation>
+    </message>
+    <message>
+        <source>Change, last from first [%]</source>
+        <translation>Variazione, ultima rispetto alla prima [%]</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>sinistro</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>destro</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Tipo</translation>
+    </message>
+    <message>
+        <source>Difference B - A</source>
+        <translation>Differenza B - A</translation>
+    </message>
+    <message>
+        <source>Change [%]</source>
+        <translation>Variazione [%]</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>Apri sessione</translation>
+    </message>
+    <message>
+        <source>the session folder %1 is not there any more; was it moved to another disk?</source>
+        <translation>la cartella della sessione %1 non c&apos;è più; è stata spostata su un altro disco?</translation>
+    </message>
+    <message>
+        <source>YYYY-MM-DD</source>
+        <translation>AAAA-MM-GG</translation>
+    </message>
+    <message>
+        <source>Identifier (MRN)</source>
+        <translation>Identificativo (MRN)</translation>
+    </message>
+    <message>
+        <source>Family name</source>
+        <translation>Cognome</translation>
+    </message>
+    <message>
+        <source>Given name</source>
+        <translation>Nome</translation>
+    </message>
+    <message>
+        <source>Birth date</source>
+        <translation>Data di nascita</translation>
+    </message>
+    <message>
+        <source>Sex</source>
+        <translation>Sesso</translation>
+    </message>
+    <message>
+        <source>Date of the visit</source>
+        <translation>Data della visita</translation>
+    </message>
+    <message>
+        <source>Note about the patient:</source>
+        <translation>Nota sul paziente:</translation>
+    </message>
+    <message>
+        <source>Note about the selected visit:</source>
+        <translation>Nota sulla visita selezionata:</translation>
+    </message>
+    <message>
+        <source>Anatomical site (optional, e.g. left heel):</source>
+        <translation>Sede anatomica (facoltativa, ad es. tallone sinistro):</translation>
+    </message>
 </context>
 <context>
     <name>pedis::core::Pipeline</name>
@@ -1077,6 +1560,44 @@ Sostituirli?</translation>
     <message>
         <source>mls_radius_mm must be at least twice output_voxel_mm</source>
         <translation>mls_radius_mm deve essere almeno il doppio di output_voxel_mm</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::FollowUpChart</name>
+    <message>
+        <source>days since the first visit</source>
+        <translation>giorni dalla prima visita</translation>
+    </message>
+    <message>
+        <source>No values recorded for this metric yet.</source>
+        <translation>Nessun valore registrato per questa misura.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n visit(s); last: %1 %2 on day %3</source>
+        <translation>
+            <numerusform>%n visita; ultima: %1 %2 al giorno %3</numerusform>
+            <numerusform>%n visite; ultima: %1 %2 al giorno %3</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, %1 % from the first visit</source>
+        <translation>, %1 % dalla prima visita</translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks (day %1): %2 % (%3 the %4 % predictor of healing)</source>
+        <translation>Riduzione dell&apos;area a 4 settimane (giorno %1): %2 % (%3 la soglia predittiva di guarigione del %4 %)</translation>
+    </message>
+    <message>
+        <source>meets</source>
+        <translation>raggiunge</translation>
+    </message>
+    <message>
+        <source>below</source>
+        <translation>sotto</translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks: not available (%1)</source>
+        <translation>Riduzione dell&apos;area a 4 settimane: non disponibile (%1)</translation>
     </message>
 </context>
 <context>

@@ -399,6 +399,18 @@
         <source>classifying wound tissue</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Tissue classes and WBP score of the wound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classifying the wound bed&apos;s tissue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading the wound network</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -812,6 +824,476 @@ Replace them?</source>
         <source>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Foot scanning and skin-ulcer review workstation.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.&lt;/p&gt;&lt;p&gt;The default wound segmentation is learned from the Foot Ulcer Segmentation Challenge data (Wang et al., FUSeg, MICCAI 2021), licensed CC BY-NC 4.0: non-commercial use.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;足部扫描与皮肤溃疡评估工作站。&lt;/p&gt;&lt;p&gt;基于 Qt %2、VTK %3、PCL %4、OpenCV %5 和 Eigen %6 构建。&lt;/p&gt;&lt;p&gt;默认的伤口分割模型学习自足部溃疡分割挑战赛数据（Wang 等，FUSeg，MICCAI 2021），采用 CC BY-NC 4.0 许可：仅限非商业用途。&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Recover unsaved changes?</source>
+        <translation>恢复未保存的更改？</translation>
+    </message>
+    <message>
+        <source>Pedis found changes autosaved at %1 (UTC) that were never saved, to %2.
+
+Recover them? The saved session stays as it is until you save.</source>
+        <translation>Pedis 发现于 %1（UTC）自动保存但从未保存的更改，属于%2。
+
+要恢复吗？在您保存之前，已保存的会话保持不变。</translation>
+    </message>
+    <message>
+        <source>a session never saved</source>
+        <translation>一个从未保存的会话</translation>
+    </message>
+    <message>
+        <source>the session in %1</source>
+        <translation>%1 中的会话</translation>
+    </message>
+    <message>
+        <source>Recover</source>
+        <translation>恢复</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>丢弃</translation>
+    </message>
+    <message>
+        <source>Later</source>
+        <translation>稍后</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>自动保存失败：%1</translation>
+    </message>
+    <message>
+        <source>Records</source>
+        <translation>记录</translation>
+    </message>
+    <message>
+        <source>&amp;Preferences...</source>
+        <translation>首选项(&amp;P)...</translation>
+    </message>
+    <message>
+        <source>Recovered the autosaved changes; save the session to keep them.</source>
+        <translation>已恢复自动保存的更改；请保存会话以保留它们。</translation>
+    </message>
+    <message>
+        <source>The report has no follow-up plot: %1</source>
+        <translation>报告中没有随访图：%1</translation>
+    </message>
+    <message>
+        <source>Report printed to %1</source>
+        <translation>报告已打印到 %1</translation>
+    </message>
+    <message>
+        <source>An autosave was not read: %1</source>
+        <translation>未能读取自动保存：%1</translation>
+    </message>
+    <message>
+        <source>Recovered an autosaved session that was never saved; save it to keep it.</source>
+        <translation>已恢复一个从未保存的自动保存会话；请保存以保留它。</translation>
+    </message>
+    <message>
+        <source>Records: %1</source>
+        <translation>记录：%1</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>首选项</translation>
+    </message>
+    <message>
+        <source>Records database</source>
+        <translation>记录数据库</translation>
+    </message>
+    <message>
+        <source>SQLite file on this workstation</source>
+        <translation>本工作站上的 SQLite 文件</translation>
+    </message>
+    <message>
+        <source>PostgreSQL database shared by the clinic</source>
+        <translation>诊所共享的 PostgreSQL 数据库</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>浏览...</translation>
+    </message>
+    <message>
+        <source>Not saved: used until Pedis quits. To connect at start-up, put it in ~/.pgpass (mode 0600) or in the environment variable PEDIS_PG_PASSWORD.</source>
+        <translation>不保存：仅在 Pedis 退出前使用。若要启动时连接，请写入 ~/.pgpass（权限 0600）或环境变量 PEDIS_PG_PASSWORD。</translation>
+    </message>
+    <message>
+        <source>Test connection</source>
+        <translation>测试连接</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>文件</translation>
+    </message>
+    <message>
+        <source>Host</source>
+        <translation>主机</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>端口</translation>
+    </message>
+    <message>
+        <source>Database</source>
+        <translation>数据库</translation>
+    </message>
+    <message>
+        <source>User</source>
+        <translation>用户</translation>
+    </message>
+    <message>
+        <source>Password</source>
+        <translation>密码</translation>
+    </message>
+    <message>
+        <source>General</source>
+        <translation>常规</translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation>系统默认</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> 秒</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <source>Language (at the next start)</source>
+        <translation>语言（下次启动时生效）</translation>
+    </message>
+    <message>
+        <source>Autosave the open session after</source>
+        <translation>自动保存已打开会话的间隔</translation>
+    </message>
+    <message>
+        <source>Records database file</source>
+        <translation>记录数据库文件</translation>
+    </message>
+    <message>
+        <source>SQLite (*.sqlite *.db)</source>
+        <translation>SQLite (*.sqlite *.db)</translation>
+    </message>
+    <message>
+        <source>Give the PostgreSQL server&apos;s host name or address.</source>
+        <translation>请填写 PostgreSQL 服务器的主机名或地址。</translation>
+    </message>
+    <message>
+        <source>Give the name of the clinic&apos;s database.</source>
+        <translation>请填写诊所数据库的名称。</translation>
+    </message>
+    <message>
+        <source>Connecting...</source>
+        <translation>正在连接...</translation>
+    </message>
+    <message>
+        <source>Connected to %1 (records schema version %2).</source>
+        <translation>已连接到 %1（记录架构版本 %2）。</translation>
+    </message>
+    <message>
+        <source>Cannot connect: %1</source>
+        <translation>无法连接：%1</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::RecordsPage</name>
+    <message>
+        <source>Search patients</source>
+        <translation>搜索患者</translation>
+    </message>
+    <message>
+        <source>Add patient...</source>
+        <translation>添加患者...</translation>
+    </message>
+    <message>
+        <source>Visit, scan or note</source>
+        <translation>就诊、扫描或备注</translation>
+    </message>
+    <message>
+        <source>Details</source>
+        <translation>详情</translation>
+    </message>
+    <message>
+        <source>Add visit...</source>
+        <translation>添加就诊...</translation>
+    </message>
+    <message>
+        <source>Add note...</source>
+        <translation>添加备注...</translation>
+    </message>
+    <message>
+        <source>Attach open session</source>
+        <translation>关联已打开的会话</translation>
+    </message>
+    <message>
+        <source>Records the session open in the main window, with its measurements, as a scan of the selected visit.</source>
+        <translation>将主窗口中打开的会话及其测量值记录为所选就诊的一次扫描。</translation>
+    </message>
+    <message>
+        <source>Open scan&apos;s session</source>
+        <translation>打开扫描的会话</translation>
+    </message>
+    <message>
+        <source>Wound area</source>
+        <translation>伤口面积</translation>
+    </message>
+    <message>
+        <source>Wound depth</source>
+        <translation>伤口深度</translation>
+    </message>
+    <message>
+        <source>Wound volume</source>
+        <translation>伤口体积</translation>
+    </message>
+    <message>
+        <source>Visit A</source>
+        <translation>就诊 A</translation>
+    </message>
+    <message>
+        <source>Visit B</source>
+        <translation>就诊 B</translation>
+    </message>
+    <message>
+        <source>Wound follow-up</source>
+        <translation>伤口随访</translation>
+    </message>
+    <message>
+        <source>Foot measurements</source>
+        <translation>足部测量</translation>
+    </message>
+    <message>
+        <source>Compare visits</source>
+        <translation>比较就诊</translation>
+    </message>
+    <message>
+        <source>Records: not connected.</source>
+        <translation>记录：未连接。</translation>
+    </message>
+    <message>
+        <source>Records: cannot connect: %1</source>
+        <translation>记录：无法连接：%1</translation>
+    </message>
+    <message>
+        <source>Records: %1</source>
+        <translation>记录：%1</translation>
+    </message>
+    <message>
+        <source>Records database: %1</source>
+        <translation>记录数据库：%1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>Add patient</source>
+        <translation>添加患者</translation>
+    </message>
+    <message>
+        <source>connect to a records database first (Settings &gt; Preferences)</source>
+        <translation>请先连接记录数据库（设置 &gt; 首选项）</translation>
+    </message>
+    <message>
+        <source>give the patient&apos;s identifier and family name</source>
+        <translation>请填写患者的标识号和姓</translation>
+    </message>
+    <message>
+        <source>Patient added.</source>
+        <translation>已添加患者。</translation>
+    </message>
+    <message>
+        <source>Add visit</source>
+        <translation>添加就诊</translation>
+    </message>
+    <message>
+        <source>select a patient first</source>
+        <translation>请先选择患者</translation>
+    </message>
+    <message>
+        <source>choose the visit&apos;s date</source>
+        <translation>请选择就诊日期</translation>
+    </message>
+    <message>
+        <source>Visit %1 added.</source>
+        <translation>已添加第 %1 次就诊。</translation>
+    </message>
+    <message>
+        <source>Add note</source>
+        <translation>添加备注</translation>
+    </message>
+    <message>
+        <source>the note is empty</source>
+        <translation>备注为空</translation>
+    </message>
+    <message>
+        <source>Note added.</source>
+        <translation>已添加备注。</translation>
+    </message>
+    <message>
+        <source>Attach session</source>
+        <translation>关联会话</translation>
+    </message>
+    <message>
+        <source>open or save a session first</source>
+        <translation>请先打开或保存会话</translation>
+    </message>
+    <message>
+        <source>select the visit the session belongs to</source>
+        <translation>请选择该会话所属的就诊</translation>
+    </message>
+    <message>
+        <source>Session attached to the visit.</source>
+        <translation>会话已关联到就诊。</translation>
+    </message>
+    <message>
+        <source>Records</source>
+        <translation>记录</translation>
+    </message>
+    <message>
+        <source>Visit %1</source>
+        <translation>第 %1 次就诊</translation>
+    </message>
+    <message>
+        <source>Wound scan</source>
+        <translation>伤口扫描</translation>
+    </message>
+    <message>
+        <source>Foot scan</source>
+        <translation>足部扫描</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n measurement(s); double-click to open the session</source>
+        <translation>
+            <numerusform>%n 项测量；双击打开会话</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>备注</translation>
+    </message>
+    <message>
+        <source>Visit %1 (%2)</source>
+        <translation>第 %1 次就诊（%2）</translation>
+    </message>
+    <message>
+        <source>Follow-up</source>
+        <translation>随访</translation>
+    </message>
+    <message>
+        <source>Visit</source>
+        <translation>就诊</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>日期</translation>
+    </message>
+    <message>
+        <source>Day</source>
+        <translation>天</translation>
+    </message>
+    <message>
+        <source>Value [%1]</source>
+        <translation>数值 [%1]</translation>
+    </message>
+    <message>
+        <source>From previous [%]</source>
+        <translation>相对上次 [%]</translation>
+    </message>
+    <message>
+        <source>From first [%]</source>
+        <translation>相对首次 [%]</translation>
+    </message>
+    <message>
+        <source>Measurement</source>
+        <translation>测量项</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>侧</translation>
+    </message>
+    <message>
+        <source>Visit %1
+%2</source>
+        <translation>第 %1 次就诊
+%2</translation>
+    </message>
+    <message>
+        <source>Change, last from first [%]</source>
+        <translation>变化，末次相对首次 [%]</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>左</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>右</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <source>Difference B - A</source>
+        <translation>差值 B - A</translation>
+    </message>
+    <message>
+        <source>Change [%]</source>
+        <translation>变化 [%]</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>打开会话</translation>
+    </message>
+    <message>
+        <source>the session folder %1 is not there any more; was it moved to another disk?</source>
+        <translation>会话文件夹 %1 已不存在；是否被移到了其他磁盘？</translation>
+    </message>
+    <message>
+        <source>YYYY-MM-DD</source>
+        <translation>YYYY-MM-DD</translation>
+    </message>
+    <message>
+        <source>Identifier (MRN)</source>
+        <translation>标识号（病历号）</translation>
+    </message>
+    <message>
+        <source>Family name</source>
+        <translation>姓</translation>
+    </message>
+    <message>
+        <source>Given name</source>
+        <translation>名</translation>
+    </message>
+    <message>
+        <source>Birth date</source>
+        <translation>出生日期</translation>
+    </message>
+    <message>
+        <source>Sex</source>
+        <translation>性别</translation>
+    </message>
+    <message>
+        <source>Date of the visit</source>
+        <translation>就诊日期</translation>
+    </message>
+    <message>
+        <source>Note about the patient:</source>
+        <translation>关于患者的备注：</translation>
+    </message>
+    <message>
+        <source>Note about the selected visit:</source>
+        <translation>关于所选就诊的备注：</translation>
+    </message>
+    <message>
+        <source>Anatomical site (optional, e.g. left heel):</source>
+        <translation>解剖部位（可选，例如左足跟）：</translation>
+    </message>
 </context>
 <context>
     <name>pedis::core::Pipeline</name>
@@ -1076,6 +1558,43 @@ Replace them?</source>
     <message>
         <source>mls_radius_mm must be at least twice output_voxel_mm</source>
         <translation>mls_radius_mm 必须至少为 output_voxel_mm 的两倍</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::FollowUpChart</name>
+    <message>
+        <source>days since the first visit</source>
+        <translation>距首次就诊的天数</translation>
+    </message>
+    <message>
+        <source>No values recorded for this metric yet.</source>
+        <translation>此测量项尚无记录值。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n visit(s); last: %1 %2 on day %3</source>
+        <translation>
+            <numerusform>%n 次就诊；最近一次：第 %3 天 %1 %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, %1 % from the first visit</source>
+        <translation>，相对首次就诊 %1 %</translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks (day %1): %2 % (%3 the %4 % predictor of healing)</source>
+        <translation>4 周面积缩小率（第 %1 天）：%2 %（%3 %4 % 的愈合预测阈值）</translation>
+    </message>
+    <message>
+        <source>meets</source>
+        <translation>达到</translation>
+    </message>
+    <message>
+        <source>below</source>
+        <translation>低于</translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks: not available (%1)</source>
+        <translation>4 周面积缩小率：不可用（%1）</translation>
     </message>
 </context>
 <context>
