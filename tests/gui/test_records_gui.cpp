@@ -34,6 +34,7 @@
 #include "core/Pipeline.h"
 #include "core/SessionAutosave.h"
 #include "io/MeshIO.h"
+#include "measurement/FootMeasurement.h"
 #include "records/PreferencesDialog.h"
 #include "records/RecordsPage.h"
 #include "render/Image.h"
@@ -218,6 +219,43 @@ class TestRecordsGui : public QObject {
         QCOMPARE(cmp->item(areaRow, 5)->text(),
                  QString::number(area2_ * 100 - area1_ * 100, 'f', 2));
         QCOMPARE(page->footTable()->rowCount(), 0);  // no foot scans
+
+        // Foot measurements over visits: the other patient, two hand-made foot sessions.
+        QVERIFY(page->selectPatient("MRN-2002"));
+        const QList<std::pair<QDate, std::pair<double, double>>> feet = {
+            {QDate(2026, 1, 10), {250.0, 252.0}}, {QDate(2026, 7, 10), {251.0, 252.5}}};
+        for (int i = 0; i < feet.size(); ++i) {
+            const QString folder = tmp_.filePath(QStringLiteral("foot-%1").arg(i));
+            core::Session::create("foot-rgbd").save(folder);
+            QJsonObject j{{"units", "mm"}};
+            for (const auto& [side, length] :
+                 {std::pair{QString("left"), feet[i].second.first},
+                  std::pair{QString("right"), feet[i].second.second}}) {
+                measurement::FootMeasurements m;
+                m.footLength_mm = length;
+                m.footWidth_mm = 95 + i;
+                j[side] = measurement::toJson(m);
+            }
+            writeFileAtomically(folder + "/measurements.json", QJsonDocument(j).toJson());
+            QCOMPARE(page->addVisit(feet[i].first), QString());
+            page->setOpenSession(folder);  // as the window does when a session is opened
+            QCOMPARE(page->attachOpenSession(), QString());
+        }
+        QTableWidget* foot = page->footTable();
+        int leftLength = -1;
+        for (int r = 0; r < foot->rowCount(); ++r)
+            if (foot->item(r, 0)->text() == "foot_length_mm" && foot->item(r, 1)->text() == "left")
+                leftLength = r;
+        QVERIFY(leftLength >= 0);
+        QCOMPARE(foot->columnCount(), 5);  // measurement, side, two visits, change
+        QCOMPARE(foot->item(leftLength, 2)->text(), QString("250.0"));
+        QCOMPARE(foot->item(leftLength, 3)->text(), QString("251.0"));
+        QCOMPARE(foot->item(leftLength, 4)->text(), QString("0.4"));
+        QVERIFY(foot->horizontalHeaderItem(3)->text().contains("2026-07-10"));
+        QCOMPARE(page->chart()->line()->count(), 0);  // no wound scans for this patient
+        QVERIFY(page->chart()->summary().contains("No values"));
+        QVERIFY(page->selectPatient("MRN-1001"));
+        w.records()->setOpenSession(wound2_);
 
         // The report of the open (attached) session carries the follow-up plot.
         const QString pdf = tmp_.filePath("gui-report.pdf");
