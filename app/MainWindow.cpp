@@ -26,6 +26,10 @@
 #include <QUndoStack>
 
 #include "FootReviewController.h"
+#include "core/SessionAutosave.h"
+#include "records/MainWindowRecords.h"
+#include "records/PreferencesDialog.h"
+#include "records/RecordsPage.h"
 #include "MeasurementTable.h"
 #include "OptionsForm.h"
 #include "StageListView.h"
@@ -90,6 +94,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     view_->setObjectName("view3d");
     setCentralWidget(view_);
     undo_ = new QUndoStack(this);
+    autosaveSeconds_ = [] {
+        QSettings s;
+        return PreferencesDialog::autosaveSeconds(s);
+    }();
+    autosave_ = new core::SessionAutosave(1000 * std::max(1, autosaveSeconds_), this);
+    connect(autosave_, &core::SessionAutosave::failed, this, [this](const QString& m) { log(tr("Autosave failed: %1").arg(m)); });
     buildDocks();
     buildMenus();
 
@@ -146,6 +156,18 @@ void MainWindow::buildDocks() {
     tableDock->setObjectName("measurementsDock");
     tableDock->setWidget(table_);
     addDockWidget(Qt::RightDockWidgetArea, tableDock);
+    records_ = new RecordsPage(this);
+    auto* recordsDock = new QDockWidget(tr("Records"), this);
+    recordsDock->setObjectName("recordsDock");
+    recordsDock->setWidget(records_);
+    addDockWidget(Qt::RightDockWidgetArea, recordsDock);
+    tabifyDockWidget(tableDock, recordsDock);
+    tableDock->raise();
+    connect(recordsDock, &QDockWidget::visibilityChanged, records_, [this](bool shown) {
+        if (shown) records_->ensureConnected();
+    });
+    connect(records_, &RecordsPage::openSessionRequested, this, [this](const QString& f) { openSession(f); });
+    connect(records_, &RecordsPage::message, this, &MainWindow::log);
     review_ = new FootReviewController(view_, table_, undo_, this);
     connect(review_, &FootReviewController::message, this, [this](const QString& text) {
         statusLabel_->setText(text);
@@ -161,6 +183,7 @@ void MainWindow::buildMenus() {
     file->addAction(tr("&New session"), QKeySequence::New, this, [this] {
         session_.reset();
         rebuildPipeline();
+        sessionOpened();
         log(tr("New session"));
     });
     file->addAction(tr("&Open session..."), QKeySequence::Open, this, [this] {
@@ -251,6 +274,8 @@ void MainWindow::buildMenus() {
     for (QDockWidget* dock : findChildren<QDockWidget*>()) viewMenu->addAction(dock->toggleViewAction());
 
     QMenu* settingsMenu = menuBar()->addMenu(tr("&Settings"));
+    settingsMenu->addAction(tr("&Preferences..."), QKeySequence::Preferences, this, [this] { showPreferences(); })
+        ->setObjectName("preferencesAction");
     QMenu* language = settingsMenu->addMenu(tr("&Language"));
     auto* languageGroup = new QActionGroup(this);
     const QString current = QSettings().value("language").toString();
@@ -275,6 +300,7 @@ void MainWindow::setWorkflow(const QString& id) {
     for (QAction* a : workflowGroup_->actions()) a->setChecked(a->data().toString() == workflow_);
     QSettings().setValue("workflow", workflow_);
     rebuildPipeline();
+    sessionOpened();
 }
 
 void MainWindow::rebuildPipeline() {
@@ -363,13 +389,28 @@ void MainWindow::updateProgress() {
 }
 
 bool MainWindow::openSession(const QString& folder) {
+    bool recovered = false;
     try {
         core::Session s = core::Session::load(folder);
+        // Changes autosaved but never saved (a crash): recover them or not, the user says.
+        if (auto r = core::SessionAutosave::pending(folder)) {
+            const RecoveryChoice c = recoverOnOpen_ ? RecoveryChoice::Recover
+                                     : recoveryPrompt_ ? recoveryPrompt_(r->session.folder(), r->autosavedUtc)
+                                                       : askRecovery(this, r->session.folder(), r->autosavedUtc);
+            if (c == RecoveryChoice::Recover) {
+                s = r->session;
+                recovered = true;
+            } else if (c == RecoveryChoice::Discard) {
+                core::SessionAutosave::discard(r->path);
+            }
+        }
         session_ = std::move(s);
     } catch (const Error& e) {
+        recoverOnOpen_ = false;
         QMessageBox::warning(this, tr("Open session"), e.message());
         return false;
     }
+    recoverOnOpen_ = false;
     const QString kind = session_->kind();
     workflow_ = kind == "wound" ? QStringLiteral("wound") : QStringLiteral("foot");
     pipelineId_ = workflows::pipelineForSessionKind(kind);
@@ -383,6 +424,11 @@ bool MainWindow::openSession(const QString& folder) {
         hasInput = hasInput && !pipeline_->stage(stage).options().value(key).toString().isEmpty();
     }
     addRecent(session_->folder());
+    sessionOpened();
+    if (recovered) {
+        if (autosaveSeconds_ > 0) autosave_->markChanged();  // still unsaved: session.json untouched
+        log(tr("Recovered the autosaved changes; save the session to keep them."));
+    }
     log(tr("Opened session %1").arg(QDir::toNativeSeparators(session_->folder())));
     if (hasInput) runPipeline();
     return true;
@@ -416,6 +462,7 @@ bool MainWindow::saveSessionTo(const QString& folder) {
         return false;
     }
     addRecent(session_->folder());
+    sessionOpened();
     log(tr("Saved session %1").arg(QDir::toNativeSeparators(session_->folder())));
     return true;
 }
@@ -470,6 +517,7 @@ QString MainWindow::writeReport(const QString& pdfPath, bool anonymise) {
         report::ReportOptions o;
         o.anonymise = anonymise;
         o.overwrite = true;  // the file dialog already asked before replacing a file
+        o.followUp = recordsFollowUp(records_, *session_, [this](const QString& m) { log(m); });
         report::writeVisitReport(exports::loadSessionRecord(session_->folder()), o, snapshot, pdfPath);
     } catch (const Error& e) {
         return e.message();
@@ -482,19 +530,30 @@ void MainWindow::printReport() {
         QMessageBox::warning(this, tr("Print report"), tr("Open or save a session first: the report is of a visit's session."));
         return;
     }
+    QPrinter printer(QPrinter::HighResolution);
+    if (printSetup_ ? !printSetup_(printer) : QPrintDialog(&printer, this).exec() != QDialog::Accepted) return;
+    const QString error = printReportTo(printer);
+    if (!error.isEmpty()) QMessageBox::warning(this, tr("Print report"), error);
+}
+
+QString MainWindow::printReportTo(QPrinter& printer) {
+    if (!session_ || session_->folder().isEmpty())
+        return tr("Open or save a session first: the report is of a visit's session.");
     try {
         const exports::SessionRecord record = exports::loadSessionRecord(session_->folder());
-        QPrinter printer(QPrinter::HighResolution);
-        QPrintDialog dialog(&printer, this);
-        if (dialog.exec() != QDialog::Accepted) return;
         const report::SnapshotFunction snapshot = [this](const auto& meshes, const report::SnapshotView& v, int, int) {
             return toRgba(viewSnapshot(meshes, v.direction, v.up));
         };
-        report::paintVisitReport(printer, record, {}, snapshot);
-        log(tr("Report sent to the printer %1").arg(printer.printerName()));
+        report::ReportOptions o;
+        o.followUp = recordsFollowUp(records_, *session_, [this](const QString& m) { log(m); });
+        report::paintVisitReport(printer, record, o, snapshot);
+        log(printer.outputFormat() == QPrinter::PdfFormat
+                ? tr("Report printed to %1").arg(QDir::toNativeSeparators(printer.outputFileName()))
+                : tr("Report sent to the printer %1").arg(printer.printerName()));
     } catch (const Error& e) {
-        QMessageBox::warning(this, tr("Print report"), e.message());
+        return e.message();
     }
+    return {};
 }
 
 void MainWindow::onFootMeasured(const QString& id) {
@@ -546,6 +605,7 @@ void MainWindow::applyStageOptions(const QString& stageId, const QVariantMap& va
         return;
     }
     if (optionsForm_->stageId() == stageId) showStageOptions(stageId);
+    noteSessionEdit();
     log(tr("Options of %1 changed; re-running from there.").arg(stageId));
     runPipeline();
 }
