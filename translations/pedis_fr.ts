@@ -402,15 +402,15 @@
     </message>
     <message>
         <source>Tissue classes and WBP score of the wound</source>
-        <translation type="unfinished"></translation>
+        <translation>Classes de tissus et score WBP de la plaie</translation>
     </message>
     <message>
         <source>classifying the wound bed&apos;s tissue</source>
-        <translation type="unfinished"></translation>
+        <translation>classification des tissus du lit de la plaie</translation>
     </message>
     <message>
         <source>loading the wound network</source>
-        <translation type="unfinished"></translation>
+        <translation>chargement du réseau de segmentation des plaies</translation>
     </message>
 </context>
 <context>

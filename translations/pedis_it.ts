@@ -402,15 +402,15 @@
     </message>
     <message>
         <source>Tissue classes and WBP score of the wound</source>
-        <translation type="unfinished"></translation>
+        <translation>Classi di tessuto e punteggio WBP della ferita</translation>
     </message>
     <message>
         <source>classifying the wound bed&apos;s tissue</source>
-        <translation type="unfinished"></translation>
+        <translation>classificazione dei tessuti del letto della ferita</translation>
     </message>
     <message>
         <source>loading the wound network</source>
-        <translation type="unfinished"></translation>
+        <translation>caricamento della rete di segmentazione delle ferite</translation>
     </message>
 </context>
 <context>

@@ -401,15 +401,15 @@
     </message>
     <message>
         <source>Tissue classes and WBP score of the wound</source>
-        <translation type="unfinished"></translation>
+        <translation>伤口的组织类别与 WBP 评分</translation>
     </message>
     <message>
         <source>classifying the wound bed&apos;s tissue</source>
-        <translation type="unfinished"></translation>
+        <translation>正在分类伤口床组织</translation>
     </message>
     <message>
         <source>loading the wound network</source>
-        <translation type="unfinished"></translation>
+        <translation>正在加载伤口分割网络</translation>
     </message>
 </context>
 <context>
