@@ -51,6 +51,7 @@ pedis_add_domain(pedis_reconstruction reconstruction DEPENDS pedis_acquisition p
 # Colour-camera foot rig (line-grid document): line-grid calibration, HSI segmentation,
 # reconstruction by projection, Hoppe surface.
 pedis_add_domain(pedis_colourfoot colourfoot DEPENDS pedis_acquisition pedis_surface pedis_measurement
+  pedis_reconstruction
   PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS} opencv_calib3d VTK::ImagingHybrid)
 # Wound document: chessboard calibration, two-view reconstruction, ArUco scale, meshing, 3D
 # measurements (wound), and the Wound Viewer's segmentation and tissue classes (woundtissue).

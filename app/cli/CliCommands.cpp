@@ -25,8 +25,11 @@
 #include "render/OffscreenRenderer.h"
 #include "render/VtkConvert.h"
 #include "calibration/TowerCalibration.h"
+#include "colourfoot/Fusion.h"
+#include "colourfoot/FusionSession.h"
 #include "colourfoot/HsiSegmentation.h"
 #include "colourfoot/LineGridCalibration.h"
+#include "colourfoot/SurfaceIoU.h"
 #include "colourfoot/VisualHull.h"
 #include "core/AtomicFile.h"
 #include "measurement/FootReview.h"
@@ -194,6 +197,13 @@ void writeResults(const core::Pipeline& pipeline, const QString& dir, const QJso
         measurements["calibration"] = cal->toJson();
     if (auto hull = std::dynamic_pointer_cast<const colourfoot::HullData>(pipeline.result("hull")))
         measurements["hull"] = hull->toJson();
+    QJsonObject fusion;  // colour rig with RGB-D clouds: points per source, registration residual
+    for (const QString& foot : {QStringLiteral("left"), QStringLiteral("right")})
+        if (auto f = std::dynamic_pointer_cast<const colourfoot::FusionData>(pipeline.result(foot + "_fused")))
+            fusion[foot] = f->toJson();
+    if (!fusion.isEmpty()) measurements["fusion"] = fusion;
+    if (auto s = std::dynamic_pointer_cast<const colourfoot::SurfaceIoUData>(pipeline.result("surface_iou")))
+        measurements["surface"] = s->toJson();  // the final meshes reprojected (hull: the voxel cubes)
     if (auto sil = std::dynamic_pointer_cast<const colourfoot::SilhouetteSet>(pipeline.result("silhouettes"))) {
         const QDir d(dir);
         if (!d.mkpath("silhouettes") || !d.mkpath("overlays"))
@@ -518,10 +528,10 @@ void applySets(O& options, const QStringList& assignments, const QString& prefix
 
 int cmdSimulate(const QStringList& args) {
     QCommandLineParser p;
-    p.addPositionalArgument("kind", "foot-rgbd, foot-color or wound");
+    p.addPositionalArgument("kind", "foot-rgbd, foot-color, foot-color-rgbd (both rigs) or wound");
     p.addOption({"out", "Session folder to write (must not hold a session).", "dir"});
     p.addOption({"seed", "Random seed: the same seed gives byte-identical files.", "n", "1"});
-    p.addOption({"frames", "Frames per camera (RGB-D).", "n", "60"});
+    p.addOption({"frames", "Frames per RGB-D camera (foot-rgbd, foot-color-rgbd).", "n", "60"});
     p.addOption({"phantom", "A foot mesh (STL/PLY/OBJ, mm) instead of the parametric foot.", "mesh"});
     p.addOption({"phantom-pose", "4x4 pose T_world_file (mm) for --phantom instead of finding it.", "file"});
     p.addOption({"foot-length-mm", "Length of the parametric foot.", "mm"});
@@ -563,14 +573,17 @@ int cmdSimulate(const QStringList& args) {
                                              "and the phantom/noise options in the README")
                                   .arg(unknown.join(", "))};
         simulation::writeRgbdSession(p.value("out"), o, seed, progress);
-    } else if (kind == "foot-color") {
+    } else if (kind == "foot-color" || kind == "foot-color-rgbd") {
         simulation::FootPhantomParams phantom;
         if (p.isSet("foot-length-mm")) phantom.footLength_mm = p.value("foot-length-mm").toDouble();
         QStringList rest;
         applySets(phantom, p.values("set"), "", &rest);
         simulation::colour::ColourSimOptions o;
-        QStringList unknown;
-        applySets(o, rest, "", &unknown);
+        QStringList unknown, rgbdRest;
+        applySets(o, rest, "", kind == "foot-color" ? &unknown : &rgbdRest);
+        colourfoot::FusionSimOptions fusion;  // foot-color-rgbd: also the four RGB-D cameras' clouds
+        fusion.frames = frames;
+        applySets(fusion.noise, rgbdRest, "", &unknown);
         if (!unknown.isEmpty())
             throw UsageError_{QStringLiteral("simulate: unknown option(s) %1").arg(unknown.join(", "))};
         progress(0.0, QStringLiteral("building the phantom"));
@@ -581,7 +594,8 @@ int cmdSimulate(const QStringList& args) {
                                       : simulation::placeFootMesh(io::readMesh(p.value("phantom")), p.value("phantom"),
                                                                   phantom.feetGap_mm);
         progress(0.3, QStringLiteral("rendering five colour cameras"));
-        simulation::colour::writeColourFeetSession(p.value("out"), feet, o, seed);
+        if (kind == "foot-color-rgbd") colourfoot::writeColourRgbdSession(p.value("out"), feet, o, fusion, seed);
+        else simulation::colour::writeColourFeetSession(p.value("out"), feet, o, seed);
         progress(1.0, QStringLiteral("done"));
     } else if (kind == "wound") {
         simulation::wound::WoundSimOptions o;
@@ -593,7 +607,7 @@ int cmdSimulate(const QStringList& args) {
         simulation::wound::writeWoundSession(p.value("out"), o, seed);
         progress(1.0, QStringLiteral("done"));
     } else {
-        throw UsageError_{QStringLiteral("simulate: unknown kind '%1'; choose foot-rgbd, foot-color or wound").arg(kind)};
+        throw UsageError_{QStringLiteral("simulate: unknown kind '%1'; choose foot-rgbd, foot-color, foot-color-rgbd or wound").arg(kind)};
     }
     QTextStream err(stderr);
     err << Qt::endl;

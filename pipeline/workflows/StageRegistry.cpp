@@ -5,9 +5,11 @@
 #include "acquisition/RgbdCapture.h"
 #include "measurement/MeasureFootStage.h"
 #include "calibration/TowerCalibration.h"
+#include "colourfoot/Fusion.h"
 #include "colourfoot/HoppeSurface.h"
 #include "colourfoot/HsiSegmentation.h"
 #include "colourfoot/LineGridCalibration.h"
+#include "colourfoot/SurfaceIoU.h"
 #include "colourfoot/VisualHull.h"
 #include "reconstruction/CloudFiles.h"
 #include "reconstruction/DepthClouds.h"
@@ -60,6 +62,10 @@ const std::map<QString, Factory>& registry() {
         entry<colourfoot::CarveStage>(),
         entry<colourfoot::HullFootStage>(),
         entry<colourfoot::HoppeStage>(),
+        entry<colourfoot::SessionRgbdStage>(),
+        entry<colourfoot::FuseRgbdStage>(),
+        entry<colourfoot::FusedMeshStage>(),
+        entry<colourfoot::SurfaceIoUStage>(),
         entry<wound::ChessboardCalibrationStage>(),
         entry<wound::TwoViewStage>(),
         entry<wound::MarkerScaleStage>(),

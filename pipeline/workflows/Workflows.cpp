@@ -64,13 +64,21 @@ void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
         pipeline.addStage("silhouettes", createStage("segmentation.hsi_background"));
         pipeline.addStage("hull", createStage("reconstruction.carve"),
                           {{"calibration", "calibration"}, {"silhouettes", "silhouettes"}});
+        // §4 fusion: the session's RGB-D clouds (when it has any) registered onto each foot's
+        // hull and merged with it, meshed by Poisson; without clouds the hull alone, by Hoppe.
+        pipeline.addStage("rgbd", createStage("io.session_rgbd"));
         for (const QString foot : {QStringLiteral("left"), QStringLiteral("right")}) {
             pipeline.addStage(foot, createStage("reconstruction.hull_foot"), {{"hull", "hull"}});
             pipeline.setOptions(foot, {{"foot", foot}});
-            pipeline.addStage(foot + "_mesh", createStage("surface.hoppe"), {{"cloud", foot}});
+            pipeline.addStage(foot + "_fused", createStage("reconstruction.fuse_rgbd"), {{"hull", foot}, {"rgbd", "rgbd"}});
+            pipeline.setOptions(foot + "_fused", {{"foot", foot}});
+            pipeline.addStage(foot + "_mesh", createStage("surface.fused_mesh"), {{"cloud", foot + "_fused"}});
             pipeline.addStage(foot + "_measure", createStage("measurement.foot"), {{"mesh", foot + "_mesh"}});
             pipeline.setOptions(foot + "_measure", {{"side", foot}});
         }
+        pipeline.addStage("surface_iou", createStage("reconstruction.surface_iou"),
+                          {{"calibration", "calibration"}, {"silhouettes", "silhouettes"}, {"left", "left_mesh"},
+                           {"right", "right_mesh"}});
         return;
     }
     if (id == "foot-mesh") {  // a foot mesh file: stand it on the platform and measure it
@@ -109,7 +117,7 @@ QStringList displayStages(const QString& id) {
 
 QList<QPair<QString, QString>> inputOptions(const QString& id) {
     if (id == "foot") return {{"tower", "session"}, {"capture", "session"}};
-    if (id == "foot-color") return {{"calibration", "session"}, {"silhouettes", "session"}};
+    if (id == "foot-color") return {{"calibration", "session"}, {"silhouettes", "session"}, {"rgbd", "session"}};
     if (id == "wound")
         return {{"calibration", "session"}, {"two_view", "session"}, {"scale", "session"}, {"measure", "session"}};
     if (id == "clouds") return {{"clouds", "files"}};

@@ -10,3 +10,8 @@ add_executable(bench_carve colourfoot/bench_carve.cpp)
 target_link_libraries(bench_carve PRIVATE pedis_pipeline)
 target_include_directories(bench_carve PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 pedis_vtk_autoinit(bench_carve)
+# Fusion of the RGB-D clouds with the hull (§4): both rigs on one simulated phantom.
+pedis_add_test(test_colour_fusion SOURCES colourfoot/test_colour_fusion.cpp LIBS pedis_pipeline pedis_pcl LABEL integration)
+set_tests_properties(test_colour_fusion PROPERTIES TIMEOUT 600)
+pedis_add_test(test_colour_fusion_fallback SOURCES colourfoot/test_colour_fusion_fallback.cpp LIBS pedis_pipeline pedis_pcl
+  LABEL integration)
