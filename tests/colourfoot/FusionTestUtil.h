@@ -37,10 +37,12 @@ inline bool runColour(const QString& session, const QString& out, const QStringL
 
 struct Distances {
     double p95 = 0, max = 0;
+    double p95Above = 0;  ///< over the vertices above `above_mm` (world Y)
 };
 
 /// Vertex-to-surface distances (mm) of `mesh` to `exact`, the exact surface sampled densely.
-inline Distances surfaceDistances(const geometry::TriangleMesh& mesh, const geometry::TriangleMesh& exact) {
+inline Distances surfaceDistances(const geometry::TriangleMesh& mesh, const geometry::TriangleMesh& exact,
+                                  float above_mm = 15) {
     pcl::PointCloud<pcl::PointXYZ>::Ptr ref(new pcl::PointCloud<pcl::PointXYZ>);
     const int n = 4;
     for (const auto& t : exact.triangles)
@@ -54,16 +56,19 @@ inline Distances surfaceDistances(const geometry::TriangleMesh& mesh, const geom
             }
     pcl::KdTreeFLANN<pcl::PointXYZ> tree;
     tree.setInputCloud(ref);
-    std::vector<double> d;
+    std::vector<double> d, high;
     std::vector<int> idx(1);
     std::vector<float> d2(1);
     for (const auto& v : mesh.vertices_mm) {
         tree.nearestKSearch(pcl::PointXYZ{v.x(), v.y(), v.z()}, 1, idx, d2);
         d.push_back(std::sqrt(double(d2[0])));
+        if (v.y() > above_mm) high.push_back(d.back());
     }
     std::sort(d.begin(), d.end());
+    std::sort(high.begin(), high.end());
     if (d.empty()) return {};
-    return {d[std::size_t(0.95 * double(d.size() - 1))], d.back()};
+    return {d[std::size_t(0.95 * double(d.size() - 1))], d.back(),
+            high.empty() ? 0.0 : high[std::size_t(0.95 * double(high.size() - 1))]};
 }
 
 }  // namespace pedis::test
