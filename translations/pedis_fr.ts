@@ -400,6 +400,98 @@
         <source>classifying wound tissue</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1; the feet are meshed from the visual hull only</source>
+        <translation>%1 ; les pieds sont maillés à partir de l&apos;enveloppe visuelle seule</translation>
+    </message>
+    <message>
+        <source>fusion with the RGB-D clouds is off (rgbd.fuse)</source>
+        <translation>la fusion avec les nuages RGB-D est désactivée (rgbd.fuse)</translation>
+    </message>
+    <message>
+        <source>no session folder, so no RGB-D clouds</source>
+        <translation>pas de dossier de session, donc pas de nuages RGB-D</translation>
+    </message>
+    <message>
+        <source>the session has no RGB-D clouds (session.json &quot;rgbd&quot;.&quot;clouds&quot;)</source>
+        <translation>la session n&apos;a pas de nuages RGB-D (session.json &quot;rgbd&quot;.&quot;clouds&quot;)</translation>
+    </message>
+    <message>
+        <source>RGB-D cloud of %1 not usable: %2</source>
+        <translation>nuage RGB-D de %1 inutilisable : %2</translation>
+    </message>
+    <message>
+        <source>the RGB-D clouds could not be registered (%1); check that they are in the platform&apos;s world frame, in mm</source>
+        <translation>les nuages RGB-D n&apos;ont pas pu être recalés (%1) ; vérifiez qu&apos;ils sont dans le repère monde de la plateforme, en mm</translation>
+    </message>
+    <message>
+        <source>%1 RGB-D views, %2 points; registered feet: left %3, right %4 points</source>
+        <translation>%1 vues RGB-D, %2 points ; pieds recalés : gauche %3, droit %4 points</translation>
+    </message>
+    <message>
+        <source>RGB-D clouds of the session</source>
+        <translation>Nuages RGB-D de la session</translation>
+    </message>
+    <message>
+        <source>%1 foot: %2; meshed from the visual hull only</source>
+        <translation>pied %1 : %2 ; maillé à partir de l&apos;enveloppe visuelle seule</translation>
+    </message>
+    <message>
+        <source>only %1 RGB-D points</source>
+        <translation>seulement %1 points RGB-D</translation>
+    </message>
+    <message>
+        <source>the RGB-D points have no normals</source>
+        <translation>les points RGB-D n&apos;ont pas de normales</translation>
+    </message>
+    <message>
+        <source>overlap %1 %, residual %2 mm, correction %3 mm / %4 deg</source>
+        <translation>recouvrement %1 %, résidu %2 mm, correction %3 mm / %4°</translation>
+    </message>
+    <message>
+        <source>the RGB-D points do not fit the hull (%1; limits: overlap %2 %, residual %3 mm, %4 mm, %5 deg): the clouds are probably in another frame or of another foot; check the RGB-D calibration</source>
+        <translation>les points RGB-D ne correspondent pas à l&apos;enveloppe (%1 ; limites : recouvrement %2 %, résidu %3 mm, %4 mm, %5°) : les nuages sont probablement dans un autre repère ou d&apos;un autre pied ; vérifiez l&apos;étalonnage RGB-D</translation>
+    </message>
+    <message>
+        <source>%1 foot fused: %2 depth points + %3 of %4 hull points, %5 hull points in seen free space dropped (%6)</source>
+        <translation>pied %1 fusionné : %2 points de profondeur + %3 sur %4 points de l&apos;enveloppe, %5 points de l&apos;enveloppe dans l&apos;espace libre observé écartés (%6)</translation>
+    </message>
+    <message>
+        <source>Fuse RGB-D and hull</source>
+        <translation>Fusion RGB-D et enveloppe</translation>
+    </message>
+    <message>
+        <source>fine_correspondence_mm must not exceed coarse_correspondence_mm</source>
+        <translation>fine_correspondence_mm ne doit pas dépasser coarse_correspondence_mm</translation>
+    </message>
+    <message>
+        <source>%1 foot: hull only (%2)</source>
+        <translation>pied %1 : enveloppe seule (%2)</translation>
+    </message>
+    <message>
+        <source>Foot surface</source>
+        <translation>Surface du pied</translation>
+    </message>
+    <message>
+        <source>final surface reprojected into %1 views: IoU min %2</source>
+        <translation>surface finale reprojetée dans %1 vues : IoU min %2</translation>
+    </message>
+    <message>
+        <source>Surface reprojection IoU</source>
+        <translation>IoU de reprojection de la surface</translation>
+    </message>
+    <message>
+        <source>Tissue classes and WBP score of the wound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classifying the wound bed&apos;s tissue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading the wound network</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -1077,6 +1169,44 @@ Les remplacer ?</translation>
     <message>
         <source>mls_radius_mm must be at least twice output_voxel_mm</source>
         <translation>mls_radius_mm doit être au moins le double de output_voxel_mm</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::FollowUpChart</name>
+    <message>
+        <source>days since the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No values recorded for this metric yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n visit(s); last: %1 %2 on day %3</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, %1 % from the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks (day %1): %2 % (%3 the %4 % predictor of healing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>meets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>below</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks: not available (%1)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

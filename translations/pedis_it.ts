@@ -400,6 +400,98 @@
         <source>classifying wound tissue</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1; the feet are meshed from the visual hull only</source>
+        <translation>%1; i piedi sono ricostruiti solo dall&apos;inviluppo visivo</translation>
+    </message>
+    <message>
+        <source>fusion with the RGB-D clouds is off (rgbd.fuse)</source>
+        <translation>la fusione con le nuvole RGB-D è disattivata (rgbd.fuse)</translation>
+    </message>
+    <message>
+        <source>no session folder, so no RGB-D clouds</source>
+        <translation>nessuna cartella di sessione, quindi nessuna nuvola RGB-D</translation>
+    </message>
+    <message>
+        <source>the session has no RGB-D clouds (session.json &quot;rgbd&quot;.&quot;clouds&quot;)</source>
+        <translation>la sessione non ha nuvole RGB-D (session.json &quot;rgbd&quot;.&quot;clouds&quot;)</translation>
+    </message>
+    <message>
+        <source>RGB-D cloud of %1 not usable: %2</source>
+        <translation>nuvola RGB-D di %1 non utilizzabile: %2</translation>
+    </message>
+    <message>
+        <source>the RGB-D clouds could not be registered (%1); check that they are in the platform&apos;s world frame, in mm</source>
+        <translation>non è stato possibile registrare le nuvole RGB-D (%1); verificare che siano nel sistema di riferimento mondo della piattaforma, in mm</translation>
+    </message>
+    <message>
+        <source>%1 RGB-D views, %2 points; registered feet: left %3, right %4 points</source>
+        <translation>%1 viste RGB-D, %2 punti; piedi registrati: sinistro %3, destro %4 punti</translation>
+    </message>
+    <message>
+        <source>RGB-D clouds of the session</source>
+        <translation>Nuvole RGB-D della sessione</translation>
+    </message>
+    <message>
+        <source>%1 foot: %2; meshed from the visual hull only</source>
+        <translation>piede %1: %2; ricostruito solo dall&apos;inviluppo visivo</translation>
+    </message>
+    <message>
+        <source>only %1 RGB-D points</source>
+        <translation>solo %1 punti RGB-D</translation>
+    </message>
+    <message>
+        <source>the RGB-D points have no normals</source>
+        <translation>i punti RGB-D non hanno normali</translation>
+    </message>
+    <message>
+        <source>overlap %1 %, residual %2 mm, correction %3 mm / %4 deg</source>
+        <translation>sovrapposizione %1 %, residuo %2 mm, correzione %3 mm / %4°</translation>
+    </message>
+    <message>
+        <source>the RGB-D points do not fit the hull (%1; limits: overlap %2 %, residual %3 mm, %4 mm, %5 deg): the clouds are probably in another frame or of another foot; check the RGB-D calibration</source>
+        <translation>i punti RGB-D non corrispondono all&apos;inviluppo (%1; limiti: sovrapposizione %2 %, residuo %3 mm, %4 mm, %5°): le nuvole sono probabilmente in un altro sistema di riferimento o di un altro piede; verificare la calibrazione RGB-D</translation>
+    </message>
+    <message>
+        <source>%1 foot fused: %2 depth points + %3 of %4 hull points, %5 hull points in seen free space dropped (%6)</source>
+        <translation>piede %1 fuso: %2 punti di profondità + %3 di %4 punti dell&apos;inviluppo, %5 punti dell&apos;inviluppo nello spazio libero osservato scartati (%6)</translation>
+    </message>
+    <message>
+        <source>Fuse RGB-D and hull</source>
+        <translation>Fusione RGB-D e inviluppo</translation>
+    </message>
+    <message>
+        <source>fine_correspondence_mm must not exceed coarse_correspondence_mm</source>
+        <translation>fine_correspondence_mm non deve superare coarse_correspondence_mm</translation>
+    </message>
+    <message>
+        <source>%1 foot: hull only (%2)</source>
+        <translation>piede %1: solo inviluppo (%2)</translation>
+    </message>
+    <message>
+        <source>Foot surface</source>
+        <translation>Superficie del piede</translation>
+    </message>
+    <message>
+        <source>final surface reprojected into %1 views: IoU min %2</source>
+        <translation>superficie finale riproiettata in %1 viste: IoU min %2</translation>
+    </message>
+    <message>
+        <source>Surface reprojection IoU</source>
+        <translation>IoU di riproiezione della superficie</translation>
+    </message>
+    <message>
+        <source>Tissue classes and WBP score of the wound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classifying the wound bed&apos;s tissue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading the wound network</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -1077,6 +1169,44 @@ Sostituirli?</translation>
     <message>
         <source>mls_radius_mm must be at least twice output_voxel_mm</source>
         <translation>mls_radius_mm deve essere almeno il doppio di output_voxel_mm</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::FollowUpChart</name>
+    <message>
+        <source>days since the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No values recorded for this metric yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n visit(s); last: %1 %2 on day %3</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, %1 % from the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks (day %1): %2 % (%3 the %4 % predictor of healing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>meets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>below</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks: not available (%1)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

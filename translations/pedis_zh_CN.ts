@@ -399,6 +399,98 @@
         <source>classifying wound tissue</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1; the feet are meshed from the visual hull only</source>
+        <translation>%1；双脚仅由视觉外壳生成网格</translation>
+    </message>
+    <message>
+        <source>fusion with the RGB-D clouds is off (rgbd.fuse)</source>
+        <translation>与 RGB-D 点云的融合已关闭（rgbd.fuse）</translation>
+    </message>
+    <message>
+        <source>no session folder, so no RGB-D clouds</source>
+        <translation>没有会话文件夹，因此没有 RGB-D 点云</translation>
+    </message>
+    <message>
+        <source>the session has no RGB-D clouds (session.json &quot;rgbd&quot;.&quot;clouds&quot;)</source>
+        <translation>会话中没有 RGB-D 点云（session.json &quot;rgbd&quot;.&quot;clouds&quot;）</translation>
+    </message>
+    <message>
+        <source>RGB-D cloud of %1 not usable: %2</source>
+        <translation>%1 的 RGB-D 点云不可用：%2</translation>
+    </message>
+    <message>
+        <source>the RGB-D clouds could not be registered (%1); check that they are in the platform&apos;s world frame, in mm</source>
+        <translation>无法配准 RGB-D 点云（%1）；请检查它们是否位于平台的世界坐标系中，单位为 mm</translation>
+    </message>
+    <message>
+        <source>%1 RGB-D views, %2 points; registered feet: left %3, right %4 points</source>
+        <translation>%1 个 RGB-D 视图，%2 个点；已配准的脚：左 %3 个点，右 %4 个点</translation>
+    </message>
+    <message>
+        <source>RGB-D clouds of the session</source>
+        <translation>会话的 RGB-D 点云</translation>
+    </message>
+    <message>
+        <source>%1 foot: %2; meshed from the visual hull only</source>
+        <translation>%1 脚：%2；仅由视觉外壳生成网格</translation>
+    </message>
+    <message>
+        <source>only %1 RGB-D points</source>
+        <translation>仅有 %1 个 RGB-D 点</translation>
+    </message>
+    <message>
+        <source>the RGB-D points have no normals</source>
+        <translation>RGB-D 点没有法向量</translation>
+    </message>
+    <message>
+        <source>overlap %1 %, residual %2 mm, correction %3 mm / %4 deg</source>
+        <translation>重叠 %1 %，残差 %2 mm，校正 %3 mm / %4°</translation>
+    </message>
+    <message>
+        <source>the RGB-D points do not fit the hull (%1; limits: overlap %2 %, residual %3 mm, %4 mm, %5 deg): the clouds are probably in another frame or of another foot; check the RGB-D calibration</source>
+        <translation>RGB-D 点与外壳不吻合（%1；限值：重叠 %2 %，残差 %3 mm，%4 mm，%5°）：点云可能位于其他坐标系或属于另一只脚；请检查 RGB-D 标定</translation>
+    </message>
+    <message>
+        <source>%1 foot fused: %2 depth points + %3 of %4 hull points, %5 hull points in seen free space dropped (%6)</source>
+        <translation>%1 脚已融合：%2 个深度点 + %4 个外壳点中的 %3 个，舍弃了 %5 个位于已观测空闲空间中的外壳点（%6）</translation>
+    </message>
+    <message>
+        <source>Fuse RGB-D and hull</source>
+        <translation>融合 RGB-D 与外壳</translation>
+    </message>
+    <message>
+        <source>fine_correspondence_mm must not exceed coarse_correspondence_mm</source>
+        <translation>fine_correspondence_mm 不得大于 coarse_correspondence_mm</translation>
+    </message>
+    <message>
+        <source>%1 foot: hull only (%2)</source>
+        <translation>%1 脚：仅外壳（%2）</translation>
+    </message>
+    <message>
+        <source>Foot surface</source>
+        <translation>足部表面</translation>
+    </message>
+    <message>
+        <source>final surface reprojected into %1 views: IoU min %2</source>
+        <translation>最终表面重投影到 %1 个视图：最小 IoU %2</translation>
+    </message>
+    <message>
+        <source>Surface reprojection IoU</source>
+        <translation>表面重投影 IoU</translation>
+    </message>
+    <message>
+        <source>Tissue classes and WBP score of the wound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classifying the wound bed&apos;s tissue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading the wound network</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -1076,6 +1168,43 @@ Replace them?</source>
     <message>
         <source>mls_radius_mm must be at least twice output_voxel_mm</source>
         <translation>mls_radius_mm 必须至少为 output_voxel_mm 的两倍</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::FollowUpChart</name>
+    <message>
+        <source>days since the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No values recorded for this metric yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n visit(s); last: %1 %2 on day %3</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, %1 % from the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks (day %1): %2 % (%3 the %4 % predictor of healing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>meets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>below</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks: not available (%1)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
