@@ -37,7 +37,8 @@ struct IcpState {
 // Each step solves the linearised 6-parameter least squares (small rotation) exactly.
 // planar: only the rotation about Y and the shift in X and Z (the platform plane stays).
 void icpRound(const std::vector<Eigen::Vector3f>& src, const geometry::PointCloud& dst,
-              const pcl::KdTreeFLANN<pcl::PointXYZ>& tree, double maxDist, int iterations, bool planar, IcpState& s) {
+              const pcl::KdTreeFLANN<pcl::PointXYZ>& tree, double maxDist, int iterations,
+              bool planar, IcpState& s) {
     std::vector<int> idx(1);
     std::vector<float> d2(1);
     for (int it = 0; it < iterations; ++it) {
@@ -46,7 +47,9 @@ void icpRound(const std::vector<Eigen::Vector3f>& src, const geometry::PointClou
         std::size_t pairs = 0;
         for (const auto& p0 : src) {
             const Eigen::Vector3d p = (s.T * p0.cast<double>().homogeneous()).head<3>();
-            if (tree.nearestKSearch(pcl::PointXYZ{float(p.x()), float(p.y()), float(p.z())}, 1, idx, d2) < 1) continue;
+            if (tree.nearestKSearch(pcl::PointXYZ{float(p.x()), float(p.y()), float(p.z())}, 1, idx,
+                                    d2) < 1)
+                continue;
             if (double(d2[0]) > maxDist * maxDist) continue;
             const Eigen::Vector3d q = dst.points_mm[std::size_t(idx[0])].cast<double>();
             const Eigen::Vector3d n = dst.normals[std::size_t(idx[0])].cast<double>();
@@ -92,9 +95,12 @@ void measure(const std::vector<Eigen::Vector3f>& src, const geometry::PointCloud
     std::size_t n = 0;
     for (const auto& p0 : src) {
         const Eigen::Vector3d p = (s.T * p0.cast<double>().homogeneous()).head<3>();
-        if (tree.nearestKSearch(pcl::PointXYZ{float(p.x()), float(p.y()), float(p.z())}, 1, idx, d2) < 1) continue;
+        if (tree.nearestKSearch(pcl::PointXYZ{float(p.x()), float(p.y()), float(p.z())}, 1, idx,
+                                d2) < 1)
+            continue;
         if (double(d2[0]) > maxDist * maxDist) continue;
-        const double r = (p - dst.points_mm[std::size_t(idx[0])].cast<double>()).dot(dst.normals[std::size_t(idx[0])].cast<double>());
+        const double r = (p - dst.points_mm[std::size_t(idx[0])].cast<double>())
+                             .dot(dst.normals[std::size_t(idx[0])].cast<double>());
         sum += r * r;
         ++n;
     }
@@ -108,11 +114,13 @@ bool inSeenFreeSpace(const DepthView& v, const Eigen::Vector3d& p_world, double 
     const Eigen::Vector3d p = v.camera.T_world_camera.inverse() * p_world;
     if (p.z() <= 1) return false;
     const geometry::Intrinsics& k = v.camera.intrinsics;
-    const long u = std::lround(k.fx * p.x() / p.z() + k.cx), w = std::lround(k.fy * p.y() / p.z() + k.cy);
+    const long u = std::lround(k.fx * p.x() / p.z() + k.cx),
+               w = std::lround(k.fy * p.y() / p.z() + k.cy);
     if (u < 1 || w < 1 || u + 1 >= k.width || w + 1 >= k.height) return false;
     for (long dv = -1; dv <= 1; ++dv)
         for (long du = -1; du <= 1; ++du) {
-            const float z = v.z_mm[std::size_t(w + dv) * std::size_t(k.width) + std::size_t(u + du)];
+            const float z =
+                v.z_mm[std::size_t(w + dv) * std::size_t(k.width) + std::size_t(u + du)];
             if (z <= 0 || double(z) < p.z() + margin) return false;
         }
     return true;
@@ -129,7 +137,8 @@ DepthView depthViewOf(const geometry::Camera& camera, const geometry::PointCloud
     for (const auto& q : cloud.points_mm) {
         const Eigen::Vector3d p = T * q.cast<double>();
         if (p.z() <= 1) continue;
-        const long u = std::lround(k.fx * p.x() / p.z() + k.cx), w = std::lround(k.fy * p.y() / p.z() + k.cy);
+        const long u = std::lround(k.fx * p.x() / p.z() + k.cx),
+                   w = std::lround(k.fy * p.y() / p.z() + k.cy);
         if (u < 0 || w < 0 || u >= k.width || w >= k.height) continue;
         float& z = v.z_mm[std::size_t(w) * std::size_t(k.width) + std::size_t(u)];
         if (z == 0 || float(p.z()) < z) z = float(p.z());
@@ -137,21 +146,28 @@ DepthView depthViewOf(const geometry::Camera& camera, const geometry::PointCloud
     return v;
 }
 
-RgbdFeetData loadSessionRgbdFeet(const SessionRgbdOptions& o, const std::function<bool()>& cancelled) {
+RgbdFeetData loadSessionRgbdFeet(const SessionRgbdOptions& o,
+                                 const std::function<bool()>& cancelled) {
     RgbdFeetData out;
     const auto hullOnly = [&](const QString& why) {
         out.available = false;
-        out.message = QCoreApplication::translate("Stages", "%1; the feet are meshed from the visual hull only").arg(why);
+        out.message = QCoreApplication::translate(
+                          "Stages", "%1; the feet are meshed from the visual hull only")
+                          .arg(why);
         return out;
     };
-    if (!o.fuse) return hullOnly(QCoreApplication::translate("Stages", "fusion with the RGB-D clouds is off (rgbd.fuse)"));
+    if (!o.fuse)
+        return hullOnly(QCoreApplication::translate(
+            "Stages", "fusion with the RGB-D clouds is off (rgbd.fuse)"));
     if (o.session.isEmpty())
-        return hullOnly(QCoreApplication::translate("Stages", "no session folder, so no RGB-D clouds"));
+        return hullOnly(
+            QCoreApplication::translate("Stages", "no session folder, so no RGB-D clouds"));
     const core::Session session = core::Session::load(o.session);
     const QJsonObject rgbd = session.json().value("rgbd").toObject();
     const QJsonObject files = rgbd.value("clouds").toObject();
     if (files.isEmpty())
-        return hullOnly(QCoreApplication::translate("Stages", "the session has no RGB-D clouds (session.json \"rgbd\".\"clouds\")"));
+        return hullOnly(QCoreApplication::translate(
+            "Stages", "the session has no RGB-D clouds (session.json \"rgbd\".\"clouds\")"));
     reconstruction::CameraClouds clouds;
     QMap<QString, geometry::Camera> cameras;
     for (const QJsonValue& c : rgbd.value("cameras").toArray()) {
@@ -163,45 +179,60 @@ RgbdFeetData loadSessionRgbdFeet(const SessionRgbdOptions& o, const std::functio
         try {
             clouds.clouds.push_back(io::readCloud(path));
         } catch (const Error& e) {
-            return hullOnly(QCoreApplication::translate("Stages", "RGB-D cloud of %1 not usable: %2").arg(it.key(), e.message()));
+            return hullOnly(
+                QCoreApplication::translate("Stages", "RGB-D cloud of %1 not usable: %2")
+                    .arg(it.key(), e.message()));
         }
         clouds.cameras.push_back(it.key());
         out.points += clouds.clouds.back().size();
         if (cameras.contains(it.key())) {
-            clouds.viewpoints_mm.push_back(cameras[it.key()].T_world_camera.translation().cast<float>());
+            clouds.viewpoints_mm.push_back(
+                cameras[it.key()].T_world_camera.translation().cast<float>());
             out.depthViews.push_back(depthViewOf(cameras[it.key()], clouds.clouds.back()));
         }
     }
     if (clouds.viewpoints_mm.size() != clouds.clouds.size()) clouds.viewpoints_mm.clear();
     out.views = clouds.clouds.size();
     try {
-        out.feet = reconstruction::registerFeet(clouds, reconstruction::RegisterFeetOptions{}, {}, cancelled);
+        out.feet = reconstruction::registerFeet(clouds, reconstruction::RegisterFeetOptions{}, {},
+                                                cancelled);
     } catch (const CancelledError&) {
         throw;
     } catch (const Error& e) {
-        return hullOnly(QCoreApplication::translate("Stages", "the RGB-D clouds could not be registered (%1); check that they are in the platform's world frame, in mm").arg(e.message()));
+        return hullOnly(
+            QCoreApplication::translate("Stages",
+                                        "the RGB-D clouds could not be registered (%1); check that "
+                                        "they are in the platform's world frame, in mm")
+                .arg(e.message()));
     }
     out.available = true;
-    out.message = QCoreApplication::translate("Stages", "%1 RGB-D views, %2 points; registered feet: left %3, right %4 points")
-                      .arg(out.views)
-                      .arg(out.points)
-                      .arg(out.feet.left.size())
-                      .arg(out.feet.right.size());
+    out.message =
+        QCoreApplication::translate(
+            "Stages", "%1 RGB-D views, %2 points; registered feet: left %3, right %4 points")
+            .arg(out.views)
+            .arg(out.points)
+            .arg(out.feet.left.size())
+            .arg(out.feet.right.size());
     return out;
 }
 
-QString SessionRgbdStage::title() const { return QCoreApplication::translate("Stages", "RGB-D clouds of the session"); }
+QString SessionRgbdStage::title() const {
+    return QCoreApplication::translate("Stages", "RGB-D clouds of the session");
+}
 
 std::shared_ptr<const RgbdFeetData> SessionRgbdStage::compute(core::StageContext& ctx) const {
     ctx.progress(0.05, QStringLiteral("reading the RGB-D clouds"));
-    auto out = std::make_shared<RgbdFeetData>(loadSessionRgbdFeet(options_, [&] { return ctx.isCancelled(); }));
+    auto out = std::make_shared<RgbdFeetData>(
+        loadSessionRgbdFeet(options_, [&] { return ctx.isCancelled(); }));
     ctx.progress(1.0, out->message);
     return out;
 }
 
 QJsonObject FusionData::toJson() const {
     QJsonArray T;
-    for (int r = 0; r < 4; ++r) T.append(QJsonArray{correction(r, 0), correction(r, 1), correction(r, 2), correction(r, 3)});
+    for (int r = 0; r < 4; ++r)
+        T.append(
+            QJsonArray{correction(r, 0), correction(r, 1), correction(r, 2), correction(r, 3)});
     return QJsonObject{{"fused", fused},
                        {"points_depth", qint64(depthPoints)},
                        {"points_hull", qint64(hullPoints)},
@@ -215,8 +246,8 @@ QJsonObject FusionData::toJson() const {
                        {"message", message}};
 }
 
-FusionData fuseHullAndDepth(const geometry::PointCloud& hull, const geometry::PointCloud& depth, const FusionOptions& o,
-                            const std::vector<DepthView>& views) {
+FusionData fuseHullAndDepth(const geometry::PointCloud& hull, const geometry::PointCloud& depth,
+                            const FusionOptions& o, const std::vector<DepthView>& views) {
     FusionData out;
     out.hullPointsTotal = hull.size();
     const auto hullOnly = [&](const QString& why) {
@@ -224,15 +255,19 @@ FusionData fuseHullAndDepth(const geometry::PointCloud& hull, const geometry::Po
         out.cloud = hull;
         out.depthPoints = 0;
         out.hullPoints = hull.size();
-        out.message = QCoreApplication::translate("Stages", "%1 foot: %2; meshed from the visual hull only").arg(o.foot, why);
+        out.message =
+            QCoreApplication::translate("Stages", "%1 foot: %2; meshed from the visual hull only")
+                .arg(o.foot, why);
         return out;
     };
     if (hull.size() < 50 || hull.normals.size() != hull.size())
-        throw Error(QStringLiteral("fusion: the %1 foot's hull cloud needs at least 50 points with normals (it has %2)")
+        throw Error(QStringLiteral("fusion: the %1 foot's hull cloud needs at least 50 points with "
+                                   "normals (it has %2)")
                         .arg(o.foot)
                         .arg(hull.size()));
     if (depth.size() < 50)
-        return hullOnly(QCoreApplication::translate("Stages", "only %1 RGB-D points").arg(depth.size()));
+        return hullOnly(
+            QCoreApplication::translate("Stages", "only %1 RGB-D points").arg(depth.size()));
     if (depth.normals.size() != depth.size())
         return hullOnly(QCoreApplication::translate("Stages", "the RGB-D points have no normals"));
 
@@ -241,7 +276,8 @@ FusionData fuseHullAndDepth(const geometry::PointCloud& hull, const geometry::Po
     IcpState s;
     if (o.registration != QLatin1String("none")) {
         const bool planar = o.registration == QLatin1String("planar");
-        icpRound(depth.points_mm, hull, hullTree, o.coarseCorrespondence_mm, o.iterations, planar, s);
+        icpRound(depth.points_mm, hull, hullTree, o.coarseCorrespondence_mm, o.iterations, planar,
+                 s);
         icpRound(depth.points_mm, hull, hullTree, o.fineCorrespondence_mm, o.iterations, planar, s);
     }
     measure(depth.points_mm, hull, hullTree, o.fineCorrespondence_mm, s);
@@ -249,23 +285,27 @@ FusionData fuseHullAndDepth(const geometry::PointCloud& hull, const geometry::Po
     out.residual_mm = s.rms;
     out.overlap = s.overlap;
     out.shift_mm = s.T.topRightCorner<3, 1>().norm();
-    out.rotation_deg = Eigen::AngleAxisd(Eigen::Matrix3d(s.T.topLeftCorner<3, 3>())).angle() * 180 / M_PI;
-    const QString fit = QCoreApplication::translate("Stages", "overlap %1 %, residual %2 mm, correction %3 mm / %4 deg")
+    out.rotation_deg =
+        Eigen::AngleAxisd(Eigen::Matrix3d(s.T.topLeftCorner<3, 3>())).angle() * 180 / M_PI;
+    const QString fit = QCoreApplication::translate(
+                            "Stages", "overlap %1 %, residual %2 mm, correction %3 mm / %4 deg")
                             .arg(100 * s.overlap, 0, 'f', 1)
                             .arg(s.rms, 0, 'f', 2)
                             .arg(out.shift_mm, 0, 'f', 2)
                             .arg(out.rotation_deg, 0, 'f', 2);
     if (s.overlap < o.minOverlap || s.rms > o.maxResidual_mm || out.shift_mm > o.maxShift_mm ||
         out.rotation_deg > o.maxRotation_deg)
-        return hullOnly(QCoreApplication::translate(
-                            "Stages", "the RGB-D points do not fit the hull (%1; limits: overlap %2 %, residual %3 mm, "
-                                      "%4 mm, %5 deg): the clouds are probably in another frame or of another foot; "
-                                      "check the RGB-D calibration")
-                            .arg(fit)
-                            .arg(100 * o.minOverlap, 0, 'f', 0)
-                            .arg(o.maxResidual_mm)
-                            .arg(o.maxShift_mm)
-                            .arg(o.maxRotation_deg));
+        return hullOnly(
+            QCoreApplication::translate(
+                "Stages",
+                "the RGB-D points do not fit the hull (%1; limits: overlap %2 %, residual %3 mm, "
+                "%4 mm, %5 deg): the clouds are probably in another frame or of another foot; "
+                "check the RGB-D calibration")
+                .arg(fit)
+                .arg(100 * o.minOverlap, 0, 'f', 0)
+                .arg(o.maxResidual_mm)
+                .arg(o.maxShift_mm)
+                .arg(o.maxRotation_deg));
 
     // Depth points where they exist, the hull where the depth cameras saw nothing.
     out.fused = true;
@@ -287,7 +327,8 @@ FusionData fuseHullAndDepth(const geometry::PointCloud& hull, const geometry::Po
     const Eigen::Matrix4d Tinv = s.T.inverse();  // the hull into the depth cameras' frame
     for (std::size_t i = 0; i < hull.size(); ++i) {
         const auto& p = hull.points_mm[i];
-        if (depthTree.nearestKSearch(pcl::PointXYZ{p.x(), p.y(), p.z()}, 1, idx, d2) > 0 && double(d2[0]) <= o.gap_mm * o.gap_mm)
+        if (depthTree.nearestKSearch(pcl::PointXYZ{p.x(), p.y(), p.z()}, 1, idx, d2) > 0 &&
+            double(d2[0]) <= o.gap_mm * o.gap_mm)
             continue;
         const Eigen::Vector3d q = (Tinv * p.cast<double>().homogeneous()).head<3>();
         bool free = false;
@@ -300,22 +341,27 @@ FusionData fuseHullAndDepth(const geometry::PointCloud& hull, const geometry::Po
         out.cloud.normals.push_back(hull.normals[i]);
         ++out.hullPoints;
     }
-    out.message = QCoreApplication::translate("Stages", "%1 foot fused: %2 depth points + %3 of %4 hull points, "
-                                                          "%5 hull points in seen free space dropped (%6)")
-                      .arg(o.foot)
-                      .arg(out.depthPoints)
-                      .arg(out.hullPoints)
-                      .arg(out.hullPointsTotal)
-                      .arg(out.hullFreeSpace)
-                      .arg(fit);
+    out.message =
+        QCoreApplication::translate("Stages",
+                                    "%1 foot fused: %2 depth points + %3 of %4 hull points, "
+                                    "%5 hull points in seen free space dropped (%6)")
+            .arg(o.foot)
+            .arg(out.depthPoints)
+            .arg(out.hullPoints)
+            .arg(out.hullPointsTotal)
+            .arg(out.hullFreeSpace)
+            .arg(fit);
     return out;
 }
 
-QString FuseRgbdStage::title() const { return QCoreApplication::translate("Stages", "Fuse RGB-D and hull"); }
+QString FuseRgbdStage::title() const {
+    return QCoreApplication::translate("Stages", "Fuse RGB-D and hull");
+}
 
 QString FuseRgbdStage::validate() const {
     if (options_.fineCorrespondence_mm > options_.coarseCorrespondence_mm)
-        return QCoreApplication::translate("Stages", "fine_correspondence_mm must not exceed coarse_correspondence_mm");
+        return QCoreApplication::translate(
+            "Stages", "fine_correspondence_mm must not exceed coarse_correspondence_mm");
     return {};
 }
 
@@ -331,17 +377,22 @@ std::shared_ptr<const FusionData> FuseRgbdStage::compute(core::StageContext& ctx
         out = std::make_shared<FusionData>();
         out->cloud = hull->cloud;
         out->hullPoints = out->hullPointsTotal = hull->cloud.size();
-        out->message = QCoreApplication::translate("Stages", "%1 foot: hull only (%2)").arg(options_.foot, rgbd->message);
+        out->message = QCoreApplication::translate("Stages", "%1 foot: hull only (%2)")
+                           .arg(options_.foot, rgbd->message);
     } else {
         ctx.progress(0.1, QStringLiteral("ICP of the depth points onto the hull"));
-        const auto& depth = options_.foot == QLatin1String("left") ? rgbd->feet.left : rgbd->feet.right;
-        out = std::make_shared<FusionData>(fuseHullAndDepth(hull->cloud, depth, options_, rgbd->depthViews));
+        const auto& depth =
+            options_.foot == QLatin1String("left") ? rgbd->feet.left : rgbd->feet.right;
+        out = std::make_shared<FusionData>(
+            fuseHullAndDepth(hull->cloud, depth, options_, rgbd->depthViews));
     }
     ctx.progress(1.0, out->message);
     return out;
 }
 
-QString FusedMeshStage::title() const { return QCoreApplication::translate("Stages", "Foot surface"); }
+QString FusedMeshStage::title() const {
+    return QCoreApplication::translate("Stages", "Foot surface");
+}
 
 std::shared_ptr<const geometry::MeshData> FusedMeshStage::compute(core::StageContext& ctx) const {
     const auto in = ctx.input<FusionData>("cloud");
@@ -362,7 +413,8 @@ std::shared_ptr<const geometry::MeshData> FusedMeshStage::compute(core::StageCon
         out->mesh = hoppeSurface(in->cloud, ho);
     }
     out->source = QStringLiteral("%1 surface of the %2 cloud")
-                      .arg(method == QLatin1String("poisson") ? QStringLiteral("Poisson") : QStringLiteral("Hoppe"),
+                      .arg(method == QLatin1String("poisson") ? QStringLiteral("Poisson")
+                                                              : QStringLiteral("Hoppe"),
                            in->fused ? QStringLiteral("fused") : QStringLiteral("hull"));
     return out;
 }

@@ -15,19 +15,23 @@
 
 namespace pedis::colourfoot {
 
-simulation::colour::ColourSessionSummary writeColourRgbdSession(const QString& dir, const simulation::FootPair& feet,
-                                                                const simulation::colour::ColourSimOptions& colour,
-                                                                const FusionSimOptions& o, std::uint64_t seed) {
+simulation::colour::ColourSessionSummary writeColourRgbdSession(
+    const QString& dir, const simulation::FootPair& feet,
+    const simulation::colour::ColourSimOptions& colour, const FusionSimOptions& o,
+    std::uint64_t seed) {
     if (o.frames < 1 || o.frames > 600)
         throw Error(QStringLiteral("RGB-D frames per camera must be 1-600 (got %1)").arg(o.frames));
     if (QFileInfo::exists(QDir(dir).filePath(core::Session::kFileName)))
-        throw Error(QStringLiteral("'%1' already holds a session (session.json); choose an empty folder").arg(dir));
+        throw Error(
+            QStringLiteral("'%1' already holds a session (session.json); choose an empty folder")
+                .arg(dir));
     // The RGB-D capture first: session.json (written by the colour writer, then completed here)
     // only names files that exist.
     const simulation::RgbdRig rig = simulation::defaultRgbdRig();
     const simulation::RgbdSimulator sim(rig, simulation::RgbdScene::withFeet(feet, rig), o.noise);
     acquisition::AveragedCapture capture;
-    const int minValid = std::min(10, o.frames);  // AverageOptions' flicker rule, scaled to few frames
+    const int minValid =
+        std::min(10, o.frames);  // AverageOptions' flicker rule, scaled to few frames
     for (int c = 0; c < int(rig.cameras.size()); ++c) {
         acquisition::AveragedView v;
         v.camera = rig.cameras[std::size_t(c)];
@@ -53,8 +57,10 @@ simulation::colour::ColourSessionSummary writeColourRgbdSession(const QString& d
         v.ir.assign(sum.size(), 0);
         for (std::size_t i = 0; i < sum.size(); ++i) {
             v.ir[i] = std::uint8_t(std::lround(irSum[i] / o.frames));
-            if (v.validFrames[i] >= minValid) v.depth_mm[i] = float(sum[i] / v.validFrames[i]);
-            else v.validFrames[i] = 0;
+            if (v.validFrames[i] >= minValid)
+                v.depth_mm[i] = float(sum[i] / v.validFrames[i]);
+            else
+                v.validFrames[i] = 0;
         }
         capture.views.push_back(std::move(v));
     }
@@ -67,7 +73,8 @@ simulation::colour::ColourSessionSummary writeColourRgbdSession(const QString& d
         simulation::colour::writeColourFeetSession(dir, feet, colour, seed);
     const QDir folder(dir);
     if (!folder.mkpath("rgbd") || !folder.mkpath("ground_truth"))
-        throw Error(QStringLiteral("cannot create '%1/rgbd'; check that the folder is writable").arg(dir));
+        throw Error(
+            QStringLiteral("cannot create '%1/rgbd'; check that the folder is writable").arg(dir));
     QJsonObject files;
     QJsonArray cameras;
     for (std::size_t c = 0; c < clouds.clouds.size(); ++c) {
@@ -82,20 +89,25 @@ simulation::colour::ColourSessionSummary writeColourRgbdSession(const QString& d
     core::Session session = core::Session::load(dir);
     QJsonObject noise;
     const QVariantMap nm = core::toVariantMap(o.noise);
-    for (auto it = nm.begin(); it != nm.end(); ++it) noise[it.key()] = QJsonValue::fromVariant(it.value());
+    for (auto it = nm.begin(); it != nm.end(); ++it)
+        noise[it.key()] = QJsonValue::fromVariant(it.value());
     session.json()["rgbd"] = QJsonObject{
-        {"rig", "simulated SR300 x4 (RGB-D document), exact calibration, same world frame as the colour rig"},
+        {"rig",
+         "simulated SR300 x4 (RGB-D document), exact calibration, same world frame as the colour "
+         "rig"},
         {"clouds", files},
         {"frame", "world"},
         {"units", "mm"},
         {"cameras", cameras},
         {"frames_averaged", o.frames},
-        {"processing", "per-pixel mean of the valid frames, reflection filter (IR Otsu + opening), band-pass "
-                       "240-750 mm, back-projected with the exact poses"},
+        {"processing",
+         "per-pixel mean of the valid frames, reflection filter (IR Otsu + opening), band-pass "
+         "240-750 mm, back-projected with the exact poses"},
         {"noise_model", noise},
     };
     QJsonObject f = session.json().value("files").toObject();
-    f["ground_truth_surfaces"] = QJsonObject{{"left", "ground_truth/left.ply"}, {"right", "ground_truth/right.ply"}};
+    f["ground_truth_surfaces"] =
+        QJsonObject{{"left", "ground_truth/left.ply"}, {"right", "ground_truth/right.ply"}};
     session.json()["files"] = f;
     session.save(dir);
     return summary;

@@ -25,8 +25,9 @@ struct FusionSimOptions {
 
 /// Writes the colour session of `feet` into `dir` (see writeColourFeetSession) and adds the
 /// RGB-D clouds. Throws pedis::Error (folder already holding a session, bad options).
-simulation::colour::ColourSessionSummary writeColourRgbdSession(const QString& dir, const simulation::FootPair& feet,
-                                                                const simulation::colour::ColourSimOptions& colour,
-                                                                const FusionSimOptions& rgbd, std::uint64_t seed);
+simulation::colour::ColourSessionSummary writeColourRgbdSession(
+    const QString& dir, const simulation::FootPair& feet,
+    const simulation::colour::ColourSimOptions& colour, const FusionSimOptions& rgbd,
+    std::uint64_t seed);
 
 }  // namespace pedis::colourfoot

@@ -20,7 +20,7 @@ struct SurfaceIoUData : core::Data {
 /// Stage "reconstruction.surface_iou": inputs "calibration" (ColourCalibration), "silhouettes"
 /// (SilhouetteSet), "left" and "right" (MeshData, world mm); output SurfaceIoUData.
 class SurfaceIoUStage : public core::TypedStage<SurfaceIoUStage, core::NoOptions, SurfaceIoUData> {
-public:
+  public:
     QString typeName() const override { return QStringLiteral("reconstruction.surface_iou"); }
     QString title() const override;
     QList<core::InputPort> inputs() const override;

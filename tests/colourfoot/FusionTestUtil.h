@@ -11,8 +11,8 @@ namespace pedis::test {
 /// `pedis-cli simulate foot-color-rgbd` into `dir` (both rigs, same phantom, same world frame).
 inline bool simulateFusionSession(const QString& dir, int seed, int frames) {
     QProcess p;
-    p.start(PEDIS_CLI, {"simulate", "foot-color-rgbd", "--out", dir, "--seed", QString::number(seed), "--frames",
-                        QString::number(frames)});
+    p.start(PEDIS_CLI, {"simulate", "foot-color-rgbd", "--out", dir, "--seed",
+                        QString::number(seed), "--frames", QString::number(frames)});
     if (!p.waitForFinished(200000) || p.exitCode() != 0) {
         qWarning() << "simulate failed:" << p.readAllStandardError();
         return false;
@@ -21,7 +21,8 @@ inline bool simulateFusionSession(const QString& dir, int seed, int frames) {
 }
 
 /// `pedis-cli run SESSION --pipeline foot-color --out OUT [--set ...]`; the log (stdout) in *log.
-inline bool runColour(const QString& session, const QString& out, const QStringList& sets, QString* log = nullptr) {
+inline bool runColour(const QString& session, const QString& out, const QStringList& sets,
+                      QString* log = nullptr) {
     QStringList args{"run", session, "--pipeline", "foot-color", "--out", out};
     for (const QString& s : sets) args << "--set" << s;
     QProcess p;
@@ -41,17 +42,18 @@ struct Distances {
 };
 
 /// Vertex-to-surface distances (mm) of `mesh` to `exact`, the exact surface sampled densely.
-inline Distances surfaceDistances(const geometry::TriangleMesh& mesh, const geometry::TriangleMesh& exact,
-                                  float above_mm = 15) {
+inline Distances surfaceDistances(const geometry::TriangleMesh& mesh,
+                                  const geometry::TriangleMesh& exact, float above_mm = 15) {
     pcl::PointCloud<pcl::PointXYZ>::Ptr ref(new pcl::PointCloud<pcl::PointXYZ>);
     const int n = 4;
     for (const auto& t : exact.triangles)
         for (int i = 0; i <= n; ++i)
             for (int j = 0; i + j <= n; ++j) {
-                const Eigen::Vector3f p = (float(i) * exact.vertices_mm[std::size_t(t[0])] +
-                                           float(j) * exact.vertices_mm[std::size_t(t[1])] +
-                                           float(n - i - j) * exact.vertices_mm[std::size_t(t[2])]) /
-                                          float(n);
+                const Eigen::Vector3f p =
+                    (float(i) * exact.vertices_mm[std::size_t(t[0])] +
+                     float(j) * exact.vertices_mm[std::size_t(t[1])] +
+                     float(n - i - j) * exact.vertices_mm[std::size_t(t[2])]) /
+                    float(n);
                 ref->push_back({p.x(), p.y(), p.z()});
             }
     pcl::KdTreeFLANN<pcl::PointXYZ> tree;

@@ -16,13 +16,16 @@ class TestColourFusionFallback : public QObject {
 
     static void copyFolder(const QString& from, const QString& to) {
         QDir().mkpath(to);
-        for (const QFileInfo& f : QDir(from).entryInfoList(QDir::Files | QDir::Dirs | QDir::NoDotAndDotDot)) {
-            if (f.isDir()) copyFolder(f.filePath(), to + "/" + f.fileName());
-            else QFile::copy(f.filePath(), to + "/" + f.fileName());
+        for (const QFileInfo& f :
+             QDir(from).entryInfoList(QDir::Files | QDir::Dirs | QDir::NoDotAndDotDot)) {
+            if (f.isDir())
+                copyFolder(f.filePath(), to + "/" + f.fileName());
+            else
+                QFile::copy(f.filePath(), to + "/" + f.fileName());
         }
     }
 
-private slots:
+  private slots:
     void initTestCase() { QVERIFY(test::simulateFusionSession(tmp_.filePath("s"), 3, 10)); }
 
     void missingCloudsRunHullOnly() {
@@ -33,7 +36,9 @@ private slots:
         session.save(s);
         QString log;
         QVERIFY(test::runColour(s, tmp_.filePath("out_missing"), {}, &log));
-        QVERIFY2(log.contains("the session has no RGB-D clouds") && log.contains("visual hull only"), qPrintable(log));
+        QVERIFY2(
+            log.contains("the session has no RGB-D clouds") && log.contains("visual hull only"),
+            qPrintable(log));
         const QJsonObject m = test::readJsonObject(tmp_.filePath("out_missing/measurements.json"));
         for (const QString foot : {QStringLiteral("left"), QStringLiteral("right")}) {
             const QJsonObject f = m.value("fusion").toObject().value(foot).toObject();
@@ -57,7 +62,8 @@ private slots:
         }
         QString log;
         QVERIFY(test::runColour(s, tmp_.filePath("out_turned"), {}, &log));
-        QVERIFY2(log.contains("do not fit the hull") && log.contains("another frame") && log.contains("visual hull only"),
+        QVERIFY2(log.contains("do not fit the hull") && log.contains("another frame") &&
+                     log.contains("visual hull only"),
                  qPrintable(log));
         const QJsonObject m = test::readJsonObject(tmp_.filePath("out_turned/measurements.json"));
         for (const QString foot : {QStringLiteral("left"), QStringLiteral("right")}) {
