@@ -1,6 +1,8 @@
 #include "FootReviewController.h"
 
 #include <QElapsedTimer>
+#include <QEventLoop>
+#include <QTimer>
 #include <QJsonDocument>
 #include <QUndoCommand>
 #include <QUndoStack>
@@ -75,7 +77,28 @@ FootReviewController::FootReviewController(widgets::VtkView* view, widgets::Meas
             &FootReviewController::overrideMeasurement);
     connect(table_, &widgets::MeasurementTable::resetRequested, this,
             &FootReviewController::resetMeasurement);
+    pool_.setMaxThreadCount(1);
+    pool_.setObjectName(QStringLiteral("foot re-measure"));
     refreshTable();
+}
+
+FootReviewController::~FootReviewController() { pool_.waitForDone(); }
+
+bool FootReviewController::waitForRemeasure(int timeoutMs) {
+    if (pending_ == 0) return true;
+    QEventLoop loop;
+    auto c = connect(this, &FootReviewController::remeasured, &loop, [&] {
+        if (pending_ == 0) loop.quit();
+    });
+    QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
+    loop.exec();
+    disconnect(c);
+    return pending_ == 0;
+}
+
+measurement::FootLandmarks FootReviewController::currentLandmarks(const QString& side) const {
+    if (pendingLandmarks_.contains(side)) return pendingLandmarks_.value(side);
+    return feet_.value(side).measurements.landmarks;
 }
 
 void FootReviewController::setFoot(const QString& side,
@@ -96,6 +119,8 @@ void FootReviewController::setFoot(const QString& side,
         landmarks = savedLandmarks_.value(side).toObject();
         measurements = savedMeasurements_.value(side).toObject();
     }
+    ++generation_[side];  // a re-measure of the previous mesh is not applied to this one
+    pendingLandmarks_.remove(side);
     data_[side] = Foot{std::move(mesh), meshItem, options};
     FootReview review = FootReview::fromAutomatic(automatic);
     try {
@@ -115,6 +140,8 @@ void FootReviewController::setFoot(const QString& side,
 
 void FootReviewController::clear() {
     for (const QString& side : feet_.keys()) view_->setHandles(side, {}, {});
+    for (const QString& side : feet_.keys()) ++generation_[side];
+    pendingLandmarks_.clear();
     feet_.clear();
     data_.clear();
     savedLandmarks_ = {};
@@ -139,7 +166,7 @@ void FootReviewController::moveLandmark(const QString& side, const QString& key,
     // The drag moved the landmark already (interactive values); the command starts from the
     // landmarks before the drag.
     measurement::FootLandmarks before =
-        dragStart_ && dragStartSide_ == side ? *dragStart_ : feet_[side].measurements.landmarks;
+        dragStart_ && dragStartSide_ == side ? *dragStart_ : currentLandmarks(side);
     dragStart_.reset();
     measurement::FootLandmarks after;
     try {
@@ -170,19 +197,51 @@ void FootReviewController::resetMeasurement(const QString& side, const QString& 
 void FootReviewController::applyLandmarks(const QString& side,
                                           const measurement::FootLandmarks& landmarks) {
     if (!feet_.contains(side)) return;
-    FootReview& r = feet_[side];
-    try {
-        r.measurements =
-            measurement::measureFoot(data_[side].mesh->mesh, landmarks, data_[side].options);
-    } catch (const Error& e) {
-        emit message(e.message());
-    }
+    const quint64 generation = ++generation_[side];
+    pendingLandmarks_[side] = landmarks;
     for (const auto& d : measurement::footLandmarkDefinitions())
-        view_->moveHandle(side, d.key,
-                          measurement::landmarkPosition(r.measurements.landmarks, d.key));
-    drawFoot(side, {"ball_girth", "instep_girth", "short_heel_girth"});
-    refreshTable();
-    emit changed();
+        view_->moveHandle(side, d.key, measurement::landmarkPosition(landmarks, d.key));
+    ++pending_;
+    emit status(tr("Re-measuring the %1 foot...").arg(sideName(side)));
+    // The exact re-measure off the GUI thread (copies and shared immutable data only).
+    pool_.start([this, side, generation, landmarks, mesh = data_[side].mesh,
+                 options = data_[side].options] {
+        std::shared_ptr<const measurement::FootMeasurements> result;
+        QString error;
+        try {
+            result = std::make_shared<const measurement::FootMeasurements>(
+                measurement::measureFoot(mesh->mesh, landmarks, options));
+        } catch (const Error& e) {
+            error = e.message();
+        } catch (const std::exception& e) {
+            error = QString::fromUtf8(e.what());
+        }
+        QMetaObject::invokeMethod(
+            this, [this, side, generation, result, error] { finishRemeasure(side, generation, result, error); },
+            Qt::QueuedConnection);
+    });
+}
+
+void FootReviewController::finishRemeasure(const QString& side, quint64 generation,
+                                           std::shared_ptr<const measurement::FootMeasurements> result,
+                                           const QString& error) {
+    --pending_;
+    if (generation == generation_.value(side) && feet_.contains(side)) {
+        pendingLandmarks_.remove(side);
+        FootReview& r = feet_[side];
+        if (result)
+            r.measurements = *result;
+        else
+            emit message(error);
+        for (const auto& d : measurement::footLandmarkDefinitions())
+            view_->moveHandle(side, d.key,
+                              measurement::landmarkPosition(r.measurements.landmarks, d.key));
+        drawFoot(side, {"ball_girth", "instep_girth", "short_heel_girth"});
+        refreshTable();
+        emit status(tr("%1 foot re-measured.").arg(sideName(side)));
+        emit changed();
+    }
+    emit remeasured(side);
 }
 
 void FootReviewController::applyOverride(const QString& side, const QString& key,
@@ -203,8 +262,10 @@ void FootReviewController::onDragged(const QString& side, const QString& key,
     t.start();
     FootReview& r = feet_[side];
     if (!dragStart_ || dragStartSide_ != side) {
-        dragStart_ = r.measurements.landmarks;
+        dragStart_ = currentLandmarks(side);
         dragStartSide_ = side;
+        ++generation_[side];  // the release re-measures from dragStart_: drop a pending result
+        pendingLandmarks_.remove(side);
     }
     try {
         r.measurements =

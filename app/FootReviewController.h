@@ -7,6 +7,7 @@
 #include <QJsonObject>
 #include <QMap>
 #include <QObject>
+#include <QThreadPool>
 #include <memory>
 #include <optional>
 
@@ -27,6 +28,7 @@ class FootReviewController : public QObject {
   public:
     FootReviewController(widgets::VtkView* view, widgets::MeasurementTable* table, QUndoStack* undo,
                          QObject* parent = nullptr);
+    ~FootReviewController() override;  ///< waits for a re-measure still running
 
     /// A foot measured by the pipeline; `meshItem` names its mesh in the 3D view. Landmarks
     /// moved and values typed before (same session, or a saved review, see setSavedReview) are
@@ -49,8 +51,14 @@ class FootReviewController : public QObject {
     void overrideMeasurement(const QString& side, const QString& key, double value_mm);
     void resetMeasurement(const QString& side, const QString& key);
 
-    /// Applied by the undo commands (no undo entry).
+    /// Applied by the undo commands (no undo entry). The handles move at once; the exact
+    /// re-measure (0.6-2 s) runs on a worker and its result replaces the foot's measurements on
+    /// the GUI thread (remeasured() then); a newer edit of the same foot supersedes it.
     void applyLandmarks(const QString& side, const measurement::FootLandmarks& landmarks);
+    /// True while an exact re-measure is running: feet() still holds the previous values.
+    bool isRemeasuring() const { return pending_ > 0; }
+    /// Runs the event loop until no re-measure is running (or `timeoutMs`); returns !isRemeasuring().
+    bool waitForRemeasure(int timeoutMs = 30000);
     void applyOverride(const QString& side, const QString& key, std::optional<double> value_mm);
 
     /// Milliseconds of the last recomputation while dragging (-1 before any).
@@ -62,6 +70,8 @@ class FootReviewController : public QObject {
     void message(const QString& text);
     /// Transient status (the timing of each drag step): status bar only.
     void status(const QString& text);
+    /// The exact measurements of `side` are in feet() (after applyLandmarks).
+    void remeasured(const QString& side);
 
   private:
     struct Foot {
@@ -73,6 +83,11 @@ class FootReviewController : public QObject {
     void drawHandles(const QString& side);
     void refreshTable();
     void onDragged(const QString& side, const QString& key, const Eigen::Vector3d& pos_mm);
+    void finishRemeasure(const QString& side, quint64 generation,
+                         std::shared_ptr<const measurement::FootMeasurements> result,
+                         const QString& error);
+    /// The landmarks the foot has, or will have when its pending re-measure lands.
+    measurement::FootLandmarks currentLandmarks(const QString& side) const;
 
     widgets::VtkView* view_;
     widgets::MeasurementTable* table_;
@@ -84,6 +99,11 @@ class FootReviewController : public QObject {
     /// Landmarks of the foot being dragged, as they were when the drag began.
     std::optional<measurement::FootLandmarks> dragStart_;
     QString dragStartSide_;
+    /// Exact re-measures; per foot, only the latest edit's result is applied.
+    QThreadPool pool_;
+    QMap<QString, quint64> generation_;
+    QMap<QString, measurement::FootLandmarks> pendingLandmarks_;
+    int pending_ = 0;
 };
 
 }  // namespace pedis::app

@@ -1,6 +1,14 @@
 #include "Pipeline.h"
 
+#ifdef Q_OS_LINUX
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 #include <QElapsedTimer>
+#include <algorithm>
+#include <atomic>
 
 #include <QEventLoop>
 #include <QMutex>
@@ -56,6 +64,32 @@ struct Pipeline::Shared {
         if (receiver) QMetaObject::invokeMethod(receiver, std::forward<F>(f), Qt::QueuedConnection);
     }
 };
+
+Q_GLOBAL_STATIC(QThreadPool, pipelinePool)
+
+namespace {
+std::atomic_int workerNice{0};
+
+/// Applies workerNice to the calling stage thread (Linux), when it changed.
+void lowerWorkerPriority() {
+#ifdef Q_OS_LINUX
+    thread_local int applied = 0;
+    const int nice = workerNice.load();
+    if (nice != applied) {
+        setpriority(PRIO_PROCESS, id_t(syscall(SYS_gettid)), nice);
+        applied = nice;
+    }
+#endif
+}
+}  // namespace
+
+void Pipeline::setWorkerNice(int nice) { workerNice.store(std::clamp(nice, 0, 19)); }
+
+QThreadPool* Pipeline::defaultPool() {
+    QThreadPool* p = pipelinePool();
+    if (p->objectName().isEmpty()) p->setObjectName(QStringLiteral("pedis pipeline"));
+    return p;
+}
 
 Pipeline::Pipeline(QThreadPool* pool, QObject* parent)
     : QObject(parent), pool_(pool), shared_(std::make_shared<Shared>()) {
@@ -240,6 +274,7 @@ void Pipeline::startTask(Node& n) {
         ++shared->running;
     }
     pool_->start([=]() {
+        lowerWorkerPriority();
         const qint64 startedAt = monotonicMs();
         shared->post([=] { onTaskStarted(id, generation); });
         DataPtr result;

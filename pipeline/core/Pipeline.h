@@ -36,7 +36,14 @@ struct StageState {
 class Pipeline : public QObject {
     Q_OBJECT
 public:
-    explicit Pipeline(QThreadPool* pool = QThreadPool::globalInstance(), QObject* parent = nullptr);
+    explicit Pipeline(QThreadPool* pool = defaultPool(), QObject* parent = nullptr);
+    /// The stages' pool, not QThreadPool::globalInstance(): Qt 6.4's raster painting splits
+    /// fills over the global pool and waits for them on the GUI thread, so a stage holding a
+    /// global-pool thread for seconds (Poisson) froze the GUI for as long.
+    static QThreadPool* defaultPool();
+    /// Niceness of the stage threads (Linux; 0-19, default 0). The GUI sets 10 so that its
+    /// thread and Mesa's rendering threads win the cores while stages run; the CLI keeps 0.
+    static void setWorkerNice(int nice);
     /// Cancels running stages and waits for their workers to stop (they check within 200 ms).
     ~Pipeline() override;
 

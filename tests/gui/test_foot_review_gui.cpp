@@ -121,6 +121,7 @@ class TestFootReviewGui : public QObject {
         QVERIFY(w.review()->lastDragRemeasureMs() >= 0);
         qInfo("recomputation while dragging: %.1f ms", w.review()->lastDragRemeasureMs());
         QCOMPARE(w.undoStack()->count(), 1);
+        QVERIFY(w.review()->waitForRemeasure());  // the exact re-measure runs on a worker
         const Eigen::Vector3d moved = *view->handlePosition("right", "P6");
         QVERIFY2((moved - p6).norm() > 3 && moved.z() > p6.z(),
                  qPrintable(QString("P6 moved by %1 mm").arg((moved - p6).norm())));
@@ -137,10 +138,12 @@ class TestFootReviewGui : public QObject {
             if (a->shortcut() == QKeySequence(QKeySequence::Undo)) undoAction = a;
         QVERIFY(undoAction && undoAction->isEnabled());
         undoAction->trigger();
+        QVERIFY(w.review()->waitForRemeasure());
         QCOMPARE(instep(w), before);
         QVERIFY((*view->handlePosition("right", "P6") - p6).norm() < 1e-9);
         QCOMPARE(table->cellSource("right", "instep_girth"), QString("automatic"));
         w.undoStack()->redo();
+        QVERIFY(w.review()->waitForRemeasure());
         QCOMPARE(instep(w), after);
 
         // Override by typing in the table, reset to automatic, undo the reset.
