@@ -4,9 +4,26 @@ target_include_directories(pedis_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pedis_report PUBLIC pedis_pipeline Qt6::Gui)
 
 # pedis_app: the GUI's main window and wiring (a library so the GUI tests can drive it).
-add_library(pedis_app STATIC MainWindow.cpp FootReviewController.cpp Translations.cpp ${CMAKE_SOURCE_DIR}/resources/pedis.qrc)
+add_library(pedis_app STATIC MainWindow.cpp FootReviewController.cpp AcquisitionController.cpp Translations.cpp ${CMAKE_SOURCE_DIR}/resources/pedis.qrc)
 target_include_directories(pedis_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pedis_app PUBLIC pedis_widgets pedis_pipeline pedis_report Qt6::Widgets Qt6::PrintSupport)
+
+# Real devices for the GUI's rigs: webcams through Qt Multimedia (links QtGui, hence here and
+# not in pipeline/), OpenNI2 depth cameras (pipeline/acquisition/openni2), each when found.
+find_package(Qt6 QUIET COMPONENTS Multimedia)
+if(TARGET Qt6::Multimedia)
+  add_library(pedis_webcam STATIC devices/WebcamSource.cpp)
+  target_include_directories(pedis_webcam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(pedis_webcam PUBLIC pedis_acquisition Qt6::Multimedia)
+  target_compile_definitions(pedis_webcam PUBLIC PEDIS_HAVE_QT_MULTIMEDIA)
+  target_link_libraries(pedis_app PUBLIC pedis_webcam)
+  set_property(GLOBAL APPEND PROPERTY PEDIS_DEVICE_BACKENDS "webcams (Qt Multimedia ${Qt6Multimedia_VERSION})")
+else()
+  set_property(GLOBAL APPEND PROPERTY PEDIS_DEVICE_BACKENDS_MISSING "webcams (install qt6-multimedia-dev)")
+endif()
+if(TARGET pedis_openni2)
+  target_link_libraries(pedis_app PUBLIC pedis_openni2)
+endif()
 
 add_executable(pedis main.cpp)
 target_link_libraries(pedis PRIVATE pedis_app)

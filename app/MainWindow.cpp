@@ -25,6 +25,7 @@
 #include <QUndoCommand>
 #include <QUndoStack>
 
+#include "AcquisitionController.h"
 #include "FootReviewController.h"
 #include "MeasurementTable.h"
 #include "OptionsForm.h"
@@ -86,6 +87,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setObjectName("MainWindow");
     setWindowTitle(tr("Pedis"));
     setWindowIcon(QIcon(":/icons/pedis.svg"));
+    core::Pipeline::setWorkerNice(10);  // the event loop first (issue #6: latency < 50 ms)
     view_ = new widgets::VtkView(this);
     view_->setObjectName("view3d");
     setCentralWidget(view_);
@@ -100,6 +102,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     cancelButton_->setEnabled(false);
     statusLabel_ = new QLabel(this);
     statusBar()->addWidget(statusLabel_, 1);
+    statusBar()->addPermanentWidget(acquisition_->calibrationLabel());
     statusBar()->addPermanentWidget(progress_);
     statusBar()->addPermanentWidget(cancelButton_);
     connect(cancelButton_, &QPushButton::clicked, this, [this] { pipeline_->cancel(); });
@@ -240,6 +243,9 @@ void MainWindow::buildMenus() {
         workflowGroup_->addAction(a);
         connect(a, &QAction::triggered, this, [this, id = w.id] { setWorkflow(id); });
     }
+    acquisition_ = new AcquisitionController(
+        this, wf, [this] { return session_ ? session_->folder() : QString(); },
+        [this](const QString& folder) { openSession(folder); });
 
     QMenu* run = menuBar()->addMenu(tr("&Pipeline"));
     run->addAction(tr("&Run"), QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] { runPipeline(); });
@@ -383,6 +389,7 @@ bool MainWindow::openSession(const QString& folder) {
         hasInput = hasInput && !pipeline_->stage(stage).options().value(key).toString().isEmpty();
     }
     addRecent(session_->folder());
+    acquisition_->refreshCalibrationStatus(session_->folder());
     log(tr("Opened session %1").arg(QDir::toNativeSeparators(session_->folder())));
     if (hasInput) runPipeline();
     return true;
@@ -591,6 +598,7 @@ bool MainWindow::exportMeshes(const QString& folder, const QString& format, bool
 }
 
 bool MainWindow::exportMeasurements(const QString& path) {
+    review_->waitForRemeasure();  // the values of the last landmark edit
     if (review_->feet().isEmpty()) {
         QMessageBox::information(this, tr("Export measurements"),
                                  tr("No foot has been measured yet: run the pipeline first."));
@@ -615,6 +623,7 @@ bool MainWindow::exportMeasurements(const QString& path) {
 }
 
 void MainWindow::saveReview(const QString& folder) {
+    review_->waitForRemeasure();
     if (review_->feet().isEmpty()) return;
     writeFileAtomically(QDir(folder).filePath("landmarks.json"),
                         measurement::landmarksJson(review_->feet()));

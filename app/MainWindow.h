@@ -33,6 +33,7 @@ class VtkView;
 
 namespace pedis::app {
 
+class AcquisitionController;
 class FootReviewController;
 
 class MainWindow : public QMainWindow {
@@ -68,6 +69,7 @@ public:
     void applyStageOptions(const QString& stageId, const QVariantMap& values);
 
     FootReviewController* review() const { return review_; }
+    AcquisitionController* acquisition() const { return acquisition_; }
     widgets::MeasurementTable* measurementTable() const { return table_; }
     widgets::OptionsForm* optionsForm() const { return optionsForm_; }
     QUndoStack* undoStack() const { return undo_; }
@@ -115,6 +117,7 @@ private:
     widgets::MeasurementTable* table_ = nullptr;
     widgets::OptionsForm* optionsForm_ = nullptr;
     FootReviewController* review_ = nullptr;
+    AcquisitionController* acquisition_ = nullptr;
 };
 
 }  // namespace pedis::app

@@ -44,6 +44,26 @@ pedis_add_domain(pedis_sim_wound simulation/wound DEPENDS pedis_simulation
   PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${OpenCV_LIBS} opencv_aruco)
 pedis_add_domain(pedis_acquisition acquisition DEPENDS pedis_simulation pedis_sim_colour
   pedis_sim_wound PRIVATE_LIBS ${OpenCV_LIBS})
+# Real depth cameras behind acquisition::FrameSource, each only when its library is found.
+# OpenNI2 (Debian libopenni2-dev): pedis_openni2, linked by the GUI (no hardware test).
+find_path(PEDIS_OPENNI2_INCLUDE_DIR OpenNI.h PATH_SUFFIXES openni2)
+find_library(PEDIS_OPENNI2_LIBRARY OpenNI2)
+if(PEDIS_OPENNI2_INCLUDE_DIR AND PEDIS_OPENNI2_LIBRARY)
+  pedis_add_domain(pedis_openni2 acquisition/openni2 DEPENDS pedis_acquisition PRIVATE_LIBS ${PEDIS_OPENNI2_LIBRARY})
+  target_include_directories(pedis_openni2 SYSTEM PRIVATE ${PEDIS_OPENNI2_INCLUDE_DIR})
+  target_compile_definitions(pedis_openni2 PUBLIC PEDIS_HAVE_OPENNI2)
+  set_property(GLOBAL APPEND PROPERTY PEDIS_DEVICE_BACKENDS "OpenNI2 (${PEDIS_OPENNI2_LIBRARY})")
+else()
+  set_property(GLOBAL APPEND PROPERTY PEDIS_DEVICE_BACKENDS_MISSING "OpenNI2 (install libopenni2-dev)")
+endif()
+# librealsense2 is not in Debian 12: detected only; no adapter is built yet.
+find_package(realsense2 QUIET)
+if(realsense2_FOUND)
+  set_property(GLOBAL APPEND PROPERTY PEDIS_DEVICE_BACKENDS_MISSING
+    "librealsense2 ${realsense2_VERSION} found, but no adapter is built yet")
+else()
+  set_property(GLOBAL APPEND PROPERTY PEDIS_DEVICE_BACKENDS_MISSING "librealsense2 (not in Debian 12)")
+endif()
 pedis_add_domain(pedis_calibration calibration DEPENDS pedis_acquisition
   PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${OpenCV_LIBS})
 pedis_add_domain(pedis_reconstruction reconstruction DEPENDS pedis_acquisition pedis_surface
@@ -79,7 +99,11 @@ target_link_libraries(pedis_pipeline INTERFACE pedis_workflows pedis_export pedi
 # The pipeline must never pull in Qt's GUI modules.
 foreach(_t pedis_core pedis_geometry pedis_render pedis_io pedis_measurement pedis_surface
         pedis_simulation pedis_sim_colour pedis_sim_wound pedis_acquisition pedis_calibration
-        pedis_reconstruction pedis_colourfoot pedis_wound pedis_woundtissue pedis_workflows pedis_export pedis_records)
+        pedis_reconstruction pedis_colourfoot pedis_wound pedis_woundtissue pedis_workflows pedis_export pedis_records
+        pedis_openni2)
+  if(NOT TARGET ${_t})
+    continue()
+  endif()
   get_target_property(_type ${_t} TYPE)
   if(_type STREQUAL "INTERFACE_LIBRARY")
     continue()

@@ -175,6 +175,21 @@
     </message>
 </context>
 <context>
+    <name>RigCalibration</name>
+    <message>
+        <source>Last calibration (%1) %2: %3</source>
+        <translation>Dernier étalonnage (%1) %2 : %3</translation>
+    </message>
+    <message>
+        <source>tower block</source>
+        <translation>bloc-tour</translation>
+    </message>
+    <message>
+        <source>line grid</source>
+        <translation>mire à lignes</translation>
+    </message>
+</context>
+<context>
     <name>Stages</name>
     <message>
         <source>Load mesh</source>
@@ -400,6 +415,18 @@
         <source>classifying wound tissue</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Tissue classes and WBP score of the wound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classifying the wound bed&apos;s tissue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading the wound network</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -428,6 +455,24 @@
     </message>
 </context>
 <context>
+    <name>pedis::acquisition::OpenNI2Source</name>
+    <message>
+        <source>OpenNI2 depth cameras (%1 connected)</source>
+        <translation>Caméras de profondeur OpenNI2 (%1 connectées)</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::acquisition::SequentialCapture</name>
+    <message>
+        <source>%1 sent no frame for %2 s; check its cable and power, then capture again</source>
+        <translation>%1 n&apos;a envoyé aucune image pendant %2 s ; vérifiez son câble et son alimentation, puis recommencez l&apos;acquisition</translation>
+    </message>
+    <message>
+        <source>%1 disconnected during the capture; reconnect it and capture again</source>
+        <translation>%1 s&apos;est déconnectée pendant l&apos;acquisition ; reconnectez-la et recommencez</translation>
+    </message>
+</context>
+<context>
     <name>pedis::acquisition::SessionPlaybackSource</name>
     <message>
         <source>Recorded session %1 (%2 frames per camera, looped)</source>
@@ -442,10 +487,107 @@
     </message>
 </context>
 <context>
+    <name>pedis::acquisition::SimulatedLineGridSource</name>
+    <message>
+        <source>Simulated colour rig (5 cameras) facing the line-grid pattern</source>
+        <translation>Dispositif couleur simulé (5 caméras) face à la mire à lignes</translation>
+    </message>
+</context>
+<context>
     <name>pedis::acquisition::SimulatedRgbdSource</name>
     <message>
         <source>Simulated RGB-D rig (4 x SR300, 640 x 480, 30 fps per camera)</source>
         <translation>Dispositif RGB-D simulé (4 x SR300, 640 x 480, 30 fps par caméra)</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::acquisition::ThreadedSource</name>
+    <message>
+        <source>%1: the device stopped responding (cable or power?); reconnect it and restart the previews</source>
+        <translation>%1 : l&apos;appareil ne répond plus (câble ou alimentation ?) ; reconnectez-le et relancez les aperçus</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::AcquisitionController</name>
+    <message>
+        <source>&amp;Rig</source>
+        <translation>&amp;Dispositif</translation>
+    </message>
+    <message>
+        <source>Simulated RGB-D rig (4 cameras)</source>
+        <translation>Dispositif RGB-D simulé (4 caméras)</translation>
+    </message>
+    <message>
+        <source>Simulated colour rig (5 cameras)</source>
+        <translation>Dispositif couleur simulé (5 caméras)</translation>
+    </message>
+    <message>
+        <source>OpenNI2 depth cameras (%1 connected)</source>
+        <translation>Caméras de profondeur OpenNI2 (%1 connectées)</translation>
+    </message>
+    <message>
+        <source>Webcams (%1 connected)</source>
+        <translation>Webcams (%1 connectées)</translation>
+    </message>
+    <message>
+        <source>Real devices: none built in</source>
+        <translation>Appareils réels : aucun intégré</translation>
+    </message>
+    <message>
+        <source>Live &amp;previews</source>
+        <translation>A&amp;perçus en direct</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate the rig...</source>
+        <translation>É&amp;talonner le dispositif...</translation>
+    </message>
+    <message>
+        <source>Capture the &amp;feet...</source>
+        <translation>Acquérir les &amp;pieds...</translation>
+    </message>
+    <message>
+        <source>The webcams are calibrated with the chessboard wizard of the wound workflow, which is not built yet.</source>
+        <translation>Les webcams s&apos;étalonnent avec l&apos;assistant damier du flux plaie, qui n&apos;est pas encore réalisé.</translation>
+    </message>
+    <message>
+        <source>No webcam is connected; plug one in and try again.</source>
+        <translation>Aucune webcam n&apos;est connectée ; branchez-en une et réessayez.</translation>
+    </message>
+    <message>
+        <source>Live previews</source>
+        <translation>Aperçus en direct</translation>
+    </message>
+    <message>
+        <source>Folder of the new visit (%1)</source>
+        <translation>Dossier de la nouvelle visite (%1)</translation>
+    </message>
+    <message>
+        <source>calibration</source>
+        <translation>étalonnage</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>Étalonnage</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>Acquisition</translation>
+    </message>
+    <message>
+        <source>The capture of the colour rig is not built yet; choose the RGB-D rig, or open a colour session.</source>
+        <translation>L&apos;acquisition du dispositif couleur n&apos;est pas encore réalisée ; choisissez le dispositif RGB-D ou ouvrez une session couleur.</translation>
+    </message>
+    <message>
+        <source>capture</source>
+        <translation>acquisition</translation>
+    </message>
+    <message>
+        <source>No calibration saved in this session</source>
+        <translation>Aucun étalonnage enregistré dans cette session</translation>
+    </message>
+    <message>
+        <source>Saved in %1</source>
+        <translation>Enregistré dans %1</translation>
     </message>
 </context>
 <context>
@@ -487,6 +629,14 @@ Drag to move it on the surface.</source>
 %4
 Utilisé par : %5
 Faites-le glisser pour le déplacer sur la surface.</translation>
+    </message>
+    <message>
+        <source>Re-measuring the %1 foot...</source>
+        <translation>Nouvelle mesure du pied %1...</translation>
+    </message>
+    <message>
+        <source>%1 foot re-measured.</source>
+        <translation>Pied %1 mesuré à nouveau.</translation>
     </message>
 </context>
 <context>
@@ -815,6 +965,21 @@ Les remplacer ?</translation>
     </message>
 </context>
 <context>
+    <name>pedis::app::WebcamSource</name>
+    <message>
+        <source>Webcams through Qt Multimedia (%1 connected)</source>
+        <translation>Webcams via Qt Multimedia (%1 connectées)</translation>
+    </message>
+    <message>
+        <source>%1 is no longer connected; plug it in and restart the previews</source>
+        <translation>%1 n&apos;est plus connectée ; branchez-la et relancez les aperçus</translation>
+    </message>
+    <message>
+        <source>%1 was unplugged</source>
+        <translation>%1 a été débranchée</translation>
+    </message>
+</context>
+<context>
     <name>pedis::core::Pipeline</name>
     <message>
         <source>options changed; needs to run again</source>
@@ -1080,6 +1245,271 @@ Les remplacer ?</translation>
     </message>
 </context>
 <context>
+    <name>pedis::widgets::CalibrationWizard</name>
+    <message>
+        <source>Calibrate the RGB-D rig (tower block)</source>
+        <translation>Étalonner le dispositif RGB-D (bloc-tour)</translation>
+    </message>
+    <message>
+        <source>Calibrate the colour rig (line-grid pattern)</source>
+        <translation>Étalonner le dispositif couleur (mire à lignes)</translation>
+    </message>
+    <message>
+        <source>Capturing, one camera after another...</source>
+        <translation>Acquisition, une caméra après l&apos;autre...</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 of %3</source>
+        <translation>%1 : image %2 sur %3</translation>
+    </message>
+    <message>
+        <source>Every camera is captured and checked: press Next for the results.</source>
+        <translation>Toutes les caméras sont acquises et vérifiées : appuyez sur Suivant pour les résultats.</translation>
+    </message>
+    <message>
+        <source>Capture stopped: %1</source>
+        <translation>Acquisition arrêtée : %1</translation>
+    </message>
+    <message>
+        <source>Place the tower block</source>
+        <translation>Placez le bloc-tour</translation>
+    </message>
+    <message>
+        <source>Place the line-grid pattern</source>
+        <translation>Placez la mire à lignes</translation>
+    </message>
+    <message>
+        <source>Stand the tower block in the middle of the platform, one side turned towards each camera, so that every camera sees the five marks of its side. Nobody on the platform; keep the block still during the capture.</source>
+        <translation>Posez le bloc-tour au milieu de la plateforme, une face tournée vers chaque caméra, de sorte que chaque caméra voie les cinq marques de sa face. Personne sur la plateforme ; le bloc ne doit pas bouger pendant l&apos;acquisition.</translation>
+    </message>
+    <message>
+        <source>Put the line-grid pattern in the middle of the booth floor, its faces turned towards the cameras as on the picture. Keep the booth lit as for a scan and the pattern still during the capture.</source>
+        <translation>Posez la mire à lignes au milieu du sol de la cabine, ses faces tournées vers les caméras comme sur l&apos;image. Gardez l&apos;éclairage d&apos;un examen et la mire immobile pendant l&apos;acquisition.</translation>
+    </message>
+    <message>
+        <source>A camera passes when the mean distance of its five marks from the block drawing is at most this (RGB-D document §5.1 reports 0.95 mm)</source>
+        <translation>Une caméra est acceptée quand la distance moyenne de ses cinq marques au plan du bloc ne dépasse pas cette valeur (le document RGB-D §5.1 indique 0,95 mm)</translation>
+    </message>
+    <message>
+        <source>A camera passes when its reprojection RMS over the matched intersections is at most this</source>
+        <translation>Une caméra est acceptée quand l&apos;erreur de reprojection RMS sur les intersections appariées ne dépasse pas cette valeur</translation>
+    </message>
+    <message>
+        <source>Pass threshold</source>
+        <translation>Seuil d&apos;acceptation</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>Acquisition</translation>
+    </message>
+    <message>
+        <source>%v of %m frames</source>
+        <translation>%v images sur %m</translation>
+    </message>
+    <message>
+        <source>Results per camera</source>
+        <translation>Résultats par caméra</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Caméra</translation>
+    </message>
+    <message>
+        <source>Found</source>
+        <translation>Trouvés</translation>
+    </message>
+    <message>
+        <source>Residual</source>
+        <translation>Résidu</translation>
+    </message>
+    <message>
+        <source>Max</source>
+        <translation>Max</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Résultat</translation>
+    </message>
+    <message>
+        <source>Retry this camera</source>
+        <translation>Refaire cette caméra</translation>
+    </message>
+    <message>
+        <source>Capture and check the selected camera again; the others are kept</source>
+        <translation>Acquérir et vérifier de nouveau la caméra choisie ; les autres sont conservées</translation>
+    </message>
+    <message>
+        <source>capturing...</source>
+        <translation>acquisition...</translation>
+    </message>
+    <message>
+        <source>not captured</source>
+        <translation>non acquise</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>échec : %1</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>acceptée</translation>
+    </message>
+    <message>
+        <source>above the threshold</source>
+        <translation>au-dessus du seuil</translation>
+    </message>
+    <message>
+        <source>Capturing...</source>
+        <translation>Acquisition...</translation>
+    </message>
+    <message>
+        <source>All %1 cameras pass (threshold %2 %3): press Finish to save.</source>
+        <translation>Les %1 caméras sont acceptées (seuil %2 %3) : appuyez sur Terminer pour enregistrer.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 cameras pass; retry the others (select one, Retry).</source>
+        <translation>%1 caméras sur %2 acceptées ; refaites les autres (choisissez-en une, Refaire).</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::CameraPreviewGrid</name>
+    <message>
+        <source>connecting</source>
+        <translation>connexion</translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation>en flux</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>arrêtée</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>déconnectée</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>en échec</translation>
+    </message>
+    <message>
+        <source>no frames for %1 s (disconnected?)</source>
+        <translation>aucune image depuis %1 s (déconnectée ?)</translation>
+    </message>
+    <message>
+        <source>%1 fps, %2</source>
+        <translation>%1 i/s, %2</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::CameraPreviewTile</name>
+    <message>
+        <source>waiting for frames...</source>
+        <translation>en attente d&apos;images...</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>déconnectée</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::CaptureDialog</name>
+    <message>
+        <source>Capture</source>
+        <translation>Acquisition</translation>
+    </message>
+    <message>
+        <source>Please stand still on the platform: the cameras capture one after another.</source>
+        <translation>Restez immobile sur la plateforme : les caméras acquièrent l&apos;une après l&apos;autre.</translation>
+    </message>
+    <message>
+        <source>%v of %m frames</source>
+        <translation>%v images sur %m</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 of %3</source>
+        <translation>%1 : image %2 sur %3</translation>
+    </message>
+    <message>
+        <source>The capture stopped.</source>
+        <translation>L&apos;acquisition s&apos;est arrêtée.</translation>
+    </message>
+    <message>
+        <source>You may step off the platform.</source>
+        <translation>Vous pouvez descendre de la plateforme.</translation>
+    </message>
+    <message>
+        <source>All frames are taken; saving them and processing continue in the background.</source>
+        <translation>Toutes les images sont prises ; l&apos;enregistrement et le traitement continuent en arrière-plan.</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Fermer</translation>
+    </message>
+    <message>
+        <source>The frames could not be saved: %1</source>
+        <translation>Les images n&apos;ont pas pu être enregistrées : %1</translation>
+    </message>
+    <message>
+        <source>Saved in %1; processing runs on the workers.</source>
+        <translation>Enregistré dans %1 ; le traitement tourne en arrière-plan.</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::DetectionOverlay</name>
+    <message>
+        <source>no image</source>
+        <translation>pas d&apos;image</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::FollowUpChart</name>
+    <message>
+        <source>days since the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No values recorded for this metric yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n visit(s); last: %1 %2 on day %3</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, %1 % from the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks (day %1): %2 % (%3 the %4 % predictor of healing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>meets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>below</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks: not available (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>pedis::widgets::MeasurementTable</name>
     <message>
         <source>Measurement</source>
@@ -1158,6 +1588,13 @@ Les remplacer ?</translation>
     </message>
 </context>
 <context>
+    <name>pedis::widgets::PlacementPicture</name>
+    <message>
+        <source>Top view</source>
+        <translation>Vue de dessus</translation>
+    </message>
+</context>
+<context>
     <name>pedis::widgets::VtkView</name>
     <message>
         <source>3D view</source>
@@ -1166,6 +1603,25 @@ Les remplacer ?</translation>
     <message>
         <source>Left drag rotates, middle or Shift+left drag pans, wheel or right drag zooms, R fits the view.</source>
         <translation>Glisser avec le bouton gauche pour faire pivoter, avec le bouton du milieu ou Maj+gauche pour déplacer, molette ou glisser avec le bouton droit pour zoomer, R ajuste la vue.</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::workflows::CalibrationRun</name>
+    <message>
+        <source>no line-grid pattern description was given</source>
+        <translation>aucune description de la mire à lignes n&apos;a été fournie</translation>
+    </message>
+    <message>
+        <source>The calibration is still running; wait for it to finish.</source>
+        <translation>L&apos;étalonnage est en cours ; attendez qu&apos;il se termine.</translation>
+    </message>
+    <message>
+        <source>%1 is not calibrated; retry this camera before saving.</source>
+        <translation>%1 n&apos;est pas étalonnée ; refaites cette caméra avant d&apos;enregistrer.</translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1; check the path and your rights</source>
+        <translation>impossible de créer le dossier %1 ; vérifiez le chemin et vos droits</translation>
     </message>
 </context>
 </TS>

@@ -175,6 +175,21 @@
     </message>
 </context>
 <context>
+    <name>RigCalibration</name>
+    <message>
+        <source>Last calibration (%1) %2: %3</source>
+        <translation>Ultima calibrazione (%1) %2: %3</translation>
+    </message>
+    <message>
+        <source>tower block</source>
+        <translation>blocco a torre</translation>
+    </message>
+    <message>
+        <source>line grid</source>
+        <translation>modello a linee</translation>
+    </message>
+</context>
+<context>
     <name>Stages</name>
     <message>
         <source>Load mesh</source>
@@ -400,6 +415,18 @@
         <source>classifying wound tissue</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Tissue classes and WBP score of the wound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classifying the wound bed&apos;s tissue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading the wound network</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -428,6 +455,24 @@
     </message>
 </context>
 <context>
+    <name>pedis::acquisition::OpenNI2Source</name>
+    <message>
+        <source>OpenNI2 depth cameras (%1 connected)</source>
+        <translation>Telecamere di profondità OpenNI2 (%1 collegate)</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::acquisition::SequentialCapture</name>
+    <message>
+        <source>%1 sent no frame for %2 s; check its cable and power, then capture again</source>
+        <translation>%1 non ha inviato immagini per %2 s; controllare cavo e alimentazione, poi ripetere l&apos;acquisizione</translation>
+    </message>
+    <message>
+        <source>%1 disconnected during the capture; reconnect it and capture again</source>
+        <translation>%1 si è scollegata durante l&apos;acquisizione; ricollegarla e ripetere</translation>
+    </message>
+</context>
+<context>
     <name>pedis::acquisition::SessionPlaybackSource</name>
     <message>
         <source>Recorded session %1 (%2 frames per camera, looped)</source>
@@ -442,10 +487,107 @@
     </message>
 </context>
 <context>
+    <name>pedis::acquisition::SimulatedLineGridSource</name>
+    <message>
+        <source>Simulated colour rig (5 cameras) facing the line-grid pattern</source>
+        <translation>Sistema a colori simulato (5 telecamere) davanti al modello a linee</translation>
+    </message>
+</context>
+<context>
     <name>pedis::acquisition::SimulatedRgbdSource</name>
     <message>
         <source>Simulated RGB-D rig (4 x SR300, 640 x 480, 30 fps per camera)</source>
         <translation>Sistema RGB-D simulato (4 x SR300, 640 x 480, 30 fps per telecamera)</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::acquisition::ThreadedSource</name>
+    <message>
+        <source>%1: the device stopped responding (cable or power?); reconnect it and restart the previews</source>
+        <translation>%1: il dispositivo non risponde più (cavo o alimentazione?); ricollegarlo e riavviare le anteprime</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::AcquisitionController</name>
+    <message>
+        <source>&amp;Rig</source>
+        <translation>&amp;Sistema</translation>
+    </message>
+    <message>
+        <source>Simulated RGB-D rig (4 cameras)</source>
+        <translation>Sistema RGB-D simulato (4 telecamere)</translation>
+    </message>
+    <message>
+        <source>Simulated colour rig (5 cameras)</source>
+        <translation>Sistema a colori simulato (5 telecamere)</translation>
+    </message>
+    <message>
+        <source>OpenNI2 depth cameras (%1 connected)</source>
+        <translation>Telecamere di profondità OpenNI2 (%1 collegate)</translation>
+    </message>
+    <message>
+        <source>Webcams (%1 connected)</source>
+        <translation>Webcam (%1 collegate)</translation>
+    </message>
+    <message>
+        <source>Real devices: none built in</source>
+        <translation>Dispositivi reali: nessuno incluso</translation>
+    </message>
+    <message>
+        <source>Live &amp;previews</source>
+        <translation>Ante&amp;prime dal vivo</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate the rig...</source>
+        <translation>&amp;Calibrare il sistema...</translation>
+    </message>
+    <message>
+        <source>Capture the &amp;feet...</source>
+        <translation>Acquisire i &amp;piedi...</translation>
+    </message>
+    <message>
+        <source>The webcams are calibrated with the chessboard wizard of the wound workflow, which is not built yet.</source>
+        <translation>Le webcam si calibrano con la procedura guidata a scacchiera del flusso ferite, non ancora realizzata.</translation>
+    </message>
+    <message>
+        <source>No webcam is connected; plug one in and try again.</source>
+        <translation>Nessuna webcam collegata; collegarne una e riprovare.</translation>
+    </message>
+    <message>
+        <source>Live previews</source>
+        <translation>Anteprime dal vivo</translation>
+    </message>
+    <message>
+        <source>Folder of the new visit (%1)</source>
+        <translation>Cartella della nuova visita (%1)</translation>
+    </message>
+    <message>
+        <source>calibration</source>
+        <translation>calibrazione</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>Calibrazione</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>Acquisizione</translation>
+    </message>
+    <message>
+        <source>The capture of the colour rig is not built yet; choose the RGB-D rig, or open a colour session.</source>
+        <translation>L&apos;acquisizione del sistema a colori non è ancora realizzata; scegliere il sistema RGB-D o aprire una sessione a colori.</translation>
+    </message>
+    <message>
+        <source>capture</source>
+        <translation>acquisizione</translation>
+    </message>
+    <message>
+        <source>No calibration saved in this session</source>
+        <translation>Nessuna calibrazione salvata in questa sessione</translation>
+    </message>
+    <message>
+        <source>Saved in %1</source>
+        <translation>Salvato in %1</translation>
     </message>
 </context>
 <context>
@@ -487,6 +629,14 @@ Drag to move it on the surface.</source>
 %4
 Usato da: %5
 Trascinalo per spostarlo sulla superficie.</translation>
+    </message>
+    <message>
+        <source>Re-measuring the %1 foot...</source>
+        <translation>Nuova misura del piede %1...</translation>
+    </message>
+    <message>
+        <source>%1 foot re-measured.</source>
+        <translation>Piede %1 misurato di nuovo.</translation>
     </message>
 </context>
 <context>
@@ -815,6 +965,21 @@ Sostituirli?</translation>
     </message>
 </context>
 <context>
+    <name>pedis::app::WebcamSource</name>
+    <message>
+        <source>Webcams through Qt Multimedia (%1 connected)</source>
+        <translation>Webcam tramite Qt Multimedia (%1 collegate)</translation>
+    </message>
+    <message>
+        <source>%1 is no longer connected; plug it in and restart the previews</source>
+        <translation>%1 non è più collegata; collegarla e riavviare le anteprime</translation>
+    </message>
+    <message>
+        <source>%1 was unplugged</source>
+        <translation>%1 è stata scollegata</translation>
+    </message>
+</context>
+<context>
     <name>pedis::core::Pipeline</name>
     <message>
         <source>options changed; needs to run again</source>
@@ -1080,6 +1245,271 @@ Sostituirli?</translation>
     </message>
 </context>
 <context>
+    <name>pedis::widgets::CalibrationWizard</name>
+    <message>
+        <source>Calibrate the RGB-D rig (tower block)</source>
+        <translation>Calibrare il sistema RGB-D (blocco a torre)</translation>
+    </message>
+    <message>
+        <source>Calibrate the colour rig (line-grid pattern)</source>
+        <translation>Calibrare il sistema a colori (modello a linee)</translation>
+    </message>
+    <message>
+        <source>Capturing, one camera after another...</source>
+        <translation>Acquisizione, una telecamera dopo l&apos;altra...</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 of %3</source>
+        <translation>%1: immagine %2 di %3</translation>
+    </message>
+    <message>
+        <source>Every camera is captured and checked: press Next for the results.</source>
+        <translation>Tutte le telecamere sono acquisite e verificate: premere Avanti per i risultati.</translation>
+    </message>
+    <message>
+        <source>Capture stopped: %1</source>
+        <translation>Acquisizione interrotta: %1</translation>
+    </message>
+    <message>
+        <source>Place the tower block</source>
+        <translation>Posizionare il blocco a torre</translation>
+    </message>
+    <message>
+        <source>Place the line-grid pattern</source>
+        <translation>Posizionare il modello a linee</translation>
+    </message>
+    <message>
+        <source>Stand the tower block in the middle of the platform, one side turned towards each camera, so that every camera sees the five marks of its side. Nobody on the platform; keep the block still during the capture.</source>
+        <translation>Collocare il blocco a torre al centro della piattaforma, con una faccia rivolta verso ciascuna telecamera, così che ogni telecamera veda i cinque segni della sua faccia. Nessuno sulla piattaforma; il blocco deve restare fermo durante l&apos;acquisizione.</translation>
+    </message>
+    <message>
+        <source>Put the line-grid pattern in the middle of the booth floor, its faces turned towards the cameras as on the picture. Keep the booth lit as for a scan and the pattern still during the capture.</source>
+        <translation>Collocare il modello a linee al centro del pavimento della cabina, con le facce rivolte verso le telecamere come nell&apos;immagine. Mantenere l&apos;illuminazione di una scansione e il modello fermo durante l&apos;acquisizione.</translation>
+    </message>
+    <message>
+        <source>A camera passes when the mean distance of its five marks from the block drawing is at most this (RGB-D document §5.1 reports 0.95 mm)</source>
+        <translation>Una telecamera è accettata quando la distanza media dei suoi cinque segni dal disegno del blocco non supera questo valore (il documento RGB-D §5.1 riporta 0,95 mm)</translation>
+    </message>
+    <message>
+        <source>A camera passes when its reprojection RMS over the matched intersections is at most this</source>
+        <translation>Una telecamera è accettata quando l&apos;RMS di riproiezione sulle intersezioni abbinate non supera questo valore</translation>
+    </message>
+    <message>
+        <source>Pass threshold</source>
+        <translation>Soglia di accettazione</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>Acquisizione</translation>
+    </message>
+    <message>
+        <source>%v of %m frames</source>
+        <translation>%v immagini di %m</translation>
+    </message>
+    <message>
+        <source>Results per camera</source>
+        <translation>Risultati per telecamera</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Telecamera</translation>
+    </message>
+    <message>
+        <source>Found</source>
+        <translation>Trovati</translation>
+    </message>
+    <message>
+        <source>Residual</source>
+        <translation>Residuo</translation>
+    </message>
+    <message>
+        <source>Max</source>
+        <translation>Max</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Risultato</translation>
+    </message>
+    <message>
+        <source>Retry this camera</source>
+        <translation>Ripetere questa telecamera</translation>
+    </message>
+    <message>
+        <source>Capture and check the selected camera again; the others are kept</source>
+        <translation>Acquisire e verificare di nuovo la telecamera scelta; le altre sono mantenute</translation>
+    </message>
+    <message>
+        <source>capturing...</source>
+        <translation>acquisizione...</translation>
+    </message>
+    <message>
+        <source>not captured</source>
+        <translation>non acquisita</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>non riuscita: %1</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>accettata</translation>
+    </message>
+    <message>
+        <source>above the threshold</source>
+        <translation>sopra la soglia</translation>
+    </message>
+    <message>
+        <source>Capturing...</source>
+        <translation>Acquisizione...</translation>
+    </message>
+    <message>
+        <source>All %1 cameras pass (threshold %2 %3): press Finish to save.</source>
+        <translation>Tutte le %1 telecamere sono accettate (soglia %2 %3): premere Fine per salvare.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 cameras pass; retry the others (select one, Retry).</source>
+        <translation>%1 telecamere su %2 accettate; ripetere le altre (sceglierne una, Ripetere).</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::CameraPreviewGrid</name>
+    <message>
+        <source>connecting</source>
+        <translation>connessione</translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation>in streaming</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>ferma</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>scollegata</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>guasta</translation>
+    </message>
+    <message>
+        <source>no frames for %1 s (disconnected?)</source>
+        <translation>nessuna immagine da %1 s (scollegata?)</translation>
+    </message>
+    <message>
+        <source>%1 fps, %2</source>
+        <translation>%1 fps, %2</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::CameraPreviewTile</name>
+    <message>
+        <source>waiting for frames...</source>
+        <translation>in attesa di immagini...</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>scollegata</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::CaptureDialog</name>
+    <message>
+        <source>Capture</source>
+        <translation>Acquisizione</translation>
+    </message>
+    <message>
+        <source>Please stand still on the platform: the cameras capture one after another.</source>
+        <translation>Restare fermi sulla piattaforma: le telecamere acquisiscono una dopo l&apos;altra.</translation>
+    </message>
+    <message>
+        <source>%v of %m frames</source>
+        <translation>%v immagini di %m</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annulla</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 of %3</source>
+        <translation>%1: immagine %2 di %3</translation>
+    </message>
+    <message>
+        <source>The capture stopped.</source>
+        <translation>L&apos;acquisizione si è interrotta.</translation>
+    </message>
+    <message>
+        <source>You may step off the platform.</source>
+        <translation>Può scendere dalla piattaforma.</translation>
+    </message>
+    <message>
+        <source>All frames are taken; saving them and processing continue in the background.</source>
+        <translation>Tutte le immagini sono acquisite; il salvataggio e l&apos;elaborazione continuano in background.</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Chiudi</translation>
+    </message>
+    <message>
+        <source>The frames could not be saved: %1</source>
+        <translation>Impossibile salvare le immagini: %1</translation>
+    </message>
+    <message>
+        <source>Saved in %1; processing runs on the workers.</source>
+        <translation>Salvato in %1; l&apos;elaborazione prosegue in background.</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::DetectionOverlay</name>
+    <message>
+        <source>no image</source>
+        <translation>nessuna immagine</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::FollowUpChart</name>
+    <message>
+        <source>days since the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No values recorded for this metric yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n visit(s); last: %1 %2 on day %3</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, %1 % from the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks (day %1): %2 % (%3 the %4 % predictor of healing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>meets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>below</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks: not available (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>pedis::widgets::MeasurementTable</name>
     <message>
         <source>Measurement</source>
@@ -1158,6 +1588,13 @@ Sostituirli?</translation>
     </message>
 </context>
 <context>
+    <name>pedis::widgets::PlacementPicture</name>
+    <message>
+        <source>Top view</source>
+        <translation>Vista dall&apos;alto</translation>
+    </message>
+</context>
+<context>
     <name>pedis::widgets::VtkView</name>
     <message>
         <source>3D view</source>
@@ -1166,6 +1603,25 @@ Sostituirli?</translation>
     <message>
         <source>Left drag rotates, middle or Shift+left drag pans, wheel or right drag zooms, R fits the view.</source>
         <translation>Trascina con il tasto sinistro per ruotare, con il tasto centrale o Maiusc+sinistro per spostare, usa la rotellina o trascina con il tasto destro per lo zoom, R adatta la vista.</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::workflows::CalibrationRun</name>
+    <message>
+        <source>no line-grid pattern description was given</source>
+        <translation>non è stata fornita alcuna descrizione del modello a linee</translation>
+    </message>
+    <message>
+        <source>The calibration is still running; wait for it to finish.</source>
+        <translation>La calibrazione è in corso; attendere che finisca.</translation>
+    </message>
+    <message>
+        <source>%1 is not calibrated; retry this camera before saving.</source>
+        <translation>%1 non è calibrata; ripetere questa telecamera prima di salvare.</translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1; check the path and your rights</source>
+        <translation>impossibile creare la cartella %1; verificare il percorso e i permessi</translation>
     </message>
 </context>
 </TS>

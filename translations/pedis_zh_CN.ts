@@ -174,6 +174,21 @@
     </message>
 </context>
 <context>
+    <name>RigCalibration</name>
+    <message>
+        <source>Last calibration (%1) %2: %3</source>
+        <translation>最近一次标定（%1）%2：%3</translation>
+    </message>
+    <message>
+        <source>tower block</source>
+        <translation>塔形标定块</translation>
+    </message>
+    <message>
+        <source>line grid</source>
+        <translation>线网格</translation>
+    </message>
+</context>
+<context>
     <name>Stages</name>
     <message>
         <source>Load mesh</source>
@@ -399,6 +414,18 @@
         <source>classifying wound tissue</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Tissue classes and WBP score of the wound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classifying the wound bed&apos;s tissue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading the wound network</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -427,6 +454,24 @@
     </message>
 </context>
 <context>
+    <name>pedis::acquisition::OpenNI2Source</name>
+    <message>
+        <source>OpenNI2 depth cameras (%1 connected)</source>
+        <translation>OpenNI2 深度相机（已连接 %1 台）</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::acquisition::SequentialCapture</name>
+    <message>
+        <source>%1 sent no frame for %2 s; check its cable and power, then capture again</source>
+        <translation>%1 已 %2 秒未发送图像；请检查其线缆和电源，然后重新采集</translation>
+    </message>
+    <message>
+        <source>%1 disconnected during the capture; reconnect it and capture again</source>
+        <translation>%1 在采集过程中断开；请重新连接后再次采集</translation>
+    </message>
+</context>
+<context>
     <name>pedis::acquisition::SessionPlaybackSource</name>
     <message>
         <source>Recorded session %1 (%2 frames per camera, looped)</source>
@@ -441,10 +486,107 @@
     </message>
 </context>
 <context>
+    <name>pedis::acquisition::SimulatedLineGridSource</name>
+    <message>
+        <source>Simulated colour rig (5 cameras) facing the line-grid pattern</source>
+        <translation>模拟彩色装置（5 台相机）对准线网格图案</translation>
+    </message>
+</context>
+<context>
     <name>pedis::acquisition::SimulatedRgbdSource</name>
     <message>
         <source>Simulated RGB-D rig (4 x SR300, 640 x 480, 30 fps per camera)</source>
         <translation>模拟 RGB-D 采集装置（4 x SR300，640 x 480，每台相机 30 fps）</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::acquisition::ThreadedSource</name>
+    <message>
+        <source>%1: the device stopped responding (cable or power?); reconnect it and restart the previews</source>
+        <translation>%1：设备停止响应（线缆或电源？）；请重新连接并重新启动预览</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::AcquisitionController</name>
+    <message>
+        <source>&amp;Rig</source>
+        <translation>装置(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Simulated RGB-D rig (4 cameras)</source>
+        <translation>模拟 RGB-D 装置（4 台相机）</translation>
+    </message>
+    <message>
+        <source>Simulated colour rig (5 cameras)</source>
+        <translation>模拟彩色装置（5 台相机）</translation>
+    </message>
+    <message>
+        <source>OpenNI2 depth cameras (%1 connected)</source>
+        <translation>OpenNI2 深度相机（已连接 %1 台）</translation>
+    </message>
+    <message>
+        <source>Webcams (%1 connected)</source>
+        <translation>网络摄像头（已连接 %1 台）</translation>
+    </message>
+    <message>
+        <source>Real devices: none built in</source>
+        <translation>真实设备：未内置任何设备</translation>
+    </message>
+    <message>
+        <source>Live &amp;previews</source>
+        <translation>实时预览(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate the rig...</source>
+        <translation>标定装置(&amp;C)...</translation>
+    </message>
+    <message>
+        <source>Capture the &amp;feet...</source>
+        <translation>采集双脚(&amp;F)...</translation>
+    </message>
+    <message>
+        <source>The webcams are calibrated with the chessboard wizard of the wound workflow, which is not built yet.</source>
+        <translation>网络摄像头使用伤口流程的棋盘格向导标定，该向导尚未实现。</translation>
+    </message>
+    <message>
+        <source>No webcam is connected; plug one in and try again.</source>
+        <translation>未连接网络摄像头；请插入一台后重试。</translation>
+    </message>
+    <message>
+        <source>Live previews</source>
+        <translation>实时预览</translation>
+    </message>
+    <message>
+        <source>Folder of the new visit (%1)</source>
+        <translation>新就诊的文件夹（%1）</translation>
+    </message>
+    <message>
+        <source>calibration</source>
+        <translation>标定</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>标定</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>采集</translation>
+    </message>
+    <message>
+        <source>The capture of the colour rig is not built yet; choose the RGB-D rig, or open a colour session.</source>
+        <translation>彩色装置的采集尚未实现；请选择 RGB-D 装置，或打开彩色会话。</translation>
+    </message>
+    <message>
+        <source>capture</source>
+        <translation>采集</translation>
+    </message>
+    <message>
+        <source>No calibration saved in this session</source>
+        <translation>此会话中未保存标定</translation>
+    </message>
+    <message>
+        <source>Saved in %1</source>
+        <translation>保存在 %1</translation>
     </message>
 </context>
 <context>
@@ -486,6 +628,14 @@ Drag to move it on the surface.</source>
 %4
 用于：%5
 拖动可在表面上移动它。</translation>
+    </message>
+    <message>
+        <source>Re-measuring the %1 foot...</source>
+        <translation>正在重新测量%1脚...</translation>
+    </message>
+    <message>
+        <source>%1 foot re-measured.</source>
+        <translation>%1脚已重新测量。</translation>
     </message>
 </context>
 <context>
@@ -814,6 +964,21 @@ Replace them?</source>
     </message>
 </context>
 <context>
+    <name>pedis::app::WebcamSource</name>
+    <message>
+        <source>Webcams through Qt Multimedia (%1 connected)</source>
+        <translation>通过 Qt Multimedia 的网络摄像头（已连接 %1 台）</translation>
+    </message>
+    <message>
+        <source>%1 is no longer connected; plug it in and restart the previews</source>
+        <translation>%1 已断开；请插入后重新启动预览</translation>
+    </message>
+    <message>
+        <source>%1 was unplugged</source>
+        <translation>%1 已被拔出</translation>
+    </message>
+</context>
+<context>
     <name>pedis::core::Pipeline</name>
     <message>
         <source>options changed; needs to run again</source>
@@ -1079,6 +1244,270 @@ Replace them?</source>
     </message>
 </context>
 <context>
+    <name>pedis::widgets::CalibrationWizard</name>
+    <message>
+        <source>Calibrate the RGB-D rig (tower block)</source>
+        <translation>标定 RGB-D 装置（塔形标定块）</translation>
+    </message>
+    <message>
+        <source>Calibrate the colour rig (line-grid pattern)</source>
+        <translation>标定彩色装置（线网格图案）</translation>
+    </message>
+    <message>
+        <source>Capturing, one camera after another...</source>
+        <translation>正在逐台相机采集...</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 of %3</source>
+        <translation>%1：第 %2 帧，共 %3 帧</translation>
+    </message>
+    <message>
+        <source>Every camera is captured and checked: press Next for the results.</source>
+        <translation>所有相机均已采集并检查：按“下一步”查看结果。</translation>
+    </message>
+    <message>
+        <source>Capture stopped: %1</source>
+        <translation>采集已停止：%1</translation>
+    </message>
+    <message>
+        <source>Place the tower block</source>
+        <translation>放置塔形标定块</translation>
+    </message>
+    <message>
+        <source>Place the line-grid pattern</source>
+        <translation>放置线网格图案</translation>
+    </message>
+    <message>
+        <source>Stand the tower block in the middle of the platform, one side turned towards each camera, so that every camera sees the five marks of its side. Nobody on the platform; keep the block still during the capture.</source>
+        <translation>将塔形标定块立于平台中央，每一面朝向一台相机，使每台相机都能看到其对应面的五个标记。平台上不得有人；采集期间保持标定块静止。</translation>
+    </message>
+    <message>
+        <source>Put the line-grid pattern in the middle of the booth floor, its faces turned towards the cameras as on the picture. Keep the booth lit as for a scan and the pattern still during the capture.</source>
+        <translation>将线网格图案放在拍摄间地面中央，各面如图所示朝向相机。保持与扫描时相同的照明，采集期间图案保持静止。</translation>
+    </message>
+    <message>
+        <source>A camera passes when the mean distance of its five marks from the block drawing is at most this (RGB-D document §5.1 reports 0.95 mm)</source>
+        <translation>当相机五个标记与标定块图纸的平均距离不超过此值时判为通过（RGB-D 文献 §5.1 报告为 0.95 mm）</translation>
+    </message>
+    <message>
+        <source>A camera passes when its reprojection RMS over the matched intersections is at most this</source>
+        <translation>当相机在匹配交点上的重投影 RMS 不超过此值时判为通过</translation>
+    </message>
+    <message>
+        <source>Pass threshold</source>
+        <translation>通过阈值</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>采集</translation>
+    </message>
+    <message>
+        <source>%v of %m frames</source>
+        <translation>%v / %m 帧</translation>
+    </message>
+    <message>
+        <source>Results per camera</source>
+        <translation>各相机结果</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>相机</translation>
+    </message>
+    <message>
+        <source>Found</source>
+        <translation>检测到</translation>
+    </message>
+    <message>
+        <source>Residual</source>
+        <translation>残差</translation>
+    </message>
+    <message>
+        <source>Max</source>
+        <translation>最大</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Retry this camera</source>
+        <translation>重试此相机</translation>
+    </message>
+    <message>
+        <source>Capture and check the selected camera again; the others are kept</source>
+        <translation>重新采集并检查所选相机；其他相机保持不变</translation>
+    </message>
+    <message>
+        <source>capturing...</source>
+        <translation>采集中...</translation>
+    </message>
+    <message>
+        <source>not captured</source>
+        <translation>未采集</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>失败：%1</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>通过</translation>
+    </message>
+    <message>
+        <source>above the threshold</source>
+        <translation>超过阈值</translation>
+    </message>
+    <message>
+        <source>Capturing...</source>
+        <translation>采集中...</translation>
+    </message>
+    <message>
+        <source>All %1 cameras pass (threshold %2 %3): press Finish to save.</source>
+        <translation>全部 %1 台相机通过（阈值 %2 %3）：按“完成”保存。</translation>
+    </message>
+    <message>
+        <source>%1 of %2 cameras pass; retry the others (select one, Retry).</source>
+        <translation>%2 台相机中 %1 台通过；请重试其他相机（选择一台，重试）。</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::CameraPreviewGrid</name>
+    <message>
+        <source>connecting</source>
+        <translation>连接中</translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation>传输中</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>已停止</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>已断开</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>失败</translation>
+    </message>
+    <message>
+        <source>no frames for %1 s (disconnected?)</source>
+        <translation>%1 秒无图像（已断开？）</translation>
+    </message>
+    <message>
+        <source>%1 fps, %2</source>
+        <translation>%1 帧/秒，%2</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::CameraPreviewTile</name>
+    <message>
+        <source>waiting for frames...</source>
+        <translation>等待图像...</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>毫米</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>已断开</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::CaptureDialog</name>
+    <message>
+        <source>Capture</source>
+        <translation>采集</translation>
+    </message>
+    <message>
+        <source>Please stand still on the platform: the cameras capture one after another.</source>
+        <translation>请在平台上保持静止：相机将逐台采集。</translation>
+    </message>
+    <message>
+        <source>%v of %m frames</source>
+        <translation>%v / %m 帧</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 of %3</source>
+        <translation>%1：第 %2 帧，共 %3 帧</translation>
+    </message>
+    <message>
+        <source>The capture stopped.</source>
+        <translation>采集已停止。</translation>
+    </message>
+    <message>
+        <source>You may step off the platform.</source>
+        <translation>您可以走下平台了。</translation>
+    </message>
+    <message>
+        <source>All frames are taken; saving them and processing continue in the background.</source>
+        <translation>所有图像已采集；保存和处理将在后台继续。</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <source>The frames could not be saved: %1</source>
+        <translation>无法保存图像：%1</translation>
+    </message>
+    <message>
+        <source>Saved in %1; processing runs on the workers.</source>
+        <translation>已保存在 %1；处理在后台线程中进行。</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::DetectionOverlay</name>
+    <message>
+        <source>no image</source>
+        <translation>无图像</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::FollowUpChart</name>
+    <message>
+        <source>days since the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No values recorded for this metric yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n visit(s); last: %1 %2 on day %3</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, %1 % from the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks (day %1): %2 % (%3 the %4 % predictor of healing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>meets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>below</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks: not available (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>pedis::widgets::MeasurementTable</name>
     <message>
         <source>Measurement</source>
@@ -1157,6 +1586,13 @@ Replace them?</source>
     </message>
 </context>
 <context>
+    <name>pedis::widgets::PlacementPicture</name>
+    <message>
+        <source>Top view</source>
+        <translation>俯视图</translation>
+    </message>
+</context>
+<context>
     <name>pedis::widgets::VtkView</name>
     <message>
         <source>3D view</source>
@@ -1165,6 +1601,25 @@ Replace them?</source>
     <message>
         <source>Left drag rotates, middle or Shift+left drag pans, wheel or right drag zooms, R fits the view.</source>
         <translation>左键拖动旋转，中键或 Shift+左键拖动平移，滚轮或右键拖动缩放，按 R 键使视图适配模型。</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::workflows::CalibrationRun</name>
+    <message>
+        <source>no line-grid pattern description was given</source>
+        <translation>未提供线网格图案的描述</translation>
+    </message>
+    <message>
+        <source>The calibration is still running; wait for it to finish.</source>
+        <translation>标定仍在进行；请等待其完成。</translation>
+    </message>
+    <message>
+        <source>%1 is not calibrated; retry this camera before saving.</source>
+        <translation>%1 尚未标定；保存前请重试此相机。</translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1; check the path and your rights</source>
+        <translation>无法创建文件夹 %1；请检查路径和权限</translation>
     </message>
 </context>
 </TS>

@@ -32,6 +32,11 @@ void ThreadedSource::stop() {
     running_ = false;
 }
 
+void ThreadedSource::simulateDisconnect(int cameraIndex, qint64 afterFrames) {
+    QMutexLocker lock(&faultMutex_);
+    disconnectAfter_[cameraIndex] = afterFrames;
+}
+
 void ThreadedSource::loop() {
     const auto cams = cameras();
     for (const auto& c : cams) emit cameraStateChanged(c.name, CameraState::Streaming, {});
@@ -44,6 +49,19 @@ void ThreadedSource::loop() {
     for (qint64 seq = 0; !stopRequested_; ++seq) {
         for (int c = 0; c < cams.size() && !stopRequested_; ++c) {
             if (failed[std::size_t(c)]) continue;
+            {
+                QMutexLocker lock(&faultMutex_);
+                const auto it = disconnectAfter_.constFind(c);
+                if (it != disconnectAfter_.constEnd() && seq >= it.value()) {
+                    failed[std::size_t(c)] = true;
+                    emit cameraStateChanged(
+                        cams[c].name, CameraState::Disconnected,
+                        tr("%1: the device stopped responding (cable or power?); reconnect it and "
+                           "restart the previews")
+                            .arg(cams[c].name));
+                    continue;
+                }
+            }
             try {
                 auto f = std::make_shared<Frame>(produce(c, seq));
                 f->camera = cams[c].name;
@@ -59,7 +77,8 @@ void ThreadedSource::loop() {
         const qint64 next = (seq + 1) * periodUs;
         while (!stopRequested_ && clock.nsecsElapsed() / 1000 < next) QThread::usleep(2000);
     }
-    for (const auto& c : cams) emit cameraStateChanged(c.name, CameraState::Stopped, {});
+    for (int c = 0; c < cams.size(); ++c)  // failed and disconnected cameras keep their state
+        if (!failed[std::size_t(c)]) emit cameraStateChanged(cams[c].name, CameraState::Stopped, {});
 }
 
 }  // namespace pedis::acquisition

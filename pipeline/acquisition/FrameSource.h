@@ -8,6 +8,8 @@
 //
 // Frames are produced on the source's own thread and delivered through queued signals; they are
 // immutable once emitted (std::shared_ptr<const Frame>).
+#include <QHash>
+#include <QMutex>
 #include <QObject>
 #include <QThread>
 #include <atomic>
@@ -57,6 +59,10 @@ public:
     void start() override;
     void stop() override;
     bool isRunning() const override { return running_; }
+    /// Fault injection (tests, demonstrations): camera `cameraIndex` stops delivering after
+    /// `afterFrames` frames, as a device whose cable is pulled, and is reported Disconnected;
+    /// the other cameras go on. Callable from any thread, before or while running.
+    void simulateDisconnect(int cameraIndex, qint64 afterFrames);
 
 protected:
     /// Produces frame `sequence` of camera `index`, on the source thread. Throwing reports the
@@ -66,6 +72,8 @@ protected:
 private:
     void loop();
     double fps_;
+    QMutex faultMutex_;
+    QHash<int, qint64> disconnectAfter_;
     std::atomic_bool running_{false}, stopRequested_{false};
     std::unique_ptr<QThread> thread_;
 };

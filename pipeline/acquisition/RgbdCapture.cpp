@@ -18,6 +18,57 @@ QString AveragedCapture::summary() const {
         .arg(valid);
 }
 
+DepthAccumulator::DepthAccumulator(geometry::Camera camera, const AverageOptions& options)
+    : camera_(std::move(camera)), o_(options) {
+    const std::size_t pixels = std::size_t(camera_.intrinsics.width) * camera_.intrinsics.height;
+    sum_.assign(pixels, 0.0);
+    irSum_.assign(pixels, 0.0);
+    valid_.assign(pixels, 0);
+}
+
+void DepthAccumulator::add(const io::DepthImage& d, const io::GrayImage& ir) {
+    const int w = camera_.intrinsics.width, h = camera_.intrinsics.height;
+    if (d.width != w || d.height != h)
+        throw Error(QStringLiteral("%1: a frame is %2 x %3 px, the camera is %4 x %5")
+                        .arg(camera_.name).arg(d.width).arg(d.height).arg(w).arg(h));
+    const std::size_t pixels = sum_.size();
+    const bool withIr = !ir.empty() && ir.pixels.size() == pixels;
+    for (std::size_t i = 0; i < pixels; ++i) {
+        const double z = d.pixels[i];
+        if (withIr) irSum_[i] += ir.pixels[i];
+        if (z < o_.minValid_mm || z > o_.maxValid_mm) continue;  // invalid: excluded (§4.1)
+        sum_[i] += z;
+        ++valid_[i];
+    }
+    ++frames_;
+}
+
+AveragedView DepthAccumulator::finish() const {
+    AveragedView view;
+    view.camera = camera_;
+    view.width = camera_.intrinsics.width;
+    view.height = camera_.intrinsics.height;
+    const int n = frames_;
+    const std::size_t pixels = sum_.size();
+    view.validFrames = valid_;
+    view.frames = n;
+    view.depth_mm.assign(pixels, 0.f);
+    view.ir.assign(pixels, 0);
+    std::size_t valid = 0;
+    for (std::size_t i = 0; i < pixels && n > 0; ++i) {
+        view.ir[i] = std::uint8_t(std::lround(irSum_[i] / n));
+        if (view.validFrames[i] >= std::min(o_.minValidFrames, n)) {
+            view.depth_mm[i] = float(sum_[i] / view.validFrames[i]);
+            ++valid;
+        }
+    }
+    if (valid == 0)
+        throw Error(QStringLiteral("%1: every depth pixel is invalid in all %2 frames; check that "
+                                   "the camera is not covered and the subject is in range")
+                        .arg(camera_.name).arg(n));
+    return view;
+}
+
 AveragedCapture averageCapture(const AverageOptions& o, const std::function<void(double)>& progress,
                                const std::function<bool()>& cancelled) {
     const core::Session session = core::Session::load(o.session);
@@ -36,45 +87,20 @@ AveragedCapture averageCapture(const AverageOptions& o, const std::function<void
                                        "connected")
                             .arg(view.camera.name, dir.path()));
         const int n = std::min<int>(int(files.size()), o.maxFrames);
-        view.width = view.camera.intrinsics.width;
-        view.height = view.camera.intrinsics.height;
-        const std::size_t pixels = std::size_t(view.width) * view.height;
-        std::vector<double> sum(pixels, 0.0), irSum(pixels, 0.0);
-        view.validFrames.assign(pixels, 0);
+        DepthAccumulator acc(view.camera, o);
         for (int k = 0; k < n; ++k) {
             if (cancelled && cancelled()) throw CancelledError();
             const QString depthPath = dir.filePath(files[k]);
-            const io::DepthImage d = io::readDepthPng(depthPath);
-            if (d.width != view.width || d.height != view.height)
-                throw Error(QStringLiteral("%1: frame '%2' is %3 x %4 px, the camera is %5 x %6")
-                                .arg(view.camera.name, depthPath)
-                                .arg(d.width).arg(d.height).arg(view.width).arg(view.height));
             const QString irPath = dir.filePath(QString(files[k]).replace("depth_", "ir_"));
-            const io::GrayImage ir = QFileInfo::exists(irPath) ? io::readGrayImage(irPath) : io::GrayImage{};
-            for (std::size_t i = 0; i < pixels; ++i) {
-                const double z = d.pixels[i];
-                if (!ir.empty()) irSum[i] += ir.pixels[i];
-                if (z < o.minValid_mm || z > o.maxValid_mm) continue;  // invalid: excluded (§4.1)
-                sum[i] += z;
-                ++view.validFrames[i];
+            try {
+                acc.add(io::readDepthPng(depthPath),
+                        QFileInfo::exists(irPath) ? io::readGrayImage(irPath) : io::GrayImage{});
+            } catch (const Error& e) {
+                throw Error(QStringLiteral("%1 (frame '%2')").arg(e.message(), depthPath));
             }
             if (progress) progress((c + double(k + 1) / n) / cams.size());
         }
-        view.frames = n;
-        view.depth_mm.assign(pixels, 0.f);
-        view.ir.assign(pixels, 0);
-        std::size_t valid = 0;
-        for (std::size_t i = 0; i < pixels; ++i) {
-            view.ir[i] = std::uint8_t(std::lround(irSum[i] / n));
-            if (view.validFrames[i] >= std::min(o.minValidFrames, n)) {
-                view.depth_mm[i] = float(sum[i] / view.validFrames[i]);
-                ++valid;
-            }
-        }
-        if (valid == 0)
-            throw Error(QStringLiteral("%1: every depth pixel is invalid in all %2 frames; check that "
-                                       "the camera is not covered and the subject is in range")
-                            .arg(view.camera.name).arg(n));
+        view = acc.finish();
         out.views.push_back(std::move(view));
     }
     return out;

@@ -48,6 +48,23 @@ struct AverageOptions {
     }
 };
 
+/// Per-pixel averaging of one camera's frames (§4.1), from disk or live: add() each frame, then
+/// finish(). Throws pedis::Error naming the camera on mis-sized or all-invalid frames.
+class DepthAccumulator {
+public:
+    DepthAccumulator(geometry::Camera camera, const AverageOptions& options);
+    void add(const io::DepthImage& depth_mm, const io::GrayImage& ir);  ///< ir may be empty
+    int frames() const { return frames_; }
+    AveragedView finish() const;
+
+private:
+    geometry::Camera camera_;
+    AverageOptions o_;
+    int frames_ = 0;
+    std::vector<double> sum_, irSum_;
+    std::vector<std::uint16_t> valid_;
+};
+
 /// Averages the frames of every camera of `options.session`. Throws pedis::Error naming the
 /// camera and file: a camera with no frames, unreadable or mis-sized frames, all-invalid depth.
 /// `progress` gets a fraction in [0, 1]; `cancelled` is polled between frames.

@@ -9,3 +9,10 @@ pedis_add_test(test_followup_chart SOURCES gui/test_followup_chart.cpp LIBS pedi
 # export, save and re-open.
 pedis_add_test(test_foot_review_gui SOURCES gui/test_foot_review_gui.cpp LIBS pedis_app LABEL gui)
 add_dependencies(test_foot_review_gui pedis-cli)
+# Event-loop latency under 50 ms while the foot pipeline and a landmark re-measure run.
+pedis_add_test(test_gui_latency SOURCES gui/test_gui_latency.cpp LIBS pedis_app LABEL gui)
+add_dependencies(test_gui_latency pedis-cli)
+# Live previews, the tower and line-grid calibration wizards and the capture on simulated rigs.
+pedis_add_test(test_acquisition_gui SOURCES gui/test_acquisition_gui.cpp LIBS pedis_app LABEL gui)
+add_dependencies(test_acquisition_gui pedis-cli)
+set_tests_properties(test_acquisition_gui PROPERTIES TIMEOUT 900)

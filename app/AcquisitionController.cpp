@@ -1,0 +1,191 @@
+#include "AcquisitionController.h"
+
+#include <QActionGroup>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMainWindow>
+#include <QMenu>
+#include <QMessageBox>
+
+#include "CalibrationWizard.h"
+#include "CameraPreviewGrid.h"
+#include "CaptureDialog.h"
+#include "acquisition/SimulatedCalibrationSources.h"
+#include "core/Error.h"
+#ifdef PEDIS_HAVE_OPENNI2
+#include "acquisition/openni2/OpenNI2Source.h"
+#endif
+#ifdef PEDIS_HAVE_QT_MULTIMEDIA
+#include "devices/WebcamSource.h"
+#endif
+#include "workflows/RigCalibration.h"
+
+namespace pedis::app {
+
+namespace {
+constexpr int kFramesPerCamera = 60;  // RGB-D document §4.1
+}
+
+AcquisitionController::AcquisitionController(QMainWindow* window, QMenu* menu,
+                                             std::function<QString()> sessionFolder,
+                                             std::function<void(const QString&)> openSession)
+    : QObject(window), window_(window), sessionFolder_(std::move(sessionFolder)), openSession_(std::move(openSession)) {
+    menu->addSeparator();
+    QMenu* rigs = menu->addMenu(tr("&Rig"));
+    rigs->setObjectName("rigMenu");
+    auto* group = new QActionGroup(this);
+    for (const auto& [id, title] : {std::pair{QStringLiteral("sim-rgbd"), tr("Simulated RGB-D rig (4 cameras)")},
+                                    std::pair{QStringLiteral("sim-colour"), tr("Simulated colour rig (5 cameras)")}}) {
+        QAction* a = rigs->addAction(title);
+        a->setCheckable(true);
+        a->setChecked(id == rig_);
+        a->setData(id);
+        group->addAction(a);
+        connect(a, &QAction::triggered, this, [this, id = id] { chooseRig(id); });
+    }
+    QList<std::pair<QString, QString>> real;
+#ifdef PEDIS_HAVE_OPENNI2
+    real.append({QStringLiteral("openni2"), tr("OpenNI2 depth cameras (%1 connected)").arg(acquisition::OpenNI2Source::deviceUris().size())});
+#endif
+#ifdef PEDIS_HAVE_QT_MULTIMEDIA
+    real.append({QStringLiteral("webcams"), tr("Webcams (%1 connected)").arg(WebcamSource::available())});
+#endif
+    if (real.isEmpty()) rigs->addAction(tr("Real devices: none built in"))->setEnabled(false);
+    for (const auto& [id, title] : real) {
+        QAction* a = rigs->addAction(title);
+        a->setCheckable(true);
+        a->setData(id);
+        group->addAction(a);
+        connect(a, &QAction::triggered, this, [this, id = id] { chooseRig(id); });
+    }
+    menu->addAction(tr("Live &previews"), QKeySequence(Qt::CTRL | Qt::Key_L), this, [this] { showPreviews(); })
+        ->setObjectName("actionPreviews");
+    menu->addAction(tr("&Calibrate the rig..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K), this,
+                    [this] { calibrate(); })
+        ->setObjectName("actionCalibrate");
+    menu->addAction(tr("Capture the &feet..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C), this,
+                    [this] { capture(); })
+        ->setObjectName("actionCapture");
+    calibrationLabel_ = new QLabel(window);
+    calibrationLabel_->setObjectName("lastCalibration");
+    refreshCalibrationStatus({});
+}
+
+AcquisitionController::~AcquisitionController() {
+    if (grid_) grid_->setSource(nullptr);
+    if (previewSource_) previewSource_->stop();
+}
+
+bool AcquisitionController::isDepthRig() const { return rig_ == QLatin1String("sim-rgbd") || rig_ == QLatin1String("openni2"); }
+
+std::unique_ptr<acquisition::FrameSource> AcquisitionController::makeSource(bool calibration, QJsonObject* pattern) const {
+    if (rig_ == QLatin1String("sim-colour")) {
+        if (!calibration) return std::make_unique<acquisition::SimulatedColourSource>(1);
+        auto grid = std::make_unique<acquisition::SimulatedLineGridSource>(1);
+        if (pattern) *pattern = grid->patternFile();
+        return grid;
+    }
+#ifdef PEDIS_HAVE_OPENNI2
+    if (rig_ == QLatin1String("openni2")) return std::make_unique<acquisition::OpenNI2Source>();
+#endif
+#ifdef PEDIS_HAVE_QT_MULTIMEDIA
+    if (rig_ == QLatin1String("webcams")) {
+        if (calibration)
+            throw Error(tr("The webcams are calibrated with the chessboard wizard of the wound workflow, which is not "
+                           "built yet."));
+        if (WebcamSource::available() == 0) throw Error(tr("No webcam is connected; plug one in and try again."));
+        return std::make_unique<WebcamSource>();
+    }
+#endif
+    if (calibration) return acquisition::makeSimulatedTowerSource(1);
+    return std::make_unique<acquisition::SimulatedRgbdSource>(1);
+}
+
+void AcquisitionController::chooseRig(const QString& rig) {
+    rig_ = rig;
+    if (dock_ && dock_->isVisible()) showPreviews();
+}
+
+void AcquisitionController::showPreviews() {
+    if (!grid_) {
+        grid_ = new widgets::CameraPreviewGrid(window_);
+        dock_ = new QDockWidget(tr("Live previews"), window_);
+        dock_->setObjectName("previewsDock");
+        dock_->setWidget(grid_);
+        window_->addDockWidget(Qt::RightDockWidgetArea, dock_);
+    }
+    grid_->setSource(nullptr);
+    if (previewSource_) previewSource_->stop();
+    previewSource_.reset();
+    try {
+        previewSource_ = makeSource(false);
+    } catch (const Error& e) {
+        QMessageBox::warning(window_, tr("Live previews"), e.message());
+        return;
+    }
+    grid_->setSource(previewSource_.get());
+    previewSource_->start();
+    dock_->show();
+    dock_->raise();
+}
+
+QString AcquisitionController::folderForWriting(const QString& what) {
+    const QString open = sessionFolder_ ? sessionFolder_() : QString();
+    if (!open.isEmpty()) return open;
+    return QFileDialog::getExistingDirectory(window_, tr("Folder of the new visit (%1)").arg(what));
+}
+
+void AcquisitionController::calibrate() {
+    const QString folder = folderForWriting(tr("calibration"));
+    if (folder.isEmpty()) return;
+    const bool tower = isDepthRig();
+    std::unique_ptr<acquisition::FrameSource> source;
+    QJsonObject pattern;
+    try {
+        source = makeSource(true, &pattern);
+    } catch (const Error& e) {
+        QMessageBox::warning(window_, tr("Calibration"), e.message());
+        return;
+    }
+    widgets::CalibrationWizard wizard(tower ? workflows::RigCalibrationMethod::Tower : workflows::RigCalibrationMethod::LineGrid,
+                                      source.get(), folder, tower ? kFramesPerCamera : 1, window_);
+    if (!tower) wizard.run()->setLineGridPattern(pattern);
+    wizard.resize(1100, 720);
+    wizard.exec();
+    source->stop();
+    refreshCalibrationStatus(folder);
+}
+
+void AcquisitionController::capture() {
+    if (!isDepthRig()) {
+        QMessageBox::information(window_, tr("Capture"),
+                                 tr("The capture of the colour rig is not built yet; choose the RGB-D rig, or "
+                                    "open a colour session."));
+        return;
+    }
+    const QString folder = folderForWriting(tr("capture"));
+    if (folder.isEmpty()) return;
+    std::unique_ptr<acquisition::FrameSource> source;
+    try {
+        source = makeSource(false);
+    } catch (const Error& e) {
+        QMessageBox::warning(window_, tr("Capture"), e.message());
+        return;
+    }
+    widgets::CaptureDialog dialog(source.get(), folder, kFramesPerCamera, window_);
+    bool written = false;
+    connect(&dialog, &widgets::CaptureDialog::sessionWritten, this, [&] { written = true; });
+    dialog.start();
+    dialog.exec();
+    source->stop();
+    if (written && openSession_) openSession_(folder);
+}
+
+void AcquisitionController::refreshCalibrationStatus(const QString& folder) {
+    const auto last = folder.isEmpty() ? std::nullopt : workflows::lastCalibration(folder);
+    calibrationLabel_->setText(last ? last->summary() : tr("No calibration saved in this session"));
+    calibrationLabel_->setToolTip(last ? tr("Saved in %1").arg(folder) : QString());
+}
+
+}  // namespace pedis::app

@@ -1,0 +1,63 @@
+#pragma once
+// Wiring of the foot workflow's acquisition (issue #6, parts 1-4): the rig choice, the live
+// previews dock, the calibration wizard of the rig (tower block or line grid), the capture,
+// and the last calibration's date and residuals in the status bar. Sources, captures and
+// calibrations are pipeline/acquisition and pipeline/workflows; the widgets are widgets/.
+#include <QJsonObject>
+#include <QObject>
+#include <functional>
+#include <memory>
+
+#include "acquisition/FrameSource.h"
+
+class QDockWidget;
+class QLabel;
+class QMainWindow;
+class QMenu;
+
+namespace pedis::widgets {
+class CameraPreviewGrid;
+}
+
+namespace pedis::app {
+
+class AcquisitionController : public QObject {
+    Q_OBJECT
+  public:
+    /// Adds its actions to `menu`. `sessionFolder` gives the open session's folder ("" when
+    /// none); `openSession` opens and processes a captured session.
+    AcquisitionController(QMainWindow* window, QMenu* menu, std::function<QString()> sessionFolder,
+                          std::function<void(const QString&)> openSession);
+    ~AcquisitionController() override;
+
+    /// "sim-rgbd" (four RGB-D cameras, tower block), "sim-colour" (five colour cameras, line
+    /// grid), "openni2" or "webcams" (when built in).
+    void chooseRig(const QString& rig);
+    QString rig() const { return rig_; }
+    void showPreviews();
+    void calibrate();
+    void capture();
+    /// Shows the last calibration saved in `folder` (or that there is none).
+    void refreshCalibrationStatus(const QString& folder);
+    QLabel* calibrationLabel() const { return calibrationLabel_; }
+    widgets::CameraPreviewGrid* previews() const { return grid_; }
+    acquisition::FrameSource* previewSource() const { return previewSource_.get(); }
+
+  private:
+    QString folderForWriting(const QString& what);
+    /// The rig's live source: for previews and the capture (`calibration` false), or looking at
+    /// its calibration object (true; simulated rigs only). Throws pedis::Error.
+    std::unique_ptr<acquisition::FrameSource> makeSource(bool calibration, QJsonObject* pattern = nullptr) const;
+    bool isDepthRig() const;
+
+    QMainWindow* window_;
+    std::function<QString()> sessionFolder_;
+    std::function<void(const QString&)> openSession_;
+    QString rig_ = QStringLiteral("sim-rgbd");
+    std::unique_ptr<acquisition::FrameSource> previewSource_;
+    widgets::CameraPreviewGrid* grid_ = nullptr;
+    QDockWidget* dock_ = nullptr;
+    QLabel* calibrationLabel_ = nullptr;
+};
+
+}  // namespace pedis::app
