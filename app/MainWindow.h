@@ -36,6 +36,7 @@ class VtkView;
 
 namespace pedis::app {
 
+class AcquisitionController;
 class FootReviewController;
 class RecordsPage;
 
@@ -92,6 +93,7 @@ public:
     void setPrintSetup(std::function<bool(QPrinter&)> setup) { printSetup_ = std::move(setup); }
 
     FootReviewController* review() const { return review_; }
+    AcquisitionController* acquisition() const { return acquisition_; }
     widgets::MeasurementTable* measurementTable() const { return table_; }
     widgets::OptionsForm* optionsForm() const { return optionsForm_; }
     QUndoStack* undoStack() const { return undo_; }
@@ -149,6 +151,7 @@ private:
     QString recordsPassword_;  ///< typed in the preferences; memory only
     int autosaveSeconds_ = 30;
     bool recoverOnOpen_ = false;  ///< offerRecovery() chose to recover the session being opened
+    AcquisitionController* acquisition_ = nullptr;
 };
 
 }  // namespace pedis::app
