@@ -31,8 +31,8 @@ QString formatMeasurementValue(double value, const MeasurementDefinition& defini
 /// The eight foot parameters of the RGB-D document in report order (L, W, C1-C3, H1-H3),
 /// translated with the language installed when called (FootDefinitions.cpp).
 QList<MeasurementDefinition> footMeasurementDefinitions();
-/// The wound's 3D measurements, in report order.
-const QList<MeasurementDefinition>& woundMeasurementDefinitions();
+/// The wound's 3D measurements, in report order, translated with the language installed when called.
+QList<MeasurementDefinition> woundMeasurementDefinitions();
 /// The definition of `key` in either table, or nothing.
 std::optional<MeasurementDefinition> findMeasurementDefinition(const QString& key);
 

@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <opencv2/calib3d.hpp>
@@ -10,6 +11,7 @@
 
 #include "core/Error.h"
 #include "wound/WoundCv.h"
+#include "wound/WoundMeasureCore.h"
 
 namespace pedis::wound {
 
@@ -110,6 +112,16 @@ Reference fitReference(const std::vector<Eigen::Vector3d>& pts, int degree, doub
         q.degree = 2;
         std::mt19937 rng(777u);
         std::uniform_int_distribution<int> pick(0, int(loc.size()) - 1);
+        // The quadric's monomials of every point, in height()'s order (1; u, v; u2, uv, v2).
+        std::vector<std::array<double, 6>> mono(loc.size());
+        for (std::size_t i = 0; i < loc.size(); ++i) {
+            const double u = loc[i].x() / q.scale, v = loc[i].y() / q.scale;
+            mono[i] = {1, u, v, u * u, u * v, v * v};
+        }
+        const auto quadric = [&](const std::size_t i) {
+            const auto& b = mono[i];
+            return q.c(0) * b[0] + q.c(1) * b[1] + q.c(2) * b[2] + q.c(3) * b[3] + q.c(4) * b[4] + q.c(5) * b[5];
+        };
         std::size_t best = 0;
         for (int it = 0; it < 300; ++it) {
             Eigen::Matrix<double, 6, 6> A;
@@ -123,10 +135,10 @@ Reference fitReference(const std::vector<Eigen::Vector3d>& pts, int degree, doub
             if (!lu.isInvertible()) continue;
             q.c = lu.solve(h);
             std::size_t count = 0;
-            for (const auto& l : loc) count += std::abs(l.z() - q.height(l.x(), l.y())) < inlierTolerance;
+            for (std::size_t i = 0; i < loc.size(); ++i) count += std::abs(loc[i].z() - quadric(i)) < inlierTolerance;
             if (count > best) {
                 best = count;
-                for (std::size_t i = 0; i < loc.size(); ++i) use[i] = std::abs(loc[i].z() - q.height(loc[i].x(), loc[i].y())) < 2 * inlierTolerance;
+                for (std::size_t i = 0; i < loc.size(); ++i) use[i] = std::abs(loc[i].z() - quadric(i)) < 2 * inlierTolerance;
             }
         }
         ref.ransacInliers = double(best) / double(loc.size());
@@ -160,7 +172,23 @@ Reference fitReference(const std::vector<Eigen::Vector3d>& pts, int degree, doub
     return ref;
 }
 
-/// Depth (camera-1 z) of the mesh seen through each undistorted pixel; NaN where it is not.
+double bilinear(const cv::Mat& z, double u, double v) {
+    const int x = int(std::floor(u)), y = int(std::floor(v));
+    if (x < 0 || y < 0 || x + 1 >= z.cols || y + 1 >= z.rows) return std::numeric_limits<double>::quiet_NaN();
+    const double fx = u - x, fy = v - y;
+    const double a = z.at<float>(y, x), b = z.at<float>(y, x + 1), c = z.at<float>(y + 1, x), d = z.at<float>(y + 1, x + 1);
+    if (std::isnan(a) || std::isnan(b) || std::isnan(c) || std::isnan(d)) {
+        double best = std::numeric_limits<double>::quiet_NaN(), bw = -1;
+        const double w[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
+        const double vals[4] = {a, b, c, d};
+        for (int k = 0; k < 4; ++k) if (!std::isnan(vals[k]) && w[k] > bw) { bw = w[k]; best = vals[k]; }
+        return best;
+    }
+    return (1 - fy) * ((1 - fx) * a + fx * b) + fy * ((1 - fx) * c + fx * d);
+}
+
+}  // namespace
+
 cv::Mat rasteriseDepth(const geometry::TriangleMesh& mesh, const geometry::Intrinsics& cam) {
     cv::Mat z(cam.height, cam.width, CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
     std::vector<Eigen::Vector3d> q(mesh.vertices_mm.size());  // (u, v, 1/z)
@@ -191,23 +219,6 @@ cv::Mat rasteriseDepth(const geometry::TriangleMesh& mesh, const geometry::Intri
     return z;
 }
 
-double bilinear(const cv::Mat& z, double u, double v) {
-    const int x = int(std::floor(u)), y = int(std::floor(v));
-    if (x < 0 || y < 0 || x + 1 >= z.cols || y + 1 >= z.rows) return std::numeric_limits<double>::quiet_NaN();
-    const double fx = u - x, fy = v - y;
-    const double a = z.at<float>(y, x), b = z.at<float>(y, x + 1), c = z.at<float>(y + 1, x), d = z.at<float>(y + 1, x + 1);
-    if (std::isnan(a) || std::isnan(b) || std::isnan(c) || std::isnan(d)) {
-        double best = std::numeric_limits<double>::quiet_NaN(), bw = -1;
-        const double w[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
-        const double vals[4] = {a, b, c, d};
-        for (int k = 0; k < 4; ++k) if (!std::isnan(vals[k]) && w[k] > bw) { bw = w[k]; best = vals[k]; }
-        return best;
-    }
-    return (1 - fy) * ((1 - fx) * a + fx * b) + fy * ((1 - fx) * c + fx * d);
-}
-
-}  // namespace
-
 WoundMeasurements measureWound(const TwoViewReconstruction& r, const geometry::TriangleMesh& mesh,
                                const WoundMeasureOptions& o) {
     const geometry::Intrinsics& cam = r.intrinsics;
@@ -220,6 +231,18 @@ WoundMeasurements measureWound(const TwoViewReconstruction& r, const geometry::T
                                    "the wound edge) or segment the wound first"));
     const cv::Mat mask = readMask(outlinePath, size);
     checkNotTouchingBorder(mask, outlinePath);
+    if (mesh.triangles.empty()) throw Error(QStringLiteral("wound measurement: the mesh has no triangles"));
+    return measureWoundMask(r, mesh, rasteriseDepth(mesh, cam), mask, o, nullptr);
+}
+
+WoundMeasurements measureWoundMask(const TwoViewReconstruction& r, const geometry::TriangleMesh& mesh,
+                                   const cv::Mat& zu, const cv::Mat& mask, const WoundMeasureOptions& o,
+                                   WoundMeasureExtras* extras) {
+    const geometry::Intrinsics& cam = r.intrinsics;
+    const cv::Size size(cam.width, cam.height);
+    if (mask.size() != size || cv::countNonZero(mask) == 0)
+        throw Error(QStringLiteral("wound measurement: the wound outline is empty or not of the photo's size; draw "
+                                   "the wound edge (brush or polygon) first"));
     if (mesh.triangles.empty()) throw Error(QStringLiteral("wound measurement: the mesh has no triangles"));
 
     // Scale of a photo pixel on the skin: units per pixel at the model's median depth.
@@ -235,9 +258,19 @@ WoundMeasurements measureWound(const TwoViewReconstruction& r, const geometry::T
     const int gapPx = std::max(1, int(std::lround(px(o.ringGap_mm))));
     const int outerPx = gapPx + std::max(2, int(std::lround(px(o.ringWidth_mm))));
     const auto disk = [](int rad) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * rad + 1, 2 * rad + 1)); };
-    cv::Mat inner, outer, ring;
-    cv::dilate(mask, inner, disk(gapPx));
-    cv::dilate(mask, outer, disk(outerPx));
+    // Dilations on the part of the photo within outerPx of the wound only (the same result, and
+    // fast enough for the review's re-measurement of every edit).
+    cv::Rect near = cv::boundingRect(mask);
+    near = cv::Rect(near.x - outerPx - 1, near.y - outerPx - 1, near.width + 2 * outerPx + 2, near.height + 2 * outerPx + 2) &
+           cv::Rect(0, 0, size.width, size.height);
+    cv::Mat inner(size, CV_8U, cv::Scalar(0)), outer(size, CV_8U, cv::Scalar(0)), ring;
+    {
+        cv::Mat in, out;
+        cv::dilate(mask(near), in, disk(gapPx));
+        cv::dilate(mask(near), out, disk(outerPx));
+        in.copyTo(inner(near));
+        out.copyTo(outer(near));
+    }
     cv::subtract(outer, inner, ring);
     cv::Rect box = cv::boundingRect(outer);
     box = cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) & cv::Rect(0, 0, size.width, size.height);
@@ -250,8 +283,7 @@ WoundMeasurements measureWound(const TwoViewReconstruction& r, const geometry::T
     const auto at = [&](int u, int v) { return std::size_t(v - box.y) * box.width + std::size_t(u - box.x); };
     const auto ray = [&](int u, int v) { const cv::Point2f& p = norm[at(u, v)]; return Eigen::Vector3d(p.x, p.y, 1); };
 
-    // Bed depth through each pixel from the mesh (rasterised in the undistorted photo).
-    const cv::Mat zu = rasteriseDepth(mesh, cam);
+    // Bed depth through each pixel from the mesh (rasterised in the undistorted photo: zu).
     cv::Mat zb(box.size(), CV_64F);
     int woundPx = 0, covered = 0;
     for (int v = box.y; v < box.y + box.height; ++v)
@@ -418,6 +450,24 @@ WoundMeasurements measureWound(const TwoViewReconstruction& r, const geometry::T
     }
     const double width = wMax - wMin;
 
+    if (extras) {
+        extras->edge_camera1 = edge;
+        // Which vertices are seen inside the wound in photo 1 (distorted photo pixels).
+        std::vector<cv::Point3d> vs;
+        vs.reserve(mesh.vertices_mm.size());
+        for (const auto& p : mesh.vertices_mm) vs.emplace_back(p.x(), p.y(), p.z());
+        std::vector<cv::Point2d> px;
+        if (!vs.empty())
+            cv::projectPoints(vs, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cameraMatrix(cam), distortion(cam), px);
+        extras->vertexInWound.resize(px.size());
+        for (std::size_t i = 0; i < px.size(); ++i) {
+            const int u = int(std::lround(px[i].x)), v = int(std::lround(px[i].y));
+            extras->vertexInWound[i] = u >= 0 && v >= 0 && u < mask.cols && v < mask.rows && mask.at<uchar>(v, u);
+        }
+        extras->vertexDepth.resize(mesh.vertices_mm.size());
+        for (std::size_t i = 0; i < mesh.vertices_mm.size(); ++i)
+            extras->vertexDepth[i] = float(ref.depthBelow(mesh.vertices_mm[i].cast<double>()));
+    }
     WoundMeasurements m;
     m.metric = r.metric();
     m.reconstruction = r.statsJson();

@@ -4,3 +4,4 @@ pedis_add_test(test_wound_calibration SOURCES wound/test_wound_calibration.cpp L
 pedis_add_test(test_wound_calibration_data SOURCES wound/test_wound_calibration_data.cpp LIBS pedis_pipeline LABEL data)
 pedis_add_test(test_wound_measurement SOURCES wound/test_wound_measurement.cpp LIBS pedis_pipeline LABEL integration)
 pedis_add_test(test_wound_pipeline SOURCES wound/test_wound_pipeline.cpp LIBS pedis_pipeline LABEL integration)
+pedis_add_test(test_wound_review SOURCES wound/test_wound_review.cpp LIBS pedis_pipeline LABEL integration)
