@@ -4,7 +4,7 @@ target_include_directories(pedis_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pedis_report PUBLIC pedis_pipeline Qt6::Gui)
 
 # pedis_app: the GUI's main window and wiring (a library so the GUI tests can drive it).
-add_library(pedis_app STATIC MainWindow.cpp FootReviewController.cpp Translations.cpp ${CMAKE_SOURCE_DIR}/resources/pedis.qrc)
+add_library(pedis_app STATIC MainWindow.cpp FootReviewController.cpp WoundReviewController.cpp Translations.cpp ${CMAKE_SOURCE_DIR}/resources/pedis.qrc)
 target_include_directories(pedis_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pedis_app PUBLIC pedis_widgets pedis_pipeline pedis_report Qt6::Widgets Qt6::PrintSupport)
 

@@ -30,6 +30,10 @@
 #include "OptionsForm.h"
 #include "StageListView.h"
 #include "Translations.h"
+#include "WoundImportDialog.h"
+#include "WoundMeasurementsPanel.h"
+#include "WoundReviewController.h"
+#include "WoundReviewPanel.h"
 #include "VtkView.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
@@ -45,6 +49,7 @@
 #include "reconstruction/DepthClouds.h"
 #include "render/VtkConvert.h"
 #include "workflows/Workflows.h"
+#include "wound/WoundImport.h"
 
 #include <vtkCamera.h>
 #include <vtkNew.h>
@@ -153,6 +158,23 @@ void MainWindow::buildDocks() {
     });
     connect(review_, &FootReviewController::status, this,
             [this](const QString& text) { statusLabel_->setText(text); });
+
+    // Wound review: photo 1 with the outline tools, and the wound's measurements.
+    auto* woundPanel = new widgets::WoundReviewPanel(this);
+    auto* woundDock = new QDockWidget(tr("Wound photo"), this);
+    woundDock->setObjectName("woundPhotoDock");
+    woundDock->setWidget(woundPanel);
+    addDockWidget(Qt::RightDockWidgetArea, woundDock);
+    auto* woundTable = new widgets::WoundMeasurementsPanel(this);
+    auto* woundTableDock = new QDockWidget(tr("Wound measurements"), this);
+    woundTableDock->setObjectName("woundMeasurementsDock");
+    woundTableDock->setWidget(woundTable);
+    addDockWidget(Qt::RightDockWidgetArea, woundTableDock);
+    wound_ = new WoundReviewController(woundPanel, woundTable, view_, undo_, this);
+    connect(wound_, &WoundReviewController::message, this, [this](const QString& text) {
+        statusLabel_->setText(text);
+        log(text);
+    });
 }
 
 void MainWindow::buildMenus() {
@@ -172,6 +194,8 @@ void MainWindow::buildMenus() {
                                                           tr("Meshes (*.stl *.ply *.obj)"));
         if (!path.isEmpty()) openMesh(path);
     });
+    file->addAction(tr("&Import wound photos..."), QKeySequence(Qt::CTRL | Qt::Key_I), this,
+                    [this] { importWoundPhotos(); });
     recentMenu_ = file->addMenu(tr("Recent sessions"));
     file->addSeparator();
     file->addAction(tr("&Save session"), QKeySequence::Save, this, [this] {
@@ -279,6 +303,7 @@ void MainWindow::setWorkflow(const QString& id) {
 
 void MainWindow::rebuildPipeline() {
     review_->clear();
+    wound_->clear();
     undo_->clear();
     optionsForm_->setOptions({}, tr("no stage"), {}, {});
     stageList_->setModel(nullptr);
@@ -335,6 +360,7 @@ void MainWindow::openMesh(const QString& path) {
 
 void MainWindow::onStageFinished(const QString& id) {
     onFootMeasured(id);
+    if (pipelineId_ == "wound") wound_->onStageFinished(*pipeline_, id);
     if (!workflows::displayStages(pipelineId_).contains(id)) return;
     const auto shown = pipeline_->result(id);
     if (auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(shown)) {
@@ -615,11 +641,37 @@ bool MainWindow::exportMeasurements(const QString& path) {
 }
 
 void MainWindow::saveReview(const QString& folder) {
+    if (pipelineId_ == "wound") wound_->save(folder);
     if (review_->feet().isEmpty()) return;
     writeFileAtomically(QDir(folder).filePath("landmarks.json"),
                         measurement::landmarksJson(review_->feet()));
     writeFileAtomically(QDir(folder).filePath("measurements.json"),
                         measurement::reviewMeasurementsJson(review_->feet()));
+}
+
+void MainWindow::importWoundPhotos() {
+    widgets::WoundImportDialog dialog(this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    wound::WoundImportOptions o;
+    o.photos = dialog.photos();
+    o.cameraFile = dialog.cameraFile();
+    o.chessboardFolder = dialog.chessboardFolder();
+    o.cols = dialog.cols();
+    o.rows = dialog.rows();
+    o.square_mm = dialog.squareMm();
+    o.markerSide_mm = dialog.markerSideMm();
+    QString folder;
+    try {
+        QApplication::setOverrideCursor(Qt::WaitCursor);
+        folder = wound::createWoundSession(dialog.sessionFolder(), o);
+        QApplication::restoreOverrideCursor();
+    } catch (const Error& e) {
+        QApplication::restoreOverrideCursor();
+        QMessageBox::warning(this, tr("Import wound photos"), e.message());
+        return;
+    }
+    log(tr("Wound session created in %1").arg(QDir::toNativeSeparators(folder)));
+    openSession(folder);
 }
 
 void MainWindow::loadReview(const QString& folder) {
@@ -629,6 +681,7 @@ void MainWindow::loadReview(const QString& folder) {
         const QJsonObject l = QFileInfo::exists(lPath) ? readJsonObject(lPath) : QJsonObject();
         const QJsonObject m = QFileInfo::exists(mPath) ? readJsonObject(mPath) : QJsonObject();
         review_->setSavedReview(l, m);
+        wound_->loadSaved(folder);
     } catch (const Error& e) {
         log(tr("The saved landmarks were not read: %1").arg(e.message()));
     }

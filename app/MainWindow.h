@@ -34,6 +34,7 @@ class VtkView;
 namespace pedis::app {
 
 class FootReviewController;
+class WoundReviewController;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -68,6 +69,9 @@ public:
     void applyStageOptions(const QString& stageId, const QVariantMap& values);
 
     FootReviewController* review() const { return review_; }
+    WoundReviewController* woundReview() const { return wound_; }
+    /// File > Import wound photos: a new wound session from photos (dialog), opened and run.
+    void importWoundPhotos();
     widgets::MeasurementTable* measurementTable() const { return table_; }
     widgets::OptionsForm* optionsForm() const { return optionsForm_; }
     QUndoStack* undoStack() const { return undo_; }
@@ -115,6 +119,7 @@ private:
     widgets::MeasurementTable* table_ = nullptr;
     widgets::OptionsForm* optionsForm_ = nullptr;
     FootReviewController* review_ = nullptr;
+    WoundReviewController* wound_ = nullptr;
 };
 
 }  // namespace pedis::app

@@ -263,11 +263,19 @@ WoundMeasurements measureWoundMask(const TwoViewReconstruction& r, const geometr
     cv::Rect near = cv::boundingRect(mask);
     near = cv::Rect(near.x - outerPx - 1, near.y - outerPx - 1, near.width + 2 * outerPx + 2, near.height + 2 * outerPx + 2) &
            cv::Rect(0, 0, size.width, size.height);
+    // The skin ring lies outside the wound's outer edge: holes of the outline (islands the
+    // clinician cut out) are not skin to fit the reference to.
+    cv::Mat solid = mask.clone();
+    {
+        std::vector<std::vector<cv::Point>> outerEdges;
+        cv::findContours(mask.clone(), outerEdges, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+        cv::drawContours(solid, outerEdges, -1, cv::Scalar(255), cv::FILLED);
+    }
     cv::Mat inner(size, CV_8U, cv::Scalar(0)), outer(size, CV_8U, cv::Scalar(0)), ring;
     {
         cv::Mat in, out;
-        cv::dilate(mask(near), in, disk(gapPx));
-        cv::dilate(mask(near), out, disk(outerPx));
+        cv::dilate(solid(near), in, disk(gapPx));
+        cv::dilate(solid(near), out, disk(outerPx));
         in.copyTo(inner(near));
         out.copyTo(outer(near));
     }

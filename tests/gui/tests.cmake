@@ -9,3 +9,6 @@ pedis_add_test(test_followup_chart SOURCES gui/test_followup_chart.cpp LIBS pedi
 # export, save and re-open.
 pedis_add_test(test_foot_review_gui SOURCES gui/test_foot_review_gui.cpp LIBS pedis_app LABEL gui)
 add_dependencies(test_foot_review_gui pedis-cli)
+# The wound review end to end on a simulated wound session: brush and polygon edits of the
+# outline, undo/redo, exudate score, save and re-open, relative only without a marker.
+pedis_add_test(test_wound_review_gui SOURCES gui/test_wound_review_gui.cpp LIBS pedis_app LABEL gui)

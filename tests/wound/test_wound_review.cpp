@@ -119,15 +119,15 @@ private slots:
         QVERIFY(std::abs((b.measurements.area_cm2 - m->area_cm2) / expected - 1) < 0.2);
         QVERIFY(b.measurements.perimeter_mm > m->perimeter_mm);
 
-        // A hole of 41 x 41 px cut out of the wound's middle: the area shrinks by about its pixels.
+        // A hole of 61 x 61 px cut out of the wound's middle: the area shrinks by about its pixels.
         io::GrayImage holed = mask;
         double su = 0, sv = 0;
         for (int v = 0; v < mask.height; ++v)
             for (int u = 0; u < mask.width; ++u)
                 if (mask.at(u, v)) { su += u; sv += v; }
         const int cu = int(su / double(inside(mask))), cv = int(sv / double(inside(mask)));
-        for (int v = cv - 20; v <= cv + 20; ++v)
-            for (int u = cu - 20; u <= cu + 20; ++u) holed.at(u, v) = 0;
+        for (int v = cv - 30; v <= cv + 30; ++v)
+            for (int u = cu - 30; u <= cu + 30; ++u) holed.at(u, v) = 0;
         wound::WoundReviewResult h;
         try {
             h = re.measure(holed);

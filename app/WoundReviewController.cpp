@@ -1,0 +1,397 @@
+#include "WoundReviewController.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QPointer>
+#include <QThreadPool>
+#include <QUndoCommand>
+#include <QUndoStack>
+#include <algorithm>
+#include <cmath>
+
+#include "ScalarBar.h"
+#include "VtkView.h"
+#include "WoundMeasurementsPanel.h"
+#include "WoundReviewPanel.h"
+#include "core/AtomicFile.h"
+#include "core/Error.h"
+#include "core/Pipeline.h"
+#include "io/Images.h"
+#include "measurement/MeasurementDefinitions.h"
+#include "wound/WoundData.h"
+#include "woundtissue/WoundTissue.h"
+
+namespace pedis::app {
+
+namespace {
+
+constexpr const char* kEditedMask = "masks/photo_1_outline_edited.png";
+
+class MaskCommand : public QUndoCommand {
+  public:
+    MaskCommand(WoundReviewController* c, QImage before, QImage after, const QString& what)
+        : c_(c), before_(std::move(before)), after_(std::move(after)) {
+        setText(WoundReviewController::tr("Wound outline: %1").arg(what));
+    }
+    void redo() override { c_->applyMask(after_); }
+    void undo() override { c_->applyMask(before_); }
+
+  private:
+    WoundReviewController* c_;
+    QImage before_, after_;
+};
+
+class ExudateCommand : public QUndoCommand {
+  public:
+    ExudateCommand(WoundReviewController* c, int before, int after) : c_(c), before_(before), after_(after) {
+        setText(WoundReviewController::tr("Exudate score %1").arg(after));
+    }
+    void redo() override { c_->applyExudateScore(after_); }
+    void undo() override { c_->applyExudateScore(before_); }
+
+  private:
+    WoundReviewController* c_;
+    int before_, after_;
+};
+
+io::GrayImage toGray(const QImage& image) {
+    const QImage g = image.convertToFormat(QImage::Format_Grayscale8);
+    io::GrayImage out;
+    out.width = g.width();
+    out.height = g.height();
+    out.pixels.resize(std::size_t(out.width) * out.height);
+    for (int y = 0; y < out.height; ++y) std::copy_n(g.constScanLine(y), out.width, out.pixels.data() + std::size_t(y) * out.width);
+    return out;
+}
+
+QImage fromGray(const io::GrayImage& g) {
+    QImage out(g.width, g.height, QImage::Format_Grayscale8);
+    for (int y = 0; y < g.height; ++y) std::copy_n(g.pixels.data() + std::size_t(y) * g.width, g.width, out.scanLine(y));
+    return out;
+}
+
+/// The tissue map in the legend's colours (writeWoundResults' wound_tissue.png).
+QImage tissueImage(const io::GrayImage& labels) {
+    QImage out(labels.width, labels.height, QImage::Format_ARGB32);
+    const QRgb colour[5] = {qRgba(0, 0, 0, 0), qRgba(220, 40, 40, 255), qRgba(240, 220, 40, 255), qRgba(20, 20, 20, 255),
+                            qRgba(245, 245, 245, 255)};
+    for (int y = 0; y < labels.height; ++y) {
+        QRgb* row = reinterpret_cast<QRgb*>(out.scanLine(y));
+        for (int x = 0; x < labels.width; ++x) row[x] = colour[std::min<int>(labels.at(x, y), 4)];
+    }
+    return out;
+}
+
+QString tissueName(const char* key) {
+    if (!qstrcmp(key, "granulation")) return WoundReviewController::tr("Granulation");
+    if (!qstrcmp(key, "slough")) return WoundReviewController::tr("Slough (fibrin)");
+    if (!qstrcmp(key, "necrosis")) return WoundReviewController::tr("Necrosis");
+    return WoundReviewController::tr("Other (white)");
+}
+
+}  // namespace
+
+WoundReviewController::WoundReviewController(widgets::WoundReviewPanel* panel,
+                                             widgets::WoundMeasurementsPanel* measurements, widgets::VtkView* view,
+                                             QUndoStack* undo, QObject* parent)
+    : QObject(parent), panel_(panel), measurements_(measurements), view_(view), undo_(undo),
+      bar_(std::make_unique<widgets::ScalarBar>(view)) {
+    connect(panel_->imageView(), &widgets::WoundImageView::maskEdited, this, &WoundReviewController::editMask);
+    connect(measurements_, &widgets::WoundMeasurementsPanel::exudateScoreChanged, this,
+            &WoundReviewController::setExudateScore);
+    connect(panel_, &widgets::WoundReviewPanel::toggled3d, this, &WoundReviewController::toggle3d);
+    refreshPanel();
+}
+
+WoundReviewController::~WoundReviewController() = default;
+
+void WoundReviewController::clear() {
+    ++generation_;  // results still on their way are dropped
+    remeasurer_.reset();
+    mesh_.reset();
+    result_.reset();
+    error_.clear();
+    photo_ = automatic_ = mask_ = QImage();
+    automaticPath_.clear();
+    savedMaskPath_.clear();
+    savedExudate_ = 0;
+    exudate_ = 0;
+    pending_ = false;
+    panel_->imageView()->setPhoto({});
+    panel_->imageView()->setMask({});
+    panel_->imageView()->setTissueMap({});
+    bar_->setVisible(false);
+    measurements_->setExudateScore(0);
+    refreshPanel();
+}
+
+void WoundReviewController::loadSaved(const QString& folder) {
+    savedMaskPath_.clear();
+    savedExudate_ = 0;
+    const QString path = QDir(folder).filePath("wound.json");
+    if (!QFileInfo::exists(path)) return;
+    const QJsonObject j = QJsonDocument::fromJson(readWholeFile(path)).object();
+    savedExudate_ = std::clamp(j.value("exudate_score").toInt(), 0, 3);
+    const QJsonObject review = j.value("review").toObject();
+    if (review.value("edited").toBool()) {
+        const QString mask = QDir(folder).absoluteFilePath(review.value("outline_mask").toString());
+        if (QFileInfo::exists(mask)) savedMaskPath_ = mask;
+        else emit message(tr("The edited wound outline %1 named in wound.json is missing; the automatic outline is shown.")
+                              .arg(QDir::toNativeSeparators(mask)));
+    }
+}
+
+void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, const QString& id) {
+    if (id != QLatin1String("measure") || !pipeline.hasStage("dense") || !pipeline.hasStage("mesh")) return;
+    auto r = std::dynamic_pointer_cast<const wound::TwoViewReconstruction>(pipeline.result("dense"));
+    auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(pipeline.result("mesh"));
+    if (!r || !mesh) return;
+    wound::WoundMeasureOptions mo;
+    core::applyVariantMap(mo, pipeline.stage("measure").options());
+    woundtissue::TissueOptions to;
+    if (pipeline.hasStage("tissue")) core::applyVariantMap(to, pipeline.stage("tissue").options());
+    // The outline the measure stage used (its option, the session's, the reconstruction's).
+    QString outline = mo.outline;
+    const QImage previous = mask_;  // edits made before this run (options changed) are kept
+    try {
+        if (outline.isEmpty() && !mo.session.isEmpty()) outline = wound::readWoundSession(mo.session).outline1;
+        if (outline.isEmpty()) outline = r->outlineMask;
+        remeasurer_ = std::make_shared<const wound::WoundRemeasurer>(
+            r, std::shared_ptr<const geometry::TriangleMesh>(mesh, &mesh->mesh), io::readRgbImage(r->photo1), mo, to);
+        automatic_ = fromGray(io::readGrayImage(outline));
+    } catch (const Error& e) {
+        remeasurer_.reset();
+        emit message(tr("Wound review unavailable: %1").arg(e.message()));
+        return;
+    }
+    automaticPath_ = outline;
+    mesh_ = mesh;
+    photo_ = QImage(r->photo1);
+    QImage current = automatic_;
+    if (!previous.isNull() && previous.size() == automatic_.size()) {
+        current = previous;
+    } else if (!savedMaskPath_.isEmpty()) {
+        const QImage saved(savedMaskPath_);
+        if (saved.size() == automatic_.size()) current = saved;
+        else emit message(tr("The edited wound outline %1 is not of photo 1's size; the automatic outline is shown.")
+                              .arg(QDir::toNativeSeparators(savedMaskPath_)));
+    }
+    if (previous.isNull()) exudate_ = savedExudate_ ? savedExudate_ : std::clamp(to.exudateScore, 0, 3);
+    measurements_->setExudateScore(exudate_);
+    panel_->imageView()->setPhoto(photo_);
+    // The automatic measurements at once; the worker adds the tissue map, depth and boundary.
+    if (auto m = std::dynamic_pointer_cast<const wound::WoundMeasurements>(pipeline.result("measure"))) {
+        wound::WoundReviewResult first;
+        first.measurements = *m;
+        result_ = first;
+    }
+    applyMask(current);
+}
+
+bool WoundReviewController::isEdited() const { return !mask_.isNull() && mask_ != automatic_; }
+
+void WoundReviewController::editMask(const QImage& before, const QImage& after, const QString& what) {
+    if (!remeasurer_) return;
+    undo_->push(new MaskCommand(this, before, after, what));
+}
+
+void WoundReviewController::applyMask(const QImage& mask) {
+    mask_ = mask.convertToFormat(QImage::Format_Grayscale8);
+    panel_->imageView()->setMask(mask_);
+    remeasure();
+}
+
+void WoundReviewController::setExudateScore(int score) {
+    if (score == exudate_) return;
+    undo_->push(new ExudateCommand(this, exudate_, score));
+}
+
+void WoundReviewController::applyExudateScore(int score) {
+    exudate_ = std::clamp(score, 0, 3);
+    measurements_->setExudateScore(exudate_);
+    refreshPanel();
+}
+
+void WoundReviewController::remeasure() {
+    if (!remeasurer_) return;
+    ++generation_;
+    if (running_) {
+        pending_ = true;  // the newest mask is measured when the running job ends
+        return;
+    }
+    startWorker();
+}
+
+void WoundReviewController::startWorker() {
+    running_ = true;
+    pending_ = false;
+    measurements_->setStatus(tr("Measuring the outline..."));
+    const quint64 generation = generation_;
+    QPointer<WoundReviewController> self(this);
+    auto job = [self, generation, m = remeasurer_, mask = toGray(mask_)] {
+        std::shared_ptr<wound::WoundReviewResult> result;
+        QString error;
+        try {
+            result = std::make_shared<wound::WoundReviewResult>(m->measure(mask));
+        } catch (const Error& e) {
+            error = e.message();
+        } catch (const std::exception& e) {
+            error = QString::fromLocal8Bit(e.what());
+        }
+        QMetaObject::invokeMethod(
+            QCoreApplication::instance(),
+            [self, generation, result, error] {
+                if (self) self->onResult(generation, result, error);
+            },
+            Qt::QueuedConnection);
+    };
+    QThreadPool::globalInstance()->start(job);
+}
+
+void WoundReviewController::onResult(quint64 generation, std::shared_ptr<wound::WoundReviewResult> result,
+                                     const QString& error) {
+    running_ = false;
+    if (!remeasurer_) return;  // cleared meanwhile
+    if (pending_) {
+        startWorker();
+        return;
+    }
+    if (generation != generation_) return;
+    if (result) {
+        result_ = *result;
+        error_.clear();
+    } else {
+        result_.reset();
+        error_ = error;
+        emit message(tr("The wound outline could not be measured: %1").arg(error));
+    }
+    refreshPanel();
+    draw3d();
+    emit measured();
+}
+
+void WoundReviewController::refreshPanel() {
+    QList<widgets::WoundPanelRow> rows;
+    if (!result_) {
+        measurements_->setRows({});
+        measurements_->setRelativeOnly(false);
+        measurements_->setStatus(remeasurer_ ? tr("Cannot measure this outline: %1").arg(error_)
+                                             : tr("Run the wound pipeline to review a wound."));
+        panel_->imageView()->setTissueMap({});
+        panel_->imageView()->setLegend({});
+        return;
+    }
+    const wound::WoundMeasurements& m = result_->measurements;
+    if (m.metric) {
+        const QMap<QString, double> values{{"area_cm2", m.area_cm2},     {"perimeter_mm", m.perimeter_mm},
+                                           {"length_mm", m.length_mm},   {"width_mm", m.width_mm},
+                                           {"max_depth_mm", m.maxDepth_mm}, {"volume_cm3", m.volume_cm3},
+                                           {"lw_cm2", m.lw_cm2},         {"kundin_area_cm2", m.kundin_cm2}};
+        for (const auto& d : measurement::woundMeasurementDefinitions()) {
+            const QString unit = d.unit == "cm2" ? QStringLiteral("cm²") : d.unit == "cm3" ? QStringLiteral("cm³") : d.unit;
+            rows << widgets::WoundPanelRow{d.key, d.name, measurement::formatMeasurementValue(values.value(d.key), d), unit,
+                                           d.definition};
+            if (d.key == "width_mm")  // length x width as the clinician writes it
+                rows << widgets::WoundPanelRow{
+                    "length_x_width", tr("Length × width"),
+                    QStringLiteral("%1 × %2").arg(m.length_mm, 0, 'f', 1).arg(m.width_mm, 0, 'f', 1), "mm",
+                    tr("Wound length by wound width (see each one's definition).")};
+        }
+    } else {
+        rows << widgets::WoundPanelRow{"length_to_width", tr("Length / width"), QString::number(m.lengthToWidth, 'f', 2), "",
+                                       tr("Ratio of the wound length to its width (no unit: relative shape).")};
+        rows << widgets::WoundPanelRow{"depth_to_length", tr("Depth / length"), QString::number(m.depthToLength, 'f', 3), "",
+                                       tr("Ratio of the deepest point's depth to the wound length (no unit).")};
+    }
+    const auto& t = result_->tissue;
+    QList<widgets::LegendEntry> legend;
+    if (t.woundPixels > 0) {
+        const struct {
+            const char* key;
+            double share;
+            QColor colour;
+        } tissues[] = {{"granulation", t.granulation, QColor(220, 40, 40)},
+                       {"slough", t.slough, QColor(240, 220, 40)},
+                       {"necrosis", t.necrosis, QColor(20, 20, 20)},
+                       {"other", t.other, QColor(245, 245, 245)}};
+        for (const auto& x : tissues) {
+            const QString pct = QString::number(100 * x.share, 'f', 1);
+            rows << widgets::WoundPanelRow{
+                QStringLiteral("tissue_") + x.key, tissueName(x.key), pct, "%",
+                tr("Share of the wound's pixels in photo 1 classified by colour (red granulation, yellow slough, "
+                   "black necrosis, white infection or maceration).")};
+            legend << widgets::LegendEntry{x.colour, QStringLiteral("%1 %2 %").arg(tissueName(x.key), pct)};
+        }
+        rows << widgets::WoundPanelRow{
+            "wbp_tissue", tr("WBP tissue score"), t.wbp, "",
+            tr("Wound Bed Preparation tissue score: A 100 % granulation; B 50-100 % granulation with fibrin; C below "
+               "50 % granulation with fibrin; D necrosis present.")};
+        panel_->imageView()->setTissueMap(tissueImage(t.labels));
+    }
+    rows << widgets::WoundPanelRow{"exudate_score", tr("Exudate score"),
+                                   exudate_ ? QString::number(exudate_) : tr("not assessed"), "",
+                                   tr("Entered by the clinician: 1 under control, 2 partially controlled, 3 out of control.")};
+    panel_->imageView()->setLegend(legend);
+    measurements_->setRows(rows);
+    measurements_->setRelativeOnly(!m.metric, m.message);
+    measurements_->setStatus(result_->seconds > 0
+                                 ? tr("Outline %1; measured in %2 s.")
+                                       .arg(isEdited() ? tr("edited") : tr("automatic"))
+                                       .arg(result_->seconds, 0, 'f', 2)
+                                 : tr("Automatic measurements; measuring the outline..."));
+}
+
+void WoundReviewController::draw3d() {
+    if (!mesh_ || !result_ || result_->vertexDepth.size() != mesh_->mesh.vertices_mm.size()) return;
+    const bool metric = result_->measurements.metric;
+    float hi = 0;
+    for (float d : result_->vertexDepth) hi = std::max(hi, d);
+    bar_->setRange(0, std::max(1e-3f, hi), metric ? tr("Depth below skin (mm)") : tr("Depth (relative)"));
+    geometry::TriangleMesh depth = mesh_->mesh;
+    depth.colors = bar_->colours(result_->vertexDepth);
+    view_->showMesh("wound_depth", depth);
+    // The edge on the reference surface, lifted 0.3 % towards the camera so that it is not hidden.
+    std::vector<Eigen::Vector3d> edge = result_->edge_camera1;
+    for (auto& p : edge) p *= 0.997;
+    view_->showPolyline("wound_edge", edge, true, QColor(255, 230, 0), 3.0);
+    toggle3d("texture", panel_->isShown3d("texture"));
+    toggle3d("depth", panel_->isShown3d("depth"));
+    toggle3d("boundary", panel_->isShown3d("boundary"));
+}
+
+void WoundReviewController::toggle3d(const QString& what, bool shown) {
+    const QStringList items = view_->items();
+    if (what == "texture" && items.contains("mesh")) view_->setItemVisible("mesh", shown && !panel_->isShown3d("depth"));
+    if (what == "depth") {
+        if (items.contains("wound_depth")) view_->setItemVisible("wound_depth", shown);
+        if (items.contains("mesh")) view_->setItemVisible("mesh", !shown && panel_->isShown3d("texture"));
+        bar_->setVisible(shown && items.contains("wound_depth"));
+    }
+    if (what == "boundary" && items.contains("wound_edge")) view_->setItemVisible("wound_edge", shown);
+    view_->update();
+}
+
+void WoundReviewController::save(const QString& folder) {
+    if (!remeasurer_ || mask_.isNull()) return;
+    const QDir dir(folder);
+    const bool edited = isEdited();
+    QString outline = QDir(folder).relativeFilePath(automaticPath_);
+    if (edited) {
+        if (!dir.mkpath("masks"))
+            throw Error(tr("cannot create %1; check that you may write there").arg(QDir::toNativeSeparators(dir.filePath("masks"))));
+        io::writePng(dir.filePath(kEditedMask), toGray(mask_));
+        outline = kEditedMask;
+    }
+    if (!result_ || running_ || pending_) {
+        emit message(tr("wound.json was not written: the current outline is not measured (%1).")
+                         .arg(error_.isEmpty() ? tr("still measuring") : error_));
+        return;
+    }
+    writeFileAtomically(dir.filePath("wound.json"),
+                        QJsonDocument(wound::reviewedWoundJson(*result_, exudate_, outline, edited)).toJson(QJsonDocument::Indented));
+}
+
+}  // namespace pedis::app

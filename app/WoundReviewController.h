@@ -1,0 +1,96 @@
+#pragma once
+// Wiring of the wound review (issue #6, wound workflow parts 2-4): photo 1 with the outline and
+// tissue overlays and the editing tools (WoundReviewPanel), the 3D wound mesh with its boundary
+// and depth colour map, the measurements panel, undo/redo of every outline edit and of the
+// exudate score, and the session files (masks/photo_1_outline_edited.png, wound.json). Every
+// computation is wound::WoundRemeasurer (pipeline/wound), run on a QThreadPool worker.
+#include <QImage>
+#include <QObject>
+#include <memory>
+#include <optional>
+
+#include "geometry/Mesh.h"
+#include "wound/WoundReview.h"
+
+class QUndoStack;
+
+namespace pedis::core {
+class Pipeline;
+}
+namespace pedis::widgets {
+class ScalarBar;
+class VtkView;
+class WoundMeasurementsPanel;
+class WoundReviewPanel;
+}  // namespace pedis::widgets
+
+namespace pedis::app {
+
+class WoundReviewController : public QObject {
+    Q_OBJECT
+  public:
+    WoundReviewController(widgets::WoundReviewPanel* panel, widgets::WoundMeasurementsPanel* measurements,
+                          widgets::VtkView* view, QUndoStack* undo, QObject* parent = nullptr);
+    ~WoundReviewController() override;
+
+    /// Called for every finished stage of the wound pipeline: "measure" starts the review (photo,
+    /// automatic outline, remeasurer), applying the saved edited outline when there is one.
+    void onStageFinished(const core::Pipeline& pipeline, const QString& id);
+    /// Forgets the wound and the saved review (new pipeline).
+    void clear();
+    /// Reads the review saved in `folder` (wound.json "review", "exudate_score"); applied when
+    /// the pipeline delivers the measurements.
+    void loadSaved(const QString& folder);
+    /// Writes masks/photo_1_outline_edited.png (when edited; the automatic outline is never
+    /// overwritten) and wound.json into the session folder. Throws pedis::Error.
+    void save(const QString& folder);
+
+    bool hasWound() const { return remeasurer_ != nullptr; }
+    bool isEdited() const;
+    QImage mask() const { return mask_; }
+    QImage automaticMask() const { return automatic_; }
+    int exudateScore() const { return exudate_; }
+    /// The measurements of the current outline (nullopt before the first or after a failure).
+    const std::optional<wound::WoundReviewResult>& result() const { return result_; }
+    bool isMeasuring() const { return running_; }
+
+    /// Undoable edits (QUndoStack).
+    void editMask(const QImage& before, const QImage& after, const QString& what);
+    void setExudateScore(int score);
+    /// Applied by the undo commands (no undo entry).
+    void applyMask(const QImage& mask);
+    void applyExudateScore(int score);
+
+  signals:
+    /// A new measurement of the current outline is shown (or its failure, in the panel).
+    void measured();
+    void message(const QString& text);
+
+  private:
+    void remeasure();
+    void startWorker();
+    void onResult(quint64 generation, std::shared_ptr<wound::WoundReviewResult> result, const QString& error);
+    void refreshPanel();
+    void draw3d();
+    void toggle3d(const QString& what, bool shown);
+
+    widgets::WoundReviewPanel* panel_;
+    widgets::WoundMeasurementsPanel* measurements_;
+    widgets::VtkView* view_;
+    QUndoStack* undo_;
+    std::unique_ptr<widgets::ScalarBar> bar_;
+    std::shared_ptr<const wound::WoundRemeasurer> remeasurer_;
+    std::shared_ptr<const geometry::MeshData> mesh_;
+    QImage photo_, automatic_, mask_;
+    QString automaticPath_;
+    std::optional<wound::WoundReviewResult> result_;
+    QString error_;
+    int exudate_ = 0;
+    quint64 generation_ = 0;
+    bool running_ = false, pending_ = false;
+    // Saved review of the session (loadSaved).
+    QString savedMaskPath_;
+    int savedExudate_ = 0;
+};
+
+}  // namespace pedis::app
