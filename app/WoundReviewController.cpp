@@ -347,8 +347,10 @@ void WoundReviewController::refreshPanel() {
 void WoundReviewController::draw3d() {
     if (!mesh_ || !result_ || result_->vertexDepth.size() != mesh_->mesh.vertices_mm.size()) return;
     const bool metric = result_->measurements.metric;
+    // The map spans the wound bed's depths (the reference surface is extrapolated far from the ring).
     float hi = 0;
-    for (float d : result_->vertexDepth) hi = std::max(hi, d);
+    for (std::size_t i = 0; i < result_->vertexDepth.size(); ++i)
+        if (i < result_->vertexInWound.size() && result_->vertexInWound[i]) hi = std::max(hi, result_->vertexDepth[i]);
     bar_->setRange(0, std::max(1e-3f, hi), metric ? tr("Depth below skin (mm)") : tr("Depth (relative)"));
     geometry::TriangleMesh depth = mesh_->mesh;
     depth.colors = bar_->colours(result_->vertexDepth);

@@ -400,6 +400,18 @@
         <source>classifying wound tissue</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Tissue classes and WBP score of the wound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classifying the wound bed&apos;s tissue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading the wound network</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -813,6 +825,165 @@ Les remplacer ?</translation>
         <source>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Foot scanning and skin-ulcer review workstation.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.&lt;/p&gt;&lt;p&gt;The default wound segmentation is learned from the Foot Ulcer Segmentation Challenge data (Wang et al., FUSeg, MICCAI 2021), licensed CC BY-NC 4.0: non-commercial use.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Poste de numérisation du pied et de suivi des ulcères cutanés.&lt;/p&gt;&lt;p&gt;Construit avec Qt %2, VTK %3, PCL %4, OpenCV %5 et Eigen %6.&lt;/p&gt;&lt;p&gt;La segmentation des plaies par défaut est apprise sur les données du Foot Ulcer Segmentation Challenge (Wang et al., FUSeg, MICCAI 2021), sous licence CC BY-NC 4.0 : usage non commercial.&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Wound photo</source>
+        <translation>Photo de la plaie</translation>
+    </message>
+    <message>
+        <source>Wound measurements</source>
+        <translation>Mesures de la plaie</translation>
+    </message>
+    <message>
+        <source>&amp;Import wound photos...</source>
+        <translation>&amp;Importer des photos de plaie...</translation>
+    </message>
+    <message>
+        <source>Import wound photos</source>
+        <translation>Importer des photos de plaie</translation>
+    </message>
+    <message>
+        <source>Wound session created in %1</source>
+        <translation>Session de plaie créée dans %1</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::WoundReviewController</name>
+    <message>
+        <source>Wound outline: %1</source>
+        <translation>Contour de la plaie : %1</translation>
+    </message>
+    <message>
+        <source>Exudate score %1</source>
+        <translation>Score d'exsudat %1</translation>
+    </message>
+    <message>
+        <source>Granulation</source>
+        <translation>Granulation</translation>
+    </message>
+    <message>
+        <source>Slough (fibrin)</source>
+        <translation>Fibrine</translation>
+    </message>
+    <message>
+        <source>Necrosis</source>
+        <translation>Nécrose</translation>
+    </message>
+    <message>
+        <source>Other (white)</source>
+        <translation>Autre (blanc)</translation>
+    </message>
+    <message>
+        <source>The edited wound outline %1 named in wound.json is missing; the automatic outline is shown.</source>
+        <translation>Le contour modifié %1 indiqué dans wound.json est introuvable ; le contour automatique est affiché.</translation>
+    </message>
+    <message>
+        <source>Wound review unavailable: %1</source>
+        <translation>Examen de la plaie indisponible : %1</translation>
+    </message>
+    <message>
+        <source>The edited wound outline %1 is not of photo 1&apos;s size; the automatic outline is shown.</source>
+        <translation>Le contour modifié %1 n'a pas la taille de la photo 1 ; le contour automatique est affiché.</translation>
+    </message>
+    <message>
+        <source>Measuring the outline...</source>
+        <translation>Mesure du contour...</translation>
+    </message>
+    <message>
+        <source>The wound outline could not be measured: %1</source>
+        <translation>Le contour de la plaie n'a pas pu être mesuré : %1</translation>
+    </message>
+    <message>
+        <source>Cannot measure this outline: %1</source>
+        <translation>Impossible de mesurer ce contour : %1</translation>
+    </message>
+    <message>
+        <source>Run the wound pipeline to review a wound.</source>
+        <translation>Exécutez le pipeline plaie pour examiner une plaie.</translation>
+    </message>
+    <message>
+        <source>Length × width</source>
+        <translation>Longueur × largeur</translation>
+    </message>
+    <message>
+        <source>Wound length by wound width (see each one&apos;s definition).</source>
+        <translation>Longueur de la plaie par sa largeur (voir la définition de chacune).</translation>
+    </message>
+    <message>
+        <source>Length / width</source>
+        <translation>Longueur / largeur</translation>
+    </message>
+    <message>
+        <source>Ratio of the wound length to its width (no unit: relative shape).</source>
+        <translation>Rapport de la longueur de la plaie à sa largeur (sans unité : forme relative).</translation>
+    </message>
+    <message>
+        <source>Depth / length</source>
+        <translation>Profondeur / longueur</translation>
+    </message>
+    <message>
+        <source>Ratio of the deepest point&apos;s depth to the wound length (no unit).</source>
+        <translation>Rapport de la profondeur du point le plus profond à la longueur de la plaie (sans unité).</translation>
+    </message>
+    <message>
+        <source>Share of the wound&apos;s pixels in photo 1 classified by colour (red granulation, yellow slough, black necrosis, white infection or maceration).</source>
+        <translation>Part des pixels de la plaie dans la photo 1 classés par couleur (rouge granulation, jaune fibrine, noir nécrose, blanc infection ou macération).</translation>
+    </message>
+    <message>
+        <source>WBP tissue score</source>
+        <translation>Score tissulaire WBP</translation>
+    </message>
+    <message>
+        <source>Wound Bed Preparation tissue score: A 100 % granulation; B 50-100 % granulation with fibrin; C below 50 % granulation with fibrin; D necrosis present.</source>
+        <translation>Score tissulaire de préparation du lit de la plaie : A 100 % granulation ; B 50-100 % granulation avec fibrine ; C moins de 50 % granulation avec fibrine ; D nécrose présente.</translation>
+    </message>
+    <message>
+        <source>Exudate score</source>
+        <translation>Score d'exsudat</translation>
+    </message>
+    <message>
+        <source>not assessed</source>
+        <translation>non évalué</translation>
+    </message>
+    <message>
+        <source>Entered by the clinician: 1 under control, 2 partially controlled, 3 out of control.</source>
+        <translation>Saisi par le clinicien : 1 maîtrisé, 2 partiellement maîtrisé, 3 non maîtrisé.</translation>
+    </message>
+    <message>
+        <source>Outline %1; measured in %2 s.</source>
+        <translation>Contour %1 ; mesuré en %2 s.</translation>
+    </message>
+    <message>
+        <source>edited</source>
+        <translation>modifié</translation>
+    </message>
+    <message>
+        <source>automatic</source>
+        <translation>automatique</translation>
+    </message>
+    <message>
+        <source>Automatic measurements; measuring the outline...</source>
+        <translation>Mesures automatiques ; mesure du contour...</translation>
+    </message>
+    <message>
+        <source>Depth below skin (mm)</source>
+        <translation>Profondeur sous la peau (mm)</translation>
+    </message>
+    <message>
+        <source>Depth (relative)</source>
+        <translation>Profondeur (relative)</translation>
+    </message>
+    <message>
+        <source>cannot create %1; check that you may write there</source>
+        <translation>impossible de créer %1 ; vérifiez que vous pouvez y écrire</translation>
+    </message>
+    <message>
+        <source>wound.json was not written: the current outline is not measured (%1).</source>
+        <translation>wound.json n'a pas été écrit : le contour actuel n'est pas mesuré (%1).</translation>
+    </message>
+    <message>
+        <source>still measuring</source>
+        <translation>mesure en cours</translation>
+    </message>
 </context>
 <context>
     <name>pedis::core::Pipeline</name>
@@ -1080,6 +1251,44 @@ Les remplacer ?</translation>
     </message>
 </context>
 <context>
+    <name>pedis::widgets::FollowUpChart</name>
+    <message>
+        <source>days since the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No values recorded for this metric yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n visit(s); last: %1 %2 on day %3</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, %1 % from the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks (day %1): %2 % (%3 the %4 % predictor of healing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>meets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>below</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks: not available (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>pedis::widgets::MeasurementTable</name>
     <message>
         <source>Measurement</source>
@@ -1166,6 +1375,226 @@ Les remplacer ?</translation>
     <message>
         <source>Left drag rotates, middle or Shift+left drag pans, wheel or right drag zooms, R fits the view.</source>
         <translation>Glisser avec le bouton gauche pour faire pivoter, avec le bouton du milieu ou Maj+gauche pour déplacer, molette ou glisser avec le bouton droit pour zoomer, R ajuste la vue.</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::WoundImageView</name>
+    <message>
+        <source>polygon add</source>
+        <translation>polygone ajout</translation>
+    </message>
+    <message>
+        <source>polygon subtract</source>
+        <translation>polygone retrait</translation>
+    </message>
+    <message>
+        <source>brush add</source>
+        <translation>pinceau ajout</translation>
+    </message>
+    <message>
+        <source>brush erase</source>
+        <translation>pinceau effacement</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::WoundImportDialog</name>
+    <message>
+        <source>Browse...</source>
+        <translation>Parcourir...</translation>
+    </message>
+    <message>
+        <source>Import wound photos</source>
+        <translation>Importer des photos de plaie</translation>
+    </message>
+    <message>
+        <source>Two or more photos of the wound, 10-20 degrees apart; the first is the one reviewed.</source>
+        <translation>Au moins deux photos de la plaie, à 10-20 degrés d'écart ; la première est celle examinée.</translation>
+    </message>
+    <message>
+        <source>Add photos...</source>
+        <translation>Ajouter des photos...</translation>
+    </message>
+    <message>
+        <source>Wound photos</source>
+        <translation>Photos de la plaie</translation>
+    </message>
+    <message>
+        <source>Images (*.jpg *.jpeg *.png)</source>
+        <translation>Images (*.jpg *.jpeg *.png)</translation>
+    </message>
+    <message>
+        <source>Photos</source>
+        <translation>Photos</translation>
+    </message>
+    <message>
+        <source>Camera file</source>
+        <translation>Fichier de caméra</translation>
+    </message>
+    <message>
+        <source>Chessboard photos (calibrated when the pipeline runs)</source>
+        <translation>Photos du damier (étalonnées à l'exécution du pipeline)</translation>
+    </message>
+    <message>
+        <source>Camera (*.json)</source>
+        <translation>Caméra (*.json)</translation>
+    </message>
+    <message>
+        <source>Folder of chessboard photos</source>
+        <translation>Dossier des photos du damier</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Inner corners along a row and a column, and the side of a square</source>
+        <translation>Coins intérieurs le long d'une ligne et d'une colonne, et côté d'une case</translation>
+    </message>
+    <message>
+        <source>Chessboard pattern</source>
+        <translation>Mire en damier</translation>
+    </message>
+    <message>
+        <source>Printed side of the ArUco marker (DICT_4X4_50, id 0) beside the wound; 0: no marker, the measurements are then relative only.</source>
+        <translation>Côté imprimé du marqueur ArUco (DICT_4X4_50, id 0) à côté de la plaie ; 0 : pas de marqueur, les mesures sont alors seulement relatives.</translation>
+    </message>
+    <message>
+        <source>Marker side</source>
+        <translation>Côté du marqueur</translation>
+    </message>
+    <message>
+        <source>New session folder</source>
+        <translation>Dossier de la nouvelle session</translation>
+    </message>
+    <message>
+        <source>Add two or more photos of the wound.</source>
+        <translation>Ajoutez au moins deux photos de la plaie.</translation>
+    </message>
+    <message>
+        <source>Choose the camera file or the folder of chessboard photos.</source>
+        <translation>Choisissez le fichier de caméra ou le dossier des photos du damier.</translation>
+    </message>
+    <message>
+        <source>Choose an empty folder for the new session.</source>
+        <translation>Choisissez un dossier vide pour la nouvelle session.</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::WoundMeasurementsPanel</name>
+    <message>
+        <source>Measurement</source>
+        <translation>Mesure</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Valeur</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Unité</translation>
+    </message>
+    <message>
+        <source>Not assessed</source>
+        <translation>Non évalué</translation>
+    </message>
+    <message>
+        <source>1 - under control</source>
+        <translation>1 - maîtrisé</translation>
+    </message>
+    <message>
+        <source>2 - partially controlled</source>
+        <translation>2 - partiellement maîtrisé</translation>
+    </message>
+    <message>
+        <source>3 - out of control</source>
+        <translation>3 - non maîtrisé</translation>
+    </message>
+    <message>
+        <source>Exudate score, entered by the clinician (domain.md): 1 under control, 2 partially controlled, 3 out of control.</source>
+        <translation>Score d'exsudat, saisi par le clinicien (domain.md) : 1 maîtrisé, 2 partiellement maîtrisé, 3 non maîtrisé.</translation>
+    </message>
+    <message>
+        <source>Exudate score</source>
+        <translation>Score d'exsudat</translation>
+    </message>
+    <message>
+        <source>Relative only: no scale source (no marker of known size seen), so no mm, cm² or cm³. %1</source>
+        <translation>Relatif seulement : aucune source d'échelle (aucun marqueur de taille connue vu), donc ni mm, ni cm², ni cm³. %1</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::WoundReviewPanel</name>
+    <message>
+        <source>View</source>
+        <translation>Vue</translation>
+    </message>
+    <message>
+        <source>No editing (V)</source>
+        <translation>Pas de modification (V)</translation>
+    </message>
+    <message>
+        <source>Brush +</source>
+        <translation>Pinceau +</translation>
+    </message>
+    <message>
+        <source>Brush: paint to add to the wound (B)</source>
+        <translation>Pinceau : peindre pour ajouter à la plaie (B)</translation>
+    </message>
+    <message>
+        <source>Brush -</source>
+        <translation>Pinceau -</translation>
+    </message>
+    <message>
+        <source>Brush: paint to erase from the wound (E)</source>
+        <translation>Pinceau : peindre pour retirer de la plaie (E)</translation>
+    </message>
+    <message>
+        <source>Polygon +</source>
+        <translation>Polygone +</translation>
+    </message>
+    <message>
+        <source>Polygon: click the vertices, click the first one again (or double-click, Enter) to add it (P)</source>
+        <translation>Polygone : cliquez les sommets, puis de nouveau le premier (ou double-clic, Entrée) pour l'ajouter (P)</translation>
+    </message>
+    <message>
+        <source>Polygon -</source>
+        <translation>Polygone -</translation>
+    </message>
+    <message>
+        <source>Polygon: click the vertices, click the first one again (or double-click, Enter) to subtract it (Shift+P)</source>
+        <translation>Polygone : cliquez les sommets, puis de nouveau le premier (ou double-clic, Entrée) pour le retirer (Maj+P)</translation>
+    </message>
+    <message>
+        <source>Radius</source>
+        <translation>Rayon</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Brush radius in photo pixels</source>
+        <translation>Rayon du pinceau en pixels de la photo</translation>
+    </message>
+    <message>
+        <source>Outline</source>
+        <translation>Contour</translation>
+    </message>
+    <message>
+        <source>Tissue map</source>
+        <translation>Carte des tissus</translation>
+    </message>
+    <message>
+        <source>3D: texture</source>
+        <translation>3D : texture</translation>
+    </message>
+    <message>
+        <source>3D: depth map</source>
+        <translation>3D : carte de profondeur</translation>
+    </message>
+    <message>
+        <source>3D: boundary</source>
+        <translation>3D : contour</translation>
     </message>
 </context>
 </TS>

@@ -400,6 +400,18 @@
         <source>classifying wound tissue</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Tissue classes and WBP score of the wound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classifying the wound bed&apos;s tissue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading the wound network</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -813,6 +825,165 @@ Sostituirli?</translation>
         <source>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Foot scanning and skin-ulcer review workstation.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.&lt;/p&gt;&lt;p&gt;The default wound segmentation is learned from the Foot Ulcer Segmentation Challenge data (Wang et al., FUSeg, MICCAI 2021), licensed CC BY-NC 4.0: non-commercial use.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Postazione per la scansione del piede e il monitoraggio delle ulcere cutanee.&lt;/p&gt;&lt;p&gt;Realizzato con Qt %2, VTK %3, PCL %4, OpenCV %5 ed Eigen %6.&lt;/p&gt;&lt;p&gt;La segmentazione predefinita delle ferite è appresa dai dati del Foot Ulcer Segmentation Challenge (Wang et al., FUSeg, MICCAI 2021), con licenza CC BY-NC 4.0: uso non commerciale.&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Wound photo</source>
+        <translation>Foto della ferita</translation>
+    </message>
+    <message>
+        <source>Wound measurements</source>
+        <translation>Misure della ferita</translation>
+    </message>
+    <message>
+        <source>&amp;Import wound photos...</source>
+        <translation>&amp;Importa foto della ferita...</translation>
+    </message>
+    <message>
+        <source>Import wound photos</source>
+        <translation>Importa foto della ferita</translation>
+    </message>
+    <message>
+        <source>Wound session created in %1</source>
+        <translation>Sessione della ferita creata in %1</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::WoundReviewController</name>
+    <message>
+        <source>Wound outline: %1</source>
+        <translation>Contorno della ferita: %1</translation>
+    </message>
+    <message>
+        <source>Exudate score %1</source>
+        <translation>Punteggio dell'essudato %1</translation>
+    </message>
+    <message>
+        <source>Granulation</source>
+        <translation>Granulazione</translation>
+    </message>
+    <message>
+        <source>Slough (fibrin)</source>
+        <translation>Fibrina</translation>
+    </message>
+    <message>
+        <source>Necrosis</source>
+        <translation>Necrosi</translation>
+    </message>
+    <message>
+        <source>Other (white)</source>
+        <translation>Altro (bianco)</translation>
+    </message>
+    <message>
+        <source>The edited wound outline %1 named in wound.json is missing; the automatic outline is shown.</source>
+        <translation>Il contorno modificato %1 indicato in wound.json manca; è mostrato il contorno automatico.</translation>
+    </message>
+    <message>
+        <source>Wound review unavailable: %1</source>
+        <translation>Esame della ferita non disponibile: %1</translation>
+    </message>
+    <message>
+        <source>The edited wound outline %1 is not of photo 1&apos;s size; the automatic outline is shown.</source>
+        <translation>Il contorno modificato %1 non ha la dimensione della foto 1; è mostrato il contorno automatico.</translation>
+    </message>
+    <message>
+        <source>Measuring the outline...</source>
+        <translation>Misura del contorno...</translation>
+    </message>
+    <message>
+        <source>The wound outline could not be measured: %1</source>
+        <translation>Non è stato possibile misurare il contorno della ferita: %1</translation>
+    </message>
+    <message>
+        <source>Cannot measure this outline: %1</source>
+        <translation>Impossibile misurare questo contorno: %1</translation>
+    </message>
+    <message>
+        <source>Run the wound pipeline to review a wound.</source>
+        <translation>Esegui la pipeline della ferita per esaminare una ferita.</translation>
+    </message>
+    <message>
+        <source>Length × width</source>
+        <translation>Lunghezza × larghezza</translation>
+    </message>
+    <message>
+        <source>Wound length by wound width (see each one&apos;s definition).</source>
+        <translation>Lunghezza della ferita per la sua larghezza (vedi la definizione di ciascuna).</translation>
+    </message>
+    <message>
+        <source>Length / width</source>
+        <translation>Lunghezza / larghezza</translation>
+    </message>
+    <message>
+        <source>Ratio of the wound length to its width (no unit: relative shape).</source>
+        <translation>Rapporto tra la lunghezza della ferita e la sua larghezza (senza unità: forma relativa).</translation>
+    </message>
+    <message>
+        <source>Depth / length</source>
+        <translation>Profondità / lunghezza</translation>
+    </message>
+    <message>
+        <source>Ratio of the deepest point&apos;s depth to the wound length (no unit).</source>
+        <translation>Rapporto tra la profondità del punto più profondo e la lunghezza della ferita (senza unità).</translation>
+    </message>
+    <message>
+        <source>Share of the wound&apos;s pixels in photo 1 classified by colour (red granulation, yellow slough, black necrosis, white infection or maceration).</source>
+        <translation>Quota dei pixel della ferita nella foto 1 classificati per colore (rosso granulazione, giallo fibrina, nero necrosi, bianco infezione o macerazione).</translation>
+    </message>
+    <message>
+        <source>WBP tissue score</source>
+        <translation>Punteggio tessutale WBP</translation>
+    </message>
+    <message>
+        <source>Wound Bed Preparation tissue score: A 100 % granulation; B 50-100 % granulation with fibrin; C below 50 % granulation with fibrin; D necrosis present.</source>
+        <translation>Punteggio tessutale della preparazione del letto della ferita: A 100 % granulazione; B 50-100 % granulazione con fibrina; C meno del 50 % granulazione con fibrina; D necrosi presente.</translation>
+    </message>
+    <message>
+        <source>Exudate score</source>
+        <translation>Punteggio dell'essudato</translation>
+    </message>
+    <message>
+        <source>not assessed</source>
+        <translation>non valutato</translation>
+    </message>
+    <message>
+        <source>Entered by the clinician: 1 under control, 2 partially controlled, 3 out of control.</source>
+        <translation>Inserito dal clinico: 1 sotto controllo, 2 parzialmente controllato, 3 fuori controllo.</translation>
+    </message>
+    <message>
+        <source>Outline %1; measured in %2 s.</source>
+        <translation>Contorno %1; misurato in %2 s.</translation>
+    </message>
+    <message>
+        <source>edited</source>
+        <translation>modificato</translation>
+    </message>
+    <message>
+        <source>automatic</source>
+        <translation>automatico</translation>
+    </message>
+    <message>
+        <source>Automatic measurements; measuring the outline...</source>
+        <translation>Misure automatiche; misura del contorno...</translation>
+    </message>
+    <message>
+        <source>Depth below skin (mm)</source>
+        <translation>Profondità sotto la cute (mm)</translation>
+    </message>
+    <message>
+        <source>Depth (relative)</source>
+        <translation>Profondità (relativa)</translation>
+    </message>
+    <message>
+        <source>cannot create %1; check that you may write there</source>
+        <translation>impossibile creare %1; verifica di poter scrivere lì</translation>
+    </message>
+    <message>
+        <source>wound.json was not written: the current outline is not measured (%1).</source>
+        <translation>wound.json non è stato scritto: il contorno attuale non è misurato (%1).</translation>
+    </message>
+    <message>
+        <source>still measuring</source>
+        <translation>misura in corso</translation>
+    </message>
 </context>
 <context>
     <name>pedis::core::Pipeline</name>
@@ -1080,6 +1251,44 @@ Sostituirli?</translation>
     </message>
 </context>
 <context>
+    <name>pedis::widgets::FollowUpChart</name>
+    <message>
+        <source>days since the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No values recorded for this metric yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n visit(s); last: %1 %2 on day %3</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, %1 % from the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks (day %1): %2 % (%3 the %4 % predictor of healing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>meets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>below</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks: not available (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>pedis::widgets::MeasurementTable</name>
     <message>
         <source>Measurement</source>
@@ -1166,6 +1375,226 @@ Sostituirli?</translation>
     <message>
         <source>Left drag rotates, middle or Shift+left drag pans, wheel or right drag zooms, R fits the view.</source>
         <translation>Trascina con il tasto sinistro per ruotare, con il tasto centrale o Maiusc+sinistro per spostare, usa la rotellina o trascina con il tasto destro per lo zoom, R adatta la vista.</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::WoundImageView</name>
+    <message>
+        <source>polygon add</source>
+        <translation>poligono aggiunta</translation>
+    </message>
+    <message>
+        <source>polygon subtract</source>
+        <translation>poligono sottrazione</translation>
+    </message>
+    <message>
+        <source>brush add</source>
+        <translation>pennello aggiunta</translation>
+    </message>
+    <message>
+        <source>brush erase</source>
+        <translation>pennello cancellazione</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::WoundImportDialog</name>
+    <message>
+        <source>Browse...</source>
+        <translation>Sfoglia...</translation>
+    </message>
+    <message>
+        <source>Import wound photos</source>
+        <translation>Importa foto della ferita</translation>
+    </message>
+    <message>
+        <source>Two or more photos of the wound, 10-20 degrees apart; the first is the one reviewed.</source>
+        <translation>Almeno due foto della ferita, a 10-20 gradi di distanza; la prima è quella esaminata.</translation>
+    </message>
+    <message>
+        <source>Add photos...</source>
+        <translation>Aggiungi foto...</translation>
+    </message>
+    <message>
+        <source>Wound photos</source>
+        <translation>Foto della ferita</translation>
+    </message>
+    <message>
+        <source>Images (*.jpg *.jpeg *.png)</source>
+        <translation>Immagini (*.jpg *.jpeg *.png)</translation>
+    </message>
+    <message>
+        <source>Photos</source>
+        <translation>Foto</translation>
+    </message>
+    <message>
+        <source>Camera file</source>
+        <translation>File della fotocamera</translation>
+    </message>
+    <message>
+        <source>Chessboard photos (calibrated when the pipeline runs)</source>
+        <translation>Foto della scacchiera (calibrate all'esecuzione della pipeline)</translation>
+    </message>
+    <message>
+        <source>Camera (*.json)</source>
+        <translation>Fotocamera (*.json)</translation>
+    </message>
+    <message>
+        <source>Folder of chessboard photos</source>
+        <translation>Cartella delle foto della scacchiera</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Inner corners along a row and a column, and the side of a square</source>
+        <translation>Angoli interni lungo una riga e una colonna, e lato di un quadrato</translation>
+    </message>
+    <message>
+        <source>Chessboard pattern</source>
+        <translation>Scacchiera</translation>
+    </message>
+    <message>
+        <source>Printed side of the ArUco marker (DICT_4X4_50, id 0) beside the wound; 0: no marker, the measurements are then relative only.</source>
+        <translation>Lato stampato del marcatore ArUco (DICT_4X4_50, id 0) accanto alla ferita; 0: nessun marcatore, le misure sono allora solo relative.</translation>
+    </message>
+    <message>
+        <source>Marker side</source>
+        <translation>Lato del marcatore</translation>
+    </message>
+    <message>
+        <source>New session folder</source>
+        <translation>Cartella della nuova sessione</translation>
+    </message>
+    <message>
+        <source>Add two or more photos of the wound.</source>
+        <translation>Aggiungi almeno due foto della ferita.</translation>
+    </message>
+    <message>
+        <source>Choose the camera file or the folder of chessboard photos.</source>
+        <translation>Scegli il file della fotocamera o la cartella delle foto della scacchiera.</translation>
+    </message>
+    <message>
+        <source>Choose an empty folder for the new session.</source>
+        <translation>Scegli una cartella vuota per la nuova sessione.</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::WoundMeasurementsPanel</name>
+    <message>
+        <source>Measurement</source>
+        <translation>Misura</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Valore</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Unità</translation>
+    </message>
+    <message>
+        <source>Not assessed</source>
+        <translation>Non valutato</translation>
+    </message>
+    <message>
+        <source>1 - under control</source>
+        <translation>1 - sotto controllo</translation>
+    </message>
+    <message>
+        <source>2 - partially controlled</source>
+        <translation>2 - parzialmente controllato</translation>
+    </message>
+    <message>
+        <source>3 - out of control</source>
+        <translation>3 - fuori controllo</translation>
+    </message>
+    <message>
+        <source>Exudate score, entered by the clinician (domain.md): 1 under control, 2 partially controlled, 3 out of control.</source>
+        <translation>Punteggio dell'essudato, inserito dal clinico (domain.md): 1 sotto controllo, 2 parzialmente controllato, 3 fuori controllo.</translation>
+    </message>
+    <message>
+        <source>Exudate score</source>
+        <translation>Punteggio dell'essudato</translation>
+    </message>
+    <message>
+        <source>Relative only: no scale source (no marker of known size seen), so no mm, cm² or cm³. %1</source>
+        <translation>Solo relativo: nessuna fonte di scala (nessun marcatore di dimensione nota visto), quindi niente mm, cm² o cm³. %1</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::WoundReviewPanel</name>
+    <message>
+        <source>View</source>
+        <translation>Vista</translation>
+    </message>
+    <message>
+        <source>No editing (V)</source>
+        <translation>Nessuna modifica (V)</translation>
+    </message>
+    <message>
+        <source>Brush +</source>
+        <translation>Pennello +</translation>
+    </message>
+    <message>
+        <source>Brush: paint to add to the wound (B)</source>
+        <translation>Pennello: dipingi per aggiungere alla ferita (B)</translation>
+    </message>
+    <message>
+        <source>Brush -</source>
+        <translation>Pennello -</translation>
+    </message>
+    <message>
+        <source>Brush: paint to erase from the wound (E)</source>
+        <translation>Pennello: dipingi per togliere dalla ferita (E)</translation>
+    </message>
+    <message>
+        <source>Polygon +</source>
+        <translation>Poligono +</translation>
+    </message>
+    <message>
+        <source>Polygon: click the vertices, click the first one again (or double-click, Enter) to add it (P)</source>
+        <translation>Poligono: fai clic sui vertici, poi di nuovo sul primo (o doppio clic, Invio) per aggiungerlo (P)</translation>
+    </message>
+    <message>
+        <source>Polygon -</source>
+        <translation>Poligono -</translation>
+    </message>
+    <message>
+        <source>Polygon: click the vertices, click the first one again (or double-click, Enter) to subtract it (Shift+P)</source>
+        <translation>Poligono: fai clic sui vertici, poi di nuovo sul primo (o doppio clic, Invio) per sottrarlo (Maiusc+P)</translation>
+    </message>
+    <message>
+        <source>Radius</source>
+        <translation>Raggio</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Brush radius in photo pixels</source>
+        <translation>Raggio del pennello in pixel della foto</translation>
+    </message>
+    <message>
+        <source>Outline</source>
+        <translation>Contorno</translation>
+    </message>
+    <message>
+        <source>Tissue map</source>
+        <translation>Mappa dei tessuti</translation>
+    </message>
+    <message>
+        <source>3D: texture</source>
+        <translation>3D: texture</translation>
+    </message>
+    <message>
+        <source>3D: depth map</source>
+        <translation>3D: mappa di profondità</translation>
+    </message>
+    <message>
+        <source>3D: boundary</source>
+        <translation>3D: bordo</translation>
     </message>
 </context>
 </TS>

@@ -399,6 +399,18 @@
         <source>classifying wound tissue</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Tissue classes and WBP score of the wound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>classifying the wound bed&apos;s tissue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading the wound network</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -812,6 +824,165 @@ Replace them?</source>
         <source>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Foot scanning and skin-ulcer review workstation.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.&lt;/p&gt;&lt;p&gt;The default wound segmentation is learned from the Foot Ulcer Segmentation Challenge data (Wang et al., FUSeg, MICCAI 2021), licensed CC BY-NC 4.0: non-commercial use.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;足部扫描与皮肤溃疡评估工作站。&lt;/p&gt;&lt;p&gt;基于 Qt %2、VTK %3、PCL %4、OpenCV %5 和 Eigen %6 构建。&lt;/p&gt;&lt;p&gt;默认的伤口分割模型学习自足部溃疡分割挑战赛数据（Wang 等，FUSeg，MICCAI 2021），采用 CC BY-NC 4.0 许可：仅限非商业用途。&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Wound photo</source>
+        <translation>伤口照片</translation>
+    </message>
+    <message>
+        <source>Wound measurements</source>
+        <translation>伤口测量</translation>
+    </message>
+    <message>
+        <source>&amp;Import wound photos...</source>
+        <translation>导入伤口照片(&amp;I)...</translation>
+    </message>
+    <message>
+        <source>Import wound photos</source>
+        <translation>导入伤口照片</translation>
+    </message>
+    <message>
+        <source>Wound session created in %1</source>
+        <translation>已在 %1 创建伤口会话</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::WoundReviewController</name>
+    <message>
+        <source>Wound outline: %1</source>
+        <translation>伤口轮廓：%1</translation>
+    </message>
+    <message>
+        <source>Exudate score %1</source>
+        <translation>渗出评分 %1</translation>
+    </message>
+    <message>
+        <source>Granulation</source>
+        <translation>肉芽组织</translation>
+    </message>
+    <message>
+        <source>Slough (fibrin)</source>
+        <translation>腐肉（纤维蛋白）</translation>
+    </message>
+    <message>
+        <source>Necrosis</source>
+        <translation>坏死</translation>
+    </message>
+    <message>
+        <source>Other (white)</source>
+        <translation>其他（白色）</translation>
+    </message>
+    <message>
+        <source>The edited wound outline %1 named in wound.json is missing; the automatic outline is shown.</source>
+        <translation>wound.json 中指定的编辑后伤口轮廓 %1 不存在；显示自动轮廓。</translation>
+    </message>
+    <message>
+        <source>Wound review unavailable: %1</source>
+        <translation>伤口查看不可用：%1</translation>
+    </message>
+    <message>
+        <source>The edited wound outline %1 is not of photo 1&apos;s size; the automatic outline is shown.</source>
+        <translation>编辑后的伤口轮廓 %1 与照片 1 尺寸不同；显示自动轮廓。</translation>
+    </message>
+    <message>
+        <source>Measuring the outline...</source>
+        <translation>正在测量轮廓...</translation>
+    </message>
+    <message>
+        <source>The wound outline could not be measured: %1</source>
+        <translation>无法测量伤口轮廓：%1</translation>
+    </message>
+    <message>
+        <source>Cannot measure this outline: %1</source>
+        <translation>无法测量此轮廓：%1</translation>
+    </message>
+    <message>
+        <source>Run the wound pipeline to review a wound.</source>
+        <translation>请运行伤口流程以查看伤口。</translation>
+    </message>
+    <message>
+        <source>Length × width</source>
+        <translation>长度 × 宽度</translation>
+    </message>
+    <message>
+        <source>Wound length by wound width (see each one&apos;s definition).</source>
+        <translation>伤口长度乘以伤口宽度（见各自的定义）。</translation>
+    </message>
+    <message>
+        <source>Length / width</source>
+        <translation>长度 / 宽度</translation>
+    </message>
+    <message>
+        <source>Ratio of the wound length to its width (no unit: relative shape).</source>
+        <translation>伤口长度与宽度之比（无单位：相对形状）。</translation>
+    </message>
+    <message>
+        <source>Depth / length</source>
+        <translation>深度 / 长度</translation>
+    </message>
+    <message>
+        <source>Ratio of the deepest point&apos;s depth to the wound length (no unit).</source>
+        <translation>最深点深度与伤口长度之比（无单位）。</translation>
+    </message>
+    <message>
+        <source>Share of the wound&apos;s pixels in photo 1 classified by colour (red granulation, yellow slough, black necrosis, white infection or maceration).</source>
+        <translation>照片 1 中按颜色分类的伤口像素比例（红色肉芽，黄色腐肉，黑色坏死，白色感染或浸渍）。</translation>
+    </message>
+    <message>
+        <source>WBP tissue score</source>
+        <translation>WBP 组织评分</translation>
+    </message>
+    <message>
+        <source>Wound Bed Preparation tissue score: A 100 % granulation; B 50-100 % granulation with fibrin; C below 50 % granulation with fibrin; D necrosis present.</source>
+        <translation>伤口床准备组织评分：A 100% 肉芽；B 50-100% 肉芽伴纤维蛋白；C 低于 50% 肉芽伴纤维蛋白；D 有坏死。</translation>
+    </message>
+    <message>
+        <source>Exudate score</source>
+        <translation>渗出评分</translation>
+    </message>
+    <message>
+        <source>not assessed</source>
+        <translation>未评估</translation>
+    </message>
+    <message>
+        <source>Entered by the clinician: 1 under control, 2 partially controlled, 3 out of control.</source>
+        <translation>由临床医生填写：1 已控制，2 部分控制，3 未控制。</translation>
+    </message>
+    <message>
+        <source>Outline %1; measured in %2 s.</source>
+        <translation>轮廓%1；测量用时 %2 秒。</translation>
+    </message>
+    <message>
+        <source>edited</source>
+        <translation>已编辑</translation>
+    </message>
+    <message>
+        <source>automatic</source>
+        <translation>自动</translation>
+    </message>
+    <message>
+        <source>Automatic measurements; measuring the outline...</source>
+        <translation>自动测量；正在测量轮廓...</translation>
+    </message>
+    <message>
+        <source>Depth below skin (mm)</source>
+        <translation>皮肤下深度（毫米）</translation>
+    </message>
+    <message>
+        <source>Depth (relative)</source>
+        <translation>深度（相对）</translation>
+    </message>
+    <message>
+        <source>cannot create %1; check that you may write there</source>
+        <translation>无法创建 %1；请检查是否有写入权限</translation>
+    </message>
+    <message>
+        <source>wound.json was not written: the current outline is not measured (%1).</source>
+        <translation>未写入 wound.json：当前轮廓尚未测量（%1）。</translation>
+    </message>
+    <message>
+        <source>still measuring</source>
+        <translation>仍在测量</translation>
+    </message>
 </context>
 <context>
     <name>pedis::core::Pipeline</name>
@@ -1079,6 +1250,43 @@ Replace them?</source>
     </message>
 </context>
 <context>
+    <name>pedis::widgets::FollowUpChart</name>
+    <message>
+        <source>days since the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No values recorded for this metric yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n visit(s); last: %1 %2 on day %3</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, %1 % from the first visit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks (day %1): %2 % (%3 the %4 % predictor of healing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>meets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>below</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Area reduction at 4 weeks: not available (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>pedis::widgets::MeasurementTable</name>
     <message>
         <source>Measurement</source>
@@ -1165,6 +1373,226 @@ Replace them?</source>
     <message>
         <source>Left drag rotates, middle or Shift+left drag pans, wheel or right drag zooms, R fits the view.</source>
         <translation>左键拖动旋转，中键或 Shift+左键拖动平移，滚轮或右键拖动缩放，按 R 键使视图适配模型。</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::WoundImageView</name>
+    <message>
+        <source>polygon add</source>
+        <translation>多边形添加</translation>
+    </message>
+    <message>
+        <source>polygon subtract</source>
+        <translation>多边形减去</translation>
+    </message>
+    <message>
+        <source>brush add</source>
+        <translation>画笔添加</translation>
+    </message>
+    <message>
+        <source>brush erase</source>
+        <translation>画笔擦除</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::WoundImportDialog</name>
+    <message>
+        <source>Browse...</source>
+        <translation>浏览...</translation>
+    </message>
+    <message>
+        <source>Import wound photos</source>
+        <translation>导入伤口照片</translation>
+    </message>
+    <message>
+        <source>Two or more photos of the wound, 10-20 degrees apart; the first is the one reviewed.</source>
+        <translation>两张或更多伤口照片，相隔 10-20 度；第一张用于查看。</translation>
+    </message>
+    <message>
+        <source>Add photos...</source>
+        <translation>添加照片...</translation>
+    </message>
+    <message>
+        <source>Wound photos</source>
+        <translation>伤口照片</translation>
+    </message>
+    <message>
+        <source>Images (*.jpg *.jpeg *.png)</source>
+        <translation>图像 (*.jpg *.jpeg *.png)</translation>
+    </message>
+    <message>
+        <source>Photos</source>
+        <translation>照片</translation>
+    </message>
+    <message>
+        <source>Camera file</source>
+        <translation>相机文件</translation>
+    </message>
+    <message>
+        <source>Chessboard photos (calibrated when the pipeline runs)</source>
+        <translation>棋盘格照片（运行流程时标定）</translation>
+    </message>
+    <message>
+        <source>Camera (*.json)</source>
+        <translation>相机 (*.json)</translation>
+    </message>
+    <message>
+        <source>Folder of chessboard photos</source>
+        <translation>棋盘格照片文件夹</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> 毫米</translation>
+    </message>
+    <message>
+        <source>Inner corners along a row and a column, and the side of a square</source>
+        <translation>沿一行和一列的内角点数，以及方格边长</translation>
+    </message>
+    <message>
+        <source>Chessboard pattern</source>
+        <translation>棋盘格图案</translation>
+    </message>
+    <message>
+        <source>Printed side of the ArUco marker (DICT_4X4_50, id 0) beside the wound; 0: no marker, the measurements are then relative only.</source>
+        <translation>伤口旁 ArUco 标记（DICT_4X4_50，id 0）的打印边长；0：无标记，此时测量仅为相对值。</translation>
+    </message>
+    <message>
+        <source>Marker side</source>
+        <translation>标记边长</translation>
+    </message>
+    <message>
+        <source>New session folder</source>
+        <translation>新会话文件夹</translation>
+    </message>
+    <message>
+        <source>Add two or more photos of the wound.</source>
+        <translation>请添加两张或更多伤口照片。</translation>
+    </message>
+    <message>
+        <source>Choose the camera file or the folder of chessboard photos.</source>
+        <translation>请选择相机文件或棋盘格照片文件夹。</translation>
+    </message>
+    <message>
+        <source>Choose an empty folder for the new session.</source>
+        <translation>请为新会话选择一个空文件夹。</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::WoundMeasurementsPanel</name>
+    <message>
+        <source>Measurement</source>
+        <translation>测量项</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>数值</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>Not assessed</source>
+        <translation>未评估</translation>
+    </message>
+    <message>
+        <source>1 - under control</source>
+        <translation>1 - 已控制</translation>
+    </message>
+    <message>
+        <source>2 - partially controlled</source>
+        <translation>2 - 部分控制</translation>
+    </message>
+    <message>
+        <source>3 - out of control</source>
+        <translation>3 - 未控制</translation>
+    </message>
+    <message>
+        <source>Exudate score, entered by the clinician (domain.md): 1 under control, 2 partially controlled, 3 out of control.</source>
+        <translation>渗出评分，由临床医生填写 (domain.md)：1 已控制，2 部分控制，3 未控制。</translation>
+    </message>
+    <message>
+        <source>Exudate score</source>
+        <translation>渗出评分</translation>
+    </message>
+    <message>
+        <source>Relative only: no scale source (no marker of known size seen), so no mm, cm² or cm³. %1</source>
+        <translation>仅相对值：没有尺度来源（未看到已知尺寸的标记），因此不给出毫米、平方厘米或立方厘米。%1</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::WoundReviewPanel</name>
+    <message>
+        <source>View</source>
+        <translation>查看</translation>
+    </message>
+    <message>
+        <source>No editing (V)</source>
+        <translation>不编辑 (V)</translation>
+    </message>
+    <message>
+        <source>Brush +</source>
+        <translation>画笔 +</translation>
+    </message>
+    <message>
+        <source>Brush: paint to add to the wound (B)</source>
+        <translation>画笔：涂抹以加入伤口 (B)</translation>
+    </message>
+    <message>
+        <source>Brush -</source>
+        <translation>画笔 -</translation>
+    </message>
+    <message>
+        <source>Brush: paint to erase from the wound (E)</source>
+        <translation>画笔：涂抹以从伤口中擦除 (E)</translation>
+    </message>
+    <message>
+        <source>Polygon +</source>
+        <translation>多边形 +</translation>
+    </message>
+    <message>
+        <source>Polygon: click the vertices, click the first one again (or double-click, Enter) to add it (P)</source>
+        <translation>多边形：依次点击顶点，再次点击第一个顶点（或双击、回车）以加入 (P)</translation>
+    </message>
+    <message>
+        <source>Polygon -</source>
+        <translation>多边形 -</translation>
+    </message>
+    <message>
+        <source>Polygon: click the vertices, click the first one again (or double-click, Enter) to subtract it (Shift+P)</source>
+        <translation>多边形：依次点击顶点，再次点击第一个顶点（或双击、回车）以减去 (Shift+P)</translation>
+    </message>
+    <message>
+        <source>Radius</source>
+        <translation>半径</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> 像素</translation>
+    </message>
+    <message>
+        <source>Brush radius in photo pixels</source>
+        <translation>画笔半径（照片像素）</translation>
+    </message>
+    <message>
+        <source>Outline</source>
+        <translation>轮廓</translation>
+    </message>
+    <message>
+        <source>Tissue map</source>
+        <translation>组织图</translation>
+    </message>
+    <message>
+        <source>3D: texture</source>
+        <translation>3D：纹理</translation>
+    </message>
+    <message>
+        <source>3D: depth map</source>
+        <translation>3D：深度图</translation>
+    </message>
+    <message>
+        <source>3D: boundary</source>
+        <translation>3D：边界</translation>
     </message>
 </context>
 </TS>
