@@ -46,7 +46,8 @@ class MaskCommand : public QUndoCommand {
 
 class ExudateCommand : public QUndoCommand {
   public:
-    ExudateCommand(WoundReviewController* c, int before, int after) : c_(c), before_(before), after_(after) {
+    ExudateCommand(WoundReviewController* c, int before, int after)
+        : c_(c), before_(before), after_(after) {
         setText(WoundReviewController::tr("Exudate score %1").arg(after));
     }
     void redo() override { c_->applyExudateScore(after_); }
@@ -63,21 +64,23 @@ io::GrayImage toGray(const QImage& image) {
     out.width = g.width();
     out.height = g.height();
     out.pixels.resize(std::size_t(out.width) * out.height);
-    for (int y = 0; y < out.height; ++y) std::copy_n(g.constScanLine(y), out.width, out.pixels.data() + std::size_t(y) * out.width);
+    for (int y = 0; y < out.height; ++y)
+        std::copy_n(g.constScanLine(y), out.width, out.pixels.data() + std::size_t(y) * out.width);
     return out;
 }
 
 QImage fromGray(const io::GrayImage& g) {
     QImage out(g.width, g.height, QImage::Format_Grayscale8);
-    for (int y = 0; y < g.height; ++y) std::copy_n(g.pixels.data() + std::size_t(y) * g.width, g.width, out.scanLine(y));
+    for (int y = 0; y < g.height; ++y)
+        std::copy_n(g.pixels.data() + std::size_t(y) * g.width, g.width, out.scanLine(y));
     return out;
 }
 
 /// The tissue map in the legend's colours (writeWoundResults' wound_tissue.png).
 QImage tissueImage(const io::GrayImage& labels) {
     QImage out(labels.width, labels.height, QImage::Format_ARGB32);
-    const QRgb colour[5] = {qRgba(0, 0, 0, 0), qRgba(220, 40, 40, 255), qRgba(240, 220, 40, 255), qRgba(20, 20, 20, 255),
-                            qRgba(245, 245, 245, 255)};
+    const QRgb colour[5] = {qRgba(0, 0, 0, 0), qRgba(220, 40, 40, 255), qRgba(240, 220, 40, 255),
+                            qRgba(20, 20, 20, 255), qRgba(245, 245, 245, 255)};
     for (int y = 0; y < labels.height; ++y) {
         QRgb* row = reinterpret_cast<QRgb*>(out.scanLine(y));
         for (int x = 0; x < labels.width; ++x) row[x] = colour[std::min<int>(labels.at(x, y), 4)];
@@ -95,11 +98,17 @@ QString tissueName(const char* key) {
 }  // namespace
 
 WoundReviewController::WoundReviewController(widgets::WoundReviewPanel* panel,
-                                             widgets::WoundMeasurementsPanel* measurements, widgets::VtkView* view,
-                                             QUndoStack* undo, QObject* parent)
-    : QObject(parent), panel_(panel), measurements_(measurements), view_(view), undo_(undo),
+                                             widgets::WoundMeasurementsPanel* measurements,
+                                             widgets::VtkView* view, QUndoStack* undo,
+                                             QObject* parent)
+    : QObject(parent),
+      panel_(panel),
+      measurements_(measurements),
+      view_(view),
+      undo_(undo),
       bar_(std::make_unique<widgets::ScalarBar>(view)) {
-    connect(panel_->imageView(), &widgets::WoundImageView::maskEdited, this, &WoundReviewController::editMask);
+    connect(panel_->imageView(), &widgets::WoundImageView::maskEdited, this,
+            &WoundReviewController::editMask);
     connect(measurements_, &widgets::WoundMeasurementsPanel::exudateScoreChanged, this,
             &WoundReviewController::setExudateScore);
     connect(panel_, &widgets::WoundReviewPanel::toggled3d, this, &WoundReviewController::toggle3d);
@@ -138,15 +147,20 @@ void WoundReviewController::loadSaved(const QString& folder) {
     const QJsonObject review = j.value("review").toObject();
     if (review.value("edited").toBool()) {
         const QString mask = QDir(folder).absoluteFilePath(review.value("outline_mask").toString());
-        if (QFileInfo::exists(mask)) savedMaskPath_ = mask;
-        else emit message(tr("The edited wound outline %1 named in wound.json is missing; the automatic outline is shown.")
-                              .arg(QDir::toNativeSeparators(mask)));
+        if (QFileInfo::exists(mask))
+            savedMaskPath_ = mask;
+        else
+            emit message(tr("The edited wound outline %1 named in wound.json is missing; the "
+                            "automatic outline is shown.")
+                             .arg(QDir::toNativeSeparators(mask)));
     }
 }
 
 void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, const QString& id) {
-    if (id != QLatin1String("measure") || !pipeline.hasStage("dense") || !pipeline.hasStage("mesh")) return;
-    auto r = std::dynamic_pointer_cast<const wound::TwoViewReconstruction>(pipeline.result("dense"));
+    if (id != QLatin1String("measure") || !pipeline.hasStage("dense") || !pipeline.hasStage("mesh"))
+        return;
+    auto r =
+        std::dynamic_pointer_cast<const wound::TwoViewReconstruction>(pipeline.result("dense"));
     auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(pipeline.result("mesh"));
     if (!r || !mesh) return;
     wound::WoundMeasureOptions mo;
@@ -157,10 +171,12 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
     QString outline = mo.outline;
     const QImage previous = mask_;  // edits made before this run (options changed) are kept
     try {
-        if (outline.isEmpty() && !mo.session.isEmpty()) outline = wound::readWoundSession(mo.session).outline1;
+        if (outline.isEmpty() && !mo.session.isEmpty())
+            outline = wound::readWoundSession(mo.session).outline1;
         if (outline.isEmpty()) outline = r->outlineMask;
         remeasurer_ = std::make_shared<const wound::WoundRemeasurer>(
-            r, std::shared_ptr<const geometry::TriangleMesh>(mesh, &mesh->mesh), io::readRgbImage(r->photo1), mo, to);
+            r, std::shared_ptr<const geometry::TriangleMesh>(mesh, &mesh->mesh),
+            io::readRgbImage(r->photo1), mo, to);
         automatic_ = fromGray(io::readGrayImage(outline));
     } catch (const Error& e) {
         remeasurer_.reset();
@@ -175,15 +191,20 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
         current = previous;
     } else if (!savedMaskPath_.isEmpty()) {
         const QImage saved(savedMaskPath_);
-        if (saved.size() == automatic_.size()) current = saved;
-        else emit message(tr("The edited wound outline %1 is not of photo 1's size; the automatic outline is shown.")
-                              .arg(QDir::toNativeSeparators(savedMaskPath_)));
+        if (saved.size() == automatic_.size())
+            current = saved;
+        else
+            emit message(tr("The edited wound outline %1 is not of photo 1's size; the automatic "
+                            "outline is shown.")
+                             .arg(QDir::toNativeSeparators(savedMaskPath_)));
     }
-    if (previous.isNull()) exudate_ = savedExudate_ ? savedExudate_ : std::clamp(to.exudateScore, 0, 3);
+    if (previous.isNull())
+        exudate_ = savedExudate_ ? savedExudate_ : std::clamp(to.exudateScore, 0, 3);
     measurements_->setExudateScore(exudate_);
     panel_->imageView()->setPhoto(photo_);
     // The automatic measurements at once; the worker adds the tissue map, depth and boundary.
-    if (auto m = std::dynamic_pointer_cast<const wound::WoundMeasurements>(pipeline.result("measure"))) {
+    if (auto m =
+            std::dynamic_pointer_cast<const wound::WoundMeasurements>(pipeline.result("measure"))) {
         wound::WoundReviewResult first;
         first.measurements = *m;
         result_ = first;
@@ -191,9 +212,12 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
     applyMask(current);
 }
 
-bool WoundReviewController::isEdited() const { return !mask_.isNull() && mask_ != automatic_; }
+bool WoundReviewController::isEdited() const {
+    return !mask_.isNull() && mask_ != automatic_;
+}
 
-void WoundReviewController::editMask(const QImage& before, const QImage& after, const QString& what) {
+void WoundReviewController::editMask(const QImage& before, const QImage& after,
+                                     const QString& what) {
     if (!remeasurer_) return;
     undo_->push(new MaskCommand(this, before, after, what));
 }
@@ -251,7 +275,8 @@ void WoundReviewController::startWorker() {
     QThreadPool::globalInstance()->start(job);
 }
 
-void WoundReviewController::onResult(quint64 generation, std::shared_ptr<wound::WoundReviewResult> result,
+void WoundReviewController::onResult(quint64 generation,
+                                     std::shared_ptr<wound::WoundReviewResult> result,
                                      const QString& error) {
     running_ = false;
     if (!remeasurer_) return;  // cleared meanwhile
@@ -286,25 +311,36 @@ void WoundReviewController::refreshPanel() {
     }
     const wound::WoundMeasurements& m = result_->measurements;
     if (m.metric) {
-        const QMap<QString, double> values{{"area_cm2", m.area_cm2},     {"perimeter_mm", m.perimeter_mm},
-                                           {"length_mm", m.length_mm},   {"width_mm", m.width_mm},
-                                           {"max_depth_mm", m.maxDepth_mm}, {"volume_cm3", m.volume_cm3},
-                                           {"lw_cm2", m.lw_cm2},         {"kundin_area_cm2", m.kundin_cm2}};
+        const QMap<QString, double> values{{"area_cm2", m.area_cm2},
+                                           {"perimeter_mm", m.perimeter_mm},
+                                           {"length_mm", m.length_mm},
+                                           {"width_mm", m.width_mm},
+                                           {"max_depth_mm", m.maxDepth_mm},
+                                           {"volume_cm3", m.volume_cm3},
+                                           {"lw_cm2", m.lw_cm2},
+                                           {"kundin_area_cm2", m.kundin_cm2}};
         for (const auto& d : measurement::woundMeasurementDefinitions()) {
-            const QString unit = d.unit == "cm2" ? QStringLiteral("cm²") : d.unit == "cm3" ? QStringLiteral("cm³") : d.unit;
-            rows << widgets::WoundPanelRow{d.key, d.name, measurement::formatMeasurementValue(values.value(d.key), d), unit,
-                                           d.definition};
+            const QString unit = d.unit == "cm2"   ? QStringLiteral("cm²")
+                                 : d.unit == "cm3" ? QStringLiteral("cm³")
+                                                   : d.unit;
+            rows << widgets::WoundPanelRow{
+                d.key, d.name, measurement::formatMeasurementValue(values.value(d.key), d), unit,
+                d.definition};
             if (d.key == "width_mm")  // length x width as the clinician writes it
                 rows << widgets::WoundPanelRow{
                     "length_x_width", tr("Length × width"),
-                    QStringLiteral("%1 × %2").arg(m.length_mm, 0, 'f', 1).arg(m.width_mm, 0, 'f', 1), "mm",
-                    tr("Wound length by wound width (see each one's definition).")};
+                    QStringLiteral("%1 × %2")
+                        .arg(m.length_mm, 0, 'f', 1)
+                        .arg(m.width_mm, 0, 'f', 1),
+                    "mm", tr("Wound length by wound width (see each one's definition).")};
         }
     } else {
-        rows << widgets::WoundPanelRow{"length_to_width", tr("Length / width"), QString::number(m.lengthToWidth, 'f', 2), "",
-                                       tr("Ratio of the wound length to its width (no unit: relative shape).")};
-        rows << widgets::WoundPanelRow{"depth_to_length", tr("Depth / length"), QString::number(m.depthToLength, 'f', 3), "",
-                                       tr("Ratio of the deepest point's depth to the wound length (no unit).")};
+        rows << widgets::WoundPanelRow{
+            "length_to_width", tr("Length / width"), QString::number(m.lengthToWidth, 'f', 2), "",
+            tr("Ratio of the wound length to its width (no unit: relative shape).")};
+        rows << widgets::WoundPanelRow{
+            "depth_to_length", tr("Depth / length"), QString::number(m.depthToLength, 'f', 3), "",
+            tr("Ratio of the deepest point's depth to the wound length (no unit).")};
     }
     const auto& t = result_->tissue;
     QList<widgets::LegendEntry> legend;
@@ -319,21 +355,25 @@ void WoundReviewController::refreshPanel() {
                        {"other", t.other, QColor(245, 245, 245)}};
         for (const auto& x : tissues) {
             const QString pct = QString::number(100 * x.share, 'f', 1);
-            rows << widgets::WoundPanelRow{
-                QStringLiteral("tissue_") + x.key, tissueName(x.key), pct, "%",
-                tr("Share of the wound's pixels in photo 1 classified by colour (red granulation, yellow slough, "
-                   "black necrosis, white infection or maceration).")};
-            legend << widgets::LegendEntry{x.colour, QStringLiteral("%1 %2 %").arg(tissueName(x.key), pct)};
+            rows << widgets::WoundPanelRow{QStringLiteral("tissue_") + x.key, tissueName(x.key),
+                                           pct, "%",
+                                           tr("Share of the wound's pixels in photo 1 classified "
+                                              "by colour (red granulation, yellow slough, "
+                                              "black necrosis, white infection or maceration).")};
+            legend << widgets::LegendEntry{x.colour,
+                                           QStringLiteral("%1 %2 %").arg(tissueName(x.key), pct)};
         }
         rows << widgets::WoundPanelRow{
             "wbp_tissue", tr("WBP tissue score"), t.wbp, "",
-            tr("Wound Bed Preparation tissue score: A 100 % granulation; B 50-100 % granulation with fibrin; C below "
+            tr("Wound Bed Preparation tissue score: A 100 % granulation; B 50-100 % granulation "
+               "with fibrin; C below "
                "50 % granulation with fibrin; D necrosis present.")};
         panel_->imageView()->setTissueMap(tissueImage(t.labels));
     }
-    rows << widgets::WoundPanelRow{"exudate_score", tr("Exudate score"),
-                                   exudate_ ? QString::number(exudate_) : tr("not assessed"), "",
-                                   tr("Entered by the clinician: 1 under control, 2 partially controlled, 3 out of control.")};
+    rows << widgets::WoundPanelRow{
+        "exudate_score", tr("Exudate score"),
+        exudate_ ? QString::number(exudate_) : tr("not assessed"), "",
+        tr("Entered by the clinician: 1 under control, 2 partially controlled, 3 out of control.")};
     panel_->imageView()->setLegend(legend);
     measurements_->setRows(rows);
     measurements_->setRelativeOnly(!m.metric, m.message);
@@ -347,11 +387,14 @@ void WoundReviewController::refreshPanel() {
 void WoundReviewController::draw3d() {
     if (!mesh_ || !result_ || result_->vertexDepth.size() != mesh_->mesh.vertices_mm.size()) return;
     const bool metric = result_->measurements.metric;
-    // The map spans the wound bed's depths (the reference surface is extrapolated far from the ring).
+    // The map spans the wound bed's depths (the reference surface is extrapolated far from the
+    // ring).
     float hi = 0;
     for (std::size_t i = 0; i < result_->vertexDepth.size(); ++i)
-        if (i < result_->vertexInWound.size() && result_->vertexInWound[i]) hi = std::max(hi, result_->vertexDepth[i]);
-    bar_->setRange(0, std::max(1e-3f, hi), metric ? tr("Depth below skin (mm)") : tr("Depth (relative)"));
+        if (i < result_->vertexInWound.size() && result_->vertexInWound[i])
+            hi = std::max(hi, result_->vertexDepth[i]);
+    bar_->setRange(0, std::max(1e-3f, hi),
+                   metric ? tr("Depth below skin (mm)") : tr("Depth (relative)"));
     geometry::TriangleMesh depth = mesh_->mesh;
     depth.colors = bar_->colours(result_->vertexDepth);
     view_->showMesh("wound_depth", depth);
@@ -366,13 +409,16 @@ void WoundReviewController::draw3d() {
 
 void WoundReviewController::toggle3d(const QString& what, bool shown) {
     const QStringList items = view_->items();
-    if (what == "texture" && items.contains("mesh")) view_->setItemVisible("mesh", shown && !panel_->isShown3d("depth"));
+    if (what == "texture" && items.contains("mesh"))
+        view_->setItemVisible("mesh", shown && !panel_->isShown3d("depth"));
     if (what == "depth") {
         if (items.contains("wound_depth")) view_->setItemVisible("wound_depth", shown);
-        if (items.contains("mesh")) view_->setItemVisible("mesh", !shown && panel_->isShown3d("texture"));
+        if (items.contains("mesh"))
+            view_->setItemVisible("mesh", !shown && panel_->isShown3d("texture"));
         bar_->setVisible(shown && items.contains("wound_depth"));
     }
-    if (what == "boundary" && items.contains("wound_edge")) view_->setItemVisible("wound_edge", shown);
+    if (what == "boundary" && items.contains("wound_edge"))
+        view_->setItemVisible("wound_edge", shown);
     view_->update();
 }
 
@@ -383,7 +429,8 @@ void WoundReviewController::save(const QString& folder) {
     QString outline = QDir(folder).relativeFilePath(automaticPath_);
     if (edited) {
         if (!dir.mkpath("masks"))
-            throw Error(tr("cannot create %1; check that you may write there").arg(QDir::toNativeSeparators(dir.filePath("masks"))));
+            throw Error(tr("cannot create %1; check that you may write there")
+                            .arg(QDir::toNativeSeparators(dir.filePath("masks"))));
         io::writePng(dir.filePath(kEditedMask), toGray(mask_));
         outline = kEditedMask;
     }
@@ -393,7 +440,8 @@ void WoundReviewController::save(const QString& folder) {
         return;
     }
     writeFileAtomically(dir.filePath("wound.json"),
-                        QJsonDocument(wound::reviewedWoundJson(*result_, exudate_, outline, edited)).toJson(QJsonDocument::Indented));
+                        QJsonDocument(wound::reviewedWoundJson(*result_, exudate_, outline, edited))
+                            .toJson(QJsonDocument::Indented));
 }
 
 }  // namespace pedis::app

@@ -29,8 +29,9 @@ namespace pedis::app {
 class WoundReviewController : public QObject {
     Q_OBJECT
   public:
-    WoundReviewController(widgets::WoundReviewPanel* panel, widgets::WoundMeasurementsPanel* measurements,
-                          widgets::VtkView* view, QUndoStack* undo, QObject* parent = nullptr);
+    WoundReviewController(widgets::WoundReviewPanel* panel,
+                          widgets::WoundMeasurementsPanel* measurements, widgets::VtkView* view,
+                          QUndoStack* undo, QObject* parent = nullptr);
     ~WoundReviewController() override;
 
     /// Called for every finished stage of the wound pipeline: "measure" starts the review (photo,
@@ -69,7 +70,8 @@ class WoundReviewController : public QObject {
   private:
     void remeasure();
     void startWorker();
-    void onResult(quint64 generation, std::shared_ptr<wound::WoundReviewResult> result, const QString& error);
+    void onResult(quint64 generation, std::shared_ptr<wound::WoundReviewResult> result,
+                  const QString& error);
     void refreshPanel();
     void draw3d();
     void toggle3d(const QString& what, bool shown);

@@ -1,12 +1,12 @@
 #include "ScalarBar.h"
 
-#include <QPointer>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextProperty.h>
+#include <QPointer>
 
 #include "VtkView.h"
 
@@ -66,8 +66,14 @@ void ScalarBar::setVisible(bool visible) {
     if (d_->view) d_->view->update();
 }
 
-bool ScalarBar::isVisible() const { return d_->bar->GetVisibility(); }
-double ScalarBar::low() const { return d_->lo; }
-double ScalarBar::high() const { return d_->hi; }
+bool ScalarBar::isVisible() const {
+    return d_->bar->GetVisibility();
+}
+double ScalarBar::low() const {
+    return d_->lo;
+}
+double ScalarBar::high() const {
+    return d_->hi;
+}
 
 }  // namespace pedis::widgets

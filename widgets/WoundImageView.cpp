@@ -71,13 +71,15 @@ QRectF WoundImageView::imageRect() const {
 QPointF WoundImageView::toImage(QPointF p) const {
     const QRectF r = imageRect();
     if (r.isEmpty()) return {};
-    return {(p.x() - r.x()) * photo_.width() / r.width(), (p.y() - r.y()) * photo_.height() / r.height()};
+    return {(p.x() - r.x()) * photo_.width() / r.width(),
+            (p.y() - r.y()) * photo_.height() / r.height()};
 }
 
 QPointF WoundImageView::toWidget(QPointF p) const {
     const QRectF r = imageRect();
     if (r.isEmpty()) return {};
-    return {r.x() + p.x() * r.width() / photo_.width(), r.y() + p.y() * r.height() / photo_.height()};
+    return {r.x() + p.x() * r.width() / photo_.width(),
+            r.y() + p.y() * r.height() / photo_.height()};
 }
 
 void WoundImageView::rebuildOverlay() {
@@ -92,13 +94,16 @@ void WoundImageView::rebuildOverlay() {
         QRgb* out = reinterpret_cast<QRgb*>(overlay_.scanLine(y));
         for (int x = 0; x < w; ++x) {
             if (!row[x]) continue;
-            const bool edge = !up || !down || x == 0 || x + 1 == w || !up[x] || !down[x] || !row[x - 1] || !row[x + 1];
+            const bool edge = !up || !down || x == 0 || x + 1 == w || !up[x] || !down[x] ||
+                              !row[x - 1] || !row[x + 1];
             out[x] = edge ? qRgba(255, 230, 0, 255) : qRgba(0, 200, 255, 60);
         }
     }
 }
 
-void WoundImageView::resizeEvent(QResizeEvent*) { update(); }
+void WoundImageView::resizeEvent(QResizeEvent*) {
+    update();
+}
 
 void WoundImageView::paintEvent(QPaintEvent*) {
     QPainter p(this);
@@ -128,7 +133,8 @@ void WoundImageView::paintEvent(QPaintEvent*) {
         for (const QPointF& q : w) p.drawEllipse(q, 3, 3);
         p.setBrush(Qt::NoBrush);
     }
-    if ((tool_ == Tool::BrushAdd || tool_ == Tool::BrushErase) && rect().contains(hover_.toPoint())) {
+    if ((tool_ == Tool::BrushAdd || tool_ == Tool::BrushErase) &&
+        rect().contains(hover_.toPoint())) {
         p.setPen(QPen(tool_ == Tool::BrushAdd ? Qt::green : Qt::red, 1.5));
         p.drawEllipse(hover_, brushRadius_ * s, brushRadius_ * s);
     }
@@ -174,7 +180,8 @@ void WoundImageView::closePolygon() {
             p.drawPolygon(polygon_);
         }
         setMask(mask_);
-        emit maskEdited(before, mask_, tool_ == Tool::PolygonAdd ? tr("polygon add") : tr("polygon subtract"));
+        emit maskEdited(before, mask_,
+                        tool_ == Tool::PolygonAdd ? tr("polygon add") : tr("polygon subtract"));
     }
     polygon_.clear();
     update();
@@ -192,7 +199,8 @@ void WoundImageView::mousePressEvent(QMouseEvent* e) {
         update();
     } else if (tool_ == Tool::PolygonAdd || tool_ == Tool::PolygonSubtract) {
         // A click within 8 px (on screen) of the first vertex closes the polygon.
-        if (polygon_.size() >= 3 && QLineF(toWidget(polygon_.first()), e->position()).length() < 8) {
+        if (polygon_.size() >= 3 &&
+            QLineF(toWidget(polygon_.first()), e->position()).length() < 8) {
             closePolygon();
             return;
         }
@@ -219,7 +227,8 @@ void WoundImageView::mouseReleaseEvent(QMouseEvent* e) {
     paintBrush(lastPoint_, ip);
     setMask(mask_);
     if (mask_ != strokeBefore_)
-        emit maskEdited(strokeBefore_, mask_, tool_ == Tool::BrushAdd ? tr("brush add") : tr("brush erase"));
+        emit maskEdited(strokeBefore_, mask_,
+                        tool_ == Tool::BrushAdd ? tr("brush add") : tr("brush erase"));
     strokeBefore_ = {};
 }
 

@@ -23,7 +23,8 @@ QWidget* withBrowse(QWidget* parent, QLineEdit* edit, const std::function<QStrin
     auto* h = new QHBoxLayout(w);
     h->setContentsMargins(0, 0, 0, 0);
     h->addWidget(edit, 1);
-    auto* b = new QPushButton(QCoreApplication::translate("pedis::widgets::WoundImportDialog", "Browse..."), w);
+    auto* b = new QPushButton(
+        QCoreApplication::translate("pedis::widgets::WoundImportDialog", "Browse..."), w);
     h->addWidget(b);
     QObject::connect(b, &QPushButton::clicked, edit, [edit, browse] {
         const QString s = browse();
@@ -38,11 +39,12 @@ WoundImportDialog::WoundImportDialog(QWidget* parent) : QDialog(parent) {
     auto* layout = new QVBoxLayout(this);
     auto* form = new QFormLayout;
     photos_ = new QListWidget(this);
-    photos_->setToolTip(tr("Two or more photos of the wound, 10-20 degrees apart; the first is the one reviewed."));
+    photos_->setToolTip(
+        tr("Two or more photos of the wound, 10-20 degrees apart; the first is the one reviewed."));
     auto* add = new QPushButton(tr("Add photos..."), this);
     connect(add, &QPushButton::clicked, this, [this] {
-        const QStringList files =
-            QFileDialog::getOpenFileNames(this, tr("Wound photos"), {}, tr("Images (*.jpg *.jpeg *.png)"));
+        const QStringList files = QFileDialog::getOpenFileNames(this, tr("Wound photos"), {},
+                                                                tr("Images (*.jpg *.jpeg *.png)"));
         photos_->addItems(files);
     });
     auto* photoBox = new QWidget(this);
@@ -58,10 +60,12 @@ WoundImportDialog::WoundImportDialog(QWidget* parent) : QDialog(parent) {
     cameraFile_ = new QLineEdit(this);
     boardFolder_ = new QLineEdit(this);
     form->addRow(useFile_, withBrowse(this, cameraFile_, [this] {
-                     return QFileDialog::getOpenFileName(this, tr("Camera file"), {}, tr("Camera (*.json)"));
+                     return QFileDialog::getOpenFileName(this, tr("Camera file"), {},
+                                                         tr("Camera (*.json)"));
                  }));
     form->addRow(useBoard_, withBrowse(this, boardFolder_, [this] {
-                     return QFileDialog::getExistingDirectory(this, tr("Folder of chessboard photos"));
+                     return QFileDialog::getExistingDirectory(this,
+                                                              tr("Folder of chessboard photos"));
                  }));
     cols_ = new QSpinBox(this);
     cols_->setRange(3, 50);
@@ -85,8 +89,9 @@ WoundImportDialog::WoundImportDialog(QWidget* parent) : QDialog(parent) {
     marker_->setRange(0, 200);
     marker_->setValue(20);
     marker_->setSuffix(tr(" mm"));
-    marker_->setToolTip(tr("Printed side of the ArUco marker (DICT_4X4_50, id 0) beside the wound; 0: no marker, "
-                           "the measurements are then relative only."));
+    marker_->setToolTip(
+        tr("Printed side of the ArUco marker (DICT_4X4_50, id 0) beside the wound; 0: no marker, "
+           "the measurements are then relative only."));
     form->addRow(tr("Marker side"), marker_);
     session_ = new QLineEdit(this);
     form->addRow(tr("New session folder"), withBrowse(this, session_, [this] {
@@ -97,12 +102,16 @@ WoundImportDialog::WoundImportDialog(QWidget* parent) : QDialog(parent) {
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     connect(buttons, &QDialogButtonBox::accepted, this, [this] {
         QString missing;
-        if (photos_->count() < 2) missing = tr("Add two or more photos of the wound.");
+        if (photos_->count() < 2)
+            missing = tr("Add two or more photos of the wound.");
         else if ((useFile_->isChecked() ? cameraFile_ : boardFolder_)->text().isEmpty())
             missing = tr("Choose the camera file or the folder of chessboard photos.");
-        else if (session_->text().isEmpty()) missing = tr("Choose an empty folder for the new session.");
-        if (!missing.isEmpty()) QMessageBox::warning(this, windowTitle(), missing);
-        else accept();
+        else if (session_->text().isEmpty())
+            missing = tr("Choose an empty folder for the new session.");
+        if (!missing.isEmpty())
+            QMessageBox::warning(this, windowTitle(), missing);
+        else
+            accept();
     });
     layout->addWidget(buttons);
 }
@@ -112,12 +121,26 @@ QStringList WoundImportDialog::photos() const {
     for (int i = 0; i < photos_->count(); ++i) out << photos_->item(i)->text();
     return out;
 }
-QString WoundImportDialog::cameraFile() const { return useFile_->isChecked() ? cameraFile_->text() : QString(); }
-QString WoundImportDialog::chessboardFolder() const { return useBoard_->isChecked() ? boardFolder_->text() : QString(); }
-int WoundImportDialog::cols() const { return cols_->value(); }
-int WoundImportDialog::rows() const { return rows_->value(); }
-double WoundImportDialog::squareMm() const { return square_->value(); }
-double WoundImportDialog::markerSideMm() const { return marker_->value(); }
-QString WoundImportDialog::sessionFolder() const { return session_->text(); }
+QString WoundImportDialog::cameraFile() const {
+    return useFile_->isChecked() ? cameraFile_->text() : QString();
+}
+QString WoundImportDialog::chessboardFolder() const {
+    return useBoard_->isChecked() ? boardFolder_->text() : QString();
+}
+int WoundImportDialog::cols() const {
+    return cols_->value();
+}
+int WoundImportDialog::rows() const {
+    return rows_->value();
+}
+double WoundImportDialog::squareMm() const {
+    return square_->value();
+}
+double WoundImportDialog::markerSideMm() const {
+    return marker_->value();
+}
+QString WoundImportDialog::sessionFolder() const {
+    return session_->text();
+}
 
 }  // namespace pedis::widgets

@@ -32,8 +32,9 @@ WoundMeasurementsPanel::WoundMeasurementsPanel(QWidget* parent) : QWidget(parent
     exudate_->addItem(tr("1 - under control"), 1);
     exudate_->addItem(tr("2 - partially controlled"), 2);
     exudate_->addItem(tr("3 - out of control"), 3);
-    exudate_->setToolTip(tr("Exudate score, entered by the clinician (domain.md): 1 under control, 2 partially "
-                            "controlled, 3 out of control."));
+    exudate_->setToolTip(
+        tr("Exudate score, entered by the clinician (domain.md): 1 under control, 2 partially "
+           "controlled, 3 out of control."));
     form->addRow(tr("Exudate score"), exudate_);
     layout->addLayout(form);
     status_ = new QLabel(this);
@@ -47,7 +48,9 @@ void WoundMeasurementsPanel::setRows(const QList<WoundPanelRow>& rows) {
     rows_ = rows;
     table_->setRowCount(int(rows.size()));
     for (int i = 0; i < rows.size(); ++i) {
-        const QStringList cells{rows[i].name, rows[i].value.isEmpty() ? QStringLiteral("-") : rows[i].value, rows[i].unit};
+        const QStringList cells{rows[i].name,
+                                rows[i].value.isEmpty() ? QStringLiteral("-") : rows[i].value,
+                                rows[i].unit};
         for (int c = 0; c < 3; ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
             item->setToolTip(rows[i].toolTip);
@@ -58,21 +61,28 @@ void WoundMeasurementsPanel::setRows(const QList<WoundPanelRow>& rows) {
 }
 
 void WoundMeasurementsPanel::setRelativeOnly(bool relative, const QString& why) {
-    relative_->setText(tr("Relative only: no scale source (no marker of known size seen), so no mm, cm² or cm³. %1")
+    relative_->setText(tr("Relative only: no scale source (no marker of known size seen), so no "
+                          "mm, cm² or cm³. %1")
                            .arg(why));
     relative_->setVisible(relative);
 }
 
-bool WoundMeasurementsPanel::isRelativeOnly() const { return !relative_->isHidden(); }
+bool WoundMeasurementsPanel::isRelativeOnly() const {
+    return !relative_->isHidden();
+}
 
-void WoundMeasurementsPanel::setStatus(const QString& text) { status_->setText(text); }
+void WoundMeasurementsPanel::setStatus(const QString& text) {
+    status_->setText(text);
+}
 
 void WoundMeasurementsPanel::setExudateScore(int score) {
     const QSignalBlocker block(exudate_);
     exudate_->setCurrentIndex(std::max(0, exudate_->findData(score)));
 }
 
-int WoundMeasurementsPanel::exudateScore() const { return exudate_->currentData().toInt(); }
+int WoundMeasurementsPanel::exudateScore() const {
+    return exudate_->currentData().toInt();
+}
 
 QString WoundMeasurementsPanel::value(const QString& key) const {
     for (const auto& r : rows_)

@@ -12,9 +12,9 @@ class QTableWidget;
 namespace pedis::widgets {
 
 struct WoundPanelRow {
-    QString key;      ///< wound.json key, e.g. "area_cm2"
+    QString key;  ///< wound.json key, e.g. "area_cm2"
     QString name;
-    QString value;    ///< formatted; "" when not available
+    QString value;  ///< formatted; "" when not available
     QString unit;
     QString toolTip;  ///< the definition
 };

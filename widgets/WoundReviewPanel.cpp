@@ -21,14 +21,17 @@ WoundReviewPanel::WoundReviewPanel(QWidget* parent) : QWidget(parent) {
         QKeySequence key;
     } defs[] = {
         {T::None, tr("View"), tr("No editing (V)"), "toolNone", QKeySequence(Qt::Key_V)},
-        {T::BrushAdd, tr("Brush +"), tr("Brush: paint to add to the wound (B)"), "toolBrushAdd", QKeySequence(Qt::Key_B)},
-        {T::BrushErase, tr("Brush -"), tr("Brush: paint to erase from the wound (E)"), "toolBrushErase",
-         QKeySequence(Qt::Key_E)},
+        {T::BrushAdd, tr("Brush +"), tr("Brush: paint to add to the wound (B)"), "toolBrushAdd",
+         QKeySequence(Qt::Key_B)},
+        {T::BrushErase, tr("Brush -"), tr("Brush: paint to erase from the wound (E)"),
+         "toolBrushErase", QKeySequence(Qt::Key_E)},
         {T::PolygonAdd, tr("Polygon +"),
-         tr("Polygon: click the vertices, click the first one again (or double-click, Enter) to add it (P)"),
+         tr("Polygon: click the vertices, click the first one again (or double-click, Enter) to "
+            "add it (P)"),
          "toolPolygonAdd", QKeySequence(Qt::Key_P)},
         {T::PolygonSubtract, tr("Polygon -"),
-         tr("Polygon: click the vertices, click the first one again (or double-click, Enter) to subtract it "
+         tr("Polygon: click the vertices, click the first one again (or double-click, Enter) to "
+            "subtract it "
             "(Shift+P)"),
          "toolPolygonSubtract", QKeySequence(Qt::SHIFT | Qt::Key_P)},
     };
@@ -79,9 +82,11 @@ WoundReviewPanel::WoundReviewPanel(QWidget* parent) : QWidget(parent) {
     layout->addWidget(image_, 1);
     connect(outline_, &QCheckBox::toggled, image_, &WoundImageView::setOutlineVisible);
     connect(tissue_, &QCheckBox::toggled, image_, &WoundImageView::setTissueVisible);
-    connect(texture_, &QCheckBox::toggled, this, [this](bool on) { emit toggled3d("texture", on); });
+    connect(texture_, &QCheckBox::toggled, this,
+            [this](bool on) { emit toggled3d("texture", on); });
     connect(depth_, &QCheckBox::toggled, this, [this](bool on) { emit toggled3d("depth", on); });
-    connect(boundary_, &QCheckBox::toggled, this, [this](bool on) { emit toggled3d("boundary", on); });
+    connect(boundary_, &QCheckBox::toggled, this,
+            [this](bool on) { emit toggled3d("boundary", on); });
 }
 
 void WoundReviewPanel::setTool(WoundImageView::Tool tool) {

@@ -16,12 +16,12 @@
 namespace pedis::wound {
 
 struct WoundImportOptions {
-    QStringList photos;            ///< two or more photos of the wound, 10-20 degrees apart (§2.3)
-    QString cameraFile;            ///< camera file (pedis-cli calibrate chessboard --out); or
-    QString chessboardFolder;      ///< folder of chessboard photos (calibrated when the pipeline runs)
-    int cols = 9, rows = 6;        ///< inner corners of the chessboard
-    double square_mm = 10;         ///< side of a chessboard square, mm
-    double markerSide_mm = 0;      ///< printed ArUco marker's side, mm; 0 = no marker (relative only)
+    QStringList photos;        ///< two or more photos of the wound, 10-20 degrees apart (§2.3)
+    QString cameraFile;        ///< camera file (pedis-cli calibrate chessboard --out); or
+    QString chessboardFolder;  ///< folder of chessboard photos (calibrated when the pipeline runs)
+    int cols = 9, rows = 6;    ///< inner corners of the chessboard
+    double square_mm = 10;     ///< side of a chessboard square, mm
+    double markerSide_mm = 0;  ///< printed ArUco marker's side, mm; 0 = no marker (relative only)
     QString markerDictionary = QStringLiteral("DICT_4X4_50");
     int markerId = 0;
     woundtissue::SegmentOptions segmentation;  ///< outline of photo 1 (net by default)

@@ -15,14 +15,17 @@ cv::Mat rasteriseDepth(const geometry::TriangleMesh& mesh, const geometry::Intri
 
 struct WoundMeasureExtras {
     std::vector<Eigen::Vector3d> edge_camera1;  ///< wound edge lifted onto the reference surface
-    std::vector<float> vertexDepth;             ///< per mesh vertex: depth below the reference (positive under the skin)
-    std::vector<std::uint8_t> vertexInWound;    ///< per mesh vertex: 1 when photo 1 sees it inside the outline
+    std::vector<float>
+        vertexDepth;  ///< per mesh vertex: depth below the reference (positive under the skin)
+    std::vector<std::uint8_t>
+        vertexInWound;  ///< per mesh vertex: 1 when photo 1 sees it inside the outline
 };
 
 /// measureWound with the mask (8-bit, photo-1 size, non-zero inside) and the rasterised depth
 /// `zu` given. Throws pedis::Error like measureWound and for an empty mask.
-WoundMeasurements measureWoundMask(const TwoViewReconstruction& r, const geometry::TriangleMesh& mesh,
-                                   const cv::Mat& zu, const cv::Mat& mask, const WoundMeasureOptions& o,
+WoundMeasurements measureWoundMask(const TwoViewReconstruction& r,
+                                   const geometry::TriangleMesh& mesh, const cv::Mat& zu,
+                                   const cv::Mat& mask, const WoundMeasureOptions& o,
                                    WoundMeasureExtras* extras);
 
 }  // namespace pedis::wound

@@ -19,15 +19,22 @@ struct WoundRemeasurer::Impl {
 };
 
 WoundRemeasurer::WoundRemeasurer(std::shared_ptr<const TwoViewReconstruction> reconstruction,
-                                 std::shared_ptr<const geometry::TriangleMesh> mesh, io::RgbImage photo1,
-                                 WoundMeasureOptions measureOptions, woundtissue::TissueOptions tissueOptions) {
+                                 std::shared_ptr<const geometry::TriangleMesh> mesh,
+                                 io::RgbImage photo1, WoundMeasureOptions measureOptions,
+                                 woundtissue::TissueOptions tissueOptions) {
     if (!reconstruction || !mesh || mesh->triangles.empty())
-        throw Error(QStringLiteral("wound review: no reconstructed wound mesh; run the wound pipeline first"));
+        throw Error(QStringLiteral(
+            "wound review: no reconstructed wound mesh; run the wound pipeline first"));
     const geometry::Intrinsics& cam = reconstruction->intrinsics;
     if (photo1.width != cam.width || photo1.height != cam.height || photo1.channels != 3)
-        throw Error(QStringLiteral("wound review: photo 1 is %1 x %2 px but the camera is %3 x %4 px; use the photo "
-                                   "the reconstruction was made from")
-                        .arg(photo1.width).arg(photo1.height).arg(cam.width).arg(cam.height));
+        throw Error(
+            QStringLiteral(
+                "wound review: photo 1 is %1 x %2 px but the camera is %3 x %4 px; use the photo "
+                "the reconstruction was made from")
+                .arg(photo1.width)
+                .arg(photo1.height)
+                .arg(cam.width)
+                .arg(cam.height));
     auto d = std::make_shared<Impl>();
     d->r = std::move(reconstruction);
     d->mesh = std::move(mesh);
@@ -40,21 +47,30 @@ WoundRemeasurer::WoundRemeasurer(std::shared_ptr<const TwoViewReconstruction> re
 
 WoundRemeasurer::~WoundRemeasurer() = default;
 
-int WoundRemeasurer::width() const { return d_->r->intrinsics.width; }
-int WoundRemeasurer::height() const { return d_->r->intrinsics.height; }
+int WoundRemeasurer::width() const {
+    return d_->r->intrinsics.width;
+}
+int WoundRemeasurer::height() const {
+    return d_->r->intrinsics.height;
+}
 
 WoundReviewResult WoundRemeasurer::measure(const io::GrayImage& mask) const {
     QElapsedTimer timer;
     timer.start();
     if (mask.width != width() || mask.height != height() || mask.channels != 1)
-        throw Error(QStringLiteral("wound review: the outline mask is %1 x %2 px, photo 1 is %3 x %4 px")
-                        .arg(mask.width).arg(mask.height).arg(width()).arg(height()));
+        throw Error(
+            QStringLiteral("wound review: the outline mask is %1 x %2 px, photo 1 is %3 x %4 px")
+                .arg(mask.width)
+                .arg(mask.height)
+                .arg(width())
+                .arg(height()));
     cv::Mat m(mask.height, mask.width, CV_8U, const_cast<std::uint8_t*>(mask.pixels.data()));
     cv::Mat binary = m > 0;  // 0 / 255
     checkNotTouchingBorder(binary, QStringLiteral("the edited outline"));
     WoundReviewResult out;
     WoundMeasureExtras extras;
-    out.measurements = measureWoundMask(*d_->r, *d_->mesh, d_->zu, binary, d_->measureOptions, &extras);
+    out.measurements =
+        measureWoundMask(*d_->r, *d_->mesh, d_->zu, binary, d_->measureOptions, &extras);
     out.vertexDepth = std::move(extras.vertexDepth);
     out.vertexInWound = std::move(extras.vertexInWound);
     out.edge_camera1 = std::move(extras.edge_camera1);
@@ -63,10 +79,14 @@ WoundReviewResult WoundRemeasurer::measure(const io::GrayImage& mask) const {
     return out;
 }
 
-QJsonObject reviewedWoundJson(const WoundReviewResult& r, int exudateScore, const QString& outlineMask, bool edited) {
+QJsonObject reviewedWoundJson(const WoundReviewResult& r, int exudateScore,
+                              const QString& outlineMask, bool edited) {
     QJsonObject j = r.measurements.toJson();
     const auto& t = r.tissue;
-    j["tissue"] = QJsonObject{{"granulation", t.granulation}, {"slough", t.slough}, {"necrosis", t.necrosis}, {"other", t.other}};
+    j["tissue"] = QJsonObject{{"granulation", t.granulation},
+                              {"slough", t.slough},
+                              {"necrosis", t.necrosis},
+                              {"other", t.other}};
     j["wbp_tissue"] = t.wbp;
     j["exudate_score"] = exudateScore;  // entered by the clinician, 0 = not assessed
     j["frame"] = QStringLiteral("camera_1: OpenCV frame of the first photo's camera, mm");

@@ -27,15 +27,17 @@ namespace pedis::wound {
 struct WoundReviewResult {
     WoundMeasurements measurements;  ///< !metric: relative only (no mm, cm2, cm3)
     woundtissue::TissueResult tissue;
-    /// Per mesh vertex: depth below the reference surface (mm when metric; positive under the skin).
+    /// Per mesh vertex: depth below the reference surface (mm when metric; positive under the
+    /// skin).
     std::vector<float> vertexDepth;
-    std::vector<std::uint8_t> vertexInWound;    ///< per mesh vertex: 1 when photo 1 sees it inside the outline
+    std::vector<std::uint8_t>
+        vertexInWound;  ///< per mesh vertex: 1 when photo 1 sees it inside the outline
     std::vector<Eigen::Vector3d> edge_camera1;  ///< closed wound edge on the reference surface
     double seconds = 0;                         ///< wall-clock time of measure()
 };
 
 class WoundRemeasurer {
-public:
+  public:
     /// `photo1` is the first photo (RGB, the reconstruction's size). Throws pedis::Error when
     /// the photo's size differs from the camera's or the mesh is empty.
     WoundRemeasurer(std::shared_ptr<const TwoViewReconstruction> reconstruction,
@@ -48,13 +50,14 @@ public:
     int width() const;
     int height() const;
 
-private:
+  private:
     struct Impl;
     std::shared_ptr<const Impl> d_;
 };
 
 /// wound.json of a reviewed wound: measurements (or relative only), tissue fractions, WBP score,
 /// the clinician's exudate score (0-3) and "review": {"outline_mask", "edited"}.
-QJsonObject reviewedWoundJson(const WoundReviewResult& r, int exudateScore, const QString& outlineMask, bool edited);
+QJsonObject reviewedWoundJson(const WoundReviewResult& r, int exudateScore,
+                              const QString& outlineMask, bool edited);
 
 }  // namespace pedis::wound

@@ -49,7 +49,11 @@ void rowExtent(const QImage& mask, QPointF* centre, int* right) {
     int n = 0;
     for (int y = 0; y < mask.height(); ++y)
         for (int x = 0; x < mask.width(); ++x)
-            if (mask.constScanLine(y)[x]) { sx += x; sy += y; ++n; }
+            if (mask.constScanLine(y)[x]) {
+                sx += x;
+                sy += y;
+                ++n;
+            }
     *centre = {sx / n, sy / n};
     const int y = int(std::lround(centre->y()));
     *right = 0;
@@ -75,7 +79,8 @@ bool openAndMeasure(app::MainWindow& w, const QString& folder) {
     if (!w.pipeline()->waitForFinished(300000)) return false;
     QElapsedTimer t;
     t.start();
-    while (t.elapsed() < 120000 && (spy.isEmpty() || w.woundReview()->isMeasuring())) QTest::qWait(20);
+    while (t.elapsed() < 120000 && (spy.isEmpty() || w.woundReview()->isMeasuring()))
+        QTest::qWait(20);
     return w.woundReview()->result() && w.woundReview()->result()->seconds > 0;
 }
 
@@ -83,7 +88,8 @@ void drag(QWidget* w, QPointF from, QPointF to, int steps) {
     QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, from.toPoint());
     for (int i = 1; i <= steps; ++i) {
         const QPointF p = from + (to - from) * double(i) / steps;
-        QMouseEvent move(QEvent::MouseMove, p, w->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QMouseEvent move(QEvent::MouseMove, p, w->mapToGlobal(p), Qt::NoButton, Qt::LeftButton,
+                         Qt::NoModifier);
         QApplication::sendEvent(w, &move);
     }
     QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, to.toPoint());
@@ -91,7 +97,8 @@ void drag(QWidget* w, QPointF from, QPointF to, int steps) {
 
 /// The current outline's area; NaN when it could not be measured.
 double area(const app::WoundReviewController* c) {
-    return c->result() ? c->result()->measurements.area_cm2 : std::numeric_limits<double>::quiet_NaN();
+    return c->result() ? c->result()->measurements.area_cm2
+                       : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace
@@ -116,7 +123,8 @@ class TestWoundReviewGui : public QObject {
         for (const QString& sub : {"photos", "calibration", "masks"}) {
             QVERIFY(QDir(gNoMarker).mkpath(sub));
             for (const QString& f : QDir(QDir(gSession).filePath(sub)).entryList(QDir::Files))
-                QVERIFY(QFile::copy(QDir(gSession).filePath(sub + "/" + f), QDir(gNoMarker).filePath(sub + "/" + f)));
+                QVERIFY(QFile::copy(QDir(gSession).filePath(sub + "/" + f),
+                                    QDir(gNoMarker).filePath(sub + "/" + f)));
         }
         QJsonObject s = QJsonDocument::fromJson(readWholeFile(gSession + "/session.json")).object();
         QJsonObject capture = s["capture"].toObject();
@@ -132,8 +140,10 @@ class TestWoundReviewGui : public QObject {
         w.resize(1600, 1000);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
-        if (auto* dock = w.findChild<QDockWidget*>("woundPhotoDock")) w.resizeDocks({dock}, {800}, Qt::Horizontal);
-        QVERIFY2(openAndMeasure(w, gSession), "the wound pipeline did not deliver a measured wound");
+        if (auto* dock = w.findChild<QDockWidget*>("woundPhotoDock"))
+            w.resizeDocks({dock}, {800}, Qt::Horizontal);
+        QVERIFY2(openAndMeasure(w, gSession),
+                 "the wound pipeline did not deliver a measured wound");
         qInfo("pipeline and first review measurement: %.1f s", clock.elapsed() / 1000.0);
         app::WoundReviewController* c = w.woundReview();
         auto* panel = w.findChild<widgets::WoundReviewPanel*>();
@@ -144,13 +154,15 @@ class TestWoundReviewGui : public QObject {
         QVERIFY(!c->isEdited());
         QVERIFY(table->rowToolTip("area_cm2").contains("peri-wound skin"));
         QVERIFY(!table->value("tissue_granulation").isEmpty());
-        QVERIFY(w.view()->items().contains("wound_edge") && w.view()->items().contains("wound_depth"));
+        QVERIFY(w.view()->items().contains("wound_edge") &&
+                w.view()->items().contains("wound_depth"));
         const double area0 = area(c);
         const QImage automatic = c->mask();
         const int pixels0 = countInside(automatic);
         const double cm2PerPx = area0 / pixels0;
         const QByteArray automaticFile = readWholeFile(gSession + "/masks/photo_1_outline.png");
-        qInfo("automatic: %.3f cm2 over %d px, measured in %.2f s", area0, pixels0, c->result()->seconds);
+        qInfo("automatic: %.3f cm2 over %d px, measured in %.2f s", area0, pixels0,
+              c->result()->seconds);
 
         // Brush add: a stroke of radius 25 px from the wound's right edge outwards, on the 2D view.
         QSignalSpy spy(c, &app::WoundReviewController::measured);
@@ -160,19 +172,23 @@ class TestWoundReviewGui : public QObject {
         QPointF centre;
         int right = 0;
         rowExtent(automatic, &centre, &right);
-        const QPointF a = image->toWidget({right - 10.0, centre.y()}), b = image->toWidget({right + 60.0, centre.y()});
+        const QPointF a = image->toWidget({right - 10.0, centre.y()}),
+                      b = image->toWidget({right + 60.0, centre.y()});
         int n = spy.count();
         drag(image, a, b, 12);
         QVERIFY(waitMeasured(c, spy, n));
         const int added = countInside(c->mask()) - pixels0;
         QVERIFY2(c->result(), "the brushed outline was not measured");
         const double area1 = area(c);
-        qInfo("brush: +%d px, area %.3f -> %.3f cm2 (expected +%.3f), %.2f s", added, area0, area1, added * cm2PerPx,
-              c->result()->seconds);
-        QVERIFY2(added > 3000, "the brush stroke painted almost nothing");  // about 70 x 50 px outside the wound
+        qInfo("brush: +%d px, area %.3f -> %.3f cm2 (expected +%.3f), %.2f s", added, area0, area1,
+              added * cm2PerPx, c->result()->seconds);
+        QVERIFY2(added > 3000,
+                 "the brush stroke painted almost nothing");  // about 70 x 50 px outside the wound
         QVERIFY(c->isEdited());
         QVERIFY2(std::abs((area1 - area0) / (added * cm2PerPx) - 1) < 0.25,
-                 qPrintable(QStringLiteral("area change %1 vs painted %2 cm2").arg(area1 - area0).arg(added * cm2PerPx)));
+                 qPrintable(QStringLiteral("area change %1 vs painted %2 cm2")
+                                .arg(area1 - area0)
+                                .arg(added * cm2PerPx)));
 
         // Undo restores the automatic outline and its area exactly; redo the edit.
         n = spy.count();
@@ -187,8 +203,10 @@ class TestWoundReviewGui : public QObject {
 
         // Polygon subtract: a 60 x 60 px square inside the wound, closed on its first vertex.
         QTest::mouseClick(panel->findChild<QToolButton*>("toolPolygonSubtract"), Qt::LeftButton);
-        const QPointF corners[4] = {{centre.x() - 30, centre.y() - 30}, {centre.x() + 30, centre.y() - 30},
-                                    {centre.x() + 30, centre.y() + 30}, {centre.x() - 30, centre.y() + 30}};
+        const QPointF corners[4] = {{centre.x() - 30, centre.y() - 30},
+                                    {centre.x() + 30, centre.y() - 30},
+                                    {centre.x() + 30, centre.y() + 30},
+                                    {centre.x() - 30, centre.y() + 30}};
         const int pixels1 = countInside(c->mask());
         n = spy.count();
         QPolygonF clicked;  // the vertices where the clicks land, photo px
@@ -197,19 +215,24 @@ class TestWoundReviewGui : public QObject {
             QTest::mouseClick(image, Qt::LeftButton, Qt::NoModifier, at);
             clicked << image->toImage(at);
         }
-        QTest::mouseClick(image, Qt::LeftButton, Qt::NoModifier, image->toWidget(corners[0]).toPoint());
+        QTest::mouseClick(image, Qt::LeftButton, Qt::NoModifier,
+                          image->toWidget(corners[0]).toPoint());
         QVERIFY(waitMeasured(c, spy, n));
         const int removed = pixels1 - countInside(c->mask());
         QVERIFY2(c->result(), "the outline with a hole was not measured");
         const double area2 = area(c);
         double polygonPx = 0;
         for (int i = 0; i < 4; ++i)
-            polygonPx += clicked[i].x() * clicked[(i + 1) % 4].y() - clicked[(i + 1) % 4].x() * clicked[i].y();
+            polygonPx += clicked[i].x() * clicked[(i + 1) % 4].y() -
+                         clicked[(i + 1) % 4].x() * clicked[i].y();
         polygonPx = std::abs(polygonPx) / 2;
-        qInfo("polygon: -%d px (polygon %.0f px), area %.3f -> %.3f cm2 (expected -%.3f), wound pixels measured %d of %d",
-              removed, polygonPx, area1, area2, removed * cm2PerPx, c->result()->measurements.woundPixels,
-              countInside(c->mask()));
-        QVERIFY2(std::abs(removed - polygonPx) < 0.1 * polygonPx, qPrintable(QString::number(removed)));
+        qInfo(
+            "polygon: -%d px (polygon %.0f px), area %.3f -> %.3f cm2 (expected -%.3f), wound "
+            "pixels measured %d of %d",
+            removed, polygonPx, area1, area2, removed * cm2PerPx,
+            c->result()->measurements.woundPixels, countInside(c->mask()));
+        QVERIFY2(std::abs(removed - polygonPx) < 0.1 * polygonPx,
+                 qPrintable(QString::number(removed)));
         QVERIFY(std::abs((area1 - area2) / (removed * cm2PerPx) - 1) < 0.25);
 
         // Exudate score 2 (undoable), shown in the panel.
@@ -233,10 +256,12 @@ class TestWoundReviewGui : public QObject {
         QVERIFY(w.saveSessionTo(gSession));
         QVERIFY(QFile::exists(gSession + "/masks/photo_1_outline_edited.png"));
         QCOMPARE(readWholeFile(gSession + "/masks/photo_1_outline.png"), automaticFile);
-        const QJsonObject j = QJsonDocument::fromJson(readWholeFile(gSession + "/wound.json")).object();
+        const QJsonObject j =
+            QJsonDocument::fromJson(readWholeFile(gSession + "/wound.json")).object();
         QCOMPARE(j["exudate_score"].toInt(), 2);
         QVERIFY(j["review"].toObject()["edited"].toBool());
-        QCOMPARE(j["review"].toObject()["outline_mask"].toString(), QString("masks/photo_1_outline_edited.png"));
+        QCOMPARE(j["review"].toObject()["outline_mask"].toString(),
+                 QString("masks/photo_1_outline_edited.png"));
         QVERIFY(std::abs(j["area_cm2"].toDouble() - area2) < 1e-9);
         const QImage edited = c->mask();
 

@@ -35,13 +35,16 @@ io::GrayImage grown(const io::GrayImage& mask, int r) {
         for (int u = 0; u < mask.width; ++u) {
             if (!mask.at(u, v)) continue;
             for (int dv = -r; dv <= r; ++dv)
-                for (int du = -r; du <= r; ++du) out.at(std::clamp(u + du, 0, mask.width - 1), std::clamp(v + dv, 0, mask.height - 1)) = 255;
+                for (int du = -r; du <= r; ++du)
+                    out.at(std::clamp(u + du, 0, mask.width - 1),
+                           std::clamp(v + dv, 0, mask.height - 1)) = 255;
         }
     return out;
 }
 
 std::size_t inside(const io::GrayImage& m) {
-    return std::size_t(std::count_if(m.pixels.begin(), m.pixels.end(), [](auto v) { return v != 0; }));
+    return std::size_t(
+        std::count_if(m.pixels.begin(), m.pixels.end(), [](auto v) { return v != 0; }));
 }
 
 }  // namespace
@@ -52,7 +55,7 @@ class TestWoundReview : public QObject {
     QString session_;
     core::Pipeline p_;
 
-private slots:
+  private slots:
     void initTestCase() {
         simulation::wound::WoundSimOptions o;
         o.imageWidthPx = 1600;
@@ -61,11 +64,13 @@ private slots:
         session_ = tmp_.filePath("s");
         simulation::wound::writeWoundSession(session_, o, 31);
         workflows::buildWorkflow("wound", p_);
-        for (const auto& [stage, key] : workflows::inputOptions("wound")) QVERIFY(p_.setOptions(stage, {{key, session_}}).isEmpty());
+        for (const auto& [stage, key] : workflows::inputOptions("wound"))
+            QVERIFY(p_.setOptions(stage, {{key, session_}}).isEmpty());
         p_.run();
         QVERIFY(p_.waitForFinished(300000));
         for (const QString& id : p_.stageIds())
-            QVERIFY2(p_.state(id).status == core::StageStatus::Done, qPrintable(id + ": " + p_.state(id).message));
+            QVERIFY2(p_.state(id).status == core::StageStatus::Done,
+                     qPrintable(id + ": " + p_.state(id).message));
     }
 
     void automaticOutlineGivesTheStagesValues() {
@@ -76,13 +81,14 @@ private slots:
         QVERIFY(r && mesh && m && t);
         QElapsedTimer clock;
         clock.start();
-        const wound::WoundRemeasurer re(r, std::shared_ptr<const geometry::TriangleMesh>(mesh, &mesh->mesh),
-                                        io::readRgbImage(r->photo1), {}, {});
+        const wound::WoundRemeasurer re(
+            r, std::shared_ptr<const geometry::TriangleMesh>(mesh, &mesh->mesh),
+            io::readRgbImage(r->photo1), {}, {});
         const double setup = clock.elapsed() / 1000.0;
         const io::GrayImage mask = io::readGrayImage(session_ + "/masks/photo_1_outline.png");
         const wound::WoundReviewResult a = re.measure(mask);
-        qInfo("remeasurer set-up %.2f s, measure %.2f s (the measure stage: %.2f s)", setup, a.seconds,
-              p_.state("measure").durationMs / 1000.0);
+        qInfo("remeasurer set-up %.2f s, measure %.2f s (the measure stage: %.2f s)", setup,
+              a.seconds, p_.state("measure").durationMs / 1000.0);
         QVERIFY(a.measurements.metric);
         QCOMPARE(a.measurements.area_cm2, m->area_cm2);
         QCOMPARE(a.measurements.perimeter_mm, m->perimeter_mm);
@@ -92,17 +98,20 @@ private slots:
         QCOMPARE(a.tissue.granulation, t->result.granulation);
         QCOMPARE(a.tissue.necrosis, t->result.necrosis);
         QCOMPARE(a.tissue.wbp, t->result.wbp);
-        // Per-vertex depth below the reference: the bed's deepest vertex is about the maximum depth.
+        // Per-vertex depth below the reference: the bed's deepest vertex is about the maximum
+        // depth.
         QCOMPARE(a.vertexDepth.size(), mesh->mesh.vertices_mm.size());
         QCOMPARE(a.vertexInWound.size(), a.vertexDepth.size());
         float deepest = -1e9f;
         for (std::size_t i = 0; i < a.vertexDepth.size(); ++i)
             if (a.vertexInWound[i]) deepest = std::max(deepest, a.vertexDepth[i]);
-        QVERIFY2(std::abs(deepest - m->maxDepth_mm) < 0.25 * m->maxDepth_mm, qPrintable(QString::number(deepest)));
+        QVERIFY2(std::abs(deepest - m->maxDepth_mm) < 0.25 * m->maxDepth_mm,
+                 qPrintable(QString::number(deepest)));
         // The edge lies on the skin: its points' perimeter is the perimeter.
         double perimeter = 0;
         for (std::size_t i = 0; i < a.edge_camera1.size(); ++i)
-            perimeter += (a.edge_camera1[(i + 1) % a.edge_camera1.size()] - a.edge_camera1[i]).norm();
+            perimeter +=
+                (a.edge_camera1[(i + 1) % a.edge_camera1.size()] - a.edge_camera1[i]).norm();
         QVERIFY(std::abs(perimeter - m->perimeter_mm) < 1e-6);
 
         // Grown by 3 px: the area grows by about the added pixels at the wound's mm per pixel.
@@ -113,9 +122,10 @@ private slots:
         } catch (const Error& e) {
             QFAIL(qPrintable(e.message()));
         }
-        const double expected = double(inside(big) - inside(mask)) * m->area_cm2 / double(inside(mask));
-        qInfo("grown by 3 px: +%.3f cm2 (pixels x cm2 per pixel: %.3f), %.2f s", b.measurements.area_cm2 - m->area_cm2,
-              expected, b.seconds);
+        const double expected =
+            double(inside(big) - inside(mask)) * m->area_cm2 / double(inside(mask));
+        qInfo("grown by 3 px: +%.3f cm2 (pixels x cm2 per pixel: %.3f), %.2f s",
+              b.measurements.area_cm2 - m->area_cm2, expected, b.seconds);
         QVERIFY(std::abs((b.measurements.area_cm2 - m->area_cm2) / expected - 1) < 0.2);
         QVERIFY(b.measurements.perimeter_mm > m->perimeter_mm);
 
@@ -124,7 +134,10 @@ private slots:
         double su = 0, sv = 0;
         for (int v = 0; v < mask.height; ++v)
             for (int u = 0; u < mask.width; ++u)
-                if (mask.at(u, v)) { su += u; sv += v; }
+                if (mask.at(u, v)) {
+                    su += u;
+                    sv += v;
+                }
         const int cu = int(su / double(inside(mask))), cv = int(sv / double(inside(mask)));
         for (int v = cv - 30; v <= cv + 30; ++v)
             for (int u = cu - 30; u <= cu + 30; ++u) holed.at(u, v) = 0;
@@ -134,8 +147,10 @@ private slots:
         } catch (const Error& e) {
             QFAIL(qPrintable(e.message()));
         }
-        const double hole = double(inside(mask) - inside(holed)) * m->area_cm2 / double(inside(mask));
-        qInfo("hole of %zu px: %.3f cm2 (expected -%.3f)", inside(mask) - inside(holed), h.measurements.area_cm2 - m->area_cm2, hole);
+        const double hole =
+            double(inside(mask) - inside(holed)) * m->area_cm2 / double(inside(mask));
+        qInfo("hole of %zu px: %.3f cm2 (expected -%.3f)", inside(mask) - inside(holed),
+              h.measurements.area_cm2 - m->area_cm2, hole);
         QVERIFY(std::abs((m->area_cm2 - h.measurements.area_cm2) / hole - 1) < 0.2);
 
         // Refusals with what to do.
@@ -162,7 +177,8 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(Error, re.measure(small));
 
         // wound.json of the review.
-        const QJsonObject j = wound::reviewedWoundJson(b, 2, "masks/photo_1_outline_edited.png", true);
+        const QJsonObject j =
+            wound::reviewedWoundJson(b, 2, "masks/photo_1_outline_edited.png", true);
         QCOMPARE(j["area_cm2"].toDouble(), b.measurements.area_cm2);
         QCOMPARE(j["exudate_score"].toInt(), 2);
         QCOMPARE(j["review"].toObject()["edited"].toBool(), true);
