@@ -39,6 +39,7 @@ namespace pedis::app {
 class AcquisitionController;
 class FootReviewController;
 class RecordsPage;
+class WoundReviewController;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -94,6 +95,9 @@ public:
 
     FootReviewController* review() const { return review_; }
     AcquisitionController* acquisition() const { return acquisition_; }
+    WoundReviewController* woundReview() const { return wound_; }
+    /// File > Import wound photos: a new wound session from photos (dialog), opened and run.
+    void importWoundPhotos();
     widgets::MeasurementTable* measurementTable() const { return table_; }
     widgets::OptionsForm* optionsForm() const { return optionsForm_; }
     QUndoStack* undoStack() const { return undo_; }
@@ -152,6 +156,7 @@ private:
     int autosaveSeconds_ = 30;
     bool recoverOnOpen_ = false;  ///< offerRecovery() chose to recover the session being opened
     AcquisitionController* acquisition_ = nullptr;
+    WoundReviewController* wound_ = nullptr;
 };
 
 }  // namespace pedis::app

@@ -20,3 +20,6 @@ add_dependencies(test_gui_latency pedis-cli)
 pedis_add_test(test_acquisition_gui SOURCES gui/test_acquisition_gui.cpp LIBS pedis_app LABEL gui)
 add_dependencies(test_acquisition_gui pedis-cli)
 set_tests_properties(test_acquisition_gui PROPERTIES TIMEOUT 900)
+# The wound review end to end on a simulated wound session: brush and polygon edits of the
+# outline, undo/redo, exudate score, save and re-open, relative only without a marker.
+pedis_add_test(test_wound_review_gui SOURCES gui/test_wound_review_gui.cpp LIBS pedis_app LABEL gui)
