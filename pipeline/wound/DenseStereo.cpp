@@ -4,6 +4,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -12,22 +13,23 @@
 
 namespace pedis::wound {
 
-TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseStereoOptions& o) {
-    if (o.method == QLatin1String("none")) return r;
-    if (r.outlineMask.isEmpty())
-        throw Error(QStringLiteral("dense stereo: no wound outline for the ROI; give the outline to the two-view stage or "
-                                   "set dense.method=none"));
+namespace {
+
+/// Semi-global matching of photo 1 with photo `k` + 1 (k >= 1) rectified by their pose; the ROI's
+/// points in the camera-1 frame.
+std::vector<Eigen::Vector3d> densePair(const TwoViewReconstruction& r, int k, const DenseStereoOptions& o) {
+    const Eigen::Isometry3d T_k1 = r.pose(k);
+    const QString photoK = k == 1 ? r.photo2 : r.extraViews.at(std::size_t(k - 2)).photo;
     const geometry::Intrinsics& cam = r.intrinsics;
     const cv::Size size(cam.width, cam.height);
     const cv::Mat K = cameraMatrix(cam), D = distortion(cam);
     cv::Mat g1, g2;
     cv::cvtColor(readPhoto(r.photo1), g1, cv::COLOR_BGR2GRAY);
-    cv::cvtColor(readPhoto(r.photo2), g2, cv::COLOR_BGR2GRAY);
-    const cv::Mat colour1 = readPhoto(r.photo1);
+    cv::cvtColor(readPhoto(photoK), g2, cv::COLOR_BGR2GRAY);
     cv::Mat Rm(3, 3, CV_64F), T(3, 1, CV_64F);
     for (int i = 0; i < 3; ++i) {
-        T.at<double>(i) = r.T_camera2_camera1.translation()(i);
-        for (int j = 0; j < 3; ++j) Rm.at<double>(i, j) = r.T_camera2_camera1.linear()(i, j);
+        T.at<double>(i) = T_k1.translation()(i);
+        for (int j = 0; j < 3; ++j) Rm.at<double>(i, j) = T_k1.linear()(i, j);
     }
     // Rectification (p_2 = R p_1 + T, OpenCV's convention): R1 turns camera 1 into rectified camera 1.
     cv::Mat R1, R2, P1, P2, Q;
@@ -53,6 +55,19 @@ TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseSte
             P2e(i, j) = P2.at<double>(i, j);
         }
         for (int j = 0; j < 3; ++j) R1e(i, j) = R1.at<double>(i, j);
+    }
+    // Large photos are matched on a coarser level (area average by an integer factor): at 12 MP
+    // one pixel is ~0.07 mm of skin, where skin shows too little texture within the SGBM
+    // window and the matches turn noisy; the projections follow the coarser pixel grid.
+    const int f = std::max(1, int(std::ceil(double(cam.width) / o.matchMaxWidth_px - 1e-9)));
+    if (f > 1) {
+        cv::resize(r1, r1, cv::Size(), 1.0 / f, 1.0 / f, cv::INTER_AREA);
+        cv::resize(r2, r2, cv::Size(), 1.0 / f, 1.0 / f, cv::INTER_AREA);
+        cv::resize(roiR, roiR, r1.size(), 0, 0, cv::INTER_NEAREST);
+        Eigen::Matrix3d A;  // full-resolution pixel x -> coarse (x + 0.5) / f - 0.5
+        A << 1.0 / f, 0, 0.5 / f - 0.5, 0, 1.0 / f, 0.5 / f - 0.5, 0, 0, 1;
+        P1e = A * P1e;
+        P2e = A * P2e;
     }
     // Disparity range (along the rectified axis) from the KLT points.
     std::vector<double> disp;
@@ -92,16 +107,8 @@ TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseSte
     cv::Mat dispC;
     sgbm->compute(a(crop), b(crop), dispC);
     // Back to rectified photo-1 coordinates, triangulated with P1, P2 (eq. 2.51), then camera 1.
-    TwoViewReconstruction out = r;
-    if (!o.keepKlt) {
-        out.points_camera1.clear();
-        out.pixels1.clear();
-        out.pixels2.clear();
-        out.colours.clear();
-    }
+    std::vector<Eigen::Vector3d> lifted;
     const int W = a.cols;
-    std::vector<cv::Point3d> lifted;
-    const std::size_t first = out.points_camera1.size();
     for (int y = 0; y < crop.height; y += o.step_px)
         for (int x = 0; x < crop.width; x += o.step_px) {
             const int xa = x + crop.x, ya = y + crop.y;
@@ -122,16 +129,79 @@ TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseSte
             Eigen::Vector3d rectified;
             if (!triangulateLinear(P1e, P2e, p1r, p2r, rectified)) continue;
             const Eigen::Vector3d p = R1e.transpose() * rectified;  // rectified -> camera 1
-            if (p.z() <= 0 || (r.T_camera2_camera1 * p).z() <= 0) continue;
-            const Eigen::Matrix3d Ke = cam.K();
-            out.points_camera1.push_back(p);
-            out.pixels1.push_back((Ke * p).hnormalized());
-            out.pixels2.push_back((Ke * (r.T_camera2_camera1 * p)).hnormalized());
-            lifted.emplace_back(p.x(), p.y(), p.z());
+            if (p.z() <= 0 || (T_k1 * p).z() <= 0) continue;
+            lifted.push_back(p);
         }
     if (lifted.size() < 50)
-        throw Error(QStringLiteral("dense stereo: only %1 pixels of the wound ROI were matched; check focus and light, or "
-                                   "set dense.method=none").arg(lifted.size()));
+        throw Error(QStringLiteral("dense stereo: only %1 pixels of the wound ROI were matched between photos 1 and %2; "
+                                   "check focus and light, or set dense.method=none").arg(lifted.size()).arg(k + 1));
+    return lifted;
+}
+
+/// Photos 3+: the points of every pair (1, k) on one grid of photo-1 pixels (step_px): in each
+/// cell, the points within 0.3 % of the median depth averaged (fewer outliers, less noise).
+std::vector<Eigen::Vector3d> fuseOnGrid(const std::vector<std::vector<Eigen::Vector3d>>& pairs, const Eigen::Matrix3d& K,
+                                        int step) {
+    std::map<std::pair<int, int>, std::vector<Eigen::Vector3d>> cells;
+    for (const auto& pts : pairs)
+        for (const auto& p : pts) {
+            const Eigen::Vector2d x = (K * p).hnormalized();
+            cells[{int(std::floor(x.y() / step)), int(std::floor(x.x() / step))}].push_back(p);
+        }
+    std::vector<Eigen::Vector3d> out;
+    out.reserve(cells.size());
+    for (auto& [key, pts] : cells) {
+        std::vector<double> z;
+        for (const auto& p : pts) z.push_back(p.z());
+        std::nth_element(z.begin(), z.begin() + long(z.size() / 2), z.end());
+        const double zm = z[z.size() / 2];
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        int n = 0;
+        for (const auto& p : pts)
+            if (std::abs(p.z() - zm) <= 0.003 * zm) {
+                sum += p;
+                ++n;
+            }
+        if (n) out.push_back(sum / n);
+    }
+    return out;
+}
+
+}  // namespace
+
+TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseStereoOptions& o) {
+    if (o.method == QLatin1String("none")) return r;
+    if (r.outlineMask.isEmpty())
+        throw Error(QStringLiteral("dense stereo: no wound outline for the ROI; give the outline to the two-view stage or "
+                                   "set dense.method=none"));
+    const geometry::Intrinsics& cam = r.intrinsics;
+    const cv::Size size(cam.width, cam.height);
+    const cv::Mat K = cameraMatrix(cam), D = distortion(cam);
+    const Eigen::Matrix3d Ke = cam.K();
+    std::vector<Eigen::Vector3d> pts = densePair(r, 1, o);
+    if (r.viewCount() > 2 && o.allPairs) {
+        std::vector<std::vector<Eigen::Vector3d>> pairs{std::move(pts)};
+        for (int k = 2; k < r.viewCount(); ++k) pairs.push_back(densePair(r, k, o));
+        const int f = std::max(1, int(std::ceil(double(cam.width) / o.matchMaxWidth_px - 1e-9)));
+        pts = fuseOnGrid(pairs, Ke, o.step_px * f);
+    }
+    TwoViewReconstruction out = r;
+    if (!o.keepKlt) {
+        out.points_camera1.clear();
+        out.pixels1.clear();
+        out.pixels2.clear();
+        out.colours.clear();
+    }
+    out.pixelsExtra.assign(r.extraViews.size(), {});  // dense points: projections of photos 1-2 only
+    const std::size_t first = out.points_camera1.size();
+    std::vector<cv::Point3d> lifted;
+    for (const auto& p : pts) {
+        out.points_camera1.push_back(p);
+        out.pixels1.push_back((Ke * p).hnormalized());
+        out.pixels2.push_back((Ke * (r.T_camera2_camera1 * p)).hnormalized());
+        lifted.emplace_back(p.x(), p.y(), p.z());
+    }
+    const cv::Mat colour1 = readPhoto(r.photo1);
     std::vector<cv::Point2d> px;
     cv::projectPoints(lifted, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K, D, px);
     out.colours.resize(first);

@@ -8,6 +8,9 @@
 //   DenseStereoOptions o;                            // every 2nd pixel of the ROI
 //   TwoViewReconstruction dense = denseStereo(scaled, o);   // points replaced, same frame/units
 //
+// With further photos (3, 4, ...) photo 1 is matched with each of them too, and the points of all
+// pairs fused on one grid of photo-1 pixels (median depth per cell, outliers dropped, averaged).
+//
 // Method "none" passes the reconstruction through (the KLT points only).
 #include "core/Stage.h"
 #include "wound/WoundData.h"
@@ -16,12 +19,14 @@ namespace pedis::wound {
 
 struct DenseStereoOptions {
     QString method = QStringLiteral("sgbm");  ///< "sgbm" or "none"
-    int step_px = 2;               ///< one point every step pixels of the ROI
+    int step_px = 2;               ///< one point every step pixels of the ROI (of the matching level)
     int blockSize_px = 5;          ///< SGBM matching window
     int uniqueness = 5;            ///< SGBM uniqueness ratio (%)
     double roiMarginPercent = 45;  ///< ROI: outline + this % of the wound's equivalent diameter
     double disparityMargin = 0.25; ///< disparity search: the KLT points' range widened by this fraction
     bool keepKlt = false;          ///< also keep the KLT points
+    int matchMaxWidth_px = 2000;   ///< wider photos are matched at 1/2, 1/3 ... of their size
+    bool allPairs = true;          ///< photos 3+: match photo 1 with each and fuse (false: photos 1-2 only)
     static void describe(core::OptionBinder<DenseStereoOptions>& b) {
         using O = DenseStereoOptions;
         b.choice("method", &O::method, {QStringLiteral("sgbm"), QStringLiteral("none")},
@@ -34,6 +39,11 @@ struct DenseStereoOptions {
         b.real("disparity_margin", &O::disparityMargin, "", 0, 5,
                "Disparity search range: the KLT points' range widened by this fraction on each side");
         b.flag("keep_klt", &O::keepKlt, "Keep the KLT points beside the dense ones");
+        b.integer("match_max_width_px", &O::matchMaxWidth_px, "px", 400, 20000,
+                  "Photos wider than this are matched on a level reduced by the smallest integer factor that fits "
+                  "(12 MP skin photos have too little texture per pixel for the matching window)");
+        b.flag("all_pairs", &O::allPairs,
+               "With photos 3+: match photo 1 with every other photo and fuse the points on photo 1's pixel grid");
     }
 };
 

@@ -2,6 +2,8 @@
 
 #include <QCoreApplication>
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <Eigen/SVD>
 #include <opencv2/aruco.hpp>
@@ -59,6 +61,11 @@ std::vector<cv::Point2d> detect(const QString& photo, const geometry::Intrinsics
                                 std::vector<cv::Point2d>* raw) {
     cv::Mat gray;
     cv::cvtColor(readPhoto(photo), gray, cv::COLOR_BGR2GRAY);
+    // Large photos: found on a level reduced to at most 2000 px wide (the detector's adaptive
+    // thresholds and contours dominate at 12 MP), the corners then refined in the photo itself.
+    const int f = std::max(1, int(std::ceil(gray.cols / 2000.0 - 1e-9)));
+    cv::Mat level = gray;
+    if (f > 1) cv::resize(gray, level, cv::Size(), 1.0 / f, 1.0 / f, cv::INTER_AREA);
     auto params = cv::aruco::DetectorParameters::create();
     params->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
     params->cornerRefinementWinSize = 5;
@@ -66,10 +73,16 @@ std::vector<cv::Point2d> detect(const QString& photo, const geometry::Intrinsics
     params->cornerRefinementMinAccuracy = 0.005;
     std::vector<std::vector<cv::Point2f>> corners, rejected;
     std::vector<int> ids;
-    cv::aruco::detectMarkers(gray, dict, corners, ids, params, rejected);
+    cv::aruco::detectMarkers(level, dict, corners, ids, params, rejected);
     for (std::size_t i = 0; i < ids.size(); ++i)
         if (ids[i] == id) {
-            std::vector<cv::Point2d> in(corners[i].begin(), corners[i].end()), out;
+            std::vector<cv::Point2f> c = corners[i];
+            if (f > 1) {
+                for (auto& p : c) p = (p + cv::Point2f(0.5f, 0.5f)) * float(f) - cv::Point2f(0.5f, 0.5f);
+                cv::cornerSubPix(gray, c, cv::Size(5 * f, 5 * f), cv::Size(-1, -1),
+                                 cv::TermCriteria(cv::TermCriteria::MAX_ITER | cv::TermCriteria::EPS, 50, 0.005));
+            }
+            std::vector<cv::Point2d> in(c.begin(), c.end()), out;
             *raw = in;
             cv::undistortPoints(in, out, cameraMatrix(cam), distortion(cam), cv::noArray(), cameraMatrix(cam));
             return out;
@@ -77,11 +90,6 @@ std::vector<cv::Point2d> detect(const QString& photo, const geometry::Intrinsics
     return {};
 }
 
-
-/// Both photos' marker poses refined together (Levenberg-Marquardt, numeric Jacobian): the
-/// marker corners' reprojection errors (sigma 0.1 px) and the Sampson distances of the two-view
-/// matches under T21 = T2 T1^-1 (sigma 0.3 px, Huber). The matches fix the epipolar geometry,
-/// the marker what they leave loose (the bas-relief direction) and the scale.
 void refineWithMatches(const Eigen::Matrix3d& K, const std::vector<cv::Point3f>& square,
                        const std::vector<cv::Point2d>& c1, const std::vector<cv::Point2d>& c2,
                        const std::vector<Eigen::Vector2d>& m1, const std::vector<Eigen::Vector2d>& m2,
@@ -225,27 +233,109 @@ TwoViewReconstruction applyMarkerScale(const TwoViewReconstruction& in, const Ma
                             .arg(dRot, 0, 'f', 1).arg(o.maxPoseDifferenceDeg));
         s = T21.translation().norm() / std::max(1e-12, r.T_camera2_camera1.translation().norm());
         r.T_camera2_camera1 = T21;
-        // Every match triangulated again with the metric pose (eq. 2.51).
-        Eigen::Matrix<double, 3, 4> Q1, Q2;
-        Q1 << K, Eigen::Vector3d::Zero();
-        Q2 << K * T21.linear(), K * T21.translation();
+        // Photos 3+: the marker's pose when the whole marker is seen there, else the registered
+        // pose scaled to mm.
+        for (auto& e : r.extraViews) {
+            std::vector<cv::Point2d> raw;
+            const std::vector<cv::Point2d> c = detect(e.photo, r.intrinsics, dict, o.markerId, &raw);
+            cv::Mat rv, tv, Rm;
+            if (!c.empty() && cv::solvePnP(square, raw, cameraMatrix(r.intrinsics), distortion(r.intrinsics), rv, tv, false,
+                                           cv::SOLVEPNP_IPPE_SQUARE)) {
+                cv::Rodrigues(rv, Rm);
+                Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+                for (int i = 0; i < 3; ++i) {
+                    T.translation()(i) = tv.at<double>(i);
+                    for (int j = 0; j < 3; ++j) T.linear()(i, j) = Rm.at<double>(i, j);
+                }
+                e.T_camera_camera1 = T * T_cam_marker[0].inverse();
+            } else {
+                e.T_camera_camera1.translation() *= s;
+            }
+        }
+        // Then each photo 3+ is fitted (LM, PnP) to the points the first pair triangulates with
+        // the marker's poses: the pair's metric geometry stays, the photo agrees with it.
+        if (!r.extraViews.empty()) {
+            Eigen::Matrix<double, 3, 4> M1, M2;
+            M1 << K, Eigen::Vector3d::Zero();
+            M2 << K * T21.linear(), K * T21.translation();
+            std::vector<Eigen::Vector3d> pair(r.pixels1.size());
+            std::vector<char> valid(r.pixels1.size(), 0);
+            for (std::size_t i = 0; i < r.pixels1.size(); ++i)
+                valid[i] = triangulateLinear(M1, M2, r.pixels1[i], r.pixels2[i], pair[i]);
+            for (int k = 2; k < r.viewCount(); ++k) {
+                ExtraView& e = r.extraViews[std::size_t(k - 2)];
+                for (double gate : {1e9, 3 * o.maxReprojection_px}) {
+                    std::vector<cv::Point3d> obj;
+                    std::vector<cv::Point2d> img;
+                    for (std::size_t i = 0; i < r.pixels1.size(); ++i) {
+                        const Eigen::Vector2d x = r.pixel(k, i);
+                        if (!valid[i] || !x.allFinite()) continue;
+                        if (((K * (e.T_camera_camera1 * pair[i])).hnormalized() - x).norm() > gate) continue;
+                        obj.emplace_back(pair[i].x(), pair[i].y(), pair[i].z());
+                        img.emplace_back(x.x(), x.y());
+                    }
+                    if (obj.size() < 6) break;
+                    cv::Mat rv, tv(3, 1, CV_64F), Rm(3, 3, CV_64F);
+                    for (int a = 0; a < 3; ++a) {
+                        tv.at<double>(a) = e.T_camera_camera1.translation()(a);
+                        for (int b = 0; b < 3; ++b) Rm.at<double>(a, b) = e.T_camera_camera1.linear()(a, b);
+                    }
+                    cv::Rodrigues(Rm, rv);
+                    cv::solvePnPRefineLM(obj, img, cameraMatrix(r.intrinsics), cv::noArray(), rv, tv);
+                    cv::Rodrigues(rv, Rm);
+                    for (int a = 0; a < 3; ++a) {
+                        e.T_camera_camera1.translation()(a) = tv.at<double>(a);
+                        for (int b = 0; b < 3; ++b) e.T_camera_camera1.linear()(a, b) = Rm.at<double>(a, b);
+                    }
+                }
+            }
+        }
+        std::vector<Eigen::Matrix<double, 3, 4>> Q(std::size_t(r.viewCount()));
+        for (int k = 0; k < r.viewCount(); ++k) Q[std::size_t(k)] = K * r.pose(k).matrix().topRows<3>();
         TwoViewReconstruction out = r;
         out.points_camera1.clear(); out.pixels1.clear(); out.pixels2.clear(); out.colours.clear();
+        for (auto& v : out.pixelsExtra) v.clear();
         double sq = 0;
+        const double thr2 = o.maxReprojection_px * o.maxReprojection_px;
         for (std::size_t i = 0; i < r.pixels1.size(); ++i) {
-            const Eigen::Vector2d& x1 = r.pixels1[i];
-            const Eigen::Vector2d& x2 = r.pixels2[i];
+            // Every photo that sees the point (eq. 2.51 stacked); a photo 3+ reprojecting too far
+            // is left out and the point triangulated again without it.
+            std::vector<int> views;
+            for (int k = 0; k < r.viewCount(); ++k)
+                if (r.pixel(k, i).allFinite()) views.push_back(k);
             Eigen::Vector3d p;
-            if (!triangulateLinear(Q1, Q2, x1, x2, p)) continue;
-            const Eigen::Vector3d p2 = T21 * p;
-            if (p.z() <= 0 || p2.z() <= 0) continue;
-            const double e1 = ((Q1 * p.homogeneous()).hnormalized() - x1).squaredNorm();
-            const double e2 = ((Q2 * p.homogeneous()).hnormalized() - x2).squaredNorm();
-            if (std::max(e1, e2) > o.maxReprojection_px * o.maxReprojection_px) continue;
+            bool ok = false;
+            double e1 = 0, e2 = 0;
+            for (int attempt = 0; attempt < 2 && !ok; ++attempt) {
+                std::vector<Eigen::Matrix<double, 3, 4>> P;
+                std::vector<Eigen::Vector2d> x;
+                for (int k : views) {
+                    P.push_back(Q[std::size_t(k)]);
+                    x.push_back(r.pixel(k, i));
+                }
+                if (!triangulateViews(P, x, p)) break;
+                bool front = true;
+                for (int k = 0; k < r.viewCount(); ++k) front = front && (r.pose(k) * p).z() > 0;
+                if (!front) break;
+                e1 = ((Q[0] * p.homogeneous()).hnormalized() - r.pixels1[i]).squaredNorm();
+                e2 = ((Q[1] * p.homogeneous()).hnormalized() - r.pixels2[i]).squaredNorm();
+                std::vector<int> kept = {0, 1};
+                for (std::size_t j = 2; j < views.size(); ++j)
+                    if (((Q[std::size_t(views[j])] * p.homogeneous()).hnormalized() - x[j]).squaredNorm() <= thr2)
+                        kept.push_back(views[j]);
+                ok = kept.size() == views.size();
+                views = kept;
+            }
+            if (!ok || std::max(e1, e2) > thr2) continue;
             sq += e1 + e2;
             out.points_camera1.push_back(p);
-            out.pixels1.push_back(x1);
-            out.pixels2.push_back(x2);
+            out.pixels1.push_back(r.pixels1[i]);
+            out.pixels2.push_back(r.pixels2[i]);
+            for (int k = 2; k < r.viewCount(); ++k)
+                out.pixelsExtra[std::size_t(k - 2)].push_back(
+                    std::find(views.begin(), views.end(), k) != views.end()
+                        ? r.pixel(k, i)
+                        : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
             if (i < r.colours.size()) out.colours.push_back(r.colours[i]);
         }
         if (out.points_camera1.size() < 0.5 * r.points_camera1.size())
@@ -255,6 +345,7 @@ TwoViewReconstruction applyMarkerScale(const TwoViewReconstruction& in, const Ma
         out.reprojectionRms_px = std::sqrt(sq / std::max<std::size_t>(1, 2 * out.points_camera1.size()));
         out.densePoints = int(out.points_camera1.size());
         out.rotationDeg = Eigen::AngleAxisd(T21.linear()).angle() * 180 / M_PI;
+        out.computeViewResiduals();
         r = out;
     }
     // Triangulate the corners (eq. 2.51) with P1 = K [I | 0], P2 = K [R2 | t2].
@@ -289,6 +380,7 @@ TwoViewReconstruction applyMarkerScale(const TwoViewReconstruction& in, const Ma
         for (auto& p : r.points_camera1) p *= s;
         for (auto& p : r.markerCorners_camera1) p *= s;
         r.T_camera2_camera1.translation() *= s;
+        for (auto& e : r.extraViews) e.T_camera_camera1.translation() *= s;
         r.markerSideMeasured = mean;
     } else {
         r.markerSideMeasured = mean / s;  // in the two-view's baseline units, as documented

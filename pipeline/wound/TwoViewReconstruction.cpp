@@ -7,11 +7,13 @@
 #include <cmath>
 #include <numeric>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/point_types.h>
+#include <limits>
 #include <random>
 #include <unordered_map>
 
@@ -25,7 +27,12 @@ void TwoViewOptions::describe(core::OptionBinder<TwoViewOptions>& b) {
     b.text("session", &O::session, "Wound session folder (photos/photo_1.jpg, photo_2.jpg, masks/photo_1_outline.png)");
     b.text("photo_1", &O::photo1, "First photo (overrides the session's); its camera frame is the model's frame");
     b.text("photo_2", &O::photo2, "Second photo, 10-20 degrees from the first (§2.3)");
+    b.flag("all_photos", &O::allPhotos,
+           "Register the session's further photos (3, 4, ...) to the first pair and refine them together");
     b.text("outline", &O::outline, "Wound mask of photo 1 (255 inside) for the dense ROI; empty: the session's");
+    b.integer("work_max_width_px", &O::workMaxWidth_px, "px", 400, 20000,
+              "Photos wider than this: corners and KLT on a level reduced by the smallest integer factor that fits "
+              "(pixel sizes below are of that level; the geometry uses the photo's pixels)");
     b.real("quality_level", &O::qualityLevel, "", 1e-5, 0.5,
            "§2.4 eq. 2.13: Shi-Tomasi threshold on min(lambda1, lambda2), fraction of the strongest corner");
     b.integer("max_corners", &O::maxCorners, "corners", 50, 1000000, "§2.4: most corners kept in the first photo");
@@ -71,6 +78,7 @@ using Vec2 = Eigen::Vector2d;
 struct Tracks {
     std::vector<cv::Point2f> a, b;
     std::vector<float> fb;
+    std::vector<int> index;  ///< of each track in the input points
 };
 
 /// Pyramidal KLT (§2.5 eq. 2.14-2.21) forward, then backward from the result; a track is kept
@@ -94,8 +102,66 @@ Tracks trackKlt(const std::vector<cv::Mat>& pyr1, const std::vector<cv::Mat>& py
         t.a.push_back(pts[i]);
         t.b.push_back(fwd[i]);
         t.fb.push_back(fb);
+        t.index.push_back(int(i));
     }
     return t;
+}
+
+/// Whether the matches follow one rotation of the camera (no baseline): a homography H holds
+/// for `share` of them and K^-1 H K is a rotation up to scale (equal singular values; a plane
+/// seen with a baseline gives R + t n^T / d, whose singular values differ by about baseline /
+/// distance). Fills `sv` and `inliers`.
+bool pureRotation(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const Eigen::Matrix3d& K,
+                  const TwoViewOptions& o, double share, Eigen::Vector3d& sv, int& inliers) {
+    cv::Mat mask;
+    const cv::Mat H = cv::findHomography(a, b, cv::RANSAC, o.ransacThreshold_px, mask, 2000, 0.999);
+    inliers = H.empty() ? 0 : cv::countNonZero(mask);
+    if (H.empty() || inliers < share * double(a.size())) return false;
+    Eigen::Matrix3d He;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) He(i, j) = H.at<double>(i, j);
+    sv = Eigen::JacobiSVD<Eigen::Matrix3d>(K.inverse() * He * K).singularValues();
+    return sv(2) / sv(0) > 1 - 0.01 * o.minParallaxDeg;
+}
+
+/// When KLT loses the second photo (a large turn of the camera): ORB matches, only to tell a
+/// pure rotation apart from photos that do not overlap, for the message.
+bool rotatedOnTheSpot(const cv::Mat& g1, const cv::Mat& g2, const Eigen::Matrix3d& K, const TwoViewOptions& o,
+                      Eigen::Vector3d& sv, int& inliers, int& matches) {
+    auto orb = cv::ORB::create(3000);
+    std::vector<cv::KeyPoint> k1, k2;
+    cv::Mat d1, d2;
+    orb->detectAndCompute(g1, cv::noArray(), k1, d1);
+    orb->detectAndCompute(g2, cv::noArray(), k2, d2);
+    matches = 0;
+    if (d1.empty() || d2.empty()) return false;
+    std::vector<cv::DMatch> m;
+    cv::BFMatcher(cv::NORM_HAMMING, true).match(d1, d2, m);
+    std::vector<cv::Point2f> a, b;
+    for (const auto& x : m) {
+        a.push_back(k1[std::size_t(x.queryIdx)].pt);
+        b.push_back(k2[std::size_t(x.trainIdx)].pt);
+    }
+    matches = int(a.size());
+    if (matches < o.minInliers) return false;
+    TwoViewOptions loose = o;  // ORB's corners are coarser than KLT's (Suzanne pair: 113 of 308 within 3 px)
+    loose.ransacThreshold_px = std::max(3.0, o.ransacThreshold_px);
+    return pureRotation(a, b, K, loose, 0.3, sv, inliers) && inliers >= o.minInliers;
+}
+
+/// Tracks of a level reduced by `f` back to photo pixels ((x + 0.5) f - 0.5).
+Tracks toPhotoPixels(Tracks t, int f) {
+    if (f == 1) return t;
+    const auto up = [f](cv::Point2f& p) { p = (p + cv::Point2f(0.5f, 0.5f)) * float(f) - cv::Point2f(0.5f, 0.5f); };
+    for (auto& p : t.a) up(p);
+    for (auto& p : t.b) up(p);
+    for (auto& e : t.fb) e *= float(f);
+    return t;
+}
+
+/// Smallest integer factor bringing the photo width within work_max_width_px.
+int workFactor(int width, const TwoViewOptions& o) {
+    return std::max(1, int(std::ceil(double(width) / std::max(1, o.workMaxWidth_px) - 1e-9)));
 }
 
 /// Squared Sampson distance (px^2) of x2^T F x1 = 0.
@@ -265,6 +331,170 @@ double laplacianVariance(const cv::Mat& gray) {
     return sd[0] * sd[0];
 }
 
+Eigen::Isometry3d isometry(const cv::Mat& rvec, const cv::Mat& tvec) {
+    cv::Mat Rm;
+    cv::Rodrigues(rvec, Rm);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    for (int a = 0; a < 3; ++a) {
+        T.translation()(a) = tvec.at<double>(a);
+        for (int b = 0; b < 3; ++b) T.linear()(a, b) = Rm.at<double>(a, b);
+    }
+    return T;
+}
+
+void toRvecTvec(const Eigen::Isometry3d& T, cv::Mat& rvec, cv::Mat& tvec) {
+    cv::Mat Rm(3, 3, CV_64F);
+    tvec.create(3, 1, CV_64F);
+    for (int a = 0; a < 3; ++a) {
+        tvec.at<double>(a) = T.translation()(a);
+        for (int b = 0; b < 3; ++b) Rm.at<double>(a, b) = T.linear()(a, b);
+    }
+    cv::Rodrigues(Rm, rvec);
+}
+
+/// Every point triangulated again from every photo that sees it (eq. 2.51 stacked); a point
+/// whose new position lies behind a camera keeps the old one.
+void retriangulate(TwoViewReconstruction& r) {
+    const Eigen::Matrix3d K = r.intrinsics.K();
+    std::vector<Eigen::Matrix<double, 3, 4>> P(std::size_t(r.viewCount()));
+    for (int k = 0; k < r.viewCount(); ++k) P[std::size_t(k)] = K * r.pose(k).matrix().topRows<3>();
+    for (std::size_t i = 0; i < r.points_camera1.size(); ++i) {
+        std::vector<Eigen::Matrix<double, 3, 4>> Pi;
+        std::vector<Vec2> xi;
+        for (int k = 0; k < r.viewCount(); ++k)
+            if (const Vec2 x = r.pixel(k, i); x.allFinite()) {
+                Pi.push_back(P[std::size_t(k)]);
+                xi.push_back(x);
+            }
+        if (Pi.size() < 3) continue;  // seen by photos 1-2 only: the two-view point stands
+        Eigen::Vector3d X;
+        if (!triangulateViews(Pi, xi, X)) continue;
+        bool front = true;
+        for (int k = 0; k < r.viewCount(); ++k) front = front && (r.pose(k) * X).z() > 0;
+        if (front) r.points_camera1[i] = X;
+    }
+}
+
+/// Photos 3, 4, ...: the photo-1 pixels of the reconstructed points are tracked into each one
+/// (KLT, forward-backward check); its pose follows from these 2D-3D matches by PnP in RANSAC
+/// (cv::solvePnPRansac) and Levenberg-Marquardt (cv::solvePnPRefineLM). Then, a few rounds of a
+/// joint refinement (not a full bundle adjustment): every photo's pose but the first (the model
+/// frame) refined by LM on the points it sees, every point seen by three or more photos
+/// triangulated again from all of them; the gauge |t2| = 1 is kept.
+void registerExtraViews(TwoViewReconstruction& r, const std::vector<cv::Mat>& pyr1, int f, const cv::Mat& mapX,
+                        const cv::Mat& mapY, const QStringList& photos, const TwoViewOptions& o,
+                        const std::function<void()>& cancel) {
+    const geometry::Intrinsics& cam = r.intrinsics;
+    const cv::Size size(cam.width, cam.height);
+    const cv::Mat K = cameraMatrix(cam);
+    const Eigen::Matrix3d Ke = cam.K();
+    const std::size_t n = r.points_camera1.size();
+    const Vec2 nan = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+    std::vector<cv::Point2f> from(n);
+    for (std::size_t i = 0; i < n; ++i)  // photo pixels -> the working level's
+        from[i] = cv::Point2f(float((r.pixels1[i].x() + 0.5) / f - 0.5), float((r.pixels1[i].y() + 0.5) / f - 0.5));
+    const cv::Size win(o.kltWindow_px, o.kltWindow_px);
+    for (int v = 0; v < int(photos.size()); ++v) {
+        const int number = v + 3;
+        const cv::Mat colour = readPhoto(photos[v]);
+        if (colour.cols != cam.width || colour.rows != cam.height)
+            throw Error(QStringLiteral("reconstruction: photo %1 '%2' is %3x%4 px but the camera was calibrated at "
+                                       "%5x%6 px; every photo must come from the calibrated camera at the same "
+                                       "resolution (leave this photo out, or calibrate its camera)")
+                            .arg(number).arg(photos[v]).arg(colour.cols).arg(colour.rows).arg(cam.width).arg(cam.height));
+        cv::Mat gray, g;
+        cv::cvtColor(colour, gray, cv::COLOR_BGR2GRAY);
+        if (o.minSharpness > 0) {
+            const double s = laplacianVariance(gray);
+            if (s < o.minSharpness)
+                throw Error(QStringLiteral("reconstruction: photo %1 '%2' looks blurred (variance of the Laplacian %3 < "
+                                           "%4); take it again in focus, or leave it out")
+                                .arg(number).arg(photos[v]).arg(s, 0, 'f', 2).arg(o.minSharpness));
+        }
+        cv::remap(gray, g, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+        if (f > 1) cv::resize(g, g, cv::Size(), 1.0 / f, 1.0 / f, cv::INTER_AREA);
+        std::vector<cv::Mat> pyr;
+        cv::buildOpticalFlowPyramid(g, pyr, win, o.kltLevels);
+        const Tracks t = toPhotoPixels(trackKlt(pyr1, pyr, g.size(), from, o), f);
+        ExtraView e;
+        e.photo = QFileInfo(photos[v]).absoluteFilePath();
+        e.tracked = int(t.a.size());
+        if (e.tracked < o.minInliers)
+            throw Error(QStringLiteral("reconstruction: photo %1: only %2 of %3 points of photo 1 could be tracked into "
+                                       "it (%4 needed); too few tracked points: take it 10-20 degrees from photo 1, "
+                                       "in focus and well lit, or leave it out")
+                            .arg(number).arg(e.tracked).arg(n).arg(o.minInliers));
+        std::vector<cv::Point3d> obj;
+        std::vector<cv::Point2d> img;
+        for (std::size_t j = 0; j < t.a.size(); ++j) {
+            const Eigen::Vector3d& X = r.points_camera1[std::size_t(t.index[j])];
+            obj.emplace_back(X.x(), X.y(), X.z());
+            img.emplace_back(t.b[j].x, t.b[j].y);
+        }
+        cv::Mat rvec, tvec;
+        std::vector<int> inl;
+        cv::setRNGSeed(4242 + number);
+        const bool ok = cv::solvePnPRansac(obj, img, K, cv::noArray(), rvec, tvec, false, 500,
+                                           float(2 * o.maxReprojection_px), o.ransacConfidence, inl);
+        e.inliers = int(inl.size());
+        if (!ok || e.inliers < o.minInliers)
+            throw Error(QStringLiteral("reconstruction: photo %1: too few inliers (%2 of %3 tracked points agree "
+                                       "with one camera pose, %4 needed); take it again of the same wound, or leave "
+                                       "it out")
+                            .arg(number).arg(e.inliers).arg(e.tracked).arg(o.minInliers));
+        std::vector<cv::Point3d> objIn;
+        std::vector<cv::Point2d> imgIn;
+        for (int k : inl) {
+            objIn.push_back(obj[std::size_t(k)]);
+            imgIn.push_back(img[std::size_t(k)]);
+        }
+        cv::solvePnPRefineLM(objIn, imgIn, K, cv::noArray(), rvec, tvec);
+        e.T_camera_camera1 = isometry(rvec, tvec);
+        std::vector<Vec2> px(n, nan);
+        for (int k : inl) px[std::size_t(t.index[std::size_t(k)])] = Vec2(img[std::size_t(k)].x, img[std::size_t(k)].y);
+        r.extraViews.push_back(e);
+        r.pixelsExtra.push_back(std::move(px));
+        cancel();
+    }
+    // Joint refinement.
+    for (int round = 0; round < 3; ++round) {
+        for (int k = 1; k < r.viewCount(); ++k) {
+            std::vector<cv::Point3d> obj;
+            std::vector<cv::Point2d> img;
+            for (std::size_t i = 0; i < n; ++i)
+                if (const Vec2 x = r.pixel(k, i); x.allFinite()) {
+                    obj.emplace_back(r.points_camera1[i].x(), r.points_camera1[i].y(), r.points_camera1[i].z());
+                    img.emplace_back(x.x(), x.y());
+                }
+            if (obj.size() < 6) continue;
+            cv::Mat rvec, tvec;
+            toRvecTvec(r.pose(k), rvec, tvec);
+            cv::solvePnPRefineLM(obj, img, K, cv::noArray(), rvec, tvec);
+            if (k == 1)
+                r.T_camera2_camera1 = isometry(rvec, tvec);
+            else
+                r.extraViews[std::size_t(k - 2)].T_camera_camera1 = isometry(rvec, tvec);
+        }
+        const double s = 1 / std::max(1e-12, r.T_camera2_camera1.translation().norm());  // gauge |t2| = 1
+        r.T_camera2_camera1.translation() *= s;
+        for (auto& e : r.extraViews) e.T_camera_camera1.translation() *= s;
+        for (auto& p : r.points_camera1) p *= s;
+        if (round == 2) {  // tracks of photos 3+ reprojecting too far are dropped before the last pass
+            for (int k = 2; k < r.viewCount(); ++k) {
+                const Eigen::Isometry3d T = r.pose(k);
+                for (std::size_t i = 0; i < n; ++i) {
+                    Vec2& x = r.pixelsExtra[std::size_t(k - 2)][i];
+                    if (x.allFinite() && ((Ke * (T * r.points_camera1[i])).hnormalized() - x).norm() > o.maxReprojection_px)
+                        x = nan;
+                }
+            }
+        }
+        retriangulate(r);
+        cancel();
+    }
+    r.rotationDeg = Eigen::AngleAxisd(r.T_camera2_camera1.linear()).angle() * 180 / M_PI;
+}
+
 }  // namespace
 
 TwoViewReconstruction reconstructTwoView(const geometry::Intrinsics& cam, const QString& photo1,
@@ -272,6 +502,18 @@ TwoViewReconstruction reconstructTwoView(const geometry::Intrinsics& cam, const 
                                          const TwoViewOptions& o,
                                          const std::function<void(double, const QString&)>& progressFn,
                                          const std::function<void()>& checkCancel) {
+    return reconstructViews(cam, {photo1, photo2}, outline, o, progressFn, checkCancel);
+}
+
+TwoViewReconstruction reconstructViews(const geometry::Intrinsics& cam, const QStringList& photos,
+                                       const QString& outline, const TwoViewOptions& o,
+                                       const std::function<void(double, const QString&)>& progressFn,
+                                       const std::function<void()>& checkCancel) {
+    if (photos.size() < 2)
+        throw Error(QStringLiteral("reconstruction: %1 photo(s) given; two or more photos of the wound are needed, "
+                                   "10-20 degrees apart (§2.3)").arg(photos.size()));
+    const QString& photo1 = photos[0];
+    const QString& photo2 = photos[1];
     const auto progress = [&](double f, const QString& m) { if (progressFn) progressFn(f, m); };
     const auto cancel = [&] { if (checkCancel) checkCancel(); };
     cv::setRNGSeed(4242);  // findEssentialMat's RANSAC draws from cv::theRNG(): reproducible runs
@@ -329,14 +571,25 @@ TwoViewReconstruction reconstructTwoView(const geometry::Intrinsics& cam, const 
     }
     cancel();
 
+    // Corners and tracks on a reduced level of large photos (integer factor f, area average):
+    // their pixel sizes are those of that level; the tracks return to photo pixels at once.
+    const int f = workFactor(cam.width, o);
+    cv::Mat w1 = g1, w2 = g2, borderW = border, roiW = roi;
+    if (f > 1) {
+        cv::resize(g1, w1, cv::Size(), 1.0 / f, 1.0 / f, cv::INTER_AREA);
+        cv::resize(g2, w2, cv::Size(), 1.0 / f, 1.0 / f, cv::INTER_AREA);
+        cv::resize(border, borderW, w1.size(), 0, 0, cv::INTER_NEAREST);
+        cv::resize(roi, roiW, w1.size(), 0, 0, cv::INTER_NEAREST);
+    }
+    const cv::Size workSize = w1.size();
     std::vector<cv::Mat> pyr1, pyr2;
     const cv::Size win(o.kltWindow_px, o.kltWindow_px);
-    cv::buildOpticalFlowPyramid(g1, pyr1, win, o.kltLevels);
-    cv::buildOpticalFlowPyramid(g2, pyr2, win, o.kltLevels);
+    cv::buildOpticalFlowPyramid(w1, pyr1, win, o.kltLevels);
+    cv::buildOpticalFlowPyramid(w2, pyr2, win, o.kltLevels);
 
     // §2.4: Shi-Tomasi corners of the first photo (eq. 2.13), inside the frame.
     std::vector<cv::Point2f> corners;
-    cv::goodFeaturesToTrack(g1, corners, o.maxCorners, o.qualityLevel, o.minDistance_px, border, o.blockSize_px);
+    cv::goodFeaturesToTrack(w1, corners, o.maxCorners, o.qualityLevel, o.minDistance_px, borderW, o.blockSize_px);
     TwoViewReconstruction r;
     r.intrinsics = cam;
     r.photo1 = QFileInfo(photo1).absoluteFilePath();
@@ -344,9 +597,20 @@ TwoViewReconstruction reconstructTwoView(const geometry::Intrinsics& cam, const 
     r.outlineMask = outlineUsed;
     r.corners = int(corners.size());
     // §2.5: KLT with the forward-backward check.
-    Tracks sparse = trackKlt(pyr1, pyr2, size, corners, o);
+    Tracks sparse = toPhotoPixels(trackKlt(pyr1, pyr2, workSize, corners, o), f);
     r.tracked = int(sparse.a.size());
     progress(0.3, QStringLiteral("%1 corners, %2 tracked").arg(r.corners).arg(r.tracked));
+    if (r.tracked < o.minInliers) {
+        Eigen::Vector3d sv;
+        int inl = 0, matches = 0;
+        if (rotatedOnTheSpot(w1, w2, cam.K() / double(f), o, sv, inl, matches))
+            throw Error(QStringLiteral("two-view reconstruction: no baseline: only %1 of %2 corners could be tracked, and "
+                                       "%3 of %4 ORB matches follow one rotation of the camera (singular values %5, %6, "
+                                       "%7); move the camera sideways round the wound between the photos instead of "
+                                       "turning it on the spot (§2.3)")
+                            .arg(r.tracked).arg(r.corners).arg(inl).arg(matches).arg(sv(0), 0, 'f', 4)
+                            .arg(sv(1), 0, 'f', 4).arg(sv(2), 0, 'f', 4));
+    }
     if (r.tracked < o.minInliers)
         throw Error(QStringLiteral("two-view reconstruction: only %1 of %2 corners could be tracked into the second "
                                    "photo (%3 needed); too few tracked points: take the photos closer together "
@@ -358,21 +622,13 @@ TwoViewReconstruction reconstructTwoView(const geometry::Intrinsics& cam, const 
     // K^-1 H K is a rotation up to scale (equal singular values). A plane seen with a baseline
     // gives R + t n^T / d instead, whose singular values differ by about baseline / distance.
     {
-        cv::Mat hMask;
-        const cv::Mat H = cv::findHomography(sparse.a, sparse.b, cv::RANSAC, o.ransacThreshold_px, hMask, 2000, 0.999);
-        if (!H.empty() && cv::countNonZero(hMask) >= 0.9 * r.tracked) {
-            Eigen::Matrix3d He;
-            for (int i = 0; i < 3; ++i)
-                for (int j = 0; j < 3; ++j) He(i, j) = H.at<double>(i, j);
-            const Eigen::Matrix3d M = cam.K().inverse() * He * cam.K();
-            const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(M).singularValues();
-            if (sv(2) / sv(0) > 1 - 0.01 * o.minParallaxDeg)
-                throw Error(QStringLiteral("two-view reconstruction: no baseline: %1 of %2 matches follow one rotation of the "
-                                           "camera (singular values %3, %4, %5); move the camera sideways round the wound "
-                                           "between the photos instead of turning it on the spot (§2.3)")
-                                .arg(cv::countNonZero(hMask)).arg(r.tracked).arg(sv(0), 0, 'f', 4).arg(sv(1), 0, 'f', 4)
-                                .arg(sv(2), 0, 'f', 4));
-        }
+        Eigen::Vector3d sv;
+        int inl = 0;
+        if (pureRotation(sparse.a, sparse.b, cam.K(), o, 0.9, sv, inl))
+            throw Error(QStringLiteral("two-view reconstruction: no baseline: %1 of %2 matches follow one rotation of the "
+                                       "camera (singular values %3, %4, %5); move the camera sideways round the wound "
+                                       "between the photos instead of turning it on the spot (§2.3)")
+                            .arg(inl).arg(r.tracked).arg(sv(0), 0, 'f', 4).arg(sv(1), 0, 'f', 4).arg(sv(2), 0, 'f', 4));
     }
     // §2.6: essential matrix. Default five-point: the camera is calibrated, the five-point solver
     // enforces E's two equal singular values (eq. 2.36) inside RANSAC, and it stays valid when the
@@ -448,9 +704,9 @@ TwoViewReconstruction reconstructTwoView(const geometry::Intrinsics& cam, const 
 
     // §2.8: densification: corners again with the lower threshold, in the ROI, tracked by KLT.
     std::vector<cv::Point2f> dense;
-    cv::goodFeaturesToTrack(g1, dense, o.denseMaxCorners, o.denseQualityLevel, o.denseMinDistance_px, roi,
+    cv::goodFeaturesToTrack(w1, dense, o.denseMaxCorners, o.denseQualityLevel, o.denseMinDistance_px, roiW,
                             o.blockSize_px);
-    Tracks dt = trackKlt(pyr1, pyr2, size, dense, o);
+    Tracks dt = toPhotoPixels(trackKlt(pyr1, pyr2, workSize, dense, o), f);
     r.denseCorners = int(dense.size());
     r.denseTracked = int(dt.a.size());
     progress(0.65, QStringLiteral("densification: %1 corners, %2 tracked").arg(dense.size()).arg(dt.a.size()));
@@ -484,7 +740,7 @@ TwoViewReconstruction reconstructTwoView(const geometry::Intrinsics& cam, const 
         if (u >= 0 && v >= 0 && u < size.width && v < size.height && roi.at<uchar>(v, u)) {
             d1.push_back(in1[i]);
             d2.push_back(in2[i]);
-            dfb.push_back(o.fbMax_px);
+            dfb.push_back(float(o.fbMax_px * f));
         }
     }
     // §2.10: duplicates (the same photo-1 position, from both passes): the best-tracked one stays.
@@ -576,6 +832,11 @@ TwoViewReconstruction reconstructTwoView(const geometry::Intrinsics& cam, const 
     std::nth_element(par.begin(), par.begin() + long(par.size() / 2), par.end());
     r.medianParallaxDeg = par[par.size() / 2];
     r.reprojectionRms_px = std::sqrt(sq / std::max<std::size_t>(1, 2 * pts.size()));
+    if (photos.size() > 2) {
+        progress(0.9, QStringLiteral("registering %1 further photo(s)").arg(photos.size() - 2));
+        registerExtraViews(r, pyr1, f, mapX, mapY, photos.mid(2), o, cancel);
+    }
+    r.computeViewResiduals();
     progress(1.0, r.summary());
     return r;
 }
@@ -593,16 +854,20 @@ QString TwoViewStage::validate() const {
 std::shared_ptr<const TwoViewReconstruction> TwoViewStage::compute(core::StageContext& ctx) const {
     auto cal = ctx.input<CameraCalibration>("calibration");
     QString p1 = options_.photo1, p2 = options_.photo2, outline = options_.outline;
+    QStringList extra;
     if (!options_.session.isEmpty()) {
         const WoundSessionFiles s = readWoundSession(options_.session);
         if (p1.isEmpty()) p1 = s.photos[0];
         if (p2.isEmpty()) p2 = s.photos[1];
         if (outline.isEmpty()) outline = s.outline1;
+        if (options_.allPhotos) extra = s.photos.mid(2);
+        if (const QString why = differentCamera(cal->intrinsics, s); !why.isEmpty())
+            throw Error(QStringLiteral("two-view reconstruction: ") + why);
     }
     TwoViewOptions o = options_;
     if (outline.isEmpty() && o.roi == QLatin1String("wound")) o.roi = QStringLiteral("border");
-    return std::make_shared<TwoViewReconstruction>(reconstructTwoView(
-        cal->intrinsics, p1, p2, outline, o, [&](double f, const QString& m) { ctx.progress(f, m); },
+    return std::make_shared<TwoViewReconstruction>(reconstructViews(
+        cal->intrinsics, QStringList{p1, p2} + extra, outline, o, [&](double f, const QString& m) { ctx.progress(f, m); },
         [&] { ctx.throwIfCancelled(); }));
 }
 

@@ -24,7 +24,9 @@ namespace pedis::wound {
 struct TwoViewOptions {
     QString session;             ///< wound session folder: photos/photo_1, photo_2, masks/photo_1_outline
     QString photo1, photo2;      ///< override the session's photos
+    bool allPhotos = true;       ///< also register the session's photos 3, 4, ... (none: the first pair only)
     QString outline;             ///< photo-1 wound mask (255 inside) for the ROI; "" = session's
+    int workMaxWidth_px = 2000;  ///< wider photos: corners and tracks on a level reduced by an integer factor
     // Sparse pass (pose)
     double qualityLevel = 0.001;  ///< §2.4 eq. 2.13: lambda threshold, fraction of the strongest corner
     int maxCorners = 8000;
@@ -64,6 +66,15 @@ TwoViewReconstruction reconstructTwoView(const geometry::Intrinsics& camera, con
                                          const TwoViewOptions& options,
                                          const std::function<void(double, const QString&)>& progress = {},
                                          const std::function<void()>& checkCancel = {});
+
+/// The same from two or more photos: the first pair as above, then photos 3, 4, ... registered
+/// to it (PnP on the tracked points with known 3D) and refined together (each pose by LM, the
+/// points seen by three or more photos triangulated again from all of them); per-photo
+/// reprojection residuals in `viewResiduals`. Throws as above, naming the photo.
+TwoViewReconstruction reconstructViews(const geometry::Intrinsics& camera, const QStringList& photos,
+                                       const QString& outline, const TwoViewOptions& options,
+                                       const std::function<void(double, const QString&)>& progress = {},
+                                       const std::function<void()>& checkCancel = {});
 
 class TwoViewStage : public core::TypedStage<TwoViewStage, TwoViewOptions, TwoViewReconstruction> {
 public:

@@ -70,4 +70,21 @@ bool triangulateLinear(const Eigen::Matrix<double, 3, 4>& P1, const Eigen::Matri
     return true;
 }
 
+bool triangulateViews(const std::vector<Eigen::Matrix<double, 3, 4>>& P, const std::vector<Eigen::Vector2d>& x,
+                      Eigen::Vector3d& point) {
+    if (P.size() < 2 || P.size() != x.size()) return false;
+    if (P.size() == 2) return triangulateLinear(P[0], P[1], x[0], x[1], point);
+    Eigen::MatrixXd A(2 * P.size(), 4);
+    for (std::size_t j = 0; j < P.size(); ++j) {
+        const Eigen::RowVector4d a = x[j].x() * P[j].row(2) - P[j].row(0);
+        const Eigen::RowVector4d b = x[j].y() * P[j].row(2) - P[j].row(1);
+        A.row(Eigen::Index(2 * j)) = a / std::max(1e-300, a.norm());
+        A.row(Eigen::Index(2 * j + 1)) = b / std::max(1e-300, b.norm());
+    }
+    const Eigen::Vector4d X = Eigen::JacobiSVD<Eigen::MatrixXd>(A, Eigen::ComputeFullV).matrixV().col(3);
+    if (std::abs(X(3)) < 1e-12) return false;
+    point = X.hnormalized();
+    return true;
+}
+
 }  // namespace pedis::wound

@@ -3,6 +3,7 @@
 #include <QString>
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "geometry/Camera.h"
 
@@ -22,5 +23,9 @@ void checkNotTouchingBorder(const cv::Mat& mask, const QString& path);
 /// solution lies at infinity.
 bool triangulateLinear(const Eigen::Matrix<double, 3, 4>& P1, const Eigen::Matrix<double, 3, 4>& P2,
                        const Eigen::Vector2d& x1, const Eigen::Vector2d& x2, Eigen::Vector3d& point);
+/// The same over any number of views: pixel x[j] through P[j]; rows of each view normalised so
+/// that every view weighs alike (two views: triangulateLinear). False with fewer than two views or a solution at infinity.
+bool triangulateViews(const std::vector<Eigen::Matrix<double, 3, 4>>& P, const std::vector<Eigen::Vector2d>& x,
+                      Eigen::Vector3d& point);
 
 }  // namespace pedis::wound

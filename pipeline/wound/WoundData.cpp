@@ -6,6 +6,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <cmath>
+#include <limits>
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
@@ -85,8 +86,52 @@ void writeCameraFile(const CameraCalibration& c, const QString& path) {
     writeFileAtomically(path, QJsonDocument(toJson(c)).toJson(QJsonDocument::Indented));
 }
 
+Eigen::Isometry3d TwoViewReconstruction::pose(int k) const {
+    if (k == 0) return Eigen::Isometry3d::Identity();
+    if (k == 1) return T_camera2_camera1;
+    return extraViews.at(std::size_t(k - 2)).T_camera_camera1;
+}
+
+Eigen::Vector2d TwoViewReconstruction::pixel(int k, std::size_t i) const {
+    if (k == 0) return pixels1.at(i);
+    if (k == 1) return pixels2.at(i);
+    const auto& v = pixelsExtra.at(std::size_t(k - 2));
+    return i < v.size() ? v[i] : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+}
+
+void TwoViewReconstruction::computeViewResiduals() {
+    const Eigen::Matrix3d K = intrinsics.K();
+    viewResiduals.assign(std::size_t(viewCount()), ViewResidual{});
+    for (int k = 0; k < viewCount(); ++k) {
+        const Eigen::Isometry3d T = pose(k);
+        double sq = 0;
+        int n = 0;
+        for (std::size_t i = 0; i < points_camera1.size(); ++i) {
+            const Eigen::Vector2d x = pixel(k, i);
+            if (!x.allFinite()) continue;
+            sq += ((K * (T * points_camera1[i])).hnormalized() - x).squaredNorm();
+            ++n;
+        }
+        viewResiduals[std::size_t(k)] = {n, n ? std::sqrt(sq / n) : 0.0};
+    }
+}
+
 QJsonObject TwoViewReconstruction::statsJson() const {
-    return QJsonObject{{"corners", corners},
+    QJsonArray views;
+    for (int k = 0; k < int(viewResiduals.size()); ++k) {
+        QJsonObject v{{"photo", k + 1}, {"points", viewResiduals[std::size_t(k)].points},
+                      {"rms_px", viewResiduals[std::size_t(k)].rms_px}};
+        if (k >= 2 && k - 2 < int(extraViews.size())) {
+            const ExtraView& e = extraViews[std::size_t(k - 2)];
+            v["tracked"] = e.tracked;
+            v["pnp_inliers"] = e.inliers;
+        }
+        if (k > 0 && k < viewCount()) v["T_camera_camera1"] = geometry::matrixToJson(pose(k).matrix());
+        views.append(v);
+    }
+    return QJsonObject{{"photos", viewCount()},
+                       {"views", views},
+                       {"corners", corners},
                        {"tracked", tracked},
                        {"inliers", inliers},
                        {"dense_points", densePoints},
@@ -150,7 +195,19 @@ WoundSessionFiles readWoundSession(const QString& folder) {
     const QJsonObject capture = s.value("capture").toObject();
     for (const auto& p : capture.value("photos").toArray()) {
         const QString file = p.isObject() ? p.toObject().value("file").toString() : p.toString();
-        if (!file.isEmpty()) w.photos << dir.absoluteFilePath(file);
+        if (file.isEmpty()) continue;
+        w.photos << dir.absoluteFilePath(file);
+        w.photoCameras << (p.isObject() ? p.toObject().value("camera").toString() : QString());
+    }
+    // The rig's cameras (their recorded intrinsics), to check a camera file against the photos.
+    for (const auto& c : s.value("rig").toObject().value("cameras").toArray()) {
+        const QJsonObject o = c.toObject();
+        if (o.value("name").toString().isEmpty() || !o.value("intrinsics").isObject()) continue;
+        try {
+            w.rigCameras.insert(o.value("name").toString(), geometry::cameraFromJson(o).intrinsics);
+        } catch (const Error&) {
+            // an incomplete rig entry: nothing to check against
+        }
     }
     if (w.photos.size() < 2)
         throw Error(QStringLiteral("wound session '%1' names %2 photo(s); the two-view reconstruction "
@@ -178,6 +235,22 @@ WoundSessionFiles readWoundSession(const QString& folder) {
     const QString outline = dir.absoluteFilePath("masks/photo_1_outline.png");
     if (QFileInfo::exists(outline)) w.outline1 = outline;
     return w;
+}
+
+QString differentCamera(const geometry::Intrinsics& calibrated, const WoundSessionFiles& s) {
+    for (int i = 0; i < s.photos.size() && i < s.photoCameras.size(); ++i) {
+        const auto it = s.rigCameras.find(s.photoCameras[i]);
+        if (it == s.rigCameras.end() || it->fx <= 0) continue;
+        const geometry::Intrinsics& rig = *it;
+        const double df = std::abs(calibrated.fx / rig.fx - 1);
+        if (rig.width != calibrated.width || rig.height != calibrated.height || df > 0.05)
+            return QStringLiteral("photo %1 was taken with the camera '%2' (%3x%4 px, fx %5 px in session.json) but the "
+                                  "calibration is of another camera (%6x%7 px, fx %8 px); calibrate the camera that took "
+                                  "the photos (pedis-cli calibrate chessboard) or choose its camera file")
+                .arg(i + 1).arg(s.photoCameras[i]).arg(rig.width).arg(rig.height).arg(rig.fx, 0, 'f', 1)
+                .arg(calibrated.width).arg(calibrated.height).arg(calibrated.fx, 0, 'f', 1);
+    }
+    return {};
 }
 
 }  // namespace pedis::wound

@@ -16,6 +16,7 @@
 //   eq. 2.5-2.6). (0, 0) is the centre of the top-left pixel.
 #include <Eigen/Geometry>
 #include <QJsonObject>
+#include <QMap>
 #include <QString>
 #include <QStringList>
 #include <vector>
@@ -48,6 +49,20 @@ CameraCalibration calibrationFromJson(const QJsonObject& json);
 CameraCalibration readCameraFile(const QString& path);
 void writeCameraFile(const CameraCalibration& c, const QString& path);
 
+/// A photo beyond the first pair (photo 3, 4, ...), registered to it (TwoViewReconstruction.h).
+struct ExtraView {
+    QString photo;                    ///< absolute path
+    Eigen::Isometry3d T_camera_camera1 = Eigen::Isometry3d::Identity();  ///< p_k = T * p_1, units as the points
+    int tracked = 0;                  ///< photo-1 points tracked into this photo (KLT, forward-backward)
+    int inliers = 0;                  ///< PnP RANSAC inliers
+};
+
+/// Reprojection residual of one photo over the points it sees (undistorted px).
+struct ViewResidual {
+    int points = 0;
+    double rms_px = 0;
+};
+
 /// Two-view structure from motion (§2.3-2.9), then possibly scaled by the marker.
 struct TwoViewReconstruction : core::Data {
     geometry::Intrinsics intrinsics;  ///< the calibrated camera of both photos
@@ -58,6 +73,11 @@ struct TwoViewReconstruction : core::Data {
     std::vector<Eigen::Vector3d> points_camera1;  ///< triangulated points (units below)
     std::vector<Eigen::Vector2d> pixels1, pixels2;  ///< undistorted pixels of each point
     std::vector<geometry::Rgb8> colours;          ///< from the undistorted first photo
+
+    /// Photos 3, 4, ...: pose and, per point, its undistorted pixel there (NaN: not seen).
+    std::vector<ExtraView> extraViews;
+    std::vector<std::vector<Eigen::Vector2d>> pixelsExtra;  ///< [extra view][point]
+    std::vector<ViewResidual> viewResiduals;  ///< photo 1, 2, 3, ... after the joint refinement
 
     QString scaleSource = QStringLiteral("none");  ///< "marker" (mm) or "none" (baseline units)
     double unitsToMm = 0;             ///< 1 after the marker scale; 0 while relative only
@@ -82,6 +102,13 @@ struct TwoViewReconstruction : core::Data {
     double poseDifferenceDeg = 0;     ///< rotation between the marker's and the epipolar pose
 
     bool metric() const { return scaleSource != QLatin1String("none"); }
+    int viewCount() const { return 2 + int(extraViews.size()); }
+    /// Pose of photo `k` (0-based; T_camera2_camera1 for 1, identity for 0).
+    Eigen::Isometry3d pose(int k) const;
+    /// Undistorted pixel of point `i` in photo `k` (NaN when not seen there).
+    Eigen::Vector2d pixel(int k, std::size_t i) const;
+    /// Reprojection residuals of every photo over the points it sees (fills viewResiduals).
+    void computeViewResiduals();
     QJsonObject statsJson() const;
     QString summary() const override;
 };
@@ -116,6 +143,8 @@ struct WoundMeasurements : core::Data {
 struct WoundSessionFiles {
     QString folder;
     QStringList photos;              ///< absolute paths
+    QStringList photoCameras;        ///< the rig camera of each photo ("" when not named)
+    QMap<QString, geometry::Intrinsics> rigCameras;  ///< session.json rig: intrinsics by camera name
     QString calibrationFolder;       ///< absolute, "" when none
     int cols = 9, rows = 6;
     double square_mm = 10;
@@ -126,5 +155,8 @@ struct WoundSessionFiles {
     double markerSide_mm = 0;
 };
 WoundSessionFiles readWoundSession(const QString& folder);
+/// Empty when `calibrated` can be the camera the session's photos name in its rig (same size, fx
+/// within 5 %); otherwise a message naming the photo, both cameras and what to do.
+QString differentCamera(const geometry::Intrinsics& calibrated, const WoundSessionFiles& session);
 
 }  // namespace pedis::wound

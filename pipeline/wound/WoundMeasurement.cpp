@@ -288,22 +288,35 @@ WoundMeasurements measureWound(const TwoViewReconstruction& r, const geometry::T
 
     // Reference surface fitted to the skin ring.
     std::vector<Eigen::Vector3d> ringPts;
+    int ringTotal = 0;
     for (int v = box.y; v < box.y + box.height; ++v)
         for (int u = box.x; u < box.x + box.width; ++u) {
+            if (!ring.at<uchar>(v, u)) continue;
+            ++ringTotal;
             const double z = zb.at<double>(v - box.y, u - box.x);
-            if (ring.at<uchar>(v, u) && !std::isnan(z)) ringPts.push_back(z * ray(u, v));
+            if (!std::isnan(z)) ringPts.push_back(z * ray(u, v));
         }
+    const double ringCoverage = double(ringPts.size()) / std::max(1, ringTotal);
     const int minRing = Reference::terms(o.referenceDegree) * 20;
     if (int(ringPts.size()) < minRing)
-        throw Error(QStringLiteral("wound measurement: only %1 points of the skin ring round the wound were reconstructed "
-                                   "(%2 needed for the reference surface); widen the ROI or ring_width_mm")
-                        .arg(ringPts.size()).arg(minRing));
+        throw Error(QStringLiteral("wound measurement: the 3D model covers %1 % of the skin ring round the wound (%2 "
+                                   "points, %3 needed for the reference surface): the photos must show at least %4 mm of "
+                                   "skin all round the wound; take them with more skin round the wound (a little "
+                                   "farther away), or widen the reconstructed area (two_view.roi_margin_percent, "
+                                   "dense.roi_margin_percent)")
+                        .arg(100 * ringCoverage, 0, 'f', 0).arg(ringPts.size()).arg(minRing)
+                        .arg(o.ringGap_mm + o.ringWidth_mm, 0, 'f', 1));
     const Reference ref = fitReference(ringPts, o.referenceDegree, o.ringTolerance_mm / mmPerUnit);
     if (r.metric() && ref.ransacInliers < 0.5)  // the relative shape is reported anyway
         throw Error(QStringLiteral("wound measurement: only %1 % of the skin ring round the wound lies on one smooth "
-                                   "surface (within %2 mm); the peri-wound skin was not reconstructed reliably (little "
-                                   "texture or light): take the photos again with more light, or widen ring_width_mm")
-                        .arg(100 * ref.ransacInliers, 0, 'f', 0).arg(o.ringTolerance_mm));
+                                   "surface within %2 mm (the model covers %3 % of the ring, %4 mm per pixel): the "
+                                   "peri-wound skin was not reconstructed reliably. Take the photos again with the "
+                                   "whole wound and %5 mm of skin round it in view, in focus, lit evenly (no shadow "
+                                   "or glare on the skin) and 10-20 degrees apart; if the skin shows little texture, "
+                                   "take them a little closer; or lower dense.match_max_width_px, or widen "
+                                   "ring_tolerance_mm")
+                        .arg(100 * ref.ransacInliers, 0, 'f', 0).arg(o.ringTolerance_mm).arg(100 * ringCoverage, 0, 'f', 0)
+                        .arg(unitsPerPx * mmPerUnit, 0, 'f', 3).arg(o.ringGap_mm + o.ringWidth_mm, 0, 'f', 1));
 
     // Reference surface through every pixel of the box.
     cv::Mat zs_(box.size(), CV_64F);

@@ -5,3 +5,9 @@ target_link_libraries(bench_landmark_edit PRIVATE pedis_pipeline)
 target_include_directories(bench_landmark_edit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bench_landmark_edit PRIVATE PEDIS_SHARED_DATA="${PEDIS_SHARED_DATA}")
 pedis_vtk_autoinit(bench_landmark_edit)
+# Two 4000 x 3000 simulated photos to wound.json, stage by stage, against COLMAP 3.8 on the same
+# pair (issue #8: < 5 s); COLMAP skipped when not installed.
+add_executable(bench_wound bench/bench_wound.cpp)
+target_link_libraries(bench_wound PRIVATE pedis_pipeline)
+target_include_directories(bench_wound PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+pedis_vtk_autoinit(bench_wound)

@@ -40,6 +40,9 @@ void WoundSimOptions::describe(core::OptionBinder<WoundSimOptions>& b) {
            "Camera to wound distance");
     b.real("photo_angle_deg", &O::photoAngleDeg, "deg", 10, 20,
            "Angle between the two photos' optical axes");
+    b.integer("photo_count", &O::photoCount, "photos", 2, 6,
+              "Wound photos; the first two as always, each further one photo_angle_deg/2 off the pair's "
+              "axis, on alternate sides (registered to the first pair)");
     b.integer("chessboard_photos", &O::chessboardPhotos, "photos", 10, 40,
               "Calibration photos of the 9x6 chessboard");
     b.integer("jpeg_quality", &O::jpegQuality, "", 50, 100, "JPEG quality of the wound photos");

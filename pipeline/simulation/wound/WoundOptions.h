@@ -52,6 +52,7 @@ struct WoundSimOptions {
     // --- Photos ---
     double photoDistanceMm = 220;   ///< mm; camera to wound centre (each photo varies +-6 %)
     double photoAngleDeg = 15;      ///< degrees between the optical axes of the two photos
+    int photoCount = 2;             ///< photos; the 3rd, 4th ... look from across the first pair's axis
     int chessboardPhotos = 12;      ///< calibration photos of the 9x6 chessboard (10 mm squares)
     int jpegQuality = 95;           ///< JPEG quality of the wound photos (fixed: reproducible)
     double noiseSigmaDn = 1.2;      ///< DN (8-bit); read noise; shot noise adds sqrt(0.02 value)

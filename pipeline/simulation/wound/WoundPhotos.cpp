@@ -714,7 +714,7 @@ geometry::Camera phoneCamera(const WoundSimOptions& o) {
     return cam;
 }
 
-std::array<geometry::Camera, 2> woundPhotoCameras(const WoundPhantom& ph, std::uint64_t seed) {
+std::vector<geometry::Camera> woundPhotoCameras(const WoundPhantom& ph, std::uint64_t seed, int count) {
     const WoundSimOptions& o = ph.options();
     std::mt19937_64 rng(noise::subSeed(seed, 100));
     auto uni = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
@@ -722,16 +722,27 @@ std::array<geometry::Camera, 2> woundPhotoCameras(const WoundPhantom& ph, std::u
     const Vector3d tx = ph.chartAxisX(), ty = ph.chartAxisY();
     const double beta = uni(0, 2 * kPi);
     const Vector3d axis = n.cross(std::cos(beta) * tx + std::sin(beta) * ty).normalized();
+    const Vector3d across = n.cross(axis).normalized();  // photos 3+: tilted about this instead
     const double common = uni(-2, 2), roll = uni(-4, 4);
     const double deg = kPi / 180;
-    std::array<geometry::Camera, 2> cams;
-    for (int i = 0; i < 2; ++i) {
-        const double angle = (common + (i == 0 ? -0.5 : 0.5) * o.photoAngleDeg) * deg;
-        const Vector3d view = Eigen::AngleAxisd(angle, axis) * n;  // from the wound to the eye
+    std::vector<geometry::Camera> cams(std::size_t(std::max(2, count)));
+    for (int i = 0; i < int(cams.size()); ++i) {
+        // Photos 1-2 draw from `rng` exactly as before (the two-photo captures are unchanged);
+        // further photos draw from their own stream.
+        std::mt19937_64 extra(noise::subSeed(seed, 110 + i));
+        if (i >= 2) std::swap(rng, extra);
+        Vector3d view;
+        if (i < 2) {
+            view = Eigen::AngleAxisd((common + (i == 0 ? -0.5 : 0.5) * o.photoAngleDeg) * deg, axis) * n;
+        } else {  // 3rd +1/2, 4th -1/2, 5th +1, 6th -1 times photo_angle_deg across the pair's axis
+            const double k = 0.5 * double((i - 2) / 2 + 1) * ((i % 2) ? -1 : 1);
+            view = Eigen::AngleAxisd(common * deg, axis) * (Eigen::AngleAxisd(k * o.photoAngleDeg * deg, across) * n);
+        }
         const double dist = std::clamp(o.photoDistanceMm * (1 + uni(-0.06, 0.06)), 150.0, 300.0);
         const Vector3d aim = c + uni(-4, 4) * tx + uni(-4, 4) * ty;
         const Vector3d eye = aim + dist * view;
         const Vector3d right = Eigen::AngleAxisd((roll + uni(-1, 1)) * deg, -view) * ty;
+        if (i >= 2) std::swap(rng, extra);
         geometry::Camera& cam = cams[std::size_t(i)];
         cam = phoneCamera(o);
         cam.name = QStringLiteral("photo_%1").arg(i + 1);
@@ -748,6 +759,11 @@ std::array<geometry::Camera, 2> woundPhotoCameras(const WoundPhantom& ph, std::u
                                 .arg(i + 1));
     }
     return cams;
+}
+
+std::array<geometry::Camera, 2> woundPhotoCameras(const WoundPhantom& ph, std::uint64_t seed) {
+    const auto cams = woundPhotoCameras(ph, seed, 2);
+    return {cams[0], cams[1]};
 }
 
 WoundPhoto renderWoundPhoto(const WoundPhantom& ph, const geometry::Camera& camera, std::uint64_t noiseSeed) {

@@ -56,6 +56,9 @@ geometry::Camera phoneCamera(const WoundSimOptions& options);
 /// 4 degrees (+- 1 between the photos, so the relative rotation stays close to the axis angle).
 /// Throws pedis::Error if the wound or the marker would leave a photo.
 std::array<geometry::Camera, 2> woundPhotoCameras(const WoundPhantom& phantom, std::uint64_t seed);
+/// `count` (>= 2) photos: the first two as above, each further one tilted about the axis across
+/// the pair's (+1/2, -1/2, +1, -1 x photoAngleDeg), with its own seeded distance, aim and roll.
+std::vector<geometry::Camera> woundPhotoCameras(const WoundPhantom& phantom, std::uint64_t seed, int count);
 
 struct WoundPhoto {
     geometry::Camera camera;

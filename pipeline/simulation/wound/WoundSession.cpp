@@ -39,12 +39,17 @@ double relativeRotationDeg(const geometry::Camera& a, const geometry::Camera& b)
 
 QJsonObject groundTruthJson(const WoundPhantom& ph, const std::array<geometry::Camera, 2>& cameras,
                             std::uint64_t seed, const std::vector<geometry::Camera>& chessboardCameras) {
+    return groundTruthJson(ph, std::vector<geometry::Camera>(cameras.begin(), cameras.end()), seed, chessboardCameras);
+}
+
+QJsonObject groundTruthJson(const WoundPhantom& ph, const std::vector<geometry::Camera>& cameras,
+                            std::uint64_t seed, const std::vector<geometry::Camera>& chessboardCameras) {
     const WoundGroundTruth& g = ph.groundTruth();
     const MarkerGeometry& m = ph.marker();
     QJsonArray corners;
     for (const auto& c : m.corners_mm) corners.append(toArray(c));
     QJsonArray cams;
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < int(cameras.size()); ++i) {
         QJsonObject c = geometry::toJson(cameras[std::size_t(i)]);
         c["photo"] = QStringLiteral("photos/photo_%1.jpg").arg(i + 1);
         c["outline_mask"] = QStringLiteral("masks/photo_%1_outline.png").arg(i + 1);
@@ -158,9 +163,9 @@ WoundSessionResult writeWoundSession(const QString& dir, const WoundSimOptions& 
 
     const WoundPhantom phantom(options, seed);
     result.truth = phantom.groundTruth();
-    const auto cameras = woundPhotoCameras(phantom, seed);
+    const auto cameras = woundPhotoCameras(phantom, seed, options.photoCount);
     QStringList photos, masks;
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < int(cameras.size()); ++i) {
         const WoundPhoto photo = renderWoundPhoto(phantom, cameras[std::size_t(i)], noise::subSeed(seed, 300 + i));
         const QString name = QStringLiteral("photos/photo_%1.jpg").arg(i + 1);
         write(name, encodeJpeg(photo.rgb, options.jpegQuality));
@@ -214,9 +219,14 @@ WoundSessionResult writeWoundSession(const QString& dir, const WoundSimOptions& 
                                {"calibration", QJsonArray::fromStringList(boards)},
                                {"masks", QJsonArray::fromStringList(masks)},
                                {"ground_truth", "ground_truth.json"}};
+    QJsonArray outlineMasks, tissueMasks;
+    for (int i = 0; i + 1 < int(masks.size()); i += 2) {
+        outlineMasks.append(masks[i]);
+        tissueMasks.append(masks[i + 1]);
+    }
     doc["ground_truth"] = QJsonObject{{"file", "ground_truth.json"},
-                                      {"outline_masks", QJsonArray{masks[0], masks[2]}},
-                                      {"tissue_masks", QJsonArray{masks[1], masks[3]}}};
+                                      {"outline_masks", outlineMasks},
+                                      {"tissue_masks", tissueMasks}};
     QVariantMap stage = core::toVariantMap(options);
     stage.insert(QStringLiteral("seed"), QString::number(seed));
     session.setStageOptions(QStringLiteral("simulate_wound"), stage);

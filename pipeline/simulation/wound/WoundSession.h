@@ -1,6 +1,6 @@
 #pragma once
 // A simulated wound capture on disk, as the wound workflow reads it (architecture.md
-// "Sessions"; ulcer document ch. 2-3): two phone photos of the leg phantom, the chessboard
+// "Sessions"; ulcer document ch. 2-3): two (photo_count) phone photos of the leg phantom, the chessboard
 // calibration photos of the same phone, and the exact ground truth.
 //
 //   WoundSimOptions o;                                     // defaults: 4000x3000 photos
@@ -53,6 +53,10 @@ WoundSessionResult writeWoundSession(const QString& dir, const WoundSimOptions& 
 QJsonObject groundTruthJson(const WoundPhantom& phantom, const std::array<geometry::Camera, 2>& cameras,
                             std::uint64_t seed,
                             const std::vector<geometry::Camera>& chessboardCameras = {});
+
+/// The same for any number of photos (photos/photo_N.jpg, masks/photo_N_*.png).
+QJsonObject groundTruthJson(const WoundPhantom& phantom, const std::vector<geometry::Camera>& cameras,
+                            std::uint64_t seed, const std::vector<geometry::Camera>& chessboardCameras = {});
 
 /// Angle (degrees) between two cameras' optical axes, and of their relative rotation.
 double opticalAxisAngleDeg(const geometry::Camera& a, const geometry::Camera& b);
