@@ -8,8 +8,11 @@
 //   DenseStereoOptions o;                            // every 2nd pixel of the ROI
 //   TwoViewReconstruction dense = denseStereo(scaled, o);   // points replaced, same frame/units
 //
-// With further photos (3, 4, ...) photo 1 is matched with each of them too, and the points of all
-// pairs fused on one grid of photo-1 pixels (median depth per cell, outliers dropped, averaged).
+// With further photos (3, 4, ...) and all_pairs, photo 1 is matched with each of them too, and the
+// points of all pairs fused on one grid of photo-1 pixels (median depth per cell, outliers dropped,
+// averaged). Off by default: on the simulated captures the fused volume was worse (6.3-6.8 % off
+// against 4.4 % from photos 1-2), because the further photos' poses, fitted to the pair's
+// marker-posed structure, are 0.4-0.5 degrees off.
 //
 // Method "none" passes the reconstruction through (the KLT points only).
 #include "core/Stage.h"
@@ -26,7 +29,7 @@ struct DenseStereoOptions {
     double disparityMargin = 0.25; ///< disparity search: the KLT points' range widened by this fraction
     bool keepKlt = false;          ///< also keep the KLT points
     int matchMaxWidth_px = 2000;   ///< wider photos are matched at 1/2, 1/3 ... of their size
-    bool allPairs = true;          ///< photos 3+: match photo 1 with each and fuse (false: photos 1-2 only)
+    bool allPairs = false;         ///< photos 3+: also match photo 1 with each and fuse (off: photos 1-2 only)
     static void describe(core::OptionBinder<DenseStereoOptions>& b) {
         using O = DenseStereoOptions;
         b.choice("method", &O::method, {QStringLiteral("sgbm"), QStringLiteral("none")},
@@ -43,7 +46,8 @@ struct DenseStereoOptions {
                   "Photos wider than this are matched on a level reduced by the smallest integer factor that fits "
                   "(12 MP skin photos have too little texture per pixel for the matching window)");
         b.flag("all_pairs", &O::allPairs,
-               "With photos 3+: match photo 1 with every other photo and fuse the points on photo 1's pixel grid");
+               "With photos 3+: also match photo 1 with every further photo and fuse the points on photo 1's pixel grid "
+               "(off: photos 1-2 only; the further photos' poses are not accurate enough yet)");
     }
 };
 

@@ -448,8 +448,26 @@ void registerExtraViews(TwoViewReconstruction& r, const std::vector<cv::Mat>& py
             objIn.push_back(obj[std::size_t(k)]);
             imgIn.push_back(img[std::size_t(k)]);
         }
+        // The RANSAC's final fit can fall into a mirrored pose on near-planar skin: the pose is fitted
+        // again on its inliers by SQPnP (globally optimal), then refined, then checked.
+        cv::solvePnP(objIn, imgIn, K, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_SQPNP);
         cv::solvePnPRefineLM(objIn, imgIn, K, cv::noArray(), rvec, tvec);
         e.T_camera_camera1 = isometry(rvec, tvec);
+        {
+            double sq = 0;
+            int front = 0;
+            for (std::size_t j = 0; j < objIn.size(); ++j) {
+                const Eigen::Vector3d X = e.T_camera_camera1 * Eigen::Vector3d(objIn[j].x, objIn[j].y, objIn[j].z);
+                front += X.z() > 0;
+                sq += ((Ke * X).hnormalized() - Vec2(imgIn[j].x, imgIn[j].y)).squaredNorm();
+            }
+            const double rms = std::sqrt(sq / std::max<std::size_t>(1, objIn.size()));
+            if (front < 0.99 * double(objIn.size()) || rms > 2 * o.maxReprojection_px)
+                throw Error(QStringLiteral("reconstruction: photo %1: no consistent camera pose (%2 of %3 points in front, "
+                                           "reprojection RMS %4 px); take it again of the same wound, 10-20 degrees from "
+                                           "photo 1, or leave it out")
+                                .arg(number).arg(front).arg(objIn.size()).arg(rms, 0, 'f', 2));
+        }
         std::vector<Vec2> px(n, nan);
         for (int k : inl) px[std::size_t(t.index[std::size_t(k)])] = Vec2(img[std::size_t(k)].x, img[std::size_t(k)].y);
         r.extraViews.push_back(e);

@@ -2,7 +2,8 @@
 // same simulated capture with 2, 3 and 4 photos (the first photos are identical, the extra ones
 // tilted across the pair's axis), run through the wound workflow. With more photos the
 // measurements are at least as accurate as with two, every photo is registered with a small
-// reprojection residual, and wound.json reports the per-photo residuals.
+// reprojection residual, and wound.json reports the per-photo residuals. (The dense matching uses
+// photos 1-2 by default, dense.all_pairs=false: see DenseStereo.h.)
 #include <QtTest>
 
 #include <QFile>
