@@ -43,7 +43,8 @@ double colmap(const QString& exe, const QStringList& args) {
     t.start();
     p.start(exe, args);
     if (!p.waitForFinished(600000) || p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0) {
-        std::printf("colmap %s failed:\n%s\n", qPrintable(args.value(0)), p.readAll().right(2000).constData());
+        std::printf("colmap %s failed:\n%s\n", qPrintable(args.value(0)),
+                    p.readAll().right(2000).constData());
         return -1;
     }
     return t.elapsed() / 1000.0;
@@ -69,14 +70,15 @@ int main(int argc, char** argv) {
         QElapsedTimer t;
         t.start();
         simulation::wound::writeWoundSession(session, o, std::uint64_t(seed));
-        std::printf("simulated %d photos of 4000 x 3000 px (seed %d) in %.1f s (not counted)\n", photos, seed,
-                    t.elapsed() / 1000.0);
+        std::printf("simulated %d photos of 4000 x 3000 px (seed %d) in %.1f s (not counted)\n",
+                    photos, seed, t.elapsed() / 1000.0);
     }
 
     // Pedis: the wound workflow as `pedis-cli run SESSION --out DIR` runs it.
     core::Pipeline p;
     workflows::buildWorkflow("wound", p);
-    for (const auto& [stage, key] : workflows::inputOptions("wound")) p.setOptions(stage, {{key, session}});
+    for (const auto& [stage, key] : workflows::inputOptions("wound"))
+        p.setOptions(stage, {{key, session}});
     QElapsedTimer total;
     total.start();
     p.run();
@@ -92,16 +94,22 @@ int main(int argc, char** argv) {
     const double pedisS = total.elapsed() / 1000.0;
     std::printf("\nPedis stages (ms; 'tissue' runs beside dense/mesh/measure):\n");
     for (const QString& id : p.stageIds())
-        std::printf("  %-12s %8lld  %s\n", qPrintable(id), p.state(id).durationMs, qPrintable(p.state(id).message.left(110)));
-    std::printf("Pedis total: %.2f s to wound.json (target 5 s: %s)\n", pedisS, pedisS <= 5 ? "met" : "NOT met");
+        std::printf("  %-12s %8lld  %s\n", qPrintable(id), p.state(id).durationMs,
+                    qPrintable(p.state(id).message.left(110)));
+    std::printf("Pedis total: %.2f s to wound.json (target 5 s: %s)\n", pedisS,
+                pedisS <= 5 ? "met" : "NOT met");
     if (ok) {
-        const QJsonObject j = readJson(out + "/wound.json"), gt = readJson(session + "/ground_truth.json");
-        std::printf("  area %.3f / %.3f cm2 (%+.2f %%), depth %.2f / %.2f mm, volume %.3f / %.3f cm3 (%+.2f %%), %d dense points\n",
-                    j["area_cm2"].toDouble(), gt["area_cm2"].toDouble(),
-                    100 * (j["area_cm2"].toDouble() / gt["area_cm2"].toDouble() - 1), j["max_depth_mm"].toDouble(),
-                    gt["max_depth_mm"].toDouble(), j["volume_cm3"].toDouble(), gt["volume_cm3"].toDouble(),
-                    100 * (j["volume_cm3"].toDouble() / gt["volume_cm3"].toDouble() - 1),
-                    j["reconstruction"].toObject()["dense_points"].toInt());
+        const QJsonObject j = readJson(out + "/wound.json"),
+                          gt = readJson(session + "/ground_truth.json");
+        std::printf(
+            "  area %.3f / %.3f cm2 (%+.2f %%), depth %.2f / %.2f mm, volume %.3f / %.3f cm3 "
+            "(%+.2f %%), %d dense points\n",
+            j["area_cm2"].toDouble(), gt["area_cm2"].toDouble(),
+            100 * (j["area_cm2"].toDouble() / gt["area_cm2"].toDouble() - 1),
+            j["max_depth_mm"].toDouble(), gt["max_depth_mm"].toDouble(), j["volume_cm3"].toDouble(),
+            gt["volume_cm3"].toDouble(),
+            100 * (j["volume_cm3"].toDouble() / gt["volume_cm3"].toDouble() - 1),
+            j["reconstruction"].toObject()["dense_points"].toInt());
     }
 
     // COLMAP on the same pair: SIFT extraction, exhaustive matching, incremental mapper, CPU.
@@ -115,31 +123,45 @@ int main(int argc, char** argv) {
     QDir().mkpath(ws + "/images");
     QDir().mkpath(ws + "/sparse");
     const wound::WoundSessionFiles s = wound::readWoundSession(session);
-    for (int i = 0; i < 2; ++i) QFile::copy(s.photos[i], ws + QStringLiteral("/images/photo_%1.jpg").arg(i + 1));
+    for (int i = 0; i < 2; ++i)
+        QFile::copy(s.photos[i], ws + QStringLiteral("/images/photo_%1.jpg").arg(i + 1));
     // The same camera as Pedis's (the session's rig: OPENCV model k1, k2, p1, p2), kept fixed.
     const geometry::Intrinsics c = s.rigCameras.value(s.photoCameras.value(0));
     const QString params = QStringLiteral("%1,%2,%3,%4,%5,%6,%7,%8")
-                               .arg(c.fx, 0, 'g', 10).arg(c.fy, 0, 'g', 10).arg(c.cx, 0, 'g', 10).arg(c.cy, 0, 'g', 10)
-                               .arg(c.k1, 0, 'g', 10).arg(c.k2, 0, 'g', 10).arg(c.p1, 0, 'g', 10).arg(c.p2, 0, 'g', 10);
+                               .arg(c.fx, 0, 'g', 10)
+                               .arg(c.fy, 0, 'g', 10)
+                               .arg(c.cx, 0, 'g', 10)
+                               .arg(c.cy, 0, 'g', 10)
+                               .arg(c.k1, 0, 'g', 10)
+                               .arg(c.k2, 0, 'g', 10)
+                               .arg(c.p1, 0, 'g', 10)
+                               .arg(c.p2, 0, 'g', 10);
     const QString db = ws + "/database.db";
-    const double fe = colmap(exe, {"feature_extractor", "--database_path", db, "--image_path", ws + "/images",
-                                   "--ImageReader.single_camera", "1", "--ImageReader.camera_model", "OPENCV",
-                                   "--ImageReader.camera_params", params, "--SiftExtraction.use_gpu", "0",
-                                   "--SiftExtraction.num_threads", "2"});
-    const double fm = fe < 0 ? -1
-                             : colmap(exe, {"exhaustive_matcher", "--database_path", db, "--SiftMatching.use_gpu", "0",
-                                            "--SiftMatching.num_threads", "2"});
-    const double mp = fm < 0 ? -1
-                             : colmap(exe, {"mapper", "--database_path", db, "--image_path", ws + "/images",
-                                            "--output_path", ws + "/sparse", "--Mapper.num_threads", "2",
-                                            "--Mapper.ba_refine_focal_length", "0", "--Mapper.ba_refine_principal_point", "0",
-                                            "--Mapper.ba_refine_extra_params", "0"});
+    const double fe =
+        colmap(exe, {"feature_extractor", "--database_path", db, "--image_path", ws + "/images",
+                     "--ImageReader.single_camera", "1", "--ImageReader.camera_model", "OPENCV",
+                     "--ImageReader.camera_params", params, "--SiftExtraction.use_gpu", "0",
+                     "--SiftExtraction.num_threads", "2"});
+    const double fm =
+        fe < 0 ? -1
+               : colmap(exe, {"exhaustive_matcher", "--database_path", db, "--SiftMatching.use_gpu",
+                              "0", "--SiftMatching.num_threads", "2"});
+    const double mp =
+        fm < 0 ? -1
+               : colmap(exe, {"mapper", "--database_path", db, "--image_path", ws + "/images",
+                              "--output_path", ws + "/sparse", "--Mapper.num_threads", "2",
+                              "--Mapper.ba_refine_focal_length", "0",
+                              "--Mapper.ba_refine_principal_point", "0",
+                              "--Mapper.ba_refine_extra_params", "0"});
     if (mp < 0) return 1;
     const bool model = QFile::exists(ws + "/sparse/0/points3D.bin");
-    std::printf("\nCOLMAP 3.8 (CPU, 2 threads): feature extraction %.2f s, exhaustive matching %.2f s, mapper %.2f s; "
-                "total %.2f s (%s)\n",
-                fe, fm, mp, fe + fm + mp, model ? "sparse model written" : "no model");
-    std::printf("Pedis %.2f s (dense, metric, measured) vs COLMAP %.2f s (sparse, no scale): ratio %.2fx\n", pedisS,
-                fe + fm + mp, (fe + fm + mp) / pedisS);
+    std::printf(
+        "\nCOLMAP 3.8 (CPU, 2 threads): feature extraction %.2f s, exhaustive matching %.2f s, "
+        "mapper %.2f s; "
+        "total %.2f s (%s)\n",
+        fe, fm, mp, fe + fm + mp, model ? "sparse model written" : "no model");
+    std::printf(
+        "Pedis %.2f s (dense, metric, measured) vs COLMAP %.2f s (sparse, no scale): ratio %.2fx\n",
+        pedisS, fe + fm + mp, (fe + fm + mp) / pedisS);
     return ok ? 0 : 1;
 }

@@ -35,10 +35,11 @@ geometry::Intrinsics camera(double fx, double fy, double cx, double cy, int w, i
 
 class TestWoundTwoViewData : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void leuvenPoseOrTooFewInliers() {
         QFile f(kDir + "/essential_mat_data.txt");
-        if (!QDir(kDir).exists() || !f.open(QIODevice::ReadOnly)) QSKIP("../shared/data/stereo/opencv_samples/twoview is absent");
+        if (!QDir(kDir).exists() || !f.open(QIODevice::ReadOnly))
+            QSKIP("../shared/data/stereo/opencv_samples/twoview is absent");
         // essential_mat_data.txt: the two file names, then the 3 x 3 camera matrix.
         QTextStream in(&f);
         QString a, b;
@@ -51,9 +52,13 @@ private slots:
         o.roi = QStringLiteral("border");
         try {
             const auto r = wound::reconstructTwoView(cam, kDir + "/" + a, kDir + "/" + b, {}, o);
-            qInfo("leuven: rotation %.2f deg, %d inliers of %d tracked", r.rotationDeg, r.inliers, r.tracked);
-            QVERIFY2(std::abs(r.rotationDeg - 23.5) <= 2.0,
-                     qPrintable(QStringLiteral("leuven pose accepted with a rotation of %1 deg (23.5 expected)").arg(r.rotationDeg)));
+            qInfo("leuven: rotation %.2f deg, %d inliers of %d tracked", r.rotationDeg, r.inliers,
+                  r.tracked);
+            QVERIFY2(
+                std::abs(r.rotationDeg - 23.5) <= 2.0,
+                qPrintable(
+                    QStringLiteral("leuven pose accepted with a rotation of %1 deg (23.5 expected)")
+                        .arg(r.rotationDeg)));
         } catch (const Error& e) {
             qInfo("leuven refused: %s", qPrintable(e.message()));
             QVERIFY2(e.message().contains("too few inliers"), qPrintable(e.message()));
@@ -61,14 +66,18 @@ private slots:
     }
 
     void suzanneHasNoBaseline() {
-        if (!QFile::exists(kDir + "/Blender_Suzanne1.jpg")) QSKIP("../shared/data/stereo/opencv_samples/twoview is absent");
+        if (!QFile::exists(kDir + "/Blender_Suzanne1.jpg"))
+            QSKIP("../shared/data/stereo/opencv_samples/twoview is absent");
         const auto cam = camera(700, 700, 320, 240, 640, 480);
         wound::TwoViewOptions o;
         o.roi = QStringLiteral("border");
         try {
-            const auto r = wound::reconstructTwoView(cam, kDir + "/Blender_Suzanne1.jpg", kDir + "/Blender_Suzanne2.jpg", {}, o);
-            QFAIL(qPrintable(QStringLiteral("the Suzanne pair (pure rotation) was accepted: rotation %1 deg, parallax %2 deg")
-                                 .arg(r.rotationDeg).arg(r.medianParallaxDeg)));
+            const auto r = wound::reconstructTwoView(cam, kDir + "/Blender_Suzanne1.jpg",
+                                                     kDir + "/Blender_Suzanne2.jpg", {}, o);
+            QFAIL(qPrintable(QStringLiteral("the Suzanne pair (pure rotation) was accepted: "
+                                            "rotation %1 deg, parallax %2 deg")
+                                 .arg(r.rotationDeg)
+                                 .arg(r.medianParallaxDeg)));
         } catch (const Error& e) {
             qInfo("Suzanne refused: %s", qPrintable(e.message()));
             QVERIFY2(e.message().contains("no baseline"), qPrintable(e.message()));

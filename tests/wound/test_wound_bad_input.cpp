@@ -23,15 +23,16 @@
 
 using namespace pedis;
 
-#define EXPECT_ERROR(call, ...)                                                                         \
-    do {                                                                                                \
-        try {                                                                                           \
-            call;                                                                                       \
-            QFAIL("accepted: " #call);                                                                  \
-        } catch (const Error& e) {                                                                      \
-            qInfo("%s", qPrintable(e.message()));                                                       \
-            for (const char* part : {__VA_ARGS__}) QVERIFY2(e.message().contains(part), qPrintable(e.message())); \
-        }                                                                                               \
+#define EXPECT_ERROR(call, ...)                                                \
+    do {                                                                       \
+        try {                                                                  \
+            call;                                                              \
+            QFAIL("accepted: " #call);                                         \
+        } catch (const Error& e) {                                             \
+            qInfo("%s", qPrintable(e.message()));                              \
+            for (const char* part : {__VA_ARGS__})                             \
+                QVERIFY2(e.message().contains(part), qPrintable(e.message())); \
+        }                                                                      \
     } while (0)
 
 class TestWoundBadInput : public QObject {
@@ -47,7 +48,7 @@ class TestWoundBadInput : public QObject {
         return path;
     }
 
-private slots:
+  private slots:
     void initTestCase() {
         simulation::wound::WoundSimOptions o;
         o.imageWidthPx = 1600;
@@ -56,10 +57,12 @@ private slots:
         session_ = tmp_.filePath("s");
         simulation::wound::writeWoundSession(session_, o, 51);
         files_ = wound::readWoundSession(session_);
-        cal_ = wound::calibrateChessboard(wound::chessboardPhotos(files_.calibrationFolder), wound::ChessboardOptions{});
+        cal_ = wound::calibrateChessboard(wound::chessboardPhotos(files_.calibrationFolder),
+                                          wound::ChessboardOptions{});
         // The unspoilt pair is accepted (so each refusal below is due to its one change).
-        const auto r = wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], files_.photos[1], files_.outline1,
-                                                 wound::TwoViewOptions{});
+        const auto r =
+            wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], files_.photos[1],
+                                      files_.outline1, wound::TwoViewOptions{});
         QVERIFY(r.densePoints > 1000);
     }
 
@@ -67,7 +70,8 @@ private slots:
         cv::Mat img = cv::imread(files_.photos[1].toStdString()), blurred;
         cv::GaussianBlur(img, blurred, cv::Size(), 6);
         const QString path = write("blurred.jpg", blurred);
-        EXPECT_ERROR(wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], path, files_.outline1, wound::TwoViewOptions{}),
+        EXPECT_ERROR(wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], path,
+                                               files_.outline1, wound::TwoViewOptions{}),
                      "blurred", "variance of the Laplacian", "in focus");
     }
 
@@ -75,18 +79,21 @@ private slots:
         // Photo 2 of something else (a calibration photo): nothing tracks, or nothing agrees.
         const QString other = wound::chessboardPhotos(files_.calibrationFolder).first();
         try {
-            wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], other, files_.outline1, wound::TwoViewOptions{});
+            wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], other, files_.outline1,
+                                      wound::TwoViewOptions{});
             QFAIL("a pair of unrelated photos was accepted");
         } catch (const Error& e) {
             qInfo("%s", qPrintable(e.message()));
-            QVERIFY2(e.message().contains("too few tracked points") || e.message().contains("too few inliers"),
+            QVERIFY2(e.message().contains("too few tracked points") ||
+                         e.message().contains("too few inliers"),
                      qPrintable(e.message()));
         }
         // Too few inliers on the real pair when far more are demanded than it has.
         wound::TwoViewOptions o;
         o.minInliers = 100000;
         o.maxCorners = 500;
-        EXPECT_ERROR(wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], files_.photos[1], files_.outline1, o),
+        EXPECT_ERROR(wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], files_.photos[1],
+                                               files_.outline1, o),
                      "too few tracked points", "needed");
     }
 
@@ -94,7 +101,8 @@ private slots:
         cv::Mat img = cv::imread(files_.photos[1].toStdString()), small;
         cv::resize(img, small, cv::Size(1200, 900), 0, 0, cv::INTER_AREA);
         const QString path = write("small.jpg", small);
-        EXPECT_ERROR(wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], path, files_.outline1, wound::TwoViewOptions{}),
+        EXPECT_ERROR(wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], path,
+                                               files_.outline1, wound::TwoViewOptions{}),
                      "1200x900", "calibrated at 1600x1200", "same resolution");
     }
 
@@ -109,14 +117,17 @@ private slots:
         wound::writeCameraFile(other, camera);
         core::Pipeline p;
         workflows::buildWorkflow("wound", p);
-        for (const auto& [stage, key] : workflows::inputOptions("wound")) QVERIFY(p.setOptions(stage, {{key, session_}}).isEmpty());
+        for (const auto& [stage, key] : workflows::inputOptions("wound"))
+            QVERIFY(p.setOptions(stage, {{key, session_}}).isEmpty());
         QVERIFY(p.setOptions("calibration", {{"camera_file", camera}}).isEmpty());
         p.run();
         QVERIFY(p.waitForFinished(120000));
         QCOMPARE(p.state("two_view").status, core::StageStatus::Failed);
         const QString m = p.state("two_view").message;
         qInfo("%s", qPrintable(m));
-        QVERIFY2(m.contains("another camera") && m.contains("calibrate the camera that took the photos"), qPrintable(m));
+        QVERIFY2(
+            m.contains("another camera") && m.contains("calibrate the camera that took the photos"),
+            qPrintable(m));
     }
 
     void markerPartlyHidden() {
@@ -124,25 +135,32 @@ private slots:
         cv::Mat img = cv::imread(files_.photos[1].toStdString());
         std::vector<std::vector<cv::Point2f>> corners;
         std::vector<int> ids;
-        cv::aruco::detectMarkers(img, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50), corners, ids);
+        cv::aruco::detectMarkers(img, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50),
+                                 corners, ids);
         QCOMPARE(int(ids.size()), 1);
         const cv::Point2f c = corners[0][0], centre = (corners[0][0] + corners[0][2]) * 0.5f;
         const double side = cv::norm(corners[0][1] - corners[0][0]);
-        cv::circle(img, c + 0.2f * (centre - c), int(0.3 * side), cv::Scalar(120, 150, 200), cv::FILLED, cv::LINE_AA);
+        cv::circle(img, c + 0.2f * (centre - c), int(0.3 * side), cv::Scalar(120, 150, 200),
+                   cv::FILLED, cv::LINE_AA);
         const QString path = write("hidden.jpg", img);
-        auto r = wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], path, files_.outline1, wound::TwoViewOptions{});
+        auto r = wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], path, files_.outline1,
+                                           wound::TwoViewOptions{});
         wound::MarkerScaleOptions mo;
         mo.session = session_;
-        EXPECT_ERROR(wound::applyMarkerScale(r, mo), "seen in photo 1 only", "partly hidden", "whole marker visible");
+        EXPECT_ERROR(wound::applyMarkerScale(r, mo), "seen in photo 1 only", "partly hidden",
+                     "whole marker visible");
     }
 
     void woundTouchingTheBorder() {
         // The outline runs off the left edge of photo 1 (part of the wound is outside it).
         cv::Mat mask = cv::imread(files_.outline1.toStdString(), cv::IMREAD_GRAYSCALE);
         const cv::Rect box = cv::boundingRect(mask);
-        cv::rectangle(mask, cv::Rect(0, box.y + box.height / 3, box.x + box.width / 2, box.height / 3), cv::Scalar(255), cv::FILLED);
+        cv::rectangle(mask,
+                      cv::Rect(0, box.y + box.height / 3, box.x + box.width / 2, box.height / 3),
+                      cv::Scalar(255), cv::FILLED);
         const QString path = write("touching.png", mask);
-        EXPECT_ERROR(wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], files_.photos[1], path, wound::TwoViewOptions{}),
+        EXPECT_ERROR(wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], files_.photos[1],
+                                               path, wound::TwoViewOptions{}),
                      "touches the photo border", "whole wound");
     }
 };

@@ -61,11 +61,12 @@ class TestWoundMultiView : public QObject {
 
     QString session(int count) {
         const QString dir = tmp_.filePath(QStringLiteral("photos%1").arg(count));
-        if (!QFile::exists(dir + "/session.json")) simulation::wound::writeWoundSession(dir, smallPhotos(count), 41);
+        if (!QFile::exists(dir + "/session.json"))
+            simulation::wound::writeWoundSession(dir, smallPhotos(count), 41);
         return dir;
     }
 
-private slots:
+  private slots:
     void simulatorKeepsTheFirstPair() {
         // The extra photos do not change the first two (so the comparison below is fair).
         const QString two = session(2), four = session(4);
@@ -90,14 +91,17 @@ private slots:
         const QString dir = session(count);
         core::Pipeline p;
         workflows::buildWorkflow("wound", p);
-        for (const auto& [stage, key] : workflows::inputOptions("wound")) QVERIFY(p.setOptions(stage, {{key, dir}}).isEmpty());
+        for (const auto& [stage, key] : workflows::inputOptions("wound"))
+            QVERIFY(p.setOptions(stage, {{key, dir}}).isEmpty());
         p.run();
         QVERIFY(p.waitForFinished(300000));
         for (const QString& id : p.stageIds())
-            QVERIFY2(p.state(id).status == core::StageStatus::Done, qPrintable(id + ": " + p.state(id).message));
+            QVERIFY2(p.state(id).status == core::StageStatus::Done,
+                     qPrintable(id + ": " + p.state(id).message));
         const QString out = tmp_.filePath(QStringLiteral("out%1").arg(count));
         wound::writeWoundResults(p, out);
-        const QJsonObject j = readJson(out + "/wound.json"), gt = readJson(dir + "/ground_truth.json");
+        const QJsonObject j = readJson(out + "/wound.json"),
+                          gt = readJson(dir + "/ground_truth.json");
         QCOMPARE(j["scale_source"].toString(), QStringLiteral("marker"));
 
         // Per-photo residuals in wound.json, and the registered poses against the truth.
@@ -110,29 +114,42 @@ private slots:
         for (int k = 0; k < count; ++k) {
             const QJsonObject v = views[k].toObject();
             QCOMPARE(v["photo"].toInt(), k + 1);
-            QVERIFY2(v["points"].toInt() >= 60, qPrintable(QStringLiteral("photo %1: %2 points").arg(k + 1).arg(v["points"].toInt())));
-            QVERIFY2(v["rms_px"].toDouble() > 0 && v["rms_px"].toDouble() < 1.0,
-                     qPrintable(QStringLiteral("photo %1: rms %2 px").arg(k + 1).arg(v["rms_px"].toDouble())));
+            QVERIFY2(
+                v["points"].toInt() >= 60,
+                qPrintable(
+                    QStringLiteral("photo %1: %2 points").arg(k + 1).arg(v["points"].toInt())));
+            QVERIFY2(
+                v["rms_px"].toDouble() > 0 && v["rms_px"].toDouble() < 1.0,
+                qPrintable(
+                    QStringLiteral("photo %1: rms %2 px").arg(k + 1).arg(v["rms_px"].toDouble())));
             if (k == 0) continue;
-            const Eigen::Isometry3d truth = pose(cams[k].toObject()["T_world_camera_mm"]).inverse() * T_w1;
+            const Eigen::Isometry3d truth =
+                pose(cams[k].toObject()["T_world_camera_mm"]).inverse() * T_w1;
             const Eigen::Isometry3d model = pose(v["T_camera_camera1"]);
-            const double rotDeg = Eigen::AngleAxisd(model.linear() * truth.linear().transpose()).angle() * 180 / M_PI;
-            const double posMm = (model.inverse().translation() - truth.inverse().translation()).norm();
-            qInfo("photo %d: %d points, rms %.3f px, pose error %.3f deg, %.2f mm", k + 1, v["points"].toInt(),
-                  v["rms_px"].toDouble(), rotDeg, posMm);
-            QVERIFY2(rotDeg < 0.5 && posMm < 2.0, qPrintable(QStringLiteral("photo %1: pose off by %2 deg, %3 mm")
-                                                                  .arg(k + 1).arg(rotDeg).arg(posMm)));
+            const double rotDeg =
+                Eigen::AngleAxisd(model.linear() * truth.linear().transpose()).angle() * 180 / M_PI;
+            const double posMm =
+                (model.inverse().translation() - truth.inverse().translation()).norm();
+            qInfo("photo %d: %d points, rms %.3f px, pose error %.3f deg, %.2f mm", k + 1,
+                  v["points"].toInt(), v["rms_px"].toDouble(), rotDeg, posMm);
+            QVERIFY2(rotDeg < 0.5 && posMm < 2.0,
+                     qPrintable(QStringLiteral("photo %1: pose off by %2 deg, %3 mm")
+                                    .arg(k + 1)
+                                    .arg(rotDeg)
+                                    .arg(posMm)));
         }
 
         Errors e;
         e.area = std::abs(j["area_cm2"].toDouble() / gt["area_cm2"].toDouble() - 1);
         e.depth = std::abs(j["max_depth_mm"].toDouble() - gt["max_depth_mm"].toDouble());
         e.volume = std::abs(j["volume_cm3"].toDouble() / gt["volume_cm3"].toDouble() - 1);
-        qInfo("%d photos: area %.3f/%.3f cm2 (%.2f %%), depth %.2f/%.2f mm, volume %.3f/%.3f cm3 (%.2f %%), "
-              "%d dense points; score %.3f",
-              count, j["area_cm2"].toDouble(), gt["area_cm2"].toDouble(), 100 * e.area, j["max_depth_mm"].toDouble(),
-              gt["max_depth_mm"].toDouble(), j["volume_cm3"].toDouble(), gt["volume_cm3"].toDouble(), 100 * e.volume,
-              rec["dense_points"].toInt(), e.score());
+        qInfo(
+            "%d photos: area %.3f/%.3f cm2 (%.2f %%), depth %.2f/%.2f mm, volume %.3f/%.3f cm3 "
+            "(%.2f %%), "
+            "%d dense points; score %.3f",
+            count, j["area_cm2"].toDouble(), gt["area_cm2"].toDouble(), 100 * e.area,
+            j["max_depth_mm"].toDouble(), gt["max_depth_mm"].toDouble(), j["volume_cm3"].toDouble(),
+            gt["volume_cm3"].toDouble(), 100 * e.volume, rec["dense_points"].toInt(), e.score());
         QVERIFY2(e.area <= 0.03, "area not within 3 %");
         QVERIFY2(e.depth <= 0.5, "maximum depth not within 0.5 mm");
         QVERIFY2(e.volume <= 0.05, "volume not within 5 %");
@@ -142,7 +159,10 @@ private slots:
             // At least as accurate as the first pair alone: the errors over their tolerances,
             // summed, no larger (2 % of slack for rounding).
             QVERIFY2(e.score() <= errors_[2].score() * 1.02 + 1e-6,
-                     qPrintable(QStringLiteral("%1 photos: score %2 > %3 with 2").arg(count).arg(e.score()).arg(errors_[2].score())));
+                     qPrintable(QStringLiteral("%1 photos: score %2 > %3 with 2")
+                                    .arg(count)
+                                    .arg(e.score())
+                                    .arg(errors_[2].score())));
         }
     }
 
@@ -151,14 +171,17 @@ private slots:
         // inliers for it, and the message names the photo.
         const QString dir = session(3);
         const auto s = wound::readWoundSession(dir);
-        const auto cal = wound::calibrateChessboard(wound::chessboardPhotos(s.calibrationFolder), wound::ChessboardOptions{});
+        const auto cal = wound::calibrateChessboard(wound::chessboardPhotos(s.calibrationFolder),
+                                                    wound::ChessboardOptions{});
         const QString board = wound::chessboardPhotos(s.calibrationFolder).first();
         try {
-            wound::reconstructViews(cal.intrinsics, {s.photos[0], s.photos[1], board}, s.outline1, wound::TwoViewOptions{});
+            wound::reconstructViews(cal.intrinsics, {s.photos[0], s.photos[1], board}, s.outline1,
+                                    wound::TwoViewOptions{});
             QFAIL("an unrelated third photo was registered");
         } catch (const Error& e) {
             QVERIFY2(e.message().contains("photo 3") &&
-                         (e.message().contains("too few tracked points") || e.message().contains("too few inliers")),
+                         (e.message().contains("too few tracked points") ||
+                          e.message().contains("too few inliers")),
                      qPrintable(e.message()));
         }
     }
