@@ -39,7 +39,7 @@ struct SegmentOptions {
     QString method = QStringLiteral("net");  ///< net, forest, knowledge, gradient or combined
     QString knowledgeFile;      ///< "" = the shipped resources/wound/fuseg_knowledge.json
     QString netFile;            ///< net: ONNX file; "" = the shipped resources/wound/fuseg_unet.onnx
-    int netInputPx = 128;       ///< net: input side the network was trained at (px, multiple of 8)
+    int netInputPx = 256;       ///< net: input side the network was trained at (px, multiple of 8)
     double netThreshold = 0.5;  ///< net: wound where the probability exceeds it
     bool netFlips = true;       ///< net: average the photo's four flips (4x the run time)
     double netMinAreaPercent = 0.02;  ///< net: clean-up drops smaller components (% of the photo)

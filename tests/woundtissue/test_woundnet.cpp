@@ -66,8 +66,8 @@ class TestWoundNet : public QObject {
         const auto net = WoundNet::load(kShippedNet);
         for (const auto& [w, h] : {std::pair{512, 512}, std::pair{333, 250}, std::pair{96, 64}}) {
             const io::RgbImage photo = syntheticPhoto(w, h);
-            const std::vector<float> a = net->probability(photo, 128);
-            const std::vector<float> b = net->probability(photo, 128);
+            const std::vector<float> a = net->probability(photo, 256);
+            const std::vector<float> b = net->probability(photo, 256);
             QCOMPARE(a.size(), std::size_t(w) * h);
             QVERIFY(a == b);  // bit-identical run to run
             const auto [lo, hi] = std::minmax_element(a.begin(), a.end());
@@ -85,9 +85,9 @@ class TestWoundNet : public QObject {
             for (int u = 0; u < photo.width; ++u)
                 for (int c = 0; c < 3; ++c)
                     mirrored.at(u, v, c) = photo.at(photo.width - 1 - u, v, c);
-        const std::vector<float> a = net->probability(photo, 128, true);
-        const std::vector<float> b = net->probability(mirrored, 128, true);
-        const std::vector<float> plain = net->probability(photo, 128, false);
+        const std::vector<float> a = net->probability(photo, 256, true);
+        const std::vector<float> b = net->probability(mirrored, 256, true);
+        const std::vector<float> plain = net->probability(photo, 256, false);
         QCOMPARE(a.size(), plain.size());
         double worst = 0, change = 0;
         for (int v = 0; v < photo.height; ++v)

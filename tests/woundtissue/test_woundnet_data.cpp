@@ -14,10 +14,11 @@ using namespace pedis;
 using namespace pedis::woundtissue;
 
 // Issue #8 acceptance asks dice_mean >= 0.70 of the best shipped method on these 100 images.
-// NOT reached: the shipped U-Net measures 0.683 here (flip average, the default; 0.668 without),
-// so the bar is that figure minus a small margin (README, resources/wound/ATTRIBUTION.md).
-#define NET_DICE_BAR 0.67
-#define NET_POOLED_BAR 0.73
+// The shipped U-Net (256 px input, trained on 128 px crops) measures 0.722 here (pooled 0.773,
+// flip average, the default), so the bar is that figure minus a small margin (README,
+// resources/wound/ATTRIBUTION.md).
+#define NET_DICE_BAR 0.71
+#define NET_POOLED_BAR 0.76
 
 namespace {
 const QString kData = QStringLiteral(PEDIS_SHARED_DATA "/wounds/fuseg_train_subset");
