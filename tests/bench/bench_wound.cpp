@@ -21,16 +21,13 @@
 #include "workflows/Workflows.h"
 #include "wound/WoundData.h"
 #include "wound/WoundWorkflow.h"
+#include "TestFiles.h"
 
 using namespace pedis;
 
 namespace {
 
-QJsonObject readJson(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) return {};
-    return QJsonDocument::fromJson(f.readAll()).object();
-}
+using test::readJson;
 
 /// Runs colmap with `args`; seconds, or -1 on failure (its output printed).
 double colmap(const QString& exe, const QStringList& args) {

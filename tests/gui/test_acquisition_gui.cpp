@@ -26,12 +26,13 @@
 #include "core/Pipeline.h"
 #include "core/Session.h"
 #include "workflows/Workflows.h"
+#include "TestFiles.h"
 
 using namespace pedis;
 
 namespace {
 
-QJsonObject readJson(const QString& path) { return QJsonDocument::fromJson(readWholeFile(path)).object(); }
+using test::readJson;
 
 /// Steps the wizard to its results page and waits for every camera's check.
 void toResults(widgets::CalibrationWizard& w, int timeoutMs) {

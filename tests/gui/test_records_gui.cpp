@@ -38,6 +38,7 @@
 #include "records/PreferencesDialog.h"
 #include "records/RecordsPage.h"
 #include "render/Image.h"
+#include "TestFiles.h"
 
 using namespace pedis;
 
@@ -65,9 +66,7 @@ Run run(const QString& program, const QStringList& args, int timeoutMs = 300000)
     return r;
 }
 
-QJsonObject readJson(const QString& path) {
-    return QJsonDocument::fromJson(readWholeFile(path)).object();
-}
+using test::readJson;
 
 /// Simulates a wound (photos at 1600 x 1200, as tests/report does) and runs the wound pipeline
 /// into SESSION/results.

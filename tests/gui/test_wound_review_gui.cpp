@@ -27,6 +27,7 @@
 #include "core/AtomicFile.h"
 #include "core/Pipeline.h"
 #include "simulation/wound/WoundSession.h"
+#include "TestWound.h"
 
 using namespace pedis;
 
@@ -111,10 +112,7 @@ class TestWoundReviewGui : public QObject {
         QCoreApplication::setApplicationName("pedis-test-wound-review");
         static QTemporaryDir dir;
         QVERIFY(dir.isValid());
-        simulation::wound::WoundSimOptions o;  // the wound pipeline test's photos
-        o.imageWidthPx = 1600;
-        o.imageHeightPx = 1200;
-        o.focalPx = 2000;
+        simulation::wound::WoundSimOptions o = test::smallWoundPhotos();  // the wound pipeline test's photos
         gSession = dir.filePath("wound");
         simulation::wound::writeWoundSession(gSession, o, 31);
         // The same photos as a capture that names no marker: no scale source.

@@ -18,6 +18,7 @@
 #include "core/AtomicFile.h"
 #include "io/MeshIO.h"
 #include "surface/MeshStages.h"
+#include "TestFiles.h"
 
 using namespace pedis;
 
@@ -34,7 +35,7 @@ int runCli(const QStringList& args, QString* err) {
     return p.exitCode();
 }
 
-QJsonObject readJson(const QString& path) { return QJsonDocument::fromJson(readWholeFile(path)).object(); }
+using test::readJson;
 
 struct Stats {
     std::vector<double> v;

@@ -15,6 +15,7 @@
 #include "core/AtomicFile.h"
 #include "io/CloudIO.h"
 #include "io/Images.h"
+#include "TestFiles.h"
 
 using namespace pedis;
 
@@ -32,7 +33,7 @@ Run cli(const QStringList& args) {
     return {p.exitCode(), QString::fromUtf8(p.readAllStandardError())};
 }
 
-QJsonObject readJson(const QString& path) { return QJsonDocument::fromJson(readWholeFile(path)).object(); }
+using test::readJson;
 
 const QStringList kKeys = {"foot_length", "foot_width", "ball_girth", "instep_girth", "short_heel_girth",
                            "metatarsus_height", "tarsus_height", "talus_height"};

@@ -4,7 +4,8 @@ pedis_add_test(test_split_feet SOURCES reconstruction/test_split_feet.cpp LIBS p
 # The foot issue's acceptance over 10 seeds through pedis-cli (about 3 minutes on 2 cores).
 pedis_add_test(test_foot_rgbd_accuracy SOURCES reconstruction/test_foot_rgbd_accuracy.cpp
   LIBS pedis_pipeline pedis_pcl LABEL integration)
-set_tests_properties(test_foot_rgbd_accuracy PROPERTIES TIMEOUT 1200)
+# Ten seeds in one data-driven function: past QtTest's 300 s function watchdog on a busy machine.
+set_tests_properties(test_foot_rgbd_accuracy PROPERTIES TIMEOUT 1200 ENVIRONMENT QTEST_FUNCTION_TIMEOUT=1150000)
 # pedis-cli reconstruct on clouds from another rig, one foot alone, and the bad inputs.
 pedis_add_test(test_reconstruct_cli SOURCES reconstruction/test_reconstruct_cli.cpp
   LIBS pedis_pipeline LABEL integration)

@@ -18,6 +18,7 @@
 #include "core/AtomicFile.h"
 #include "measurement/MeasurementDefinitions.h"
 #include "render/Image.h"
+#include "TestFiles.h"
 
 using namespace pedis;
 
@@ -40,7 +41,7 @@ Run run(const QString& program, const QStringList& args, int timeoutMs = 280000)
 }
 Run cli(const QStringList& args) { return run(PEDIS_CLI, args); }
 
-QJsonObject readJson(const QString& path) { return QJsonDocument::fromJson(readWholeFile(path)).object(); }
+using test::readJson;
 
 /// Pixels of `page` (1-based) of `pdf` rendered at `dpi`.
 render::RgbaImage renderPage(const QString& pdf, int page, const QString& prefix, int dpi = 60) {

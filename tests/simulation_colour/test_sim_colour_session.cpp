@@ -14,13 +14,14 @@
 #include "core/Session.h"
 #include "simulation/Rasterizer.h"
 #include "simulation/colour/ColourSession.h"
+#include "TestFiles.h"
 
 using namespace pedis;
 using namespace pedis::simulation::colour;
 
 namespace {
 
-QJsonObject readJson(const QString& path) { return QJsonDocument::fromJson(readWholeFile(path)).object(); }
+using test::readJson;
 
 Eigen::MatrixXd matrixOf(const QJsonArray& rows) {
     Eigen::MatrixXd m(rows.size(), rows[0].toArray().size());

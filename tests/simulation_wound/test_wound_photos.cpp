@@ -19,6 +19,7 @@
 #include "geometry/Camera.h"
 #include "simulation/wound/WoundPhotos.h"
 #include "simulation/wound/WoundSession.h"
+#include "TestFiles.h"
 
 using namespace pedis;
 using namespace pedis::simulation::wound;
@@ -35,7 +36,7 @@ WoundSimOptions smallOptions() {
     return o;
 }
 
-QJsonObject readJson(const QString& path) { return QJsonDocument::fromJson(readWholeFile(path)).object(); }
+using test::readJson;
 
 Eigen::Vector3d vec3(const QJsonValue& v) {
     const QJsonArray a = v.toArray();

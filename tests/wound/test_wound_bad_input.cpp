@@ -20,6 +20,7 @@
 #include "wound/MarkerScale.h"
 #include "wound/TwoViewReconstruction.h"
 #include "wound/WoundData.h"
+#include "TestWound.h"
 
 using namespace pedis;
 
@@ -50,10 +51,7 @@ class TestWoundBadInput : public QObject {
 
   private slots:
     void initTestCase() {
-        simulation::wound::WoundSimOptions o;
-        o.imageWidthPx = 1600;
-        o.imageHeightPx = 1200;
-        o.focalPx = 2000;
+        simulation::wound::WoundSimOptions o = test::smallWoundPhotos();
         session_ = tmp_.filePath("s");
         simulation::wound::writeWoundSession(session_, o, 51);
         files_ = wound::readWoundSession(session_);

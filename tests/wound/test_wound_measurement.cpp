@@ -16,6 +16,7 @@
 #include "wound/TwoViewReconstruction.h"
 #include "wound/WoundMeasurement.h"
 #include "wound/WoundMesh.h"
+#include "TestWound.h"
 
 using namespace pedis;
 
@@ -44,10 +45,7 @@ private slots:
 
     void againstGroundTruth() {
         QFETCH(int, seed);
-        simulation::wound::WoundSimOptions so;
-        so.imageWidthPx = 1600;
-        so.imageHeightPx = 1200;
-        so.focalPx = 2000;
+        simulation::wound::WoundSimOptions so = test::smallWoundPhotos();
         const QString dir = tmp_.filePath(QString::number(seed));
         const auto sim = simulation::wound::writeWoundSession(dir, so, std::uint64_t(seed));
         QFile f(dir + "/ground_truth.json");

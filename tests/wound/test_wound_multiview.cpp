@@ -19,16 +19,14 @@
 #include "wound/TwoViewReconstruction.h"
 #include "wound/WoundData.h"
 #include "wound/WoundWorkflow.h"
+#include "TestFiles.h"
+#include "TestWound.h"
 
 using namespace pedis;
 
 namespace {
 
-QJsonObject readJson(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) return {};
-    return QJsonDocument::fromJson(f.readAll()).object();
-}
+using test::readJson;
 
 Eigen::Isometry3d pose(const QJsonValue& rows) {
     Eigen::Matrix4d m;
@@ -37,14 +35,7 @@ Eigen::Isometry3d pose(const QJsonValue& rows) {
     return Eigen::Isometry3d(m);
 }
 
-simulation::wound::WoundSimOptions smallPhotos(int count) {
-    simulation::wound::WoundSimOptions o;
-    o.imageWidthPx = 1600;
-    o.imageHeightPx = 1200;
-    o.focalPx = 2000;
-    o.photoCount = count;
-    return o;
-}
+using test::smallWoundPhotos;
 
 struct Errors {
     double area = 0, depth = 0, volume = 0;  ///< |relative|, |mm|, |relative|
@@ -62,7 +53,7 @@ class TestWoundMultiView : public QObject {
     QString session(int count) {
         const QString dir = tmp_.filePath(QStringLiteral("photos%1").arg(count));
         if (!QFile::exists(dir + "/session.json"))
-            simulation::wound::writeWoundSession(dir, smallPhotos(count), 41);
+            simulation::wound::writeWoundSession(dir, smallWoundPhotos(count), 41);
         return dir;
     }
 

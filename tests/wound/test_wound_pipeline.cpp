@@ -16,16 +16,14 @@
 #include "wound/TwoViewReconstruction.h"
 #include "wound/WoundData.h"
 #include "wound/WoundWorkflow.h"
+#include "TestFiles.h"
+#include "TestWound.h"
 
 using namespace pedis;
 
 namespace {
 
-QJsonObject readJson(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) return {};
-    return QJsonDocument::fromJson(f.readAll()).object();
-}
+using test::readJson;
 
 void runAll(core::Pipeline& p) {
     p.run();
@@ -43,10 +41,7 @@ class TestWoundPipeline : public QObject {
 
 private slots:
     void initTestCase() {
-        simulation::wound::WoundSimOptions o;
-        o.imageWidthPx = 1600;
-        o.imageHeightPx = 1200;
-        o.focalPx = 2000;
+        simulation::wound::WoundSimOptions o = test::smallWoundPhotos();
         session_ = tmp_.filePath("s");
         simulation::wound::writeWoundSession(session_, o, 31);
     }

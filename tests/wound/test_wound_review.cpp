@@ -18,6 +18,7 @@
 #include "wound/WoundMeasurement.h"
 #include "wound/WoundReview.h"
 #include "woundtissue/WoundTissue.h"
+#include "TestWound.h"
 
 using namespace pedis;
 
@@ -57,10 +58,7 @@ class TestWoundReview : public QObject {
 
   private slots:
     void initTestCase() {
-        simulation::wound::WoundSimOptions o;
-        o.imageWidthPx = 1600;
-        o.imageHeightPx = 1200;
-        o.focalPx = 2000;
+        simulation::wound::WoundSimOptions o = test::smallWoundPhotos();
         session_ = tmp_.filePath("s");
         simulation::wound::writeWoundSession(session_, o, 31);
         workflows::buildWorkflow("wound", p_);
