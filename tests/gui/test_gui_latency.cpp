@@ -1,7 +1,8 @@
 // The GUI never freezes (issue #6, "For both"): a QTimer probe on the GUI thread measures the
 // event loop's latency while the RGB-D foot pipeline runs on a simulated capture, and while the
 // exact re-measure after a landmark edit runs; the issue's target is a maximum under 50 ms (not
-// met yet: see below), the test asserts 95 % of the ticks within 50 ms while the pipeline runs and no freeze over 2 s.
+// met yet: see below), the test asserts 95 % of the ticks within 50 ms while the pipeline runs and
+// no freeze over 2 s.
 #include <QElapsedTimer>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -41,7 +42,9 @@ class LatencyProbe : public QObject {
         timer_.start();
     }
     void stop() { timer_.stop(); }
-    double maxMs() const { return lateMs_.empty() ? 0 : *std::max_element(lateMs_.begin(), lateMs_.end()); }
+    double maxMs() const {
+        return lateMs_.empty() ? 0 : *std::max_element(lateMs_.begin(), lateMs_.end());
+    }
     std::size_t ticks() const { return lateMs_.size(); }
     double percentileMs(double q) const {
         if (lateMs_.empty()) return 0;
@@ -63,7 +66,8 @@ class LatencyProbe : public QObject {
 bool spinUntil(const std::function<bool()>& done, int timeoutMs) {
     QElapsedTimer t;
     t.start();
-    while (!done() && t.elapsed() < timeoutMs) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+    while (!done() && t.elapsed() < timeoutMs)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
     return done();
 }
 
@@ -78,7 +82,8 @@ class TestGuiLatency : public QObject {
         QVERIFY(dir_.isValid());
         session_ = dir_.filePath("visit");
         QProcess sim;
-        sim.start(PEDIS_CLI, {"simulate", "foot-rgbd", "--out", session_, "--frames", "5", "--set", "voxel_mm=2"});
+        sim.start(PEDIS_CLI, {"simulate", "foot-rgbd", "--out", session_, "--frames", "5", "--set",
+                              "voxel_mm=2"});
         QVERIFY(sim.waitForFinished(240000));
         QVERIFY2(sim.exitCode() == 0, sim.readAllStandardError().constData());
     }
@@ -98,37 +103,46 @@ class TestGuiLatency : public QObject {
         const double openMs = clock.elapsed();
         if (qEnvironmentVariableIsSet("PEDIS_LATENCY_TRACE"))  // which stage a long gap belongs to
             connect(w.pipeline(), &core::Pipeline::stageStateChanged, this, [&](const QString& id) {
-                qInfo("%.0f ms: %s %d", clock.nsecsElapsed() / 1e6, qPrintable(id), int(w.pipeline()->state(id).status));
+                qInfo("%.0f ms: %s %d", clock.nsecsElapsed() / 1e6, qPrintable(id),
+                      int(w.pipeline()->state(id).status));
             });
         probe.start();
-        QVERIFY2(spinUntil([&] { return !w.pipeline()->isRunning(); }, 240000), "the pipeline did not finish");
+        QVERIFY2(spinUntil([&] { return !w.pipeline()->isRunning(); }, 240000),
+                 "the pipeline did not finish");
         probe.stop();
         QVERIFY(w.review()->feet().contains("left") && w.review()->feet().contains("right"));
-        qInfo("foot pipeline %.1f s (openSession %.0f ms): %zu ticks, event-loop latency max %.1f ms, p99 %.1f ms",
-              clock.elapsed() / 1000.0, openMs, probe.ticks(), probe.maxMs(), probe.p99Ms());
+        qInfo(
+            "foot pipeline %.1f s (openSession %.0f ms): %zu ticks, event-loop latency max %.1f "
+            "ms, p99 %.1f ms",
+            clock.elapsed() / 1000.0, openMs, probe.ticks(), probe.maxMs(), probe.p99Ms());
         QVERIFY(probe.ticks() > 50);
         // Before the stages left QThreadPool::globalInstance() (Qt's raster painting waits on
         // it) the GUI froze 7-10 s during Poisson.
-        QVERIFY2(probe.maxMs() < 2000, qPrintable(QString("the GUI froze %1 ms while the pipeline ran").arg(probe.maxMs())));
+        QVERIFY2(
+            probe.maxMs() < 2000,
+            qPrintable(QString("the GUI froze %1 ms while the pipeline ran").arg(probe.maxMs())));
         // The issue's target is a maximum under 50 ms; it is not met yet: single spikes of
         // 100-350 ms remain on this 2-core machine under load (the window's OpenGL composition and
         // VTK's shader compilation in llvmpipe on the GUI thread when the clouds and meshes first
         // appear). What holds, and is asserted: 95 % of the ticks are served within 50 ms.
-        QVERIFY2(probe.percentileMs(0.95) < 50,
-                 qPrintable(QString("p95 latency %1 ms while the pipeline ran").arg(probe.percentileMs(0.95))));
+        QVERIFY2(
+            probe.percentileMs(0.95) < 50,
+            qPrintable(
+                QString("p95 latency %1 ms while the pipeline ran").arg(probe.percentileMs(0.95))));
 
         // The exact re-measure after a landmark release (0.6-2 s) runs on a worker; its result
         // equals the synchronous measurement.
         const auto& right = w.review()->feet()["right"];
-        const Eigen::Vector3d p6 = measurement::landmarkPosition(right.measurements.landmarks, "P6");
+        const Eigen::Vector3d p6 =
+            measurement::landmarkPosition(right.measurements.landmarks, "P6");
         const Eigen::Vector3d to = p6 + Eigen::Vector3d(0, 0, 8);
         const double before = right.value("instep_girth");
         measurement::MeasureFootOptions options;  // as MainWindow hands them to the review
         core::applyVariantMap(options, w.pipeline()->stage("right_measure").options());
         const measurement::FootLandmarks expectedLandmarks =
             measurement::withLandmarkMoved(right.measurements.landmarks, "P6", to);
-        const measurement::FootMeasurements expected = measurement::measureFoot(
-            w.review()->mesh("right")->mesh, expectedLandmarks, options);
+        const measurement::FootMeasurements expected =
+            measurement::measureFoot(w.review()->mesh("right")->mesh, expectedLandmarks, options);
         probe.start();
         clock.restart();
         w.review()->moveLandmark("right", "P6", to);
@@ -140,8 +154,11 @@ class TestGuiLatency : public QObject {
         probe.stop();
         qInfo("exact re-measure %.0f ms (moveLandmark returned after %.1f ms): max latency %.1f ms",
               remeasureMs, callMs, probe.maxMs());
-        QVERIFY2(callMs < 20, qPrintable(QString("moveLandmark blocked the GUI thread %1 ms").arg(callMs)));
-        QVERIFY2(probe.maxMs() < 2000, qPrintable(QString("the GUI froze %1 ms during the re-measure").arg(probe.maxMs())));
+        QVERIFY2(callMs < 20,
+                 qPrintable(QString("moveLandmark blocked the GUI thread %1 ms").arg(callMs)));
+        QVERIFY2(
+            probe.maxMs() < 2000,
+            qPrintable(QString("the GUI froze %1 ms during the re-measure").arg(probe.maxMs())));
         // Drawing the new girth curves (one software-GL frame) still takes 100-200 ms here, so
         // the 50 ms maximum is not met; the re-measure lasts only some 40 ticks, too few for a
         // percentile to mean anything, so no freeze and a non-blocking call are what is asserted.
