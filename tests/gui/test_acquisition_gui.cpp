@@ -27,6 +27,7 @@
 #include "core/Session.h"
 #include "workflows/Workflows.h"
 #include "TestFiles.h"
+#include "GuiTestMain.h"
 
 using namespace pedis;
 
@@ -271,11 +272,6 @@ class TestAcquisitionGui : public QObject {
     QString session_;
 };
 
-int main(int argc, char** argv) {
-    widgets::VtkView::setDefaultSurfaceFormat();
-    QApplication app(argc, argv);
-    TestAcquisitionGui t;
-    return QTest::qExec(&t, argc, argv);
-}
+PEDIS_VTK_GUI_TEST_MAIN(TestAcquisitionGui)
 
 #include "test_acquisition_gui.moc"

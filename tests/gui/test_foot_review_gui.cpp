@@ -28,6 +28,7 @@
 #include "VtkView.h"
 #include "core/Pipeline.h"
 #include "io/MeshIO.h"
+#include "GuiTestMain.h"
 
 using namespace pedis;
 
@@ -228,10 +229,5 @@ class TestFootReviewGui : public QObject {
     }
 };
 
-int main(int argc, char** argv) {
-    widgets::VtkView::setDefaultSurfaceFormat();
-    QApplication app(argc, argv);
-    TestFootReviewGui t;
-    return QTest::qExec(&t, argc, argv);
-}
+PEDIS_VTK_GUI_TEST_MAIN(TestFootReviewGui)
 #include "test_foot_review_gui.moc"

@@ -16,6 +16,7 @@
 #include "core/Pipeline.h"
 #include "measurement/FootReview.h"
 #include "measurement/MeasureFootStage.h"
+#include "GuiTestMain.h"
 
 using namespace pedis;
 
@@ -174,11 +175,6 @@ class TestGuiLatency : public QObject {
     QString session_;
 };
 
-int main(int argc, char** argv) {
-    widgets::VtkView::setDefaultSurfaceFormat();
-    QApplication app(argc, argv);
-    TestGuiLatency t;
-    return QTest::qExec(&t, argc, argv);
-}
+PEDIS_VTK_GUI_TEST_MAIN(TestGuiLatency)
 
 #include "test_gui_latency.moc"

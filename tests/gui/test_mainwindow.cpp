@@ -13,6 +13,7 @@
 #include "core/Session.h"
 #include "io/MeshIO.h"
 #include "simulation/FootPhantom.h"
+#include "GuiTestMain.h"
 
 using namespace pedis;
 
@@ -95,10 +96,5 @@ private slots:
     }
 };
 
-int main(int argc, char** argv) {
-    widgets::VtkView::setDefaultSurfaceFormat();
-    QApplication app(argc, argv);
-    TestMainWindow t;
-    return QTest::qExec(&t, argc, argv);
-}
+PEDIS_VTK_GUI_TEST_MAIN(TestMainWindow)
 #include "test_mainwindow.moc"

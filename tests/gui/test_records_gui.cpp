@@ -39,6 +39,7 @@
 #include "records/RecordsPage.h"
 #include "render/Image.h"
 #include "TestFiles.h"
+#include "GuiTestMain.h"
 
 using namespace pedis;
 
@@ -435,10 +436,5 @@ class TestRecordsGui : public QObject {
     }
 };
 
-int main(int argc, char** argv) {
-    widgets::VtkView::setDefaultSurfaceFormat();
-    QApplication app(argc, argv);
-    TestRecordsGui t;
-    return QTest::qExec(&t, argc, argv);
-}
+PEDIS_VTK_GUI_TEST_MAIN(TestRecordsGui)
 #include "test_records_gui.moc"

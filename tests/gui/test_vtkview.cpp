@@ -14,6 +14,7 @@
 
 #include "VtkView.h"
 #include "geometry/Mesh.h"
+#include "GuiTestMain.h"
 
 using pedis::geometry::PointCloud;
 using pedis::geometry::TriangleMesh;
@@ -437,10 +438,5 @@ class TestVtkView : public QObject {
     }
 };
 
-int main(int argc, char** argv) {
-    VtkView::setDefaultSurfaceFormat();  // before the QApplication, as the app does
-    QApplication app(argc, argv);
-    TestVtkView t;
-    return QTest::qExec(&t, argc, argv);
-}
+PEDIS_VTK_GUI_TEST_MAIN(TestVtkView)
 #include "test_vtkview.moc"

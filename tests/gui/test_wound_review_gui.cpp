@@ -28,6 +28,7 @@
 #include "core/Pipeline.h"
 #include "simulation/wound/WoundSession.h"
 #include "TestWound.h"
+#include "GuiTestMain.h"
 
 using namespace pedis;
 
@@ -294,10 +295,5 @@ class TestWoundReviewGui : public QObject {
     }
 };
 
-int main(int argc, char** argv) {
-    widgets::VtkView::setDefaultSurfaceFormat();
-    QApplication app(argc, argv);
-    TestWoundReviewGui t;
-    return QTest::qExec(&t, argc, argv);
-}
+PEDIS_VTK_GUI_TEST_MAIN(TestWoundReviewGui)
 #include "test_wound_review_gui.moc"

@@ -16,6 +16,7 @@
 #include "core/AtomicFile.h"
 #include "io/MeshIO.h"
 #include "render/Image.h"
+#include "GuiTestMain.h"
 
 using namespace pedis;
 
@@ -80,10 +81,5 @@ private slots:
     }
 };
 
-int main(int argc, char** argv) {
-    widgets::VtkView::setDefaultSurfaceFormat();
-    QApplication app(argc, argv);
-    TestReportGui t;
-    return QTest::qExec(&t, argc, argv);
-}
+PEDIS_VTK_GUI_TEST_MAIN(TestReportGui)
 #include "test_report_gui.moc"
