@@ -1,7 +1,7 @@
 #include "DenseStereo.h"
 
-#include <QCoreApplication>
 #include <Eigen/SVD>
+#include <QCoreApplication>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -17,34 +17,45 @@ namespace {
 
 /// Semi-global matching of photo 1 with photo `k` + 1 (k >= 1) rectified by their pose; the ROI's
 /// points in the camera-1 frame.
-std::vector<Eigen::Vector3d> densePair(const TwoViewReconstruction& r, int k, const DenseStereoOptions& o) {
+std::vector<Eigen::Vector3d> densePair(const TwoViewReconstruction& r, int k,
+                                       const DenseStereoOptions& o) {
     const Eigen::Isometry3d T_k1 = r.pose(k);
     const QString photoK = k == 1 ? r.photo2 : r.extraViews.at(std::size_t(k - 2)).photo;
-    const geometry::Intrinsics& cam = r.intrinsics;
+    // Large photos are rectified and matched on a level reduced by an integer factor (area
+    // average, camera K / f): at 12 MP one pixel is ~0.07 mm of skin, where skin shows too little
+    // texture within the SGBM window and the matches turn noisy; no full-resolution maps either.
+    const geometry::Intrinsics& full = r.intrinsics;
+    const int f = workingFactor(full.width, full.height, o.matchMaxSide_px);
+    const geometry::Intrinsics cam = reducedCamera(full, f);
     const cv::Size size(cam.width, cam.height);
     const cv::Mat K = cameraMatrix(cam), D = distortion(cam);
     cv::Mat g1, g2;
     cv::cvtColor(readPhoto(r.photo1), g1, cv::COLOR_BGR2GRAY);
     cv::cvtColor(readPhoto(photoK), g2, cv::COLOR_BGR2GRAY);
+    g1 = reduceImage(g1, f);
+    g2 = reduceImage(g2, f);
     cv::Mat Rm(3, 3, CV_64F), T(3, 1, CV_64F);
     for (int i = 0; i < 3; ++i) {
         T.at<double>(i) = T_k1.translation()(i);
         for (int j = 0; j < 3; ++j) Rm.at<double>(i, j) = T_k1.linear()(i, j);
     }
-    // Rectification (p_2 = R p_1 + T, OpenCV's convention): R1 turns camera 1 into rectified camera 1.
+    // Rectification (p_2 = R p_1 + T, OpenCV's convention): R1 turns camera 1 into rectified
+    // camera 1.
     cv::Mat R1, R2, P1, P2, Q;
-    cv::stereoRectify(K, D, K, D, size, Rm, T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, -1, size);
+    cv::stereoRectify(K, D, K, D, size, Rm, T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, -1,
+                      size);
     const bool vertical = std::abs(P2.at<double>(1, 3)) > std::abs(P2.at<double>(0, 3));
     cv::Mat m1x, m1y, m2x, m2y, r1, r2, mask, roiR;
     cv::initUndistortRectifyMap(K, D, R1, P1, size, CV_32FC1, m1x, m1y);
     cv::initUndistortRectifyMap(K, D, R2, P2, size, CV_32FC1, m2x, m2y);
     cv::remap(g1, r1, m1x, m1y, cv::INTER_LINEAR);
     cv::remap(g2, r2, m2x, m2y, cv::INTER_LINEAR);
-    mask = readMask(r.outlineMask, size);
+    mask = reduceMask(readMask(r.outlineMask, cv::Size(full.width, full.height)), f);
     {
         const double area = cv::countNonZero(mask);
-        const int margin = std::max(3, int(std::lround(o.roiMarginPercent / 100.0 * std::sqrt(4 * area / M_PI))));
-        cv::dilate(mask, mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * margin + 1, 2 * margin + 1)));
+        const int margin =
+            std::max(3, int(std::lround(o.roiMarginPercent / 100.0 * std::sqrt(4 * area / M_PI))));
+        mask = growMask(mask, margin);
         cv::remap(mask, roiR, m1x, m1y, cv::INTER_NEAREST);
     }
     Eigen::Matrix<double, 3, 4> P1e, P2e;
@@ -56,33 +67,23 @@ std::vector<Eigen::Vector3d> densePair(const TwoViewReconstruction& r, int k, co
         }
         for (int j = 0; j < 3; ++j) R1e(i, j) = R1.at<double>(i, j);
     }
-    // Large photos are matched on a coarser level (area average by an integer factor): at 12 MP
-    // one pixel is ~0.07 mm of skin, where skin shows too little texture within the SGBM
-    // window and the matches turn noisy; the projections follow the coarser pixel grid.
-    const int f = std::max(1, int(std::ceil(double(cam.width) / o.matchMaxWidth_px - 1e-9)));
-    if (f > 1) {
-        cv::resize(r1, r1, cv::Size(), 1.0 / f, 1.0 / f, cv::INTER_AREA);
-        cv::resize(r2, r2, cv::Size(), 1.0 / f, 1.0 / f, cv::INTER_AREA);
-        cv::resize(roiR, roiR, r1.size(), 0, 0, cv::INTER_NEAREST);
-        Eigen::Matrix3d A;  // full-resolution pixel x -> coarse (x + 0.5) / f - 0.5
-        A << 1.0 / f, 0, 0.5 / f - 0.5, 0, 1.0 / f, 0.5 / f - 0.5, 0, 0, 1;
-        P1e = A * P1e;
-        P2e = A * P2e;
-    }
     // Disparity range (along the rectified axis) from the KLT points.
     std::vector<double> disp;
     for (const auto& p : r.points_camera1) {
         const Eigen::Vector3d q = R1e * p;
-        const Eigen::Vector2d a = (P1e * q.homogeneous()).hnormalized(), b = (P2e * q.homogeneous()).hnormalized();
+        const Eigen::Vector2d a = (P1e * q.homogeneous()).hnormalized(),
+                              b = (P2e * q.homogeneous()).hnormalized();
         disp.push_back(vertical ? a.y() - b.y() : a.x() - b.x());
     }
-    if (disp.size() < 10) throw Error(QStringLiteral("dense stereo: too few points to bound the disparity search"));
+    if (disp.size() < 10)
+        throw Error(QStringLiteral("dense stereo: too few points to bound the disparity search"));
     std::sort(disp.begin(), disp.end());
     const double lo = disp[disp.size() / 50], hi = disp[disp.size() - 1 - disp.size() / 50];
     const bool flip = lo < 0 && hi <= 0;
     if (lo < 0 && hi > 0)
-        throw Error(QStringLiteral("dense stereo: the disparities change sign over the wound; the pose is not usable for "
-                                   "rectification (set dense.method=none)"));
+        throw Error(QStringLiteral(
+            "dense stereo: the disparities change sign over the wound; the pose is not usable for "
+            "rectification (set dense.method=none)"));
     double dMin = flip ? -hi : lo, dMax = flip ? -lo : hi;
     const double span = dMax - dMin;
     dMin = std::max(0.0, dMin - o.disparityMargin * span - 8);
@@ -96,52 +97,67 @@ std::vector<Eigen::Vector3d> densePair(const TwoViewReconstruction& r, int k, co
     };
     cv::Mat a = orient(r1), b = orient(r2), roi = orient(roiR);
     const cv::Rect box = cv::boundingRect(roi);
-    if (box.area() == 0) throw Error(QStringLiteral("dense stereo: the wound ROI falls outside the rectified photo"));
+    if (box.area() == 0)
+        throw Error(
+            QStringLiteral("dense stereo: the wound ROI falls outside the rectified photo"));
     const int x0 = std::max(0, box.x - int(std::ceil(dMax)) - 1), x1 = box.x + box.width;
     const cv::Rect crop(x0, box.y, x1 - x0, box.height);
     const int minD = int(std::floor(dMin));
     const int numD = ((int(std::ceil(dMax)) - minD) / 16 + 1) * 16;
     const int bs = o.blockSize_px | 1;
-    auto sgbm = cv::StereoSGBM::create(minD, numD, bs, 8 * bs * bs, 32 * bs * bs, 1, 0, o.uniqueness, 100, 2,
-                                       cv::StereoSGBM::MODE_SGBM);
+    auto sgbm = cv::StereoSGBM::create(minD, numD, bs, 8 * bs * bs, 32 * bs * bs, 1, 0,
+                                       o.uniqueness, 100, 2, cv::StereoSGBM::MODE_SGBM);
     cv::Mat dispC;
     sgbm->compute(a(crop), b(crop), dispC);
     // Back to rectified photo-1 coordinates, triangulated with P1, P2 (eq. 2.51), then camera 1.
-    std::vector<Eigen::Vector3d> lifted;
+    // Rows in parallel, each into its own list, joined in row order (deterministic).
     const int W = a.cols;
-    for (int y = 0; y < crop.height; y += o.step_px)
-        for (int x = 0; x < crop.width; x += o.step_px) {
-            const int xa = x + crop.x, ya = y + crop.y;
-            if (!roi.at<uchar>(ya, xa)) continue;
-            const short dv = dispC.at<short>(y, x);
-            if (dv < minD * 16) continue;  // invalid
-            const double d = dv / 16.0;
-            double u1 = flip ? W - 1 - xa : xa, u2 = flip ? W - 1 - (xa - d) : xa - d;  // along the axis
-            double v1 = ya;
-            Eigen::Vector2d p1r, p2r;
-            if (vertical) {
-                p1r = {v1, u1};
-                p2r = {v1, u2};
-            } else {
-                p1r = {u1, v1};
-                p2r = {u2, v1};
+    const int rows = (crop.height + o.step_px - 1) / o.step_px;
+    std::vector<std::vector<Eigen::Vector3d>> perRow(std::size_t(std::max(0, rows)));
+    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& range) {
+        for (int row = range.start; row < range.end; ++row) {
+            const int y = row * o.step_px;
+            std::vector<Eigen::Vector3d>& lifted = perRow[std::size_t(row)];
+            for (int x = 0; x < crop.width; x += o.step_px) {
+                const int xa = x + crop.x, ya = y + crop.y;
+                if (!roi.at<uchar>(ya, xa)) continue;
+                const short dv = dispC.at<short>(y, x);
+                if (dv < minD * 16) continue;  // invalid
+                const double d = dv / 16.0;
+                double u1 = flip ? W - 1 - xa : xa,
+                       u2 = flip ? W - 1 - (xa - d) : xa - d;  // along the axis
+                double v1 = ya;
+                Eigen::Vector2d p1r, p2r;
+                if (vertical) {
+                    p1r = {v1, u1};
+                    p2r = {v1, u2};
+                } else {
+                    p1r = {u1, v1};
+                    p2r = {u2, v1};
+                }
+                Eigen::Vector3d rectified;
+                if (!triangulateLinear(P1e, P2e, p1r, p2r, rectified)) continue;
+                const Eigen::Vector3d p = R1e.transpose() * rectified;  // rectified -> camera 1
+                if (p.z() <= 0 || (T_k1 * p).z() <= 0) continue;
+                lifted.push_back(p);
             }
-            Eigen::Vector3d rectified;
-            if (!triangulateLinear(P1e, P2e, p1r, p2r, rectified)) continue;
-            const Eigen::Vector3d p = R1e.transpose() * rectified;  // rectified -> camera 1
-            if (p.z() <= 0 || (T_k1 * p).z() <= 0) continue;
-            lifted.push_back(p);
         }
+    });
+    std::vector<Eigen::Vector3d> lifted;
+    for (const auto& row : perRow) lifted.insert(lifted.end(), row.begin(), row.end());
     if (lifted.size() < 50)
-        throw Error(QStringLiteral("dense stereo: only %1 pixels of the wound ROI were matched between photos 1 and %2; "
-                                   "check focus and light, or set dense.method=none").arg(lifted.size()).arg(k + 1));
+        throw Error(QStringLiteral("dense stereo: only %1 pixels of the wound ROI were matched "
+                                   "between photos 1 and %2; "
+                                   "check focus and light, or set dense.method=none")
+                        .arg(lifted.size())
+                        .arg(k + 1));
     return lifted;
 }
 
 /// Photos 3+: the points of every pair (1, k) on one grid of photo-1 pixels (step_px): in each
 /// cell, the points within 0.3 % of the median depth averaged (fewer outliers, less noise).
-std::vector<Eigen::Vector3d> fuseOnGrid(const std::vector<std::vector<Eigen::Vector3d>>& pairs, const Eigen::Matrix3d& K,
-                                        int step) {
+std::vector<Eigen::Vector3d> fuseOnGrid(const std::vector<std::vector<Eigen::Vector3d>>& pairs,
+                                        const Eigen::Matrix3d& K, int step) {
     std::map<std::pair<int, int>, std::vector<Eigen::Vector3d>> cells;
     for (const auto& pts : pairs)
         for (const auto& p : pts) {
@@ -172,8 +188,9 @@ std::vector<Eigen::Vector3d> fuseOnGrid(const std::vector<std::vector<Eigen::Vec
 TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseStereoOptions& o) {
     if (o.method == QLatin1String("none")) return r;
     if (r.outlineMask.isEmpty())
-        throw Error(QStringLiteral("dense stereo: no wound outline for the ROI; give the outline to the two-view stage or "
-                                   "set dense.method=none"));
+        throw Error(QStringLiteral(
+            "dense stereo: no wound outline for the ROI; give the outline to the two-view stage or "
+            "set dense.method=none"));
     const geometry::Intrinsics& cam = r.intrinsics;
     const cv::Size size(cam.width, cam.height);
     const cv::Mat K = cameraMatrix(cam), D = distortion(cam);
@@ -182,7 +199,7 @@ TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseSte
     if (r.viewCount() > 2 && o.allPairs) {
         std::vector<std::vector<Eigen::Vector3d>> pairs{std::move(pts)};
         for (int k = 2; k < r.viewCount(); ++k) pairs.push_back(densePair(r, k, o));
-        const int f = std::max(1, int(std::ceil(double(cam.width) / o.matchMaxWidth_px - 1e-9)));
+        const int f = workingFactor(cam.width, cam.height, o.matchMaxSide_px);
         pts = fuseOnGrid(pairs, Ke, o.step_px * f);
     }
     TwoViewReconstruction out = r;
@@ -192,7 +209,8 @@ TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseSte
         out.pixels2.clear();
         out.colours.clear();
     }
-    out.pixelsExtra.assign(r.extraViews.size(), {});  // dense points: projections of photos 1-2 only
+    out.pixelsExtra.assign(r.extraViews.size(),
+                           {});  // dense points: projections of photos 1-2 only
     const std::size_t first = out.points_camera1.size();
     std::vector<cv::Point3d> lifted;
     for (const auto& p : pts) {
@@ -206,7 +224,8 @@ TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseSte
     cv::projectPoints(lifted, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K, D, px);
     out.colours.resize(first);
     for (const auto& q : px) {
-        const int u = std::clamp(int(std::lround(q.x)), 0, size.width - 1), v = std::clamp(int(std::lround(q.y)), 0, size.height - 1);
+        const int u = std::clamp(int(std::lround(q.x)), 0, size.width - 1),
+                  v = std::clamp(int(std::lround(q.y)), 0, size.height - 1);
         const cv::Vec3b c = colour1.at<cv::Vec3b>(v, u);
         out.colours.push_back({c[2], c[1], c[0]});
     }
@@ -219,10 +238,13 @@ QString DenseStereoStage::title() const {
     return QCoreApplication::translate("Stages", "Dense matching along the epipolar lines");
 }
 
-std::shared_ptr<const TwoViewReconstruction> DenseStereoStage::compute(core::StageContext& ctx) const {
+std::shared_ptr<const TwoViewReconstruction> DenseStereoStage::compute(
+    core::StageContext& ctx) const {
     auto in = ctx.input<TwoViewReconstruction>("reconstruction");
     auto out = std::make_shared<TwoViewReconstruction>(denseStereo(*in, options_));
-    ctx.progress(1.0, QStringLiteral("%1 points (%2 from semi-global matching)").arg(out->densePoints).arg(out->stereoPoints));
+    ctx.progress(1.0, QStringLiteral("%1 points (%2 from semi-global matching)")
+                          .arg(out->densePoints)
+                          .arg(out->stereoPoints));
     return out;
 }
 

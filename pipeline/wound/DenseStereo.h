@@ -28,7 +28,7 @@ struct DenseStereoOptions {
     double roiMarginPercent = 45;  ///< ROI: outline + this % of the wound's equivalent diameter
     double disparityMargin = 0.25; ///< disparity search: the KLT points' range widened by this fraction
     bool keepKlt = false;          ///< also keep the KLT points
-    int matchMaxWidth_px = 2000;   ///< wider photos are matched at 1/2, 1/3 ... of their size
+    int matchMaxSide_px = 2000;    ///< photos with a longer side are matched at 1/2, 1/3 ... of their size
     bool allPairs = false;         ///< photos 3+: also match photo 1 with each and fuse (off: photos 1-2 only)
     static void describe(core::OptionBinder<DenseStereoOptions>& b) {
         using O = DenseStereoOptions;
@@ -42,9 +42,10 @@ struct DenseStereoOptions {
         b.real("disparity_margin", &O::disparityMargin, "", 0, 5,
                "Disparity search range: the KLT points' range widened by this fraction on each side");
         b.flag("keep_klt", &O::keepKlt, "Keep the KLT points beside the dense ones");
-        b.integer("match_max_width_px", &O::matchMaxWidth_px, "px", 400, 20000,
-                  "Photos wider than this are matched on a level reduced by the smallest integer factor that fits "
-                  "(12 MP skin photos have too little texture per pixel for the matching window)");
+        b.integer("match_max_side_px", &O::matchMaxSide_px, "px", 400, 20000,
+                  "Photos whose longer side exceeds this are rectified and matched on a level reduced by the smallest "
+                  "integer factor that fits (12 MP skin photos have too little texture per pixel for the matching "
+                  "window)");
         b.flag("all_pairs", &O::allPairs,
                "With photos 3+: also match photo 1 with every further photo and fuse the points on photo 1's pixel grid "
                "(off: photos 1-2 only; the further photos' poses are not accurate enough yet)");

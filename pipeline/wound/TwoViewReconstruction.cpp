@@ -30,9 +30,9 @@ void TwoViewOptions::describe(core::OptionBinder<TwoViewOptions>& b) {
     b.flag("all_photos", &O::allPhotos,
            "Register the session's further photos (3, 4, ...) to the first pair and refine them together");
     b.text("outline", &O::outline, "Wound mask of photo 1 (255 inside) for the dense ROI; empty: the session's");
-    b.integer("work_max_width_px", &O::workMaxWidth_px, "px", 400, 20000,
-              "Photos wider than this: corners and KLT on a level reduced by the smallest integer factor that fits "
-              "(pixel sizes below are of that level; the geometry uses the photo's pixels)");
+    b.integer("work_max_side_px", &O::workMaxSide_px, "px", 400, 20000,
+              "Photos whose longer side exceeds this: undistortion, corners and KLT on a level reduced by the smallest "
+              "integer factor that fits (pixel sizes below are of that level; the geometry uses the photo's pixels)");
     b.real("quality_level", &O::qualityLevel, "", 1e-5, 0.5,
            "§2.4 eq. 2.13: Shi-Tomasi threshold on min(lambda1, lambda2), fraction of the strongest corner");
     b.integer("max_corners", &O::maxCorners, "corners", 50, 1000000, "§2.4: most corners kept in the first photo");
@@ -157,11 +157,6 @@ Tracks toPhotoPixels(Tracks t, int f) {
     for (auto& p : t.b) up(p);
     for (auto& e : t.fb) e *= float(f);
     return t;
-}
-
-/// Smallest integer factor bringing the photo width within work_max_width_px.
-int workFactor(int width, const TwoViewOptions& o) {
-    return std::max(1, int(std::ceil(double(width) / std::max(1, o.workMaxWidth_px) - 1e-9)));
 }
 
 /// Squared Sampson distance (px^2) of x2^T F x1 = 0.
@@ -325,7 +320,7 @@ void refinePose(const Eigen::Matrix3d& K, const std::vector<Vec2>& p1, const std
 
 double laplacianVariance(const cv::Mat& gray) {
     cv::Mat lap;
-    cv::Laplacian(gray, lap, CV_64F);
+    cv::Laplacian(gray, lap, CV_16S);  // exact: |4 x 255| fits in 16 bits
     cv::Scalar mean, sd;
     cv::meanStdDev(lap, mean, sd);
     return sd[0] * sd[0];
@@ -384,6 +379,7 @@ void retriangulate(TwoViewReconstruction& r) {
 void registerExtraViews(TwoViewReconstruction& r, const std::vector<cv::Mat>& pyr1, int f, const cv::Mat& mapX,
                         const cv::Mat& mapY, const QStringList& photos, const TwoViewOptions& o,
                         const std::function<void()>& cancel) {
+    // mapX, mapY: the undistortion maps of the working level (reduced by f).
     const geometry::Intrinsics& cam = r.intrinsics;
     const cv::Size size(cam.width, cam.height);
     const cv::Mat K = cameraMatrix(cam);
@@ -411,8 +407,7 @@ void registerExtraViews(TwoViewReconstruction& r, const std::vector<cv::Mat>& py
                                            "%4); take it again in focus, or leave it out")
                                 .arg(number).arg(photos[v]).arg(s, 0, 'f', 2).arg(o.minSharpness));
         }
-        cv::remap(gray, g, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
-        if (f > 1) cv::resize(g, g, cv::Size(), 1.0 / f, 1.0 / f, cv::INTER_AREA);
+        cv::remap(reduceImage(gray, f), g, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
         std::vector<cv::Mat> pyr;
         cv::buildOpticalFlowPyramid(g, pyr, win, o.kltLevels);
         const Tracks t = toPhotoPixels(trackKlt(pyr1, pyr, g.size(), from, o), f);
@@ -555,20 +550,29 @@ TwoViewReconstruction reconstructViews(const geometry::Intrinsics& cam, const QS
                                            "%2 < %3); take the photo again, in focus and with the limb still (§2.3)")
                                 .arg(path).arg(v, 0, 'f', 2).arg(o.minSharpness));
         }
+    // Large photos are worked on a level reduced by an integer factor f (area average, the
+    // working camera K / f): undistortion, corners and tracks there; the tracks return to photo
+    // pixels at once, so the geometry below uses the photo's own pixels.
+    const int f = workingFactor(cam.width, cam.height, o.workMaxSide_px);
+    const geometry::Intrinsics camW = reducedCamera(cam, f);
+    const cv::Size workSize(camW.width, camW.height);
     // §2.3: undistortion with the same K; every pixel below is an undistorted one.
     cv::Mat mapX, mapY;
-    cv::initUndistortRectifyMap(K, D, cv::Mat(), K, size, CV_32FC1, mapX, mapY);
-    cv::Mat g1, g2, c1;
-    cv::remap(gray1, g1, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
-    cv::remap(gray2, g2, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
-    cv::remap(colour1, c1, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    {
+        const cv::Mat Kw = cameraMatrix(camW);
+        cv::initUndistortRectifyMap(Kw, D, cv::Mat(), Kw, workSize, CV_32FC1, mapX, mapY);
+    }
+    cv::Mat w1, w2;
+    cv::remap(reduceImage(gray1, f), w1, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    cv::remap(reduceImage(gray2, f), w2, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
     progress(0.1, QStringLiteral("photos undistorted"));
 
-    // ROI (§2.8): the photo minus its frame, and around the wound when an outline is known.
-    cv::Mat roi(size, CV_8U, cv::Scalar(0));
-    const int bpx = std::min(o.border_px, std::min(size.width, size.height) / 4);
-    roi(cv::Rect(bpx, bpx, size.width - 2 * bpx, size.height - 2 * bpx)).setTo(255);
-    cv::Mat border = roi.clone();
+    // ROI (§2.8), on the working level: the photo minus its frame, and around the wound when an
+    // outline is known.
+    cv::Mat roiW(workSize, CV_8U, cv::Scalar(0));
+    const int bpx = std::min(o.border_px, std::min(workSize.width, workSize.height) / 4);
+    roiW(cv::Rect(bpx, bpx, workSize.width - 2 * bpx, workSize.height - 2 * bpx)).setTo(255);
+    const cv::Mat borderW = roiW.clone();
     QString outlineUsed;
     if (o.roi == QLatin1String("wound")) {
         if (outline.isEmpty())
@@ -577,29 +581,18 @@ TwoViewReconstruction reconstructViews(const geometry::Intrinsics& cam, const QS
         const cv::Mat m = readMask(outline, size);
         checkNotTouchingBorder(m, outline);
         cv::Mat mu;
-        cv::remap(m, mu, mapX, mapY, cv::INTER_NEAREST, cv::BORDER_CONSTANT);
+        cv::remap(reduceMask(m, f), mu, mapX, mapY, cv::INTER_NEAREST, cv::BORDER_CONSTANT);
         const double area = cv::countNonZero(mu);
         const int margin = std::max(3, int(std::lround(o.roiMarginPercent / 100.0 * std::sqrt(4 * area / M_PI))));
         cv::Mat grown;
-        cv::dilate(mu, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * margin + 1, 2 * margin + 1)));
-        cv::bitwise_and(roi, grown, roi);
+        grown = growMask(mu, margin);
+        cv::bitwise_and(roiW, grown, roiW);
         outlineUsed = QFileInfo(outline).absoluteFilePath();
     } else if (!outline.isEmpty()) {
         outlineUsed = QFileInfo(outline).absoluteFilePath();
     }
     cancel();
 
-    // Corners and tracks on a reduced level of large photos (integer factor f, area average):
-    // their pixel sizes are those of that level; the tracks return to photo pixels at once.
-    const int f = workFactor(cam.width, o);
-    cv::Mat w1 = g1, w2 = g2, borderW = border, roiW = roi;
-    if (f > 1) {
-        cv::resize(g1, w1, cv::Size(), 1.0 / f, 1.0 / f, cv::INTER_AREA);
-        cv::resize(g2, w2, cv::Size(), 1.0 / f, 1.0 / f, cv::INTER_AREA);
-        cv::resize(border, borderW, w1.size(), 0, 0, cv::INTER_NEAREST);
-        cv::resize(roi, roiW, w1.size(), 0, 0, cv::INTER_NEAREST);
-    }
-    const cv::Size workSize = w1.size();
     std::vector<cv::Mat> pyr1, pyr2;
     const cv::Size win(o.kltWindow_px, o.kltWindow_px);
     cv::buildOpticalFlowPyramid(w1, pyr1, win, o.kltLevels);
@@ -754,8 +747,8 @@ TwoViewReconstruction reconstructViews(const geometry::Intrinsics& cam, const QS
     }
     // Also the sparse inliers inside the ROI.
     for (std::size_t i = 0; i < in1.size(); ++i) {
-        const int u = int(std::lround(in1[i].x())), v = int(std::lround(in1[i].y()));
-        if (u >= 0 && v >= 0 && u < size.width && v < size.height && roi.at<uchar>(v, u)) {
+        const int u = int(std::lround((in1[i].x() + 0.5) / f - 0.5)), v = int(std::lround((in1[i].y() + 0.5) / f - 0.5));
+        if (u >= 0 && v >= 0 && u < workSize.width && v < workSize.height && roiW.at<uchar>(v, u)) {
             d1.push_back(in1[i]);
             d2.push_back(in2[i]);
             dfb.push_back(float(o.fbMax_px * f));
@@ -834,10 +827,19 @@ TwoViewReconstruction reconstructViews(const geometry::Intrinsics& cam, const QS
         r.points_camera1.push_back(pts[i]);
         r.pixels1.push_back(k1[i]);
         r.pixels2.push_back(k2[i]);
-        const int u = std::clamp(int(std::lround(k1[i].x())), 0, size.width - 1);
-        const int v = std::clamp(int(std::lround(k1[i].y())), 0, size.height - 1);
-        const cv::Vec3b bgr = c1.at<cv::Vec3b>(v, u);
-        r.colours.push_back({bgr[2], bgr[1], bgr[0]});
+    }
+    // Colours from the full-resolution photo 1 (distorted): each point projected into it.
+    if (!r.points_camera1.empty()) {
+        std::vector<cv::Point3d> xs;
+        for (const auto& p : r.points_camera1) xs.emplace_back(p.x(), p.y(), p.z());
+        std::vector<cv::Point2d> px;
+        cv::projectPoints(xs, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K, D, px);
+        for (const auto& q : px) {
+            const int u = std::clamp(int(std::lround(q.x)), 0, size.width - 1);
+            const int v = std::clamp(int(std::lround(q.y)), 0, size.height - 1);
+            const cv::Vec3b bgr = colour1.at<cv::Vec3b>(v, u);
+            r.colours.push_back({bgr[2], bgr[1], bgr[0]});
+        }
     }
     r.densePoints = int(r.points_camera1.size());
     if (r.densePoints < o.minInliers)

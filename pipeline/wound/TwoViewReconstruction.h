@@ -26,7 +26,7 @@ struct TwoViewOptions {
     QString photo1, photo2;      ///< override the session's photos
     bool allPhotos = true;       ///< also register the session's photos 3, 4, ... (none: the first pair only)
     QString outline;             ///< photo-1 wound mask (255 inside) for the ROI; "" = session's
-    int workMaxWidth_px = 2000;  ///< wider photos: corners and tracks on a level reduced by an integer factor
+    int workMaxSide_px = 1600;   ///< photos with a longer side: undistortion, corners, tracks on a level reduced by an integer factor
     // Sparse pass (pose)
     double qualityLevel = 0.001;  ///< §2.4 eq. 2.13: lambda threshold, fraction of the strongest corner
     int maxCorners = 8000;

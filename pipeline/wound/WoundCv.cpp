@@ -3,7 +3,10 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <cmath>
+#include <deque>
+#include <mutex>
 
+#include <QDateTime>
 #include <QFileInfo>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -26,11 +29,66 @@ cv::Mat distortion(const geometry::Intrinsics& c) {
 }
 
 cv::Mat readPhoto(const QString& path) {
-    if (!QFileInfo::exists(path))
+    const QFileInfo info(path);
+    if (!info.exists())
         throw Error(QStringLiteral("the photo '%1' does not exist; check the session folder").arg(path));
+    struct Entry {
+        QString path;
+        qint64 bytes, modified;
+        cv::Mat image;
+    };
+    static std::mutex lock;
+    static std::deque<Entry> cache;  // most recent first
+    const QString key = info.absoluteFilePath();
+    const qint64 bytes = info.size(), modified = info.lastModified().toMSecsSinceEpoch();
+    {
+        std::lock_guard<std::mutex> g(lock);
+        for (const Entry& e : cache)
+            if (e.path == key && e.bytes == bytes && e.modified == modified) return e.image.clone();
+    }
     cv::Mat img = cv::imread(path.toStdString(), cv::IMREAD_COLOR);
     if (img.empty()) throw Error(QStringLiteral("the photo '%1' is not a readable image (JPEG or PNG)").arg(path));
+    std::lock_guard<std::mutex> g(lock);
+    cache.push_front({key, bytes, modified, img.clone()});
+    if (cache.size() > 3) cache.pop_back();
     return img;
+}
+
+int workingFactor(int width, int height, int maxSide_px) {
+    return std::max(1, int(std::ceil(double(std::max(width, height)) / std::max(1, maxSide_px) - 1e-9)));
+}
+
+geometry::Intrinsics reducedCamera(const geometry::Intrinsics& c, int f) {
+    if (f <= 1) return c;
+    geometry::Intrinsics r = c;
+    r.width = c.width / f;
+    r.height = c.height / f;
+    r.fx = c.fx / f;
+    r.fy = c.fy / f;
+    r.cx = (c.cx + 0.5) / f - 0.5;
+    r.cy = (c.cy + 0.5) / f - 0.5;
+    return r;
+}
+
+cv::Mat reduceImage(const cv::Mat& img, int f) {
+    if (f <= 1) return img;
+    cv::Mat out;
+    const cv::Size s(img.cols / f, img.rows / f);
+    cv::resize(img(cv::Rect(0, 0, s.width * f, s.height * f)), out, s, 0, 0, cv::INTER_AREA);
+    return out;
+}
+
+cv::Mat growMask(const cv::Mat& mask, int radius_px) {
+    cv::Mat outside = mask == 0, dist, grown;
+    cv::distanceTransform(outside, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    return dist <= float(radius_px) + 1e-3f;
+}
+
+cv::Mat reduceMask(const cv::Mat& mask, int f) {
+    if (f <= 1) return mask;
+    cv::Mat m = reduceImage(mask, f);
+    cv::threshold(m, m, 127, 255, cv::THRESH_BINARY);
+    return m;
 }
 
 cv::Mat readMask(const QString& path, const cv::Size& size) {

@@ -11,8 +11,24 @@ namespace pedis::wound {
 
 cv::Mat cameraMatrix(const geometry::Intrinsics& c);  ///< K, CV_64F
 cv::Mat distortion(const geometry::Intrinsics& c);    ///< (k1, k2, p1, p2, k3), CV_64F
-/// Colour photo (BGR); throws pedis::Error for a missing or unreadable file.
+/// Colour photo (BGR); throws pedis::Error for a missing or unreadable file. The last few
+/// photos decoded are kept (keyed by path, size and modification time): the stages of one run
+/// read the same 12 MP photos several times. The result is the caller's own copy.
 cv::Mat readPhoto(const QString& path);
+/// Smallest integer factor bringing the photo's longer side within `maxSide_px` (1: as it is).
+int workingFactor(int width, int height, int maxSide_px);
+/// The camera of the level reduced by the integer factor `f` (area average): level pixel x is
+/// photo pixel (x + 0.5) f - 0.5; size width / f x height / f (rounded down); same distortion
+/// (it acts on normalised coordinates).
+geometry::Intrinsics reducedCamera(const geometry::Intrinsics& c, int f);
+/// `img` reduced by the integer factor `f` by area average, the last width % f columns and
+/// height % f rows left out, so that the pixel mapping of reducedCamera holds exactly.
+cv::Mat reduceImage(const cv::Mat& img, int f);
+/// A 0 / 255 mask reduced the same way (a level pixel is inside when half of it is).
+cv::Mat reduceMask(const cv::Mat& mask, int f);
+/// `mask` (0 / 255) grown by a disk of `radius_px`: 255 where the nearest mask pixel is at most
+/// that far (Euclidean distance transform: linear time, where a large elliptic dilation is slow).
+cv::Mat growMask(const cv::Mat& mask, int radius_px);
 /// 8-bit mask (0 / 255) of `size`; throws pedis::Error when missing, unreadable, empty or of
 /// another size.
 cv::Mat readMask(const QString& path, const cv::Size& size);

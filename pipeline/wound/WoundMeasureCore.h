@@ -10,8 +10,10 @@
 namespace pedis::wound {
 
 /// Depth (camera-1 z, units of the mesh) of the mesh seen through each undistorted pixel of
-/// photo 1; NaN where it is not (CV_32F, the photo's size).
+/// `cam` (photo 1 or a reduced level of it); NaN where it is not (CV_32F, the camera's size).
 cv::Mat rasteriseDepth(const geometry::TriangleMesh& mesh, const geometry::Intrinsics& cam);
+/// The camera of the level photo 1 is measured on (work_max_side_px): rasterise `zu` with it.
+geometry::Intrinsics measuringCamera(const geometry::Intrinsics& cam, const WoundMeasureOptions& o);
 
 struct WoundMeasureExtras {
     std::vector<Eigen::Vector3d> edge_camera1;  ///< wound edge lifted onto the reference surface
@@ -22,7 +24,7 @@ struct WoundMeasureExtras {
 };
 
 /// measureWound with the mask (8-bit, photo-1 size, non-zero inside) and the rasterised depth
-/// `zu` given. Throws pedis::Error like measureWound and for an empty mask.
+/// `zu` (of measuringCamera) given. Throws pedis::Error like measureWound and for an empty mask.
 WoundMeasurements measureWoundMask(const TwoViewReconstruction& r,
                                    const geometry::TriangleMesh& mesh, const cv::Mat& zu,
                                    const cv::Mat& mask, const WoundMeasureOptions& o,

@@ -26,7 +26,11 @@ void WoundMeasureOptions::describe(core::OptionBinder<WoundMeasureOptions>& b) {
     b.integer("reference_degree", &O::referenceDegree, "", 1, 4,
               "Degree of the polynomial reference surface (1 plane, 2 quadric, 4 follows a limb's curvature)");
     b.real("depth_smoothing_mm", &O::depthSmoothing_mm, "mm", 0, 5, "Gaussian sigma of the depth map before its maximum");
-    b.real("contour_smoothing_px", &O::contourSmoothing_px, "px", 0, 10, "Gaussian sigma along the wound edge (pixel staircase)");
+    b.real("contour_smoothing_px", &O::contourSmoothing_px, "px", 0, 10,
+           "Gaussian sigma along the wound edge (pixel staircase), in pixels of the measuring level");
+    b.integer("work_max_side_px", &O::workMaxSide_px, "px", 400, 20000,
+              "Photos whose longer side exceeds this are measured on a level reduced by the smallest integer factor "
+              "that fits (outline area-averaged; the model's accuracy, not the 12 MP pixel grid, limits the result)");
     b.real("min_coverage_percent", &O::minCoveragePercent, "%", 10, 100,
            "Share of the wound's pixels the 3D model must cover; less: the reconstruction is refused");
 }
@@ -232,18 +236,32 @@ WoundMeasurements measureWound(const TwoViewReconstruction& r, const geometry::T
     const cv::Mat mask = readMask(outlinePath, size);
     checkNotTouchingBorder(mask, outlinePath);
     if (mesh.triangles.empty()) throw Error(QStringLiteral("wound measurement: the mesh has no triangles"));
-    return measureWoundMask(r, mesh, rasteriseDepth(mesh, cam), mask, o, nullptr);
+    return measureWoundMask(r, mesh, rasteriseDepth(mesh, measuringCamera(cam, o)), mask, o, nullptr);
+}
+
+geometry::Intrinsics measuringCamera(const geometry::Intrinsics& cam, const WoundMeasureOptions& o) {
+    return reducedCamera(cam, workingFactor(cam.width, cam.height, o.workMaxSide_px));
 }
 
 WoundMeasurements measureWoundMask(const TwoViewReconstruction& r, const geometry::TriangleMesh& mesh,
-                                   const cv::Mat& zu, const cv::Mat& mask, const WoundMeasureOptions& o,
+                                   const cv::Mat& zu, const cv::Mat& maskFull, const WoundMeasureOptions& o,
                                    WoundMeasureExtras* extras) {
-    const geometry::Intrinsics& cam = r.intrinsics;
-    const cv::Size size(cam.width, cam.height);
-    if (mask.size() != size || cv::countNonZero(mask) == 0)
+    const geometry::Intrinsics& camFull = r.intrinsics;
+    if (maskFull.size() != cv::Size(camFull.width, camFull.height) || cv::countNonZero(maskFull) == 0)
         throw Error(QStringLiteral("wound measurement: the wound outline is empty or not of the photo's size; draw "
                                    "the wound edge (brush or polygon) first"));
     if (mesh.triangles.empty()) throw Error(QStringLiteral("wound measurement: the mesh has no triangles"));
+    // Large photos are measured on a reduced level (measuringCamera): every pixel below is of it.
+    const int f = workingFactor(camFull.width, camFull.height, o.workMaxSide_px);
+    const geometry::Intrinsics cam = reducedCamera(camFull, f);
+    const cv::Size size(cam.width, cam.height);
+    if (zu.size() != size)
+        throw Error(QStringLiteral("wound measurement: the rasterised depth is %1x%2 px, the measuring level %3x%4 px")
+                        .arg(zu.cols).arg(zu.rows).arg(size.width).arg(size.height));
+    const cv::Mat mask = reduceMask(maskFull, f);
+    if (cv::countNonZero(mask) == 0)
+        throw Error(QStringLiteral("wound measurement: the wound outline is too small to measure; draw the wound edge "
+                                   "(brush or polygon) first"));
 
     // Scale of a photo pixel on the skin: units per pixel at the model's median depth.
     std::vector<double> zs;
@@ -353,7 +371,7 @@ WoundMeasurements measureWoundMask(const TwoViewReconstruction& r, const geometr
                                    "peri-wound skin was not reconstructed reliably. Take the photos again with the "
                                    "whole wound and %5 mm of skin round it in view, in focus, lit evenly (no shadow "
                                    "or glare on the skin) and 10-20 degrees apart; if the skin shows little texture, "
-                                   "take them a little closer; or lower dense.match_max_width_px, or widen "
+                                   "take them a little closer; or lower dense.match_max_side_px, or widen "
                                    "ring_tolerance_mm")
                         .arg(100 * ref.ransacInliers, 0, 'f', 0).arg(o.ringTolerance_mm).arg(100 * ringCoverage, 0, 'f', 0)
                         .arg(unitsPerPx * mmPerUnit, 0, 'f', 3).arg(o.ringGap_mm + o.ringWidth_mm, 0, 'f', 1));
@@ -479,11 +497,12 @@ WoundMeasurements measureWoundMask(const TwoViewReconstruction& r, const geometr
         for (const auto& p : mesh.vertices_mm) vs.emplace_back(p.x(), p.y(), p.z());
         std::vector<cv::Point2d> px;
         if (!vs.empty())
-            cv::projectPoints(vs, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cameraMatrix(cam), distortion(cam), px);
+            cv::projectPoints(vs, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cameraMatrix(camFull), distortion(camFull), px);
         extras->vertexInWound.resize(px.size());
         for (std::size_t i = 0; i < px.size(); ++i) {
             const int u = int(std::lround(px[i].x)), v = int(std::lround(px[i].y));
-            extras->vertexInWound[i] = u >= 0 && v >= 0 && u < mask.cols && v < mask.rows && mask.at<uchar>(v, u);
+            extras->vertexInWound[i] =
+                u >= 0 && v >= 0 && u < maskFull.cols && v < maskFull.rows && maskFull.at<uchar>(v, u);
         }
         extras->vertexDepth.resize(mesh.vertices_mm.size());
         for (std::size_t i = 0; i < mesh.vertices_mm.size(); ++i)

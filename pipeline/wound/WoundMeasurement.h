@@ -35,6 +35,7 @@ struct WoundMeasureOptions {
     double depthSmoothing_mm = 1.5;  ///< Gaussian sigma on the depth map before taking its maximum
     double contourSmoothing_px = 1.5;  ///< Gaussian sigma along the outline (removes the pixel staircase)
     double minCoveragePercent = 80;   ///< wound pixels the mesh must cover
+    int workMaxSide_px = 1600;        ///< larger photos: measured on a level reduced by an integer factor
     static void describe(core::OptionBinder<WoundMeasureOptions>& b);
 };
 

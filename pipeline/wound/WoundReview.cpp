@@ -41,7 +41,7 @@ WoundRemeasurer::WoundRemeasurer(std::shared_ptr<const TwoViewReconstruction> re
     d->photo = std::move(photo1);
     d->measureOptions = std::move(measureOptions);
     d->tissueOptions = std::move(tissueOptions);
-    d->zu = rasteriseDepth(*d->mesh, cam);
+    d->zu = rasteriseDepth(*d->mesh, measuringCamera(cam, d->measureOptions));
     d_ = std::move(d);
 }
 

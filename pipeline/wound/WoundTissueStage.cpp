@@ -4,6 +4,9 @@
 
 #include "core/Error.h"
 #include "io/Images.h"
+#include "wound/WoundCv.h"
+
+#include <opencv2/imgproc.hpp>
 
 namespace pedis::wound {
 
@@ -17,7 +20,15 @@ std::shared_ptr<const woundtissue::WoundTissueData> ReconstructionTissueStage::c
         throw Error(QStringLiteral("tissue classes: the reconstruction has no wound outline of photo 1; give one "
                                    "(a mask, 255 inside the wound edge) or segment the wound first"));
     ctx.progress(0.1, QCoreApplication::translate("Stages", "classifying the wound bed's tissue"));
-    const io::RgbImage photo = io::readRgbImage(r->photo1);
+    io::RgbImage photo;  // photo 1 as the other stages decoded it (readPhoto keeps it), in RGB order
+    {
+        cv::Mat rgb;
+        cv::cvtColor(readPhoto(r->photo1), rgb, cv::COLOR_BGR2RGB);
+        photo.width = rgb.cols;
+        photo.height = rgb.rows;
+        photo.channels = 3;
+        photo.pixels.assign(rgb.data, rgb.data + rgb.total() * 3);
+    }
     const io::GrayImage mask = io::readGrayImage(r->outlineMask);
     auto out = std::make_shared<woundtissue::WoundTissueData>();
     out->result = woundtissue::classifyTissue(photo, mask, options_);

@@ -1,7 +1,9 @@
 #include "WoundWorkflow.h"
 
 #include <QDir>
+#include <QFileInfo>
 #include <QJsonDocument>
+#include <future>
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
@@ -20,22 +22,31 @@ namespace pedis::wound {
 
 QStringList writeWoundResults(const core::Pipeline& pipeline, const QString& dir) {
     if (!QDir().mkpath(dir))
-        throw Error(QStringLiteral("cannot create the output folder '%1'; check the path and that you may write there").arg(dir));
+        throw Error(
+            QStringLiteral(
+                "cannot create the output folder '%1'; check the path and that you may write there")
+                .arg(dir));
     QStringList written;
-    const auto result = [&](const QString& id) { return pipeline.hasStage(id) ? pipeline.result(id) : nullptr; };
+    const auto result = [&](const QString& id) {
+        return pipeline.hasStage(id) ? pipeline.result(id) : nullptr;
+    };
     if (auto m = std::dynamic_pointer_cast<const WoundMeasurements>(result("measure"))) {
         QJsonObject j = m->toJson();
         if (auto cal = std::dynamic_pointer_cast<const CameraCalibration>(result("calibration")))
             j["camera"] = toJson(*cal);
         j["frame"] = QStringLiteral("camera_1: OpenCV frame of the first photo's camera, mm");
-        if (auto t = std::dynamic_pointer_cast<const woundtissue::WoundTissueData>(result("tissue"))) {
+        if (auto t =
+                std::dynamic_pointer_cast<const woundtissue::WoundTissueData>(result("tissue"))) {
             // Shares of the outline's pixels in photo 1 (sum 1); the WBP score (domain.md).
-            j["tissue"] = QJsonObject{{"granulation", t->result.granulation}, {"slough", t->result.slough},
-                                      {"necrosis", t->result.necrosis}, {"other", t->result.other}};
+            j["tissue"] = QJsonObject{{"granulation", t->result.granulation},
+                                      {"slough", t->result.slough},
+                                      {"necrosis", t->result.necrosis},
+                                      {"other", t->result.other}};
             j["wbp_tissue"] = t->result.wbp;
             j["exudate_score"] = t->exudateScore;  // entered by the clinician, 0 = not assessed
         }
-        writeFileAtomically(QDir(dir).filePath("wound.json"), QJsonDocument(j).toJson(QJsonDocument::Indented));
+        writeFileAtomically(QDir(dir).filePath("wound.json"),
+                            QJsonDocument(j).toJson(QJsonDocument::Indented));
         written << QDir(dir).filePath("wound.json");
     }
     if (auto t = std::dynamic_pointer_cast<const woundtissue::WoundTissueData>(result("tissue"));
@@ -44,10 +55,16 @@ QStringList writeWoundResults(const core::Pipeline& pipeline, const QString& dir
         // black, other white; transparent outside the wound (RGBA PNG).
         const io::GrayImage& l = t->result.labels;
         cv::Mat map(l.height, l.width, CV_8UC4, cv::Scalar(0, 0, 0, 0));
-        const cv::Vec4b colour[5] = {{0, 0, 0, 0}, {40, 40, 220, 255}, {40, 220, 240, 255}, {20, 20, 20, 255},
+        const cv::Vec4b colour[5] = {{0, 0, 0, 0},
+                                     {40, 40, 220, 255},
+                                     {40, 220, 240, 255},
+                                     {20, 20, 20, 255},
                                      {245, 245, 245, 255}};  // BGRA
-        for (int v = 0; v < l.height; ++v)
-            for (int u = 0; u < l.width; ++u) map.at<cv::Vec4b>(v, u) = colour[std::min<int>(l.at(u, v), 4)];
+        for (int v = 0; v < l.height; ++v) {
+            auto* out = map.ptr<cv::Vec4b>(v);
+            for (int u = 0; u < l.width; ++u)
+                if (const int k = l.at(u, v)) out[u] = colour[std::min(k, 4)];
+        }
         const QString path = QDir(dir).filePath("wound_tissue.png");
         if (cv::imwrite(path.toStdString(), map)) written << path;
     }
@@ -56,32 +73,39 @@ QStringList writeWoundResults(const core::Pipeline& pipeline, const QString& dir
         written << QDir(dir).filePath("wound_mesh.ply");
     }
     if (auto r = std::dynamic_pointer_cast<const TwoViewReconstruction>(result("dense"))) {
+        // Overlay: photo 1 with the reconstructed points (green) and the outline used (yellow),
+        // drawn and encoded (a 12 MP PNG) on a second thread while the cloud is written.
+        auto overlay = std::async(std::launch::async, [r, dir]() -> QString {
+            cv::Mat photo = QFileInfo::exists(r->photo1) ? readPhoto(r->photo1) : cv::Mat();
+            if (!photo.empty() && !r->points_camera1.empty()) {
+                std::vector<cv::Point3d> pts;
+                for (const auto& p : r->points_camera1) pts.emplace_back(p.x(), p.y(), p.z());
+                std::vector<cv::Point2d> px;
+                cv::projectPoints(pts, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0),
+                                  cameraMatrix(r->intrinsics), distortion(r->intrinsics), px);
+                for (const auto& q : px) cv::circle(photo, q, 1, cv::Scalar(0, 255, 0), cv::FILLED);
+                if (!r->outlineMask.isEmpty()) {
+                    const cv::Mat m =
+                        cv::imread(r->outlineMask.toStdString(), cv::IMREAD_GRAYSCALE);
+                    if (m.size() == photo.size()) {
+                        std::vector<std::vector<cv::Point>> contours;
+                        cv::findContours(m > 127, contours, cv::RETR_EXTERNAL,
+                                         cv::CHAIN_APPROX_NONE);
+                        cv::drawContours(photo, contours, -1, cv::Scalar(0, 255, 255), 1);
+                    }
+                }
+                const QString path = QDir(dir).filePath("wound_points_overlay.png");
+                if (cv::imwrite(path.toStdString(), photo)) return path;
+            }
+            return {};
+        });
         geometry::PointCloud c;
         c.frame = QStringLiteral("camera_1");
         for (const auto& p : r->points_camera1) c.points_mm.push_back(p.cast<float>());
         c.colors = r->colours;
         io::writeCloud(c, QDir(dir).filePath("wound_cloud.ply"));
         written << QDir(dir).filePath("wound_cloud.ply");
-        // Overlay: photo 1 with the reconstructed points (green) and the outline used (yellow).
-        cv::Mat photo = cv::imread(r->photo1.toStdString(), cv::IMREAD_COLOR);
-        if (!photo.empty() && !r->points_camera1.empty()) {
-            std::vector<cv::Point3d> pts;
-            for (const auto& p : r->points_camera1) pts.emplace_back(p.x(), p.y(), p.z());
-            std::vector<cv::Point2d> px;
-            cv::projectPoints(pts, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cameraMatrix(r->intrinsics),
-                              distortion(r->intrinsics), px);
-            for (const auto& q : px) cv::circle(photo, q, 1, cv::Scalar(0, 255, 0), cv::FILLED);
-            if (!r->outlineMask.isEmpty()) {
-                const cv::Mat m = cv::imread(r->outlineMask.toStdString(), cv::IMREAD_GRAYSCALE);
-                if (m.size() == photo.size()) {
-                    std::vector<std::vector<cv::Point>> contours;
-                    cv::findContours(m > 127, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-                    cv::drawContours(photo, contours, -1, cv::Scalar(0, 255, 255), 1);
-                }
-            }
-            const QString overlay = QDir(dir).filePath("wound_points_overlay.png");
-            if (cv::imwrite(overlay.toStdString(), photo)) written << overlay;
-        }
+        if (const QString path = overlay.get(); !path.isEmpty()) written << path;
     }
     return written;
 }

@@ -96,22 +96,24 @@ TissueResult classifyTissue(const io::RgbImage& photo, const io::GrayImage& mask
     const float invKL = float(1.0 / o.lightnessWeight);
     const cv::Mat rgb = detail::view(photo), m = detail::view(mask);
     std::uint64_t unmatched = 0;
-    for (int v = 0; v < H; ++v) {
+    // Only the wound's bounding box is classified (the rest is outside the mask).
+    const cv::Rect box = cv::boundingRect(m > 127);
+    for (int v = box.y; v < box.y + box.height; ++v) {
         // One row at a time keeps the float copy small on 12 MP photos.
         cv::Mat rowF, rowLab;
-        rgb.row(v).convertTo(rowF, CV_32F, 1.0 / 255);
+        rgb.row(v).colRange(box.x, box.x + box.width).convertTo(rowF, CV_32F, 1.0 / 255);
         cv::cvtColor(rowF, rowLab, cv::COLOR_RGB2Lab);
         const auto* lab = rowLab.ptr<cv::Vec3f>(0);
         const auto* mk = m.ptr<std::uint8_t>(v);
         auto* out = labels.ptr<std::uint8_t>(v);
-        for (int u = 0; u < W; ++u) {
+        for (int u = box.x; u < box.x + box.width; ++u) {
             if (mk[u] <= 127) continue;
             int best = 0;
             float bestD = 1e30f;
             for (int c = 0; c < 4; ++c) {
-                const float dl = (lab[u][0] - protos[std::size_t(c)][0]) * invKL;
-                const float da = lab[u][1] - protos[std::size_t(c)][1];
-                const float db = lab[u][2] - protos[std::size_t(c)][2];
+                const float dl = (lab[u - box.x][0] - protos[std::size_t(c)][0]) * invKL;
+                const float da = lab[u - box.x][1] - protos[std::size_t(c)][1];
+                const float db = lab[u - box.x][2] - protos[std::size_t(c)][2];
                 const float d = std::sqrt(dl * dl + da * da + db * db);
                 if (d < bestD) bestD = d, best = c;
             }
@@ -121,9 +123,9 @@ TissueResult classifyTissue(const io::RgbImage& photo, const io::GrayImage& mask
     }
     if (o.majorityFilter) {
         const cv::Mat src = labels.clone();
-        for (int v = 0; v < H; ++v) {
+        for (int v = box.y; v < box.y + box.height; ++v) {
             auto* out = labels.ptr<std::uint8_t>(v);
-            for (int u = 0; u < W; ++u) {
+            for (int u = box.x; u < box.x + box.width; ++u) {
                 const std::uint8_t own = src.at<std::uint8_t>(v, u);
                 if (!own) continue;
                 int count[5] = {0, 0, 0, 0, 0};
