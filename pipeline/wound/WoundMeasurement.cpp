@@ -298,6 +298,19 @@ WoundMeasurements measureWoundMask(const TwoViewReconstruction& r, const geometr
         out.copyTo(outer(near));
     }
     cv::subtract(outer, inner, ring);
+    // The marker lies beside the wound, often within the ring: a printed card is not skin, so
+    // its square (seen in photo 1) and a gap round it are left out of the ring.
+    if (r.markerCorners_camera1.size() == 4) {
+        std::vector<cv::Point3d> corners;
+        for (const auto& c : r.markerCorners_camera1) corners.emplace_back(c.x(), c.y(), c.z());
+        std::vector<cv::Point2d> px;
+        cv::projectPoints(corners, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cameraMatrix(cam), distortion(cam), px);
+        std::vector<cv::Point> poly;
+        for (const auto& q : px) poly.emplace_back(int(std::lround(q.x)), int(std::lround(q.y)));
+        cv::Mat card(size, CV_8U, cv::Scalar(0));
+        cv::fillConvexPoly(card, poly, cv::Scalar(255));
+        ring.setTo(0, growMask(card, gapPx));
+    }
     cv::Rect box = cv::boundingRect(outer);
     box = cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) & cv::Rect(0, 0, size.width, size.height);
 
