@@ -9,3 +9,5 @@ pedis_add_test(test_wound_multiview SOURCES wound/test_wound_multiview.cpp LIBS 
 pedis_add_test(test_wound_bad_input SOURCES wound/test_wound_bad_input.cpp
   LIBS pedis_pipeline ${OpenCV_LIBS} opencv_aruco LABEL integration)
 target_include_directories(test_wound_bad_input SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# Full-size (4000 x 3000) simulated photos through the whole workflow on its reduced working levels.
+pedis_add_test(test_wound_fullsize SOURCES wound/test_wound_fullsize.cpp LIBS pedis_pipeline LABEL integration)
