@@ -30,6 +30,35 @@ QStringList writeWoundResults(const core::Pipeline& pipeline, const QString& dir
     const auto result = [&](const QString& id) {
         return pipeline.hasStage(id) ? pipeline.result(id) : nullptr;
     };
+    std::future<QString> overlay;
+    if (auto r = std::dynamic_pointer_cast<const TwoViewReconstruction>(result("dense"))) {
+        // Overlay: photo 1 with the reconstructed points (green) and the outline used (yellow),
+        // drawn and encoded (a 12 MP PNG) on a second thread while the other files are written.
+        overlay = std::async(std::launch::async, [r, dir]() -> QString {
+            cv::Mat photo = QFileInfo::exists(r->photo1) ? readPhoto(r->photo1) : cv::Mat();
+            if (!photo.empty() && !r->points_camera1.empty()) {
+                std::vector<cv::Point3d> pts;
+                for (const auto& p : r->points_camera1) pts.emplace_back(p.x(), p.y(), p.z());
+                std::vector<cv::Point2d> px;
+                cv::projectPoints(pts, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0),
+                                  cameraMatrix(r->intrinsics), distortion(r->intrinsics), px);
+                for (const auto& q : px) cv::circle(photo, q, 1, cv::Scalar(0, 255, 0), cv::FILLED);
+                if (!r->outlineMask.isEmpty()) {
+                    const cv::Mat m =
+                        cv::imread(r->outlineMask.toStdString(), cv::IMREAD_GRAYSCALE);
+                    if (m.size() == photo.size()) {
+                        std::vector<std::vector<cv::Point>> contours;
+                        cv::findContours(m > 127, contours, cv::RETR_EXTERNAL,
+                                         cv::CHAIN_APPROX_NONE);
+                        cv::drawContours(photo, contours, -1, cv::Scalar(0, 255, 255), 1);
+                    }
+                }
+                const QString path = QDir(dir).filePath("wound_points_overlay.png");
+                if (cv::imwrite(path.toStdString(), photo)) return path;
+            }
+            return {};
+        });
+    }
     if (auto m = std::dynamic_pointer_cast<const WoundMeasurements>(result("measure"))) {
         QJsonObject j = m->toJson();
         if (auto cal = std::dynamic_pointer_cast<const CameraCalibration>(result("calibration")))
@@ -73,39 +102,14 @@ QStringList writeWoundResults(const core::Pipeline& pipeline, const QString& dir
         written << QDir(dir).filePath("wound_mesh.ply");
     }
     if (auto r = std::dynamic_pointer_cast<const TwoViewReconstruction>(result("dense"))) {
-        // Overlay: photo 1 with the reconstructed points (green) and the outline used (yellow),
-        // drawn and encoded (a 12 MP PNG) on a second thread while the cloud is written.
-        auto overlay = std::async(std::launch::async, [r, dir]() -> QString {
-            cv::Mat photo = QFileInfo::exists(r->photo1) ? readPhoto(r->photo1) : cv::Mat();
-            if (!photo.empty() && !r->points_camera1.empty()) {
-                std::vector<cv::Point3d> pts;
-                for (const auto& p : r->points_camera1) pts.emplace_back(p.x(), p.y(), p.z());
-                std::vector<cv::Point2d> px;
-                cv::projectPoints(pts, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0),
-                                  cameraMatrix(r->intrinsics), distortion(r->intrinsics), px);
-                for (const auto& q : px) cv::circle(photo, q, 1, cv::Scalar(0, 255, 0), cv::FILLED);
-                if (!r->outlineMask.isEmpty()) {
-                    const cv::Mat m =
-                        cv::imread(r->outlineMask.toStdString(), cv::IMREAD_GRAYSCALE);
-                    if (m.size() == photo.size()) {
-                        std::vector<std::vector<cv::Point>> contours;
-                        cv::findContours(m > 127, contours, cv::RETR_EXTERNAL,
-                                         cv::CHAIN_APPROX_NONE);
-                        cv::drawContours(photo, contours, -1, cv::Scalar(0, 255, 255), 1);
-                    }
-                }
-                const QString path = QDir(dir).filePath("wound_points_overlay.png");
-                if (cv::imwrite(path.toStdString(), photo)) return path;
-            }
-            return {};
-        });
         geometry::PointCloud c;
         c.frame = QStringLiteral("camera_1");
         for (const auto& p : r->points_camera1) c.points_mm.push_back(p.cast<float>());
         c.colors = r->colours;
         io::writeCloud(c, QDir(dir).filePath("wound_cloud.ply"));
         written << QDir(dir).filePath("wound_cloud.ply");
-        if (const QString path = overlay.get(); !path.isEmpty()) written << path;
+        if (const QString path = overlay.valid() ? overlay.get() : QString(); !path.isEmpty())
+            written << path;
     }
     return written;
 }
