@@ -108,7 +108,16 @@ std::vector<Eigen::Vector3d> densePair(const TwoViewReconstruction& r, int k,
     auto sgbm = cv::StereoSGBM::create(minD, numD, bs, 8 * bs * bs, 32 * bs * bs, 1, 0,
                                        o.uniqueness, 100, 2, cv::StereoSGBM::MODE_SGBM);
     cv::Mat dispC;
-    sgbm->compute(a(crop), b(crop), dispC);
+    cv::Mat ac = a(crop), bc = b(crop);
+    if (o.equalizeClip > 0) {  // local contrast (CLAHE, 8 x 8 tiles) for dark, low-contrast skin
+        auto clahe = cv::createCLAHE(o.equalizeClip, cv::Size(8, 8));
+        cv::Mat ae, be;
+        clahe->apply(ac, ae);
+        clahe->apply(bc, be);
+        ac = ae;
+        bc = be;
+    }
+    sgbm->compute(ac, bc, dispC);
     // Back to rectified photo-1 coordinates, triangulated with P1, P2 (eq. 2.51), then camera 1.
     // Rows in parallel, each into its own list, joined in row order (deterministic).
     const int W = a.cols;

@@ -30,6 +30,7 @@ struct DenseStereoOptions {
     bool keepKlt = false;          ///< also keep the KLT points
     int matchMaxSide_px = 2000;    ///< photos with a longer side are matched at 1/2, 1/3 ... of their size
     bool allPairs = false;         ///< photos 3+: also match photo 1 with each and fuse (off: photos 1-2 only)
+    double equalizeClip = 0;       ///< CLAHE clip limit before matching (0: off)
     static void describe(core::OptionBinder<DenseStereoOptions>& b) {
         using O = DenseStereoOptions;
         b.choice("method", &O::method, {QStringLiteral("sgbm"), QStringLiteral("none")},
@@ -46,6 +47,9 @@ struct DenseStereoOptions {
                   "Photos whose longer side exceeds this are rectified and matched on a level reduced by the smallest "
                   "integer factor that fits (12 MP skin photos have too little texture per pixel for the matching "
                   "window)");
+        b.real("equalize_clip", &O::equalizeClip, "", 0, 40,
+               "Local contrast equalisation (CLAHE clip limit, 8 x 8 tiles) of both rectified photos before matching; "
+               "0: off. On dark skin (simulation seed 1) 2 lets the peri-wound ring be matched");
         b.flag("all_pairs", &O::allPairs,
                "With photos 3+: also match photo 1 with every further photo and fuse the points on photo 1's pixel grid "
                "(off: photos 1-2 only; the further photos' poses are not accurate enough yet)");
