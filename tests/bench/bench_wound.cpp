@@ -9,6 +9,7 @@
 //
 // The camera is calibrated first, once, from the session's chessboard photos (timed, not counted:
 // the calibration is stored per camera and reused); --calibrate-in-run counts it too.
+#include <sys/resource.h>
 #include <QCoreApplication>
 #include <QDir>
 #include <QElapsedTimer>
@@ -33,6 +34,14 @@ using namespace pedis;
 namespace {
 
 using test::readJson;
+
+/// CPU seconds (user + system) this process has used so far.
+double cpuSeconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 /// Runs colmap with `args`; seconds, or -1 on failure (its output printed).
 double colmap(const QString& exe, const QStringList& args) {
@@ -105,6 +114,7 @@ int main(int argc, char** argv) {
         p.setOptions(stage, {{key, session}});
     if (calibrationS >= 0) p.setOptions("calibration", {{"camera_file", cameraFile}});
     QElapsedTimer total;
+    const double cpu0 = cpuSeconds();
     total.start();
     p.run();
     p.waitForFinished(900000);
@@ -119,6 +129,7 @@ int main(int argc, char** argv) {
     if (ok) wound::writeWoundResults(p, out);
     const double pedisS = total.elapsed() / 1000.0;
     const qint64 writeMs = total.elapsed() - runMs;
+    const double cpuS = cpuSeconds() - cpu0;
     std::printf("\nPedis stages (ms; 'tissue' runs beside dense/mesh/measure):\n");
     for (const QString& id : p.stageIds())
         std::printf("  %-12s %8lld  %s\n", qPrintable(id), p.state(id).durationMs,
@@ -126,6 +137,12 @@ int main(int argc, char** argv) {
     std::printf("  %-12s %8lld  wound.json, mesh, cloud, overlays\n", "write", writeMs);
     std::printf("Pedis total: %.2f s to wound.json (target 5 s: %s)\n", pedisS,
                 pedisS <= 5 ? "met" : "NOT met");
+    std::printf(
+        "Pedis CPU time: %.2f s, both cores together (on an idle machine the wall time is about "
+        "this "
+        "or less, the stages using one or two cores; other processes' load lengthens the wall "
+        "time)\n",
+        cpuS);
     if (ok) {
         const QJsonObject j = readJson(out + "/wound.json"),
                           gt = readJson(session + "/ground_truth.json");
