@@ -403,6 +403,10 @@ std::shared_ptr<const geometry::MeshData> FusedMeshStage::compute(core::StageCon
         surface::PoissonOptions po;
         po.clampToPlatform = options_.clampToPlatform;
         po.platformY_mm = options_.platformY_mm;
+        // Hull points are no measured surface: no refinement onto them, the tree as measured
+        // for this pipeline (README).
+        po.samplesPerNode = 2;
+        po.refineRadius_mm = 0;
         out->mesh = surface::poissonMesh(in->cloud, po);
     } else {
         HoppeOptions ho;

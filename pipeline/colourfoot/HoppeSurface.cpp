@@ -319,6 +319,10 @@ std::shared_ptr<const geometry::MeshData> HoppeStage::compute(core::StageContext
         surface::PoissonOptions po;
         po.clampToPlatform = options_.clampToPlatform;
         po.platformY_mm = options_.platformY_mm;
+        // Hull points are no measured surface: no refinement onto them, the tree as measured
+        // for this pipeline (README).
+        po.samplesPerNode = 2;
+        po.refineRadius_mm = 0;
         out->mesh = surface::poissonMesh(cloud->cloud, po);
         out->source = QStringLiteral("Poisson surface of %1").arg(cloud->source);
     } else {

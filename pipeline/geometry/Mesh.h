@@ -48,6 +48,9 @@ struct MeshData : core::Data {
 struct CloudData : core::Data {
     PointCloud cloud;
     QString source;
+    /// The first seenPoints points were measured; the rest were inserted (e.g. by the hole
+    /// filling). SIZE_MAX: every point was measured.
+    std::size_t seenPoints = SIZE_MAX;
     QString summary() const override;
 };
 

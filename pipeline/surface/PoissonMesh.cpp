@@ -3,6 +3,7 @@
 #include <pcl/conversions.h>
 #include <pcl/features/normal_3d.h>
 #include <pcl/filters/voxel_grid.h>
+#include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
 
@@ -76,13 +77,47 @@ geometry::TriangleMesh largestComponent(const geometry::TriangleMesh& m) {
     return out;
 }
 
+// Moves every vertex along the local surface normal onto the weighted plane of its nearest
+// oriented points within `radius` (Gaussian weights, sigma radius/2). Poisson's B-spline
+// smoothing shrinks convex parts (the ball, the heel) by a fraction of a millimetre; the
+// measured points are already smoothed (MLS), so they are the better surface where they exist.
+void refineOntoPoints(geometry::TriangleMesh& mesh, const pcl::PointCloud<pcl::PointNormal>::Ptr& points,
+                      double radius, int neighbours) {
+    if (radius <= 0 || points->empty()) return;
+    pcl::KdTreeFLANN<pcl::PointNormal> tree;
+    tree.setInputCloud(points);
+    std::vector<int> idx(static_cast<std::size_t>(neighbours));
+    std::vector<float> d2(static_cast<std::size_t>(neighbours));
+    const float r2 = float(radius * radius), s2 = float(radius * radius / 4);
+    pcl::PointNormal q;
+    for (auto& v : mesh.vertices_mm) {
+        q.x = v.x(), q.y = v.y(), q.z = v.z();
+        const int found = tree.nearestKSearch(q, neighbours, idx, d2);
+        float wSum = 0, offset = 0;
+        Eigen::Vector3f normal = Eigen::Vector3f::Zero();
+        for (int k = 0; k < found; ++k) {
+            if (d2[std::size_t(k)] > r2) break;  // sorted by distance
+            const auto& p = (*points)[std::size_t(idx[std::size_t(k)])];
+            const float w = std::exp(-d2[std::size_t(k)] / s2);
+            const Eigen::Vector3f n = p.getNormalVector3fMap();
+            offset += w * n.dot(p.getVector3fMap() - v);
+            normal += w * n;
+            wSum += w;
+        }
+        if (wSum < 1e-6f || normal.norm() < 1e-6f) continue;
+        v += (offset / wSum) * normal.normalized();
+    }
+}
+
 }  // namespace
 
-geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const PoissonOptions& o) {
+geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const PoissonOptions& o,
+                                   std::size_t seenPoints) {
     if (cloud.size() < 100)
         throw Error(QStringLiteral("meshing: only %1 points in the foot cloud; at least 100 are needed "
                                    "(check the capture and the filters)").arg(cloud.size()));
     pcl::PointCloud<pcl::PointNormal>::Ptr pts(new pcl::PointCloud<pcl::PointNormal>);
+    pcl::PointCloud<pcl::PointNormal>::Ptr seen(new pcl::PointCloud<pcl::PointNormal>);
     const bool hasNormals = cloud.normals.size() == cloud.size();
     for (std::size_t i = 0; i < cloud.size(); ++i) {
         pcl::PointNormal p;
@@ -90,6 +125,8 @@ geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const Pois
         const Eigen::Vector3f n = hasNormals ? cloud.normals[i] : Eigen::Vector3f::Zero();
         p.normal_x = n.x(), p.normal_y = n.y(), p.normal_z = n.z();
         pts->push_back(p);
+        if (hasNormals && i < seenPoints && p.getVector3fMap().allFinite() && n.allFinite() && n.norm() > 0.5f)
+            seen->push_back(p);
     }
     pcl::PointCloud<pcl::PointNormal>::Ptr down(new pcl::PointCloud<pcl::PointNormal>);
     pcl::VoxelGrid<pcl::PointNormal> grid;
@@ -155,6 +192,16 @@ geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const Pois
     fill->SetHoleSize(30.0);
     fill->Update();
     geometry::TriangleMesh closed = largestComponent(weld(render::toTriangleMesh(fill->GetOutput(), cloud.frame)));
+    // Only clouds whose normals came with them (oriented by the registration) pull vertices.
+    if (hasNormals && !o.reorientNormals && o.refineRadius_mm > 0) {
+        pcl::PointCloud<pcl::PointNormal>::Ptr target(new pcl::PointCloud<pcl::PointNormal>);
+        pcl::VoxelGrid<pcl::PointNormal> thin;  // the same leaf Poisson saw
+        thin.setInputCloud(seen);
+        thin.setLeafSize(float(o.voxel_mm), float(o.voxel_mm), float(o.voxel_mm));
+        thin.filter(*target);
+        for (auto& p : *target) p.getNormalVector3fMap().normalize();
+        refineOntoPoints(closed, target, o.refineRadius_mm, o.refineNeighbours);
+    }
     if (o.clampToPlatform)
         for (auto& v : closed.vertices_mm) v.y() = std::max(v.y(), float(o.platformY_mm));
     return closed;
@@ -166,7 +213,7 @@ std::shared_ptr<const geometry::MeshData> PoissonStage::compute(core::StageConte
     auto in = ctx.input<geometry::CloudData>("cloud");
     ctx.throwIfCancelled();
     auto out = std::make_shared<geometry::MeshData>();
-    out->mesh = poissonMesh(in->cloud, options_);
+    out->mesh = poissonMesh(in->cloud, options_, in->seenPoints);
     out->source = in->source;
     ctx.progress(1.0);
     return out;

@@ -10,7 +10,7 @@ namespace pedis::surface {
 struct PoissonOptions {
     double voxel_mm = 1.5;         ///< voxel-grid leaf before meshing
     int depth = 8;                 ///< §4.5: Poisson octree depth
-    double samplesPerNode = 2.0;   ///< PCL Poisson: points per octree node (noise tolerance)
+    double samplesPerNode = 4.0;   ///< PCL Poisson: points per octree node (noise tolerance, speed)
     int normalNeighbours = 20;     ///< k for normals when the cloud has none
     /// Re-orient normals by the foot-shape heuristic even when the cloud brings its own (the
     /// registration orients them towards the cameras that saw each point, which is more
@@ -20,6 +20,11 @@ struct PoissonOptions {
     /// frame) are moved up onto it (Poisson overshoots where the sole had no points).
     bool clampToPlatform = true;
     double platformY_mm = 0;
+    /// Poisson's smoothing moves a convex surface inwards (girths come short): each vertex is
+    /// moved along the local normal onto the plane of its nearest measured points within this
+    /// radius (their weighted mean offset); inserted (hole-filling) points never pull. 0: off.
+    double refineRadius_mm = 3.0;
+    int refineNeighbours = 8;      ///< measured points considered per vertex
     static void describe(core::OptionBinder<PoissonOptions>& b) {
         b.real("voxel_mm", &PoissonOptions::voxel_mm, "mm", 0.2, 10, "Voxel-grid leaf size before meshing");
         b.integer("depth", &PoissonOptions::depth, "", 5, 11, "Poisson octree depth (RGB-D document §4.5: 8)");
@@ -35,11 +40,20 @@ struct PoissonOptions {
                "overshoots under the arch where the sole had no points)");
         b.real("platform_y_mm", &PoissonOptions::platformY_mm, "mm", -1000, 1000,
                "Height of the platform plane in the world frame (the rig's world has it at 0)");
+        b.real("refine_radius_mm", &PoissonOptions::refineRadius_mm, "mm", 0, 20,
+               "Move each vertex onto the local plane of the measured points within this radius "
+               "(undoes Poisson's inward smoothing of convex parts; inserted points do not pull; "
+               "0: off)");
+        b.integer("refine_neighbours", &PoissonOptions::refineNeighbours, "points", 1, 100,
+                  "Nearest measured points weighed for each vertex by the refinement");
     }
 };
 
-/// Throws pedis::Error for fewer than 100 points or a failed reconstruction.
-geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const PoissonOptions& options);
+/// Throws pedis::Error for fewer than 100 points or a failed reconstruction. The first
+/// `seenPoints` points of `cloud` were measured (the rest inserted, e.g. by the hole filling):
+/// only they pull the vertices in the refinement (refine_radius_mm). World mm.
+geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const PoissonOptions& options,
+                                   std::size_t seenPoints = SIZE_MAX);
 
 class PoissonStage : public core::TypedStage<PoissonStage, PoissonOptions, geometry::MeshData> {
 public:

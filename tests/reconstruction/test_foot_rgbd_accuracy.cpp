@@ -140,9 +140,8 @@ private slots:
             QVERIFY2(sdOverSeeds[key] <= 0.5, qPrintable(key + ": SD over the seeds above 0.5 mm"));
         }
         QVERIFY2(p95Seen_.maxAbs() <= 1.5, "surface distance p95 above 1.5 mm on the seen surface");
-        // The sole under the arch is never seen: the whole-mesh figure is reported, and held to
-        // a looser bound so that a regression of the sole model still fails.
-        QVERIFY2(p95All_.maxAbs() <= 2.0, "surface distance p95 over the whole mesh above 2.0 mm");
+        // The foot issue's bound, sole and the unseen hollow under the arch included.
+        QVERIFY2(p95All_.maxAbs() <= 1.5, "surface distance p95 over the whole mesh above 1.5 mm");
     }
 };
 

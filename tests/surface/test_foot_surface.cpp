@@ -57,8 +57,9 @@ private slots:
         QVERIFY(!o.reorientNormals);  // the cloud's normals are kept by default
         surface::HoleFillOptions parabola;
         parabola.soleModel = QStringLiteral("parabola");
-        const auto mesh = surface::poissonMesh(surface::fillHoles(sides_, {}), o);
-        const auto meshParabola = surface::poissonMesh(surface::fillHoles(sides_, parabola), o);
+        // Only the side points are measured: the inserted ones do not pull in the refinement.
+        const auto mesh = surface::poissonMesh(surface::fillHoles(sides_, {}), o, sides_.size());
+        const auto meshParabola = surface::poissonMesh(surface::fillHoles(sides_, parabola), o, sides_.size());
         const auto report = surface::checkMesh(mesh);
         QVERIFY2(report.watertight(), qPrintable(report.summary()));
         QVERIFY(surface::checkMesh(meshParabola).watertight());
