@@ -81,8 +81,9 @@ geometry::TriangleMesh largestComponent(const geometry::TriangleMesh& m) {
 // oriented points within `radius` (Gaussian weights, sigma radius/2). Poisson's B-spline
 // smoothing shrinks convex parts (the ball, the heel) by a fraction of a millimetre; the
 // measured points are already smoothed (MLS), so they are the better surface where they exist.
-void refineOntoPoints(geometry::TriangleMesh& mesh, const pcl::PointCloud<pcl::PointNormal>::Ptr& points,
-                      double radius, int neighbours) {
+void refineOntoPoints(geometry::TriangleMesh& mesh,
+                      const pcl::PointCloud<pcl::PointNormal>::Ptr& points, double radius,
+                      int neighbours) {
     if (radius <= 0 || points->empty()) return;
     pcl::KdTreeFLANN<pcl::PointNormal> tree;
     tree.setInputCloud(points);
@@ -125,7 +126,8 @@ geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const Pois
         const Eigen::Vector3f n = hasNormals ? cloud.normals[i] : Eigen::Vector3f::Zero();
         p.normal_x = n.x(), p.normal_y = n.y(), p.normal_z = n.z();
         pts->push_back(p);
-        if (hasNormals && i < seenPoints && p.getVector3fMap().allFinite() && n.allFinite() && n.norm() > 0.5f)
+        if (hasNormals && i < seenPoints && p.getVector3fMap().allFinite() && n.allFinite() &&
+            n.norm() > 0.5f)
             seen->push_back(p);
     }
     pcl::PointCloud<pcl::PointNormal>::Ptr down(new pcl::PointCloud<pcl::PointNormal>);

@@ -24,7 +24,7 @@ struct PoissonOptions {
     /// moved along the local normal onto the plane of its nearest measured points within this
     /// radius (their weighted mean offset); inserted (hole-filling) points never pull. 0: off.
     double refineRadius_mm = 3.0;
-    int refineNeighbours = 8;      ///< measured points considered per vertex
+    int refineNeighbours = 8;  ///< measured points considered per vertex
     static void describe(core::OptionBinder<PoissonOptions>& b) {
         b.real("voxel_mm", &PoissonOptions::voxel_mm, "mm", 0.2, 10, "Voxel-grid leaf size before meshing");
         b.integer("depth", &PoissonOptions::depth, "", 5, 11, "Poisson octree depth (RGB-D document §4.5: 8)");

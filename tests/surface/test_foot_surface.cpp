@@ -59,7 +59,8 @@ private slots:
         parabola.soleModel = QStringLiteral("parabola");
         // Only the side points are measured: the inserted ones do not pull in the refinement.
         const auto mesh = surface::poissonMesh(surface::fillHoles(sides_, {}), o, sides_.size());
-        const auto meshParabola = surface::poissonMesh(surface::fillHoles(sides_, parabola), o, sides_.size());
+        const auto meshParabola =
+            surface::poissonMesh(surface::fillHoles(sides_, parabola), o, sides_.size());
         const auto report = surface::checkMesh(mesh);
         QVERIFY2(report.watertight(), qPrintable(report.summary()));
         QVERIFY(surface::checkMesh(meshParabola).watertight());
