@@ -105,8 +105,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         QSettings s;
         return PreferencesDialog::autosaveSeconds(s);
     }();
-    autosave_ = new core::SessionAutosave(1000 * std::max(1, autosaveSeconds_), this);
-    connect(autosave_, &core::SessionAutosave::failed, this, [this](const QString& m) { log(tr("Autosave failed: %1").arg(m)); });
+    createAutosave(autosaveSeconds_);
     buildDocks();
     buildMenus();
 
@@ -172,7 +171,7 @@ void MainWindow::buildDocks() {
     tabifyDockWidget(tableDock, recordsDock);
     tableDock->raise();
     connect(recordsDock, &QDockWidget::visibilityChanged, records_, [this](bool shown) {
-        if (shown) records_->ensureConnected();
+        if (shown) records_->ensureConnectedInBackground();
     });
     connect(records_, &RecordsPage::openSessionRequested, this, [this](const QString& f) { openSession(f); });
     connect(records_, &RecordsPage::message, this, &MainWindow::log);
@@ -199,6 +198,15 @@ void MainWindow::buildDocks() {
     connect(wound_, &WoundReviewController::message, this, [this](const QString& text) {
         statusLabel_->setText(text);
         log(text);
+    });
+    // Every user edit (landmarks, overrides, outline, exudate score, options) goes through the
+    // undo stack: each one, undo and redo included, is autosaved. A landmark's exact re-measure
+    // lands later and is autosaved again. A cleared stack (new pipeline) is no edit.
+    connect(undo_, &QUndoStack::indexChanged, this, [this] {
+        if (undo_->count() > 0) noteSessionEdit();
+    });
+    connect(review_, &FootReviewController::remeasured, this, [this] {
+        if (editedSinceSave_ && autosaveSeconds_ > 0) autosave_->markChanged();
     });
 }
 
@@ -422,6 +430,7 @@ void MainWindow::updateProgress() {
 
 bool MainWindow::openSession(const QString& folder) {
     bool recovered = false;
+    QJsonObject recoveredEdits;
     try {
         core::Session s = core::Session::load(folder);
         // Changes autosaved but never saved (a crash): recover them or not, the user says.
@@ -431,6 +440,7 @@ bool MainWindow::openSession(const QString& folder) {
                                                        : askRecovery(this, r->session.folder(), r->autosavedUtc);
             if (c == RecoveryChoice::Recover) {
                 s = r->session;
+                recoveredEdits = r->edits;
                 recovered = true;
             } else if (c == RecoveryChoice::Discard) {
                 core::SessionAutosave::discard(r->path);
@@ -449,6 +459,7 @@ bool MainWindow::openSession(const QString& folder) {
     for (QAction* a : workflowGroup_->actions()) a->setChecked(a->data().toString() == workflow_);
     rebuildPipeline();
     loadReview(session_->folder());
+    if (recovered) applyRecoveredEdits(recoveredEdits);
     bool hasInput = true;
     for (const auto& [stage, key] : workflows::inputOptions(pipelineId_)) {
         if (key == "session" && pipeline_->stage(stage).options().value(key).toString().isEmpty())
@@ -458,7 +469,8 @@ bool MainWindow::openSession(const QString& folder) {
     addRecent(session_->folder());
     sessionOpened();
     if (recovered) {
-        if (autosaveSeconds_ > 0) autosave_->markChanged();  // still unsaved: session.json untouched
+        editedSinceSave_ = true;
+        if (autosaveSeconds_ > 0) autosave_->markChanged();  // still unsaved: the files untouched
         log(tr("Recovered the autosaved changes; save the session to keep them."));
     }
     acquisition_->refreshCalibrationStatus(session_->folder());
@@ -471,6 +483,19 @@ bool MainWindow::saveSessionTo(const QString& folder) {
     if (!session_) session_ = core::Session::create(pipelineId_ == "foot" ? "foot-rgbd" : pipelineId_);
     for (const QString& id : pipeline_->stageIds())
         session_->setStageOptions(id, pipeline_->stage(id).options());
+    // Saving in place: the review files first, so that the autosave (removed by the session's
+    // save) outlives every file it holds edits for.
+    const bool inPlace = !session_->folder().isEmpty() &&
+                         QFileInfo(folder).absoluteFilePath() == session_->folder() &&
+                         QFileInfo::exists(QDir(folder).filePath(core::Session::kFileName));
+    if (inPlace) {
+        try {
+            saveReview(folder);
+        } catch (const Error& e) {
+            QMessageBox::warning(this, tr("Save session"), e.message());
+            return false;
+        }
+    }
     try {
         try {
             session_->save(folder);
@@ -489,7 +514,7 @@ bool MainWindow::saveSessionTo(const QString& folder) {
         return false;
     }
     try {
-        saveReview(session_->folder());
+        if (!inPlace) saveReview(session_->folder());
     } catch (const Error& e) {
         QMessageBox::warning(this, tr("Save session"), e.message());
         return false;
@@ -550,7 +575,10 @@ QString MainWindow::writeReport(const QString& pdfPath, bool anonymise) {
         report::ReportOptions o;
         o.anonymise = anonymise;
         o.overwrite = true;  // the file dialog already asked before replacing a file
-        o.followUp = recordsFollowUp(records_, *session_, [this](const QString& m) { log(m); });
+        const report::ReportFollowUps f =
+            recordsFollowUps(records_, *session_, [this](const QString& m) { log(m); });
+        o.followUps = f.series;
+        o.followUpAsTable = f.asTable;
         report::writeVisitReport(exports::loadSessionRecord(session_->folder()), o, snapshot, pdfPath);
     } catch (const Error& e) {
         return e.message();
@@ -578,7 +606,10 @@ QString MainWindow::printReportTo(QPrinter& printer) {
             return toRgba(viewSnapshot(meshes, v.direction, v.up));
         };
         report::ReportOptions o;
-        o.followUp = recordsFollowUp(records_, *session_, [this](const QString& m) { log(m); });
+        const report::ReportFollowUps f =
+            recordsFollowUps(records_, *session_, [this](const QString& m) { log(m); });
+        o.followUps = f.series;
+        o.followUpAsTable = f.asTable;
         report::paintVisitReport(printer, record, o, snapshot);
         log(printer.outputFormat() == QPrinter::PdfFormat
                 ? tr("Report printed to %1").arg(QDir::toNativeSeparators(printer.outputFileName()))

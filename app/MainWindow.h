@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <QImage>
+#include <QJsonObject>
 #include <functional>
 #include <vector>
 
@@ -126,6 +127,13 @@ private:
     void noteSessionEdit();
     void sessionOpened();
     /// The meshes alone in the 3D view, seen along `direction` with `up` up (the report's
+    void createAutosave(int seconds);
+    /// The open session's edits beside session.json, as the autosave keeps them: "foot"
+    /// {"landmarks", "measurements"} (the objects Save writes), "wound" {"exudate_score",
+    /// "outline_edited", "outline_png" (base64 PNG, photo 1 px)}.
+    QJsonObject sessionEdits();
+    /// Gives recovered edits (sessionEdits()) to the reviews, applied when the pipeline delivers.
+    void applyRecoveredEdits(const QJsonObject& edits);
     /// snapshots); the view's items and camera are restored afterwards.
     QImage viewSnapshot(const std::vector<geometry::TriangleMesh>& meshes, const Eigen::Vector3d& direction,
                         const Eigen::Vector3d& up);
@@ -155,6 +163,7 @@ private:
     QString recordsPassword_;  ///< typed in the preferences; memory only
     int autosaveSeconds_ = 30;
     bool recoverOnOpen_ = false;  ///< offerRecovery() chose to recover the session being opened
+    bool editedSinceSave_ = false;  ///< an edit of the open session since it was opened or saved
     AcquisitionController* acquisition_ = nullptr;
     WoundReviewController* wound_ = nullptr;
 };

@@ -1,5 +1,6 @@
 #include "WoundReviewController.h"
 
+#include <QBuffer>
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
@@ -126,6 +127,7 @@ void WoundReviewController::clear() {
     photo_ = automatic_ = mask_ = QImage();
     automaticPath_.clear();
     savedMaskPath_.clear();
+    savedMask_ = QImage();
     savedExudate_ = 0;
     exudate_ = 0;
     pending_ = false;
@@ -139,6 +141,7 @@ void WoundReviewController::clear() {
 
 void WoundReviewController::loadSaved(const QString& folder) {
     savedMaskPath_.clear();
+    savedMask_ = QImage();
     savedExudate_ = 0;
     const QString path = QDir(folder).filePath("wound.json");
     if (!QFileInfo::exists(path)) return;
@@ -147,12 +150,42 @@ void WoundReviewController::loadSaved(const QString& folder) {
     const QJsonObject review = j.value("review").toObject();
     if (review.value("edited").toBool()) {
         const QString mask = QDir(folder).absoluteFilePath(review.value("outline_mask").toString());
-        if (QFileInfo::exists(mask))
+        if (QFileInfo::exists(mask)) {
             savedMaskPath_ = mask;
-        else
+            savedMask_ = QImage(mask);
+        } else
             emit message(tr("The edited wound outline %1 named in wound.json is missing; the "
                             "automatic outline is shown.")
                              .arg(QDir::toNativeSeparators(mask)));
+    }
+}
+
+QJsonObject WoundReviewController::edits() const {
+    if (!remeasurer_ || mask_.isNull()) return {};
+    QJsonObject e{{"exudate_score", exudate_}, {"outline_edited", isEdited()}};
+    if (isEdited()) {
+        QByteArray png;
+        QBuffer buffer(&png);
+        buffer.open(QIODevice::WriteOnly);
+        mask_.save(&buffer, "PNG");
+        e["outline_png"] = QString::fromLatin1(png.toBase64());
+    }
+    return e;
+}
+
+void WoundReviewController::restoreEdits(const QJsonObject& edits) {
+    savedExudate_ = std::clamp(edits.value("exudate_score").toInt(), 0, 3);
+    savedMaskPath_.clear();
+    savedMask_ = QImage();
+    if (edits.value("outline_edited").toBool()) {
+        const QImage mask = QImage::fromData(
+            QByteArray::fromBase64(edits.value("outline_png").toString().toLatin1()), "PNG");
+        if (mask.isNull())
+            emit message(
+                tr("The autosaved wound outline could not be read; the saved outline "
+                   "is shown."));
+        else
+            savedMask_ = mask;
     }
 }
 
@@ -189,14 +222,15 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
     QImage current = automatic_;
     if (!previous.isNull() && previous.size() == automatic_.size()) {
         current = previous;
-    } else if (!savedMaskPath_.isEmpty()) {
-        const QImage saved(savedMaskPath_);
-        if (saved.size() == automatic_.size())
-            current = saved;
+    } else if (!savedMask_.isNull()) {
+        if (savedMask_.size() == automatic_.size())
+            current = savedMask_;
         else
             emit message(tr("The edited wound outline %1 is not of photo 1's size; the automatic "
                             "outline is shown.")
-                             .arg(QDir::toNativeSeparators(savedMaskPath_)));
+                             .arg(savedMaskPath_.isEmpty()
+                                      ? tr("(autosaved)")
+                                      : QDir::toNativeSeparators(savedMaskPath_)));
     }
     if (previous.isNull())
         exudate_ = savedExudate_ ? savedExudate_ : std::clamp(to.exudateScore, 0, 3);

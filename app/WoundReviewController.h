@@ -5,6 +5,7 @@
 // exudate score, and the session files (masks/photo_1_outline_edited.png, wound.json). Every
 // computation is wound::WoundRemeasurer (pipeline/wound), run on a QThreadPool worker.
 #include <QImage>
+#include <QJsonObject>
 #include <QObject>
 #include <memory>
 #include <optional>
@@ -45,6 +46,11 @@ class WoundReviewController : public QObject {
     /// Writes masks/photo_1_outline_edited.png (when edited; the automatic outline is never
     /// overwritten) and wound.json into the session folder. Throws pedis::Error.
     void save(const QString& folder);
+    /// The user's edits for the autosave: {"exudate_score", "outline_edited", "outline_png"
+    /// (base64 PNG of the edited outline, photo 1 px)}; {} before the review starts.
+    QJsonObject edits() const;
+    /// Recovered edits (edits()), applied like a saved review when the pipeline delivers.
+    void restoreEdits(const QJsonObject& edits);
 
     bool hasWound() const { return remeasurer_ != nullptr; }
     bool isEdited() const;
@@ -91,7 +97,8 @@ class WoundReviewController : public QObject {
     quint64 generation_ = 0;
     bool running_ = false, pending_ = false;
     // Saved review of the session (loadSaved).
-    QString savedMaskPath_;
+    QString savedMaskPath_;  ///< where savedMask_ came from ("" when recovered)
+    QImage savedMask_;
     int savedExudate_ = 0;
 };
 

@@ -141,6 +141,13 @@
     </message>
 </context>
 <context>
+    <name>MainWindow</name>
+    <message>
+        <source>The report has no follow-up plot: %1</source>
+        <translation>Le rapport n&apos;a pas de courbe de suivi : %1</translation>
+    </message>
+</context>
+<context>
     <name>Measurement</name>
     <message numerus="yes">
         <source> (%n warning(s))</source>
@@ -1092,10 +1099,6 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
         <translation>Modifications sauvegardées automatiquement récupérées ; enregistrez la session pour les conserver.</translation>
     </message>
     <message>
-        <source>The report has no follow-up plot: %1</source>
-        <translation>Le rapport n&apos;a pas de courbe de suivi : %1</translation>
-    </message>
-    <message>
         <source>Report printed to %1</source>
         <translation>Rapport imprimé dans %1</translation>
     </message>
@@ -1296,10 +1299,6 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
     <message>
         <source>Visit B</source>
         <translation>Visite B</translation>
-    </message>
-    <message>
-        <source>Wound follow-up</source>
-        <translation>Suivi de la plaie</translation>
     </message>
     <message>
         <source>Foot measurements</source>
@@ -1534,6 +1533,18 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
         <source>Anatomical site (optional, e.g. left heel):</source>
         <translation>Site anatomique (facultatif, p. ex. talon gauche) :</translation>
     </message>
+    <message>
+        <source>Left foot: %1</source>
+        <translation>Pied gauche : %1</translation>
+    </message>
+    <message>
+        <source>Right foot: %1</source>
+        <translation>Pied droit : %1</translation>
+    </message>
+    <message>
+        <source>Records: connecting to %1...</source>
+        <translation>Dossiers : connexion à %1...</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::WebcamSource</name>
@@ -1687,6 +1698,14 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
     <message>
         <source>still measuring</source>
         <translation>mesure en cours</translation>
+    </message>
+    <message>
+        <source>The autosaved wound outline could not be read; the saved outline is shown.</source>
+        <translation>Le contour de la plaie sauvegardé automatiquement n&apos;a pas pu être lu ; le contour enregistré est affiché.</translation>
+    </message>
+    <message>
+        <source>(autosaved)</source>
+        <translation>(sauvegarde automatique)</translation>
     </message>
 </context>
 <context>

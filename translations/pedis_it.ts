@@ -141,6 +141,13 @@
     </message>
 </context>
 <context>
+    <name>MainWindow</name>
+    <message>
+        <source>The report has no follow-up plot: %1</source>
+        <translation>Il referto non ha il grafico di follow-up: %1</translation>
+    </message>
+</context>
+<context>
     <name>Measurement</name>
     <message numerus="yes">
         <source> (%n warning(s))</source>
@@ -1092,10 +1099,6 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
         <translation>Modifiche salvate automaticamente recuperate; salvare la sessione per conservarle.</translation>
     </message>
     <message>
-        <source>The report has no follow-up plot: %1</source>
-        <translation>Il referto non ha il grafico di follow-up: %1</translation>
-    </message>
-    <message>
         <source>Report printed to %1</source>
         <translation>Referto stampato in %1</translation>
     </message>
@@ -1296,10 +1299,6 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     <message>
         <source>Visit B</source>
         <translation>Visita B</translation>
-    </message>
-    <message>
-        <source>Wound follow-up</source>
-        <translation>Follow-up della ferita</translation>
     </message>
     <message>
         <source>Foot measurements</source>
@@ -1534,6 +1533,18 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
         <source>Anatomical site (optional, e.g. left heel):</source>
         <translation>Sede anatomica (facoltativa, ad es. tallone sinistro):</translation>
     </message>
+    <message>
+        <source>Left foot: %1</source>
+        <translation>Piede sinistro: %1</translation>
+    </message>
+    <message>
+        <source>Right foot: %1</source>
+        <translation>Piede destro: %1</translation>
+    </message>
+    <message>
+        <source>Records: connecting to %1...</source>
+        <translation>Cartelle: connessione a %1...</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::WebcamSource</name>
@@ -1687,6 +1698,14 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     <message>
         <source>still measuring</source>
         <translation>misura in corso</translation>
+    </message>
+    <message>
+        <source>The autosaved wound outline could not be read; the saved outline is shown.</source>
+        <translation>Il contorno della ferita salvato automaticamente non è leggibile; viene mostrato il contorno salvato.</translation>
+    </message>
+    <message>
+        <source>(autosaved)</source>
+        <translation>(salvataggio automatico)</translation>
     </message>
 </context>
 <context>

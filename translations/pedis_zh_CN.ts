@@ -141,6 +141,13 @@
     </message>
 </context>
 <context>
+    <name>MainWindow</name>
+    <message>
+        <source>The report has no follow-up plot: %1</source>
+        <translation>报告中没有随访图：%1</translation>
+    </message>
+</context>
+<context>
     <name>Measurement</name>
     <message numerus="yes">
         <source> (%n warning(s))</source>
@@ -1091,10 +1098,6 @@ Recover them? The saved session stays as it is until you save.</source>
         <translation>已恢复自动保存的更改；请保存会话以保留它们。</translation>
     </message>
     <message>
-        <source>The report has no follow-up plot: %1</source>
-        <translation>报告中没有随访图：%1</translation>
-    </message>
-    <message>
         <source>Report printed to %1</source>
         <translation>报告已打印到 %1</translation>
     </message>
@@ -1295,10 +1298,6 @@ Recover them? The saved session stays as it is until you save.</source>
     <message>
         <source>Visit B</source>
         <translation>就诊 B</translation>
-    </message>
-    <message>
-        <source>Wound follow-up</source>
-        <translation>伤口随访</translation>
     </message>
     <message>
         <source>Foot measurements</source>
@@ -1532,6 +1531,18 @@ Recover them? The saved session stays as it is until you save.</source>
         <source>Anatomical site (optional, e.g. left heel):</source>
         <translation>解剖部位（可选，例如左足跟）：</translation>
     </message>
+    <message>
+        <source>Left foot: %1</source>
+        <translation>左脚：%1</translation>
+    </message>
+    <message>
+        <source>Right foot: %1</source>
+        <translation>右脚：%1</translation>
+    </message>
+    <message>
+        <source>Records: connecting to %1...</source>
+        <translation>记录：正在连接到 %1...</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::WebcamSource</name>
@@ -1685,6 +1696,14 @@ Recover them? The saved session stays as it is until you save.</source>
     <message>
         <source>still measuring</source>
         <translation>仍在测量</translation>
+    </message>
+    <message>
+        <source>The autosaved wound outline could not be read; the saved outline is shown.</source>
+        <translation>无法读取自动保存的伤口轮廓；显示已保存的轮廓。</translation>
+    </message>
+    <message>
+        <source>(autosaved)</source>
+        <translation>（自动保存）</translation>
     </message>
 </context>
 <context>

@@ -81,7 +81,11 @@ int cmdReport(const QStringList& args) {
     p.addOption({"results", "Folder of the result files (default SESSION/results, else SESSION).", "dir"});
     p.addOption({"db", "Plot the follow-up from the records: an SQLite file or postgresql://USER@HOST:PORT/DB.", "file|url"});
     p.addOption({"patient", "With --db: the patient (identifier or id); default: the patient the session is attached to.", "id"});
-    p.addOption({"metric", "With --db: area, depth, volume or a stored metric name (default area).", "name"});
+    p.addOption(
+        {"metric",
+         "With --db: plot only this metric: area, depth, volume or a stored metric name (default: "
+         "wound area, depth and volume plots, or the foot measurements of both sides as a table).",
+         "name"});
     p.addOption({"side", "With --db and a foot metric: left or right.", "side"});
     p.addOption({"overwrite", "Replace an existing PDF."});
     p.addOption({"json", "Print the pages and where each figure is (page fractions)."});
@@ -102,7 +106,7 @@ int cmdReport(const QStringList& args) {
         const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(p.value("follow-up")), &err);
         if (!doc.isObject())
             throw Error(QStringLiteral("follow-up series '%1' is not a JSON object (%2)").arg(p.value("follow-up"), err.errorString()));
-        o.followUp = exports::followUpFromJson(doc.object());
+        o.followUps = {exports::followUpFromJson(doc.object())};
     }
     if (p.isSet("db")) {
         const records::RecordsDb db(databaseFrom(p.value("db")));
@@ -114,8 +118,14 @@ int cmdReport(const QStringList& args) {
                                                  "these records; give --patient ID")};
             patient = link->patientId;
         }
-        o.followUp = report::followUpFromRecords(db, patient, p.isSet("metric") ? p.value("metric") : "area",
-                                                 p.value("side"));
+        if (p.isSet("metric")) {
+            o.followUps = {
+                report::followUpFromRecords(db, patient, p.value("metric"), p.value("side"))};
+        } else {  // the metrics of the scan's kind: wound area, depth, volume; the foot's table
+            const report::ReportFollowUps f = report::followUpsForKind(db, patient, record.kind);
+            o.followUps = f.series;
+            o.followUpAsTable = f.asTable;
+        }
     }
     const report::ReportSummary s = report::writeVisitReport(record, o, renderHeadless, p.value("out"));
     if (p.isSet("json")) {

@@ -4,14 +4,18 @@
 #include <QActionGroup>
 #include <QDateTime>
 #include <QDir>
+#include <QJsonDocument>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
 #include <algorithm>
 
+#include "FootReviewController.h"
 #include "MainWindow.h"
+#include "WoundReviewController.h"
 #include "core/Error.h"
 #include "core/SessionAutosave.h"
+#include "measurement/FootReview.h"
 #include "records/MainWindowRecords.h"
 #include "records/PreferencesDialog.h"
 #include "records/RecordsPage.h"
@@ -41,20 +45,50 @@ MainWindow::RecoveryChoice askRecovery(QWidget* parent, const QString& folder, c
                                             : MainWindow::RecoveryChoice::Later;
 }
 
-std::optional<exports::FollowUpSeries> recordsFollowUp(
-    RecordsPage* records, const core::Session& s, const std::function<void(const QString&)>& log) {
-    if (!records || s.kind() != "wound" || !records->ensureConnected().isEmpty())
-        return std::nullopt;
+report::ReportFollowUps recordsFollowUps(RecordsPage* records, const core::Session& s,
+                                         const std::function<void(const QString&)>& log) {
+    if (!records || !records->ensureConnected().isEmpty()) return {};
     try {
         if (const auto link = records::scanOfSession(*records->db(), s.folder()))
-            return report::followUpFromRecords(*records->db(), link->patientId, "area");
+            return report::followUpsForKind(*records->db(), link->patientId, s.kind());
     } catch (const Error& e) {
         log(MainWindow::tr("The report has no follow-up plot: %1").arg(e.message()));
     }
-    return std::nullopt;
+    return {};
+}
+
+void MainWindow::createAutosave(int seconds) {
+    autosave_ = new core::SessionAutosave(1000 * std::max(1, seconds), this);
+    autosave_->setEdits([this] { return sessionEdits(); });
+    connect(autosave_, &core::SessionAutosave::failed, this,
+            [this](const QString& m) { log(tr("Autosave failed: %1").arg(m)); });
+}
+
+QJsonObject MainWindow::sessionEdits() {
+    QJsonObject edits;
+    if (!review_->feet().isEmpty())
+        edits["foot"] = QJsonObject{
+            {"landmarks",
+             QJsonDocument::fromJson(measurement::landmarksJson(review_->feet())).object()},
+            {"measurements",
+             QJsonDocument::fromJson(measurement::reviewMeasurementsJson(review_->feet()))
+                 .object()}};
+    const QJsonObject wound = wound_->edits();
+    if (!wound.isEmpty()) edits["wound"] = wound;
+    return edits;
+}
+
+void MainWindow::applyRecoveredEdits(const QJsonObject& edits) {
+    const QJsonObject foot = edits.value("foot").toObject();
+    if (!foot.isEmpty())
+        review_->setSavedReview(foot.value("landmarks").toObject(),
+                                foot.value("measurements").toObject());
+    const QJsonObject wound = edits.value("wound").toObject();
+    if (!wound.isEmpty()) wound_->restoreEdits(wound);
 }
 
 void MainWindow::sessionOpened() {
+    editedSinceSave_ = false;
     autosaving_ = session_ ? &*session_ : nullptr;
     if (autosave_) autosave_->setSession(autosaving_);
     if (records_) records_->setOpenSession(session_ ? session_->folder() : QString());
@@ -65,6 +99,7 @@ void MainWindow::noteSessionEdit() {
     for (const QString& id : pipeline_->stageIds())
         session_->setStageOptions(id, pipeline_->stage(id).options());
     if (autosaving_ != &*session_) sessionOpened();
+    editedSinceSave_ = true;
     if (autosaveSeconds_ > 0) autosave_->markChanged();
 }
 
@@ -104,7 +139,9 @@ bool MainWindow::offerRecovery() {
         for (QAction* a : workflowGroup_->actions())
             a->setChecked(a->data().toString() == workflow_);
         rebuildPipeline();
+        applyRecoveredEdits(r.edits);
         sessionOpened();
+        editedSinceSave_ = true;
         if (autosaveSeconds_ > 0) autosave_->markChanged();
         log(tr("Recovered an autosaved session that was never saved; save it to keep it."));
         return true;
@@ -130,8 +167,7 @@ void MainWindow::applyPreferences(const QString& password) {
     try {
         records::ConnectionSettings c = records::ConnectionSettings::fromSettings(settings);
         c.password = password;
-        const QString error = records_->connectTo(c);
-        if (!error.isEmpty()) log(tr("Records: %1").arg(error));
+        records_->connectInBackground(c);  // failures reach the log through message()
     } catch (const Error& e) {
         log(tr("Records: %1").arg(e.message()));
     }
@@ -140,11 +176,11 @@ void MainWindow::applyPreferences(const QString& password) {
         autosave_->autosaveNow();  // pending changes first, at the old pace
         delete autosave_;
         autosaveSeconds_ = seconds;
-        autosave_ = new core::SessionAutosave(1000 * std::max(1, seconds), this);
-        connect(autosave_, &core::SessionAutosave::failed, this,
-                [this](const QString& m) { log(tr("Autosave failed: %1").arg(m)); });
+        createAutosave(seconds);
         autosaving_ = nullptr;
+        const bool edited = editedSinceSave_;
         sessionOpened();
+        editedSinceSave_ = edited;
     }
 }
 

@@ -100,6 +100,17 @@ RecordsPage::RecordsPage(QWidget* parent) : QWidget(parent) {
     metric_->addItem(tr("Wound area"), "wound_area_mm2");
     metric_->addItem(tr("Wound depth"), "wound_depth_mm");
     metric_->addItem(tr("Wound volume"), "wound_volume_mm3");
+    // The eight foot measurements of each side ("metric|side").
+    metric_->insertSeparator(metric_->count());
+    for (const QString side : {QStringLiteral("left"), QStringLiteral("right")})
+        for (const char* m : {"foot_length_mm", "foot_width_mm", "ball_girth_mm", "instep_girth_mm",
+                              "short_heel_girth_mm", "metatarsus_height_mm", "tarsus_height_mm",
+                              "talus_height_mm"}) {
+            const QString name = QString::fromLatin1(m).section('_', 0, -2).replace('_', ' ');
+            metric_->addItem(
+                side == "left" ? tr("Left foot: %1").arg(name) : tr("Right foot: %1").arg(name),
+                QString::fromLatin1(m) + '|' + side);
+        }
     chart_ = new widgets::FollowUpChart(this);
     chart_->setObjectName("followUpChart");
     seriesTable_ = makeTable(this, "seriesTable");
@@ -128,7 +139,7 @@ RecordsPage::RecordsPage(QWidget* parent) : QWidget(parent) {
 
     tabs_ = new QTabWidget(this);
     tabs_->setObjectName("recordsTabs");
-    tabs_->addTab(followUp, tr("Wound follow-up"));
+    tabs_->addTab(followUp, tr("Follow-up"));
     tabs_->addTab(footTable_, tr("Foot measurements"));
     tabs_->addTab(compareTab, tr("Compare visits"));
 
@@ -162,9 +173,63 @@ RecordsPage::RecordsPage(QWidget* parent) : QWidget(parent) {
     updateButtons();
 }
 
-RecordsPage::~RecordsPage() = default;
+RecordsPage::~RecordsPage() {
+    ++connectGeneration_;
+    connector_.waitForDone();  // an attempt in flight ends within its connect timeout
+}
+
+QString RecordsPage::statusText() const {
+    return status_->text();
+}
+
+void RecordsPage::connectInBackground(const records::ConnectionSettings& settings) {
+    const quint64 generation = ++connectGeneration_;
+    connecting_ = true;
+    status_->setText(tr("Records: connecting to %1...").arg(settings.describe()));
+    connector_.start([this, generation, settings] {
+        QString error;
+        try {
+            records::RecordsDb probe(settings);  // this thread's own connection, closed here
+        } catch (const Error& e) {
+            error = e.message();
+        } catch (const std::exception& e) {
+            error = QString::fromUtf8(e.what());
+        }
+        QMetaObject::invokeMethod(
+            this,
+            [this, generation, settings, error] { finishConnect(generation, settings, error); },
+            Qt::QueuedConnection);
+    });
+}
+
+void RecordsPage::ensureConnectedInBackground() {
+    if (db_ || connecting_) return;
+    try {
+        QSettings settings;
+        connectInBackground(records::ConnectionSettings::fromSettings(settings));
+    } catch (const Error& e) {
+        status_->setText(tr("Records: cannot connect: %1").arg(e.message()));
+        emit connectionFailed(e.message());
+    }
+}
+
+void RecordsPage::finishConnect(quint64 generation, const records::ConnectionSettings& settings,
+                                const QString& error) {
+    if (generation != connectGeneration_) return;  // a newer attempt, or the page is closing
+    connecting_ = false;
+    const QString why = error.isEmpty() ? connectTo(settings) : error;
+    if (why.isEmpty()) {
+        emit connected();
+        return;
+    }
+    status_->setText(tr("Records: cannot connect: %1").arg(why));
+    emit message(tr("Records: %1").arg(why));
+    emit connectionFailed(why);
+}
 
 QString RecordsPage::connectTo(const records::ConnectionSettings& settings) {
+    ++connectGeneration_;  // a background attempt still running is superseded
+    connecting_ = false;
     try {
         auto db = std::make_unique<records::RecordsDb>(settings);
         db_ = std::move(db);
@@ -320,8 +385,8 @@ void RecordsPage::setSearch(const QString& text) {
     }
 }
 
-void RecordsPage::setMetric(const QString& metric) {
-    const int i = metric_->findData(metric);
+void RecordsPage::setMetric(const QString& metric, const QString& side) {
+    const int i = metric_->findData(side.isEmpty() ? metric : metric + '|' + side);
     if (i >= 0) metric_->setCurrentIndex(i);
 }
 
@@ -401,14 +466,17 @@ void RecordsPage::showPatient(const QString& patientId) {
 void RecordsPage::fillSeries() {
     series_ = {};
     const QString patient = currentPatientId();
+    const QString metric = metric_->currentData().toString().section('|', 0, 0);
+    const QString side = metric_->currentData().toString().section('|', 1);
     if (db_ && !patient.isEmpty()) {
         try {
-            series_ = records::series(*db_, patient, metric_->currentData().toString());
+            series_ = records::series(*db_, patient, metric, side);
         } catch (const Error& e) {
             fail(tr("Follow-up"), e.message());
         }
     }
-    series_.metric = metric_->currentData().toString();
+    series_.metric = metric;
+    series_.side = side;
     if (series_.unit.isEmpty())  // no value yet: the unit is the metric name's suffix
         series_.unit = series_.metric.section('_', -1);
     chart_->setSeries(series_);

@@ -10,6 +10,7 @@
 //   RecordsPage page;  page.connectTo(ConnectionSettings::fromSettings(settings));
 //   page.addPatient({.identifier = "MRN-1", .familyName = "Doe"});  // also the button's work
 #include <QDate>
+#include <QThreadPool>
 #include <QWidget>
 #include <memory>
 
@@ -43,6 +44,15 @@ class RecordsPage : public QWidget {
     QString connectTo(const records::ConnectionSettings& settings);
     /// Connects to the preferences' database unless connected already; returns "" or why not.
     QString ensureConnected();
+    /// Connects without blocking the GUI: the database is opened (created, migrated) on a worker
+    /// thread with its own Qt SQL connection (they are per thread) while the page shows
+    /// "connecting..."; once it answers, the page's connection is opened against it on this
+    /// thread. Ends with connected() or connectionFailed(why and what to do), also shown.
+    void connectInBackground(const records::ConnectionSettings& settings);
+    /// connectInBackground() with the preferences' database, unless connected or connecting.
+    void ensureConnectedInBackground();
+    bool isConnecting() const { return connecting_; }
+    QString statusText() const;
     records::RecordsDb* db() const { return db_.get(); }
 
     /// The session open in the main window ("" for none): what "Attach open session" attaches.
@@ -65,8 +75,9 @@ class RecordsPage : public QWidget {
     QString currentVisitId() const;
     /// Filters the patient list (identifier, family or given name, case-insensitive).
     void setSearch(const QString& text);
-    /// The wound metric of the follow-up tab: wound_area_mm2, wound_depth_mm or wound_volume_mm3.
-    void setMetric(const QString& metric);
+    /// The metric of the follow-up tab: wound_area_mm2, wound_depth_mm, wound_volume_mm3, or one
+    /// of the eight foot measurements (e.g. ball_girth_mm) with `side` left or right.
+    void setMetric(const QString& metric, const QString& side = {});
     /// Fills the comparison tab with visits `a` and `b` of the selected patient.
     void compare(const QString& visitA, const QString& visitB);
     /// Reloads the list and the selected patient's views from the database.
@@ -85,6 +96,8 @@ class RecordsPage : public QWidget {
     void openSessionRequested(const QString& folder);
     /// For the status bar and the log: never a patient's name or identifier.
     void message(const QString& text);
+    void connected();
+    void connectionFailed(const QString& why);
 
   private:
     void showPatient(const QString& patientId);
@@ -99,7 +112,13 @@ class RecordsPage : public QWidget {
     void askAttach();
     void openSelectedScan();
 
+    void finishConnect(quint64 generation, const records::ConnectionSettings& settings,
+                       const QString& error);
+
     std::unique_ptr<records::RecordsDb> db_;
+    QThreadPool connector_;          ///< the background connection attempts
+    quint64 connectGeneration_ = 0;  ///< the newest attempt; older results are dropped
+    bool connecting_ = false;
     records::Timeline timelineData_;
     records::Series series_;
     QString openSession_;

@@ -369,6 +369,60 @@ void drawFollowUp(Layout& l, QPainter& p, const exports::FollowUpSeries& s, Repo
     }
 }
 
+/// The series as one table: a row per series, a column per visit date (their union, in order),
+/// the change of the last value from the first.
+void drawFollowUpTable(Layout& l, QPainter& p, const QList<exports::FollowUpSeries>& series,
+                       ReportSummary& summary) {
+    std::vector<QDate> dates;
+    for (const auto& s : series) dates.insert(dates.end(), s.dates.begin(), s.dates.end());
+    std::sort(dates.begin(), dates.end());
+    dates.erase(std::unique(dates.begin(), dates.end()), dates.end());
+    if (dates.empty()) return;
+    l.ensure(l.px(20));
+    l.text(QStringLiteral("Follow-up over visits"), 12, true);
+    l.skip(l.px(1));
+    const int rowH = l.px(5.5), labelW = l.px(52), changeW = l.px(20);
+    const int colW = std::max(l.px(14), (l.width() - labelW - changeW) / int(dates.size()));
+    const int top = l.y();
+    const int startPage = l.page();
+    const auto row = [&](const QString& label, const QStringList& cells, const QString& change,
+                         bool bold) {
+        l.ensure(rowH);
+        l.font(7.5, bold);
+        p.drawText(QRect(0, l.y(), labelW, rowH), Qt::AlignLeft | Qt::AlignVCenter, label);
+        for (int i = 0; i < cells.size(); ++i)
+            p.drawText(QRect(labelW + i * colW, l.y(), colW, rowH),
+                       Qt::AlignRight | Qt::AlignVCenter, cells[i]);
+        p.drawText(QRect(labelW + int(cells.size()) * colW, l.y(), changeW, rowH),
+                   Qt::AlignRight | Qt::AlignVCenter, change);
+        p.setPen(QPen(Qt::lightGray, 1));
+        p.drawLine(0, l.y() + rowH, l.width(), l.y() + rowH);
+        p.setPen(Qt::black);
+        l.skip(rowH);
+    };
+    QStringList header;
+    for (const QDate& d : dates) header << d.toString(Qt::ISODate);
+    row(QStringLiteral("Measurement"), header, QStringLiteral("change %"), true);
+    for (const auto& s : series) {
+        QStringList cells;
+        for (const QDate& d : dates) {
+            const auto it = std::find(s.dates.begin(), s.dates.end(), d);
+            cells << (it == s.dates.end()
+                          ? QStringLiteral("-")
+                          : QString::number(s.values[std::size_t(it - s.dates.begin())], 'f', 1));
+        }
+        QString change = QStringLiteral("-");
+        if (s.values.size() >= 2 && s.values.front() != 0)
+            change = QString::number(
+                100.0 * (s.values.back() - s.values.front()) / s.values.front(), 'f', 1);
+        row(s.label + QStringLiteral(" (") + s.unit + QStringLiteral(")"), cells, change, false);
+    }
+    if (l.page() == startPage)
+        summary.figures.append({QStringLiteral("follow-up table"), l.page(),
+                                l.pageFraction(QRect(0, top, l.width(), l.y() - top))});
+    l.skip(l.px(2));
+}
+
 }  // namespace
 
 QList<SnapshotView> snapshotViews(const exports::SessionRecord& record) {
@@ -391,7 +445,11 @@ ReportSummary paintVisitReport(QPagedPaintDevice& device, const exports::Session
     drawSnapshots(layout, painter, r, snapshot, summary);
     drawTable(layout, painter, r, summary);
     drawWoundImages(layout, painter, r, summary);
-    if (options.followUp) drawFollowUp(layout, painter, *options.followUp, summary);
+    if (options.followUpAsTable)
+        drawFollowUpTable(layout, painter, options.followUps, summary);
+    else
+        for (const exports::FollowUpSeries& s : options.followUps)
+            drawFollowUp(layout, painter, s, summary);
     summary.pages = layout.page();
     painter.end();
     return summary;

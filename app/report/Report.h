@@ -41,13 +41,16 @@ QList<SnapshotView> snapshotViews(const exports::SessionRecord& record);
 struct ReportOptions {
     bool anonymise = false;   ///< no name or identifier on any page
     bool overwrite = false;   ///< replace an existing PDF (the user confirmed)
-    std::optional<exports::FollowUpSeries> followUp;  ///< plotted when given
+    /// Series over visits: each plotted (one plot after another), or with followUpAsTable one
+    /// table (a row per series: its value at each visit date and the change from the first).
+    QList<exports::FollowUpSeries> followUps;
+    bool followUpAsTable = false;
 };
 
 /// Where a figure landed: page (1-based) and its rectangle as fractions of the page (0-1, from
 /// the top-left corner), so that tests can find it in a rendered page.
 struct PlacedFigure {
-    QString what;  ///< "snapshot", "photo", "tissue", "follow-up"
+    QString what;  ///< "snapshot", "photo", "tissue", "follow-up", "follow-up table"
     int page = 1;
     QRectF pageFraction;
 };

@@ -23,4 +23,15 @@ exports::FollowUpSeries followUpFromSeries(const records::Series& s);
 exports::FollowUpSeries followUpFromRecords(const records::RecordsDb& db, const QString& patient,
                                             const QString& metric, const QString& side = {});
 
+/// The follow-up a report of a `kind` scan ("wound" or a foot kind) shows for the patient
+/// `patient`: for a wound the area, depth and volume plots (those with values), for a foot
+/// every foot measurement of each side over the visits, as a table. Throws pedis::Error when the
+/// patient is unknown or no visit has any of these values.
+struct ReportFollowUps {
+    QList<exports::FollowUpSeries> series;
+    bool asTable = false;
+};
+ReportFollowUps followUpsForKind(const records::RecordsDb& db, const QString& patient,
+                                 const QString& kind);
+
 }  // namespace pedis::report

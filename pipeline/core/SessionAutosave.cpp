@@ -41,7 +41,8 @@ std::optional<SessionAutosave::Recovery> readAutosave(const QString& path, const
     try {
         return SessionAutosave::Recovery{
             path, wrapper->value("autosaved_utc").toString(),
-            Session::fromDocument(wrapper->value("session").toObject(), folder)};
+            Session::fromDocument(wrapper->value("session").toObject(), folder),
+            wrapper->value("edits").toObject()};
     } catch (const Error&) {
         return std::nullopt;  // not a session, or written by a newer Pedis: leave it alone
     }
@@ -54,7 +55,7 @@ QString SessionAutosave::pathFor(const Session& s) {
     return QDir(unsavedFolder()).filePath(s.id() + ".autosave.json");
 }
 
-QString SessionAutosave::write(const Session& s) {
+QString SessionAutosave::write(const Session& s, const QJsonObject& edits) {
     const QString path = pathFor(s);
     if (!QDir().mkpath(QFileInfo(path).path()))
         throw Error(
@@ -64,7 +65,10 @@ QString SessionAutosave::write(const Session& s) {
         {"autosave_format", 1},
         {"session_id", s.id()},
         {"autosaved_utc", QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs)},
-        {"session", s.json()}};
+        {"session", s.json()},
+        // The saved version these changes build on ("" for a session never saved).
+        {"saved_utc", s.json().value("modified_utc").toString()},
+        {"edits", edits}};
     writeFileAtomically(path, QJsonDocument(wrapper).toJson(QJsonDocument::Compact));
     return path;
 }
@@ -83,7 +87,13 @@ std::optional<SessionAutosave::Recovery> SessionAutosave::pending(const QString&
         } catch (const Error&) {
             return std::nullopt;  // a newer Pedis saved it since: do not offer an older copy
         }
-        if (content(savedDoc) == content(r->session.json())) {
+        // Edits count while session.json is still the save they were made on (a later save
+        // wrote them); the session's own content counts when it differs from session.json.
+        const QJsonObject wrapper = readObject(path).value_or(QJsonObject());
+        const bool editsUnsaved =
+            !r->edits.isEmpty() &&
+            wrapper.value("saved_utc").toString() == saved->value("modified_utc").toString();
+        if (!editsUnsaved && content(savedDoc) == content(r->session.json())) {
             discard(path);  // nothing unsaved
             return std::nullopt;
         }
@@ -128,7 +138,7 @@ void SessionAutosave::markChanged() {
 QString SessionAutosave::autosaveNow() {
     if (!session_ || !changed_) return {};
     try {
-        const QString path = write(*session_);
+        const QString path = write(*session_, edits_ ? edits_() : QJsonObject());
         changed_ = false;
         emit autosaved(path);
         return {};

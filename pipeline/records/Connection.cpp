@@ -4,6 +4,7 @@
 #include <QRegularExpression>
 #include <QSettings>
 #include <QStandardPaths>
+#include <algorithm>
 
 #include "core/Error.h"
 
@@ -57,6 +58,8 @@ ConnectionSettings ConnectionSettings::fromSettings(QSettings& settings) {
     s.database = settings.value("pg_database", s.database).toString();
     s.user = settings.value("pg_user").toString();
     s.passwordEnv = settings.value("pg_password_env", s.passwordEnv).toString();
+    s.connectTimeout_s =
+        std::clamp(settings.value("pg_connect_timeout_s", s.connectTimeout_s).toInt(), 2, 600);
     settings.endGroup();
     return s;
 }
@@ -70,6 +73,7 @@ void ConnectionSettings::toSettings(QSettings& settings) const {
     settings.setValue("pg_database", database);
     settings.setValue("pg_user", user);
     settings.setValue("pg_password_env", passwordEnv);
+    settings.setValue("pg_connect_timeout_s", connectTimeout_s);
     settings.endGroup();
 }
 

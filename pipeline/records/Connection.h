@@ -25,6 +25,9 @@ struct ConnectionSettings {
     /// A password typed in the preferences: kept in memory only (never in the settings, the
     /// logs or describe()); when set it is used instead of passwordEnv.
     QString password;
+    /// How long to wait for the PostgreSQL server while connecting, s (libpq connect_timeout,
+    /// 2-600; preferences key pg_connect_timeout_s).
+    int connectTimeout_s = 10;
 
     static ConnectionSettings sqlite(const QString& path);
     static ConnectionSettings postgres(const QString& host, int port, const QString& database,
@@ -33,7 +36,8 @@ struct ConnectionSettings {
     static ConnectionSettings parsePostgres(const QString& spec, const QString& user);
 
     /// Reads the group "records" of the preferences: backend = sqlite|postgresql, sqlite_path,
-    /// pg_host, pg_port, pg_database, pg_user, pg_password_env. No password is ever read from
+    /// pg_host, pg_port, pg_database, pg_user, pg_password_env,
+    /// pg_connect_timeout_s. No password is ever read from
     /// or written to the settings.
     static ConnectionSettings fromSettings(QSettings& settings);
     void toSettings(QSettings& settings) const;

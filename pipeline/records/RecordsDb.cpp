@@ -6,6 +6,7 @@
 #include <QFileInfo>
 #include <QSqlError>
 #include <QUuid>
+#include <algorithm>
 #include <map>
 
 #include "core/Error.h"
@@ -314,7 +315,8 @@ void RecordsDb::open() {
         else if (!settings_.passwordEnv.isEmpty() &&
                  qEnvironmentVariableIsSet(qPrintable(settings_.passwordEnv)))
             db.setPassword(qEnvironmentVariable(qPrintable(settings_.passwordEnv)));
-        db.setConnectOptions(QStringLiteral("connect_timeout=10"));
+        db.setConnectOptions(QStringLiteral("connect_timeout=%1")
+                                 .arg(std::clamp(settings_.connectTimeout_s, 2, 600)));
         if (!db.open())
             throw Error(QStringLiteral("cannot connect to %1: %2; check the server address, the "
                                        "user and the password (%3, PGPASSWORD or ~/.pgpass)")

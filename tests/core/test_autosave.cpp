@@ -1,5 +1,6 @@
 // Autosave of an open session: written atomically beside the session, offered for recovery
 // when it holds unsaved changes, removed by a clean save; unsaved sessions in the data folder.
+#include <QJsonObject>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -45,6 +46,34 @@ class TestAutosave : public QObject {
         QVERIFY(!QFileInfo::exists(path));  // removed after the clean save
         QVERIFY(!SessionAutosave::pending(dir.path()));
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList({"session.json"}));
+    }
+
+    void editsBesideTheSessionAreKept() {
+        QTemporaryDir dir;
+        Session s = Session::create("foot-rgbd");
+        s.save(dir.path());
+        const QByteArray saved = readWholeFile(dir.filePath("session.json"));
+        // Only an edit beside session.json (a landmark): the session's content is unchanged.
+        const QJsonObject edits{{"foot", QJsonObject{{"landmarks", QJsonObject{{"x", 1}}}}}};
+        SessionAutosave::write(s, edits);
+        QCOMPARE(readWholeFile(dir.filePath("session.json")), saved);
+        const auto r = SessionAutosave::pending(dir.path());
+        QVERIFY(r);
+        QCOMPARE(r->edits, edits);
+        // The timer stores what the provider gives at each autosave.
+        SessionAutosave autosave(20);
+        QSignalSpy spy(&autosave, &SessionAutosave::autosaved);
+        autosave.setSession(&s);
+        int calls = 0;
+        autosave.setEdits([&] { return QJsonObject{{"n", ++calls}}; });
+        autosave.markChanged();
+        QVERIFY(spy.wait(2000));
+        QCOMPARE(SessionAutosave::pending(dir.path())->edits, QJsonObject({{"n", 1}}));
+        // Saved: nothing left to recover.
+        s.save(dir.path());
+        QVERIFY(!SessionAutosave::pending(dir.path()));
+        QVERIFY(!QFileInfo::exists(dir.filePath(SessionAutosave::kFileName)));
+        autosave.setSession(nullptr);
     }
 
     void declinedRecoveryIsDiscarded() {

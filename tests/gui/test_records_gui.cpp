@@ -25,6 +25,7 @@
 #include <QTemporaryDir>
 #include <QTreeWidget>
 #include <QtTest>
+#include <tuple>
 
 #include "FollowUpChart.h"
 #include "MainWindow.h"
@@ -201,9 +202,26 @@ class TestRecordsGui : public QObject {
         QVERIFY2(summary.contains(par4 >= 40 ? "meets" : "below"), qPrintable(summary));
         QCOMPARE(page->seriesTable()->rowCount(), 2);
         QCOMPARE(page->seriesTable()->item(1, 5)->text(), QString::number(-par4, 'f', 1));
-        // Depth and volume too.
-        page->setMetric("wound_volume_mm3");
-        QCOMPARE(page->chart()->line()->count(), 2);
+        // Depth (mm) and volume (cm3) too: the points are the wound.json values.
+        for (const auto& [metric, key] : {std::pair{"wound_depth_mm", "max_depth_mm"},
+                                          std::pair{"wound_volume_mm3", "volume_cm3"}}) {
+            page->setMetric(metric);
+            line = page->chart()->line();
+            QCOMPARE(line->count(), 2);
+            const double v1 = readJson(wound1_ + "/results/wound.json")[key].toDouble(),
+                         v2 = readJson(wound2_ + "/results/wound.json")[key].toDouble();
+            QVERIFY2(v1 > 0 && qAbs(line->at(0).y() - v1) < 1e-6 * v1 &&
+                         qAbs(line->at(1).y() - v2) < 1e-6 * v2,
+                     qPrintable(QStringLiteral("%1: %2 %3 plotted, %4 %5 recorded")
+                                    .arg(metric)
+                                    .arg(line->at(0).y())
+                                    .arg(line->at(1).y())
+                                    .arg(v1)
+                                    .arg(v2)));
+            QVERIFY2(page->chart()->summary().contains(QStringLiteral("%1 % from the first visit")
+                                                           .arg(100.0 * (v2 - v1) / v1, 0, 'f', 1)),
+                     qPrintable(page->chart()->summary()));
+        }
         page->setMetric("wound_area_mm2");
 
         // Side by side: the area row's difference is B - A in mm2.
@@ -254,6 +272,21 @@ class TestRecordsGui : public QObject {
         QVERIFY(foot->horizontalHeaderItem(3)->text().contains("2026-07-10"));
         QCOMPARE(page->chart()->line()->count(), 0);  // no wound scans for this patient
         QVERIFY(page->chart()->summary().contains("No values"));
+        // The chart of one foot measurement per side: days 0 and 181, the recorded lengths.
+        for (const auto& [side, first, second] :
+             {std::tuple{"left", 250.0, 251.0}, std::tuple{"right", 252.0, 252.5}}) {
+            page->setMetric("foot_length_mm", side);
+            line = page->chart()->line();
+            QCOMPARE(line->count(), 2);
+            QCOMPARE(line->at(1).x(), 181.0);
+            QCOMPARE(line->at(0).y(), first);
+            QCOMPARE(line->at(1).y(), second);
+            QVERIFY2(page->chart()->summary().contains(
+                         QStringLiteral("%1 % from the first visit")
+                             .arg(100.0 * (second - first) / first, 0, 'f', 1)),
+                     qPrintable(page->chart()->summary()));
+        }
+        page->setMetric("wound_area_mm2");
         QVERIFY(page->selectPatient("MRN-1001"));
         w.records()->setOpenSession(wound2_);
 
@@ -267,6 +300,9 @@ class TestRecordsGui : public QObject {
                          QStringLiteral("area reduction at 4 weeks %1 %").arg(par4, 0, 'f', 1)),
                  qPrintable(text));
         QVERIFY(text.contains("2026-01-05") && text.contains("2026-02-02"));
+        QVERIFY2(
+            text.contains("Follow-up: Wound depth") && text.contains("Follow-up: Wound volume"),
+            qPrintable(text));
         QVERIFY(renderedPages(pdf, tmp_.filePath("gui-report")) >= 1);
 
         // File > Print report, on a PDF printer instead of the dialog.
@@ -367,8 +403,9 @@ class TestRecordsGui : public QObject {
         });
         w.findChild<QAction*>("preferencesAction")->trigger();
         QVERIFY(seen);
-        QVERIFY(w.records()->db());
-        QCOMPARE(w.records()->db()->settings().sqlitePath, QFileInfo(file).absoluteFilePath());
+        QTRY_VERIFY_WITH_TIMEOUT(w.records()->db() && w.records()->db()->settings().sqlitePath ==
+                                                          QFileInfo(file).absoluteFilePath(),
+                                 10000);  // connected on a worker first
         QCOMPARE(QSettings().value("autosave/interval_s").toInt(), 5);
         QCOMPARE(QSettings().value("records/backend").toString(), QString("sqlite"));
         QSettings().clear();

@@ -13,6 +13,13 @@ add_dependencies(test_foot_review_gui pedis-cli)
 pedis_add_test(test_records_gui SOURCES gui/test_records_gui.cpp LIBS pedis_app LABEL gui)
 add_dependencies(test_records_gui pedis-cli)
 set_tests_properties(test_records_gui PROPERTIES TIMEOUT 600)
+# The Records page connects on a worker: an unanswering PostgreSQL server does not freeze the GUI.
+pedis_add_test(test_records_connect_gui SOURCES gui/test_records_connect_gui.cpp LIBS pedis_app LABEL gui)
+# The review edits (landmark, override, wound outline, exudate score) autosaved, a simulated
+# crash, recovery; the saved files untouched until Save (issue #7).
+pedis_add_test(test_autosave_edits_gui SOURCES gui/test_autosave_edits_gui.cpp LIBS pedis_app LABEL gui)
+add_dependencies(test_autosave_edits_gui pedis-cli)
+set_tests_properties(test_autosave_edits_gui PROPERTIES TIMEOUT 900)
 # Event-loop latency under 50 ms while the foot pipeline and a landmark re-measure run.
 pedis_add_test(test_gui_latency SOURCES gui/test_gui_latency.cpp LIBS pedis_app LABEL gui)
 add_dependencies(test_gui_latency pedis-cli)

@@ -14,6 +14,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Session.h"
+#include "measurement/FootMeasurement.h"
 #include "render/Image.h"
 #include "wound/WoundData.h"
 
@@ -118,9 +119,15 @@ class TestReportRecords : public QObject {
             qInfo() << "report with the records' follow-up:" << t.elapsed() << "ms";
             const QJsonObject summary = json(r.out);
             QJsonObject plot;
+            int plots = 0;
             for (const auto& f : summary["figures"].toArray())
-                if (f.toObject()["what"] == "follow-up") plot = f.toObject();
+                if (f.toObject()["what"] == "follow-up") {
+                    if (plot.isEmpty()) plot = f.toObject();
+                    ++plots;
+                }
             QVERIFY2(!plot.isEmpty(), qPrintable(r.out));
+            // --metric area: that plot; by default the wound's area, depth and volume.
+            QCOMPARE(plots, namePatient ? 1 : 3);
             // Every page renders; the plot's area on its page is not blank.
             const int pages = summary["pages"].toInt();
             QVERIFY(pages >= 1);
@@ -155,7 +162,64 @@ class TestReportRecords : public QObject {
                      qPrintable(text));
             QVERIFY2(text.contains("20") && text.contains(QString::number(area2_, 'g', 4)),
                      qPrintable(text));
+            if (!namePatient) {  // the depth (mm) and volume (cm3) of both visits, as recorded
+                const QJsonObject w =
+                    QJsonDocument::fromJson(readWholeFile(session_ + "/results/wound.json"))
+                        .object();
+                QVERIFY2(text.contains("Follow-up: Wound depth") &&
+                             text.contains("Follow-up: Wound volume") &&
+                             text.contains(QString::number(w["max_depth_mm"].toDouble(), 'g', 4)) &&
+                             text.contains(QString::number(w["volume_cm3"].toDouble(), 'g', 4)),
+                         qPrintable(text));
+            }
         }
+    }
+
+    void footReportHasTheMeasurementsTable() {
+        // Two hand-made foot sessions of a patient, 181 days apart.
+        const QStringList db{"records", "--db", db_};
+        QVERIFY(cli(db + QStringList{"patient", "add", "--identifier", "MRN-88", "--family", "Roe"})
+                    .code == 0);
+        const QList<std::pair<QString, double>> visits = {{"2026-01-10", 250.0},
+                                                          {"2026-07-10", 251.0}};
+        QString last;
+        for (int i = 0; i < visits.size(); ++i) {
+            last = tmp_.filePath(QStringLiteral("foot-%1").arg(i));
+            core::Session::create("foot-rgbd").save(last);
+            QJsonObject j{{"units", "mm"}};
+            for (const QString side : {QStringLiteral("left"), QStringLiteral("right")}) {
+                measurement::FootMeasurements m;
+                m.footLength_mm = visits[i].second + (side == "right" ? 2 : 0);
+                m.footWidth_mm = 95 + i;
+                j[side] = measurement::toJson(m);
+            }
+            writeFileAtomically(last + "/measurements.json", QJsonDocument(j).toJson());
+            const QString v = json(cli(db + QStringList{"visit", "add", "MRN-88", "--date",
+                                                        visits[i].first, "--json"})
+                                       .out)["visit_id"]
+                                  .toString();
+            const Run r = cli(db + QStringList{"scan", "add", "--visit", v, "--session", last});
+            QVERIFY2(r.code == 0, qPrintable(r.err));
+        }
+        const QString pdf = tmp_.filePath("foot.pdf");
+        const Run r = cli({"report", last, "--out", pdf, "--db", db_, "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QJsonObject table;
+        for (const auto& f : json(r.out)["figures"].toArray())
+            if (f.toObject()["what"] == "follow-up table") table = f.toObject();
+        QVERIFY2(!table.isEmpty(), qPrintable(r.out));
+        QVERIFY(table["height"].toDouble() > 0.02);
+        const QString text = run("pdftotext", {"-layout", pdf, "-"}).out;
+        // Rows: each measurement and side with its value at both visits and the change in %.
+        const QRegularExpression leftLength(R"(Foot length, left \(mm\)\s+250\.0\s+251\.0\s+0\.4)");
+        const QRegularExpression rightLength(
+            R"(Foot length, right \(mm\)\s+252\.0\s+253\.0\s+0\.4)");
+        const QRegularExpression leftWidth(R"(Foot width, left \(mm\)\s+95\.0\s+96\.0\s+1\.1)");
+        QVERIFY2(text.contains("Follow-up over visits") && text.contains("2026-01-10") &&
+                     text.contains("2026-07-10") && leftLength.match(text).hasMatch() &&
+                     rightLength.match(text).hasMatch() && leftWidth.match(text).hasMatch(),
+                 qPrintable(text));
+        QCOMPARE(run("pdftoppm", {"-r", "40", "-png", "-singlefile", pdf, pdf + "-p1"}).code, 0);
     }
 
     void wrongArguments() {
