@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
+#include <QEventLoop>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -13,6 +14,7 @@
 #include <QRadioButton>
 #include <QSettings>
 #include <QSpinBox>
+#include <QThread>
 #include <QVBoxLayout>
 #include <algorithm>
 
@@ -129,6 +131,7 @@ void PreferencesDialog::load(QSettings& settings, const QString& password) {
     user_->setText(c.user);
     password_->setText(password);
     passwordEnv_ = c.passwordEnv;
+    connectTimeout_s_ = c.connectTimeout_s;
     const int lang = language_->findData(settings.value("language").toString());
     language_->setCurrentIndex(std::max(0, lang));
     autosave_->setValue(autosaveSeconds(settings));
@@ -148,6 +151,7 @@ records::ConnectionSettings PreferencesDialog::connection() const {
                                      database_->text().trimmed(), user_->text().trimmed())
                                : records::ConnectionSettings::sqlite(sqlitePath_->text().trimmed());
     c.passwordEnv = passwordEnv_;
+    c.connectTimeout_s = connectTimeout_s_;
     c.password = password_->text();
     return c;
 }
@@ -169,15 +173,33 @@ QString PreferencesDialog::testConnection() {
         error = tr("Give the name of the clinic's database.");
     if (error.isEmpty()) {
         testResult_->setText(tr("Connecting..."));
-        testResult_->repaint();
-        try {
-            const records::RecordsDb db(c);
-            testResult_->setText(tr("Connected to %1 (records schema version %2).")
-                                     .arg(db.settings().describe())
-                                     .arg(db.schemaVersion()));
+        test_->setEnabled(false);
+        // On a worker thread (its own Qt SQL connection); the dialog keeps painting meanwhile
+        // (no input: nothing re-enters) for up to the connect timeout.
+        QString describe;
+        int version = 0;
+        QEventLoop wait;
+        QThread* worker = QThread::create([&] {
+            try {
+                const records::RecordsDb db(c);
+                describe = db.settings().describe();
+                version = db.schemaVersion();
+            } catch (const Error& e) {
+                error = e.message();
+            } catch (const std::exception& e) {
+                error = QString::fromUtf8(e.what());
+            }
+        });
+        connect(worker, &QThread::finished, &wait, &QEventLoop::quit);
+        worker->start();
+        wait.exec(QEventLoop::ExcludeUserInputEvents);
+        worker->wait();
+        delete worker;
+        test_->setEnabled(true);
+        if (error.isEmpty()) {
+            testResult_->setText(
+                tr("Connected to %1 (records schema version %2).").arg(describe).arg(version));
             return {};
-        } catch (const Error& e) {
-            error = e.message();
         }
     }
     if (!c.password.isEmpty()) error.replace(c.password, QStringLiteral("***"));  // never shown

@@ -62,6 +62,7 @@ class PreferencesDialog : public QDialog {
     QComboBox* language_;
     QSpinBox* autosave_;
     QString passwordEnv_ = QStringLiteral("PEDIS_PG_PASSWORD");
+    int connectTimeout_s_ = 10;  ///< kept from the settings (no field: pg_connect_timeout_s)
 };
 
 }  // namespace pedis::app

@@ -1,18 +1,21 @@
 // The Records page connects off the GUI thread (issue #7): a PostgreSQL "server" that accepts the
 // TCP connection and never answers (a listening socket nobody reads) holds the connection for its
 // whole connect timeout; meanwhile the event loop keeps turning (a 10 ms timer's gaps < 100 ms),
-// the page says "connecting...", then the error with what to do. A closed port fails fast with
-// the same kind of message; SQLite connects in the background too.
+// the page says "connecting...", then the error with what to do; the same for the preferences'
+// Test connection. A closed port fails fast with the same kind of message; SQLite connects in
+// the background too.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSqlDatabase>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
 
+#include "records/PreferencesDialog.h"
 #include "records/RecordsPage.h"
 
 using namespace pedis;
@@ -100,6 +103,45 @@ class TestRecordsConnectGui : public QObject {
         QVERIFY2(page.statusText().contains("cannot connect"), qPrintable(page.statusText()));
         QVERIFY(!page.isConnecting());
         QVERIFY(!page.db());
+    }
+
+    void preferencesTestConnectionKeepsPainting() {
+        if (!QSqlDatabase::isDriverAvailable("QPSQL"))
+            QSKIP("the Qt PostgreSQL driver is missing (Debian libqt6sql6-psql)");
+        int fd = -1;
+        const int port = silentServer(&fd);
+        QVERIFY(port > 0);
+        QSettings settings;
+        records::ConnectionSettings pg =
+            records::ConnectionSettings::postgres("127.0.0.1", port, "pedis", "nurse");
+        pg.connectTimeout_s = 3;
+        pg.toSettings(settings);
+        app::PreferencesDialog d;
+        d.load(settings);
+        d.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&d));
+        // A 10 ms timer keeps ticking while the test connection waits for the server.
+        QElapsedTimer t, since;
+        double worst = 0;
+        QTimer tick;
+        tick.setInterval(10);
+        connect(&tick, &QTimer::timeout, [&] {
+            worst = std::max(worst, since.nsecsElapsed() / 1e6);
+            since.restart();
+        });
+        t.start();
+        since.start();
+        tick.start();
+        const QString why = d.testConnection();
+        tick.stop();
+        ::close(fd);
+        settings.clear();
+        qInfo("test connection: failed after %.2f s, longest timer gap %.1f ms",
+              t.elapsed() / 1000.0, worst);
+        QVERIFY2(t.elapsed() > 2500, "the test did not wait for the server");
+        QVERIFY2(worst < 100, qPrintable(QString("the dialog stalled %1 ms").arg(worst)));
+        QVERIFY2(why.contains("check the server address"), qPrintable(why));
+        QVERIFY2(d.testResult().contains("Cannot connect"), qPrintable(d.testResult()));
     }
 
     void closedPortFailsWithWhatToDo() {
