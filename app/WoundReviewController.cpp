@@ -130,6 +130,7 @@ void WoundReviewController::clear() {
     savedMask_ = QImage();
     savedExudate_ = 0;
     exudate_ = 0;
+    exudateChosen_ = false;
     pending_ = false;
     panel_->imageView()->setPhoto({});
     panel_->imageView()->setMask({});
@@ -161,8 +162,9 @@ void WoundReviewController::loadSaved(const QString& folder) {
 }
 
 QJsonObject WoundReviewController::edits() const {
-    if (!remeasurer_ || mask_.isNull()) return {};
-    QJsonObject e{{"exudate_score", exudate_}, {"outline_edited", isEdited()}};
+    // Only what the user chose: automatic values come again from the (possibly changed) options.
+    if (!remeasurer_ || mask_.isNull() || (!isEdited() && !exudateChosen_)) return {};
+    QJsonObject e{{"exudate_score", exudateChosen_ ? exudate_ : 0}, {"outline_edited", isEdited()}};
     if (isEdited()) {
         QByteArray png;
         QBuffer buffer(&png);
@@ -232,8 +234,10 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
                                       ? tr("(autosaved)")
                                       : QDir::toNativeSeparators(savedMaskPath_)));
     }
-    if (previous.isNull())
+    if (previous.isNull()) {
         exudate_ = savedExudate_ ? savedExudate_ : std::clamp(to.exudateScore, 0, 3);
+        exudateChosen_ = savedExudate_ != 0;
+    }
     measurements_->setExudateScore(exudate_);
     panel_->imageView()->setPhoto(photo_);
     // The automatic measurements at once; the worker adds the tissue map, depth and boundary.
@@ -269,6 +273,7 @@ void WoundReviewController::setExudateScore(int score) {
 
 void WoundReviewController::applyExudateScore(int score) {
     exudate_ = std::clamp(score, 0, 3);
+    exudateChosen_ = true;
     measurements_->setExudateScore(exudate_);
     refreshPanel();
 }

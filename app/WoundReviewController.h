@@ -46,8 +46,8 @@ class WoundReviewController : public QObject {
     /// Writes masks/photo_1_outline_edited.png (when edited; the automatic outline is never
     /// overwritten) and wound.json into the session folder. Throws pedis::Error.
     void save(const QString& folder);
-    /// The user's edits for the autosave: {"exudate_score", "outline_edited", "outline_png"
-    /// (base64 PNG of the edited outline, photo 1 px)}; {} before the review starts.
+    /// The user's edits for the autosave: {"exudate_score" (0: not chosen), "outline_edited",
+    /// "outline_png" (base64 PNG of the edited outline, photo 1 px)}; {} when nothing is edited.
     QJsonObject edits() const;
     /// Recovered edits (edits()), applied like a saved review when the pipeline delivers.
     void restoreEdits(const QJsonObject& edits);
@@ -100,6 +100,7 @@ class WoundReviewController : public QObject {
     QString savedMaskPath_;  ///< where savedMask_ came from ("" when recovered)
     QImage savedMask_;
     int savedExudate_ = 0;
+    bool exudateChosen_ = false;  ///< the score was set by the user (or a saved review)
 };
 
 }  // namespace pedis::app

@@ -66,7 +66,15 @@ void MainWindow::createAutosave(int seconds) {
 
 QJsonObject MainWindow::sessionEdits() {
     QJsonObject edits;
-    if (!review_->feet().isEmpty())
+    // Only reviews the user edited: automatic landmarks come again from the (possibly changed)
+    // options, so they are no edit to recover.
+    bool footEdited = false;
+    for (const measurement::FootReview& f : review_->feet()) {
+        footEdited = footEdited || !f.overrides_mm.isEmpty();
+        for (const auto& d : measurement::footLandmarkDefinitions())
+            footEdited = footEdited || f.isLandmarkEdited(d.key);
+    }
+    if (footEdited)
         edits["foot"] = QJsonObject{
             {"landmarks",
              QJsonDocument::fromJson(measurement::landmarksJson(review_->feet())).object()},
