@@ -8,9 +8,12 @@
 //   writeCameraFile(c, "camera.json");
 //
 // Corners: cv::findChessboardCorners then cv::cornerSubPix; model: cv::calibrateCamera (Zhang).
+#include <Eigen/Core>
 #include <functional>
+#include <vector>
 
 #include "core/Stage.h"
+#include "io/Images.h"
 #include "wound/WoundData.h"
 
 namespace pedis::wound {
@@ -41,6 +44,38 @@ struct ChessboardOptions {
                   "Half side of the sub-pixel corner search window (cv::cornerSubPix)");
     }
 };
+
+/// A calibration passes when its RMS reprojection error is at most this (px). OpenCV's samples
+/// reach 0.2-0.5 px on good photos; above 1 px the corners or the lens model are wrong.
+inline constexpr double kChessboardPassRms_px = 1.0;
+/// Calibration needs the whole board in at least this many photos; 10-15 views are advised.
+inline constexpr int kChessboardMinViews = 3;
+
+/// The board found (or not) in one photo. Pixel coordinates as geometry::Camera: (0, 0) is the
+/// centre of the top-left pixel.
+struct ChessboardDetection {
+    QString photo;                            ///< absolute path ("" for an image in memory)
+    int width = 0, height = 0;                ///< px
+    bool found = false;                       ///< every cols x rows inner corner found
+    std::vector<Eigen::Vector2d> corners_px;  ///< sub-pixel, row by row as the board frame (px)
+    QString reason;                           ///< why the board was not found, what to do
+    double sharpness = 0;                     ///< variance of the Laplacian (grey levels^2)
+};
+
+/// Finds the cols x rows inner corners (findChessboardCorners, cornerSubPix). Never throws: an
+/// unreadable photo or a board not found gives found = false with the reason.
+ChessboardDetection detectChessboard(const QString& photo, const ChessboardOptions& options);
+ChessboardDetection detectChessboard(const io::RgbImage& image, const ChessboardOptions& options);
+
+/// Calibrates from detections: the found ones, in order (result.images and perViewRms_px follow
+/// them; photos not found go to result.rejected). Throws pedis::Error when sizes differ or fewer
+/// than kChessboardMinViews boards were found.
+CameraCalibration calibrateFromDetections(const std::vector<ChessboardDetection>& detections,
+                                          const ChessboardOptions& options);
+
+/// Variance of the Laplacian of the grey image: the sharpness measure of the wound pipeline
+/// (TwoViewOptions::minSharpness; below it a photo is refused as blurred).
+double laplacianVariance(const io::RgbImage& image);
 
 /// The chessboard photos of a folder (*.png, *.jpg, *.jpeg, *.bmp, *.tif), sorted by name.
 /// Throws pedis::Error for a missing or empty folder.

@@ -53,6 +53,11 @@ QJsonObject toJson(const CameraCalibration& c) {
         {"rejected", QJsonArray::fromStringList(c.rejected)},
         {"pattern", QJsonObject{{"inner_corners", QJsonArray{c.cols, c.rows}}, {"square_mm", c.square_mm}}},
     };
+    if (!c.calibratedUtc.isEmpty()) {
+        QJsonObject cal = json["calibration"].toObject();
+        cal["calibrated_utc"] = c.calibratedUtc;
+        json["calibration"] = cal;
+    }
     return json;
 }
 
@@ -61,6 +66,7 @@ CameraCalibration calibrationFromJson(const QJsonObject& json) {
     c.intrinsics = geometry::cameraFromJson(json).intrinsics;
     const QJsonObject cal = json.value("calibration").toObject();
     c.rms_px = cal.value("rms_px").toDouble();
+    c.calibratedUtc = cal.value("calibrated_utc").toString();
     for (const auto& v : cal.value("per_view_rms_px").toArray()) c.perViewRms_px.push_back(v.toDouble());
     for (const auto& v : cal.value("images").toArray()) c.images << v.toString();
     for (const auto& v : cal.value("rejected").toArray()) c.rejected << v.toString();

@@ -37,11 +37,13 @@ struct CameraCalibration : core::Data {
     int cols = 9, rows = 6;           ///< inner corners
     double square_mm = 10;
     QString source;                   ///< folder calibrated or camera file loaded
+    QString calibratedUtc;            ///< when it was made (ISO 8601 UTC); "" when not recorded
     QString summary() const override;
 };
 
 /// The camera file (`pedis-cli calibrate chessboard --out camera.json`): geometry::toJson of the
-/// camera plus "calibration": {rms_px, per_view_rms_px, images, rejected, pattern}.
+/// camera plus "calibration": {rms_px, per_view_rms_px, images, rejected, pattern, and
+/// calibrated_utc when known}.
 QJsonObject toJson(const CameraCalibration& c);
 /// Throws pedis::Error naming the missing field.
 CameraCalibration calibrationFromJson(const QJsonObject& json);
