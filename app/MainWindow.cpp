@@ -1,7 +1,6 @@
 #include "MainWindow.h"
 
 #include <QActionGroup>
-#include <algorithm>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDateTime>
@@ -21,40 +20,48 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QUndoCommand>
 #include <QUndoStack>
+#include <algorithm>
 
 #include "AcquisitionController.h"
+#include "ChessboardWizard.h"
 #include "FootReviewController.h"
-#include "core/SessionAutosave.h"
-#include "records/MainWindowRecords.h"
-#include "records/PreferencesDialog.h"
-#include "records/RecordsPage.h"
 #include "MeasurementTable.h"
 #include "OptionsForm.h"
 #include "StageListView.h"
 #include "Translations.h"
+#include "VtkView.h"
+#include "WoundCaptureDialog.h"
 #include "WoundImportDialog.h"
 #include "WoundMeasurementsPanel.h"
 #include "WoundReviewController.h"
 #include "WoundReviewPanel.h"
-#include "VtkView.h"
+#include "acquisition/SimulatedWoundCamera.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/Pipeline.h"
 #include "core/PipelineModel.h"
+#include "core/SessionAutosave.h"
 #include "core/Versions.h"
 #include "geometry/Mesh.h"
 #include "io/MeshIO.h"
 #include "io/export/SessionRecord.h"
-#include "report/Report.h"
 #include "measurement/FootReview.h"
 #include "measurement/MeasureFootStage.h"
 #include "reconstruction/DepthClouds.h"
+#include "records/MainWindowRecords.h"
+#include "records/PreferencesDialog.h"
+#include "records/RecordsPage.h"
 #include "render/VtkConvert.h"
+#include "report/Report.h"
 #include "workflows/Workflows.h"
 #include "wound/WoundImport.h"
+#ifdef PEDIS_HAVE_QT_MULTIMEDIA
+#include "devices/WebcamSource.h"
+#endif
 
 #include <vtkCamera.h>
 #include <vtkNew.h>
@@ -196,6 +203,12 @@ void MainWindow::buildDocks() {
     woundTableDock->setWidget(woundTable);
     addDockWidget(Qt::RightDockWidgetArea, woundTableDock);
     wound_ = new WoundReviewController(woundPanel, woundTable, view_, undo_, this);
+    // The exudate score is review state of the session: session.json keeps it (and autosaves it).
+    connect(wound_, &WoundReviewController::sessionStateChanged, this, [this] {
+        if (!session_ || pipelineId_ != "wound") return;
+        session_->json()["wound_review"] = wound_->sessionState();
+        noteSessionEdit();
+    });
     connect(wound_, &WoundReviewController::message, this, [this](const QString& text) {
         statusLabel_->setText(text);
         log(text);
@@ -293,6 +306,14 @@ void MainWindow::buildMenus() {
     acquisition_ = new AcquisitionController(
         this, wf, [this] { return session_ ? session_->folder() : QString(); },
         [this](const QString& folder) { openSession(folder); });
+
+    QMenu* calibrate = menuBar()->addMenu(tr("&Calibrate"));
+    calibrate->setObjectName("calibrateMenu");
+    calibrate
+        ->addAction(tr("&Wound camera (chessboard)..."),
+                    QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_K), this,
+                    [this] { calibrateWoundCamera(); })
+        ->setObjectName("actionCalibrateWoundCamera");
 
     QMenu* run = menuBar()->addMenu(tr("&Pipeline"));
     run->addAction(tr("&Run"), QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] { runPipeline(); });
@@ -471,6 +492,8 @@ bool MainWindow::saveSessionTo(const QString& folder) {
     if (!session_) session_ = core::Session::create(pipelineId_ == "foot" ? "foot-rgbd" : pipelineId_);
     for (const QString& id : pipeline_->stageIds())
         session_->setStageOptions(id, pipeline_->stage(id).options());
+    if (pipelineId_ == "wound" && wound_->hasWound())
+        session_->json()["wound_review"] = wound_->sessionState();
     try {
         try {
             session_->save(folder);
@@ -718,8 +741,70 @@ void MainWindow::saveReview(const QString& folder) {
                         measurement::reviewMeasurementsJson(review_->feet()));
 }
 
+std::unique_ptr<acquisition::FrameSource> MainWindow::woundCamera(bool chessboard) {
+#ifdef PEDIS_HAVE_QT_MULTIMEDIA
+    if (WebcamSource::available() > 0) return std::make_unique<WebcamSource>();
+#endif
+    // No camera connected: the simulated one, which "moves" to its next viewpoint after each
+    // photo as the clinician would.
+    auto sim = std::make_unique<acquisition::SimulatedWoundCamera>(
+        chessboard ? acquisition::SimulatedWoundCamera::Scene::Chessboard
+                   : acquisition::SimulatedWoundCamera::Scene::Wound,
+        1);
+    return sim;
+}
+
+namespace {
+/// The simulated camera among `dialog`'s children moves to pose `next()` when `signal` fires.
+template <class D, class S>
+void moveSimulatedCamera(D* dialog, S signal, std::function<int()> next) {
+    if (!dialog) return;
+    if (auto* sim = dialog->template findChild<acquisition::SimulatedWoundCamera*>())
+        QObject::connect(dialog, signal, sim,
+                         [sim, next] { sim->setPose(next() % sim->poseCount()); });
+}
+}  // namespace
+
+void MainWindow::calibrateWoundCamera() {
+    const QString base = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    const QString folder = QDir(base).filePath(
+        "calibration/chessboard-" + QDateTime::currentDateTimeUtc().toString("yyyyMMdd-HHmmss"));
+    std::unique_ptr<acquisition::FrameSource> camera = woundCamera(true);
+    auto* wizard = new widgets::ChessboardWizard(camera.get(), folder,
+                                                 QDir(folder).filePath("camera.json"), this);
+    camera.release()->setParent(wizard);
+    wizard->setAttribute(Qt::WA_DeleteOnClose);
+    moveSimulatedCamera(wizard, &widgets::ChessboardWizard::photosChanged,
+                        [wizard] { return wizard->photoCount(); });
+    connect(wizard, &widgets::ChessboardWizard::saved, this, [this](const QString& path) {
+        QSettings().setValue("woundCameraFile", path);
+        log(tr("Wound camera calibrated: %1 (File > Import wound photos uses it)")
+                .arg(QDir::toNativeSeparators(path)));
+    });
+    wizard->open();
+}
+
 void MainWindow::importWoundPhotos() {
     widgets::WoundImportDialog dialog(this);
+    dialog.setCameraFactory([this](bool chessboard) { return woundCamera(chessboard); });
+    const QString lastCamera = QSettings().value("woundCameraFile").toString();
+    if (!lastCamera.isEmpty() && QFileInfo::exists(lastCamera)) dialog.setCameraFile(lastCamera);
+    connect(dialog.captureButton(), &QPushButton::clicked, &dialog, [&dialog] {
+        // openCapture() ran first (connected earlier): its dialog is the newest child.
+        const auto all = dialog.findChildren<widgets::WoundCaptureDialog*>();
+        if (!all.isEmpty())
+            moveSimulatedCamera(all.last(), &widgets::WoundCaptureDialog::photoTaken,
+                                [d = all.last()] { return int(d->photos().size()); });
+    });
+    connect(dialog.makeCalibrationButton(), &QPushButton::clicked, &dialog, [this, &dialog] {
+        const auto all = dialog.findChildren<widgets::ChessboardWizard*>();
+        if (all.isEmpty()) return;
+        auto* w = all.last();
+        moveSimulatedCamera(w, &widgets::ChessboardWizard::photosChanged,
+                            [w] { return w->photoCount(); });
+        connect(w, &widgets::ChessboardWizard::saved, this,
+                [](const QString& path) { QSettings().setValue("woundCameraFile", path); });
+    });
     if (dialog.exec() != QDialog::Accepted) return;
     wound::WoundImportOptions o;
     o.photos = dialog.photos();
@@ -751,6 +836,7 @@ void MainWindow::loadReview(const QString& folder) {
         const QJsonObject m = QFileInfo::exists(mPath) ? readJsonObject(mPath) : QJsonObject();
         review_->setSavedReview(l, m);
         wound_->loadSaved(folder);
+        if (session_) wound_->setSessionState(session_->json().value("wound_review").toObject());
     } catch (const Error& e) {
         log(tr("The saved landmarks were not read: %1").arg(e.message()));
     }

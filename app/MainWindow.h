@@ -22,6 +22,9 @@ class QProgressBar;
 class QPushButton;
 class QUndoStack;
 
+namespace pedis::acquisition {
+class FrameSource;
+}
 namespace pedis::core {
 class SessionAutosave;
 class Pipeline;
@@ -98,6 +101,12 @@ public:
     WoundReviewController* woundReview() const { return wound_; }
     /// File > Import wound photos: a new wound session from photos (dialog), opened and run.
     void importWoundPhotos();
+    /// Calibrate > Wound camera: the chessboard wizard (window-modal); the saved camera file is
+    /// remembered for the next import.
+    void calibrateWoundCamera();
+    /// The wound camera: the first webcam when one is connected, else the simulated one (at a
+    /// chessboard for the calibration wizard when `chessboard`).
+    static std::unique_ptr<acquisition::FrameSource> woundCamera(bool chessboard);
     widgets::MeasurementTable* measurementTable() const { return table_; }
     widgets::OptionsForm* optionsForm() const { return optionsForm_; }
     QUndoStack* undoStack() const { return undo_; }

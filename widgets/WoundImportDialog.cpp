@@ -1,19 +1,29 @@
 #include "WoundImportDialog.h"
 
 #include <QCoreApplication>
+#include <QDateTime>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QSpinBox>
+#include <QStandardPaths>
 #include <QVBoxLayout>
 #include <functional>
+
+#include "ChessboardWizard.h"
+#include "WoundCaptureDialog.h"
+#include "core/Error.h"
+#include "wound/ChessboardCalibration.h"
+#include "wound/WoundData.h"
 
 namespace pedis::widgets {
 
@@ -47,11 +57,21 @@ WoundImportDialog::WoundImportDialog(QWidget* parent) : QDialog(parent) {
                                                                 tr("Images (*.jpg *.jpeg *.png)"));
         photos_->addItems(files);
     });
+    capture_ = new QPushButton(tr("Capture from camera..."), this);
+    capture_->setObjectName("captureWoundPhotos");
+    capture_->setToolTip(
+        tr("Take photo 1 and photo 2 with a connected camera, with a framing guide "
+           "and a sharpness check"));
+    capture_->setEnabled(false);
+    connect(capture_, &QPushButton::clicked, this, [this] { openCapture(); });
     auto* photoBox = new QWidget(this);
     auto* pv = new QVBoxLayout(photoBox);
     pv->setContentsMargins(0, 0, 0, 0);
     pv->addWidget(photos_);
-    pv->addWidget(add);
+    auto* photoButtons = new QHBoxLayout;
+    photoButtons->addWidget(add);
+    photoButtons->addWidget(capture_);
+    pv->addLayout(photoButtons);
     form->addRow(tr("Photos"), photoBox);
 
     useFile_ = new QRadioButton(tr("Camera file"), this);
@@ -59,10 +79,22 @@ WoundImportDialog::WoundImportDialog(QWidget* parent) : QDialog(parent) {
     useBoard_->setChecked(true);
     cameraFile_ = new QLineEdit(this);
     boardFolder_ = new QLineEdit(this);
-    form->addRow(useFile_, withBrowse(this, cameraFile_, [this] {
-                     return QFileDialog::getOpenFileName(this, tr("Camera file"), {},
-                                                         tr("Camera (*.json)"));
-                 }));
+    auto* fileRow = withBrowse(this, cameraFile_, [this] {
+        return QFileDialog::getOpenFileName(this, tr("Camera file"), {}, tr("Camera (*.json)"));
+    });
+    makeCalibration_ = new QPushButton(tr("Make calibration..."), fileRow);
+    makeCalibration_->setObjectName("makeCalibration");
+    makeCalibration_->setToolTip(
+        tr("Calibrate the camera with the chessboard wizard and use the "
+           "camera file it saves"));
+    fileRow->layout()->addWidget(makeCalibration_);
+    connect(makeCalibration_, &QPushButton::clicked, this, [this] { openCalibrationWizard(); });
+    form->addRow(useFile_, fileRow);
+    calibrationInfo_ = new QLabel(this);
+    calibrationInfo_->setObjectName("calibrationInfo");
+    calibrationInfo_->setWordWrap(true);
+    form->addRow(QString(), calibrationInfo_);
+    connect(cameraFile_, &QLineEdit::textChanged, this, [this] { showCalibrationInfo(); });
     form->addRow(useBoard_, withBrowse(this, boardFolder_, [this] {
                      return QFileDialog::getExistingDirectory(this,
                                                               tr("Folder of chessboard photos"));
@@ -114,6 +146,102 @@ WoundImportDialog::WoundImportDialog(QWidget* parent) : QDialog(parent) {
             accept();
     });
     layout->addWidget(buttons);
+}
+
+void WoundImportDialog::setCameraFactory(CameraFactory factory) {
+    factory_ = std::move(factory);
+    capture_->setEnabled(bool(factory_));
+}
+
+void WoundImportDialog::addPhotos(const QStringList& files) {
+    for (const QString& f : files)
+        if (!f.isEmpty()) photos_->addItem(f);
+}
+
+void WoundImportDialog::setCameraFile(const QString& path) {
+    useFile_->setChecked(true);
+    cameraFile_->setText(path);
+    showCalibrationInfo();
+}
+
+void WoundImportDialog::showCalibrationInfo() {
+    const QString path = cameraFile_->text();
+    if (path.isEmpty()) {
+        calibrationInfo_->clear();
+        return;
+    }
+    try {
+        const wound::CameraCalibration c = wound::readCameraFile(path);
+        const QDateTime when = QDateTime::fromString(c.calibratedUtc, Qt::ISODate);
+        const QString date = when.isValid() ? when.toUTC().toString("yyyy-MM-dd HH:mm 'UTC'")
+                                            : tr("date not recorded");
+        const bool pass = c.rms_px > 0 && c.rms_px <= wound::kChessboardPassRms_px;
+        calibrationInfo_->setText(
+            tr("Calibrated %1, RMS %2 px (%3), %4 x %5 px, %6 photos")
+                .arg(date)
+                .arg(c.rms_px, 0, 'f', 3)
+                .arg(c.rms_px <= 0 ? tr("not recorded")
+                     : pass        ? tr("pass")
+                                   : tr("above %1 px").arg(wound::kChessboardPassRms_px))
+                .arg(c.intrinsics.width)
+                .arg(c.intrinsics.height)
+                .arg(c.images.size()));
+        calibrationInfo_->setStyleSheet(pass ? "color: #008c00" : "color: #c80000");
+    } catch (const Error& e) {
+        calibrationInfo_->setText(e.message());
+        calibrationInfo_->setStyleSheet("color: #c80000");
+    }
+}
+
+QString WoundImportDialog::newCaptureFolder(const QString& what) const {
+    const QString base =
+        captureFolder_.isEmpty()
+            ? QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/captures"
+            : captureFolder_;
+    const QString stamp = QDateTime::currentDateTimeUtc().toString("yyyyMMdd-HHmmss");
+    QString folder = QDir(base).filePath(what + "-" + stamp);
+    for (int k = 2; QFileInfo::exists(folder); ++k)
+        folder = QDir(base).filePath(QStringLiteral("%1-%2-%3").arg(what, stamp).arg(k));
+    return folder;
+}
+
+WoundCaptureDialog* WoundImportDialog::openCapture() {
+    if (!factory_) return nullptr;
+    std::unique_ptr<acquisition::FrameSource> source;
+    try {
+        source = factory_(false);
+    } catch (const Error& e) {
+        QMessageBox::warning(this, windowTitle(), e.message());
+        return nullptr;
+    }
+    if (!source) return nullptr;
+    auto* dialog = new WoundCaptureDialog(source.get(), newCaptureFolder("wound"), this);
+    source.release()->setParent(dialog);  // lives as long as the dialog
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this, dialog] { addPhotos(dialog->photos()); });
+    dialog->open();
+    return dialog;
+}
+
+ChessboardWizard* WoundImportDialog::openCalibrationWizard() {
+    std::unique_ptr<acquisition::FrameSource> source;
+    if (factory_) {
+        try {
+            source = factory_(true);
+        } catch (const Error& e) {
+            QMessageBox::warning(this, windowTitle(), e.message());
+        }
+    }
+    const QString folder = newCaptureFolder("chessboard");
+    auto* wizard =
+        new ChessboardWizard(source.get(), folder, QDir(folder).filePath("camera.json"), this);
+    if (source) source.release()->setParent(wizard);
+    wizard->setPattern(cols_->value(), rows_->value(), square_->value());
+    wizard->setAttribute(Qt::WA_DeleteOnClose);
+    connect(wizard, &ChessboardWizard::saved, this,
+            [this](const QString& path) { setCameraFile(path); });
+    wizard->open();
+    return wizard;
 }
 
 QStringList WoundImportDialog::photos() const {

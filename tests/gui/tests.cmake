@@ -23,3 +23,9 @@ set_tests_properties(test_acquisition_gui PROPERTIES TIMEOUT 900)
 # The wound review end to end on a simulated wound session: brush and polygon edits of the
 # outline, undo/redo, exudate score, save and re-open, relative only without a marker.
 pedis_add_test(test_wound_review_gui SOURCES gui/test_wound_review_gui.cpp LIBS pedis_app LABEL gui)
+# The wound workflow's chessboard wizard, import with calibration, capture dialog with the
+# framing guide and the sharpness indicator, on the simulated wound camera.
+pedis_add_test(test_wound_capture_gui SOURCES gui/test_wound_capture_gui.cpp LIBS pedis_app LABEL gui)
+# The chessboard wizard on OpenCV's sample chessboard photos (../shared/data).
+pedis_add_test(test_chessboard_wizard_data SOURCES gui/test_chessboard_wizard_data.cpp LIBS pedis_widgets LABEL gui)
+set_tests_properties(test_chessboard_wizard_data PROPERTIES LABELS "gui;data")
