@@ -127,6 +127,7 @@ void WoundReviewController::clear() {
     automaticPath_.clear();
     savedMaskPath_.clear();
     savedExudate_ = 0;
+    savedExudateSet_ = false;
     exudate_ = 0;
     pending_ = false;
     panel_->imageView()->setPhoto({});
@@ -140,10 +141,12 @@ void WoundReviewController::clear() {
 void WoundReviewController::loadSaved(const QString& folder) {
     savedMaskPath_.clear();
     savedExudate_ = 0;
+    savedExudateSet_ = false;
     const QString path = QDir(folder).filePath("wound.json");
     if (!QFileInfo::exists(path)) return;
     const QJsonObject j = QJsonDocument::fromJson(readWholeFile(path)).object();
     savedExudate_ = std::clamp(j.value("exudate_score").toInt(), 0, 3);
+    savedExudateSet_ = j.contains("exudate_score");
     const QJsonObject review = j.value("review").toObject();
     if (review.value("edited").toBool()) {
         const QString mask = QDir(folder).absoluteFilePath(review.value("outline_mask").toString());
@@ -199,7 +202,7 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
                              .arg(QDir::toNativeSeparators(savedMaskPath_)));
     }
     if (previous.isNull())
-        exudate_ = savedExudate_ ? savedExudate_ : std::clamp(to.exudateScore, 0, 3);
+        exudate_ = savedExudateSet_ ? savedExudate_ : std::clamp(to.exudateScore, 0, 3);
     measurements_->setExudateScore(exudate_);
     panel_->imageView()->setPhoto(photo_);
     // The automatic measurements at once; the worker adds the tissue map, depth and boundary.
@@ -237,6 +240,18 @@ void WoundReviewController::applyExudateScore(int score) {
     exudate_ = std::clamp(score, 0, 3);
     measurements_->setExudateScore(exudate_);
     refreshPanel();
+    emit sessionStateChanged();
+}
+
+QJsonObject WoundReviewController::sessionState() const {
+    if (!remeasurer_) return {};
+    return QJsonObject{{"exudate_score", exudate_}};
+}
+
+void WoundReviewController::setSessionState(const QJsonObject& state) {
+    if (!state.contains("exudate_score")) return;
+    savedExudate_ = std::clamp(state.value("exudate_score").toInt(), 0, 3);
+    savedExudateSet_ = true;
 }
 
 void WoundReviewController::remeasure() {

@@ -5,6 +5,7 @@
 // exudate score, and the session files (masks/photo_1_outline_edited.png, wound.json). Every
 // computation is wound::WoundRemeasurer (pipeline/wound), run on a QThreadPool worker.
 #include <QImage>
+#include <QJsonObject>
 #include <QObject>
 #include <memory>
 #include <optional>
@@ -42,6 +43,11 @@ class WoundReviewController : public QObject {
     /// Reads the review saved in `folder` (wound.json "review", "exudate_score"); applied when
     /// the pipeline delivers the measurements.
     void loadSaved(const QString& folder);
+    /// The review state kept in session.json ("wound_review": {"exudate_score"}), so that it
+    /// reopens and autosaves with the session; empty before a wound is measured.
+    QJsonObject sessionState() const;
+    /// Applies the state of session.json (it wins over wound.json's); call after loadSaved().
+    void setSessionState(const QJsonObject& state);
     /// Writes masks/photo_1_outline_edited.png (when edited; the automatic outline is never
     /// overwritten) and wound.json into the session folder. Throws pedis::Error.
     void save(const QString& folder);
@@ -66,6 +72,8 @@ class WoundReviewController : public QObject {
     /// A new measurement of the current outline is shown (or its failure, in the panel).
     void measured();
     void message(const QString& text);
+    /// The exudate score changed (by the user, undo or redo): sessionState() changed.
+    void sessionStateChanged();
 
   private:
     void remeasure();
@@ -93,6 +101,7 @@ class WoundReviewController : public QObject {
     // Saved review of the session (loadSaved).
     QString savedMaskPath_;
     int savedExudate_ = 0;
+    bool savedExudateSet_ = false;
 };
 
 }  // namespace pedis::app

@@ -2,6 +2,7 @@
 // pipeline runs in the main window, the outline of photo 1 is edited with the brush through
 // QTest mouse events on the 2D view (the area grows by the painted area), undo and redo, a
 // polygon subtracted, the exudate score set, save and re-open (the edit and the score are kept,
+// the score also in session.json, through undo/redo,
 // the automatic outline untouched), and a capture without a marker shows "relative only".
 #include <QCheckBox>
 #include <QComboBox>
@@ -274,6 +275,32 @@ class TestWoundReviewGui : public QObject {
         QCOMPARE(w2.woundReview()->exudateScore(), 2);
         QVERIFY(std::abs(area(w2.woundReview()) - area2) < 1e-9);
         QCOMPARE(w2.findChild<widgets::WoundMeasurementsPanel*>()->exudateScore(), 2);
+        // The score is review state of the session: session.json holds it too.
+        const auto sessionScore = [] {
+            return QJsonDocument::fromJson(readWholeFile(gSession + "/session.json"))
+                .object()["wound_review"]
+                .toObject()["exudate_score"];
+        };
+        QCOMPARE(sessionScore().toInt(-1), 2);
+        // Score 3, undone to 2 and redone; session.json saves the score shown.
+        auto* table2 = w2.findChild<widgets::WoundMeasurementsPanel*>();
+        table2->exudateBox()->setCurrentIndex(table2->exudateBox()->findData(3));
+        QCOMPARE(w2.woundReview()->exudateScore(), 3);
+        w2.undoStack()->undo();
+        QCOMPARE(w2.woundReview()->exudateScore(), 2);
+        QCOMPARE(table2->exudateScore(), 2);
+        w2.undoStack()->redo();
+        QCOMPARE(w2.woundReview()->exudateScore(), 3);
+        QVERIFY(w2.saveSessionTo(gSession));
+        QCOMPARE(sessionScore().toInt(-1), 3);
+        // Re-opened from session.json alone (wound.json removed): the score is back.
+        QVERIFY(QFile::remove(gSession + "/wound.json"));
+        app::MainWindow w3;
+        w3.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w3));
+        QVERIFY(openAndMeasure(w3, gSession));
+        QCOMPARE(w3.woundReview()->exudateScore(), 3);
+        QCOMPARE(w3.findChild<widgets::WoundMeasurementsPanel*>()->exudateScore(), 3);
         qInfo("whole review: %.1f s", clock.elapsed() / 1000.0);
     }
 
