@@ -44,7 +44,16 @@ int cmdCalibrate(const QStringList& args) {
                        {"k3", p.isSet("k3")}, {"fix_aspect_ratio", p.isSet("fix-aspect-ratio")}};
     if (const QString err = core::applyVariantMap(o, values); !err.isEmpty())
         throw UsageError_{QStringLiteral("calibrate chessboard: ") + err};
-    const wound::CameraCalibration c = wound::calibrateChessboard(wound::chessboardPhotos(o.images), o);
+    // Photo by photo as the GUI's chessboard wizard: the board found or why not, then each
+    // used photo's reprojection error.
+    std::vector<wound::ChessboardDetection> detections;
+    for (const QString& photo : wound::chessboardPhotos(o.images)) {
+        wound::ChessboardDetection d = wound::detectChessboard(photo, o);
+        if (d.width == 0) throw Error(QStringLiteral("calibrate chessboard: ") + d.reason);
+        d.photo = photo;
+        detections.push_back(std::move(d));
+    }
+    const wound::CameraCalibration c = wound::calibrateFromDetections(detections, o);
     wound::writeCameraFile(c, p.value("out"));
     if (p.isSet("json")) {
         printLine(json(wound::toJson(c)));
@@ -55,6 +64,19 @@ int cmdCalibrate(const QStringList& args) {
                       .arg(k.fx, 0, 'f', 2).arg(k.fy, 0, 'f', 2).arg(k.cx, 0, 'f', 2).arg(k.cy, 0, 'f', 2)
                       .arg(k.k1, 0, 'g', 5).arg(k.k2, 0, 'g', 5).arg(k.p1, 0, 'g', 5).arg(k.p2, 0, 'g', 5)
                       .arg(k.k3, 0, 'g', 5));
+        int used = 0;
+        for (const auto& d : detections) {
+            const QString name = QFileInfo(d.photo).fileName();
+            if (d.found && used < int(c.perViewRms_px.size()))
+                printLine(QStringLiteral("  %1: %2 corners, reprojection error %3 px")
+                              .arg(name).arg(d.corners_px.size()).arg(c.perViewRms_px[std::size_t(used++)], 0, 'f', 3));
+            else
+                printLine(QStringLiteral("  %1: board not found: %2").arg(name, d.reason));
+        }
+        printLine(QStringLiteral("rms %1 px: %2 (threshold %3 px)")
+                      .arg(c.rms_px, 0, 'f', 4)
+                      .arg(c.rms_px <= wound::kChessboardPassRms_px ? QStringLiteral("pass") : QStringLiteral("above the threshold"))
+                      .arg(wound::kChessboardPassRms_px));
         printLine(QStringLiteral("camera file written to %1").arg(p.value("out")));
     }
     return Success;
