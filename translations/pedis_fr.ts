@@ -581,6 +581,17 @@
     </message>
 </context>
 <context>
+    <name>pedis::acquisition::SimulatedWoundCamera</name>
+    <message>
+        <source>Simulated wound camera (leg with an ulcer and a marker)</source>
+        <translation>Caméra de plaie simulée (jambe avec un ulcère et un marqueur)</translation>
+    </message>
+    <message>
+        <source>Simulated wound camera (printed chessboard)</source>
+        <translation>Caméra de plaie simulée (damier imprimé)</translation>
+    </message>
+</context>
+<context>
     <name>pedis::acquisition::ThreadedSource</name>
     <message>
         <source>%1: the device stopped responding (cable or power?); reconnect it and restart the previews</source>
@@ -1130,6 +1141,18 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
     <message>
         <source>Wound session created in %1</source>
         <translation>Session de plaie créée dans %1</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate</source>
+        <translation>É&amp;talonner</translation>
+    </message>
+    <message>
+        <source>&amp;Wound camera (chessboard)...</source>
+        <translation>Caméra des &amp;plaies (damier)...</translation>
+    </message>
+    <message>
+        <source>Wound camera calibrated: %1 (File &gt; Import wound photos uses it)</source>
+        <translation>Caméra des plaies étalonnée : %1 (Fichier &gt; Importer des photos de plaie l&apos;utilise)</translation>
     </message>
 </context>
 <context>
@@ -2175,6 +2198,264 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
     </message>
 </context>
 <context>
+    <name>pedis::widgets::ChessboardPicture</name>
+    <message>
+        <source>%1 x %2 inner corners (red), squares %3 mm</source>
+        <translation>%1 x %2 coins intérieurs (en rouge), cases de %3 mm</translation>
+    </message>
+    <message>
+        <source>10-15 photos: straight and tilted 20-40 degrees, the board near every corner</source>
+        <translation>10 à 15 photos : de face et inclinées de 20 à 40 degrés, le damier près de chaque coin</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::ChessboardWizard</name>
+    <message>
+        <source>Calibrate the wound camera (chessboard)</source>
+        <translation>Étalonner la caméra des plaies (damier)</translation>
+    </message>
+    <message>
+        <source>The chessboard</source>
+        <translation>Le damier</translation>
+    </message>
+    <message>
+        <source>Print the chessboard flat (no scaling), measure a square with a ruler and enter the pattern below. Take 10 to 15 photos with the camera and zoom used for the wounds: the whole board in every photo, in focus, seen straight on and tilted 20 to 40 degrees to each side, near the middle and near each corner of the frame. At least %1 photos must show the whole board.</source>
+        <translation>Imprimez le damier à plat (sans mise à l&apos;échelle), mesurez une case à la règle et saisissez le motif ci-dessous. Prenez 10 à 15 photos avec la caméra et le zoom utilisés pour les plaies : le damier entier sur chaque photo, net, vu de face et incliné de 20 à 40 degrés de chaque côté, au milieu et près de chaque coin de l&apos;image. Au moins %1 photos doivent montrer le damier entier.</translation>
+    </message>
+    <message>
+        <source>Inner corners along a row: the squares of a row minus one</source>
+        <translation>Coins intérieurs le long d&apos;une ligne : les cases d&apos;une ligne moins une</translation>
+    </message>
+    <message>
+        <source>Inner corners along a column: the squares of a column minus one</source>
+        <translation>Coins intérieurs le long d&apos;une colonne : les cases d&apos;une colonne moins une</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Side of one printed square, measured on the print</source>
+        <translation>Côté d&apos;une case imprimée, mesuré sur l&apos;impression</translation>
+    </message>
+    <message>
+        <source>Inner corners, square side</source>
+        <translation>Coins intérieurs, côté de case</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>The calibration passes when its RMS reprojection error over every corner is at most this (good photos give 0.2-0.5 px)</source>
+        <translation>L&apos;étalonnage est accepté lorsque son erreur de reprojection RMS sur tous les coins ne dépasse pas cette valeur (de bonnes photos donnent 0,2 à 0,5 px)</translation>
+    </message>
+    <message>
+        <source>Pass threshold (RMS)</source>
+        <translation>Seuil d&apos;acceptation (RMS)</translation>
+    </message>
+    <message>
+        <source>Wide-angle lens (third radial coefficient k3)</source>
+        <translation>Objectif grand angle (troisième coefficient radial k3)</translation>
+    </message>
+    <message>
+        <source>Square pixels (fx = fy)</source>
+        <translation>Pixels carrés (fx = fy)</translation>
+    </message>
+    <message>
+        <source>Lens model</source>
+        <translation>Modèle d&apos;objectif</translation>
+    </message>
+    <message>
+        <source>Chessboard photos</source>
+        <translation>Photos du damier</translation>
+    </message>
+    <message>
+        <source>Photo</source>
+        <translation>Photo</translation>
+    </message>
+    <message>
+        <source>Board</source>
+        <translation>Damier</translation>
+    </message>
+    <message>
+        <source>Corners</source>
+        <translation>Coins</translation>
+    </message>
+    <message>
+        <source>Add photos...</source>
+        <translation>Ajouter des photos...</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>Capturer</translation>
+    </message>
+    <message>
+        <source>Take the camera&apos;s current frame as a calibration photo</source>
+        <translation>Prendre l&apos;image actuelle de la caméra comme photo d&apos;étalonnage</translation>
+    </message>
+    <message>
+        <source>Drop</source>
+        <translation>Écarter</translation>
+    </message>
+    <message>
+        <source>Leave the selected photo out</source>
+        <translation>Laisser de côté la photo sélectionnée</translation>
+    </message>
+    <message>
+        <source>Live view of %1</source>
+        <translation>Vue en direct de %1</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)</source>
+        <translation>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)</translation>
+    </message>
+    <message>
+        <source>Calibration result</source>
+        <translation>Résultat de l&apos;étalonnage</translation>
+    </message>
+    <message>
+        <source>Reprojection error</source>
+        <translation>Erreur de reprojection</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Résultat</translation>
+    </message>
+    <message>
+        <source>Drop this photo</source>
+        <translation>Écarter cette photo</translation>
+    </message>
+    <message>
+        <source>Leave the selected photo out and calibrate again</source>
+        <translation>Laisser de côté la photo sélectionnée et étalonner à nouveau</translation>
+    </message>
+    <message>
+        <source>Retry this photo</source>
+        <translation>Refaire cette photo</translation>
+    </message>
+    <message>
+        <source>Replace the selected photo by a new capture (or another file) and calibrate again</source>
+        <translation>Remplacer la photo sélectionnée par une nouvelle capture (ou un autre fichier) et étalonner à nouveau</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Parcourir...</translation>
+    </message>
+    <message>
+        <source>Save camera file as</source>
+        <translation>Enregistrer le fichier caméra sous</translation>
+    </message>
+    <message>
+        <source>Camera file</source>
+        <translation>Fichier caméra</translation>
+    </message>
+    <message>
+        <source>Camera (*.json)</source>
+        <translation>Caméra (*.json)</translation>
+    </message>
+    <message>
+        <source>No frame from the camera yet; wait for the live view, then capture.</source>
+        <translation>Aucune image de la caméra pour l&apos;instant ; attendez la vue en direct, puis capturez.</translation>
+    </message>
+    <message>
+        <source>Cannot create %1; choose a folder you may write to.</source>
+        <translation>Impossible de créer %1 ; choisissez un dossier où vous pouvez écrire.</translation>
+    </message>
+    <message>
+        <source>Captured %1</source>
+        <translation>%1 capturée</translation>
+    </message>
+    <message>
+        <source>Replace the photo</source>
+        <translation>Remplacer la photo</translation>
+    </message>
+    <message>
+        <source>Looking for the board...</source>
+        <translation>Recherche du damier...</translation>
+    </message>
+    <message>
+        <source>%1: all %2 inner corners found (sharpness %3)</source>
+        <translation>%1 : les %2 coins intérieurs ont été trouvés (netteté %3)</translation>
+    </message>
+    <message>
+        <source>%1: board not found: %2</source>
+        <translation>%1 : damier non trouvé : %2</translation>
+    </message>
+    <message>
+        <source>detecting...</source>
+        <translation>détection...</translation>
+    </message>
+    <message>
+        <source>found</source>
+        <translation>trouvé</translation>
+    </message>
+    <message>
+        <source>not found</source>
+        <translation>non trouvé</translation>
+    </message>
+    <message>
+        <source>Looking for the board in %1 photos...</source>
+        <translation>Recherche du damier dans %1 photos...</translation>
+    </message>
+    <message>
+        <source>Board found in %1 of %2 photos: press Next to calibrate.</source>
+        <translation>Damier trouvé sur %1 des %2 photos : appuyez sur Suivant pour étalonner.</translation>
+    </message>
+    <message>
+        <source>Board found in %1 of %2 photos; at least %3 are needed (10-15 advised).</source>
+        <translation>Damier trouvé sur %1 des %2 photos ; il en faut au moins %3 (10 à 15 conseillées).</translation>
+    </message>
+    <message>
+        <source>not used: board not found</source>
+        <translation>non utilisée : damier non trouvé</translation>
+    </message>
+    <message>
+        <source>calibrating...</source>
+        <translation>étalonnage...</translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <translation>ok</translation>
+    </message>
+    <message>
+        <source>above the threshold: drop or retry</source>
+        <translation>au-dessus du seuil : écarter ou refaire</translation>
+    </message>
+    <message>
+        <source>Calibrating...</source>
+        <translation>Étalonnage...</translation>
+    </message>
+    <message>
+        <source>Not calibrated: %1</source>
+        <translation>Non étalonné : %1</translation>
+    </message>
+    <message>
+        <source>fx %1 px, fy %2 px, centre (%3, %4) px, k1 %5, k2 %6</source>
+        <translation>fx %1 px, fy %2 px, centre (%3, %4) px, k1 %5, k2 %6</translation>
+    </message>
+    <message>
+        <source>RMS %1 px from %2 photos: pass (threshold %3 px). %4. Press Finish to save.</source>
+        <translation>RMS %1 px sur %2 photos : accepté (seuil %3 px). %4. Appuyez sur Terminer pour enregistrer.</translation>
+    </message>
+    <message>
+        <source>RMS %1 px from %2 photos: above the threshold %3 px. Drop or retry the photos with the largest errors.</source>
+        <translation>RMS %1 px sur %2 photos : au-dessus du seuil de %3 px. Écartez ou refaites les photos aux erreurs les plus grandes.</translation>
+    </message>
+    <message>
+        <source>%1 already exists. Replace this camera file?</source>
+        <translation>%1 existe déjà. Remplacer ce fichier caméra ?</translation>
+    </message>
+    <message>
+        <source>Not saved: %1 is kept. Choose another file name.</source>
+        <translation>Non enregistré : %1 est conservé. Choisissez un autre nom de fichier.</translation>
+    </message>
+    <message>
+        <source>cannot create %1; choose a folder you may write to</source>
+        <translation>impossible de créer %1 ; choisissez un dossier où vous pouvez écrire</translation>
+    </message>
+</context>
+<context>
     <name>pedis::widgets::DetectionOverlay</name>
     <message>
         <source>no image</source>
@@ -2217,6 +2498,29 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
     <message>
         <source>Area reduction at 4 weeks: not available (%1)</source>
         <translation>Réduction de surface à 4 semaines : non disponible (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::FramingGuideView</name>
+    <message>
+        <source>waiting for the camera...</source>
+        <translation>en attente de la caméra...</translation>
+    </message>
+    <message>
+        <source>wound</source>
+        <translation>plaie</translation>
+    </message>
+    <message>
+        <source>marker</source>
+        <translation>marqueur</translation>
+    </message>
+    <message>
+        <source>sharp (%1)</source>
+        <translation>net (%1)</translation>
+    </message>
+    <message>
+        <source>blurred (%1 &lt; %2)</source>
+        <translation>flou (%1 &lt; %2)</translation>
     </message>
 </context>
 <context>
@@ -2313,6 +2617,73 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
     <message>
         <source>Left drag rotates, middle or Shift+left drag pans, wheel or right drag zooms, R fits the view.</source>
         <translation>Glisser avec le bouton gauche pour faire pivoter, avec le bouton du milieu ou Maj+gauche pour déplacer, molette ou glisser avec le bouton droit pour zoomer, R ajuste la vue.</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::WoundCaptureDialog</name>
+    <message>
+        <source>Capture wound photos</source>
+        <translation>Capturer des photos de plaie</translation>
+    </message>
+    <message>
+        <source>Put the wound inside the white rectangle and the printed marker inside the yellow box, on the skin beside the wound, 15-30 cm from the lens.</source>
+        <translation>Placez la plaie dans le rectangle blanc et le marqueur imprimé dans le cadre jaune, sur la peau à côté de la plaie, à 15-30 cm de l&apos;objectif.</translation>
+    </message>
+    <message>
+        <source>Start again</source>
+        <translation>Recommencer</translation>
+    </message>
+    <message>
+        <source>Forget the photos taken and take photo 1 again</source>
+        <translation>Oublier les photos prises et reprendre la photo 1</translation>
+    </message>
+    <message>
+        <source>Use these photos</source>
+        <translation>Utiliser ces photos</translation>
+    </message>
+    <message>
+        <source>No frame from the camera yet; check that it is connected.</source>
+        <translation>Aucune image de la caméra pour l&apos;instant ; vérifiez qu&apos;elle est connectée.</translation>
+    </message>
+    <message>
+        <source>The frame is blurred (sharpness %1 &lt; %2): hold the camera still and let it focus, then take the photo.</source>
+        <translation>L&apos;image est floue (netteté %1 &lt; %2) : tenez la caméra immobile et laissez-la faire la mise au point, puis prenez la photo.</translation>
+    </message>
+    <message>
+        <source>Cannot create %1; choose a folder you may write to.</source>
+        <translation>Impossible de créer %1 ; choisissez un dossier où vous pouvez écrire.</translation>
+    </message>
+    <message>
+        <source>Take photo 1</source>
+        <translation>Prendre la photo 1</translation>
+    </message>
+    <message>
+        <source>Take photo 2</source>
+        <translation>Prendre la photo 2</translation>
+    </message>
+    <message>
+        <source>Sharpness: no frame yet</source>
+        <translation>Netteté : pas encore d&apos;image</translation>
+    </message>
+    <message>
+        <source>Sharpness %1: blurred (below %2); hold still, let the camera focus</source>
+        <translation>Netteté %1 : floue (sous %2) ; restez immobile, laissez la caméra faire la mise au point</translation>
+    </message>
+    <message>
+        <source>Sharpness %1: sharp (threshold %2)</source>
+        <translation>Netteté %1 : nette (seuil %2)</translation>
+    </message>
+    <message>
+        <source>Frame the wound in the rectangle and the marker in the box, hold still, then take photo 1.</source>
+        <translation>Cadrez la plaie dans le rectangle et le marqueur dans le cadre, restez immobile, puis prenez la photo 1.</translation>
+    </message>
+    <message>
+        <source>Photo 1 taken. Now move the camera 3-5 cm sideways (10-20 degrees around the wound), keep the wound in the rectangle, and take photo 2.</source>
+        <translation>Photo 1 prise. Déplacez maintenant la caméra de 3 à 5 cm sur le côté (10 à 20 degrés autour de la plaie), gardez la plaie dans le rectangle et prenez la photo 2.</translation>
+    </message>
+    <message>
+        <source>Both photos taken: use them, or start again.</source>
+        <translation>Les deux photos sont prises : utilisez-les ou recommencez.</translation>
     </message>
 </context>
 <context>
@@ -2415,6 +2786,42 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
     <message>
         <source>Choose an empty folder for the new session.</source>
         <translation>Choisissez un dossier vide pour la nouvelle session.</translation>
+    </message>
+    <message>
+        <source>Capture from camera...</source>
+        <translation>Capturer avec la caméra...</translation>
+    </message>
+    <message>
+        <source>Take photo 1 and photo 2 with a connected camera, with a framing guide and a sharpness check</source>
+        <translation>Prendre la photo 1 et la photo 2 avec une caméra connectée, avec un guide de cadrage et un contrôle de netteté</translation>
+    </message>
+    <message>
+        <source>Make calibration...</source>
+        <translation>Créer un étalonnage...</translation>
+    </message>
+    <message>
+        <source>Calibrate the camera with the chessboard wizard and use the camera file it saves</source>
+        <translation>Étalonner la caméra avec l&apos;assistant du damier et utiliser le fichier caméra qu&apos;il enregistre</translation>
+    </message>
+    <message>
+        <source>date not recorded</source>
+        <translation>date non enregistrée</translation>
+    </message>
+    <message>
+        <source>Calibrated %1, RMS %2 px (%3), %4 x %5 px, %6 photos</source>
+        <translation>Étalonné le %1, RMS %2 px (%3), %4 x %5 px, %6 photos</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>non enregistré</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>accepté</translation>
+    </message>
+    <message>
+        <source>above %1 px</source>
+        <translation>au-dessus de %1 px</translation>
     </message>
 </context>
 <context>

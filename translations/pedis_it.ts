@@ -581,6 +581,17 @@
     </message>
 </context>
 <context>
+    <name>pedis::acquisition::SimulatedWoundCamera</name>
+    <message>
+        <source>Simulated wound camera (leg with an ulcer and a marker)</source>
+        <translation>Fotocamera per ferite simulata (gamba con un&apos;ulcera e un marcatore)</translation>
+    </message>
+    <message>
+        <source>Simulated wound camera (printed chessboard)</source>
+        <translation>Fotocamera per ferite simulata (scacchiera stampata)</translation>
+    </message>
+</context>
+<context>
     <name>pedis::acquisition::ThreadedSource</name>
     <message>
         <source>%1: the device stopped responding (cable or power?); reconnect it and restart the previews</source>
@@ -1130,6 +1141,18 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     <message>
         <source>Wound session created in %1</source>
         <translation>Sessione della ferita creata in %1</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate</source>
+        <translation>&amp;Calibra</translation>
+    </message>
+    <message>
+        <source>&amp;Wound camera (chessboard)...</source>
+        <translation>Fotocamera delle &amp;ferite (scacchiera)...</translation>
+    </message>
+    <message>
+        <source>Wound camera calibrated: %1 (File &gt; Import wound photos uses it)</source>
+        <translation>Fotocamera delle ferite calibrata: %1 (File &gt; Importa foto della ferita la usa)</translation>
     </message>
 </context>
 <context>
@@ -2175,6 +2198,264 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     </message>
 </context>
 <context>
+    <name>pedis::widgets::ChessboardPicture</name>
+    <message>
+        <source>%1 x %2 inner corners (red), squares %3 mm</source>
+        <translation>%1 x %2 angoli interni (in rosso), quadrati di %3 mm</translation>
+    </message>
+    <message>
+        <source>10-15 photos: straight and tilted 20-40 degrees, the board near every corner</source>
+        <translation>10-15 foto: frontali e inclinate di 20-40 gradi, la scacchiera vicino a ogni angolo</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::ChessboardWizard</name>
+    <message>
+        <source>Calibrate the wound camera (chessboard)</source>
+        <translation>Calibra la fotocamera delle ferite (scacchiera)</translation>
+    </message>
+    <message>
+        <source>The chessboard</source>
+        <translation>La scacchiera</translation>
+    </message>
+    <message>
+        <source>Print the chessboard flat (no scaling), measure a square with a ruler and enter the pattern below. Take 10 to 15 photos with the camera and zoom used for the wounds: the whole board in every photo, in focus, seen straight on and tilted 20 to 40 degrees to each side, near the middle and near each corner of the frame. At least %1 photos must show the whole board.</source>
+        <translation>Stampate la scacchiera in piano (senza ridimensionamento), misurate un quadrato con un righello e inserite lo schema qui sotto. Scattate da 10 a 15 foto con la fotocamera e lo zoom usati per le ferite: la scacchiera intera in ogni foto, a fuoco, vista di fronte e inclinata di 20-40 gradi su ogni lato, al centro e vicino a ogni angolo dell&apos;inquadratura. Almeno %1 foto devono mostrare la scacchiera intera.</translation>
+    </message>
+    <message>
+        <source>Inner corners along a row: the squares of a row minus one</source>
+        <translation>Angoli interni lungo una riga: i quadrati di una riga meno uno</translation>
+    </message>
+    <message>
+        <source>Inner corners along a column: the squares of a column minus one</source>
+        <translation>Angoli interni lungo una colonna: i quadrati di una colonna meno uno</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Side of one printed square, measured on the print</source>
+        <translation>Lato di un quadrato stampato, misurato sulla stampa</translation>
+    </message>
+    <message>
+        <source>Inner corners, square side</source>
+        <translation>Angoli interni, lato del quadrato</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>The calibration passes when its RMS reprojection error over every corner is at most this (good photos give 0.2-0.5 px)</source>
+        <translation>La calibrazione è superata quando il suo errore di riproiezione RMS su tutti gli angoli non supera questo valore (foto buone danno 0,2-0,5 px)</translation>
+    </message>
+    <message>
+        <source>Pass threshold (RMS)</source>
+        <translation>Soglia di accettazione (RMS)</translation>
+    </message>
+    <message>
+        <source>Wide-angle lens (third radial coefficient k3)</source>
+        <translation>Obiettivo grandangolare (terzo coefficiente radiale k3)</translation>
+    </message>
+    <message>
+        <source>Square pixels (fx = fy)</source>
+        <translation>Pixel quadrati (fx = fy)</translation>
+    </message>
+    <message>
+        <source>Lens model</source>
+        <translation>Modello dell&apos;obiettivo</translation>
+    </message>
+    <message>
+        <source>Chessboard photos</source>
+        <translation>Foto della scacchiera</translation>
+    </message>
+    <message>
+        <source>Photo</source>
+        <translation>Foto</translation>
+    </message>
+    <message>
+        <source>Board</source>
+        <translation>Scacchiera</translation>
+    </message>
+    <message>
+        <source>Corners</source>
+        <translation>Angoli</translation>
+    </message>
+    <message>
+        <source>Add photos...</source>
+        <translation>Aggiungi foto...</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>Acquisisci</translation>
+    </message>
+    <message>
+        <source>Take the camera&apos;s current frame as a calibration photo</source>
+        <translation>Usa il fotogramma attuale della fotocamera come foto di calibrazione</translation>
+    </message>
+    <message>
+        <source>Drop</source>
+        <translation>Scarta</translation>
+    </message>
+    <message>
+        <source>Leave the selected photo out</source>
+        <translation>Escludi la foto selezionata</translation>
+    </message>
+    <message>
+        <source>Live view of %1</source>
+        <translation>Vista dal vivo di %1</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)</source>
+        <translation>Immagini (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)</translation>
+    </message>
+    <message>
+        <source>Calibration result</source>
+        <translation>Risultato della calibrazione</translation>
+    </message>
+    <message>
+        <source>Reprojection error</source>
+        <translation>Errore di riproiezione</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Risultato</translation>
+    </message>
+    <message>
+        <source>Drop this photo</source>
+        <translation>Scarta questa foto</translation>
+    </message>
+    <message>
+        <source>Leave the selected photo out and calibrate again</source>
+        <translation>Escludi la foto selezionata e calibra di nuovo</translation>
+    </message>
+    <message>
+        <source>Retry this photo</source>
+        <translation>Rifai questa foto</translation>
+    </message>
+    <message>
+        <source>Replace the selected photo by a new capture (or another file) and calibrate again</source>
+        <translation>Sostituisci la foto selezionata con una nuova acquisizione (o un altro file) e calibra di nuovo</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Sfoglia...</translation>
+    </message>
+    <message>
+        <source>Save camera file as</source>
+        <translation>Salva il file della fotocamera come</translation>
+    </message>
+    <message>
+        <source>Camera file</source>
+        <translation>File della fotocamera</translation>
+    </message>
+    <message>
+        <source>Camera (*.json)</source>
+        <translation>Fotocamera (*.json)</translation>
+    </message>
+    <message>
+        <source>No frame from the camera yet; wait for the live view, then capture.</source>
+        <translation>Ancora nessun fotogramma dalla fotocamera; attendete la vista dal vivo, poi acquisite.</translation>
+    </message>
+    <message>
+        <source>Cannot create %1; choose a folder you may write to.</source>
+        <translation>Impossibile creare %1; scegliete una cartella in cui potete scrivere.</translation>
+    </message>
+    <message>
+        <source>Captured %1</source>
+        <translation>Acquisita %1</translation>
+    </message>
+    <message>
+        <source>Replace the photo</source>
+        <translation>Sostituisci la foto</translation>
+    </message>
+    <message>
+        <source>Looking for the board...</source>
+        <translation>Ricerca della scacchiera...</translation>
+    </message>
+    <message>
+        <source>%1: all %2 inner corners found (sharpness %3)</source>
+        <translation>%1: trovati tutti i %2 angoli interni (nitidezza %3)</translation>
+    </message>
+    <message>
+        <source>%1: board not found: %2</source>
+        <translation>%1: scacchiera non trovata: %2</translation>
+    </message>
+    <message>
+        <source>detecting...</source>
+        <translation>rilevamento...</translation>
+    </message>
+    <message>
+        <source>found</source>
+        <translation>trovata</translation>
+    </message>
+    <message>
+        <source>not found</source>
+        <translation>non trovata</translation>
+    </message>
+    <message>
+        <source>Looking for the board in %1 photos...</source>
+        <translation>Ricerca della scacchiera in %1 foto...</translation>
+    </message>
+    <message>
+        <source>Board found in %1 of %2 photos: press Next to calibrate.</source>
+        <translation>Scacchiera trovata in %1 di %2 foto: premete Avanti per calibrare.</translation>
+    </message>
+    <message>
+        <source>Board found in %1 of %2 photos; at least %3 are needed (10-15 advised).</source>
+        <translation>Scacchiera trovata in %1 di %2 foto; ne servono almeno %3 (consigliate 10-15).</translation>
+    </message>
+    <message>
+        <source>not used: board not found</source>
+        <translation>non usata: scacchiera non trovata</translation>
+    </message>
+    <message>
+        <source>calibrating...</source>
+        <translation>calibrazione...</translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <translation>ok</translation>
+    </message>
+    <message>
+        <source>above the threshold: drop or retry</source>
+        <translation>sopra la soglia: scartate o rifate</translation>
+    </message>
+    <message>
+        <source>Calibrating...</source>
+        <translation>Calibrazione...</translation>
+    </message>
+    <message>
+        <source>Not calibrated: %1</source>
+        <translation>Non calibrata: %1</translation>
+    </message>
+    <message>
+        <source>fx %1 px, fy %2 px, centre (%3, %4) px, k1 %5, k2 %6</source>
+        <translation>fx %1 px, fy %2 px, centro (%3, %4) px, k1 %5, k2 %6</translation>
+    </message>
+    <message>
+        <source>RMS %1 px from %2 photos: pass (threshold %3 px). %4. Press Finish to save.</source>
+        <translation>RMS %1 px da %2 foto: superata (soglia %3 px). %4. Premete Fine per salvare.</translation>
+    </message>
+    <message>
+        <source>RMS %1 px from %2 photos: above the threshold %3 px. Drop or retry the photos with the largest errors.</source>
+        <translation>RMS %1 px da %2 foto: sopra la soglia di %3 px. Scartate o rifate le foto con gli errori maggiori.</translation>
+    </message>
+    <message>
+        <source>%1 already exists. Replace this camera file?</source>
+        <translation>%1 esiste già. Sostituire questo file della fotocamera?</translation>
+    </message>
+    <message>
+        <source>Not saved: %1 is kept. Choose another file name.</source>
+        <translation>Non salvato: %1 viene mantenuto. Scegliete un altro nome di file.</translation>
+    </message>
+    <message>
+        <source>cannot create %1; choose a folder you may write to</source>
+        <translation>impossibile creare %1; scegliete una cartella in cui potete scrivere</translation>
+    </message>
+</context>
+<context>
     <name>pedis::widgets::DetectionOverlay</name>
     <message>
         <source>no image</source>
@@ -2217,6 +2498,29 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     <message>
         <source>Area reduction at 4 weeks: not available (%1)</source>
         <translation>Riduzione dell&apos;area a 4 settimane: non disponibile (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::FramingGuideView</name>
+    <message>
+        <source>waiting for the camera...</source>
+        <translation>in attesa della fotocamera...</translation>
+    </message>
+    <message>
+        <source>wound</source>
+        <translation>ferita</translation>
+    </message>
+    <message>
+        <source>marker</source>
+        <translation>marcatore</translation>
+    </message>
+    <message>
+        <source>sharp (%1)</source>
+        <translation>nitida (%1)</translation>
+    </message>
+    <message>
+        <source>blurred (%1 &lt; %2)</source>
+        <translation>sfocata (%1 &lt; %2)</translation>
     </message>
 </context>
 <context>
@@ -2313,6 +2617,73 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     <message>
         <source>Left drag rotates, middle or Shift+left drag pans, wheel or right drag zooms, R fits the view.</source>
         <translation>Trascina con il tasto sinistro per ruotare, con il tasto centrale o Maiusc+sinistro per spostare, usa la rotellina o trascina con il tasto destro per lo zoom, R adatta la vista.</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::WoundCaptureDialog</name>
+    <message>
+        <source>Capture wound photos</source>
+        <translation>Acquisisci foto della ferita</translation>
+    </message>
+    <message>
+        <source>Put the wound inside the white rectangle and the printed marker inside the yellow box, on the skin beside the wound, 15-30 cm from the lens.</source>
+        <translation>Mettete la ferita nel rettangolo bianco e il marcatore stampato nel riquadro giallo, sulla pelle accanto alla ferita, a 15-30 cm dall&apos;obiettivo.</translation>
+    </message>
+    <message>
+        <source>Start again</source>
+        <translation>Ricomincia</translation>
+    </message>
+    <message>
+        <source>Forget the photos taken and take photo 1 again</source>
+        <translation>Dimentica le foto scattate e scatta di nuovo la foto 1</translation>
+    </message>
+    <message>
+        <source>Use these photos</source>
+        <translation>Usa queste foto</translation>
+    </message>
+    <message>
+        <source>No frame from the camera yet; check that it is connected.</source>
+        <translation>Ancora nessun fotogramma dalla fotocamera; verificate che sia collegata.</translation>
+    </message>
+    <message>
+        <source>The frame is blurred (sharpness %1 &lt; %2): hold the camera still and let it focus, then take the photo.</source>
+        <translation>Il fotogramma è sfocato (nitidezza %1 &lt; %2): tenete ferma la fotocamera e lasciatela mettere a fuoco, poi scattate la foto.</translation>
+    </message>
+    <message>
+        <source>Cannot create %1; choose a folder you may write to.</source>
+        <translation>Impossibile creare %1; scegliete una cartella in cui potete scrivere.</translation>
+    </message>
+    <message>
+        <source>Take photo 1</source>
+        <translation>Scatta la foto 1</translation>
+    </message>
+    <message>
+        <source>Take photo 2</source>
+        <translation>Scatta la foto 2</translation>
+    </message>
+    <message>
+        <source>Sharpness: no frame yet</source>
+        <translation>Nitidezza: ancora nessun fotogramma</translation>
+    </message>
+    <message>
+        <source>Sharpness %1: blurred (below %2); hold still, let the camera focus</source>
+        <translation>Nitidezza %1: sfocata (sotto %2); state fermi, lasciate mettere a fuoco la fotocamera</translation>
+    </message>
+    <message>
+        <source>Sharpness %1: sharp (threshold %2)</source>
+        <translation>Nitidezza %1: nitida (soglia %2)</translation>
+    </message>
+    <message>
+        <source>Frame the wound in the rectangle and the marker in the box, hold still, then take photo 1.</source>
+        <translation>Inquadrate la ferita nel rettangolo e il marcatore nel riquadro, state fermi, poi scattate la foto 1.</translation>
+    </message>
+    <message>
+        <source>Photo 1 taken. Now move the camera 3-5 cm sideways (10-20 degrees around the wound), keep the wound in the rectangle, and take photo 2.</source>
+        <translation>Foto 1 scattata. Ora spostate la fotocamera di 3-5 cm di lato (10-20 gradi attorno alla ferita), tenete la ferita nel rettangolo e scattate la foto 2.</translation>
+    </message>
+    <message>
+        <source>Both photos taken: use them, or start again.</source>
+        <translation>Entrambe le foto scattate: usatele o ricominciate.</translation>
     </message>
 </context>
 <context>
@@ -2415,6 +2786,42 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     <message>
         <source>Choose an empty folder for the new session.</source>
         <translation>Scegli una cartella vuota per la nuova sessione.</translation>
+    </message>
+    <message>
+        <source>Capture from camera...</source>
+        <translation>Acquisisci dalla fotocamera...</translation>
+    </message>
+    <message>
+        <source>Take photo 1 and photo 2 with a connected camera, with a framing guide and a sharpness check</source>
+        <translation>Scatta la foto 1 e la foto 2 con una fotocamera collegata, con una guida di inquadratura e un controllo della nitidezza</translation>
+    </message>
+    <message>
+        <source>Make calibration...</source>
+        <translation>Crea la calibrazione...</translation>
+    </message>
+    <message>
+        <source>Calibrate the camera with the chessboard wizard and use the camera file it saves</source>
+        <translation>Calibra la fotocamera con la procedura guidata della scacchiera e usa il file della fotocamera che salva</translation>
+    </message>
+    <message>
+        <source>date not recorded</source>
+        <translation>data non registrata</translation>
+    </message>
+    <message>
+        <source>Calibrated %1, RMS %2 px (%3), %4 x %5 px, %6 photos</source>
+        <translation>Calibrata il %1, RMS %2 px (%3), %4 x %5 px, %6 foto</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>non registrato</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>superata</translation>
+    </message>
+    <message>
+        <source>above %1 px</source>
+        <translation>sopra %1 px</translation>
     </message>
 </context>
 <context>

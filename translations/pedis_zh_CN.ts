@@ -580,6 +580,17 @@
     </message>
 </context>
 <context>
+    <name>pedis::acquisition::SimulatedWoundCamera</name>
+    <message>
+        <source>Simulated wound camera (leg with an ulcer and a marker)</source>
+        <translation>模拟伤口相机（带溃疡和标记的腿部）</translation>
+    </message>
+    <message>
+        <source>Simulated wound camera (printed chessboard)</source>
+        <translation>模拟伤口相机（打印的棋盘格）</translation>
+    </message>
+</context>
+<context>
     <name>pedis::acquisition::ThreadedSource</name>
     <message>
         <source>%1: the device stopped responding (cable or power?); reconnect it and restart the previews</source>
@@ -1129,6 +1140,18 @@ Recover them? The saved session stays as it is until you save.</source>
     <message>
         <source>Wound session created in %1</source>
         <translation>已在 %1 创建伤口会话</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate</source>
+        <translation>标定(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Wound camera (chessboard)...</source>
+        <translation>伤口相机（棋盘格）(&amp;W)...</translation>
+    </message>
+    <message>
+        <source>Wound camera calibrated: %1 (File &gt; Import wound photos uses it)</source>
+        <translation>伤口相机已标定：%1（“文件 &gt; 导入伤口照片”将使用它）</translation>
     </message>
 </context>
 <context>
@@ -2173,6 +2196,264 @@ Recover them? The saved session stays as it is until you save.</source>
     </message>
 </context>
 <context>
+    <name>pedis::widgets::ChessboardPicture</name>
+    <message>
+        <source>%1 x %2 inner corners (red), squares %3 mm</source>
+        <translation>%1 x %2 个内角点（红色），方格 %3 毫米</translation>
+    </message>
+    <message>
+        <source>10-15 photos: straight and tilted 20-40 degrees, the board near every corner</source>
+        <translation>10-15 张照片：正面拍摄并倾斜 20-40 度，棋盘格靠近画面的每个角</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::ChessboardWizard</name>
+    <message>
+        <source>Calibrate the wound camera (chessboard)</source>
+        <translation>标定伤口相机（棋盘格）</translation>
+    </message>
+    <message>
+        <source>The chessboard</source>
+        <translation>棋盘格</translation>
+    </message>
+    <message>
+        <source>Print the chessboard flat (no scaling), measure a square with a ruler and enter the pattern below. Take 10 to 15 photos with the camera and zoom used for the wounds: the whole board in every photo, in focus, seen straight on and tilted 20 to 40 degrees to each side, near the middle and near each corner of the frame. At least %1 photos must show the whole board.</source>
+        <translation>将棋盘格平整打印（不缩放），用尺子量一个方格，并在下方输入图案。用拍摄伤口时使用的相机和变焦拍摄 10 到 15 张照片：每张照片都包含整个棋盘格且对焦清晰，正面拍摄并向各侧倾斜 20 到 40 度，分别位于画面中央和靠近每个角的位置。至少 %1 张照片必须显示整个棋盘格。</translation>
+    </message>
+    <message>
+        <source>Inner corners along a row: the squares of a row minus one</source>
+        <translation>沿一行的内角点数：一行的方格数减一</translation>
+    </message>
+    <message>
+        <source>Inner corners along a column: the squares of a column minus one</source>
+        <translation>沿一列的内角点数：一列的方格数减一</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> 毫米</translation>
+    </message>
+    <message>
+        <source>Side of one printed square, measured on the print</source>
+        <translation>一个打印方格的边长，在打印件上测量</translation>
+    </message>
+    <message>
+        <source>Inner corners, square side</source>
+        <translation>内角点，方格边长</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> 像素</translation>
+    </message>
+    <message>
+        <source>The calibration passes when its RMS reprojection error over every corner is at most this (good photos give 0.2-0.5 px)</source>
+        <translation>当所有角点的 RMS 重投影误差不超过此值时标定通过（好的照片为 0.2-0.5 像素）</translation>
+    </message>
+    <message>
+        <source>Pass threshold (RMS)</source>
+        <translation>通过阈值（RMS）</translation>
+    </message>
+    <message>
+        <source>Wide-angle lens (third radial coefficient k3)</source>
+        <translation>广角镜头（第三个径向系数 k3）</translation>
+    </message>
+    <message>
+        <source>Square pixels (fx = fy)</source>
+        <translation>方形像素（fx = fy）</translation>
+    </message>
+    <message>
+        <source>Lens model</source>
+        <translation>镜头模型</translation>
+    </message>
+    <message>
+        <source>Chessboard photos</source>
+        <translation>棋盘格照片</translation>
+    </message>
+    <message>
+        <source>Photo</source>
+        <translation>照片</translation>
+    </message>
+    <message>
+        <source>Board</source>
+        <translation>棋盘格</translation>
+    </message>
+    <message>
+        <source>Corners</source>
+        <translation>角点</translation>
+    </message>
+    <message>
+        <source>Add photos...</source>
+        <translation>添加照片...</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>拍摄</translation>
+    </message>
+    <message>
+        <source>Take the camera&apos;s current frame as a calibration photo</source>
+        <translation>将相机的当前画面作为标定照片</translation>
+    </message>
+    <message>
+        <source>Drop</source>
+        <translation>舍弃</translation>
+    </message>
+    <message>
+        <source>Leave the selected photo out</source>
+        <translation>不使用所选照片</translation>
+    </message>
+    <message>
+        <source>Live view of %1</source>
+        <translation>%1 的实时画面</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)</source>
+        <translation>图像 (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)</translation>
+    </message>
+    <message>
+        <source>Calibration result</source>
+        <translation>标定结果</translation>
+    </message>
+    <message>
+        <source>Reprojection error</source>
+        <translation>重投影误差</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Drop this photo</source>
+        <translation>舍弃此照片</translation>
+    </message>
+    <message>
+        <source>Leave the selected photo out and calibrate again</source>
+        <translation>不使用所选照片并重新标定</translation>
+    </message>
+    <message>
+        <source>Retry this photo</source>
+        <translation>重拍此照片</translation>
+    </message>
+    <message>
+        <source>Replace the selected photo by a new capture (or another file) and calibrate again</source>
+        <translation>用新拍摄的画面（或其他文件）替换所选照片并重新标定</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>浏览...</translation>
+    </message>
+    <message>
+        <source>Save camera file as</source>
+        <translation>相机文件另存为</translation>
+    </message>
+    <message>
+        <source>Camera file</source>
+        <translation>相机文件</translation>
+    </message>
+    <message>
+        <source>Camera (*.json)</source>
+        <translation>相机 (*.json)</translation>
+    </message>
+    <message>
+        <source>No frame from the camera yet; wait for the live view, then capture.</source>
+        <translation>尚未收到相机画面；请等待实时画面出现后再拍摄。</translation>
+    </message>
+    <message>
+        <source>Cannot create %1; choose a folder you may write to.</source>
+        <translation>无法创建 %1；请选择一个有写入权限的文件夹。</translation>
+    </message>
+    <message>
+        <source>Captured %1</source>
+        <translation>已拍摄 %1</translation>
+    </message>
+    <message>
+        <source>Replace the photo</source>
+        <translation>替换照片</translation>
+    </message>
+    <message>
+        <source>Looking for the board...</source>
+        <translation>正在查找棋盘格...</translation>
+    </message>
+    <message>
+        <source>%1: all %2 inner corners found (sharpness %3)</source>
+        <translation>%1：已找到全部 %2 个内角点（清晰度 %3）</translation>
+    </message>
+    <message>
+        <source>%1: board not found: %2</source>
+        <translation>%1：未找到棋盘格：%2</translation>
+    </message>
+    <message>
+        <source>detecting...</source>
+        <translation>检测中...</translation>
+    </message>
+    <message>
+        <source>found</source>
+        <translation>已找到</translation>
+    </message>
+    <message>
+        <source>not found</source>
+        <translation>未找到</translation>
+    </message>
+    <message>
+        <source>Looking for the board in %1 photos...</source>
+        <translation>正在 %1 张照片中查找棋盘格...</translation>
+    </message>
+    <message>
+        <source>Board found in %1 of %2 photos: press Next to calibrate.</source>
+        <translation>在 %2 张照片中的 %1 张找到棋盘格：按“下一步”进行标定。</translation>
+    </message>
+    <message>
+        <source>Board found in %1 of %2 photos; at least %3 are needed (10-15 advised).</source>
+        <translation>在 %2 张照片中的 %1 张找到棋盘格；至少需要 %3 张（建议 10-15 张）。</translation>
+    </message>
+    <message>
+        <source>not used: board not found</source>
+        <translation>未使用：未找到棋盘格</translation>
+    </message>
+    <message>
+        <source>calibrating...</source>
+        <translation>标定中...</translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <translation>正常</translation>
+    </message>
+    <message>
+        <source>above the threshold: drop or retry</source>
+        <translation>超过阈值：舍弃或重拍</translation>
+    </message>
+    <message>
+        <source>Calibrating...</source>
+        <translation>正在标定...</translation>
+    </message>
+    <message>
+        <source>Not calibrated: %1</source>
+        <translation>未标定：%1</translation>
+    </message>
+    <message>
+        <source>fx %1 px, fy %2 px, centre (%3, %4) px, k1 %5, k2 %6</source>
+        <translation>fx %1 像素，fy %2 像素，中心 (%3, %4) 像素，k1 %5，k2 %6</translation>
+    </message>
+    <message>
+        <source>RMS %1 px from %2 photos: pass (threshold %3 px). %4. Press Finish to save.</source>
+        <translation>%2 张照片的 RMS 为 %1 像素：通过（阈值 %3 像素）。%4。按“完成”保存。</translation>
+    </message>
+    <message>
+        <source>RMS %1 px from %2 photos: above the threshold %3 px. Drop or retry the photos with the largest errors.</source>
+        <translation>%2 张照片的 RMS 为 %1 像素：超过阈值 %3 像素。请舍弃或重拍误差最大的照片。</translation>
+    </message>
+    <message>
+        <source>%1 already exists. Replace this camera file?</source>
+        <translation>%1 已存在。要替换此相机文件吗？</translation>
+    </message>
+    <message>
+        <source>Not saved: %1 is kept. Choose another file name.</source>
+        <translation>未保存：%1 保持不变。请选择其他文件名。</translation>
+    </message>
+    <message>
+        <source>cannot create %1; choose a folder you may write to</source>
+        <translation>无法创建 %1；请选择一个有写入权限的文件夹</translation>
+    </message>
+</context>
+<context>
     <name>pedis::widgets::DetectionOverlay</name>
     <message>
         <source>no image</source>
@@ -2214,6 +2495,29 @@ Recover them? The saved session stays as it is until you save.</source>
     <message>
         <source>Area reduction at 4 weeks: not available (%1)</source>
         <translation>4 周面积缩小率：不可用（%1）</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::FramingGuideView</name>
+    <message>
+        <source>waiting for the camera...</source>
+        <translation>正在等待相机...</translation>
+    </message>
+    <message>
+        <source>wound</source>
+        <translation>伤口</translation>
+    </message>
+    <message>
+        <source>marker</source>
+        <translation>标记</translation>
+    </message>
+    <message>
+        <source>sharp (%1)</source>
+        <translation>清晰（%1）</translation>
+    </message>
+    <message>
+        <source>blurred (%1 &lt; %2)</source>
+        <translation>模糊（%1 &lt; %2）</translation>
     </message>
 </context>
 <context>
@@ -2310,6 +2614,73 @@ Recover them? The saved session stays as it is until you save.</source>
     <message>
         <source>Left drag rotates, middle or Shift+left drag pans, wheel or right drag zooms, R fits the view.</source>
         <translation>左键拖动旋转，中键或 Shift+左键拖动平移，滚轮或右键拖动缩放，按 R 键使视图适配模型。</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::WoundCaptureDialog</name>
+    <message>
+        <source>Capture wound photos</source>
+        <translation>拍摄伤口照片</translation>
+    </message>
+    <message>
+        <source>Put the wound inside the white rectangle and the printed marker inside the yellow box, on the skin beside the wound, 15-30 cm from the lens.</source>
+        <translation>将伤口置于白色矩形内，将打印的标记置于黄色框内（贴在伤口旁的皮肤上），距镜头 15-30 厘米。</translation>
+    </message>
+    <message>
+        <source>Start again</source>
+        <translation>重新开始</translation>
+    </message>
+    <message>
+        <source>Forget the photos taken and take photo 1 again</source>
+        <translation>放弃已拍摄的照片，重新拍摄照片 1</translation>
+    </message>
+    <message>
+        <source>Use these photos</source>
+        <translation>使用这些照片</translation>
+    </message>
+    <message>
+        <source>No frame from the camera yet; check that it is connected.</source>
+        <translation>尚未收到相机画面；请检查相机是否已连接。</translation>
+    </message>
+    <message>
+        <source>The frame is blurred (sharpness %1 &lt; %2): hold the camera still and let it focus, then take the photo.</source>
+        <translation>画面模糊（清晰度 %1 &lt; %2）：请保持相机稳定并等待对焦，然后拍摄。</translation>
+    </message>
+    <message>
+        <source>Cannot create %1; choose a folder you may write to.</source>
+        <translation>无法创建 %1；请选择一个有写入权限的文件夹。</translation>
+    </message>
+    <message>
+        <source>Take photo 1</source>
+        <translation>拍摄照片 1</translation>
+    </message>
+    <message>
+        <source>Take photo 2</source>
+        <translation>拍摄照片 2</translation>
+    </message>
+    <message>
+        <source>Sharpness: no frame yet</source>
+        <translation>清晰度：尚无画面</translation>
+    </message>
+    <message>
+        <source>Sharpness %1: blurred (below %2); hold still, let the camera focus</source>
+        <translation>清晰度 %1：模糊（低于 %2）；请保持稳定，等待相机对焦</translation>
+    </message>
+    <message>
+        <source>Sharpness %1: sharp (threshold %2)</source>
+        <translation>清晰度 %1：清晰（阈值 %2）</translation>
+    </message>
+    <message>
+        <source>Frame the wound in the rectangle and the marker in the box, hold still, then take photo 1.</source>
+        <translation>将伤口框在矩形内、标记框在方框内，保持稳定，然后拍摄照片 1。</translation>
+    </message>
+    <message>
+        <source>Photo 1 taken. Now move the camera 3-5 cm sideways (10-20 degrees around the wound), keep the wound in the rectangle, and take photo 2.</source>
+        <translation>照片 1 已拍摄。现在将相机向侧面移动 3-5 厘米（绕伤口 10-20 度），保持伤口在矩形内，然后拍摄照片 2。</translation>
+    </message>
+    <message>
+        <source>Both photos taken: use them, or start again.</source>
+        <translation>两张照片均已拍摄：使用它们，或重新开始。</translation>
     </message>
 </context>
 <context>
@@ -2412,6 +2783,42 @@ Recover them? The saved session stays as it is until you save.</source>
     <message>
         <source>Choose an empty folder for the new session.</source>
         <translation>请为新会话选择一个空文件夹。</translation>
+    </message>
+    <message>
+        <source>Capture from camera...</source>
+        <translation>从相机拍摄...</translation>
+    </message>
+    <message>
+        <source>Take photo 1 and photo 2 with a connected camera, with a framing guide and a sharpness check</source>
+        <translation>用已连接的相机拍摄照片 1 和照片 2，带取景框和清晰度检查</translation>
+    </message>
+    <message>
+        <source>Make calibration...</source>
+        <translation>制作标定...</translation>
+    </message>
+    <message>
+        <source>Calibrate the camera with the chessboard wizard and use the camera file it saves</source>
+        <translation>用棋盘格向导标定相机，并使用其保存的相机文件</translation>
+    </message>
+    <message>
+        <source>date not recorded</source>
+        <translation>未记录日期</translation>
+    </message>
+    <message>
+        <source>Calibrated %1, RMS %2 px (%3), %4 x %5 px, %6 photos</source>
+        <translation>标定于 %1，RMS %2 像素（%3），%4 x %5 像素，%6 张照片</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>未记录</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>通过</translation>
+    </message>
+    <message>
+        <source>above %1 px</source>
+        <translation>超过 %1 像素</translation>
     </message>
 </context>
 <context>
