@@ -92,8 +92,8 @@ std::unique_ptr<acquisition::FrameSource> AcquisitionController::makeSource(bool
 #ifdef PEDIS_HAVE_QT_MULTIMEDIA
     if (rig_ == QLatin1String("webcams")) {
         if (calibration)
-            throw Error(tr("The webcams are calibrated with the chessboard wizard of the wound workflow, which is not "
-                           "built yet."));
+            throw Error(tr("A webcam is calibrated on its own with Calibrate > Wound camera (chessboard); "
+                           "the webcams have no rig calibration."));
         if (WebcamSource::available() == 0) throw Error(tr("No webcam is connected; plug one in and try again."));
         return std::make_unique<WebcamSource>();
     }

@@ -637,10 +637,6 @@
         <translation>Acquérir les &amp;pieds...</translation>
     </message>
     <message>
-        <source>The webcams are calibrated with the chessboard wizard of the wound workflow, which is not built yet.</source>
-        <translation>Les webcams s&apos;étalonnent avec l&apos;assistant damier du flux plaie, qui n&apos;est pas encore réalisé.</translation>
-    </message>
-    <message>
         <source>No webcam is connected; plug one in and try again.</source>
         <translation>Aucune webcam n&apos;est connectée ; branchez-en une et réessayez.</translation>
     </message>
@@ -679,6 +675,10 @@
     <message>
         <source>Saved in %1</source>
         <translation>Enregistré dans %1</translation>
+    </message>
+    <message>
+        <source>A webcam is calibrated on its own with Calibrate &gt; Wound camera (chessboard); the webcams have no rig calibration.</source>
+        <translation>Une webcam s&apos;étalonne seule avec Étalonner &gt; Caméra des plaies (damier) ; les webcams n&apos;ont pas d&apos;étalonnage de banc.</translation>
     </message>
 </context>
 <context>

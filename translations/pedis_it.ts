@@ -637,10 +637,6 @@
         <translation>Acquisire i &amp;piedi...</translation>
     </message>
     <message>
-        <source>The webcams are calibrated with the chessboard wizard of the wound workflow, which is not built yet.</source>
-        <translation>Le webcam si calibrano con la procedura guidata a scacchiera del flusso ferite, non ancora realizzata.</translation>
-    </message>
-    <message>
         <source>No webcam is connected; plug one in and try again.</source>
         <translation>Nessuna webcam collegata; collegarne una e riprovare.</translation>
     </message>
@@ -679,6 +675,10 @@
     <message>
         <source>Saved in %1</source>
         <translation>Salvato in %1</translation>
+    </message>
+    <message>
+        <source>A webcam is calibrated on its own with Calibrate &gt; Wound camera (chessboard); the webcams have no rig calibration.</source>
+        <translation>Una webcam si calibra da sola con Calibra &gt; Fotocamera delle ferite (scacchiera); le webcam non hanno una calibrazione del banco.</translation>
     </message>
 </context>
 <context>

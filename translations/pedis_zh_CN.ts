@@ -636,10 +636,6 @@
         <translation>采集双脚(&amp;F)...</translation>
     </message>
     <message>
-        <source>The webcams are calibrated with the chessboard wizard of the wound workflow, which is not built yet.</source>
-        <translation>网络摄像头使用伤口流程的棋盘格向导标定，该向导尚未实现。</translation>
-    </message>
-    <message>
         <source>No webcam is connected; plug one in and try again.</source>
         <translation>未连接网络摄像头；请插入一台后重试。</translation>
     </message>
@@ -678,6 +674,10 @@
     <message>
         <source>Saved in %1</source>
         <translation>保存在 %1</translation>
+    </message>
+    <message>
+        <source>A webcam is calibrated on its own with Calibrate &gt; Wound camera (chessboard); the webcams have no rig calibration.</source>
+        <translation>网络摄像头通过“标定 &gt; 伤口相机（棋盘格）”单独标定；网络摄像头没有设备组标定。</translation>
     </message>
 </context>
 <context>

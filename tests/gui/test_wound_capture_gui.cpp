@@ -25,9 +25,12 @@
 #include "WoundImportDialog.h"
 #include "acquisition/SimulatedWoundCamera.h"
 #include "core/AtomicFile.h"
+#include "core/Error.h"
 #include "io/Images.h"
+#include "simulation/wound/WoundPhotos.h"
 #include "wound/TwoViewReconstruction.h"
 #include "wound/WoundData.h"
+#include "wound/WoundImport.h"
 
 using namespace pedis;
 using acquisition::SimulatedWoundCamera;
@@ -61,6 +64,17 @@ bool captureBoards(widgets::ChessboardWizard& w, SimulatedWoundCamera& cam, int 
         }
     }
     return true;
+}
+
+/// The import dialog's camera: the simulated wound camera at a chessboard or at the wound;
+/// `*made` is the last one made.
+std::unique_ptr<acquisition::FrameSource> makeCamera(bool chessboard, std::uint64_t seed,
+                                                     SimulatedWoundCamera** made) {
+    auto c = std::make_unique<SimulatedWoundCamera>(
+        chessboard ? SimulatedWoundCamera::Scene::Chessboard : SimulatedWoundCamera::Scene::Wound,
+        seed);
+    *made = c.get();
+    return c;
 }
 
 int foundCount(const widgets::ChessboardWizard& w) {
@@ -229,131 +243,144 @@ class TestWoundCaptureGui : public QObject {
     void importDialogMakesAndShowsTheCalibration() {
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
-        widgets::WoundImportDialog import;
+        widgets::WoundImportDialog importer;
         SimulatedWoundCamera* board = nullptr;
-        import.setCameraFactory([&](bool chessboard) {
-            auto c = std::make_unique<SimulatedWoundCamera>(
-                chessboard ? SimulatedWoundCamera::Scene::Chessboard : SimulatedWoundCamera::Scene::Wound, 7);
-        if (chessboard) board = c.get();
-        return std::unique_ptr<acquisition::FrameSource>(std::move(c));
-    });
-    import.setCaptureFolder(dir.path());
-    import.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&import));
-    QVERIFY(import.calibrationInfo()->text().isEmpty());
-    QTest::mouseClick(import.makeCalibrationButton(), Qt::LeftButton);
-    auto* w = import.findChild<widgets::ChessboardWizard*>();
-    QVERIFY(w&& board);
-    QVERIFY(QTest::qWaitForWindowExposed(w));
-    QTest::mouseClick(w->button(QWizard::NextButton), Qt::LeftButton);
-    QVERIFY(captureBoards(*w, *board, 0, 6));
-    QTRY_VERIFY_WITH_TIMEOUT(!w->isBusy(), 60000);
-    QTest::mouseClick(w->button(QWizard::NextButton), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(!w->isBusy() && w->passes(), 60000);
-    const double rms = w->calibration()->rms_px;
-    const QString out = w->outputEdit()->text();
-    QVERIFY(out.startsWith(dir.path()));
-    QTest::mouseClick(w->button(QWizard::FinishButton), Qt::LeftButton);
-    QVERIFY(QFileInfo::exists(out));
-    // The import dialog picked it and shows its date and RMS.
-    QCOMPARE(import.cameraFile(), out);
-    const QString info = import.calibrationInfo()->text();
-    QVERIFY2(info.contains(QString::number(rms, 'f', 3)) && info.contains("pass") &&
-                 info.contains(QDateTime::currentDateTimeUtc().toString("yyyy-MM-dd")),
-             qPrintable(info));
-    // A camera file without a date (pedis-cli calibrate chessboard) says so.
-    wound::CameraCalibration c = wound::readCameraFile(out);
-    c.calibratedUtc.clear();
-    wound::writeCameraFile(c, dir.filePath("cli.json"));
-    import.setCameraFile(dir.filePath("cli.json"));
-    QVERIFY(import.calibrationInfo()->text().contains("date not recorded"));
-    import.setCameraFile(dir.filePath("missing.json"));
-    QVERIFY(import.calibrationInfo()->text().contains("cannot be read"));
-}
+        importer.setCameraFactory(
+            [&](bool chessboard) { return makeCamera(chessboard, 7, &board); });
+        importer.setCaptureFolder(dir.path());
+        importer.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&importer));
+        QVERIFY(importer.calibrationInfo()->text().isEmpty());
+        QTest::mouseClick(importer.makeCalibrationButton(), Qt::LeftButton);
+        auto* w = importer.findChild<widgets::ChessboardWizard*>();
+        QVERIFY(w && board);
+        QVERIFY(QTest::qWaitForWindowExposed(w));
+        QTest::mouseClick(w->button(QWizard::NextButton), Qt::LeftButton);
+        QVERIFY(captureBoards(*w, *board, 0, 6));
+        QTRY_VERIFY_WITH_TIMEOUT(!w->isBusy(), 60000);
+        QTest::mouseClick(w->button(QWizard::NextButton), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(!w->isBusy() && w->passes(), 60000);
+        const double rms = w->calibration()->rms_px;
+        const QString out = w->outputEdit()->text();
+        QVERIFY(out.startsWith(dir.path()));
+        QTest::mouseClick(w->button(QWizard::FinishButton), Qt::LeftButton);
+        QVERIFY(QFileInfo::exists(out));
+        // The import dialog picked it and shows its date and RMS.
+        QCOMPARE(importer.cameraFile(), out);
+        const QString info = importer.calibrationInfo()->text();
+        QVERIFY2(info.contains(QString::number(rms, 'f', 3)) && info.contains("pass") &&
+                     info.contains(QDateTime::currentDateTimeUtc().toString("yyyy-MM-dd")),
+                 qPrintable(info));
+        // A camera file without a date (pedis-cli calibrate chessboard) says so.
+        wound::CameraCalibration c = wound::readCameraFile(out);
+        c.calibratedUtc.clear();
+        wound::writeCameraFile(c, dir.filePath("cli.json"));
+        importer.setCameraFile(dir.filePath("cli.json"));
+        QVERIFY(importer.calibrationInfo()->text().contains("date not recorded"));
+        importer.setCameraFile(dir.filePath("missing.json"));
+        QVERIFY(importer.calibrationInfo()->text().contains("cannot be read"));
+    }
 
     void captureDialogHandsTwoPhotosToTheImport() {
-    QTemporaryDir dir;
-    QVERIFY(dir.isValid());
-    QElapsedTimer clock;
-    clock.start();
-    widgets::WoundImportDialog import;
-    SimulatedWoundCamera* cam = nullptr;
-        import.setCameraFactory([&](bool chessboard) {
-            auto c = std::make_unique<SimulatedWoundCamera>(
-                chessboard ? SimulatedWoundCamera::Scene::Chessboard : SimulatedWoundCamera::Scene::Wound, 31);
-        if (!chessboard) cam = c.get();
-        return std::unique_ptr<acquisition::FrameSource>(std::move(c));
-});
-import.setCaptureFolder(dir.path());
-import.show();
-QVERIFY(QTest::qWaitForWindowExposed(&import));
-QVERIFY(import.captureButton()->isEnabled());
-QTest::mouseClick(import.captureButton(), Qt::LeftButton);
-auto* d = import.findChild<widgets::WoundCaptureDialog*>();
-QVERIFY(d&& cam);
-QVERIFY(QTest::qWaitForWindowExposed(d));
-QVERIFY(!d->takeButton()->isEnabled());  // no frame yet
-QTRY_VERIFY_WITH_TIMEOUT(d->hasFrame(), 120000);
-QCOMPARE(d->threshold(), wound::TwoViewOptions{}.minSharpness);  // the pipeline's "blurred photo"
-qInfo("sharp frame: variance of the Laplacian %.1f (threshold %.1f); first frame after %.1f s",
-      d->sharpness(), d->threshold(), clock.elapsed() / 1000.0);
-QVERIFY(!d->isBlurred());
-QVERIFY(d->takeButton()->isEnabled());
-QVERIFY(d->sharpnessLabel()->text().contains("sharp"));
-QCOMPARE(d->guide()->frame().size(), QSize(800, 600));
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        QElapsedTimer clock;
+        clock.start();
+        widgets::WoundImportDialog importer;
+        SimulatedWoundCamera* cam = nullptr;
+        importer.setCameraFactory(
+            [&](bool chessboard) { return makeCamera(chessboard, 31, &cam); });
+        importer.setCaptureFolder(dir.path());
+        importer.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&importer));
+        QVERIFY(importer.captureButton()->isEnabled());
+        QTest::mouseClick(importer.captureButton(), Qt::LeftButton);
+        auto* d = importer.findChild<widgets::WoundCaptureDialog*>();
+        QVERIFY(d && cam);
+        QVERIFY(QTest::qWaitForWindowExposed(d));
+        QVERIFY(!d->takeButton()->isEnabled());  // no frame yet
+        QTRY_VERIFY_WITH_TIMEOUT(d->hasFrame(), 120000);
+        QCOMPARE(d->threshold(),
+                 wound::TwoViewOptions{}.minSharpness);  // the pipeline's "blurred photo"
+        qInfo(
+            "sharp frame: variance of the Laplacian %.1f (threshold %.1f); first frame after %.1f "
+            "s",
+            d->sharpness(), d->threshold(), clock.elapsed() / 1000.0);
+        QVERIFY(!d->isBlurred());
+        QVERIFY(d->takeButton()->isEnabled());
+        QVERIFY(d->sharpnessLabel()->text().contains("sharp"));
+        QCOMPARE(d->guide()->frame().size(), QSize(800, 600));
 
-// Out of focus: the indicator turns to blurred and no photo can be taken.
-cam->setDefocus(4);
-QVERIFY(waitFrames(*cam, 3));
-QTRY_VERIFY_WITH_TIMEOUT(d->isBlurred(), 10000);
-qInfo("defocused frame (sigma 4 px): variance of the Laplacian %.2f", d->sharpness());
-QVERIFY(!d->takeButton()->isEnabled());
-QVERIFY(d->sharpnessLabel()->text().contains("blurred"));
-QVERIFY(!d->takePhoto());
-QVERIFY(d->photos().isEmpty());
-QVERIFY(d->hintLabel()->text().contains("blurred"));
-cam->setDefocus(0);
-QVERIFY(waitFrames(*cam, 3));
-QTRY_VERIFY_WITH_TIMEOUT(!d->isBlurred(), 10000);
+        // Out of focus: the indicator turns to blurred and no photo can be taken.
+        cam->setDefocus(4);
+        QVERIFY(waitFrames(*cam, 3));
+        QTRY_VERIFY_WITH_TIMEOUT(d->isBlurred(), 10000);
+        qInfo("defocused frame (sigma 4 px): variance of the Laplacian %.2f", d->sharpness());
+        QVERIFY(!d->takeButton()->isEnabled());
+        QVERIFY(d->sharpnessLabel()->text().contains("blurred"));
+        QVERIFY(!d->takePhoto());
+        QVERIFY(d->photos().isEmpty());
+        QVERIFY(d->hintLabel()->text().contains("blurred"));
+        cam->setDefocus(0);
+        QVERIFY(waitFrames(*cam, 3));
+        QTRY_VERIFY_WITH_TIMEOUT(!d->isBlurred(), 10000);
 
-// Photo 1, the hint to move sideways, photo 2 from the second viewpoint.
-QTest::mouseClick(d->takeButton(), Qt::LeftButton);
-QCOMPARE(d->photos().size(), 1);
-QVERIFY(d->hintLabel()->text().contains("sideways"));
-QVERIFY(!d->okButton()->isEnabled());
-cam->setPose(1);
-QVERIFY(waitFrames(*cam, 3));
-QTRY_VERIFY_WITH_TIMEOUT(d->takeButton()->isEnabled(), 10000);
-QTest::mouseClick(d->takeButton(), Qt::LeftButton);
-const QStringList taken = d->photos();
-QCOMPARE(taken.size(), 2);
-QVERIFY(!d->takeButton()->isEnabled());
-QVERIFY(d->okButton()->isEnabled());
-const QImage a(taken[0]), b(taken[1]);
-QCOMPARE(a.size(), QSize(800, 600));
-QCOMPARE(b.size(), QSize(800, 600));
-QVERIFY(a != b);  // two viewpoints
-QTest::mouseClick(d->okButton(), Qt::LeftButton);
-QCOMPARE(import.photos(), taken);
-qInfo("capture dialog: %.1f s", clock.elapsed() / 1000.0);
-}
+        // Photo 1, the hint to move sideways, photo 2 from the second viewpoint.
+        QTest::mouseClick(d->takeButton(), Qt::LeftButton);
+        QCOMPARE(d->photos().size(), 1);
+        QVERIFY(d->hintLabel()->text().contains("sideways"));
+        QVERIFY(!d->okButton()->isEnabled());
+        cam->setPose(1);
+        QVERIFY(waitFrames(*cam, 3));
+        QTRY_VERIFY_WITH_TIMEOUT(d->takeButton()->isEnabled(), 10000);
+        QTest::mouseClick(d->takeButton(), Qt::LeftButton);
+        const QStringList taken = d->photos();
+        QCOMPARE(taken.size(), 2);
+        QVERIFY(!d->takeButton()->isEnabled());
+        QVERIFY(d->okButton()->isEnabled());
+        const QImage a(taken[0]), b(taken[1]);
+        QCOMPARE(a.size(), QSize(800, 600));
+        QCOMPARE(b.size(), QSize(800, 600));
+        QVERIFY(a != b);  // two viewpoints
+        QTest::mouseClick(d->okButton(), Qt::LeftButton);
+        QCOMPARE(importer.photos(), taken);
+        // The import makes a wound session of them (photo 1 segmented) with the camera's file.
+        wound::CameraCalibration camera;
+        camera.intrinsics =
+            simulation::wound::phoneCamera(SimulatedWoundCamera::previewOptions()).intrinsics;
+        camera.rms_px = 0.1;
+        wound::writeCameraFile(camera, dir.filePath("camera.json"));
+        wound::WoundImportOptions o;
+        o.photos = importer.photos();
+        o.cameraFile = dir.filePath("camera.json");
+        o.markerSide_mm = 20;
+        QString session;
+        try {
+            session = wound::createWoundSession(dir.filePath("session"), o);
+        } catch (const Error& e) {
+            QFAIL(qPrintable(e.message()));
+        }
+        const wound::WoundSessionFiles files = wound::readWoundSession(session);
+        QCOMPARE(int(files.photos.size()), 2);
+        QVERIFY(QFileInfo::exists(files.outline1));
+        qInfo("capture dialog: %.1f s", clock.elapsed() / 1000.0);
+    }
 
-void calibrateMenuOpensTheWizard() {
-    app::MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    auto* menu = w.menuBar()->findChild<QMenu*>("calibrateMenu");
-    QVERIFY(menu);
-    QAction* action = w.findChild<QAction*>("actionCalibrateWoundCamera");
-    QVERIFY(action && menu->actions().contains(action));
-    action->trigger();
-    auto* wizard = w.findChild<widgets::ChessboardWizard*>();
-    QVERIFY(wizard && wizard->isVisible());
-    QVERIFY(wizard->captureButton()->isEnabled());  // the simulated camera without a webcam
-    wizard->reject();
-}
-}
-;
+    void calibrateMenuOpensTheWizard() {
+        app::MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* menu = w.menuBar()->findChild<QMenu*>("calibrateMenu");
+        QVERIFY(menu);
+        QAction* action = w.findChild<QAction*>("actionCalibrateWoundCamera");
+        QVERIFY(action && menu->actions().contains(action));
+        action->trigger();
+        auto* wizard = w.findChild<widgets::ChessboardWizard*>();
+        QVERIFY(wizard && wizard->isVisible());
+        QVERIFY(wizard->captureButton()->isEnabled());  // the simulated camera without a webcam
+        wizard->reject();
+    }
+};
 
 PEDIS_VTK_GUI_TEST_MAIN(TestWoundCaptureGui)
 #include "test_wound_capture_gui.moc"
