@@ -2220,7 +2220,7 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     </message>
     <message>
         <source>Print the chessboard flat (no scaling), measure a square with a ruler and enter the pattern below. Take 10 to 15 photos with the camera and zoom used for the wounds: the whole board in every photo, in focus, seen straight on and tilted 20 to 40 degrees to each side, near the middle and near each corner of the frame. At least %1 photos must show the whole board.</source>
-        <translation>Stampate la scacchiera in piano (senza ridimensionamento), misurate un quadrato con un righello e inserite lo schema qui sotto. Scattate da 10 a 15 foto con la fotocamera e lo zoom usati per le ferite: la scacchiera intera in ogni foto, a fuoco, vista di fronte e inclinata di 20-40 gradi su ogni lato, al centro e vicino a ogni angolo dell&apos;inquadratura. Almeno %1 foto devono mostrare la scacchiera intera.</translation>
+        <translation>Stampare la scacchiera in piano (senza ridimensionamento), misurare un quadrato con un righello e inserire lo schema qui sotto. Scattare da 10 a 15 foto con la fotocamera e lo zoom usati per le ferite: la scacchiera intera in ogni foto, a fuoco, vista di fronte e inclinata di 20-40 gradi su ogni lato, al centro e vicino a ogni angolo dell&apos;inquadratura. Almeno %1 foto devono mostrare la scacchiera intera.</translation>
     </message>
     <message>
         <source>Inner corners along a row: the squares of a row minus one</source>
@@ -2356,11 +2356,11 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     </message>
     <message>
         <source>No frame from the camera yet; wait for the live view, then capture.</source>
-        <translation>Ancora nessun fotogramma dalla fotocamera; attendete la vista dal vivo, poi acquisite.</translation>
+        <translation>Ancora nessun fotogramma dalla fotocamera; attendere la vista dal vivo, poi acquisire.</translation>
     </message>
     <message>
         <source>Cannot create %1; choose a folder you may write to.</source>
-        <translation>Impossibile creare %1; scegliete una cartella in cui potete scrivere.</translation>
+        <translation>Impossibile creare %1; scegliere una cartella in cui si può scrivere.</translation>
     </message>
     <message>
         <source>Captured %1</source>
@@ -2400,7 +2400,7 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     </message>
     <message>
         <source>Board found in %1 of %2 photos: press Next to calibrate.</source>
-        <translation>Scacchiera trovata in %1 di %2 foto: premete Avanti per calibrare.</translation>
+        <translation>Scacchiera trovata in %1 di %2 foto: premere Avanti per calibrare.</translation>
     </message>
     <message>
         <source>Board found in %1 of %2 photos; at least %3 are needed (10-15 advised).</source>
@@ -2420,7 +2420,7 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     </message>
     <message>
         <source>above the threshold: drop or retry</source>
-        <translation>sopra la soglia: scartate o rifate</translation>
+        <translation>sopra la soglia: scartare o rifare</translation>
     </message>
     <message>
         <source>Calibrating...</source>
@@ -2436,11 +2436,11 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     </message>
     <message>
         <source>RMS %1 px from %2 photos: pass (threshold %3 px). %4. Press Finish to save.</source>
-        <translation>RMS %1 px da %2 foto: superata (soglia %3 px). %4. Premete Fine per salvare.</translation>
+        <translation>RMS %1 px da %2 foto: superata (soglia %3 px). %4. Premere Fine per salvare.</translation>
     </message>
     <message>
         <source>RMS %1 px from %2 photos: above the threshold %3 px. Drop or retry the photos with the largest errors.</source>
-        <translation>RMS %1 px da %2 foto: sopra la soglia di %3 px. Scartate o rifate le foto con gli errori maggiori.</translation>
+        <translation>RMS %1 px da %2 foto: sopra la soglia di %3 px. Scartare o rifare le foto con gli errori maggiori.</translation>
     </message>
     <message>
         <source>%1 already exists. Replace this camera file?</source>
@@ -2448,11 +2448,11 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     </message>
     <message>
         <source>Not saved: %1 is kept. Choose another file name.</source>
-        <translation>Non salvato: %1 viene mantenuto. Scegliete un altro nome di file.</translation>
+        <translation>Non salvato: %1 viene mantenuto. Scegliere un altro nome di file.</translation>
     </message>
     <message>
         <source>cannot create %1; choose a folder you may write to</source>
-        <translation>impossibile creare %1; scegliete una cartella in cui potete scrivere</translation>
+        <translation>impossibile creare %1; scegliere una cartella in cui si può scrivere</translation>
     </message>
 </context>
 <context>
@@ -2627,7 +2627,7 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     </message>
     <message>
         <source>Put the wound inside the white rectangle and the printed marker inside the yellow box, on the skin beside the wound, 15-30 cm from the lens.</source>
-        <translation>Mettete la ferita nel rettangolo bianco e il marcatore stampato nel riquadro giallo, sulla pelle accanto alla ferita, a 15-30 cm dall&apos;obiettivo.</translation>
+        <translation>Mettere la ferita nel rettangolo bianco e il marcatore stampato nel riquadro giallo, sulla pelle accanto alla ferita, a 15-30 cm dall&apos;obiettivo.</translation>
     </message>
     <message>
         <source>Start again</source>
@@ -2643,15 +2643,15 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     </message>
     <message>
         <source>No frame from the camera yet; check that it is connected.</source>
-        <translation>Ancora nessun fotogramma dalla fotocamera; verificate che sia collegata.</translation>
+        <translation>Ancora nessun fotogramma dalla fotocamera; verificare che sia collegata.</translation>
     </message>
     <message>
         <source>The frame is blurred (sharpness %1 &lt; %2): hold the camera still and let it focus, then take the photo.</source>
-        <translation>Il fotogramma è sfocato (nitidezza %1 &lt; %2): tenete ferma la fotocamera e lasciatela mettere a fuoco, poi scattate la foto.</translation>
+        <translation>Il fotogramma è sfocato (nitidezza %1 &lt; %2): tenere ferma la fotocamera e lasciarla mettere a fuoco, poi scattare la foto.</translation>
     </message>
     <message>
         <source>Cannot create %1; choose a folder you may write to.</source>
-        <translation>Impossibile creare %1; scegliete una cartella in cui potete scrivere.</translation>
+        <translation>Impossibile creare %1; scegliere una cartella in cui si può scrivere.</translation>
     </message>
     <message>
         <source>Take photo 1</source>
@@ -2667,7 +2667,7 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     </message>
     <message>
         <source>Sharpness %1: blurred (below %2); hold still, let the camera focus</source>
-        <translation>Nitidezza %1: sfocata (sotto %2); state fermi, lasciate mettere a fuoco la fotocamera</translation>
+        <translation>Nitidezza %1: sfocata (sotto %2); stare fermi, lasciare mettere a fuoco la fotocamera</translation>
     </message>
     <message>
         <source>Sharpness %1: sharp (threshold %2)</source>
@@ -2675,15 +2675,15 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     </message>
     <message>
         <source>Frame the wound in the rectangle and the marker in the box, hold still, then take photo 1.</source>
-        <translation>Inquadrate la ferita nel rettangolo e il marcatore nel riquadro, state fermi, poi scattate la foto 1.</translation>
+        <translation>Inquadrare la ferita nel rettangolo e il marcatore nel riquadro, stare fermi, poi scattare la foto 1.</translation>
     </message>
     <message>
         <source>Photo 1 taken. Now move the camera 3-5 cm sideways (10-20 degrees around the wound), keep the wound in the rectangle, and take photo 2.</source>
-        <translation>Foto 1 scattata. Ora spostate la fotocamera di 3-5 cm di lato (10-20 gradi attorno alla ferita), tenete la ferita nel rettangolo e scattate la foto 2.</translation>
+        <translation>Foto 1 scattata. Ora spostare la fotocamera di 3-5 cm di lato (10-20 gradi attorno alla ferita), tenere la ferita nel rettangolo e scattare la foto 2.</translation>
     </message>
     <message>
         <source>Both photos taken: use them, or start again.</source>
-        <translation>Entrambe le foto scattate: usatele o ricominciate.</translation>
+        <translation>Entrambe le foto scattate: usarle o ricominciare.</translation>
     </message>
 </context>
 <context>
