@@ -42,7 +42,7 @@ add_test(NAME no_qt5_in_binaries
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt5.sh
     $<TARGET_FILE:pedis> $<TARGET_FILE:pedis-cli> $<TARGET_FILE:test_vtkview>
     $<TARGET_FILE:test_mainwindow> $<TARGET_FILE:test_offscreen> $<TARGET_FILE:test_report_gui>
-    $<TARGET_FILE:test_acquisition_gui> $<TARGET_FILE:test_records_gui>)
+    $<TARGET_FILE:test_acquisition_gui> $<TARGET_FILE:test_records_gui> $<TARGET_FILE:test_wound_capture_gui>)
 set_tests_properties(no_qt5_in_binaries PROPERTIES LABELS unit)
 
 # `make package` gives an installable .deb with the desktop entry, metainfo, icon and dependencies.

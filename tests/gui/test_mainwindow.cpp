@@ -32,7 +32,7 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QStringList menus;
         for (QAction* a : w.menuBar()->actions()) menus << a->text();
-        QCOMPARE(menus, QStringList({"&File", "&Edit", "&Workflow", "&Pipeline", "&View", "&Settings", "&Help"}));
+        QCOMPARE(menus, QStringList({"&File", "&Edit", "&Workflow", "&Calibrate", "&Pipeline", "&View", "&Settings", "&Help"}));
         w.setWorkflow("foot");
         QVERIFY(w.pipeline()->stageIds().contains("calibration"));
         QVERIFY(w.pipeline()->stageIds().contains("left_measure") && w.pipeline()->stageIds().contains("right_mesh"));
