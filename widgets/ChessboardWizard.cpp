@@ -141,7 +141,7 @@ ChessboardWizard::ChessboardWizard(acquisition::FrameSource* camera, const QStri
     if (camera_)
         connect(camera_, &acquisition::FrameSource::frameReady, this,
                 [this](const acquisition::FramePtr& f) {
-                    if (!f || f->colour.empty()) return;
+                    if (!f || f->colour.empty() || f->cameraIndex != 0) return;
                     lastFrame_ = f;
                     if (preview_ && preview_->isVisible())
                         preview_->setPixmap(QPixmap::fromImage(rgbToImage(f->colour))

@@ -161,6 +161,10 @@ void WoundCaptureDialog::onFrame(const acquisition::FramePtr& frame) {
     if (!frame || frame->colour.empty() || frame->cameraIndex != 0) return;
     last_ = frame;
     hasFrame_ = true;
+    // The preview and the sharpness at most 15 times a second (a webcam's full frames would
+    // otherwise take the GUI thread's time); a photo is checked on its own frame.
+    if (shown_.isValid() && shown_.elapsed() < 66) return;
+    shown_.start();
     sharpness_ = wound::laplacianVariance(frame->colour);
     guide_->setFrame(rgbToImage(frame->colour));
     guide_->setSharpness(sharpness_, threshold_);
@@ -173,7 +177,11 @@ bool WoundCaptureDialog::takePhoto() {
         hint_->setText(tr("No frame from the camera yet; check that it is connected."));
         return false;
     }
+    sharpness_ = wound::laplacianVariance(last_->colour);  // of the frame taken
+    guide_->setFrame(rgbToImage(last_->colour));
+    guide_->setSharpness(sharpness_, threshold_);
     if (isBlurred()) {
+        refresh();
         hint_->setText(tr("The frame is blurred (sharpness %1 < %2): hold the camera still and let "
                           "it focus, then take the photo.")
                            .arg(sharpness_, 0, 'f', 1)

@@ -6,6 +6,7 @@
 // photo 1, then a hint to move the camera sideways, photo 2. The photos are written as PNG into
 // the capture folder (never over an existing file) and handed to the import (photos()).
 #include <QDialog>
+#include <QElapsedTimer>
 #include <QImage>
 
 #include "acquisition/FrameSource.h"
@@ -80,6 +81,7 @@ class WoundCaptureDialog : public QDialog {
     acquisition::FramePtr last_;
     double sharpness_ = 0, threshold_;
     bool hasFrame_ = false, started_ = false;
+    QElapsedTimer shown_;  // since the last preview update
     FramingGuideView* guide_;
     QLabel *hint_, *sharpnessLabel_;
     QPushButton *take_, *retake_, *ok_;
