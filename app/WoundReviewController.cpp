@@ -129,6 +129,7 @@ void WoundReviewController::clear() {
     savedMaskPath_.clear();
     savedMask_ = QImage();
     savedExudate_ = 0;
+    savedExudateSet_ = false;
     exudate_ = 0;
     exudateChosen_ = false;
     pending_ = false;
@@ -144,10 +145,12 @@ void WoundReviewController::loadSaved(const QString& folder) {
     savedMaskPath_.clear();
     savedMask_ = QImage();
     savedExudate_ = 0;
+    savedExudateSet_ = false;
     const QString path = QDir(folder).filePath("wound.json");
     if (!QFileInfo::exists(path)) return;
     const QJsonObject j = QJsonDocument::fromJson(readWholeFile(path)).object();
     savedExudate_ = std::clamp(j.value("exudate_score").toInt(), 0, 3);
+    savedExudateSet_ = j.contains("exudate_score");
     const QJsonObject review = j.value("review").toObject();
     if (review.value("edited").toBool()) {
         const QString mask = QDir(folder).absoluteFilePath(review.value("outline_mask").toString());
@@ -177,6 +180,7 @@ QJsonObject WoundReviewController::edits() const {
 
 void WoundReviewController::restoreEdits(const QJsonObject& edits) {
     savedExudate_ = std::clamp(edits.value("exudate_score").toInt(), 0, 3);
+    savedExudateSet_ = savedExudateSet_ || savedExudate_ != 0;
     savedMaskPath_.clear();
     savedMask_ = QImage();
     if (edits.value("outline_edited").toBool()) {
@@ -235,8 +239,8 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
                                       : QDir::toNativeSeparators(savedMaskPath_)));
     }
     if (previous.isNull()) {
-        exudate_ = savedExudate_ ? savedExudate_ : std::clamp(to.exudateScore, 0, 3);
-        exudateChosen_ = savedExudate_ != 0;
+        exudate_ = savedExudateSet_ ? savedExudate_ : std::clamp(to.exudateScore, 0, 3);
+        exudateChosen_ = savedExudate_ != 0;  // 0: not chosen (the autosave keeps only choices)
     }
     measurements_->setExudateScore(exudate_);
     panel_->imageView()->setPhoto(photo_);
@@ -276,6 +280,18 @@ void WoundReviewController::applyExudateScore(int score) {
     exudateChosen_ = true;
     measurements_->setExudateScore(exudate_);
     refreshPanel();
+    emit sessionStateChanged();
+}
+
+QJsonObject WoundReviewController::sessionState() const {
+    if (!remeasurer_) return {};
+    return QJsonObject{{"exudate_score", exudate_}};
+}
+
+void WoundReviewController::setSessionState(const QJsonObject& state) {
+    if (!state.contains("exudate_score")) return;
+    savedExudate_ = std::clamp(state.value("exudate_score").toInt(), 0, 3);
+    savedExudateSet_ = true;
 }
 
 void WoundReviewController::remeasure() {
