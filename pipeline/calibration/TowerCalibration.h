@@ -22,6 +22,7 @@
 #include <QString>
 #include <array>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "acquisition/RgbdCapture.h"
@@ -43,7 +44,8 @@ struct TowerCalibrationOptions {
     double documentHfov_deg = 71.5;  ///< eq. 1, only for cameras without intrinsics
     double documentVfov_deg = 55;
 
-    static void describe(core::OptionBinder<TowerCalibrationOptions>& b) {
+    template <class O>
+    static void describe(core::OptionBinder<O>& b) {
         b.integer("min_radius_px", &TowerCalibrationOptions::minRadius_px, "px", 1, 200,
                   "Smallest mark radius searched (RGB-D document §3.3: 12)");
         b.integer("max_radius_px", &TowerCalibrationOptions::maxRadius_px, "px", 2, 400,
@@ -92,6 +94,10 @@ struct CameraTowerCalibration {
 struct TowerCalibration : core::Data {
     std::vector<CameraTowerCalibration> cameras;
     double meanResidual_mm = 0;  ///< over all marks of all cameras (§5.1 "mean distance")
+    /// Where the poses come from: "saved" (the wizard's calibration/tower_calibration.json) or
+    /// "tower frames" (computed from the session's tower capture); `date` (UTC, ISO) when saved.
+    QString source;
+    QString date;
     QString summary() const override;
     /// The camera's entry, or nullptr.
     const CameraTowerCalibration* find(const QString& camera) const;
@@ -148,6 +154,39 @@ public:
     QList<core::InputPort> inputs() const override {
         return {core::port<acquisition::AveragedCapture>("capture")};
     }
+    std::shared_ptr<const TowerCalibration> compute(core::StageContext& ctx) const override;
+};
+
+/// Options of "calibration.session_tower": the tower options (for the fallback) plus where.
+struct SessionTowerOptions : TowerCalibrationOptions {
+    QString session;      ///< session folder
+    bool useSaved = true;  ///< reuse calibration/tower_calibration.json when the session has it
+    int maxFrames = 60;   ///< tower frames averaged per camera in the fallback (§4.1)
+
+    static void describe(core::OptionBinder<SessionTowerOptions>& b) {
+        b.text("session", &SessionTowerOptions::session,
+               "Session folder (calibration/tower_calibration.json or calibration/tower/)");
+        b.flag("use_saved", &SessionTowerOptions::useSaved,
+               "Use the calibration the wizard saved; off: calibrate again from the session's tower frames");
+        b.integer("max_frames", &SessionTowerOptions::maxFrames, "frames", 1, 600,
+                  "Tower frames averaged per camera when calibrating from them (RGB-D document §4.1: 60)");
+        TowerCalibrationOptions::describe(b);
+    }
+};
+
+/// The session's saved calibration (calibration/tower_calibration.json, as the wizard writes
+/// it), or nullopt when the file is absent. Throws pedis::Error when it is unreadable.
+std::optional<TowerCalibration> readSavedTowerCalibration(const QString& sessionDir);
+
+/// Stage "calibration.session_tower": no input. The saved calibration when there is one (and
+/// use_saved), else Steps 1-4 on the averaged calibration/tower capture; neither is an error
+/// saying to run the calibration wizard.
+class SessionTowerCalibrationStage
+    : public core::TypedStage<SessionTowerCalibrationStage, SessionTowerOptions, TowerCalibration> {
+public:
+    QString typeName() const override { return QStringLiteral("calibration.session_tower"); }
+    QString title() const override;
+    QString validate() const override;
     std::shared_ptr<const TowerCalibration> compute(core::StageContext& ctx) const override;
 };
 

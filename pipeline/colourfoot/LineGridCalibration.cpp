@@ -14,6 +14,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/Session.h"
 
@@ -389,7 +390,60 @@ CameraCalibration calibrateCamera(const GridDetection& det, const LineGridPatter
 }
 
 QString ColourCalibration::summary() const {
-    return QStringLiteral("line-grid calibration: %1 cameras, RMS %2 px").arg(cameras.size()).arg(rms_px, 0, 'f', 3);
+    return QStringLiteral("line-grid calibration: %1 cameras, RMS %2 px").arg(cameras.size()).arg(rms_px, 0, 'f', 3) +
+           (source == QLatin1String("saved") ? QStringLiteral("; saved by the calibration wizard on %1").arg(date)
+                                            : QString());
+}
+
+ColourCalibration colourCalibrationFromJson(const QJsonObject& json) {
+    ColourCalibration cal;
+    if (!json.value("rms_px").isDouble()) throw Error(QStringLiteral("line-grid calibration: 'rms_px' is missing"));
+    cal.rms_px = json.value("rms_px").toDouble();
+    const QJsonArray cams = json.value("cameras").toArray();
+    if (cams.isEmpty()) throw Error(QStringLiteral("line-grid calibration: 'cameras' is missing or empty"));
+    for (const QJsonValue& v : cams) {
+        const QJsonObject o = v.toObject();
+        CameraCalibration c;
+        c.calibrated = geometry::cameraFromJson(o);
+        c.camera = c.calibrated.name;
+        const QJsonArray rows = o.value("M_m34_1").toArray();
+        if (rows.size() != 3)
+            throw Error(QStringLiteral("line-grid calibration: %1 M_m34_1 must have 3 rows").arg(c.camera));
+        for (int r = 0; r < 3; ++r) {
+            const QJsonArray row = rows[r].toArray();
+            if (row.size() != 4)
+                throw Error(QStringLiteral("line-grid calibration: %1 M_m34_1 row %2 must have 4 numbers").arg(c.camera).arg(r + 1));
+            for (int k = 0; k < 4; ++k) c.M(r, k) = row[k].toDouble();
+        }
+        c.rms_px = o.value("rms_px").toDouble();
+        c.max_px = o.value("max_px").toDouble();
+        c.linearRms_px = o.value("rms_px_linear").toDouble();
+        c.linesDetected = o.value("lines").toInt();
+        c.intersectionsDetected = o.value("intersections_detected").toInt();
+        c.orthonormalityError = o.value("orthonormality_error").toDouble();
+        c.method = o.value("method").toString();
+        cal.cameras.push_back(std::move(c));
+    }
+    return cal;
+}
+
+std::optional<ColourCalibration> readSavedColourCalibration(const QString& sessionDir) {
+    const QString path = QDir(sessionDir).filePath(QStringLiteral("calibration/linegrid_calibration.json"));
+    if (!QFileInfo::exists(path)) return std::nullopt;
+    QJsonParseError err;
+    const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(path), &err);
+    if (err.error != QJsonParseError::NoError || !doc.isObject())
+        throw Error(QStringLiteral("'%1' is not a JSON object (%2); calibrate the rig again (the wizard rewrites it)")
+                        .arg(path, err.errorString()));
+    try {
+        ColourCalibration cal = colourCalibrationFromJson(doc.object());
+        cal.session = sessionDir;
+        cal.source = QStringLiteral("saved");
+        cal.date = doc.object().value("date").toString();
+        return cal;
+    } catch (const Error& e) {
+        throw Error(QStringLiteral("'%1': %2; calibrate the rig again (the wizard rewrites it)").arg(path, e.message()));
+    }
 }
 
 QJsonObject ColourCalibration::toJson() const {
@@ -432,6 +486,22 @@ QString LineGridCalibrationStage::validate() const {
 
 std::shared_ptr<const ColourCalibration> LineGridCalibrationStage::compute(core::StageContext& ctx) const {
     const LineGridStageOptions& o = options_;
+    if (o.useSaved) {
+        if (auto saved = readSavedColourCalibration(o.session)) {
+            // Every rig camera of the capture must have a saved calibration.
+            for (const geometry::Camera& c : sessionCameras(o.session)) {
+                const bool found = std::any_of(saved->cameras.begin(), saved->cameras.end(),
+                                               [&](const CameraCalibration& s) { return s.camera == c.name; });
+                if (!found)
+                    throw Error(QStringLiteral("camera %1 has no entry in the saved line-grid calibration of %2; "
+                                               "calibrate the rig again (Ctrl+Shift+K)")
+                                    .arg(c.name, o.session));
+            }
+            auto out = std::make_shared<ColourCalibration>(std::move(*saved));
+            ctx.progress(1.0, out->summary());
+            return out;
+        }
+    }
     const QDir dir(o.session);
     const core::Session s = core::Session::load(o.session);
     const QJsonObject files = s.json().value("files").toObject();
@@ -459,6 +529,7 @@ std::shared_ptr<const ColourCalibration> LineGridCalibrationStage::compute(core:
         out->cameras.push_back(std::move(cal));
     }
     out->rms_px = n ? std::sqrt(sum / double(n)) : 0.0;
+    out->source = QStringLiteral("images");
     ctx.progress(1.0, out->summary());
     return out;
 }

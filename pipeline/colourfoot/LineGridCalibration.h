@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <QJsonObject>
 #include <QString>
+#include <optional>
 #include <vector>
 
 #include "colourfoot/ProjectionMatrix.h"
@@ -101,14 +102,26 @@ struct ColourCalibration : core::Data {
     QString session;
     std::vector<CameraCalibration> cameras;
     double rms_px = 0;  ///< over every camera's matches
+    /// "saved" (the wizard's calibration/linegrid_calibration.json, `date` UTC ISO) or "images".
+    QString source;
+    QString date;
     QString summary() const override;
     QJsonObject toJson() const;  ///< {"rms_px":.., "method":.., "cameras":[{name, rms_px, ...}]}
 };
+/// The inverse of toJson (the matches are not stored: `matches` stays empty). Throws
+/// pedis::Error naming the bad field.
+ColourCalibration colourCalibrationFromJson(const QJsonObject& json);
+/// The session's calibration/linegrid_calibration.json, or nullopt when absent. Throws
+/// pedis::Error when it is unreadable.
+std::optional<ColourCalibration> readSavedColourCalibration(const QString& sessionDir);
 
 struct LineGridStageOptions : LineGridDetectOptions, LineGridCalibOptions {
     QString session;  ///< colour session folder (session.json, calibration/linegrid_*.png)
+    bool useSaved = true;  ///< reuse calibration/linegrid_calibration.json when the session has it
     static void describe(core::OptionBinder<LineGridStageOptions>& b) {
         b.text("session", &LineGridStageOptions::session, "Colour session folder (calibration/linegrid_<camera>.png)");
+        b.flag("use_saved", &LineGridStageOptions::useSaved,
+               "Use the calibration the wizard saved; off: calibrate again from the session's line-grid images");
         b.choice("method", &LineGridStageOptions::method, {"normalised_svd", "m34_lu"},
                  "Linear solver: normalised DLT with SVD (default, well conditioned) or the line-grid "
                  "document's m34 = 1 with LU (§2.2.1)");

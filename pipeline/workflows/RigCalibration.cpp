@@ -9,6 +9,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/Session.h"
 
 namespace pedis::workflows {
 
@@ -111,15 +112,22 @@ QString LastCalibration::summary() const {
              parts.join(", "));
 }
 
-std::optional<LastCalibration> lastCalibration(const QString& sessionDir) {
+QString calibrationMethodFor(bool depthRig) { return depthRig ? QStringLiteral("tower") : QStringLiteral("linegrid"); }
+
+std::optional<LastCalibration> lastCalibration(const QString& sessionDir, const QString& only) {
     std::optional<LastCalibration> best;
     for (const QString method : {QStringLiteral("tower"), QStringLiteral("linegrid")}) {
-        const QString path = QDir(sessionDir).filePath("calibration/" + method + "_calibration.json");
+        if (!only.isEmpty() && method != only) continue;
+        const QString rel = "calibration/" + method + "_calibration.json";
+        const QString path = QDir(sessionDir).filePath(rel);
         if (!QFileInfo::exists(path)) continue;
         try {
             const QJsonObject j = readObject(path);
             LastCalibration l;
             l.method = method;
+            l.folder = sessionDir;
+            l.file = rel;
+            l.copiedFrom = j.value("copied_from").toString();
             l.date = QDateTime::fromString(j.value("date").toString(), Qt::ISODate);
             l.unit = method == "tower" ? "mm" : "px";
             l.overall = method == "tower" ? j.value("mean_residual_mm").toDouble() : j.value("rms_px").toDouble();
@@ -127,6 +135,7 @@ std::optional<LastCalibration> lastCalibration(const QString& sessionDir) {
                 const QJsonObject c = v.toObject();
                 const QString name = c.value(method == "tower" ? "camera" : "name").toString();
                 l.residuals.append({name, c.value(method == "tower" ? "mean_residual_mm" : "rms_px").toDouble()});
+                l.serials[name] = c.value("serial").toString();
             }
             if (!best || l.date > best->date) best = l;
         } catch (const Error&) {
@@ -134,6 +143,63 @@ std::optional<LastCalibration> lastCalibration(const QString& sessionDir) {
         }
     }
     return best;
+}
+
+QString calibrationProblem(const LastCalibration& last, const QList<geometry::Camera>& cameras, const QDateTime& now) {
+    if (!last.date.isValid())
+        return QCoreApplication::translate("RigCalibration", "The saved calibration has no date; calibrate the rig again (Ctrl+Shift+K).");
+    const qint64 days = last.date.daysTo(now);
+    if (days > kCalibrationMaxAgeDays)
+        return QCoreApplication::translate("RigCalibration", "The calibration is %1 days old (more than %2); calibrate the rig again (Ctrl+Shift+K).")
+            .arg(days)
+            .arg(kCalibrationMaxAgeDays);
+    for (const geometry::Camera& c : cameras) {
+        if (!last.serials.contains(c.name))
+            return QCoreApplication::translate("RigCalibration", "%1 is not in the saved calibration; calibrate the rig again (Ctrl+Shift+K).").arg(c.name);
+        const QString serial = last.serials.value(c.name);
+        if (!serial.isEmpty() && !c.serial.isEmpty() && serial != c.serial)
+            return QCoreApplication::translate("RigCalibration", "%1 was replaced (serial %2, calibrated %3); calibrate the rig again (Ctrl+Shift+K).")
+                .arg(c.name, c.serial, serial);
+    }
+    return {};
+}
+
+void adoptCalibration(const LastCalibration& last, const QString& toDir) {
+    const QDir from(last.folder), to(toDir);
+    if (QFileInfo(from.absolutePath()).canonicalFilePath() == QFileInfo(to.absolutePath()).canonicalFilePath()) return;
+    if (!QDir().mkpath(to.filePath("calibration")))
+        throw Error(QStringLiteral("cannot create the folder %1; check the path and your rights").arg(to.filePath("calibration")));
+    QJsonObject j = readObject(from.filePath(last.file));
+    j["copied_from"] = from.absolutePath();
+    QStringList extra;  // the line grid's pattern and images: the calibration can be redone here
+    if (last.method == "linegrid") {
+        extra << "calibration/linegrid_points.json";
+        for (const auto& [camera, r] : last.residuals) extra << QStringLiteral("calibration/linegrid_%1.png").arg(camera);
+    }
+    for (const QString& rel : extra) {
+        if (!QFileInfo::exists(from.filePath(rel))) continue;
+        acquisition::keepPrevious(toDir, rel);
+        writeFileAtomically(to.filePath(rel), readWholeFile(from.filePath(rel)));
+    }
+    writeJson(toDir, last.file, j);
+}
+
+void recordCalibrationInSession(const QString& sessionDir, const QString& method) {
+    const auto last = lastCalibration(sessionDir, method);
+    if (!last)
+        throw Error(QStringLiteral("session '%1' has no %2 calibration; calibrate the rig (Ctrl+Shift+K)").arg(sessionDir, method));
+    core::Session s = core::Session::load(sessionDir);
+    QJsonObject residuals;
+    for (const auto& [camera, r] : last->residuals) residuals[camera] = r;
+    QJsonObject c{{"method", last->method},
+                  {"date", last->date.toUTC().toString(Qt::ISODate)},
+                  {"file", last->file},
+                  {"unit", last->unit},
+                  {"overall", last->overall},
+                  {"residuals", residuals}};
+    if (!last->copiedFrom.isEmpty()) c["copied_from"] = last->copiedFrom;
+    s.json()["calibration"] = c;
+    s.save(sessionDir, core::Session::Overwrite::Allow);
 }
 
 CalibrationRun::CalibrationRun(RigCalibrationMethod method, acquisition::FrameSource* source, int framesPerCamera,

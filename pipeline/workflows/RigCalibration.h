@@ -10,6 +10,7 @@
 // Whatever was there before is moved to <name>.previous-<timestamp>, never deleted.
 #include <QDateTime>
 #include <QJsonObject>
+#include <QMap>
 #include <QObject>
 #include <QThreadPool>
 #include <memory>
@@ -54,14 +55,34 @@ CameraCheck checkLineGridCamera(const geometry::Camera& nominal, const std::vect
 /// The last saved calibration of a session folder, for the status bar.
 struct LastCalibration {
     QString method;  ///< "tower" or "linegrid"
+    QString folder;  ///< the session folder holding it
+    QString file;    ///< relative: calibration/<method>_calibration.json
     QDateTime date;
     QString unit;
     QList<QPair<QString, double>> residuals;  ///< per camera
+    QMap<QString, QString> serials;           ///< camera -> serial at calibration time
     double overall = 0;
+    QString copiedFrom;  ///< the session it was copied from ("" when calibrated here)
     QString summary() const;  ///< "tower calibration 2026-12-17 11:40: camera_1 0.04 mm, ..."
 };
-/// The newer of the session's tower_calibration.json / linegrid_calibration.json, if any.
-std::optional<LastCalibration> lastCalibration(const QString& sessionDir);
+/// A calibration older than this is stale: the GUI says to calibrate again.
+constexpr int kCalibrationMaxAgeDays = 7;
+/// The method the rig is calibrated with: "tower" (RGB-D) or "linegrid" (colour).
+QString calibrationMethodFor(bool depthRig);
+/// The newer of the session's tower_calibration.json / linegrid_calibration.json (or only the
+/// one of `method` when given), if any.
+std::optional<LastCalibration> lastCalibration(const QString& sessionDir, const QString& method = {});
+/// Why `last` should not be used for a capture with `cameras` at `now`, with what to do, or
+/// "": older than kCalibrationMaxAgeDays, a camera missing or with another serial.
+QString calibrationProblem(const LastCalibration& last, const QList<geometry::Camera>& cameras,
+                           const QDateTime& now);
+/// Makes `last` the calibration of the session `toDir`: its files are copied into
+/// <toDir>/calibration/ (the JSON gets "copied_from"; what was there is kept as
+/// .previous-<timestamp>). Nothing to do when it is already that session's. Throws pedis::Error.
+void adoptCalibration(const LastCalibration& last, const QString& toDir);
+/// Writes the session's calibration (method, date, file, residuals per camera) into its
+/// session.json under "calibration". Throws pedis::Error when the session or calibration is missing.
+void recordCalibrationInSession(const QString& sessionDir, const QString& method);
 
 /// A wizard's run on a live source: capture every camera, check each on a worker, retry one,
 /// save. Lives on the GUI thread; the source is not owned.

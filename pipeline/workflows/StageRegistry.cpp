@@ -47,6 +47,7 @@ const std::map<QString, Factory>& registry() {
         entry<reconstruction::DepthToCloudsStage>(),
         entry<reconstruction::LoadCloudsStage>(),
         entry<calibration::TowerCalibrationStage>(),
+        entry<calibration::SessionTowerCalibrationStage>(),
         entry<reconstruction::ApplyCalibrationStage>(),
         entry<reconstruction::ReflectionFilterStage>(),
         entry<reconstruction::RegisterFeetStage>(),

@@ -32,12 +32,11 @@ void addFootBranches(core::Pipeline& pipeline, const QStringList& feet) {
 
 void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
     if (id == "foot") {
-        // RGB-D document §3-4: tower calibration, 60-frame averages, reflection removal,
-        // band-pass clouds on the calibrated poses, registration, then each foot on its own
-        // branch (the two run in parallel): hole filling, Poisson, the eight measurements.
-        pipeline.addStage("tower", createStage("acquisition.average_frames"));
-        pipeline.setOptions("tower", {{"capture", "calibration/tower"}});
-        pipeline.addStage("calibration", createStage("calibration.tower"), {{"capture", "tower"}});
+        // RGB-D document §3-4: the rig calibration (the wizard's saved one, else the tower block
+        // on the session's tower frames), 60-frame averages, reflection removal, band-pass
+        // clouds on the calibrated poses, registration, then each foot on its own branch (the
+        // two run in parallel): hole filling, Poisson, the eight measurements.
+        pipeline.addStage("calibration", createStage("calibration.session_tower"));
         pipeline.addStage("capture", createStage("acquisition.average_frames"));
         pipeline.addStage("calibrated", createStage("calibration.apply"),
                           {{"capture", "capture"}, {"calibration", "calibration"}});
@@ -116,7 +115,7 @@ QStringList displayStages(const QString& id) {
 }
 
 QList<QPair<QString, QString>> inputOptions(const QString& id) {
-    if (id == "foot") return {{"tower", "session"}, {"capture", "session"}};
+    if (id == "foot") return {{"calibration", "session"}, {"capture", "session"}};
     if (id == "foot-color") return {{"calibration", "session"}, {"silhouettes", "session"}, {"rgbd", "session"}};
     if (id == "wound")
         return {{"calibration", "session"}, {"two_view", "session"}, {"scale", "session"}, {"measure", "session"}};
