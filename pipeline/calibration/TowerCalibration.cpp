@@ -1,11 +1,11 @@
 #include "TowerCalibration.h"
 
+#include <Eigen/Eigenvalues>
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -340,13 +340,17 @@ const CameraTowerCalibration* TowerCalibration::find(const QString& camera) cons
 QString TowerCalibration::summary() const {
     QStringList per;
     for (const auto& c : cameras) per << QStringLiteral("%1 %2 mm").arg(c.camera).arg(c.meanResidual_mm, 0, 'f', 2);
-    return QCoreApplication::translate("Stages", "tower calibration of %1 cameras, mean residual %2 mm (%3)")
-        .arg(cameras.size())
-        .arg(meanResidual_mm, 0, 'f', 2)
-        .arg(per.join(", ")) +
+    return QCoreApplication::translate("Stages",
+                                       "tower calibration of %1 cameras, mean residual %2 mm (%3)")
+               .arg(cameras.size())
+               .arg(meanResidual_mm, 0, 'f', 2)
+               .arg(per.join(", ")) +
            (source == QLatin1String("saved")
-                ? QCoreApplication::translate("Stages", "; saved by the calibration wizard on %1").arg(date)
-                : source.isEmpty() ? QString() : QCoreApplication::translate("Stages", "; computed from the session's tower frames"));
+                ? QCoreApplication::translate("Stages", "; saved by the calibration wizard on %1")
+                      .arg(date)
+            : source.isEmpty() ? QString()
+                               : QCoreApplication::translate(
+                                     "Stages", "; computed from the session's tower frames"));
 }
 
 void applyCalibration(acquisition::AveragedCapture& capture, const TowerCalibration& calibration) {
@@ -483,23 +487,25 @@ std::shared_ptr<const TowerCalibration> TowerCalibrationStage::compute(core::Sta
     return out;
 }
 
-
-
 std::optional<TowerCalibration> readSavedTowerCalibration(const QString& sessionDir) {
-    const QString path = QDir(sessionDir).filePath(QStringLiteral("calibration/tower_calibration.json"));
+    const QString path =
+        QDir(sessionDir).filePath(QStringLiteral("calibration/tower_calibration.json"));
     if (!QFileInfo::exists(path)) return std::nullopt;
     QJsonParseError err;
     const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(path), &err);
     if (err.error != QJsonParseError::NoError || !doc.isObject())
-        throw Error(QStringLiteral("'%1' is not a JSON object (%2); calibrate the rig again (the wizard rewrites it)")
-                        .arg(path, err.errorString()));
+        throw Error(
+            QStringLiteral(
+                "'%1' is not a JSON object (%2); calibrate the rig again (the wizard rewrites it)")
+                .arg(path, err.errorString()));
     try {
         TowerCalibration cal = towerCalibrationFromJson(doc.object());
         cal.source = QStringLiteral("saved");
         cal.date = doc.object().value("date").toString();
         return cal;
     } catch (const Error& e) {
-        throw Error(QStringLiteral("'%1': %2; calibrate the rig again (the wizard rewrites it)").arg(path, e.message()));
+        throw Error(QStringLiteral("'%1': %2; calibrate the rig again (the wizard rewrites it)")
+                        .arg(path, e.message()));
     }
 }
 
@@ -508,27 +514,33 @@ QString SessionTowerCalibrationStage::title() const {
 }
 
 QString SessionTowerCalibrationStage::validate() const {
-    if (options_.session.isEmpty()) return QCoreApplication::translate("Stages", "choose the session folder (option 'session')");
+    if (options_.session.isEmpty())
+        return QCoreApplication::translate("Stages",
+                                           "choose the session folder (option 'session')");
     if (options_.minRadius_px >= options_.maxRadius_px)
         return QCoreApplication::translate("Stages", "min_radius_px must be below max_radius_px");
     return {};
 }
 
-std::shared_ptr<const TowerCalibration> SessionTowerCalibrationStage::compute(core::StageContext& ctx) const {
+std::shared_ptr<const TowerCalibration> SessionTowerCalibrationStage::compute(
+    core::StageContext& ctx) const {
     if (options_.useSaved) {
         if (auto saved = readSavedTowerCalibration(options_.session)) {
             auto out = std::make_shared<TowerCalibration>(std::move(*saved));
-            ctx.progress(1.0, QStringLiteral("saved calibration of %1, mean residual %2 mm")
-                                  .arg(out->date.isEmpty() ? QStringLiteral("unknown date") : out->date)
-                                  .arg(out->meanResidual_mm, 0, 'f', 3));
+            ctx.progress(1.0,
+                         QStringLiteral("saved calibration of %1, mean residual %2 mm")
+                             .arg(out->date.isEmpty() ? QStringLiteral("unknown date") : out->date)
+                             .arg(out->meanResidual_mm, 0, 'f', 3));
             return out;
         }
     }
     if (!QFileInfo(QDir(options_.session).filePath(QStringLiteral("calibration/tower"))).isDir())
-        throw Error(QStringLiteral("session '%1' has no rig calibration (calibration/tower_calibration.json) and no "
-                                   "tower capture (calibration/tower/); calibrate the rig (Workflow > Calibrate "
-                                   "the rig, Ctrl+Shift+K) and capture again")
-                        .arg(options_.session));
+        throw Error(
+            QStringLiteral(
+                "session '%1' has no rig calibration (calibration/tower_calibration.json) and no "
+                "tower capture (calibration/tower/); calibrate the rig (Workflow > Calibrate "
+                "the rig, Ctrl+Shift+K) and capture again")
+                .arg(options_.session));
     acquisition::AverageOptions ao;
     ao.session = options_.session;
     ao.capture = QStringLiteral("calibration/tower");
@@ -537,10 +549,12 @@ std::shared_ptr<const TowerCalibration> SessionTowerCalibrationStage::compute(co
     const acquisition::AveragedCapture tower = acquisition::averageCapture(ao);
     ctx.throwIfCancelled();
     auto out = std::make_shared<TowerCalibration>(calibrateTower(
-        tower, options_, {}, [&](double f) { ctx.progress(0.3 + 0.7 * f); }, [&] { return ctx.isCancelled(); }));
+        tower, options_, {}, [&](double f) { ctx.progress(0.3 + 0.7 * f); },
+        [&] { return ctx.isCancelled(); }));
     out->source = QStringLiteral("tower frames");
-    ctx.progress(1.0, QStringLiteral("calibrated from the session's tower frames, mean residual %1 mm")
-                          .arg(out->meanResidual_mm, 0, 'f', 3));
+    ctx.progress(1.0,
+                 QStringLiteral("calibrated from the session's tower frames, mean residual %1 mm")
+                     .arg(out->meanResidual_mm, 0, 'f', 3));
     return out;
 }
 

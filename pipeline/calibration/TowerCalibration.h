@@ -159,17 +159,19 @@ public:
 
 /// Options of "calibration.session_tower": the tower options (for the fallback) plus where.
 struct SessionTowerOptions : TowerCalibrationOptions {
-    QString session;      ///< session folder
+    QString session;       ///< session folder
     bool useSaved = true;  ///< reuse calibration/tower_calibration.json when the session has it
-    int maxFrames = 60;   ///< tower frames averaged per camera in the fallback (§4.1)
+    int maxFrames = 60;    ///< tower frames averaged per camera in the fallback (§4.1)
 
     static void describe(core::OptionBinder<SessionTowerOptions>& b) {
         b.text("session", &SessionTowerOptions::session,
                "Session folder (calibration/tower_calibration.json or calibration/tower/)");
         b.flag("use_saved", &SessionTowerOptions::useSaved,
-               "Use the calibration the wizard saved; off: calibrate again from the session's tower frames");
+               "Use the calibration the wizard saved; off: calibrate again from the session's "
+               "tower frames");
         b.integer("max_frames", &SessionTowerOptions::maxFrames, "frames", 1, 600,
-                  "Tower frames averaged per camera when calibrating from them (RGB-D document §4.1: 60)");
+                  "Tower frames averaged per camera when calibrating from them (RGB-D document "
+                  "§4.1: 60)");
         TowerCalibrationOptions::describe(b);
     }
 };
@@ -183,7 +185,7 @@ std::optional<TowerCalibration> readSavedTowerCalibration(const QString& session
 /// saying to run the calibration wizard.
 class SessionTowerCalibrationStage
     : public core::TypedStage<SessionTowerCalibrationStage, SessionTowerOptions, TowerCalibration> {
-public:
+  public:
     QString typeName() const override { return QStringLiteral("calibration.session_tower"); }
     QString title() const override;
     QString validate() const override;

@@ -390,17 +390,22 @@ CameraCalibration calibrateCamera(const GridDetection& det, const LineGridPatter
 }
 
 QString ColourCalibration::summary() const {
-    return QStringLiteral("line-grid calibration: %1 cameras, RMS %2 px").arg(cameras.size()).arg(rms_px, 0, 'f', 3) +
-           (source == QLatin1String("saved") ? QStringLiteral("; saved by the calibration wizard on %1").arg(date)
-                                            : QString());
+    return QStringLiteral("line-grid calibration: %1 cameras, RMS %2 px")
+               .arg(cameras.size())
+               .arg(rms_px, 0, 'f', 3) +
+           (source == QLatin1String("saved")
+                ? QStringLiteral("; saved by the calibration wizard on %1").arg(date)
+                : QString());
 }
 
 ColourCalibration colourCalibrationFromJson(const QJsonObject& json) {
     ColourCalibration cal;
-    if (!json.value("rms_px").isDouble()) throw Error(QStringLiteral("line-grid calibration: 'rms_px' is missing"));
+    if (!json.value("rms_px").isDouble())
+        throw Error(QStringLiteral("line-grid calibration: 'rms_px' is missing"));
     cal.rms_px = json.value("rms_px").toDouble();
     const QJsonArray cams = json.value("cameras").toArray();
-    if (cams.isEmpty()) throw Error(QStringLiteral("line-grid calibration: 'cameras' is missing or empty"));
+    if (cams.isEmpty())
+        throw Error(QStringLiteral("line-grid calibration: 'cameras' is missing or empty"));
     for (const QJsonValue& v : cams) {
         const QJsonObject o = v.toObject();
         CameraCalibration c;
@@ -408,11 +413,15 @@ ColourCalibration colourCalibrationFromJson(const QJsonObject& json) {
         c.camera = c.calibrated.name;
         const QJsonArray rows = o.value("M_m34_1").toArray();
         if (rows.size() != 3)
-            throw Error(QStringLiteral("line-grid calibration: %1 M_m34_1 must have 3 rows").arg(c.camera));
+            throw Error(
+                QStringLiteral("line-grid calibration: %1 M_m34_1 must have 3 rows").arg(c.camera));
         for (int r = 0; r < 3; ++r) {
             const QJsonArray row = rows[r].toArray();
             if (row.size() != 4)
-                throw Error(QStringLiteral("line-grid calibration: %1 M_m34_1 row %2 must have 4 numbers").arg(c.camera).arg(r + 1));
+                throw Error(
+                    QStringLiteral("line-grid calibration: %1 M_m34_1 row %2 must have 4 numbers")
+                        .arg(c.camera)
+                        .arg(r + 1));
             for (int k = 0; k < 4; ++k) c.M(r, k) = row[k].toDouble();
         }
         c.rms_px = o.value("rms_px").toDouble();
@@ -428,13 +437,16 @@ ColourCalibration colourCalibrationFromJson(const QJsonObject& json) {
 }
 
 std::optional<ColourCalibration> readSavedColourCalibration(const QString& sessionDir) {
-    const QString path = QDir(sessionDir).filePath(QStringLiteral("calibration/linegrid_calibration.json"));
+    const QString path =
+        QDir(sessionDir).filePath(QStringLiteral("calibration/linegrid_calibration.json"));
     if (!QFileInfo::exists(path)) return std::nullopt;
     QJsonParseError err;
     const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(path), &err);
     if (err.error != QJsonParseError::NoError || !doc.isObject())
-        throw Error(QStringLiteral("'%1' is not a JSON object (%2); calibrate the rig again (the wizard rewrites it)")
-                        .arg(path, err.errorString()));
+        throw Error(
+            QStringLiteral(
+                "'%1' is not a JSON object (%2); calibrate the rig again (the wizard rewrites it)")
+                .arg(path, err.errorString()));
     try {
         ColourCalibration cal = colourCalibrationFromJson(doc.object());
         cal.session = sessionDir;
@@ -442,7 +454,8 @@ std::optional<ColourCalibration> readSavedColourCalibration(const QString& sessi
         cal.date = doc.object().value("date").toString();
         return cal;
     } catch (const Error& e) {
-        throw Error(QStringLiteral("'%1': %2; calibrate the rig again (the wizard rewrites it)").arg(path, e.message()));
+        throw Error(QStringLiteral("'%1': %2; calibrate the rig again (the wizard rewrites it)")
+                        .arg(path, e.message()));
     }
 }
 
@@ -490,12 +503,15 @@ std::shared_ptr<const ColourCalibration> LineGridCalibrationStage::compute(core:
         if (auto saved = readSavedColourCalibration(o.session)) {
             // Every rig camera of the capture must have a saved calibration.
             for (const geometry::Camera& c : sessionCameras(o.session)) {
-                const bool found = std::any_of(saved->cameras.begin(), saved->cameras.end(),
-                                               [&](const CameraCalibration& s) { return s.camera == c.name; });
+                const bool found =
+                    std::any_of(saved->cameras.begin(), saved->cameras.end(),
+                                [&](const CameraCalibration& s) { return s.camera == c.name; });
                 if (!found)
-                    throw Error(QStringLiteral("camera %1 has no entry in the saved line-grid calibration of %2; "
-                                               "calibrate the rig again (Ctrl+Shift+K)")
-                                    .arg(c.name, o.session));
+                    throw Error(
+                        QStringLiteral(
+                            "camera %1 has no entry in the saved line-grid calibration of %2; "
+                            "calibrate the rig again (Ctrl+Shift+K)")
+                            .arg(c.name, o.session));
             }
             auto out = std::make_shared<ColourCalibration>(std::move(*saved));
             ctx.progress(1.0, out->summary());

@@ -121,7 +121,8 @@ struct LineGridStageOptions : LineGridDetectOptions, LineGridCalibOptions {
     static void describe(core::OptionBinder<LineGridStageOptions>& b) {
         b.text("session", &LineGridStageOptions::session, "Colour session folder (calibration/linegrid_<camera>.png)");
         b.flag("use_saved", &LineGridStageOptions::useSaved,
-               "Use the calibration the wizard saved; off: calibrate again from the session's line-grid images");
+               "Use the calibration the wizard saved; off: calibrate again from the session's "
+               "line-grid images");
         b.choice("method", &LineGridStageOptions::method, {"normalised_svd", "m34_lu"},
                  "Linear solver: normalised DLT with SVD (default, well conditioned) or the line-grid "
                  "document's m34 = 1 with LU (§2.2.1)");

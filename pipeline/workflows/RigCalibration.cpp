@@ -112,7 +112,9 @@ QString LastCalibration::summary() const {
              parts.join(", "));
 }
 
-QString calibrationMethodFor(bool depthRig) { return depthRig ? QStringLiteral("tower") : QStringLiteral("linegrid"); }
+QString calibrationMethodFor(bool depthRig) {
+    return depthRig ? QStringLiteral("tower") : QStringLiteral("linegrid");
+}
 
 std::optional<LastCalibration> lastCalibration(const QString& sessionDir, const QString& only) {
     std::optional<LastCalibration> best;
@@ -145,20 +147,30 @@ std::optional<LastCalibration> lastCalibration(const QString& sessionDir, const 
     return best;
 }
 
-QString calibrationProblem(const LastCalibration& last, const QList<geometry::Camera>& cameras, const QDateTime& now) {
+QString calibrationProblem(const LastCalibration& last, const QList<geometry::Camera>& cameras,
+                           const QDateTime& now) {
     if (!last.date.isValid())
-        return QCoreApplication::translate("RigCalibration", "The saved calibration has no date; calibrate the rig again (Ctrl+Shift+K).");
+        return QCoreApplication::translate(
+            "RigCalibration",
+            "The saved calibration has no date; calibrate the rig again (Ctrl+Shift+K).");
     const qint64 days = last.date.daysTo(now);
     if (days > kCalibrationMaxAgeDays)
-        return QCoreApplication::translate("RigCalibration", "The calibration is %1 days old (more than %2); calibrate the rig again (Ctrl+Shift+K).")
+        return QCoreApplication::translate("RigCalibration",
+                                           "The calibration is %1 days old (more than %2); "
+                                           "calibrate the rig again (Ctrl+Shift+K).")
             .arg(days)
             .arg(kCalibrationMaxAgeDays);
     for (const geometry::Camera& c : cameras) {
         if (!last.serials.contains(c.name))
-            return QCoreApplication::translate("RigCalibration", "%1 is not in the saved calibration; calibrate the rig again (Ctrl+Shift+K).").arg(c.name);
+            return QCoreApplication::translate("RigCalibration",
+                                               "%1 is not in the saved calibration; calibrate the "
+                                               "rig again (Ctrl+Shift+K).")
+                .arg(c.name);
         const QString serial = last.serials.value(c.name);
         if (!serial.isEmpty() && !c.serial.isEmpty() && serial != c.serial)
-            return QCoreApplication::translate("RigCalibration", "%1 was replaced (serial %2, calibrated %3); calibrate the rig again (Ctrl+Shift+K).")
+            return QCoreApplication::translate("RigCalibration",
+                                               "%1 was replaced (serial %2, calibrated %3); "
+                                               "calibrate the rig again (Ctrl+Shift+K).")
                 .arg(c.name, c.serial, serial);
     }
     return {};
@@ -166,15 +178,19 @@ QString calibrationProblem(const LastCalibration& last, const QList<geometry::Ca
 
 void adoptCalibration(const LastCalibration& last, const QString& toDir) {
     const QDir from(last.folder), to(toDir);
-    if (QFileInfo(from.absolutePath()).canonicalFilePath() == QFileInfo(to.absolutePath()).canonicalFilePath()) return;
+    if (QFileInfo(from.absolutePath()).canonicalFilePath() ==
+        QFileInfo(to.absolutePath()).canonicalFilePath())
+        return;
     if (!QDir().mkpath(to.filePath("calibration")))
-        throw Error(QStringLiteral("cannot create the folder %1; check the path and your rights").arg(to.filePath("calibration")));
+        throw Error(QStringLiteral("cannot create the folder %1; check the path and your rights")
+                        .arg(to.filePath("calibration")));
     QJsonObject j = readObject(from.filePath(last.file));
     j["copied_from"] = from.absolutePath();
     QStringList extra;  // the line grid's pattern and images: the calibration can be redone here
     if (last.method == "linegrid") {
         extra << "calibration/linegrid_points.json";
-        for (const auto& [camera, r] : last.residuals) extra << QStringLiteral("calibration/linegrid_%1.png").arg(camera);
+        for (const auto& [camera, r] : last.residuals)
+            extra << QStringLiteral("calibration/linegrid_%1.png").arg(camera);
     }
     for (const QString& rel : extra) {
         if (!QFileInfo::exists(from.filePath(rel))) continue;
@@ -187,16 +203,15 @@ void adoptCalibration(const LastCalibration& last, const QString& toDir) {
 void recordCalibrationInSession(const QString& sessionDir, const QString& method) {
     const auto last = lastCalibration(sessionDir, method);
     if (!last)
-        throw Error(QStringLiteral("session '%1' has no %2 calibration; calibrate the rig (Ctrl+Shift+K)").arg(sessionDir, method));
+        throw Error(
+            QStringLiteral("session '%1' has no %2 calibration; calibrate the rig (Ctrl+Shift+K)")
+                .arg(sessionDir, method));
     core::Session s = core::Session::load(sessionDir);
     QJsonObject residuals;
     for (const auto& [camera, r] : last->residuals) residuals[camera] = r;
-    QJsonObject c{{"method", last->method},
-                  {"date", last->date.toUTC().toString(Qt::ISODate)},
-                  {"file", last->file},
-                  {"unit", last->unit},
-                  {"overall", last->overall},
-                  {"residuals", residuals}};
+    QJsonObject c{{"method", last->method},   {"date", last->date.toUTC().toString(Qt::ISODate)},
+                  {"file", last->file},       {"unit", last->unit},
+                  {"overall", last->overall}, {"residuals", residuals}};
     if (!last->copiedFrom.isEmpty()) c["copied_from"] = last->copiedFrom;
     s.json()["calibration"] = c;
     s.save(sessionDir, core::Session::Overwrite::Allow);

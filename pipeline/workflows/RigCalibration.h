@@ -62,7 +62,7 @@ struct LastCalibration {
     QList<QPair<QString, double>> residuals;  ///< per camera
     QMap<QString, QString> serials;           ///< camera -> serial at calibration time
     double overall = 0;
-    QString copiedFrom;  ///< the session it was copied from ("" when calibrated here)
+    QString copiedFrom;       ///< the session it was copied from ("" when calibrated here)
     QString summary() const;  ///< "tower calibration 2026-12-17 11:40: camera_1 0.04 mm, ..."
 };
 /// A calibration older than this is stale: the GUI says to calibrate again.
@@ -71,7 +71,8 @@ constexpr int kCalibrationMaxAgeDays = 7;
 QString calibrationMethodFor(bool depthRig);
 /// The newer of the session's tower_calibration.json / linegrid_calibration.json (or only the
 /// one of `method` when given), if any.
-std::optional<LastCalibration> lastCalibration(const QString& sessionDir, const QString& method = {});
+std::optional<LastCalibration> lastCalibration(const QString& sessionDir,
+                                               const QString& method = {});
 /// Why `last` should not be used for a capture with `cameras` at `now`, with what to do, or
 /// "": older than kCalibrationMaxAgeDays, a camera missing or with another serial.
 QString calibrationProblem(const LastCalibration& last, const QList<geometry::Camera>& cameras,
@@ -81,7 +82,8 @@ QString calibrationProblem(const LastCalibration& last, const QList<geometry::Ca
 /// .previous-<timestamp>). Nothing to do when it is already that session's. Throws pedis::Error.
 void adoptCalibration(const LastCalibration& last, const QString& toDir);
 /// Writes the session's calibration (method, date, file, residuals per camera) into its
-/// session.json under "calibration". Throws pedis::Error when the session or calibration is missing.
+/// session.json under "calibration". Throws pedis::Error when the session or calibration is
+/// missing.
 void recordCalibrationInSession(const QString& sessionDir, const QString& method);
 
 /// A wizard's run on a live source: capture every camera, check each on a worker, retry one,
