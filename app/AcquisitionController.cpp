@@ -1,12 +1,16 @@
 #include "AcquisitionController.h"
 
 #include <QActionGroup>
+#include <QDateTime>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMessageBox>
+#include <QSettings>
 
 #include "CalibrationWizard.h"
 #include "CameraPreviewGrid.h"
@@ -24,8 +28,10 @@
 namespace pedis::app {
 
 namespace {
-constexpr int kFramesPerCamera = 60;  // RGB-D document §4.1
+QString settingsKey(const QString& method) {
+    return QStringLiteral("acquisition/lastCalibration/") + method;
 }
+}  // namespace
 
 AcquisitionController::AcquisitionController(QMainWindow* window, QMenu* menu,
                                              std::function<QString()> sessionFolder,
@@ -105,6 +111,7 @@ std::unique_ptr<acquisition::FrameSource> AcquisitionController::makeSource(bool
 void AcquisitionController::chooseRig(const QString& rig) {
     rig_ = rig;
     if (dock_ && dock_->isVisible()) showPreviews();
+    refreshCalibrationStatus(sessionFolder_ ? sessionFolder_() : QString());
 }
 
 void AcquisitionController::showPreviews() {
@@ -138,7 +145,10 @@ QString AcquisitionController::folderForWriting(const QString& what) {
 
 void AcquisitionController::calibrate() {
     const QString folder = folderForWriting(tr("calibration"));
-    if (folder.isEmpty()) return;
+    if (!folder.isEmpty()) calibrate(folder);
+}
+
+void AcquisitionController::calibrate(const QString& folder) {
     const bool tower = isDepthRig();
     std::unique_ptr<acquisition::FrameSource> source;
     QJsonObject pattern;
@@ -148,24 +158,40 @@ void AcquisitionController::calibrate() {
         QMessageBox::warning(window_, tr("Calibration"), e.message());
         return;
     }
-    widgets::CalibrationWizard wizard(tower ? workflows::RigCalibrationMethod::Tower : workflows::RigCalibrationMethod::LineGrid,
-                                      source.get(), folder, tower ? kFramesPerCamera : 1, window_);
+    widgets::CalibrationWizard wizard(
+        tower ? workflows::RigCalibrationMethod::Tower : workflows::RigCalibrationMethod::LineGrid,
+        source.get(), folder, tower ? towerFrames_ : 1, window_);
     if (!tower) wizard.run()->setLineGridPattern(pattern);
     wizard.resize(1100, 720);
+    connect(&wizard, &QDialog::accepted, this, [this, folder] {
+        // The rig's calibration from now on: the next captures reuse it (issue #4).
+        QSettings().setValue(settingsKey(calibrationMethod()),
+                             QFileInfo(folder).absoluteFilePath());
+    });
     wizard.exec();
     source->stop();
     refreshCalibrationStatus(folder);
 }
 
+QString AcquisitionController::calibrationMethod() const {
+    return workflows::calibrationMethodFor(isDepthRig());
+}
+
+std::optional<workflows::LastCalibration> AcquisitionController::currentCalibration(
+    const QString& folder) const {
+    if (!folder.isEmpty())
+        if (auto here = workflows::lastCalibration(folder, calibrationMethod())) return here;
+    const QString remembered = QSettings().value(settingsKey(calibrationMethod())).toString();
+    if (remembered.isEmpty()) return std::nullopt;
+    return workflows::lastCalibration(remembered, calibrationMethod());
+}
+
 void AcquisitionController::capture() {
-    if (!isDepthRig()) {
-        QMessageBox::information(window_, tr("Capture"),
-                                 tr("The capture of the colour rig is not built yet; choose the RGB-D rig, or "
-                                    "open a colour session."));
-        return;
-    }
     const QString folder = folderForWriting(tr("capture"));
-    if (folder.isEmpty()) return;
+    if (!folder.isEmpty()) capture(folder);
+}
+
+void AcquisitionController::capture(const QString& folder) {
     std::unique_ptr<acquisition::FrameSource> source;
     try {
         source = makeSource(false);
@@ -173,19 +199,77 @@ void AcquisitionController::capture() {
         QMessageBox::warning(window_, tr("Capture"), e.message());
         return;
     }
-    widgets::CaptureDialog dialog(source.get(), folder, kFramesPerCamera, window_);
+    // The rig's saved calibration is what the capture's pipeline uses: refuse without one, ask
+    // when it is stale, copy it into the new session.
+    const auto calibration = currentCalibration(folder);
+    if (!calibration) {
+        QMessageBox::warning(
+            window_, tr("Capture"),
+            tr("This rig has no saved calibration. Calibrate it first (Workflow > Calibrate the "
+               "rig, Ctrl+Shift+K), then capture."));
+        return;
+    }
+    const QString problem = workflows::calibrationProblem(*calibration, source->cameras(),
+                                                          QDateTime::currentDateTimeUtc());
+    if (!problem.isEmpty() &&
+        QMessageBox::question(
+            window_, tr("Capture"), tr("%1\n\nCapture with this calibration anyway?").arg(problem),
+            QMessageBox::Yes | QMessageBox::No, QMessageBox::No) != QMessageBox::Yes)
+        return;
+    try {
+        workflows::adoptCalibration(*calibration, folder);
+    } catch (const Error& e) {
+        QMessageBox::warning(window_, tr("Capture"), e.message());
+        return;
+    }
+    widgets::CaptureDialog dialog(source.get(), folder, isDepthRig() ? depthFrames_ : colourFrames_,
+                                  window_);
+    if (rig_.startsWith(QLatin1String("sim-")))
+        dialog.setSilenceTimeout(120000);  // first frames are rendered
+    dialog_ = &dialog;
     bool written = false;
     connect(&dialog, &widgets::CaptureDialog::sessionWritten, this, [&] { written = true; });
     dialog.start();
     dialog.exec();
+    dialog_ = nullptr;
     source->stop();
-    if (written && openSession_) openSession_(folder);
+    if (!written) return;
+    try {
+        workflows::recordCalibrationInSession(folder, calibrationMethod());
+    } catch (const Error& e) {
+        QMessageBox::warning(window_, tr("Capture"), e.message());
+    }
+    if (openSession_) openSession_(folder);
 }
 
 void AcquisitionController::refreshCalibrationStatus(const QString& folder) {
-    const auto last = folder.isEmpty() ? std::nullopt : workflows::lastCalibration(folder);
-    calibrationLabel_->setText(last ? last->summary() : tr("No calibration saved in this session"));
-    calibrationLabel_->setToolTip(last ? tr("Saved in %1").arg(folder) : QString());
+    const auto last = currentCalibration(folder);
+    if (!last) {
+        calibrationLabel_->setText(
+            tr("No calibration saved for this rig: calibrate it (Ctrl+Shift+K) before capturing"));
+        calibrationLabel_->setStyleSheet(QStringLiteral("color: #b00020;"));
+        calibrationLabel_->setToolTip({});
+        return;
+    }
+    if (!rigCameras_.contains(rig_)) {
+        try {
+            rigCameras_[rig_] = makeSource(false)->cameras();
+        } catch (const Error&) {
+            // no device: only the age is checked
+        }
+    }
+    const QList<geometry::Camera> cameras = rigCameras_.value(rig_);
+    const QString problem =
+        workflows::calibrationProblem(*last, cameras, QDateTime::currentDateTimeUtc());
+    calibrationLabel_->setText(
+        problem.isEmpty() ? last->summary() : last->summary() + QStringLiteral(" - ") + problem);
+    calibrationLabel_->setStyleSheet(problem.isEmpty() ? QString()
+                                                       : QStringLiteral("color: #b00020;"));
+    calibrationLabel_->setToolTip(
+        last->copiedFrom.isEmpty() ? tr("Saved in %1").arg(QDir::toNativeSeparators(last->folder))
+                                   : tr("Saved in %1, copied from %2")
+                                         .arg(QDir::toNativeSeparators(last->folder),
+                                              QDir::toNativeSeparators(last->copiedFrom)));
 }
 
 }  // namespace pedis::app

@@ -3,12 +3,14 @@
 // previews dock, the calibration wizard of the rig (tower block or line grid), the capture,
 // and the last calibration's date and residuals in the status bar. Sources, captures and
 // calibrations are pipeline/acquisition and pipeline/workflows; the widgets are widgets/.
+#include <QHash>
 #include <QJsonObject>
 #include <QObject>
 #include <functional>
 #include <memory>
 
 #include "acquisition/FrameSource.h"
+#include "workflows/RigCalibration.h"
 
 class QDockWidget;
 class QLabel;
@@ -17,6 +19,7 @@ class QMenu;
 
 namespace pedis::widgets {
 class CameraPreviewGrid;
+class CaptureDialog;
 }
 
 namespace pedis::app {
@@ -37,8 +40,24 @@ class AcquisitionController : public QObject {
     void showPreviews();
     void calibrate();
     void capture();
-    /// Shows the last calibration saved in `folder` (or that there is none).
+    /// The same into the visit folder `folder` (no folder dialog).
+    void calibrate(const QString& folder);
+    void capture(const QString& folder);
+    /// Frames per camera: tower calibration and RGB-D capture (RGB-D document §4.1: 60), colour
+    /// capture (3, averaged per pixel). Tests use fewer.
+    void setFramesPerCamera(int tower, int depthCapture, int colourCapture) {
+        towerFrames_ = tower, depthFrames_ = depthCapture, colourFrames_ = colourCapture;
+    }
+    /// Shows the rig's calibration: the one saved in `folder`, else the last one the wizard
+    /// accepted for this rig (remembered in the settings); its date and residuals, or that it
+    /// is missing or stale and what to do.
     void refreshCalibrationStatus(const QString& folder);
+    /// The calibration a capture into `folder` would use (see refreshCalibrationStatus).
+    std::optional<workflows::LastCalibration> currentCalibration(const QString& folder) const;
+    /// "tower" or "linegrid" for the chosen rig.
+    QString calibrationMethod() const;
+    /// The capture dialog while it is open (tests), else nullptr.
+    widgets::CaptureDialog* captureDialog() const { return dialog_; }
     QLabel* calibrationLabel() const { return calibrationLabel_; }
     widgets::CameraPreviewGrid* previews() const { return grid_; }
     acquisition::FrameSource* previewSource() const { return previewSource_.get(); }
@@ -58,6 +77,9 @@ class AcquisitionController : public QObject {
     widgets::CameraPreviewGrid* grid_ = nullptr;
     QDockWidget* dock_ = nullptr;
     QLabel* calibrationLabel_ = nullptr;
+    widgets::CaptureDialog* dialog_ = nullptr;
+    QHash<QString, QList<geometry::Camera>> rigCameras_;
+    int towerFrames_ = 60, depthFrames_ = 60, colourFrames_ = 3;  ///< per rig, for the serial check
 };
 
 }  // namespace pedis::app

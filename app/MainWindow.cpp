@@ -26,33 +26,36 @@
 #include <QUndoStack>
 
 #include "AcquisitionController.h"
+#include "CameraPreviewGrid.h"
 #include "FootReviewController.h"
-#include "core/SessionAutosave.h"
-#include "records/MainWindowRecords.h"
-#include "records/PreferencesDialog.h"
-#include "records/RecordsPage.h"
 #include "MeasurementTable.h"
 #include "OptionsForm.h"
+#include "SegmentationView.h"
 #include "StageListView.h"
 #include "Translations.h"
+#include "VtkView.h"
 #include "WoundImportDialog.h"
 #include "WoundMeasurementsPanel.h"
 #include "WoundReviewController.h"
 #include "WoundReviewPanel.h"
-#include "VtkView.h"
+#include "colourfoot/HsiSegmentation.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/Pipeline.h"
 #include "core/PipelineModel.h"
+#include "core/SessionAutosave.h"
 #include "core/Versions.h"
 #include "geometry/Mesh.h"
 #include "io/MeshIO.h"
 #include "io/export/SessionRecord.h"
-#include "report/Report.h"
 #include "measurement/FootReview.h"
 #include "measurement/MeasureFootStage.h"
 #include "reconstruction/DepthClouds.h"
+#include "records/MainWindowRecords.h"
+#include "records/PreferencesDialog.h"
+#include "records/RecordsPage.h"
 #include "render/VtkConvert.h"
+#include "report/Report.h"
 #include "workflows/Workflows.h"
 #include "wound/WoundImport.h"
 
@@ -170,6 +173,12 @@ void MainWindow::buildDocks() {
     recordsDock->setWidget(records_);
     addDockWidget(Qt::RightDockWidgetArea, recordsDock);
     tabifyDockWidget(tableDock, recordsDock);
+    segmentation_ = new widgets::SegmentationView(this);
+    auto* segmentationDock = new QDockWidget(tr("Segmentation"), this);
+    segmentationDock->setObjectName("segmentationDock");
+    segmentationDock->setWidget(segmentation_);
+    addDockWidget(Qt::RightDockWidgetArea, segmentationDock);
+    tabifyDockWidget(tableDock, segmentationDock);
     tableDock->raise();
     connect(recordsDock, &QDockWidget::visibilityChanged, records_, [this](bool shown) {
         if (shown) records_->ensureConnected();
@@ -336,6 +345,7 @@ void MainWindow::setWorkflow(const QString& id) {
 void MainWindow::rebuildPipeline() {
     review_->clear();
     wound_->clear();
+    segmentation_->clear();
     undo_->clear();
     optionsForm_->setOptions({}, tr("no stage"), {}, {});
     stageList_->setModel(nullptr);
@@ -392,6 +402,14 @@ void MainWindow::openMesh(const QString& path) {
 
 void MainWindow::onStageFinished(const QString& id) {
     onFootMeasured(id);
+    if (auto sil =
+            std::dynamic_pointer_cast<const colourfoot::SilhouetteSet>(pipeline_->result(id))) {
+        QList<QPair<QString, QImage>> views;
+        for (const auto& v : sil->views) views.append({v.camera, widgets::rgbToImage(v.overlay)});
+        segmentation_->setViews(
+            views, tr("HSI silhouettes on the blue background (line-grid document §2.3): the "
+                      "foot as seen, background darkened, outline in yellow."));
+    }
     if (pipelineId_ == "wound") wound_->onStageFinished(*pipeline_, id);
     if (!workflows::displayStages(pipelineId_).contains(id)) return;
     const auto shown = pipeline_->result(id);

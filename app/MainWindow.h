@@ -30,6 +30,7 @@ class PipelineModel;
 namespace pedis::widgets {
 class MeasurementTable;
 class OptionsForm;
+class SegmentationView;
 class StageListView;
 class VtkView;
 }  // namespace pedis::widgets
@@ -102,8 +103,10 @@ public:
     widgets::OptionsForm* optionsForm() const { return optionsForm_; }
     QUndoStack* undoStack() const { return undo_; }
     widgets::StageListView* stageList() const { return stageList_; }
+    /// The segmentation overlays dock (colour rig: HSI silhouettes).
+    widgets::SegmentationView* segmentation() const { return segmentation_; }
 
-protected:
+  protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
@@ -146,6 +149,7 @@ private:
     QUndoStack* undo_ = nullptr;
     widgets::MeasurementTable* table_ = nullptr;
     widgets::OptionsForm* optionsForm_ = nullptr;
+    widgets::SegmentationView* segmentation_ = nullptr;
     FootReviewController* review_ = nullptr;
     RecordsPage* records_ = nullptr;
     core::SessionAutosave* autosave_ = nullptr;

@@ -1,6 +1,6 @@
 # pedis_widgets: Qt widgets only, no algorithms (those live in pedis_pipeline).
 add_library(pedis_widgets STATIC VtkView.cpp StageListView.cpp MeasurementTable.cpp OptionsForm.cpp
-  CameraPreviewGrid.cpp CalibrationWizard.cpp CaptureDialog.cpp
+  CameraPreviewGrid.cpp CalibrationWizard.cpp CaptureDialog.cpp SegmentationView.cpp
   WoundImageView.cpp WoundMeasurementsPanel.cpp WoundReviewPanel.cpp WoundImportDialog.cpp ScalarBar.cpp)
 target_include_directories(pedis_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pedis_widgets

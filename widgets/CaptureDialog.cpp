@@ -71,7 +71,13 @@ CaptureDialog::CaptureDialog(acquisition::FrameSource* source, const QString& se
                      rig = rigDescription_] {
             QString error;
             try {
-                acquisition::writeRgbdCaptureSession(dir, rig, cams, frames);
+                // Colour cameras (the five-camera rig) have no depth: a colour session.
+                const bool colour = !frames.empty() && !frames.front().empty() &&
+                                    frames.front().front()->depth.empty();
+                if (colour)
+                    acquisition::writeColourCaptureSession(dir, rig, cams, frames);
+                else
+                    acquisition::writeRgbdCaptureSession(dir, rig, cams, frames);
             } catch (const Error& e) {
                 error = e.message();
             }

@@ -1,7 +1,8 @@
 #pragma once
 // The foot capture (issue #6, foot workflow part 4): progress per camera, cameras one after
-// another (60 frames each by default, RGB-D document §4.1), a clear "you may step off" once the
-// frames are taken; writing the session then runs on a worker and sessionWritten() hands the
+// another (RGB-D: 60 frames each, RGB-D document §4.1; colour rig: a few frames averaged), a
+// clear "you may step off" once the frames are taken; writing the session (foot-rgbd or
+// foot-color, from the frames' kind) then runs on a worker and sessionWritten() hands the
 // folder to the processing (the pipeline's workers).
 #include <QDialog>
 #include <QThreadPool>
@@ -23,6 +24,9 @@ class CaptureDialog : public QDialog {
     ~CaptureDialog() override;  ///< waits for the session writer
 
     void start();
+    /// Milliseconds a camera may stay silent before the capture fails (default 3000; the
+    /// simulated rigs render their first frames slowly).
+    void setSilenceTimeout(int ms) { capture_.setSilenceTimeout(ms); }
     QProgressBar* cameraProgress(int index) const { return bars_.value(index); }
     /// The large instruction: "Please stand still...", then "You may step off the platform."
     QString instruction() const;

@@ -147,4 +147,73 @@ void writeRgbdCaptureSession(const QString& dir, const QString& rigDescription,
     s.save(dir, core::Session::Overwrite::Allow);
 }
 
+void writeColourCaptureSession(const QString& dir, const QString& rigDescription,
+                               const QList<geometry::Camera>& cameras,
+                               const std::vector<std::vector<FramePtr>>& frames) {
+    if (!QDir().mkpath(dir))
+        throw Error(QStringLiteral("cannot create the folder '%1'; check the path and your rights")
+                        .arg(dir));
+    const QString partial = QStringLiteral("frames.partial");
+    QDir(QDir(dir).filePath(partial)).removeRecursively();
+    if (!QDir().mkpath(QDir(dir).filePath(partial)))
+        throw Error(QStringLiteral("cannot create '%1'; check that the session folder is writable")
+                        .arg(QDir(dir).filePath(partial)));
+    QJsonObject frameFiles, calibrationFiles;
+    QJsonArray rig;
+    int perCamera = 0;
+    for (int c = 0; c < cameras.size(); ++c) {
+        const auto& list = frames.at(std::size_t(c));
+        if (list.empty() || list.front()->colour.empty())
+            throw Error(QStringLiteral("%1: no colour frame was captured; check that the camera is "
+                                       "connected and capture again")
+                            .arg(cameras[c].name));
+        // Per-pixel mean of the frames (sensor noise), rounded: deterministic for given frames.
+        const io::RgbImage& first = list.front()->colour;
+        std::vector<std::uint32_t> sum(first.pixels.size(), 0);
+        for (const FramePtr& f : list) {
+            if (f->colour.width != first.width || f->colour.height != first.height ||
+                f->colour.channels != first.channels)
+                throw Error(
+                    QStringLiteral("%1: the frames change size during the capture; capture again")
+                        .arg(cameras[c].name));
+            for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += f->colour.pixels[i];
+        }
+        io::RgbImage mean = first;
+        const auto n = std::uint32_t(list.size());
+        for (std::size_t i = 0; i < sum.size(); ++i)
+            mean.pixels[i] = std::uint8_t((sum[i] + n / 2) / n);
+        const QString name = cameras[c].name + ".png";
+        io::writePng(QDir(dir).filePath(partial + "/" + name), mean);
+        frameFiles[cameras[c].name] = "frames/" + name;
+        calibrationFiles[cameras[c].name] =
+            QStringLiteral("calibration/linegrid_%1.png").arg(cameras[c].name);
+        rig.append(geometry::toJson(cameras[c]));
+        perCamera = perCamera == 0 ? int(list.size()) : std::min(perCamera, int(list.size()));
+    }
+    const bool existing = QFileInfo::exists(QDir(dir).filePath(core::Session::kFileName));
+    core::Session s = existing ? core::Session::load(dir) : core::Session::create("foot-color");
+    keepPrevious(dir, "frames");
+    if (!QDir().rename(QDir(dir).filePath(partial), QDir(dir).filePath("frames")))
+        throw Error(
+            QStringLiteral("cannot rename '%1' to 'frames'").arg(QDir(dir).filePath(partial)));
+    s.json()["kind"] = "foot-color";
+    s.json()["rig"] = QJsonObject{{"type", rigDescription}, {"cameras", rig}};
+    s.json()["capture"] =
+        QJsonObject{{"frames_per_camera", perCamera},
+                    {"order", "sequential"},
+                    {"averaged", "per-pixel mean of the frames"},
+                    {"date", QDateTime::currentDateTimeUtc().toString(Qt::ISODate)}};
+    QJsonObject files = s.json().value("files").toObject();
+    files["frames"] = frameFiles;
+    files["calibration"] = calibrationFiles;
+    files["linegrid_points"] = "calibration/linegrid_points.json";
+    s.json()["files"] = files;
+    if (existing) {
+        const QString path = QDir(dir).filePath(core::Session::kFileName);
+        QFile::copy(path,
+                    path + ".previous-" + QDateTime::currentDateTime().toString("yyyyMMdd-hhmmss"));
+    }
+    s.save(dir, core::Session::Overwrite::Allow);
+}
+
 }  // namespace pedis::acquisition

@@ -67,6 +67,13 @@ void writeRgbdFrames(const QString& dir, const QString& capture, const QList<geo
 void writeRgbdCaptureSession(const QString& dir, const QString& rigDescription,
                              const QList<geometry::Camera>& cameras,
                              const std::vector<std::vector<FramePtr>>& frames);
+/// A colour-rig capture as a session (kind foot-color, line-grid document): each camera's
+/// frames averaged per pixel into <dir>/frames/<camera>.png (a previous frames/ is kept as
+/// frames.previous-<timestamp>), session.json with the rig's cameras (nominal poses) and the
+/// file names the colour pipeline reads. Throws pedis::Error naming the camera or file.
+void writeColourCaptureSession(const QString& dir, const QString& rigDescription,
+                               const QList<geometry::Camera>& cameras,
+                               const std::vector<std::vector<FramePtr>>& frames);
 /// Moves <dir>/<relative> aside to <relative>.previous-<timestamp> when it exists (a file or a
 /// folder); returns the new name or "" when there was nothing. Throws pedis::Error.
 QString keepPrevious(const QString& dir, const QString& relative);

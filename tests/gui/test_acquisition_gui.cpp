@@ -152,7 +152,7 @@ class TestAcquisitionGui : public QObject {
         QCOMPARE(t->item(2, 4)->text(), QString("pass"));
         QTRY_VERIFY(w.button(QWizard::FinishButton)->isEnabled());
 
-        // Finish: saved where the pipeline's "tower" stage reads it; the old capture kept aside.
+        // Finish: saved where the pipeline reads it; the old tower capture kept aside.
         QTest::mouseClick(w.button(QWizard::FinishButton), Qt::LeftButton);
         QCOMPARE(w.result(), int(QDialog::Accepted));
         QVERIFY(w.savedSummary().contains("camera_4"));
@@ -166,10 +166,10 @@ class TestAcquisitionGui : public QObject {
         const auto last = workflows::lastCalibration(session_);
         QVERIFY(last && last->method == "tower" && last->residuals.size() == 4);
 
-        // The pipeline calibrates from the saved capture to the same residuals.
+        // Recalibrating from the saved tower frames (use_saved off) gives the same residuals.
         core::Pipeline p;
         workflows::buildWorkflow("foot", p);
-        p.setOptions("tower", {{"session", session_}});
+        p.setOptions("calibration", {{"session", session_}, {"use_saved", false}});
         p.run({"calibration"});
         QVERIFY(p.waitForFinished(120000));
         const auto cal = std::dynamic_pointer_cast<const calibration::TowerCalibration>(p.result("calibration"));

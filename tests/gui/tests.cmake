@@ -23,3 +23,7 @@ set_tests_properties(test_acquisition_gui PROPERTIES TIMEOUT 900)
 # The wound review end to end on a simulated wound session: brush and polygon edits of the
 # outline, undo/redo, exudate score, save and re-open, relative only without a marker.
 pedis_add_test(test_wound_review_gui SOURCES gui/test_wound_review_gui.cpp LIBS pedis_app LABEL gui)
+# The wizard's saved calibration reused by the next capture (RGB-D and colour rigs), its date and
+# residuals in the status bar, stale or missing calibrations; the colour capture and pipeline.
+pedis_add_test(test_capture_workflow_gui SOURCES gui/test_capture_workflow_gui.cpp LIBS pedis_app LABEL gui)
+set_tests_properties(test_capture_workflow_gui PROPERTIES TIMEOUT 1200 ENVIRONMENT QTEST_FUNCTION_TIMEOUT=900000)
