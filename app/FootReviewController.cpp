@@ -122,12 +122,16 @@ void FootReviewController::setFoot(const QString& side,
     ++generation_[side];  // a re-measure of the previous mesh is not applied to this one
     pendingLandmarks_.remove(side);
     data_[side] = Foot{std::move(mesh), meshItem, options};
+    // The saved landmarks and overrides are parsed here; the exact re-measure with moved
+    // landmarks (0.6-2 s) runs on the worker as a live edit's does (applyLandmarks).
     FootReview review = FootReview::fromAutomatic(automatic);
+    std::optional<measurement::FootLandmarks> moved;
     try {
-        measurement::applySavedReview(review, data_[side].mesh->mesh, landmarks, measurements,
-                                      options);
+        moved = measurement::savedLandmarks(review, landmarks);
+        measurement::applySavedOverrides(review, measurements);
     } catch (const Error& e) {
         review = FootReview::fromAutomatic(automatic);
+        moved.reset();
         emit message(tr("%1 foot: the saved landmarks and values were not applied: %2")
                          .arg(sideName(side), e.message()));
     }
@@ -135,6 +139,7 @@ void FootReviewController::setFoot(const QString& side,
     drawFoot(side, {"ball_girth", "instep_girth", "short_heel_girth"});
     drawHandles(side);
     refreshTable();
+    if (moved) applyLandmarks(side, *moved);  // no undo entry: the session's state, not an edit
     emit changed();
 }
 

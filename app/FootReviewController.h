@@ -32,7 +32,8 @@ class FootReviewController : public QObject {
 
     /// A foot measured by the pipeline; `meshItem` names its mesh in the 3D view. Landmarks
     /// moved and values typed before (same session, or a saved review, see setSavedReview) are
-    /// applied again.
+    /// applied again: the overrides at once, moved landmarks by the worker's exact re-measure
+    /// (isRemeasuring() until remeasured(side)).
     void setFoot(const QString& side, std::shared_ptr<const geometry::MeshData> mesh,
                  const QString& meshItem, const measurement::FootMeasurements& automatic,
                  const measurement::MeasureOptions& options);

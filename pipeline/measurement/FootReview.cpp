@@ -238,9 +238,8 @@ QByteArray reviewMeasurementsJson(const QMap<QString, FootReview>& feet) {
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
-void applySavedReview(FootReview& review, const TriangleMesh& mesh,
-                      const QJsonObject& landmarksFoot, const QJsonObject& measurementsFoot,
-                      const MeasureOptions& options) {
+std::optional<FootLandmarks> savedLandmarks(const FootReview& review,
+                                            const QJsonObject& landmarksFoot) {
     FootLandmarks lm = review.detected;
     bool moved = false, axisMoved = false;
     const QJsonObject current = landmarksFoot.value(QLatin1String("current")).toObject();
@@ -258,9 +257,13 @@ void applySavedReview(FootReview& review, const TriangleMesh& mesh,
         moved = true;
         axisMoved = axisMoved || it.key() == QLatin1String("P3") || it.key() == QLatin1String("P4");
     }
+    if (!moved) return std::nullopt;
     if (axisMoved) axisFromP3P4(lm);
-    review.measurements = moved ? measureFoot(mesh, lm, options) : review.automatic;
-    review.overrides_mm.clear();
+    return lm;
+}
+
+void applySavedOverrides(FootReview& review, const QJsonObject& measurementsFoot) {
+    QMap<QString, double> overrides_mm;
     const QJsonObject overrides = measurementsFoot.value(QLatin1String("overrides")).toObject();
     for (auto it = overrides.begin(); it != overrides.end(); ++it) {
         footMeasurementDefinition(it.key());  // throws for an unknown key
@@ -271,8 +274,17 @@ void applySavedReview(FootReview& review, const TriangleMesh& mesh,
                             "measurements.json: override '%1' is not a positive number of mm. "
                             "Fix or remove it.")
                             .arg(it.key()));
-        review.overrides_mm[it.key()] = v;
+        overrides_mm[it.key()] = v;
     }
+    review.overrides_mm = overrides_mm;
+}
+
+void applySavedReview(FootReview& review, const TriangleMesh& mesh,
+                      const QJsonObject& landmarksFoot, const QJsonObject& measurementsFoot,
+                      const MeasureOptions& options) {
+    const std::optional<FootLandmarks> lm = savedLandmarks(review, landmarksFoot);
+    applySavedOverrides(review, measurementsFoot);
+    review.measurements = lm ? measureFoot(mesh, *lm, options) : review.automatic;
 }
 
 QByteArray measurementsCsv(const QMap<QString, FootReview>& feet) {

@@ -15,6 +15,7 @@
 #include <QJsonObject>
 #include <QMap>
 #include <QString>
+#include <optional>
 
 #include "measurement/FootDefinitions.h"
 #include "measurement/FootMeasurement.h"
@@ -90,6 +91,12 @@ QByteArray reviewMeasurementsJson(const QMap<QString, FootReview>& feet);
 void applySavedReview(FootReview& review, const geometry::TriangleMesh& mesh,
                       const QJsonObject& landmarksFoot, const QJsonObject& measurementsFoot,
                       const MeasureOptions& options);
+/// The two cheap halves of applySavedReview, for a caller that re-measures elsewhere (the GUI,
+/// on a worker): the saved landmarks (world mm) when any differs from the detected ones, else
+/// nullopt; and the overrides set onto `review` (replacing its own). Throw as applySavedReview.
+std::optional<FootLandmarks> savedLandmarks(const FootReview& review,
+                                            const QJsonObject& landmarksFoot);
+void applySavedOverrides(FootReview& review, const QJsonObject& measurementsFoot);
 
 /// CSV (comma-separated, '.' decimals, UTF-8, header line): one row per foot and measurement:
 /// foot, key, symbol, name, value_mm, computed_mm, source (automatic / recomputed / edited).

@@ -218,8 +218,53 @@ class TestFootReviewGui : public QObject {
         app::MainWindow w2;
         w2.resize(1200, 800);
         w2.show();
+        // The re-open's re-measure with the saved P6 runs on the worker: the foot arrives with
+        // it pending, and the event loop turns (10 ms probe) until it lands.
+        bool sawPending = false;
+        connect(w2.review(), &app::FootReviewController::changed, this, [&] {
+            if (w2.review()->feet().contains("right") && w2.review()->isRemeasuring())
+                sawPending = true;
+        });
+        int ticks = 0;
+        qint64 maxGapMs = 0;
+        QElapsedTimer sinceTick;
+        QTimer probe;
+        probe.setInterval(10);
+        connect(&probe, &QTimer::timeout, this, [&] {
+            if (w2.review()->isRemeasuring()) {
+                if (sinceTick.isValid()) maxGapMs = std::max(maxGapMs, sinceTick.elapsed());
+                ++ticks;
+                sinceTick.start();
+            } else {
+                sinceTick.invalidate();
+            }
+        });
+        probe.start();
         QVERIFY(w2.openSession(gSession));
         QVERIFY(runAndWait(w2));
+        QVERIFY(w2.review()->waitForRemeasure());
+        probe.stop();
+        qInfo(
+            "re-open: the saved landmarks' re-measure on the worker, %d event-loop ticks "
+            "meanwhile, longest gap %lld ms",
+            ticks, maxGapMs);
+        QVERIFY(sawPending);
+        QVERIFY2(ticks >= 3, qPrintable(QString::number(ticks)));
+        QVERIFY2(maxGapMs < 2000, qPrintable(QString::number(maxGapMs)));
+        // Undo/redo stay exact: the re-open made no undo entry; a move and its undo return to the
+        // saved landmarks' exact values.
+        QCOMPARE(w2.undoStack()->count(), 0);
+        const double reopened = instep(w2);
+        w2.review()->moveLandmark("right", "P6", moved + Eigen::Vector3d(0, 0, 4));
+        QVERIFY(w2.review()->waitForRemeasure());
+        QVERIFY(std::abs(instep(w2) - reopened) > 1e-6);
+        w2.undoStack()->undo();
+        QVERIFY(w2.review()->waitForRemeasure());
+        QCOMPARE(instep(w2), reopened);
+        w2.undoStack()->redo();
+        QVERIFY(w2.review()->waitForRemeasure());
+        w2.undoStack()->undo();
+        QVERIFY(w2.review()->waitForRemeasure());
         QVERIFY((*w2.view()->handlePosition("right", "P6") - moved).norm() < 1e-6);
         QVERIFY(std::abs(instep(w2) - after) < 1e-6);
         QCOMPARE(w2.review()->feet()["left"].value("ball_girth"), 231.5);
