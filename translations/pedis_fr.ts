@@ -188,6 +188,22 @@
         <source>line grid</source>
         <translation>mire à lignes</translation>
     </message>
+    <message>
+        <source>The saved calibration has no date; calibrate the rig again (Ctrl+Shift+K).</source>
+        <translation>L&apos;étalonnage enregistré n&apos;a pas de date ; étalonnez à nouveau le dispositif (Ctrl+Maj+K).</translation>
+    </message>
+    <message>
+        <source>The calibration is %1 days old (more than %2); calibrate the rig again (Ctrl+Shift+K).</source>
+        <translation>L&apos;étalonnage date de %1 jours (plus de %2) ; étalonnez à nouveau le dispositif (Ctrl+Maj+K).</translation>
+    </message>
+    <message>
+        <source>%1 is not in the saved calibration; calibrate the rig again (Ctrl+Shift+K).</source>
+        <translation>%1 ne figure pas dans l&apos;étalonnage enregistré ; étalonnez à nouveau le dispositif (Ctrl+Maj+K).</translation>
+    </message>
+    <message>
+        <source>%1 was replaced (serial %2, calibrated %3); calibrate the rig again (Ctrl+Shift+K).</source>
+        <translation>%1 a été remplacée (numéro de série %2, étalonnée : %3) ; étalonnez à nouveau le dispositif (Ctrl+Maj+K).</translation>
+    </message>
 </context>
 <context>
     <name>Stages</name>
@@ -507,6 +523,22 @@
         <source>Surface reprojection IoU</source>
         <translation>IoU de reprojection de la surface</translation>
     </message>
+    <message>
+        <source>; saved by the calibration wizard on %1</source>
+        <translation> ; enregistré par l&apos;assistant d&apos;étalonnage le %1</translation>
+    </message>
+    <message>
+        <source>; computed from the session&apos;s tower frames</source>
+        <translation> ; calculé à partir des images du bloc-tour de la session</translation>
+    </message>
+    <message>
+        <source>Rig calibration (tower block)</source>
+        <translation>Étalonnage du dispositif (bloc-tour)</translation>
+    </message>
+    <message>
+        <source>choose the session folder (option &apos;session&apos;)</source>
+        <translation>choisissez le dossier de la session (option « session »)</translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -654,20 +686,32 @@
         <translation>Acquisition</translation>
     </message>
     <message>
-        <source>The capture of the colour rig is not built yet; choose the RGB-D rig, or open a colour session.</source>
-        <translation>L&apos;acquisition du dispositif couleur n&apos;est pas encore réalisée ; choisissez le dispositif RGB-D ou ouvrez une session couleur.</translation>
-    </message>
-    <message>
         <source>capture</source>
         <translation>acquisition</translation>
     </message>
     <message>
-        <source>No calibration saved in this session</source>
-        <translation>Aucun étalonnage enregistré dans cette session</translation>
-    </message>
-    <message>
         <source>Saved in %1</source>
         <translation>Enregistré dans %1</translation>
+    </message>
+    <message>
+        <source>%1
+
+Capture with this calibration anyway?</source>
+        <translation>%1
+
+Faire quand même l&apos;acquisition avec cet étalonnage ?</translation>
+    </message>
+    <message>
+        <source>No calibration saved for this rig: calibrate it (Ctrl+Shift+K) before capturing</source>
+        <translation>Aucun étalonnage enregistré pour ce dispositif : étalonnez-le (Ctrl+Maj+K) avant l&apos;acquisition</translation>
+    </message>
+    <message>
+        <source>Saved in %1, copied from %2</source>
+        <translation>Enregistré dans %1, copié depuis %2</translation>
+    </message>
+    <message>
+        <source>This rig has no saved calibration. Calibrate it first (Workflow &gt; Calibrate the rig, Ctrl+Shift+K), then capture.</source>
+        <translation>Ce dispositif n&apos;a pas d&apos;étalonnage enregistré. Étalonnez-le d&apos;abord (Flux de travail &gt; Étalonner le dispositif, Ctrl+Maj+K), puis faites l&apos;acquisition.</translation>
     </message>
 </context>
 <context>
@@ -1130,6 +1174,14 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
     <message>
         <source>Wound session created in %1</source>
         <translation>Session de plaie créée dans %1</translation>
+    </message>
+    <message>
+        <source>Segmentation</source>
+        <translation>Segmentation</translation>
+    </message>
+    <message>
+        <source>HSI silhouettes on the blue background (line-grid document §2.3): the foot as seen, background darkened, outline in yellow.</source>
+        <translation>Silhouettes HSI sur le fond bleu (document de la grille de lignes, §2.3) : le pied tel qu&apos;il est vu, fond assombri, contour en jaune.</translation>
     </message>
 </context>
 <context>
@@ -2302,6 +2354,13 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
     <message>
         <source>Top view</source>
         <translation>Vue de dessus</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::SegmentationView</name>
+    <message>
+        <source>No segmentation yet: the overlays appear when the segmentation stage has run.</source>
+        <translation>Pas encore de segmentation : les superpositions apparaissent quand l&apos;étape de segmentation a été exécutée.</translation>
     </message>
 </context>
 <context>

@@ -188,6 +188,22 @@
         <source>line grid</source>
         <translation>modello a linee</translation>
     </message>
+    <message>
+        <source>The saved calibration has no date; calibrate the rig again (Ctrl+Shift+K).</source>
+        <translation>La calibrazione salvata non ha data; calibrate di nuovo il sistema (Ctrl+Maiusc+K).</translation>
+    </message>
+    <message>
+        <source>The calibration is %1 days old (more than %2); calibrate the rig again (Ctrl+Shift+K).</source>
+        <translation>La calibrazione risale a %1 giorni fa (più di %2); calibrate di nuovo il sistema (Ctrl+Maiusc+K).</translation>
+    </message>
+    <message>
+        <source>%1 is not in the saved calibration; calibrate the rig again (Ctrl+Shift+K).</source>
+        <translation>%1 non è nella calibrazione salvata; calibrate di nuovo il sistema (Ctrl+Maiusc+K).</translation>
+    </message>
+    <message>
+        <source>%1 was replaced (serial %2, calibrated %3); calibrate the rig again (Ctrl+Shift+K).</source>
+        <translation>%1 è stata sostituita (numero di serie %2, calibrata: %3); calibrate di nuovo il sistema (Ctrl+Maiusc+K).</translation>
+    </message>
 </context>
 <context>
     <name>Stages</name>
@@ -507,6 +523,22 @@
         <source>Surface reprojection IoU</source>
         <translation>IoU di riproiezione della superficie</translation>
     </message>
+    <message>
+        <source>; saved by the calibration wizard on %1</source>
+        <translation>; salvata dall&apos;assistente di calibrazione il %1</translation>
+    </message>
+    <message>
+        <source>; computed from the session&apos;s tower frames</source>
+        <translation>; calcolata dalle immagini del blocco a torre della sessione</translation>
+    </message>
+    <message>
+        <source>Rig calibration (tower block)</source>
+        <translation>Calibrazione del sistema (blocco a torre)</translation>
+    </message>
+    <message>
+        <source>choose the session folder (option &apos;session&apos;)</source>
+        <translation>scegliete la cartella della sessione (opzione &apos;session&apos;)</translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -654,20 +686,32 @@
         <translation>Acquisizione</translation>
     </message>
     <message>
-        <source>The capture of the colour rig is not built yet; choose the RGB-D rig, or open a colour session.</source>
-        <translation>L&apos;acquisizione del sistema a colori non è ancora realizzata; scegliere il sistema RGB-D o aprire una sessione a colori.</translation>
-    </message>
-    <message>
         <source>capture</source>
         <translation>acquisizione</translation>
     </message>
     <message>
-        <source>No calibration saved in this session</source>
-        <translation>Nessuna calibrazione salvata in questa sessione</translation>
-    </message>
-    <message>
         <source>Saved in %1</source>
         <translation>Salvato in %1</translation>
+    </message>
+    <message>
+        <source>%1
+
+Capture with this calibration anyway?</source>
+        <translation>%1
+
+Acquisire comunque con questa calibrazione?</translation>
+    </message>
+    <message>
+        <source>No calibration saved for this rig: calibrate it (Ctrl+Shift+K) before capturing</source>
+        <translation>Nessuna calibrazione salvata per questo sistema: calibratelo (Ctrl+Maiusc+K) prima di acquisire</translation>
+    </message>
+    <message>
+        <source>Saved in %1, copied from %2</source>
+        <translation>Salvata in %1, copiata da %2</translation>
+    </message>
+    <message>
+        <source>This rig has no saved calibration. Calibrate it first (Workflow &gt; Calibrate the rig, Ctrl+Shift+K), then capture.</source>
+        <translation>Questo sistema non ha una calibrazione salvata. Calibratelo prima (Flusso di lavoro &gt; Calibra il sistema, Ctrl+Maiusc+K), poi acquisite.</translation>
     </message>
 </context>
 <context>
@@ -1130,6 +1174,14 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     <message>
         <source>Wound session created in %1</source>
         <translation>Sessione della ferita creata in %1</translation>
+    </message>
+    <message>
+        <source>Segmentation</source>
+        <translation>Segmentazione</translation>
+    </message>
+    <message>
+        <source>HSI silhouettes on the blue background (line-grid document §2.3): the foot as seen, background darkened, outline in yellow.</source>
+        <translation>Silhouette HSI sullo sfondo blu (documento della griglia di linee, §2.3): il piede come è visto, sfondo scurito, contorno in giallo.</translation>
     </message>
 </context>
 <context>
@@ -2302,6 +2354,13 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     <message>
         <source>Top view</source>
         <translation>Vista dall&apos;alto</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::SegmentationView</name>
+    <message>
+        <source>No segmentation yet: the overlays appear when the segmentation stage has run.</source>
+        <translation>Nessuna segmentazione per ora: le sovrapposizioni compaiono quando la fase di segmentazione è stata eseguita.</translation>
     </message>
 </context>
 <context>

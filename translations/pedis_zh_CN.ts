@@ -187,6 +187,22 @@
         <source>line grid</source>
         <translation>线网格</translation>
     </message>
+    <message>
+        <source>The saved calibration has no date; calibrate the rig again (Ctrl+Shift+K).</source>
+        <translation>保存的标定没有日期；请重新标定设备（Ctrl+Shift+K）。</translation>
+    </message>
+    <message>
+        <source>The calibration is %1 days old (more than %2); calibrate the rig again (Ctrl+Shift+K).</source>
+        <translation>该标定已有 %1 天（超过 %2 天）；请重新标定设备（Ctrl+Shift+K）。</translation>
+    </message>
+    <message>
+        <source>%1 is not in the saved calibration; calibrate the rig again (Ctrl+Shift+K).</source>
+        <translation>%1 不在保存的标定中；请重新标定设备（Ctrl+Shift+K）。</translation>
+    </message>
+    <message>
+        <source>%1 was replaced (serial %2, calibrated %3); calibrate the rig again (Ctrl+Shift+K).</source>
+        <translation>%1 已被更换（序列号 %2，标定时为 %3）；请重新标定设备（Ctrl+Shift+K）。</translation>
+    </message>
 </context>
 <context>
     <name>Stages</name>
@@ -506,6 +522,22 @@
         <source>Surface reprojection IoU</source>
         <translation>表面重投影 IoU</translation>
     </message>
+    <message>
+        <source>; saved by the calibration wizard on %1</source>
+        <translation>；由标定向导于 %1 保存</translation>
+    </message>
+    <message>
+        <source>; computed from the session&apos;s tower frames</source>
+        <translation>；由本次会话的塔形标定块图像计算</translation>
+    </message>
+    <message>
+        <source>Rig calibration (tower block)</source>
+        <translation>设备标定（塔形标定块）</translation>
+    </message>
+    <message>
+        <source>choose the session folder (option &apos;session&apos;)</source>
+        <translation>请选择会话文件夹（选项“session”）</translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
@@ -653,20 +685,32 @@
         <translation>采集</translation>
     </message>
     <message>
-        <source>The capture of the colour rig is not built yet; choose the RGB-D rig, or open a colour session.</source>
-        <translation>彩色装置的采集尚未实现；请选择 RGB-D 装置，或打开彩色会话。</translation>
-    </message>
-    <message>
         <source>capture</source>
         <translation>采集</translation>
     </message>
     <message>
-        <source>No calibration saved in this session</source>
-        <translation>此会话中未保存标定</translation>
-    </message>
-    <message>
         <source>Saved in %1</source>
         <translation>保存在 %1</translation>
+    </message>
+    <message>
+        <source>%1
+
+Capture with this calibration anyway?</source>
+        <translation>%1
+
+仍然使用此标定进行采集吗？</translation>
+    </message>
+    <message>
+        <source>No calibration saved for this rig: calibrate it (Ctrl+Shift+K) before capturing</source>
+        <translation>该设备没有已保存的标定：采集前请先标定（Ctrl+Shift+K）</translation>
+    </message>
+    <message>
+        <source>Saved in %1, copied from %2</source>
+        <translation>保存在 %1，复制自 %2</translation>
+    </message>
+    <message>
+        <source>This rig has no saved calibration. Calibrate it first (Workflow &gt; Calibrate the rig, Ctrl+Shift+K), then capture.</source>
+        <translation>该设备没有已保存的标定。请先标定（工作流程 &gt; 标定设备，Ctrl+Shift+K），然后再采集。</translation>
     </message>
 </context>
 <context>
@@ -1129,6 +1173,14 @@ Recover them? The saved session stays as it is until you save.</source>
     <message>
         <source>Wound session created in %1</source>
         <translation>已在 %1 创建伤口会话</translation>
+    </message>
+    <message>
+        <source>Segmentation</source>
+        <translation>分割</translation>
+    </message>
+    <message>
+        <source>HSI silhouettes on the blue background (line-grid document §2.3): the foot as seen, background darkened, outline in yellow.</source>
+        <translation>蓝色背景上的 HSI 轮廓（线栅文档 §2.3）：所见的足部，背景变暗，轮廓为黄色。</translation>
     </message>
 </context>
 <context>
@@ -2299,6 +2351,13 @@ Recover them? The saved session stays as it is until you save.</source>
     <message>
         <source>Top view</source>
         <translation>俯视图</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::widgets::SegmentationView</name>
+    <message>
+        <source>No segmentation yet: the overlays appear when the segmentation stage has run.</source>
+        <translation>尚无分割结果：分割步骤运行后将显示叠加图。</translation>
     </message>
 </context>
 <context>
