@@ -27,10 +27,12 @@
 #include <algorithm>
 
 #include "AcquisitionController.h"
+#include "CameraPreviewGrid.h"
 #include "ChessboardWizard.h"
 #include "FootReviewController.h"
 #include "MeasurementTable.h"
 #include "OptionsForm.h"
+#include "SegmentationView.h"
 #include "StageListView.h"
 #include "Translations.h"
 #include "VtkView.h"
@@ -40,6 +42,7 @@
 #include "WoundReviewController.h"
 #include "WoundReviewPanel.h"
 #include "acquisition/SimulatedWoundCamera.h"
+#include "colourfoot/HsiSegmentation.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/Pipeline.h"
@@ -176,6 +179,12 @@ void MainWindow::buildDocks() {
     recordsDock->setWidget(records_);
     addDockWidget(Qt::RightDockWidgetArea, recordsDock);
     tabifyDockWidget(tableDock, recordsDock);
+    segmentation_ = new widgets::SegmentationView(this);
+    auto* segmentationDock = new QDockWidget(tr("Segmentation"), this);
+    segmentationDock->setObjectName("segmentationDock");
+    segmentationDock->setWidget(segmentation_);
+    addDockWidget(Qt::RightDockWidgetArea, segmentationDock);
+    tabifyDockWidget(tableDock, segmentationDock);
     tableDock->raise();
     connect(recordsDock, &QDockWidget::visibilityChanged, records_, [this](bool shown) {
         if (shown) records_->ensureConnectedInBackground();
@@ -365,6 +374,7 @@ void MainWindow::setWorkflow(const QString& id) {
 void MainWindow::rebuildPipeline() {
     review_->clear();
     wound_->clear();
+    segmentation_->clear();
     undo_->clear();
     optionsForm_->setOptions({}, tr("no stage"), {}, {});
     stageList_->setModel(nullptr);
@@ -421,6 +431,14 @@ void MainWindow::openMesh(const QString& path) {
 
 void MainWindow::onStageFinished(const QString& id) {
     onFootMeasured(id);
+    if (auto sil =
+            std::dynamic_pointer_cast<const colourfoot::SilhouetteSet>(pipeline_->result(id))) {
+        QList<QPair<QString, QImage>> views;
+        for (const auto& v : sil->views) views.append({v.camera, widgets::rgbToImage(v.overlay)});
+        segmentation_->setViews(
+            views, tr("HSI silhouettes on the blue background (line-grid document §2.3): the "
+                      "foot as seen, background darkened, outline in yellow."));
+    }
     if (pipelineId_ == "wound") wound_->onStageFinished(*pipeline_, id);
     if (!workflows::displayStages(pipelineId_).contains(id)) return;
     const auto shown = pipeline_->result(id);

@@ -36,3 +36,7 @@ pedis_add_test(test_wound_capture_gui SOURCES gui/test_wound_capture_gui.cpp LIB
 # The chessboard wizard on OpenCV's sample chessboard photos (../shared/data).
 pedis_add_test(test_chessboard_wizard_data SOURCES gui/test_chessboard_wizard_data.cpp LIBS pedis_widgets LABEL gui)
 set_tests_properties(test_chessboard_wizard_data PROPERTIES LABELS "gui;data")
+# The wizard's saved calibration reused by the next capture (RGB-D and colour rigs), its date and
+# residuals in the status bar, stale or missing calibrations; the colour capture and pipeline.
+pedis_add_test(test_capture_workflow_gui SOURCES gui/test_capture_workflow_gui.cpp LIBS pedis_app LABEL gui)
+set_tests_properties(test_capture_workflow_gui PROPERTIES TIMEOUT 1200 ENVIRONMENT QTEST_FUNCTION_TIMEOUT=900000)
