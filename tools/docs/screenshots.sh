@@ -28,5 +28,5 @@ shoot calibration calibration-wizard
 shoot foot foot-review "$work/foot-rgbd"
 "$cli" simulate foot-color --out "$work/foot-color" --seed 1 > /dev/null 2>&1
 shoot colour colour "$work/foot-color"
-"$cli" simulate wound --out "$work/wound" --seed 1 > /dev/null 2>&1
+"$cli" simulate wound --out "$work/wound" --seed 21 > /dev/null 2>&1
 shoot wound wound-review "$work/wound"
