@@ -15,20 +15,13 @@
 #include <functional>
 
 #include "CameraPreviewGrid.h"
+#include "PredicatePage.h"
 
 namespace pedis::widgets {
 
 using workflows::RigCalibrationMethod;
 
 namespace {
-
-/// A page whose completeness is a predicate; refresh() re-evaluates it.
-class PredicatePage : public QWizardPage {
-  public:
-    std::function<bool()> complete;
-    bool isComplete() const override { return complete ? complete() : true; }
-    void refresh() { emit completeChanged(); }
-};
 
 }  // namespace
 

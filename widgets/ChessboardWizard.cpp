@@ -25,20 +25,13 @@
 
 #include "CalibrationWizard.h"
 #include "CameraPreviewGrid.h"
+#include "PredicatePage.h"
 #include "core/Error.h"
 #include "io/Images.h"
 
 namespace pedis::widgets {
 
 namespace {
-
-/// A page whose completeness is a predicate; refresh() re-evaluates it.
-class PredicatePage : public QWizardPage {
-  public:
-    std::function<bool()> complete;
-    bool isComplete() const override { return complete ? complete() : true; }
-    void refresh() { emit completeChanged(); }
-};
 
 /// Runs `work` on the global thread pool and `done` with its result on `context`'s thread;
 /// nothing is called when `context` is gone by then. `work` must not touch `context`.

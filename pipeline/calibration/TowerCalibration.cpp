@@ -12,6 +12,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/JsonFile.h"
 
 namespace pedis::calibration {
 
@@ -490,18 +491,13 @@ std::shared_ptr<const TowerCalibration> TowerCalibrationStage::compute(core::Sta
 std::optional<TowerCalibration> readSavedTowerCalibration(const QString& sessionDir) {
     const QString path =
         QDir(sessionDir).filePath(QStringLiteral("calibration/tower_calibration.json"));
-    if (!QFileInfo::exists(path)) return std::nullopt;
-    QJsonParseError err;
-    const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(path), &err);
-    if (err.error != QJsonParseError::NoError || !doc.isObject())
-        throw Error(
-            QStringLiteral(
-                "'%1' is not a JSON object (%2); calibrate the rig again (the wizard rewrites it)")
-                .arg(path, err.errorString()));
+    const auto saved = core::readJsonObjectFile(
+        path, QStringLiteral("calibrate the rig again (the wizard rewrites it)"));
+    if (!saved) return std::nullopt;
     try {
-        TowerCalibration cal = towerCalibrationFromJson(doc.object());
+        TowerCalibration cal = towerCalibrationFromJson(*saved);
         cal.source = QStringLiteral("saved");
-        cal.date = doc.object().value("date").toString();
+        cal.date = saved->value("date").toString();
         return cal;
     } catch (const Error& e) {
         throw Error(QStringLiteral("'%1': %2; calibrate the rig again (the wizard rewrites it)")

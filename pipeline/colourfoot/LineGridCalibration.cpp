@@ -16,6 +16,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/JsonFile.h"
 #include "core/Session.h"
 
 namespace pedis::colourfoot {
@@ -439,19 +440,14 @@ ColourCalibration colourCalibrationFromJson(const QJsonObject& json) {
 std::optional<ColourCalibration> readSavedColourCalibration(const QString& sessionDir) {
     const QString path =
         QDir(sessionDir).filePath(QStringLiteral("calibration/linegrid_calibration.json"));
-    if (!QFileInfo::exists(path)) return std::nullopt;
-    QJsonParseError err;
-    const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(path), &err);
-    if (err.error != QJsonParseError::NoError || !doc.isObject())
-        throw Error(
-            QStringLiteral(
-                "'%1' is not a JSON object (%2); calibrate the rig again (the wizard rewrites it)")
-                .arg(path, err.errorString()));
+    const auto saved = core::readJsonObjectFile(
+        path, QStringLiteral("calibrate the rig again (the wizard rewrites it)"));
+    if (!saved) return std::nullopt;
     try {
-        ColourCalibration cal = colourCalibrationFromJson(doc.object());
+        ColourCalibration cal = colourCalibrationFromJson(*saved);
         cal.session = sessionDir;
         cal.source = QStringLiteral("saved");
-        cal.date = doc.object().value("date").toString();
+        cal.date = saved->value("date").toString();
         return cal;
     } catch (const Error& e) {
         throw Error(QStringLiteral("'%1': %2; calibrate the rig again (the wizard rewrites it)")
