@@ -491,18 +491,14 @@ std::shared_ptr<const TowerCalibration> TowerCalibrationStage::compute(core::Sta
 std::optional<TowerCalibration> readSavedTowerCalibration(const QString& sessionDir) {
     const QString path =
         QDir(sessionDir).filePath(QStringLiteral("calibration/tower_calibration.json"));
-    const auto saved = core::readJsonObjectFile(
-        path, QStringLiteral("calibrate the rig again (the wizard rewrites it)"));
-    if (!saved) return std::nullopt;
-    try {
-        TowerCalibration cal = towerCalibrationFromJson(*saved);
-        cal.source = QStringLiteral("saved");
-        cal.date = saved->value("date").toString();
-        return cal;
-    } catch (const Error& e) {
-        throw Error(QStringLiteral("'%1': %2; calibrate the rig again (the wizard rewrites it)")
-                        .arg(path, e.message()));
-    }
+    return core::parseJsonObjectFile(
+        path, QStringLiteral("calibrate the rig again (the wizard rewrites it)"),
+        [](const QJsonObject& saved) {
+            TowerCalibration cal = towerCalibrationFromJson(saved);
+            cal.source = QStringLiteral("saved");
+            cal.date = saved.value("date").toString();
+            return cal;
+        });
 }
 
 QString SessionTowerCalibrationStage::title() const {

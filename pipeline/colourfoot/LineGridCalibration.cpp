@@ -440,19 +440,15 @@ ColourCalibration colourCalibrationFromJson(const QJsonObject& json) {
 std::optional<ColourCalibration> readSavedColourCalibration(const QString& sessionDir) {
     const QString path =
         QDir(sessionDir).filePath(QStringLiteral("calibration/linegrid_calibration.json"));
-    const auto saved = core::readJsonObjectFile(
-        path, QStringLiteral("calibrate the rig again (the wizard rewrites it)"));
-    if (!saved) return std::nullopt;
-    try {
-        ColourCalibration cal = colourCalibrationFromJson(*saved);
-        cal.session = sessionDir;
-        cal.source = QStringLiteral("saved");
-        cal.date = saved->value("date").toString();
-        return cal;
-    } catch (const Error& e) {
-        throw Error(QStringLiteral("'%1': %2; calibrate the rig again (the wizard rewrites it)")
-                        .arg(path, e.message()));
-    }
+    return core::parseJsonObjectFile(
+        path, QStringLiteral("calibrate the rig again (the wizard rewrites it)"),
+        [&sessionDir](const QJsonObject& saved) {
+            ColourCalibration cal = colourCalibrationFromJson(saved);
+            cal.session = sessionDir;
+            cal.source = QStringLiteral("saved");
+            cal.date = saved.value("date").toString();
+            return cal;
+        });
 }
 
 QJsonObject ColourCalibration::toJson() const {

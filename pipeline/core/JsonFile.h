@@ -22,4 +22,18 @@ inline std::optional<QJsonObject> readJsonObjectFile(const QString& path, const 
     return doc.object();
 }
 
+/// `parse(object)` of the JSON object stored at `path`, or nothing when the file does not exist.
+/// A pedis::Error thrown by `parse` is thrown again naming the path, followed by `whatToDo`.
+template <class Parse>
+auto parseJsonObjectFile(const QString& path, const QString& whatToDo, Parse parse)
+    -> std::optional<decltype(parse(QJsonObject()))> {
+    const std::optional<QJsonObject> saved = readJsonObjectFile(path, whatToDo);
+    if (!saved) return std::nullopt;
+    try {
+        return parse(*saved);
+    } catch (const Error& e) {
+        throw Error(QStringLiteral("'%1': %2; %3").arg(path, e.message(), whatToDo));
+    }
+}
+
 }  // namespace pedis::core

@@ -1,11 +1,12 @@
 // Tower-block calibration (RGB-D document §3.3) against the simulation's ground truth: marks found
 // in the document's order, exact poses recovered (not the nominal ones of session.json), §5.1
 // residuals, Horn vs Eigen::umeyama, JSON round trip, applyCalibration, the stage, bad input.
+#include <Eigen/Geometry>
+#include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QTemporaryDir>
 #include <QtTest>
-#include <Eigen/Geometry>
 #include <random>
 
 #include "calibration/TowerCalibration.h"
@@ -289,6 +290,34 @@ private slots:
         } catch (const Error& e) {
             QVERIFY(e.message().startsWith("camera_9: no tower calibration"));
         }
+    }
+
+    void savedCalibrationErrorsNameTheFileAndWhatToDo() {
+        QTemporaryDir session;
+        QVERIFY(!calibration::readSavedTowerCalibration(session.path()).has_value());  // none saved
+        QVERIFY(QDir(session.path()).mkpath("calibration"));
+        const QString path = session.filePath("calibration/tower_calibration.json");
+        const auto expectError = [&](const QByteArray& content, const QString& part) {
+            writeFileAtomically(path, content);
+            try {
+                calibration::readSavedTowerCalibration(session.path());
+                QFAIL("no error");
+            } catch (const Error& e) {
+                QVERIFY2(
+                    e.message().contains(path) && e.message().contains(part) &&
+                        e.message().endsWith("calibrate the rig again (the wizard rewrites it)"),
+                    qPrintable(e.message()));
+            }
+        };
+        expectError("{ not json", "is not a JSON object");
+        QJsonObject broken = calibration::toJson(cal_);
+        broken.remove("cameras");
+        expectError(QJsonDocument(broken).toJson(), "cameras");
+        writeFileAtomically(path, QJsonDocument(calibration::toJson(cal_)).toJson());
+        const auto saved = calibration::readSavedTowerCalibration(session.path());
+        QVERIFY(saved.has_value());
+        QCOMPARE(saved->source, QStringLiteral("saved"));
+        QCOMPARE(saved->cameras.size(), cal_.cameras.size());
     }
 
     void stage() {
