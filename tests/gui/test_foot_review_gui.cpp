@@ -36,19 +36,6 @@ namespace {
 
 QString gSession;  // simulated capture, made once
 
-void dragWithMoves(QWidget* w, QPoint from, QPoint to, int steps,
-                   const std::function<void(int)>& afterStep = {}) {
-    QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, from);
-    for (int i = 1; i <= steps; ++i) {
-        const QPointF p = QPointF(from) + (QPointF(to - from) * i) / steps;
-        QMouseEvent move(QEvent::MouseMove, p, w->mapToGlobal(p), Qt::NoButton, Qt::LeftButton,
-                         Qt::NoModifier);
-        QApplication::sendEvent(w, &move);
-        if (afterStep) afterStep(i);
-    }
-    QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, to);
-}
-
 double instep(const app::MainWindow& w, const QString& side = "right") {
     return w.review()->feet().value(side).value("instep_girth");
 }
@@ -115,8 +102,9 @@ class TestFootReviewGui : public QObject {
         const QPoint from = *view->handleScreenPosition("right", "P6");
         const QString shownBefore = table->cellText("right", "instep_girth");
         QStringList shownWhileDragging;
-        dragWithMoves(view, from, from + QPoint(0, -25), 10,
-                      [&](int) { shownWhileDragging << table->cellText("right", "instep_girth"); });
+        test::dragWithMoves(view, from, from + QPoint(0, -25), 10, [&](int) {
+            shownWhileDragging << table->cellText("right", "instep_girth");
+        });
         QVERIFY2(shownWhileDragging.last() != shownBefore,
                  qPrintable("the table did not follow the drag: " + shownWhileDragging.join(" ")));
         QVERIFY(w.review()->lastDragRemeasureMs() >= 0);
