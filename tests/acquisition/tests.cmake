@@ -1,1 +1,10 @@
 pedis_add_test(test_sources SOURCES acquisition/test_sources.cpp LIBS pedis_pipeline LABEL integration)
+# The OpenNI2 and webcam backends, when built, with no device connected.
+set(_pedis_device_libs "")
+foreach(_lib pedis_openni2 pedis_webcam)
+  if(TARGET ${_lib})
+    list(APPEND _pedis_device_libs ${_lib})
+  endif()
+endforeach()
+pedis_add_test(test_real_devices SOURCES acquisition/test_real_devices.cpp LIBS pedis_pipeline ${_pedis_device_libs} LABEL unit)
+set_property(TEST test_real_devices APPEND PROPERTY ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
