@@ -5,16 +5,12 @@
 #include <pcl/surface/poisson.h>
 
 #include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdint>
-#include <cstdlib>
-#include <cstring>
 #include <mutex>
-
-extern char** environ;
 
 namespace pedis::surface {
 namespace {
@@ -68,25 +64,8 @@ bool writeAll(int fd, const void* data, std::size_t n) {
     return true;
 }
 
-// Wire format, native endianness (same machine): int32 depth, float samples, uint64 n, n x 6
-// floats; back: uint64 nv, nv x 3 floats, uint64 nt, nt x 3 int32.
-bool sendInput(int fd, const PoissonInput& in) {
-    const std::int32_t depth = in.depth;
-    const std::uint64_t n = in.points.size();
-    return writeAll(fd, &depth, 4) && writeAll(fd, &in.samplesPerNode, 4) && writeAll(fd, &n, 8) &&
-           writeAll(fd, in.points.data(), n * sizeof(in.points[0]));
-}
-
-bool receiveInput(int fd, PoissonInput& in) {
-    std::int32_t depth = 0;
-    std::uint64_t n = 0;
-    if (!readAll(fd, &depth, 4) || !readAll(fd, &in.samplesPerNode, 4) || !readAll(fd, &n, 8) || n > (1ull << 28))
-        return false;
-    in.depth = depth;
-    in.points.resize(n);
-    return readAll(fd, in.points.data(), n * sizeof(in.points[0]));
-}
-
+// Wire format back from the worker, native endianness (same machine): uint64 nv, nv x 3 floats,
+// uint64 nt, nt x 3 int32.
 bool sendOutput(int fd, const PoissonOutput& out) {
     const std::uint64_t nv = out.vertices.size(), nt = out.triangles.size();
     return writeAll(fd, &nv, 8) && writeAll(fd, out.vertices.data(), nv * 12) && writeAll(fd, &nt, 8) &&
@@ -102,54 +81,31 @@ bool receiveOutput(int fd, PoissonOutput& out) {
     return readAll(fd, out.triangles.data(), nt * 12);
 }
 
-// The worker: runs before main() when the environment asks for it, then exits.
-struct WorkerEntry {
-    WorkerEntry() {
-        if (!std::getenv("PEDIS_POISSON_WORKER")) return;
-        PoissonInput in;
-        if (!receiveInput(0, in)) ::_exit(3);
-        const bool ok = sendOutput(3, reconstruct(in));
+// The worker is a fork of this process: it has the input already, and starts in a few ms where
+// starting the executable again took 0.5-1 s (loading and relocating its libraries). Only the
+// forking thread lives on in the child; it runs the reconstruction (its own copy of PCL's static
+// state, reset by the reconstruction), writes the mesh to the pipe and leaves by _exit (no
+// destructors, no Qt, no stdio flush).
+std::optional<PoissonOutput> inWorker(const PoissonInput& in) {
+    int fromChild[2];
+    if (::pipe2(fromChild, O_CLOEXEC) != 0) return std::nullopt;
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::close(fromChild[0]);
+        const int devnull = ::open("/dev/null", O_WRONLY);  // PCL may print progress
+        if (devnull >= 0) ::dup2(devnull, 1);
+        const bool ok = sendOutput(fromChild[1], reconstruct(in));
         ::_exit(ok ? 0 : 4);
     }
-} workerEntry;
-
-std::optional<PoissonOutput> inWorker(const PoissonInput& in) {
-    int toChild[2], fromChild[2];
-    if (::pipe2(toChild, O_CLOEXEC) != 0) return std::nullopt;
-    if (::pipe2(fromChild, O_CLOEXEC) != 0) {
-        ::close(toChild[0]), ::close(toChild[1]);
-        return std::nullopt;
-    }
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, toChild[0], 0);
-    posix_spawn_file_actions_adddup2(&actions, fromChild[1], 3);
-    const int devnull = ::open("/dev/null", O_WRONLY | O_CLOEXEC);  // PCL prints progress
-    if (devnull >= 0) posix_spawn_file_actions_adddup2(&actions, devnull, 1);
-    std::vector<char*> env;
-    static char flag[] = "PEDIS_POISSON_WORKER=1";
-    for (char** e = environ; *e; ++e) env.push_back(*e);
-    env.push_back(flag);
-    env.push_back(nullptr);
-    char exe[] = "/proc/self/exe";
-    char* argv[] = {exe, nullptr};
-    pid_t pid = 0;
-    const int rc = posix_spawn(&pid, exe, &actions, nullptr, argv, env.data());
-    posix_spawn_file_actions_destroy(&actions);
-    if (devnull >= 0) ::close(devnull);
-    ::close(toChild[0]);
     ::close(fromChild[1]);
     std::optional<PoissonOutput> out;
-    if (rc == 0) {
+    if (pid > 0) {
         PoissonOutput o;
-        const bool sent = sendInput(toChild[1], in);
-        ::close(toChild[1]);
-        if (sent && receiveOutput(fromChild[0], o)) out = std::move(o);
+        if (receiveOutput(fromChild[0], o)) out = std::move(o);
         int status = 0;
-        ::waitpid(pid, &status, 0);
+        while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+        }
         if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) out.reset();
-    } else {
-        ::close(toChild[1]);
     }
     ::close(fromChild[0]);
     return out;

@@ -1,11 +1,10 @@
 #pragma once
 // PCL's Poisson reconstruction (Kazhdan's code) keeps static state (its octree allocator), so
 // two reconstructions in one process must take turns. To mesh both feet at once (RGB-D document
-// §4.5), a second reconstruction runs in a worker process: the current executable started
-// again with PEDIS_POISSON_WORKER set, which a static initializer of this library turns into
-// the worker before main() (no Qt, no GUI): it reads the oriented points on stdin, runs the
-// same reconstruction and writes the mesh to file descriptor 3. Same code, same input, same
-// output as in-process: the result does not depend on which path ran.
+// §4.5), a second reconstruction runs in a worker process, a fork of this one (it inherits the
+// input; no executable to start again): it runs the same reconstruction and sends the mesh back
+// through a pipe. Same code, same input, same output as in-process: the result does not depend
+// on which path ran.
 #include <array>
 #include <optional>
 #include <vector>
