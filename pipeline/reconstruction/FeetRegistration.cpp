@@ -5,13 +5,14 @@
 #include <cmath>
 #include <future>
 
+#include <pcl/common/transforms.h>
 #include <pcl/features/normal_3d.h>
 #include <pcl/filters/radius_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
-#include <pcl/common/transforms.h>
+#include <pcl/registration/correspondence_estimation.h>
 #include <pcl/registration/icp.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/surface/mls.h>
@@ -81,16 +82,43 @@ Pn::Ptr asPn(const Xyz& in) {
     return out;
 }
 
-/// Fraction of `source` within `dist` of `target`.
+/// Fraction of `source` within `dist` of `target`. A search bounded by `dist` (the nearest point
+/// within it, or none) gives up early on points far from the target, where an unbounded nearest
+/// neighbour search visits much of the tree: most of a view's points when views overlap little.
 double overlapOf(const Xyz& source, const pcl::KdTreeFLANN<pcl::PointXYZ>& target, double dist) {
     if (source.empty()) return 0;
     std::vector<int> idx(1);
     std::vector<float> d2(1);
     std::size_t close = 0;
     for (const auto& p : source)
-        if (target.nearestKSearch(p, 1, idx, d2) > 0 && d2[0] <= dist * dist) ++close;
+        if (target.radiusSearch(p, dist, idx, d2, 1) > 0) ++close;
     return double(close) / double(source.size());
 }
+
+/// PCL's nearest-point correspondences, each searched only within the round's correspondence
+/// distance (same pairs as PCL's unbounded search followed by its distance test; much faster
+/// for the points of a view that the model does not cover).
+template <class Point>
+class BoundedCorrespondences
+    : public pcl::registration::CorrespondenceEstimation<Point, Point, float> {
+  public:
+    void determineCorrespondences(pcl::Correspondences& pairs, double maxDistance) override {
+        pairs.clear();
+        if (!this->initCompute()) return;
+        pairs.reserve(this->indices_->size());
+        pcl::Indices index(1);
+        std::vector<float> d2(1);
+        for (const auto i : *this->indices_)
+            if (this->tree_->radiusSearch((*this->input_)[std::size_t(i)], maxDistance, index, d2,
+                                          1) > 0)
+                pairs.emplace_back(i, index[0], d2[0]);
+        this->deinitCompute();
+    }
+    typename pcl::registration::CorrespondenceEstimationBase<Point, Point, float>::Ptr clone()
+        const override {
+        return std::make_shared<BoundedCorrespondences>(*this);
+    }
+};
 
 std::vector<Eigen::Vector3f> transformed(const std::vector<Eigen::Vector3f>& pts, const Eigen::Matrix4d& T) {
     const Eigen::Matrix4f Tf = T.cast<float>();
@@ -105,12 +133,16 @@ std::vector<Eigen::Vector3f> transformed(const std::vector<Eigen::Vector3f>& pts
 template <class Icp, class CloudPtr>
 bool alignCoarseThenFine(Icp& icp, const CloudPtr& source, const CloudPtr& target,
                          const RegisterFeetOptions& o, Eigen::Matrix4f& T) {
+    using Point = typename std::remove_reference_t<decltype(*source)>::PointType;
+    icp.setCorrespondenceEstimation(std::make_shared<BoundedCorrespondences<Point>>());
     icp.setInputSource(source);
     icp.setInputTarget(target);
 
-    // Converged when a step moves the view by less than 0.01 mm (the epsilon is squared, mm^2)
-    // or the mean squared pair distance changes by less than 1e-6 mm^2: below the depth noise.
-    icp.setTransformationEpsilon(1e-4);
+    // Converged when a step moves the view by less than converged_step_mm (the epsilon is
+    // squared, mm^2) and turns it by less than 0.8 degrees, or the mean squared pair distance
+    // changes by less than 1e-6 mm^2: below the depth noise.
+    icp.setTransformationEpsilon(o.convergedStep_mm * o.convergedStep_mm);
+    icp.setTransformationRotationEpsilon(1 - 1e-4);
     icp.setEuclideanFitnessEpsilon(1e-6);
     bool converged = true;
     for (const auto& [d, iterations] : {std::pair{o.maxCorrespondence_mm, o.coarseIterations},
@@ -201,8 +233,7 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
             double sum = 0;
             std::size_t k = 0;
             for (const auto& p : moved)
-                if (modelTree.nearestKSearch(p, 1, idx, d2) > 0 &&
-                    d2[0] <= o.fineCorrespondence_mm * o.fineCorrespondence_mm)
+                if (modelTree.radiusSearch(p, o.fineCorrespondence_mm, idx, d2, 1) > 0)
                     sum += d2[0], ++k;
             r.rms_mm = k ? std::sqrt(sum / double(k)) : 0;
         }

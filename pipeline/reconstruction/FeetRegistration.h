@@ -67,12 +67,13 @@ struct RegisterFeetOptions : SplitFeetOptions {
     double fineCorrespondence_mm = 3;  ///< second ICP round
     int coarseIterations = 10;       ///< first round (calibration already close)
     int maxIterations = 50;          ///< second (fine) round
+    double convergedStep_mm = 0.05;  ///< an ICP round ends when a step moves the view less
     double minOverlap = 0.1;         ///< fraction of a view within fine distance of the model after ICP
     double outputVoxel_mm = 1.5;     ///< merged cloud leaf before MLS (0: none): the mesh's leaf
     double outlierRadius_mm = 3;     ///< isolated points: fewer neighbours than this within it
     int outlierMinNeighbours = 6;    ///< (0: keep every point)
     bool smooth = true;              ///< MLS smoothing of the merged foot
-    double mlsRadius_mm = 5.0;       ///< MLS search radius
+    double mlsRadius_mm = 4.0;       ///< MLS search radius
     int mlsOrder = 2;                ///< MLS polynomial order
 
     static void describe(core::OptionBinder<RegisterFeetOptions>& b) {
@@ -109,6 +110,8 @@ struct RegisterFeetOptions : SplitFeetOptions {
                   "already places the views within a few mm; 0: skip the round)");
         b.integer("max_iterations", &RegisterFeetOptions::maxIterations, "", 1, 1000,
                   "ICP iterations of the second round at fine_correspondence_mm");
+        b.real("converged_step_mm", &RegisterFeetOptions::convergedStep_mm, "mm", 1e-4, 1,
+               "An ICP round ends when an iteration moves the view by less than this");
         b.real("min_overlap", &RegisterFeetOptions::minOverlap, "", 0, 1,
                "Fewer of a view's points close to the model after ICP: the view is not corrected");
         b.real("output_voxel_mm", &RegisterFeetOptions::outputVoxel_mm, "mm", 0, 10,
