@@ -8,7 +8,7 @@
 namespace pedis::surface {
 
 struct PoissonOptions {
-    double voxel_mm = 1.5;         ///< voxel-grid leaf before meshing
+    double voxel_mm = 2.0;         ///< voxel-grid leaf before meshing
     int depth = 8;                 ///< §4.5: Poisson octree depth
     double samplesPerNode = 4.0;   ///< PCL Poisson: points per octree node (noise tolerance, speed)
     int normalNeighbours = 20;     ///< k for normals when the cloud has none
