@@ -544,12 +544,14 @@ AxisResult footAxis(const TriangleMesh& mesh, FootSide side, const LandmarkOptio
 /// The closed loop of the section nearest (summed distance) to `nears`, with its lengths;
 /// invalid when that loop's lowest point is above `maxLowest_mm` (y, mm).
 GirthResult girthNear(const TriangleMesh& mesh, const Vector3d& point, const Vector3d& normal,
-                      const std::vector<Vector3d>& nears, double maxLowest_mm = kInf) {
+                      const std::vector<Vector3d>& nears, double maxLowest_mm = kInf,
+                      const PencilSlicer* pencil = nullptr) {
     GirthResult g;
     g.planePoint_mm = point;
     if (!(normal.norm() > 1e-12) || !allFinite(normal) || !allFinite(point)) return g;
     g.planeNormal = normal.normalized();
-    const auto curves = sliceMesh(mesh, point, g.planeNormal);
+    const auto curves =
+        pencil ? pencil->slice(g.planeNormal) : sliceMesh(mesh, point, g.planeNormal);
     const SectionCurve* best = nullptr;
     double bestDistance = kInf;
     for (const auto& c : curves) {
@@ -612,6 +614,8 @@ GirthResult instepSearch(const TriangleMesh& mesh, const FootLandmarks& lm, cons
         const Vector2d q = mz[k] + t * (mz[(k + 1) % mz.size()] - mz[k]);
         return frame.world(Vector3d(q.x(), 0, q.y()));
     };
+    // Every plane of the search contains the line through P6 along P6-P7 (or x').
+    const PencilSlicer pencil(mesh, lm.P6, literal ? Vector3d(lm.P7 - lm.P6) : frame.across);
     auto girthAt = [&](double s) {
         const Vector3d px = pointAt(s);
         const Vector3d n = literal ? Vector3d((lm.P7 - lm.P6).cross(px - lm.P6))
@@ -619,8 +623,8 @@ GirthResult instepSearch(const TriangleMesh& mesh, const FootLandmarks& lm, cons
         if (n.norm() < 1e-9) return GirthResult{};
         // The tape goes round the sole: a plane that only shaves a cap off the dorsum (nearly
         // tangent to it at P6) cuts a small loop that is no instep girth.
-        return literal ? girthNear(mesh, lm.P6, n, {lm.P6, lm.P7}, o.instepSoleReach_mm)
-                       : girthNear(mesh, lm.P6, n, {lm.P6}, o.instepSoleReach_mm);
+        return literal ? girthNear(mesh, lm.P6, n, {lm.P6, lm.P7}, o.instepSoleReach_mm, &pencil)
+                       : girthNear(mesh, lm.P6, n, {lm.P6}, o.instepSoleReach_mm, &pencil);
     };
     auto value = [](const GirthResult& g) { return g.valid ? g.convex_mm : kInf; };
 

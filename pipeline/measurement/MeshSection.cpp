@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <unordered_map>
 
@@ -46,9 +47,13 @@ std::vector<Eigen::Vector2d> convexHull2d(std::vector<Eigen::Vector2d> p) {
     return h;
 }
 
-std::vector<SectionCurve> sliceMesh(const geometry::TriangleMesh& mesh,
-                                    const Eigen::Vector3d& planePoint_mm,
-                                    const Eigen::Vector3d& planeNormal) {
+namespace {
+
+/// sliceMesh over the triangles `triangles` (ascending indices; null: all of them).
+std::vector<SectionCurve> sliceTriangles(const geometry::TriangleMesh& mesh,
+                                         const Eigen::Vector3d& planePoint_mm,
+                                         const Eigen::Vector3d& planeNormal,
+                                         const std::vector<int>* triangles) {
     std::vector<SectionCurve> curves;
     const double norm = planeNormal.norm();
     if (!(norm > 1e-12) || mesh.triangles.empty()) return curves;
@@ -76,7 +81,9 @@ std::vector<SectionCurve> sliceMesh(const geometry::TriangleMesh& mesh,
         }
         return it->second;
     };
-    for (const auto& tri : mesh.triangles) {
+    const std::size_t count = triangles ? triangles->size() : mesh.triangles.size();
+    for (std::size_t i = 0; i < count; ++i) {
+        const auto& tri = mesh.triangles[triangles ? std::size_t((*triangles)[i]) : i];
         const int a = tri[0], b = tri[1], c = tri[2];
         if (a < 0 || b < 0 || c < 0 || a >= nv || b >= nv || c >= nv) continue;
         const bool sa = d[a] >= 0, sb = d[b] >= 0, sc = d[c] >= 0;
@@ -126,6 +133,87 @@ std::vector<SectionCurve> sliceMesh(const geometry::TriangleMesh& mesh,
     for (int i = 0; i < nn; ++i)
         while (nextSegment(i) >= 0) walk(i);
     return curves;
+}
+
+constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
+
+std::vector<SectionCurve> sliceMesh(const geometry::TriangleMesh& mesh,
+                                    const Eigen::Vector3d& planePoint_mm,
+                                    const Eigen::Vector3d& planeNormal) {
+    return sliceTriangles(mesh, planePoint_mm, planeNormal, nullptr);
+}
+
+PencilSlicer::PencilSlicer(const geometry::TriangleMesh& mesh, const Eigen::Vector3d& axisPoint_mm,
+                           const Eigen::Vector3d& axisDirection)
+    : mesh_(mesh), point_(axisPoint_mm) {
+    if (!(axisDirection.norm() > 1e-12) || !axisDirection.allFinite() || !axisPoint_mm.allFinite())
+        return;  // no buckets: every slice visits all triangles
+    axis_ = axisDirection.normalized();
+    planeBasis(axis_, e1_, e2_);
+    // Angle of each vertex round the axis; vertices on the axis have none.
+    const std::size_t nv = mesh.vertices_mm.size();
+    std::vector<double> angle(nv);
+    std::vector<char> onAxis(nv);
+    for (std::size_t i = 0; i < nv; ++i) {
+        const Eigen::Vector3d w = mesh.vertices_mm[i].cast<double>() - point_;
+        const double x = e1_.dot(w), y = e2_.dot(w);
+        onAxis[i] = !(std::hypot(x, y) > 1e-3);
+        angle[i] = std::atan2(y, x);
+    }
+    buckets_.assign(kBuckets, {});
+    const double margin = 1e-6;  // rad, far above the rounding of the angles and distances
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        const auto& tri = mesh.triangles[t];
+        bool valid = true, always = false;
+        double a[3] = {0, 0, 0};
+        for (int k = 0; k < 3; ++k) {
+            const int v = tri[k];
+            if (v < 0 || std::size_t(v) >= nv)
+                valid = false;
+            else if (onAxis[std::size_t(v)])
+                always = true;
+            else
+                a[k] = angle[std::size_t(v)];
+        }
+        if (!valid) continue;  // sliceMesh skips it too
+        // Smallest arc holding the three angles: it starts after the largest gap between them.
+        double lo = 0, length = 2 * kPi;
+        if (!always) {
+            std::sort(a, a + 3);
+            const double gaps[3] = {a[1] - a[0], a[2] - a[1], a[0] + 2 * kPi - a[2]};
+            const int g = int(std::max_element(gaps, gaps + 3) - gaps);
+            lo = a[(g + 1) % 3];
+            length = 2 * kPi - gaps[g];
+        }
+        // Over a quarter turn (a triangle close to the axis): listed for every plane.
+        if (always || length > kPi / 2) {
+            always_.push_back(int(t));
+            continue;
+        }
+        // A plane of the pencil cuts the triangle only where its trace, the line at angle theta
+        // (mod pi) through the axis, passes through the arc: every bucket the arc covers mod pi.
+        const double from = (lo - margin) / kPi * kBuckets,
+                     to = (lo + length + margin) / kPi * kBuckets;
+        for (long k = long(std::floor(from)); k <= long(std::floor(to)); ++k)
+            buckets_[std::size_t(((k % kBuckets) + kBuckets) % kBuckets)].push_back(int(t));
+    }
+}
+
+std::vector<SectionCurve> PencilSlicer::slice(const Eigen::Vector3d& planeNormal) const {
+    const double norm = planeNormal.norm();
+    if (buckets_.empty() || !(norm > 1e-12) || std::abs(axis_.dot(planeNormal / norm)) > 1e-9)
+        return sliceMesh(mesh_, point_, planeNormal);  // not a plane of the pencil
+    const Eigen::Vector3d trace = axis_.cross(planeNormal / norm);
+    double theta = std::atan2(e2_.dot(trace), e1_.dot(trace));
+    if (theta < 0) theta += kPi;
+    const auto k = std::min(std::size_t(theta / kPi * kBuckets), std::size_t(kBuckets - 1));
+    std::vector<int> visit;
+    visit.reserve(buckets_[k].size() + always_.size());
+    std::merge(buckets_[k].begin(), buckets_[k].end(), always_.begin(), always_.end(),
+               std::back_inserter(visit));
+    return sliceTriangles(mesh_, point_, planeNormal, &visit);
 }
 
 double polylineLength(const SectionCurve& curve) {

@@ -32,6 +32,27 @@ std::vector<SectionCurve> sliceMesh(const geometry::TriangleMesh& mesh,
                                     const Eigen::Vector3d& planePoint_mm,
                                     const Eigen::Vector3d& planeNormal);
 
+/// Sections of one mesh by planes that all contain one axis line (a pencil of planes, e.g. the
+/// instep girth search: every plane through P6 and the foot frame's x' axis). Each triangle is
+/// filed once by the angles round the axis at which a plane can meet it, so a slice visits a few
+/// hundred triangles instead of all; the curves are exactly sliceMesh's (same triangles met, in
+/// the same order). The mesh must outlive the slicer. Frame and units of the mesh (mm).
+class PencilSlicer {
+  public:
+    PencilSlicer(const geometry::TriangleMesh& mesh, const Eigen::Vector3d& axisPoint_mm,
+                 const Eigen::Vector3d& axisDirection);
+    /// sliceMesh(mesh, axisPoint_mm, planeNormal); a normal not perpendicular to the axis (not a
+    /// plane of the pencil) slices the whole mesh.
+    std::vector<SectionCurve> slice(const Eigen::Vector3d& planeNormal) const;
+
+  private:
+    static constexpr int kBuckets = 720;  ///< quarter-degree sectors of the half turn
+    const geometry::TriangleMesh& mesh_;
+    Eigen::Vector3d point_, axis_ = Eigen::Vector3d::Zero(), e1_, e2_;
+    std::vector<std::vector<int>> buckets_;  ///< triangles per sector, ascending
+    std::vector<int> always_;                ///< triangles near the axis, in every sector
+};
+
 /// Length of a curve in mm (the closing segment included when `curve.closed`).
 double polylineLength(const SectionCurve& curve);
 

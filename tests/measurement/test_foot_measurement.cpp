@@ -443,6 +443,39 @@ class TestFootMeasurement : public QObject {
         QVERIFY(errorOf([&] { fromJson(noLandmarks); }).contains("'landmarks'"));
     }
 
+    // A pencil of planes (the instep search's) gives exactly sliceMesh's curves, plane by
+    // plane, the axis passing through the surface as P6 does; other planes fall back to it.
+    void pencilSlicerGivesSliceMeshCurves() {
+        const auto foot = test::rotatedY(test::loftFoot(260, test::footLikeProfile()), 3);
+        const auto top = sliceMesh(foot, Vector3d(0, 0, 150), Vector3d::UnitZ());
+        QVERIFY(!top.empty());
+        Vector3d p6 = top.front().points_mm.front();  // a point on the surface
+        for (const auto& c : top)
+            for (const auto& p : c.points_mm)
+                if (p.y() > p6.y()) p6 = p;
+        const Vector3d axis = Vector3d(1, 0.05, 0.1).normalized();
+        const PencilSlicer pencil(foot, p6, axis);
+        int planes = 0, cut = 0;
+        for (double deg = 0; deg < 360; deg += 0.7) {
+            const double a = deg * 3.14159265358979323846 / 180;
+            const Vector3d u = Eigen::AngleAxisd(a, axis) * axis.unitOrthogonal();
+            const Vector3d n = axis.cross(u);
+            const auto want = sliceMesh(foot, p6, n), got = pencil.slice(n);
+            QCOMPARE(got.size(), want.size());
+            for (std::size_t i = 0; i < want.size(); ++i) {
+                QCOMPARE(got[i].closed, want[i].closed);
+                QVERIFY(got[i].points_mm == want[i].points_mm);
+            }
+            ++planes, cut += want.empty() ? 0 : 1;
+        }
+        QVERIFY(cut == planes);  // every plane through a surface point cuts the foot
+        const Vector3d tilted = Vector3d(0.2, 1, 0.3).normalized();  // not in the pencil
+        const auto want = sliceMesh(foot, p6, tilted), got = pencil.slice(tilted);
+        QCOMPARE(got.size(), want.size());
+        for (std::size_t i = 0; i < want.size(); ++i)
+            QVERIFY(got[i].points_mm == want[i].points_mm);
+    }
+
     // The section is chained through shared edges; it agrees with VTK's cutter and stripper.
     void sectionAgreesWithVtkCutter() {
         const auto foot = test::rotatedY(test::loftFoot(260, test::footLikeProfile()), 3);
