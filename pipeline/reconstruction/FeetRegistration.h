@@ -73,7 +73,7 @@ struct RegisterFeetOptions : SplitFeetOptions {
     double outlierRadius_mm = 3;     ///< isolated points: fewer neighbours than this within it
     int outlierMinNeighbours = 6;    ///< (0: keep every point)
     bool smooth = true;              ///< MLS smoothing of the merged foot
-    double mlsRadius_mm = 4.0;       ///< MLS search radius
+    double mlsRadius_mm = 5.0;       ///< MLS search radius
     int mlsOrder = 2;                ///< MLS polynomial order
 
     static void describe(core::OptionBinder<RegisterFeetOptions>& b) {
