@@ -5,10 +5,13 @@
 #include <pcl/surface/poisson.h>
 
 #include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdint>
 #include <mutex>
 
@@ -44,9 +47,22 @@ PoissonOutput reconstruct(const PoissonInput& in) {
     return out;
 }
 
-bool readAll(int fd, void* data, std::size_t n) {
+// A forked child could in principle block on a lock another thread of the parent held at the
+// fork; the parent then gives the worker up after this long (a foot takes 1-3 s here) and
+// reconstructs in-process instead of waiting for ever.
+constexpr int kWorkerTimeoutMs = 120000;
+
+/// Reads n bytes; with `deadline` (a steady-clock time) gives up when it passes.
+bool readAll(int fd, void* data, std::size_t n,
+             std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt) {
     auto* p = static_cast<char*>(data);
     while (n > 0) {
+        if (deadline) {
+            const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                *deadline - std::chrono::steady_clock::now());
+            pollfd wait{fd, POLLIN, 0};
+            if (left.count() <= 0 || ::poll(&wait, 1, int(left.count())) <= 0) return false;
+        }
         const ssize_t r = ::read(fd, p, n);
         if (r <= 0) return false;
         p += r, n -= std::size_t(r);
@@ -73,12 +89,16 @@ bool sendOutput(int fd, const PoissonOutput& out) {
 }
 
 bool receiveOutput(int fd, PoissonOutput& out) {
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::milliseconds(kWorkerTimeoutMs);
     std::uint64_t nv = 0, nt = 0;
-    if (!readAll(fd, &nv, 8) || nv > (1ull << 28)) return false;
+    if (!readAll(fd, &nv, 8, deadline) || nv > (1ull << 28)) return false;
     out.vertices.resize(nv);
-    if (!readAll(fd, out.vertices.data(), nv * 12) || !readAll(fd, &nt, 8) || nt > (1ull << 28)) return false;
+    if (!readAll(fd, out.vertices.data(), nv * 12, deadline) || !readAll(fd, &nt, 8, deadline) ||
+        nt > (1ull << 28))
+        return false;
     out.triangles.resize(nt);
-    return readAll(fd, out.triangles.data(), nt * 12);
+    return readAll(fd, out.triangles.data(), nt * 12, deadline);
 }
 
 // The worker is a fork of this process: it has the input already, and starts in a few ms where
@@ -101,7 +121,10 @@ std::optional<PoissonOutput> inWorker(const PoissonInput& in) {
     std::optional<PoissonOutput> out;
     if (pid > 0) {
         PoissonOutput o;
-        if (receiveOutput(fromChild[0], o)) out = std::move(o);
+        if (receiveOutput(fromChild[0], o))
+            out = std::move(o);
+        else
+            ::kill(pid, SIGKILL);  // failed or timed out: no worker left behind
         int status = 0;
         while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
         }
