@@ -447,11 +447,16 @@ void MainWindow::onStageFinished(const QString& id) {
         if (foot)  // a foot mesh replaces the camera clouds
             for (const QString& item : view_->items())
                 if (item.startsWith("camera_")) view_->removeItem(item);
-        view_->showMesh(foot ? id : QStringLiteral("mesh"), mesh->mesh);
+        // Converted for display on the view's worker, not on the GUI thread (issue #6).
+        view_->showMesh(foot ? id : QStringLiteral("mesh"),
+                        std::shared_ptr<const geometry::TriangleMesh>(mesh, &mesh->mesh));
     } else if (auto clouds = std::dynamic_pointer_cast<const reconstruction::CameraClouds>(shown)) {
         for (std::size_t i = 0; i < clouds->clouds.size(); ++i) {
             const double* c = render::categoryColor(int(i));
-            view_->showCloud(clouds->cameras[i], clouds->clouds[i], QColor::fromRgbF(c[0], c[1], c[2]));
+            view_->showCloud(
+                clouds->cameras[i],
+                std::shared_ptr<const geometry::PointCloud>(clouds, &clouds->clouds[i]),
+                QColor::fromRgbF(c[0], c[1], c[2]));
         }
     } else {
         return;

@@ -1,17 +1,26 @@
 #include "VtkView.h"
 
+#include <QElapsedTimer>
 #include <QEnterEvent>
+#include <QFuture>
 #include <QKeyEvent>
+#include <QLoggingCategory>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QPointer>
+#include <QPromise>
 #include <QScopedValueRollback>
 #include <QScreen>
 #include <QSurfaceFormat>
+#include <QThreadPool>
+#include <QTimer>
 #include <QToolTip>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +43,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -54,6 +64,9 @@ VTK_MODULE_INIT(vtkRenderingFreeType);
 namespace pedis::widgets {
 
 namespace {
+
+// QT_LOGGING_RULES="pedis.view.debug=true": the duration of each frame and warm-up step.
+Q_LOGGING_CATEGORY(lcView, "pedis.view", QtWarningMsg)
 
 using geometry::PointCloud;
 using geometry::Rgb8;
@@ -81,28 +94,181 @@ const char* vtkKeySym(int qtKey) {
     return nullptr;
 }
 
+/// A mesh or cloud ready to enter the scene. Built without GL (poly data, mapper, actor,
+/// locator), so workers can build it and hand it to the GUI thread.
+struct ViewItem {
+    QString name;
+    bool isCloud = false;
+    double pointSizePx = 0;  ///< clouds: logical px
+    vtkSmartPointer<vtkPolyData> poly;
+    vtkSmartPointer<vtkActor> actor;
+    vtkSmartPointer<vtkStaticCellLocator> locator;  ///< meshes: built on a worker or first pick
+    bool locatorBuilt = false;
+    std::vector<qint64> cellToTriangle;
+};
+
+/// An actor drawing `poly`, in its point colours when `pointColors`.
+vtkSmartPointer<vtkActor> makeActor(vtkPolyData* poly, bool pointColors) {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(poly);
+    mapper->SetScalarVisibility(pointColors);
+    if (pointColors) {
+        mapper->SetScalarModeToUsePointData();
+        mapper->SetColorModeToDirectScalars();
+    }
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    return actor;
+}
+
+/// `buildLocator`: build the picking locator now (workers) instead of on the first pick.
+ViewItem makeMeshItem(const QString& name, const TriangleMesh& mesh, QColor color, double opacity,
+                      bool buildLocator) {
+    const bool vertexColors =
+        !color.isValid() && !mesh.colors.empty() && mesh.colors.size() == mesh.vertices_mm.size();
+    render::MeshPolyData data = render::meshToPolyData(mesh, vertexColors);
+    ViewItem item;
+    item.name = name;
+    item.poly = data.poly;
+    item.cellToTriangle = std::move(data.cellToTriangle);
+    item.actor = makeActor(data.poly, vertexColors);
+    vtkProperty* prop = item.actor->GetProperty();
+    const QColor c = color.isValid() ? color : kDefaultMeshColor;
+    prop->SetColor(c.redF(), c.greenF(), c.blueF());
+    prop->SetOpacity(std::clamp(opacity, 0.0, 1.0));
+    prop->SetSpecular(0.15);
+    prop->SetSpecularPower(20);
+    if (data.poly->GetNumberOfCells() > 0) {  // VTK logs an error for an empty locator
+        item.locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+        item.locator->SetDataSet(data.poly);
+        if (buildLocator) {
+            item.locator->BuildLocator();
+            item.locatorBuilt = true;
+        }
+    }
+    return item;
+}
+
+/// `dpr`: the view's device pixel ratio.
+ViewItem makeCloudItem(const QString& name, const PointCloud& cloud, QColor color,
+                       double pointSizePx, double dpr) {
+    const bool pointColors =
+        !color.isValid() && !cloud.colors.empty() && cloud.colors.size() == cloud.points_mm.size();
+    vtkSmartPointer<vtkPolyData> poly = render::cloudToPolyData(cloud, pointColors);
+    ViewItem item;
+    item.name = name;
+    item.isCloud = true;
+    item.pointSizePx = std::max(1.0, pointSizePx);
+    item.poly = poly;
+    item.actor = makeActor(poly, pointColors);
+    vtkProperty* prop = item.actor->GetProperty();
+    const QColor c = color.isValid() ? color : kDefaultCloudColor;
+    prop->SetColor(c.redF(), c.greenF(), c.blueF());
+    prop->SetPointSize(item.pointSizePx * dpr);
+    prop->SetLighting(poly->GetPointData()->GetNormals() != nullptr);  // unlit without normals
+    return item;
+}
+
+/// An item without geometry: the place of one being built on a worker.
+ViewItem placeholderItem(const QString& name) {
+    ViewItem item;
+    item.name = name;
+    item.poly = vtkSmartPointer<vtkPolyData>::New();
+    item.actor = makeActor(item.poly, false);
+    item.actor->PickableOff();
+    return item;
+}
+
+vtkSmartPointer<vtkPolyData> polylinePoly(const std::vector<Eigen::Vector3d>& points_mm,
+                                          bool closed) {
+    vtkNew<vtkPoints> pts;
+    for (const auto& p : points_mm) pts->InsertNextPoint(p.x(), p.y(), p.z());
+    vtkNew<vtkCellArray> lines;
+    const vtkIdType n = static_cast<vtkIdType>(points_mm.size());
+    if (n >= 2) {
+        lines->InsertNextCell(closed ? n + 1 : n);
+        for (vtkIdType i = 0; i < n; ++i) lines->InsertCellPoint(i);
+        if (closed) lines->InsertCellPoint(0);
+    }
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(pts);
+    poly->SetLines(lines);
+    return poly;
+}
+
+vtkSmartPointer<vtkPolyData> polygonPoly(const std::vector<Eigen::Vector3d>& points_mm) {
+    vtkNew<vtkPoints> pts;
+    for (const auto& p : points_mm) pts->InsertNextPoint(p.x(), p.y(), p.z());
+    vtkNew<vtkCellArray> polys;
+    if (points_mm.size() >= 3) {
+        polys->InsertNextCell(static_cast<vtkIdType>(points_mm.size()));
+        for (vtkIdType i = 0; i < static_cast<vtkIdType>(points_mm.size()); ++i)
+            polys->InsertCellPoint(i);
+    }
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(pts);
+    poly->SetPolys(polys);
+    return poly;
+}
+
+/// Drawn flat in one colour and never picked (handles slide over the mesh beneath).
+ViewItem makeOverlayItem(const QString& name, vtkPolyData* poly, QColor color) {
+    ViewItem item;
+    item.name = name;
+    item.poly = poly;
+    item.actor = makeActor(poly, false);
+    item.actor->PickableOff();
+    vtkProperty* prop = item.actor->GetProperty();
+    prop->SetColor(color.redF(), color.greenF(), color.blueF());
+    prop->SetLighting(false);
+    return item;
+}
+
+struct HandleActors {
+    QString group;
+    QString snapItem;
+    ViewHandle handle;
+    vtkSmartPointer<vtkSphereSource> sphere;
+    vtkSmartPointer<vtkActor> actor;
+    vtkSmartPointer<vtkBillboardTextActor3D> text;
+};
+
+/// A handle's sphere and label (not placed: see Impl::placeHandle).
+std::unique_ptr<HandleActors> makeHandleProp(const ViewHandle& h, double radius_mm, double dpr) {
+    auto prop = std::make_unique<HandleActors>();
+    prop->handle = h;
+    prop->sphere = vtkSmartPointer<vtkSphereSource>::New();
+    prop->sphere->SetRadius(radius_mm);
+    prop->sphere->SetThetaResolution(16);
+    prop->sphere->SetPhiResolution(12);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(prop->sphere->GetOutputPort());
+    prop->actor = vtkSmartPointer<vtkActor>::New();
+    prop->actor->SetMapper(mapper);
+    prop->actor->PickableOff();
+    prop->actor->SetUseBounds(false);
+    const QColor c = h.color.isValid() ? h.color : QColor(255, 200, 40);
+    prop->actor->GetProperty()->SetColor(c.redF(), c.greenF(), c.blueF());
+    prop->text = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+    prop->text->SetInput(h.label.toUtf8().constData());
+    prop->text->PickableOff();
+    prop->text->SetUseBounds(false);
+    prop->text->SetDisplayOffset(int(8 * dpr), int(6 * dpr));
+    vtkTextProperty* tp = prop->text->GetTextProperty();
+    tp->SetFontSize(int(std::lround(13 * dpr)));
+    tp->SetBold(true);
+    tp->SetColor(1, 1, 1);
+    tp->SetBackgroundColor(0, 0, 0);
+    tp->SetBackgroundOpacity(0.5);
+    return prop;
+}
+
 }  // namespace
 
 struct VtkView::Impl {
-    struct Item {
-        QString name;
-        bool isCloud = false;
-        double pointSizePx = 0;  ///< clouds: logical px
-        vtkSmartPointer<vtkPolyData> poly;
-        vtkSmartPointer<vtkActor> actor;
-        vtkSmartPointer<vtkStaticCellLocator> locator;  ///< meshes: built on the first pick
-        bool locatorBuilt = false;
-        std::vector<qint64> cellToTriangle;
-    };
+    using Item = ViewItem;
 
-    struct HandleProp {
-        QString group;
-        QString snapItem;
-        ViewHandle handle;
-        vtkSmartPointer<vtkSphereSource> sphere;
-        vtkSmartPointer<vtkActor> actor;
-        vtkSmartPointer<vtkBillboardTextActor3D> text;
-    };
+    using HandleProp = HandleActors;
     struct Drag {
         HandleProp* prop = nullptr;
         Eigen::Vector3d from = Eigen::Vector3d::Zero();
@@ -110,6 +276,8 @@ struct VtkView::Impl {
     };
 
     explicit Impl(VtkView* view) : q(view) {
+        pool.setMaxThreadCount(1);
+        pool.setObjectName(QStringLiteral("pedis view"));
         window->SetOwnContext(0);
         window->SetReadyForRendering(false);  // until initializeGL
         window->SetFrameBlitModeToNoBlit();   // paintGL copies the frame into Qt's FBO
@@ -135,6 +303,7 @@ struct VtkView::Impl {
     }
 
     ~Impl() {
+        pool.waitForDone();
         for (unsigned long tag : windowObservers) window->RemoveObserver(tag);
         interactor->RemoveObserver(renderObserver);
     }
@@ -299,6 +468,136 @@ struct VtkView::Impl {
         q->update();
     }
 
+    /// Shows item `name` once `make` (run on the view's worker) has built it; an item of that
+    /// name stays drawn until then (a new name gets an empty placeholder: order, visibility
+    /// and items() as for showMesh). A newer show, removeItem or clear supersedes it.
+    void putLater(const QString& name, std::function<Item()> make) {
+        const quint64 serial = ++lastSerial;
+        if (!find(name)) put(placeholderItem(name));
+        auto promise = std::make_shared<QPromise<std::shared_ptr<Item>>>();
+        QFuture<std::shared_ptr<Item>> future = promise->future();
+        promise->start();
+        pool.start([promise, make = std::move(make), name] {
+            std::shared_ptr<Item> item;
+            QElapsedTimer clock;
+            clock.start();
+            try {
+                item = std::make_shared<Item>(make());
+            } catch (const std::exception& e) {
+                qWarning("VtkView: cannot prepare %s for display: %s", qPrintable(name), e.what());
+            }
+            qCDebug(lcView, "%s prepared on the worker in %.1f ms", qPrintable(name),
+                    clock.nsecsElapsed() / 1e6);
+            promise->addResult(item);
+            promise->finish();
+        });
+        pending[name] = Pending{serial, future};
+        QPointer<VtkView> view(q);
+        future.then(q, [view, name, serial](const std::shared_ptr<Item>&) {
+            if (view) view->d_->land(name, serial);
+        });
+    }
+
+    /// Puts the prepared item `name` into the scene (waits for its worker if needed).
+    void land(const QString& name, quint64 serial) {
+        auto it = pending.find(name);
+        if (it == pending.end() || it->second.serial != serial) return;  // superseded
+        std::shared_ptr<Item> item = it->second.future.result();
+        pending.erase(it);
+        if (item) {
+            put(std::move(*item));
+        } else if (Item* placeholder = find(name)) {
+            withContext([&] { renderer->RemoveActor(placeholder->actor); });
+            items.erase(items.begin() + (placeholder - items.data()));
+        }
+        if (pending.empty() && resetCameraWhenLanded) {
+            resetCameraWhenLanded = false;
+            renderer->ResetCamera();
+            q->update();
+        }
+    }
+
+    /// Lands every prepared item now (picking and grabbing see the whole scene).
+    void landAll() {
+        while (!pending.empty()) land(pending.begin()->first, pending.begin()->second.serial);
+    }
+
+    void dropPending(const QString& name) { pending.erase(name); }
+
+    /// Compiles the shaders of one kind of prop the view draws (llvmpipe: 30-150 ms each), on
+    /// the first frames after start-up instead of when a stage's result first appears. Renders
+    /// the kind alone (the scene hidden), then restores the scene and its camera. In paintGL.
+    void warmUpStep() {
+        std::vector<vtkSmartPointer<vtkProp>> props;
+        const double dpr = q->devicePixelRatioF();
+        const auto add = [&](ViewItem item) {
+            if (item.isCloud) item.actor->GetProperty()->SetPointSize(item.pointSizePx * dpr);
+            props.push_back(item.actor);
+        };
+        TriangleMesh tri;
+        tri.vertices_mm = {{0, 0, 0}, {10, 0, 0}, {0, 10, 0}};
+        tri.triangles = {{0, 1, 2}};
+        PointCloud cloud;
+        cloud.points_mm = tri.vertices_mm;
+        const std::vector<Eigen::Vector3d> ring{{0, 0, 0}, {10, 0, 0}, {0, 10, 0}};
+        switch (warmStep++) {
+            case 0:  // meshes: flat (no normals) and smooth, one colour and per-vertex colours
+                add(makeMeshItem({}, tri, {}, 1.0, false));
+                tri.colors = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
+                add(makeMeshItem({}, tri, {}, 1.0, false));
+                break;
+            case 1:
+                tri.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+                add(makeMeshItem({}, tri, QColor(200, 200, 200), 1.0, false));
+                tri.colors = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
+                add(makeMeshItem({}, tri, {}, 1.0, false));
+                break;
+            case 2:  // clouds: unlit, lit (normals), per-point colours
+                add(makeCloudItem({}, cloud, kDefaultCloudColor, 2.0, dpr));
+                cloud.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+                add(makeCloudItem({}, cloud, kDefaultCloudColor, 2.0, dpr));
+                cloud.colors = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
+                add(makeCloudItem({}, cloud, {}, 2.0, dpr));
+                break;
+            case 3: {  // overlays: a wide polyline and a translucent polygon (the OIT pass)
+                ViewItem line = makeOverlayItem({}, polylinePoly(ring, true), Qt::yellow);
+                line.actor->GetProperty()->SetLineWidth(float(3 * dpr));
+                add(line);
+                ViewItem plane = makeOverlayItem({}, polygonPoly(ring), Qt::cyan);
+                plane.actor->GetProperty()->SetOpacity(0.2);
+                plane.actor->GetProperty()->BackfaceCullingOff();
+                add(plane);
+                break;
+            }
+            default: {  // a handle: lit sphere and billboard label
+                ViewHandle h;
+                h.label = QStringLiteral("P1");
+                std::unique_ptr<HandleActors> handle = makeHandleProp(h, 2.5, dpr);
+                handle->actor->SetUseBounds(true);
+                props.push_back(handle->actor);
+                props.push_back(handle->text);
+                break;
+            }
+        }
+        std::vector<vtkProp*> hidden;
+        vtkPropCollection* all = renderer->GetViewProps();
+        all->InitTraversal();
+        while (vtkProp* p = all->GetNextProp())
+            if (p->GetVisibility()) {
+                p->VisibilityOff();
+                hidden.push_back(p);
+            }
+        vtkNew<vtkCamera> saved;
+        saved->DeepCopy(renderer->GetActiveCamera());
+        for (auto& p : props) renderer->AddViewProp(p);
+        renderer->ResetCamera();
+        window->Render();
+        for (auto& p : props) renderer->RemoveViewProp(p);  // frees their buffers, not shaders
+        renderer->GetActiveCamera()->DeepCopy(saved);
+        for (vtkProp* p : hidden) p->VisibilityOn();
+    }
+    static constexpr int kWarmUpSteps = 5;
+
     /// Runs `f` with the widget's context current (VTK frees VBOs and textures when props
     /// leave the renderer; with another context current it would free that context's names).
     template <class F>
@@ -337,6 +636,17 @@ struct VtkView::Impl {
     bool inPaint = false;
     double appliedDpr = 0;
     bool pickingEnabled = false;
+    struct Pending {
+        quint64 serial = 0;
+        QFuture<std::shared_ptr<Item>> future;
+    };
+    std::map<QString, Pending> pending;  ///< items being built on `pool`
+    quint64 lastSerial = 0;
+    bool resetCameraWhenLanded = false;
+    int warmStep = 0;
+    /// One thread: items land in the order they were shown. Not the global pool (Qt's raster
+    /// painting waits on that one).
+    QThreadPool pool;
     std::optional<QPoint> leftPressPos;  ///< logical px, for click-vs-drag
     int wheelAccumulator = 0;            ///< 1/8 degree units, for high-resolution wheels
 };
@@ -401,6 +711,14 @@ void VtkView::paintGL() {
     vtkOpenGLState* state = d_->window->GetState();
     state->Reset();  // Qt changed GL state behind VTK's cache
     state->Push();
+    QElapsedTimer clock;
+    clock.start();
+    if (d_->warmStep < Impl::kWarmUpSteps) {
+        d_->warmUpStep();
+        if (d_->warmStep < Impl::kWarmUpSteps) QTimer::singleShot(0, this, [this] { update(); });
+        qCDebug(lcView, "shader warm-up step %d: %.1f ms", d_->warmStep,
+                clock.nsecsElapsed() / 1e6);
+    }
     d_->window->Render();  // NoBlit: the frame stays in VTK's display framebuffer
 
     const int* size = d_->window->GetSize();
@@ -415,118 +733,59 @@ void VtkView::paintGL() {
     state->vtkglViewport(0, 0, w, h);
     state->vtkglClear(GL_COLOR_BUFFER_BIT);
     state->Pop();
+    qCDebug(lcView, "frame %.1f ms", clock.nsecsElapsed() / 1e6);
 }
 
 void VtkView::showMesh(const QString& name, const geometry::TriangleMesh& mesh, QColor color,
                        double opacity) {
-    const bool vertexColors =
-        !color.isValid() && !mesh.colors.empty() && mesh.colors.size() == mesh.vertices_mm.size();
-    render::MeshPolyData data = render::meshToPolyData(mesh, vertexColors);
+    d_->dropPending(name);
+    d_->put(makeMeshItem(name, mesh, color, opacity, false));
+}
 
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(data.poly);
-    mapper->SetScalarVisibility(vertexColors);
-    if (vertexColors) {
-        mapper->SetScalarModeToUsePointData();
-        mapper->SetColorModeToDirectScalars();
-    }
-    Impl::Item item;
-    item.name = name;
-    item.poly = data.poly;
-    item.cellToTriangle = std::move(data.cellToTriangle);
-    item.actor = vtkSmartPointer<vtkActor>::New();
-    item.actor->SetMapper(mapper);
-    vtkProperty* prop = item.actor->GetProperty();
-    const QColor c = color.isValid() ? color : kDefaultMeshColor;
-    prop->SetColor(c.redF(), c.greenF(), c.blueF());
-    prop->SetOpacity(std::clamp(opacity, 0.0, 1.0));
-    prop->SetSpecular(0.15);
-    prop->SetSpecularPower(20);
-    if (data.poly->GetNumberOfCells() > 0) {  // VTK logs an error for an empty locator
-        item.locator = vtkSmartPointer<vtkStaticCellLocator>::New();
-        item.locator->SetDataSet(data.poly);
-    }
-    d_->put(std::move(item));
+void VtkView::showMesh(const QString& name, std::shared_ptr<const geometry::TriangleMesh> mesh,
+                       QColor color, double opacity) {
+    if (!mesh) return removeItem(name);
+    d_->putLater(name, [name, mesh = std::move(mesh), color, opacity] {
+        return makeMeshItem(name, *mesh, color, opacity, true);
+    });
 }
 
 void VtkView::showCloud(const QString& name, const geometry::PointCloud& cloud, QColor color,
                         double pointSizePx) {
-    const bool pointColors =
-        !color.isValid() && !cloud.colors.empty() && cloud.colors.size() == cloud.points_mm.size();
-    vtkSmartPointer<vtkPolyData> poly = render::cloudToPolyData(cloud, pointColors);
+    d_->dropPending(name);
+    d_->put(makeCloudItem(name, cloud, color, pointSizePx, devicePixelRatioF()));
+}
 
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(poly);
-    mapper->SetScalarVisibility(pointColors);
-    if (pointColors) {
-        mapper->SetScalarModeToUsePointData();
-        mapper->SetColorModeToDirectScalars();
-    }
-    Impl::Item item;
-    item.name = name;
-    item.isCloud = true;
-    item.pointSizePx = std::max(1.0, pointSizePx);
-    item.poly = poly;
-    item.actor = vtkSmartPointer<vtkActor>::New();
-    item.actor->SetMapper(mapper);
-    vtkProperty* prop = item.actor->GetProperty();
-    const QColor c = color.isValid() ? color : kDefaultCloudColor;
-    prop->SetColor(c.redF(), c.greenF(), c.blueF());
-    prop->SetPointSize(item.pointSizePx * devicePixelRatioF());
-    prop->SetLighting(poly->GetPointData()->GetNormals() != nullptr);  // unlit without normals
-    d_->put(std::move(item));
+void VtkView::showCloud(const QString& name, std::shared_ptr<const geometry::PointCloud> cloud,
+                        QColor color, double pointSizePx) {
+    if (!cloud) return removeItem(name);
+    d_->putLater(name,
+                 [name, cloud = std::move(cloud), color, pointSizePx, dpr = devicePixelRatioF()] {
+                     return makeCloudItem(name, *cloud, color, pointSizePx, dpr);
+                 });
+}
+
+bool VtkView::isPreparing() const {
+    return !d_->pending.empty();
 }
 
 vtkProperty* VtkView::putOverlay(const QString& name, vtkPolyData* poly, QColor color) {
-    // Drawn flat in one colour and never picked (handles slide over the mesh beneath).
-    Impl::Item item;
-    item.name = name;
-    item.poly = poly;
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(item.poly);
-    mapper->ScalarVisibilityOff();
-    item.actor = vtkSmartPointer<vtkActor>::New();
-    item.actor->SetMapper(mapper);
-    item.actor->PickableOff();
+    ViewItem item = makeOverlayItem(name, poly, color);
     vtkProperty* prop = item.actor->GetProperty();
-    prop->SetColor(color.redF(), color.greenF(), color.blueF());
-    prop->SetLighting(false);
+    d_->dropPending(name);
     d_->put(std::move(item));
     return prop;
 }
 
 void VtkView::showPolyline(const QString& name, const std::vector<Eigen::Vector3d>& points_mm,
                            bool closed, QColor color, double lineWidthPx) {
-    vtkNew<vtkPoints> pts;
-    for (const auto& p : points_mm) pts->InsertNextPoint(p.x(), p.y(), p.z());
-    vtkNew<vtkCellArray> lines;
-    const vtkIdType n = static_cast<vtkIdType>(points_mm.size());
-    if (n >= 2) {
-        lines->InsertNextCell(closed ? n + 1 : n);
-        for (vtkIdType i = 0; i < n; ++i) lines->InsertCellPoint(i);
-        if (closed) lines->InsertCellPoint(0);
-    }
-    vtkNew<vtkPolyData> poly;
-    poly->SetPoints(pts);
-    poly->SetLines(lines);
-    vtkProperty* prop = putOverlay(name, poly, color);
+    vtkProperty* prop = putOverlay(name, polylinePoly(points_mm, closed), color);
     prop->SetLineWidth(float(lineWidthPx * devicePixelRatioF()));
 }
 
 void VtkView::showPolygon(const QString& name, const std::vector<Eigen::Vector3d>& points_mm,
                           QColor color, double opacity) {
-    vtkNew<vtkPoints> pts;
-    for (const auto& p : points_mm) pts->InsertNextPoint(p.x(), p.y(), p.z());
-    vtkNew<vtkCellArray> polys;
-    if (points_mm.size() >= 3) {
-        polys->InsertNextCell(static_cast<vtkIdType>(points_mm.size()));
-        for (vtkIdType i = 0; i < static_cast<vtkIdType>(points_mm.size()); ++i)
-            polys->InsertCellPoint(i);
-    }
-    vtkNew<vtkPolyData> poly;
-    poly->SetPoints(pts);
-    poly->SetPolys(polys);
-    vtkProperty* prop = putOverlay(name, poly, color);
+    vtkProperty* prop = putOverlay(name, polygonPoly(points_mm), color);
     prop->SetOpacity(std::clamp(opacity, 0.0, 1.0));
     prop->BackfaceCullingOff();
 }
@@ -535,33 +794,9 @@ void VtkView::setHandles(const QString& group, const QList<ViewHandle>& handles,
                          const QString& snapItem, double radius_mm) {
     d_->removeHandles(group);
     for (const ViewHandle& h : handles) {
-        auto prop = std::make_unique<Impl::HandleProp>();
+        std::unique_ptr<Impl::HandleProp> prop = makeHandleProp(h, radius_mm, devicePixelRatioF());
         prop->group = group;
         prop->snapItem = snapItem;
-        prop->handle = h;
-        prop->sphere = vtkSmartPointer<vtkSphereSource>::New();
-        prop->sphere->SetRadius(radius_mm);
-        prop->sphere->SetThetaResolution(16);
-        prop->sphere->SetPhiResolution(12);
-        vtkNew<vtkPolyDataMapper> mapper;
-        mapper->SetInputConnection(prop->sphere->GetOutputPort());
-        prop->actor = vtkSmartPointer<vtkActor>::New();
-        prop->actor->SetMapper(mapper);
-        prop->actor->PickableOff();
-        prop->actor->SetUseBounds(false);
-        const QColor c = h.color.isValid() ? h.color : QColor(255, 200, 40);
-        prop->actor->GetProperty()->SetColor(c.redF(), c.greenF(), c.blueF());
-        prop->text = vtkSmartPointer<vtkBillboardTextActor3D>::New();
-        prop->text->SetInput(h.label.toUtf8().constData());
-        prop->text->PickableOff();
-        prop->text->SetUseBounds(false);
-        prop->text->SetDisplayOffset(int(8 * devicePixelRatioF()), int(6 * devicePixelRatioF()));
-        vtkTextProperty* tp = prop->text->GetTextProperty();
-        tp->SetFontSize(int(std::lround(13 * devicePixelRatioF())));
-        tp->SetBold(true);
-        tp->SetColor(1, 1, 1);
-        tp->SetBackgroundColor(0, 0, 0);
-        tp->SetBackgroundOpacity(0.5);
         d_->placeHandle(*prop, h.world_mm);
         d_->renderer->AddActor(prop->actor);
         d_->renderer->AddActor(prop->text);
@@ -595,6 +830,7 @@ QStringList VtkView::handleGroups() const {
 }
 
 void VtkView::removeItem(const QString& name) {
+    d_->dropPending(name);
     auto& items = d_->items;
     auto it = std::find_if(items.begin(), items.end(),
                            [&](const Impl::Item& i) { return i.name == name; });
@@ -623,6 +859,8 @@ QStringList VtkView::items() const {
 }
 
 void VtkView::clear() {
+    d_->pending.clear();
+    d_->resetCameraWhenLanded = false;
     d_->withContext([&] {
         for (const auto& i : d_->items) d_->renderer->RemoveActor(i.actor);
     });
@@ -632,6 +870,10 @@ void VtkView::clear() {
 }
 
 void VtkView::resetCamera() {
+    if (!d_->pending.empty()) {  // fit the items being prepared too, once they are in
+        d_->resetCameraWhenLanded = true;
+        return;
+    }
     d_->renderer->ResetCamera();  // bounds of visible props only; no-op for an empty scene
     update();
 }
@@ -648,6 +890,7 @@ QColor VtkView::background() const {
 }
 
 std::optional<PickResult> VtkView::pickAt(QPoint pos) const {
+    d_->landAll();   // a mesh still being prepared is picked too
     d_->syncSize();  // picking works before the first paint too
     const double dpr = devicePixelRatioF();
     const int* size = d_->window->GetSize();
@@ -699,6 +942,7 @@ bool VtkView::isPickingEnabled() const {
 }
 
 QImage VtkView::grabImage() {
+    d_->landAll();
     return grabFramebuffer();
 }
 

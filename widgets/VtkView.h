@@ -8,6 +8,11 @@
 // together must share one frame. Mouse: left rotates, middle or Shift+left pans, wheel or right
 // zooms, Ctrl+left spins; key R fits the camera to the visible items.
 //
+// Latency (issue #6): the shaders of every kind of item are compiled in the first frames after
+// start-up (one kind per frame), large data is converted on the view's worker (the shared_ptr
+// overloads), and repaints coalesce into one frame per event-loop turn (QWidget::update()).
+// QT_LOGGING_RULES="pedis.view.debug=true" logs each frame's and each preparation's duration.
+//
 // Call VtkView::setDefaultSurfaceFormat() before the QApplication is created.
 #include <QColor>
 #include <QImage>
@@ -69,6 +74,17 @@ class VtkView : public QOpenGLWidget {
     /// Same for a point cloud; `pointSizePx` is in logical (device-independent) pixels.
     void showCloud(const QString& name, const pedis::geometry::PointCloud& cloud, QColor color = {},
                    double pointSizePx = 2.0);
+    /// As above for large shared data (a stage's result): the VTK poly data, actor and picking
+    /// locator are built on the view's worker thread and the item enters the scene in a later
+    /// event-loop turn; until then an item of that name keeps its old geometry (a new one is
+    /// listed by items() without geometry). pickAt() and grabImage() wait for pending items,
+    /// resetCamera() fits them once they are in. Null data removes the item.
+    void showMesh(const QString& name, std::shared_ptr<const pedis::geometry::TriangleMesh> mesh,
+                  QColor color = {}, double opacity = 1.0);
+    void showCloud(const QString& name, std::shared_ptr<const pedis::geometry::PointCloud> cloud,
+                   QColor color = {}, double pointSizePx = 2.0);
+    /// True while items shown from shared data are still being built.
+    bool isPreparing() const;
     /// A polyline (e.g. a girth's section curve), mm in the items' frame; never picked.
     void showPolyline(const QString& name, const std::vector<Eigen::Vector3d>& points_mm,
                       bool closed, QColor color, double lineWidthPx = 2.0);
