@@ -113,10 +113,14 @@ WoundReviewController::WoundReviewController(widgets::WoundReviewPanel* panel,
     connect(measurements_, &widgets::WoundMeasurementsPanel::exudateScoreChanged, this,
             &WoundReviewController::setExudateScore);
     connect(panel_, &widgets::WoundReviewPanel::toggled3d, this, &WoundReviewController::toggle3d);
+    pool_.setMaxThreadCount(1);
+    pool_.setObjectName(QStringLiteral("wound re-measure"));
     refreshPanel();
 }
 
-WoundReviewController::~WoundReviewController() = default;
+WoundReviewController::~WoundReviewController() {
+    pool_.waitForDone();
+}
 
 void WoundReviewController::clear() {
     ++generation_;  // results still on their way are dropped
@@ -327,7 +331,7 @@ void WoundReviewController::startWorker() {
             },
             Qt::QueuedConnection);
     };
-    QThreadPool::globalInstance()->start(job);
+    pool_.start(job);
 }
 
 void WoundReviewController::onResult(quint64 generation,

@@ -7,6 +7,7 @@
 #include <QImage>
 #include <QJsonObject>
 #include <QObject>
+#include <QThreadPool>
 #include <memory>
 #include <optional>
 
@@ -103,6 +104,9 @@ class WoundReviewController : public QObject {
     int exudate_ = 0;
     quint64 generation_ = 0;
     bool running_ = false, pending_ = false;
+    /// The outline's re-measure; not QThreadPool::globalInstance(): Qt's raster painting waits
+    /// on that pool's threads, so a re-measure there stalled every repaint (issue #6 latency).
+    QThreadPool pool_;
     // Saved review of the session (loadSaved).
     QString savedMaskPath_;  ///< where savedMask_ came from ("" when recovered)
     QImage savedMask_;
