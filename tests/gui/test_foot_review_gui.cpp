@@ -21,33 +21,23 @@
 #include <vtkRenderer.h>
 
 #include "FootReviewController.h"
+#include "GuiTestMain.h"
 #include "MainWindow.h"
 #include "MeasurementTable.h"
 #include "OptionsForm.h"
 #include "StageListView.h"
+#include "ViewTestUtil.h"
 #include "VtkView.h"
 #include "core/Pipeline.h"
 #include "io/MeshIO.h"
-#include "GuiTestMain.h"
 
 using namespace pedis;
+using test::dragWithMoves;
+using test::lookDownOn;
 
 namespace {
 
 QString gSession;  // simulated capture, made once
-
-void dragWithMoves(QWidget* w, QPoint from, QPoint to, int steps,
-                   const std::function<void(int)>& afterStep = {}) {
-    QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, from);
-    for (int i = 1; i <= steps; ++i) {
-        const QPointF p = QPointF(from) + (QPointF(to - from) * i) / steps;
-        QMouseEvent move(QEvent::MouseMove, p, w->mapToGlobal(p), Qt::NoButton, Qt::LeftButton,
-                         Qt::NoModifier);
-        QApplication::sendEvent(w, &move);
-        if (afterStep) afterStep(i);
-    }
-    QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, to);
-}
 
 double instep(const app::MainWindow& w, const QString& side = "right") {
     return w.review()->feet().value(side).value("instep_girth");
@@ -56,17 +46,6 @@ double instep(const app::MainWindow& w, const QString& side = "right") {
 bool runAndWait(app::MainWindow& w) {
     return w.pipeline()->waitForFinished(240000) && w.review()->feet().contains("left") &&
            w.review()->feet().contains("right");
-}
-
-/// Looks straight down on the right foot's instep point, toes up the screen.
-void lookDownOn(widgets::VtkView* view, const Eigen::Vector3d& p) {
-    vtkCamera* c = view->renderer()->GetActiveCamera();
-    c->SetFocalPoint(p.x(), p.y(), p.z());
-    c->SetPosition(p.x(), p.y() + 400, p.z());
-    c->SetViewUp(0, 0, 1);
-    c->SetViewAngle(30);
-    view->renderer()->ResetCameraClippingRange();
-    view->update();
 }
 
 }  // namespace

@@ -12,9 +12,10 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include "GuiTestMain.h"
+#include "ViewTestUtil.h"
 #include "VtkView.h"
 #include "geometry/Mesh.h"
-#include "GuiTestMain.h"
 
 using pedis::geometry::PointCloud;
 using pedis::geometry::TriangleMesh;
@@ -81,18 +82,6 @@ int countNonBackground(const QImage& img) {
 
 QColor centrePixel(const QImage& img) {
     return img.pixelColor(img.width() / 2, img.height() / 2);
-}
-
-/// Press at `from`, move in `steps` QMouseEvents to `to` with the button held, release.
-void drag(QWidget* w, QPoint from, QPoint to, int steps = 10) {
-    QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, from);
-    for (int i = 1; i <= steps; ++i) {
-        const QPointF p = QPointF(from) + (QPointF(to - from) * i) / steps;
-        QMouseEvent move(QEvent::MouseMove, p, w->mapToGlobal(p), Qt::NoButton, Qt::LeftButton,
-                         Qt::NoModifier);
-        QApplication::sendEvent(w, &move);
-    }
-    QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, to);
 }
 
 /// Collects VTK's error and warning messages so that a test fails on any of them.
@@ -179,7 +168,7 @@ class TestVtkView : public QObject {
         view->setPickingEnabled(true);  // a drag is no click: picked must stay silent
 
         const QPoint c = view->rect().center();
-        drag(view.get(), c, c + QPoint(60, 25));
+        pedis::test::dragWithMoves(view.get(), c, c + QPoint(60, 25), 10);
         view->renderer()->GetActiveCamera()->GetPosition(after);
         const double moved =
             std::sqrt(std::pow(after[0] - before[0], 2) + std::pow(after[1] - before[1], 2) +
@@ -234,7 +223,7 @@ class TestVtkView : public QObject {
         QSignalSpy released(view.get(), &VtkView::handleReleased);
         const QPoint from = *view->handleScreenPosition("marks", "H");
         QVERIFY((from - view->rect().center()).manhattanLength() <= 2);
-        drag(view.get(), from, from + QPoint(40, -30));
+        pedis::test::dragWithMoves(view.get(), from, from + QPoint(40, -30), 10);
         QVERIFY(dragged.count() >= 5);
         QCOMPARE(released.count(), 1);
         const Eigen::Vector3d at = *view->handlePosition("marks", "H");
@@ -249,7 +238,7 @@ class TestVtkView : public QObject {
                 camAfter[2] == camBefore[2]);  // a handle drag does not rotate the view
         // Dragged off the mesh, it stays at the last surface point.
         const QPoint now = *view->handleScreenPosition("marks", "H");
-        drag(view.get(), now, QPoint(3, 3));
+        pedis::test::dragWithMoves(view.get(), now, QPoint(3, 3), 10);
         QVERIFY(std::abs((*view->handlePosition("marks", "H") - kCentre.cast<double>()).norm() -
                          kRadius) < 2.0);
         view->setHandles("marks", {}, "sphere");

@@ -1,0 +1,43 @@
+#pragma once
+// Mouse drags and camera placement shared by the GUI tests of the 3D view and the review panels.
+#include <QApplication>
+#include <QMouseEvent>
+#include <QTest>
+#include <functional>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+#include <Eigen/Core>
+
+#include "VtkView.h"
+
+namespace pedis::test {
+
+/// A left-button drag on `w` from `from` to `to` (logical px) in `steps` moves; `afterStep(i)`
+/// runs after move i (e.g. to read a value while dragging, or QTest::qWait for a hand's pace).
+inline void dragWithMoves(QWidget* w, QPoint from, QPoint to, int steps,
+                          const std::function<void(int)>& afterStep = {}) {
+    QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, from);
+    for (int i = 1; i <= steps; ++i) {
+        const QPointF p = QPointF(from) + (QPointF(to - from) * i) / steps;
+        QMouseEvent move(QEvent::MouseMove, p, w->mapToGlobal(p), Qt::NoButton, Qt::LeftButton,
+                         Qt::NoModifier);
+        QApplication::sendEvent(w, &move);
+        if (afterStep) afterStep(i);
+    }
+    QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, to);
+}
+
+/// Looks straight down (-y) on `p` (world mm) from 400 mm, +z up the screen (the toes up for a
+/// foot on the platform).
+inline void lookDownOn(widgets::VtkView* view, const Eigen::Vector3d& p) {
+    vtkCamera* c = view->renderer()->GetActiveCamera();
+    c->SetFocalPoint(p.x(), p.y(), p.z());
+    c->SetPosition(p.x(), p.y() + 400, p.z());
+    c->SetViewUp(0, 0, 1);
+    c->SetViewAngle(30);
+    view->renderer()->ResetCameraClippingRange();
+    view->update();
+}
+
+}  // namespace pedis::test
