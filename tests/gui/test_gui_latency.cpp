@@ -41,6 +41,8 @@ constexpr double kTargetMs = 50;
 /// The longest gap asserted (ms): each frame of the 3D view plus the window's composition costs
 /// 35-100 ms of Mesa software rendering and Xvfb here, stretched 2-3 times when other builds load
 /// the 2 cores (measured maxima 200-350 ms at load 5-8); twice that is no freeze, and robust.
+/// A window holding a QOpenGLWidget is composed with OpenGL on every repaint: the trace shows
+/// a stage's progress report (stage list and progress bar) costing 30-70 ms with no 3D frame.
 constexpr double kFreezeMs = 1000;
 
 /// PEDIS_LATENCY_TRACE: the events the GUI thread dispatched (receiver, type, start), to name
