@@ -21,16 +21,19 @@
 #include <vtkRenderer.h>
 
 #include "FootReviewController.h"
+#include "GuiTestMain.h"
 #include "MainWindow.h"
 #include "MeasurementTable.h"
 #include "OptionsForm.h"
 #include "StageListView.h"
+#include "ViewTestUtil.h"
 #include "VtkView.h"
 #include "core/Pipeline.h"
 #include "io/MeshIO.h"
-#include "GuiTestMain.h"
 
 using namespace pedis;
+using test::dragWithMoves;
+using test::lookDownOn;
 
 namespace {
 
@@ -43,17 +46,6 @@ double instep(const app::MainWindow& w, const QString& side = "right") {
 bool runAndWait(app::MainWindow& w) {
     return w.pipeline()->waitForFinished(240000) && w.review()->feet().contains("left") &&
            w.review()->feet().contains("right");
-}
-
-/// Looks straight down on the right foot's instep point, toes up the screen.
-void lookDownOn(widgets::VtkView* view, const Eigen::Vector3d& p) {
-    vtkCamera* c = view->renderer()->GetActiveCamera();
-    c->SetFocalPoint(p.x(), p.y(), p.z());
-    c->SetPosition(p.x(), p.y() + 400, p.z());
-    c->SetViewUp(0, 0, 1);
-    c->SetViewAngle(30);
-    view->renderer()->ResetCameraClippingRange();
-    view->update();
 }
 
 }  // namespace

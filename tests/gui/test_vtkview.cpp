@@ -12,9 +12,10 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include "GuiTestMain.h"
+#include "ViewTestUtil.h"
 #include "VtkView.h"
 #include "geometry/Mesh.h"
-#include "GuiTestMain.h"
 
 using pedis::geometry::PointCloud;
 using pedis::geometry::TriangleMesh;
@@ -167,7 +168,7 @@ class TestVtkView : public QObject {
         view->setPickingEnabled(true);  // a drag is no click: picked must stay silent
 
         const QPoint c = view->rect().center();
-        pedis::test::dragWithMoves(view.get(), c, c + QPoint(60, 25));
+        pedis::test::dragWithMoves(view.get(), c, c + QPoint(60, 25), 10);
         view->renderer()->GetActiveCamera()->GetPosition(after);
         const double moved =
             std::sqrt(std::pow(after[0] - before[0], 2) + std::pow(after[1] - before[1], 2) +
@@ -222,7 +223,7 @@ class TestVtkView : public QObject {
         QSignalSpy released(view.get(), &VtkView::handleReleased);
         const QPoint from = *view->handleScreenPosition("marks", "H");
         QVERIFY((from - view->rect().center()).manhattanLength() <= 2);
-        pedis::test::dragWithMoves(view.get(), from, from + QPoint(40, -30));
+        pedis::test::dragWithMoves(view.get(), from, from + QPoint(40, -30), 10);
         QVERIFY(dragged.count() >= 5);
         QCOMPARE(released.count(), 1);
         const Eigen::Vector3d at = *view->handlePosition("marks", "H");
@@ -237,7 +238,7 @@ class TestVtkView : public QObject {
                 camAfter[2] == camBefore[2]);  // a handle drag does not rotate the view
         // Dragged off the mesh, it stays at the last surface point.
         const QPoint now = *view->handleScreenPosition("marks", "H");
-        pedis::test::dragWithMoves(view.get(), now, QPoint(3, 3));
+        pedis::test::dragWithMoves(view.get(), now, QPoint(3, 3), 10);
         QVERIFY(std::abs((*view->handlePosition("marks", "H") - kCentre.cast<double>()).norm() -
                          kRadius) < 2.0);
         view->setHandles("marks", {}, "sphere");
