@@ -105,10 +105,24 @@ std::vector<Eigen::Vector3d> densePair(const TwoViewReconstruction& r, int k,
     const int minD = int(std::floor(dMin));
     const int numD = ((int(std::ceil(dMax)) - minD) / 16 + 1) * 16;
     const int bs = o.blockSize_px | 1;
-    auto sgbm = cv::StereoSGBM::create(minD, numD, bs, 8 * bs * bs, 32 * bs * bs, 1, 0,
+    auto sgbm = cv::StereoSGBM::create(minD, numD, bs, int(std::lround(o.p1 * bs * bs)),
+                                       int(std::lround(std::max(o.p1, o.p2) * bs * bs)), 1, 0,
                                        o.uniqueness, 100, 2, cv::StereoSGBM::MODE_SGBM);
     cv::Mat dispC;
     cv::Mat ac = a(crop), bc = b(crop);
+    if (o.highpass_px > 0) {
+        // SGBM's cost also compares raw intensities: without the local mean, the flash's shading
+        // (different in each photo) outweighs faint skin texture and biases the skin's depth.
+        const auto highpass = [&](const cv::Mat& in) {
+            cv::Mat f, low, out;
+            in.convertTo(f, CV_32F);
+            cv::GaussianBlur(f, low, cv::Size(0, 0), o.highpass_px);
+            cv::Mat(f - low).convertTo(out, CV_8U, 1, 128);
+            return out;
+        };
+        ac = highpass(ac);
+        bc = highpass(bc);
+    }
     if (o.equalizeClip > 0) {  // local contrast (CLAHE, 8 x 8 tiles) for dark, low-contrast skin
         auto clahe = cv::createCLAHE(o.equalizeClip, cv::Size(8, 8));
         cv::Mat ae, be;

@@ -1,7 +1,8 @@
 // Wound 3D measurement against the simulator's exact ground truth (issue 8 acceptance): marker
 // scale error <= 0.5 %, area within 3 %, maximum depth within 0.5 mm, volume within 5 %, over
 // several seeds (phantom shape, skin tone, camera poses). Photos of 1600x1200 px (43.6 degree
-// field of view) keep each seed near 10 s on two cores.
+// field of view) keep each seed near 10 s on two cores. Built twice: test_wound_measurement (seeds
+// 21-23) and, with PEDIS_WOUND_DARK_SKIN, test_wound_dark_skin (dark skin).
 #include <QtTest>
 
 #include <QFile>
@@ -38,15 +39,25 @@ class TestWoundMeasurement : public QObject {
 private slots:
     void againstGroundTruth_data() {
         QTest::addColumn<int>("seed");
-        QTest::newRow("seed 21") << 21;
-        QTest::newRow("seed 22") << 22;
-        QTest::newRow("seed 23") << 23;
+        QTest::addColumn<QString>("skinTone");  // "seeded": the seed's own tone
+#ifdef PEDIS_WOUND_DARK_SKIN
+        // test_wound_dark_skin: the same checks on dark skin (seed 1 is dark; seed 21 is brown,
+        // here made dark).
+        QTest::newRow("seed 1 (dark)") << 1 << QStringLiteral("seeded");
+        QTest::newRow("seed 21, dark") << 21 << QStringLiteral("dark");
+#else
+        QTest::newRow("seed 21") << 21 << QStringLiteral("seeded");
+        QTest::newRow("seed 22") << 22 << QStringLiteral("seeded");
+        QTest::newRow("seed 23") << 23 << QStringLiteral("seeded");
+#endif
     }
 
     void againstGroundTruth() {
         QFETCH(int, seed);
+        QFETCH(QString, skinTone);
         simulation::wound::WoundSimOptions so = test::smallWoundPhotos();
-        const QString dir = tmp_.filePath(QString::number(seed));
+        so.skinTone = skinTone;
+        const QString dir = tmp_.filePath(QString::number(seed) + skinTone);
         const auto sim = simulation::wound::writeWoundSession(dir, so, std::uint64_t(seed));
         QFile f(dir + "/ground_truth.json");
         QVERIFY(f.open(QIODevice::ReadOnly));
@@ -80,10 +91,10 @@ private slots:
         double side = 0;
         for (int i = 0; i < 4; ++i) side += (mm.markerCorners_camera1[(i + 1) % 4] - mm.markerCorners_camera1[i]).norm() / 4;
         const auto& t = sim.truth;
-        qInfo("seed %d: scale %+.3f %% (rotation %.3f deg, baseline %+.2f %%, marker side %.3f mm); area %.3f/%.3f cm2 (%+.2f %%), depth "
+        qInfo("seed %d (%s skin): scale %+.3f %% (rotation %.3f deg, baseline %+.2f %%, marker side %.3f mm); area %.3f/%.3f cm2 (%+.2f %%), depth "
               "%.2f/%.2f mm (%+.2f mm), volume %.3f/%.3f cm3 (%+.2f %%), perimeter %.1f/%.1f, length %.1f/%.1f, width "
               "%.1f/%.1f mm; %d stereo points",
-              seed, 100 * scaleErr, rotErrDeg, 100 * (mm.T_camera2_camera1.translation().norm() / T21_true.translation().norm() - 1), side, m.area_cm2, t.area_cm2, 100 * (m.area_cm2 / t.area_cm2 - 1),
+              seed, qPrintable(gt["skin_tone"].toString()), 100 * scaleErr, rotErrDeg, 100 * (mm.T_camera2_camera1.translation().norm() / T21_true.translation().norm() - 1), side, m.area_cm2, t.area_cm2, 100 * (m.area_cm2 / t.area_cm2 - 1),
               m.maxDepth_mm, t.max_depth_mm, m.maxDepth_mm - t.max_depth_mm, m.volume_cm3, t.volume_cm3,
               100 * (m.volume_cm3 / t.volume_cm3 - 1), m.perimeter_mm, t.perimeter_mm, m.length_mm, t.length_mm,
               m.width_mm, t.width_mm, dense.stereoPoints);

@@ -11,3 +11,6 @@ pedis_add_test(test_wound_bad_input SOURCES wound/test_wound_bad_input.cpp
 target_include_directories(test_wound_bad_input SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # Full-size (4000 x 3000) simulated photos through the whole workflow on its reduced working levels.
 pedis_add_test(test_wound_fullsize SOURCES wound/test_wound_fullsize.cpp LIBS pedis_pipeline LABEL integration)
+# The same accuracy checks on dark skin (simulation seed 1, and seed 21 with a dark tone).
+pedis_add_test(test_wound_dark_skin SOURCES wound/test_wound_measurement.cpp LIBS pedis_pipeline LABEL integration)
+target_compile_definitions(test_wound_dark_skin PRIVATE PEDIS_WOUND_DARK_SKIN)
