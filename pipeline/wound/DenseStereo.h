@@ -31,8 +31,11 @@ struct DenseStereoOptions {
     int matchMaxSide_px = 2000;    ///< photos with a longer side are matched at 1/2, 1/3 ... of their size
     bool allPairs = false;         ///< photos 3+: also match photo 1 with each and fuse (off: photos 1-2 only)
     double equalizeClip = 0;       ///< CLAHE clip limit before matching (0: off)
-    double highpass_px = 8;        ///< both crops minus their local mean (Gaussian sigma, px) before matching (0: off)
-    double p1 = 8, p2 = 16;        ///< SGBM penalties of a 1 px / larger disparity change, per pixel of the window
+    double highpass_px =
+        8;  ///< both crops minus their local mean (Gaussian sigma, px) before matching (0: off)
+    double p1 = 8,
+           p2 =
+               16;  ///< SGBM penalties of a 1 px / larger disparity change, per pixel of the window
     static void describe(core::OptionBinder<DenseStereoOptions>& b) {
         using O = DenseStereoOptions;
         b.choice("method", &O::method, {QStringLiteral("sgbm"), QStringLiteral("none")},
@@ -50,15 +53,21 @@ struct DenseStereoOptions {
                   "integer factor that fits (12 MP skin photos have too little texture per pixel for the matching "
                   "window)");
         b.real("equalize_clip", &O::equalizeClip, "", 0, 40,
-               "Local contrast equalisation (CLAHE clip limit, 8 x 8 tiles) of both rectified photos before matching; "
-               "0: off (highpass_px does what it did for dark skin, without raising the noise in the wound bed)");
+               "Local contrast equalisation (CLAHE clip limit, 8 x 8 tiles) of both rectified "
+               "photos before matching; "
+               "0: off (highpass_px does what it did for dark skin, without raising the noise in "
+               "the wound bed)");
         b.real("highpass_px", &O::highpass_px, "px", 0, 64,
-               "Both rectified crops minus their local mean (a Gaussian of this sigma) before matching: the shading of "
-               "the skin differs between the photos (the flash moves with the phone), and on faint (dark) skin texture "
+               "Both rectified crops minus their local mean (a Gaussian of this sigma) before "
+               "matching: the shading of "
+               "the skin differs between the photos (the flash moves with the phone), and on faint "
+               "(dark) skin texture "
                "it pulled the matches several mm off; 0: off");
-        b.real("p1", &O::p1, "", 0, 200, "SGBM penalty of a 1 px disparity change, per pixel of the matching window");
+        b.real("p1", &O::p1, "", 0, 200,
+               "SGBM penalty of a 1 px disparity change, per pixel of the matching window");
         b.real("p2", &O::p2, "", 0, 800,
-               "SGBM penalty of a larger disparity change, per pixel of the matching window (OpenCV suggests 32; "
+               "SGBM penalty of a larger disparity change, per pixel of the matching window "
+               "(OpenCV suggests 32; "
                "larger smooths the wound's steep walls into the skin ring on faint texture)");
         b.flag("all_pairs", &O::allPairs,
                "With photos 3+: also match photo 1 with every further photo and fuse the points on photo 1's pixel grid "

@@ -1,14 +1,14 @@
 #include "WoundMeasurement.h"
 
-#include <QCoreApplication>
 #include <Eigen/Dense>
+#include <QCoreApplication>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
-#include <random>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <random>
 
 #include "core/Error.h"
 #include "wound/WoundCv.h"
@@ -23,15 +23,18 @@ void WoundMeasureOptions::describe(core::OptionBinder<WoundMeasureOptions>& b) {
     b.real("ring_gap_mm", &O::ringGap_mm, "mm", 0, 20, "Peri-wound skin ring: starts this far outside the wound edge");
     b.real("ring_width_mm", &O::ringWidth_mm, "mm", 1, 40, "Peri-wound skin ring: its width (the reference surface is fitted to it)");
     b.real("ring_tolerance_mm", &O::ringTolerance_mm, "mm", 0.02, 5,
-           "Skin-ring points this close to a RANSAC quadric are the skin; farther ones are matching errors (the "
+           "Skin-ring points this close to a RANSAC quadric are the skin; farther ones are "
+           "matching errors (the "
            "smallest tolerance; see ring_noise_factor)");
     b.real("ring_noise_factor", &O::ringNoiseFactor, "", 0, 10,
-           "The RANSAC tolerance grows to this many times the ring's measured noise (robust spread about its least-median "
+           "The RANSAC tolerance grows to this many times the ring's measured noise (robust spread "
+           "about its least-median "
            "quadric) when that is larger than ring_tolerance_mm; 0: fixed tolerance");
     b.real("ring_max_tolerance_mm", &O::ringMaxTolerance_mm, "mm", 0.02, 5,
            "Largest RANSAC tolerance the ring's noise may set");
     b.real("ring_max_noise_mm", &O::ringMaxNoise_mm, "mm", 0.02, 5,
-           "Skin-ring matches noisier than this (robust spread about the least-median quadric) are refused");
+           "Skin-ring matches noisier than this (robust spread about the least-median quadric) are "
+           "refused");
     b.integer("reference_degree", &O::referenceDegree, "", 1, 4,
               "Degree of the polynomial reference surface (1 plane, 2 quadric, 4 follows a limb's curvature)");
     b.real("depth_smoothing_mm", &O::depthSmoothing_mm, "mm", 0, 5, "Gaussian sigma of the depth map before its maximum");
@@ -56,7 +59,8 @@ struct Reference {
     double rms = 0;
     double ransacInliers = 1;  // share of the ring within the tolerance of the RANSAC quadric
     double tolerance = 0;      // the RANSAC tolerance used (units of the points)
-    double noise = 0;          // robust spread of the ring about its least-median quadric (0: not estimated)
+    double noise =
+        0;  // robust spread of the ring about its least-median quadric (0: not estimated)
 
     static int terms(int d) { return (d + 1) * (d + 2) / 2; }
     Eigen::VectorXd basis(double x, double y) const {
@@ -161,13 +165,15 @@ Reference fitReference(const std::vector<Eigen::Vector3d>& pts, int degree, doub
             double bestMedian = std::numeric_limits<double>::max();
             for (int it = 0; it < 300; ++it) {
                 if (!hypothesis(g)) continue;
-                for (std::size_t i = 0; i < loc.size(); ++i) res[i] = std::abs(loc[i].z() - quadric(i));
+                for (std::size_t i = 0; i < loc.size(); ++i)
+                    res[i] = std::abs(loc[i].z() - quadric(i));
                 std::nth_element(res.begin(), res.begin() + long(res.size() / 2), res.end());
                 bestMedian = std::min(bestMedian, res[res.size() / 2]);
             }
             if (bestMedian < std::numeric_limits<double>::max()) {
                 ref.noise = 1.4826 * (1 + 5.0 / double(loc.size() - 6)) * bestMedian;
-                inlierTolerance = std::clamp(noiseFactor * ref.noise, inlierTolerance, std::max(inlierTolerance, maxTolerance));
+                inlierTolerance = std::clamp(noiseFactor * ref.noise, inlierTolerance,
+                                             std::max(inlierTolerance, maxTolerance));
             }
         }
         ref.tolerance = inlierTolerance;
@@ -416,23 +422,32 @@ WoundMeasurements measureWoundMask(const TwoViewReconstruction& r, const geometr
     const Reference ref = fitReference(ringPts, o.referenceDegree, o.ringTolerance_mm / mmPerUnit,
                                        o.ringNoiseFactor, o.ringMaxTolerance_mm / mmPerUnit);
     if (r.metric() && o.ringNoiseFactor > 0 && ref.noise * mmPerUnit > o.ringMaxNoise_mm)
-        throw Error(QStringLiteral("wound measurement: the skin ring round the wound is reconstructed with %1 mm of "
-                                   "noise (at most %2 mm; the model covers %3 % of the ring, %4 mm per pixel): the "
-                                   "peri-wound skin was not reconstructed reliably. Take the photos again in focus, "
-                                   "lit evenly (no shadow or glare on the skin) and 10-20 degrees apart; if the skin "
-                                   "shows little texture, take them a little closer; or widen ring_max_noise_mm")
-                        .arg(ref.noise * mmPerUnit, 0, 'f', 2).arg(o.ringMaxNoise_mm).arg(100 * ringCoverage, 0, 'f', 0)
-                        .arg(unitsPerPx * mmPerUnit, 0, 'f', 3));
+        throw Error(
+            QStringLiteral(
+                "wound measurement: the skin ring round the wound is reconstructed with %1 mm of "
+                "noise (at most %2 mm; the model covers %3 % of the ring, %4 mm per pixel): the "
+                "peri-wound skin was not reconstructed reliably. Take the photos again in focus, "
+                "lit evenly (no shadow or glare on the skin) and 10-20 degrees apart; if the skin "
+                "shows little texture, take them a little closer; or widen ring_max_noise_mm")
+                .arg(ref.noise * mmPerUnit, 0, 'f', 2)
+                .arg(o.ringMaxNoise_mm)
+                .arg(100 * ringCoverage, 0, 'f', 0)
+                .arg(unitsPerPx * mmPerUnit, 0, 'f', 3));
     if (r.metric() && ref.ransacInliers < 0.5)  // the relative shape is reported anyway
-        throw Error(QStringLiteral("wound measurement: only %1 % of the skin ring round the wound lies on one smooth "
-                                   "surface within %2 mm (the model covers %3 % of the ring, %4 mm per pixel): the "
-                                   "peri-wound skin was not reconstructed reliably. Take the photos again with the "
-                                   "whole wound and %5 mm of skin round it in view, in focus, lit evenly (no shadow "
-                                   "or glare on the skin) and 10-20 degrees apart; if the skin shows little texture, "
-                                   "take them a little closer; or lower dense.match_max_side_px, or widen "
-                                   "ring_max_tolerance_mm")
-                        .arg(100 * ref.ransacInliers, 0, 'f', 0).arg(ref.tolerance * mmPerUnit, 0, 'f', 2).arg(100 * ringCoverage, 0, 'f', 0)
-                        .arg(unitsPerPx * mmPerUnit, 0, 'f', 3).arg(o.ringGap_mm + o.ringWidth_mm, 0, 'f', 1));
+        throw Error(
+            QStringLiteral(
+                "wound measurement: only %1 % of the skin ring round the wound lies on one smooth "
+                "surface within %2 mm (the model covers %3 % of the ring, %4 mm per pixel): the "
+                "peri-wound skin was not reconstructed reliably. Take the photos again with the "
+                "whole wound and %5 mm of skin round it in view, in focus, lit evenly (no shadow "
+                "or glare on the skin) and 10-20 degrees apart; if the skin shows little texture, "
+                "take them a little closer; or lower dense.match_max_side_px, or widen "
+                "ring_max_tolerance_mm")
+                .arg(100 * ref.ransacInliers, 0, 'f', 0)
+                .arg(ref.tolerance * mmPerUnit, 0, 'f', 2)
+                .arg(100 * ringCoverage, 0, 'f', 0)
+                .arg(unitsPerPx * mmPerUnit, 0, 'f', 3)
+                .arg(o.ringGap_mm + o.ringWidth_mm, 0, 'f', 1));
 
     // Reference surface through every pixel of the box.
     cv::Mat zs_(box.size(), CV_64F);

@@ -31,9 +31,9 @@ struct WoundMeasureOptions {
     double ringGap_mm = 1.5;      ///< skin ring starts this far outside the edge (edge blur, rolled rim, the matcher's smoothing of the drop)
     double ringWidth_mm = 10;     ///< width of the peri-wound skin ring
     double ringTolerance_mm = 0.3;  ///< RANSAC tolerance of the skin-ring quadric (smallest)
-    double ringNoiseFactor = 3;     ///< tolerance grows to this x the ring's measured noise (0: fixed)
+    double ringNoiseFactor = 3;  ///< tolerance grows to this x the ring's measured noise (0: fixed)
     double ringMaxTolerance_mm = 1.0;  ///< largest tolerance the noise may set
-    double ringMaxNoise_mm = 0.6;   ///< noisier skin-ring matches are refused
+    double ringMaxNoise_mm = 0.6;      ///< noisier skin-ring matches are refused
     int referenceDegree = 4;      ///< polynomial degree of the reference surface (2 or 4)
     double depthSmoothing_mm = 1.5;  ///< Gaussian sigma on the depth map before taking its maximum
     double contourSmoothing_px = 1.5;  ///< Gaussian sigma along the outline (removes the pixel staircase)

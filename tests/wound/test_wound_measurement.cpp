@@ -91,13 +91,18 @@ private slots:
         double side = 0;
         for (int i = 0; i < 4; ++i) side += (mm.markerCorners_camera1[(i + 1) % 4] - mm.markerCorners_camera1[i]).norm() / 4;
         const auto& t = sim.truth;
-        qInfo("seed %d (%s skin): scale %+.3f %% (rotation %.3f deg, baseline %+.2f %%, marker side %.3f mm); area %.3f/%.3f cm2 (%+.2f %%), depth "
-              "%.2f/%.2f mm (%+.2f mm), volume %.3f/%.3f cm3 (%+.2f %%), perimeter %.1f/%.1f, length %.1f/%.1f, width "
-              "%.1f/%.1f mm; %d stereo points",
-              seed, qPrintable(gt["skin_tone"].toString()), 100 * scaleErr, rotErrDeg, 100 * (mm.T_camera2_camera1.translation().norm() / T21_true.translation().norm() - 1), side, m.area_cm2, t.area_cm2, 100 * (m.area_cm2 / t.area_cm2 - 1),
-              m.maxDepth_mm, t.max_depth_mm, m.maxDepth_mm - t.max_depth_mm, m.volume_cm3, t.volume_cm3,
-              100 * (m.volume_cm3 / t.volume_cm3 - 1), m.perimeter_mm, t.perimeter_mm, m.length_mm, t.length_mm,
-              m.width_mm, t.width_mm, dense.stereoPoints);
+        qInfo(
+            "seed %d (%s skin): scale %+.3f %% (rotation %.3f deg, baseline %+.2f %%, marker side "
+            "%.3f mm); area %.3f/%.3f cm2 (%+.2f %%), depth "
+            "%.2f/%.2f mm (%+.2f mm), volume %.3f/%.3f cm3 (%+.2f %%), perimeter %.1f/%.1f, length "
+            "%.1f/%.1f, width "
+            "%.1f/%.1f mm; %d stereo points",
+            seed, qPrintable(gt["skin_tone"].toString()), 100 * scaleErr, rotErrDeg,
+            100 * (mm.T_camera2_camera1.translation().norm() / T21_true.translation().norm() - 1),
+            side, m.area_cm2, t.area_cm2, 100 * (m.area_cm2 / t.area_cm2 - 1), m.maxDepth_mm,
+            t.max_depth_mm, m.maxDepth_mm - t.max_depth_mm, m.volume_cm3, t.volume_cm3,
+            100 * (m.volume_cm3 / t.volume_cm3 - 1), m.perimeter_mm, t.perimeter_mm, m.length_mm,
+            t.length_mm, m.width_mm, t.width_mm, dense.stereoPoints);
         QVERIFY2(std::abs(scaleErr) <= 0.005, "marker scale error above 0.5 %");
         const double sideTrue = gt["marker"].toObject()["side_mm"].toDouble();
         QVERIFY2(std::abs(side / sideTrue - 1) <= 0.005, "triangulated marker side off by more than 0.5 %");
