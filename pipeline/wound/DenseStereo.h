@@ -32,7 +32,7 @@ struct DenseStereoOptions {
     bool allPairs = false;         ///< photos 3+: also match photo 1 with each and fuse (off: photos 1-2 only)
     double equalizeClip = 0;       ///< CLAHE clip limit before matching (0: off)
     double highpass_px =
-        8;  ///< both crops minus their local mean (Gaussian sigma, px) before matching (0: off)
+        16;  ///< both crops minus their local mean (Gaussian sigma, px) before matching (0: off)
     double p1 = 8,
            p2 =
                16;  ///< SGBM penalties of a 1 px / larger disparity change, per pixel of the window
