@@ -36,6 +36,9 @@ endforeach()
 target_include_directories(pedis_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
 target_link_libraries(pedis_pcl INTERFACE ${FLANN_LIBRARIES} Eigen3::Eigen)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+# Bundle adjustment of the wound photos (Debian libceres-dev 2.1; glog, gflags, SuiteSparse, no Qt);
+# private to pipeline/wound's .cpp files.
+find_package(Ceres 2.1 REQUIRED)
 # DICOM export of wound photos (Debian libdcmtk-dev); its headers stay in io/export's .cpp files.
 find_package(DCMTK REQUIRED CONFIG)
 

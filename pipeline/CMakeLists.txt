@@ -80,7 +80,7 @@ pedis_add_domain(pedis_woundtissue woundtissue DEPENDS pedis_io
   PRIVATE_LIBS ${OpenCV_LIBS} opencv_ml opencv_dnn)
 pedis_add_domain(pedis_wound wound DEPENDS pedis_acquisition pedis_surface pedis_woundtissue
   PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS} opencv_calib3d
-  opencv_features2d opencv_video opencv_aruco)
+  opencv_features2d opencv_video opencv_aruco Ceres::ceres)
 # Reports' and exports' data (io/export): a session's record, CSV/JSON/FHIR, DICOM (DCMTK private).
 pedis_add_domain(pedis_export io/export DEPENDS pedis_io pedis_measurement
   PRIVATE_LIBS DCMTK::dcmdata)

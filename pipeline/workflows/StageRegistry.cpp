@@ -20,6 +20,7 @@
 #include "surface/HoleFilling.h"
 #include "surface/MeshStages.h"
 #include "surface/PoissonMesh.h"
+#include "wound/BundleAdjustment.h"
 #include "wound/ChessboardCalibration.h"
 #include "wound/DenseStereo.h"
 #include "wound/MarkerScale.h"
@@ -70,6 +71,7 @@ const std::map<QString, Factory>& registry() {
         entry<wound::ChessboardCalibrationStage>(),
         entry<wound::TwoViewStage>(),
         entry<wound::MarkerScaleStage>(),
+        entry<wound::BundleAdjustmentStage>(),
         entry<wound::DenseStereoStage>(),
         entry<wound::WoundMeshStage>(),
         entry<wound::WoundMeasureStage>(),

@@ -91,7 +91,11 @@ void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
         pipeline.addStage("calibration", createStage("wound.calibrate_chessboard"));
         pipeline.addStage("two_view", createStage("wound.two_view"), {{"calibration", "calibration"}});
         pipeline.addStage("scale", createStage("wound.marker_scale"), {{"reconstruction", "two_view"}});
-        pipeline.addStage("dense", createStage("wound.dense_stereo"), {{"reconstruction", "scale"}});
+        // Photos 3+: one bundle adjustment of every pose and sparse point, on the marker's scale.
+        pipeline.addStage("bundle", createStage("wound.bundle_adjust"),
+                          {{"reconstruction", "scale"}});
+        pipeline.addStage("dense", createStage("wound.dense_stereo"),
+                          {{"reconstruction", "bundle"}});
         pipeline.addStage("mesh", createStage("wound.mesh"), {{"reconstruction", "dense"}});
         pipeline.addStage("measure", createStage("wound.measure"), {{"reconstruction", "dense"}, {"mesh", "mesh"}});
         pipeline.addStage("tissue", createStage("wound.tissue"), {{"reconstruction", "two_view"}});

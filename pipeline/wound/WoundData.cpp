@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -122,6 +123,21 @@ void TwoViewReconstruction::computeViewResiduals() {
     }
 }
 
+QJsonObject BundleReport::toJson() const {
+    QJsonObject j{{"run", run}, {"note", note}};
+    if (run) {
+        j["photos"] = photos;
+        j["points"] = points;
+        j["observations"] = observations;
+        j["iterations"] = iterations;
+        j["initial_rms_px"] = initialRms_px;
+        j["final_rms_px"] = finalRms_px;
+        j["dropped_observations"] = droppedObservations;
+        j["removed_points"] = removedPoints;
+    }
+    return j;
+}
+
 QJsonObject TwoViewReconstruction::statsJson() const {
     QJsonArray views;
     for (int k = 0; k < int(viewResiduals.size()); ++k) {
@@ -135,8 +151,14 @@ QJsonObject TwoViewReconstruction::statsJson() const {
         if (k > 0 && k < viewCount()) v["T_camera_camera1"] = geometry::matrixToJson(pose(k).matrix());
         views.append(v);
     }
+    QJsonArray surface;
+    for (int k = 0; k < viewCount(); ++k)
+        if (surfacePhotos.empty() || std::count(surfacePhotos.begin(), surfacePhotos.end(), k + 1))
+            surface.append(k + 1);
     return QJsonObject{{"photos", viewCount()},
                        {"views", views},
+                       {"bundle_adjustment", bundle.toJson()},
+                       {"surface_photos", surface},
                        {"corners", corners},
                        {"tracked", tracked},
                        {"inliers", inliers},

@@ -65,6 +65,17 @@ struct ViewResidual {
     double rms_px = 0;
 };
 
+/// What the bundle adjustment did (BundleAdjustment.h); wound.json "bundle_adjustment".
+struct BundleReport {
+    bool run = false;
+    QString note;  ///< why it did not run, or the solver's termination
+    int photos = 0, points = 0, observations = 0, iterations = 0;
+    double initialRms_px = 0, finalRms_px = 0;  ///< over every observation (undistorted px)
+    int droppedObservations = 0;  ///< photos 3+ observations reprojecting too far afterwards
+    int removedPoints = 0;        ///< points whose photo-1 or photo-2 residual was too large
+    QJsonObject toJson() const;
+};
+
 /// Two-view structure from motion (§2.3-2.9), then possibly scaled by the marker.
 struct TwoViewReconstruction : core::Data {
     geometry::Intrinsics intrinsics;  ///< the calibrated camera of both photos
@@ -80,6 +91,8 @@ struct TwoViewReconstruction : core::Data {
     std::vector<ExtraView> extraViews;
     std::vector<std::vector<Eigen::Vector2d>> pixelsExtra;  ///< [extra view][point]
     std::vector<ViewResidual> viewResiduals;  ///< photo 1, 2, 3, ... after the joint refinement
+    BundleReport bundle;                      ///< the bundle adjustment of all photos
+    std::vector<int> surfacePhotos;  ///< photos (1-based) whose matches make the points; empty: all
 
     QString scaleSource = QStringLiteral("none");  ///< "marker" (mm) or "none" (baseline units)
     double unitsToMm = 0;             ///< 1 after the marker scale; 0 while relative only

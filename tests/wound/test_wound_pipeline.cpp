@@ -50,7 +50,8 @@ private slots:
         QCOMPARE(workflows::pipelineForSessionKind("wound"), QStringLiteral("wound"));
         core::Pipeline p;
         workflows::buildWorkflow("wound", p);
-        QCOMPARE(p.stageIds(), (QStringList{"calibration", "two_view", "scale", "dense", "mesh", "measure", "tissue"}));
+        QCOMPARE(p.stageIds(), (QStringList{"calibration", "two_view", "scale", "bundle", "dense",
+                                            "mesh", "measure", "tissue"}));
         for (const auto& [stage, key] : workflows::inputOptions("wound")) QVERIFY(p.setOptions(stage, {{key, session_}}).isEmpty());
         runAll(p);
         const QString out = tmp_.filePath("out");
