@@ -165,13 +165,19 @@ std::vector<Eigen::Vector3d> densePair(const TwoViewReconstruction& r, int k,
 
 /// Photos 3+: the points of every pair (1, k) on one grid of photo-1 pixels (step_px): in each
 /// cell, the points within 0.3 % of the median depth averaged (fewer outliers, less noise).
+/// holesOnly: a cell the pair (1, 2) (pairs[0]) covers keeps that pair's points alone.
 std::vector<Eigen::Vector3d> fuseOnGrid(const std::vector<std::vector<Eigen::Vector3d>>& pairs,
-                                        const Eigen::Matrix3d& K, int step) {
+                                        const Eigen::Matrix3d& K, int step, bool holesOnly) {
     std::map<std::pair<int, int>, std::vector<Eigen::Vector3d>> cells;
-    for (const auto& pts : pairs)
-        for (const auto& p : pts) {
+    std::map<std::pair<int, int>, char> first;
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+        for (const auto& p : pairs[k]) {
             const Eigen::Vector2d x = (K * p).hnormalized();
-            cells[{int(std::floor(x.y() / step)), int(std::floor(x.x() / step))}].push_back(p);
+            const std::pair<int, int> cell{int(std::floor(x.y() / step)),
+                                           int(std::floor(x.x() / step))};
+            if (holesOnly && k == 0) first[cell] = 1;
+            if (holesOnly && k > 0 && first.count(cell)) continue;
+            cells[cell].push_back(p);
         }
     std::vector<Eigen::Vector3d> out;
     out.reserve(cells.size());
@@ -209,7 +215,7 @@ TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseSte
         std::vector<std::vector<Eigen::Vector3d>> pairs{std::move(pts)};
         for (int k = 2; k < r.viewCount(); ++k) pairs.push_back(densePair(r, k, o));
         const int f = workingFactor(cam.width, cam.height, o.matchMaxSide_px);
-        pts = fuseOnGrid(pairs, Ke, o.step_px * f);
+        pts = fuseOnGrid(pairs, Ke, o.step_px * f, o.fusion == QLatin1String("holes"));
     }
     TwoViewReconstruction out = r;
     if (!o.keepKlt) {
@@ -240,6 +246,9 @@ TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseSte
     }
     out.densePoints = int(out.points_camera1.size());
     out.stereoPoints = int(lifted.size());
+    out.surfacePhotos = {1, 2};  // wound.json "surface_photos"
+    if (r.viewCount() > 2 && o.allPairs)
+        for (int k = 2; k < r.viewCount(); ++k) out.surfacePhotos.push_back(k + 1);
     return out;
 }
 

@@ -8,11 +8,12 @@
 //   DenseStereoOptions o;                            // every 2nd pixel of the ROI
 //   TwoViewReconstruction dense = denseStereo(scaled, o);   // points replaced, same frame/units
 //
-// With further photos (3, 4, ...) and all_pairs, photo 1 is matched with each of them too, and the
-// points of all pairs fused on one grid of photo-1 pixels (median depth per cell, outliers dropped,
-// averaged). Off by default: on the simulated captures the fused volume was worse (6.3-6.8 % off
-// against 4.4 % from photos 1-2), because the further photos' poses, fitted to the pair's
-// marker-posed structure, are 0.4-0.5 degrees off.
+// With further photos (3, 4, ...) and all_pairs (on), photo 1 is matched with each of them too, and
+// the points put on one grid of photo-1 pixels. fusion "holes" (default): the further pairs fill
+// only the cells photos 1-2 left empty; "median": every pair's points fused per cell (median depth,
+// outliers dropped, averaged). On the simulated captures (test_wound_multiview, after the bundle
+// adjustment) "median" made the volume worse (5.2 % / 5.9 % off with 3 / 4 photos against 4.4 %
+// from photos 1-2), "holes" gave 4.3 % / 4.6 %.
 //
 // Method "none" passes the reconstruction through (the KLT points only).
 #include "core/Stage.h"
@@ -29,7 +30,10 @@ struct DenseStereoOptions {
     double disparityMargin = 0.25; ///< disparity search: the KLT points' range widened by this fraction
     bool keepKlt = false;          ///< also keep the KLT points
     int matchMaxSide_px = 2000;    ///< photos with a longer side are matched at 1/2, 1/3 ... of their size
-    bool allPairs = false;         ///< photos 3+: also match photo 1 with each and fuse (off: photos 1-2 only)
+    /// photos 3+: also match photo 1 with each and fuse (off: photos 1-2 only)
+    bool allPairs = true;
+    /// all_pairs: "median" of every pair per cell, or "holes" (pair 1-2 first)
+    QString fusion = QStringLiteral("holes");
     double equalizeClip = 0;       ///< CLAHE clip limit before matching (0: off)
     static void describe(core::OptionBinder<DenseStereoOptions>& b) {
         using O = DenseStereoOptions;
@@ -50,9 +54,12 @@ struct DenseStereoOptions {
         b.real("equalize_clip", &O::equalizeClip, "", 0, 40,
                "Local contrast equalisation (CLAHE clip limit, 8 x 8 tiles) of both rectified photos before matching; "
                "0: off. On dark skin (simulation seed 1) 2 lets the peri-wound ring be matched");
+        b.choice("fusion", &O::fusion, {QStringLiteral("median"), QStringLiteral("holes")},
+                 "all_pairs: median = every pair's points fused per photo-1 cell; holes = the "
+                 "other pairs fill only the cells photos 1-2 left empty");
         b.flag("all_pairs", &O::allPairs,
-               "With photos 3+: also match photo 1 with every further photo and fuse the points on photo 1's pixel grid "
-               "(off: photos 1-2 only; the further photos' poses are not accurate enough yet)");
+               "With photos 3+: also match photo 1 with every further photo and fuse the points on "
+               "photo 1's pixel grid (off: photos 1-2 only)");
     }
 };
 

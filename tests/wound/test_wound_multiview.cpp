@@ -2,8 +2,9 @@
 // same simulated capture with 2, 3 and 4 photos (the first photos are identical, the extra ones
 // tilted across the pair's axis), run through the wound workflow. With more photos the
 // measurements are at least as accurate as with two, every photo is registered with a small
-// reprojection residual, and wound.json reports the per-photo residuals. (The dense matching uses
-// photos 1-2 by default, dense.all_pairs=false: see DenseStereo.h.)
+// reprojection residual, the bundle adjustment brings photos 3+ closer to their true poses, and
+// wound.json reports the per-photo residuals, the adjustment and the photos of the surface (the
+// further pairs fill the holes of the pair 1-2 matching: DenseStereo.h).
 #include <QtTest>
 
 #include <QFile>
@@ -36,6 +37,13 @@ Eigen::Isometry3d pose(const QJsonValue& rows) {
 }
 
 using test::smallWoundPhotos;
+
+/// Rotation (degrees) and camera-centre (mm) errors of a pose T_camera_camera1 against the truth.
+std::pair<double, double> poseError(const Eigen::Isometry3d& model,
+                                    const Eigen::Isometry3d& truth) {
+    return {Eigen::AngleAxisd(model.linear() * truth.linear().transpose()).angle() * 180 / M_PI,
+            (model.inverse().translation() - truth.inverse().translation()).norm()};
+}
 
 struct Errors {
     double area = 0, depth = 0, volume = 0;  ///< |relative|, |mm|, |relative|
@@ -116,19 +124,51 @@ class TestWoundMultiView : public QObject {
             if (k == 0) continue;
             const Eigen::Isometry3d truth =
                 pose(cams[k].toObject()["T_world_camera_mm"]).inverse() * T_w1;
-            const Eigen::Isometry3d model = pose(v["T_camera_camera1"]);
-            const double rotDeg =
-                Eigen::AngleAxisd(model.linear() * truth.linear().transpose()).angle() * 180 / M_PI;
-            const double posMm =
-                (model.inverse().translation() - truth.inverse().translation()).norm();
+            const auto [rotDeg, posMm] = poseError(pose(v["T_camera_camera1"]), truth);
             qInfo("photo %d: %d points, rms %.3f px, pose error %.3f deg, %.2f mm", k + 1,
                   v["points"].toInt(), v["rms_px"].toDouble(), rotDeg, posMm);
+            if (k >= 2) {
+                // The bundle adjustment brings photos 3+ closer to their true poses than their
+                // registration to the marker pair ("scale" stage) left them.
+                auto before = std::dynamic_pointer_cast<const wound::TwoViewReconstruction>(
+                    p.result("scale"));
+                QVERIFY(before);
+                const auto [rotBefore, posBefore] = poseError(before->pose(k), truth);
+                qInfo("photo %d before the bundle adjustment: %.3f deg, %.2f mm", k + 1, rotBefore,
+                      posBefore);
+                QVERIFY2(rotDeg < rotBefore && posMm < posBefore,
+                         qPrintable(QStringLiteral("photo %1: %2 deg, %3 mm after the adjustment, "
+                                                   "%4 deg, %5 mm before")
+                                        .arg(k + 1)
+                                        .arg(rotDeg)
+                                        .arg(posMm)
+                                        .arg(rotBefore)
+                                        .arg(posBefore)));
+            }
             QVERIFY2(rotDeg < 0.5 && posMm < 2.0,
                      qPrintable(QStringLiteral("photo %1: pose off by %2 deg, %3 mm")
                                     .arg(k + 1)
                                     .arg(rotDeg)
                                     .arg(posMm)));
         }
+
+        // What the bundle adjustment did (wound.json), and which photos made the surface.
+        const QJsonObject ba = rec["bundle_adjustment"].toObject();
+        qInfo(
+            "bundle adjustment: run %d, rms %.3f -> %.3f px, %d iterations, %d observations, "
+            "surface photos %s",
+            ba["run"].toBool(), ba["initial_rms_px"].toDouble(), ba["final_rms_px"].toDouble(),
+            ba["iterations"].toInt(), ba["observations"].toInt(),
+            QJsonDocument(rec["surface_photos"].toArray())
+                .toJson(QJsonDocument::Compact)
+                .constData());
+        QCOMPARE(ba["run"].toBool(), count >= 3);
+        if (count >= 3) {
+            QVERIFY(ba["iterations"].toInt() >= 1);
+            QVERIFY2(ba["final_rms_px"].toDouble() < ba["initial_rms_px"].toDouble(),
+                     qPrintable(QJsonDocument(ba).toJson(QJsonDocument::Compact)));
+        }
+        QCOMPARE(rec["surface_photos"].toArray().size(), count);  // dense.all_pairs (holes)
 
         Errors e;
         e.area = std::abs(j["area_cm2"].toDouble() / gt["area_cm2"].toDouble() - 1);
