@@ -546,6 +546,10 @@
         <source>choose the session folder (option &apos;session&apos;)</source>
         <translation>choisissez le dossier de la session (option « session »)</translation>
     </message>
+    <message>
+        <source>Bundle adjustment of all photos</source>
+        <translation>Ajustement de faisceaux de toutes les photos</translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>

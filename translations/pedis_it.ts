@@ -546,6 +546,10 @@
         <source>choose the session folder (option &apos;session&apos;)</source>
         <translation>scegliete la cartella della sessione (opzione &apos;session&apos;)</translation>
     </message>
+    <message>
+        <source>Bundle adjustment of all photos</source>
+        <translation>Compensazione a fasci (bundle adjustment) di tutte le foto</translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>

@@ -545,6 +545,10 @@
         <source>choose the session folder (option &apos;session&apos;)</source>
         <translation>请选择会话文件夹（选项“session”）</translation>
     </message>
+    <message>
+        <source>Bundle adjustment of all photos</source>
+        <translation>所有照片的光束法平差</translation>
+    </message>
 </context>
 <context>
     <name>Workflows</name>
