@@ -57,17 +57,14 @@ struct Reprojection {
     Eigen::Vector2d x_;
 };
 
-double rms(const TwoViewReconstruction& r, int* count) {
-    const Eigen::Matrix3d K = r.intrinsics.K();
+/// RMS reprojection residual over every observation of every photo (undistorted px).
+double rms(TwoViewReconstruction r, int* count) {
+    r.computeViewResiduals();
     double sq = 0;
     int n = 0;
-    for (int k = 0; k < r.viewCount(); ++k) {
-        const Eigen::Isometry3d T = r.pose(k);
-        for (std::size_t i = 0; i < r.points_camera1.size(); ++i)
-            if (const Eigen::Vector2d x = r.pixel(k, i); x.allFinite()) {
-                sq += ((K * (T * r.points_camera1[i])).hnormalized() - x).squaredNorm();
-                ++n;
-            }
+    for (const ViewResidual& v : r.viewResiduals) {
+        sq += v.rms_px * v.rms_px * v.points;
+        n += v.points;
     }
     if (count) *count = n;
     return n ? std::sqrt(sq / n) : 0.0;
