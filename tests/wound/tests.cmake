@@ -6,6 +6,7 @@ pedis_add_test(test_wound_measurement SOURCES wound/test_wound_measurement.cpp L
 pedis_add_test(test_wound_pipeline SOURCES wound/test_wound_pipeline.cpp LIBS pedis_pipeline LABEL integration)
 pedis_add_test(test_wound_review SOURCES wound/test_wound_review.cpp LIBS pedis_pipeline LABEL integration)
 pedis_add_test(test_wound_multiview SOURCES wound/test_wound_multiview.cpp LIBS pedis_pipeline LABEL integration)
+pedis_add_test(test_wound_bundle SOURCES wound/test_wound_bundle.cpp LIBS pedis_pipeline LABEL unit)
 pedis_add_test(test_wound_bad_input SOURCES wound/test_wound_bad_input.cpp
   LIBS pedis_pipeline ${OpenCV_LIBS} opencv_aruco LABEL integration)
 target_include_directories(test_wound_bad_input SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
