@@ -17,6 +17,7 @@
 #include "CaptureDialog.h"
 #include "acquisition/SimulatedCalibrationSources.h"
 #include "core/Error.h"
+#include "core/Session.h"
 #ifdef PEDIS_HAVE_OPENNI2
 #include "acquisition/openni2/OpenNI2Source.h"
 #endif
@@ -179,11 +180,80 @@ QString AcquisitionController::calibrationMethod() const {
 
 std::optional<workflows::LastCalibration> AcquisitionController::currentCalibration(
     const QString& folder) const {
+    return savedCalibration(folder, calibrationMethod());
+}
+
+std::optional<workflows::LastCalibration> AcquisitionController::savedCalibration(
+    const QString& folder, const QString& method) const {
     if (!folder.isEmpty())
-        if (auto here = workflows::lastCalibration(folder, calibrationMethod())) return here;
-    const QString remembered = QSettings().value(settingsKey(calibrationMethod())).toString();
+        if (auto here = workflows::lastCalibration(folder, method)) return here;
+    const QString remembered = QSettings().value(settingsKey(method)).toString();
     if (remembered.isEmpty()) return std::nullopt;
-    return workflows::lastCalibration(remembered, calibrationMethod());
+    return workflows::lastCalibration(remembered, method);
+}
+
+void AcquisitionController::setShownPipeline(const QString& pipelineId) {
+    shownPipeline_ = pipelineId;
+    pipelineCalibration_.reset();
+    refreshCalibrationStatus(sessionFolder_ ? sessionFolder_() : QString());
+}
+
+void AcquisitionController::setPipelineCalibration(core::DataPtr calibration) {
+    pipelineCalibration_ = std::move(calibration);
+    refreshCalibrationStatus(sessionFolder_ ? sessionFolder_() : QString());
+}
+
+void AcquisitionController::showWoundCalibration(const QString& folder) {
+    // The camera the wound pipeline uses: its stage's result, else the session's camera file,
+    // else (no session) the one the next import uses.
+    std::optional<wound::CameraCalibration> c;
+    if (auto r = std::dynamic_pointer_cast<const wound::CameraCalibration>(pipelineCalibration_))
+        c = *r;
+    QString problem;
+    QString file = QSettings().value(QStringLiteral("woundCameraFile")).toString();
+    bool sessionPhotos = false;
+    if (!folder.isEmpty()) {
+        file.clear();
+        try {
+            file = core::Session::load(folder)
+                       .stageOptions("calibration")
+                       .value("camera_file")
+                       .toString();
+        } catch (const Error&) {
+        }
+        sessionPhotos = file.isEmpty();
+    }
+    if (!c && !file.isEmpty()) {
+        try {
+            c = wound::readCameraFile(file);
+        } catch (const Error& e) {
+            problem = e.message();
+        }
+    }
+    calibrationLabel_->setToolTip(
+        c && !c->source.isEmpty()
+            ? tr("Calibrated from %1").arg(QDir::toNativeSeparators(c->source))
+            : QString());
+    if (!c) {
+        calibrationLabel_->setText(
+            !problem.isEmpty() ? tr("Wound camera calibration unreadable: %1").arg(problem)
+            : sessionPhotos ? tr("Wound camera: calibrated from this session's chessboard photos "
+                                 "when the pipeline runs")
+                            : tr("No wound camera calibration: calibrate it (Calibrate > Wound "
+                                 "camera) before importing photos"));
+        calibrationLabel_->setStyleSheet(
+            sessionPhotos && problem.isEmpty() ? QString() : QStringLiteral("color: #b00020;"));
+        return;
+    }
+    const QDateTime when = QDateTime::fromString(c->calibratedUtc, Qt::ISODate);
+    const QString date = when.isValid() ? when.toLocalTime().toString("yyyy-MM-dd hh:mm")
+                                        : tr("from this session's chessboard photos");
+    calibrationLabel_->setText(
+        tr("Wound camera %1: chessboard calibration %2, RMS %3 px (%4 photos)")
+            .arg(c->camera, date)
+            .arg(c->rms_px, 0, 'f', 2)
+            .arg(c->images.size()));
+    calibrationLabel_->setStyleSheet({});
 }
 
 void AcquisitionController::capture() {
@@ -243,7 +313,28 @@ void AcquisitionController::capture(const QString& folder) {
 }
 
 void AcquisitionController::refreshCalibrationStatus(const QString& folder) {
-    const auto last = currentCalibration(folder);
+    const bool rigPipeline =
+        shownPipeline_ == QLatin1String("foot") || shownPipeline_ == QLatin1String("foot-color");
+    calibrationLabel_->setVisible(rigPipeline || shownPipeline_ == QLatin1String("wound"));
+    if (shownPipeline_ == QLatin1String("wound")) return showWoundCalibration(folder);
+    if (!rigPipeline) {  // a mesh or clouds review: no calibration involved
+        calibrationLabel_->clear();
+        calibrationLabel_->setToolTip({});
+        return;
+    }
+    // An open session's pipeline says which rig it came from; a new visit uses the chosen rig.
+    const QString method =
+        folder.isEmpty() ? calibrationMethod()
+                         : workflows::calibrationMethodFor(shownPipeline_ == QLatin1String("foot"));
+    const auto last = savedCalibration(folder, method);
+    if (!last && pipelineCalibration_ && !folder.isEmpty()) {  // the session's own frames
+        calibrationLabel_->setText(tr("Calibrated from this session's calibration frames: %1")
+                                       .arg(pipelineCalibration_->summary()));
+        calibrationLabel_->setStyleSheet({});
+        calibrationLabel_->setToolTip(tr(
+            "No calibration saved by the wizard; calibrate the rig (Ctrl+Shift+K) to reuse one"));
+        return;
+    }
     if (!last) {
         calibrationLabel_->setText(
             tr("No calibration saved for this rig: calibrate it (Ctrl+Shift+K) before capturing"));
@@ -258,7 +349,9 @@ void AcquisitionController::refreshCalibrationStatus(const QString& folder) {
             // no device: only the age is checked
         }
     }
-    const QList<geometry::Camera> cameras = rigCameras_.value(rig_);
+    // The chosen rig's cameras are compared only with a calibration of that rig.
+    const QList<geometry::Camera> cameras =
+        method == calibrationMethod() ? rigCameras_.value(rig_) : QList<geometry::Camera>{};
     const QString problem =
         workflows::calibrationProblem(*last, cameras, QDateTime::currentDateTimeUtc());
     calibrationLabel_->setText(

@@ -11,6 +11,7 @@
 
 #include "acquisition/FrameSource.h"
 #include "workflows/RigCalibration.h"
+#include "wound/WoundData.h"
 
 class QDockWidget;
 class QLabel;
@@ -48,10 +49,20 @@ class AcquisitionController : public QObject {
     void setFramesPerCamera(int tower, int depthCapture, int colourCapture) {
         towerFrames_ = tower, depthFrames_ = depthCapture, colourFrames_ = colourCapture;
     }
-    /// Shows the rig's calibration: the one saved in `folder`, else the last one the wizard
-    /// accepted for this rig (remembered in the settings); its date and residuals, or that it
-    /// is missing or stale and what to do.
+    /// Shows the calibration of the workflow on screen (setShownPipeline) in the status bar.
+    /// Rig pipelines: the one saved in `folder`, else the last one the wizard accepted for the
+    /// rig (remembered in the settings); its date and residuals, or that it is missing or
+    /// stale and what to do. Wound: the wound camera's chessboard calibration. Mesh and cloud
+    /// reviews: nothing.
     void refreshCalibrationStatus(const QString& folder);
+    /// The pipeline on screen (MainWindow::pipelineId()): "foot" is the RGB-D rig (the tower
+    /// block; with no session open, the chosen rig's pattern), "foot-color" the line grid,
+    /// "wound" the wound camera; the others have no calibration. Refreshes the status.
+    void setShownPipeline(const QString& pipelineId);
+    /// The result of the pipeline's "calibration" stage once it has run (nullptr: none yet):
+    /// shown when nothing is saved (a rig session calibrated from its own frames) and for the
+    /// wound camera.
+    void setPipelineCalibration(core::DataPtr calibration);
     /// The calibration a capture into `folder` would use (see refreshCalibrationStatus).
     std::optional<workflows::LastCalibration> currentCalibration(const QString& folder) const;
     /// "tower" or "linegrid" for the chosen rig.
@@ -68,6 +79,9 @@ class AcquisitionController : public QObject {
     /// its calibration object (true; simulated rigs only). Throws pedis::Error.
     std::unique_ptr<acquisition::FrameSource> makeSource(bool calibration, QJsonObject* pattern = nullptr) const;
     bool isDepthRig() const;
+    std::optional<workflows::LastCalibration> savedCalibration(const QString& folder,
+                                                               const QString& method) const;
+    void showWoundCalibration(const QString& folder);
 
     QMainWindow* window_;
     std::function<QString()> sessionFolder_;
@@ -77,6 +91,8 @@ class AcquisitionController : public QObject {
     widgets::CameraPreviewGrid* grid_ = nullptr;
     QDockWidget* dock_ = nullptr;
     QLabel* calibrationLabel_ = nullptr;
+    QString shownPipeline_ = QStringLiteral("foot");
+    core::DataPtr pipelineCalibration_;
     widgets::CaptureDialog* dialog_ = nullptr;
     QHash<QString, QList<geometry::Camera>> rigCameras_;
     int towerFrames_ = 60, depthFrames_ = 60, colourFrames_ = 3;  ///< per rig, for the serial check

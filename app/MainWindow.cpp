@@ -404,6 +404,7 @@ void MainWindow::rebuildPipeline() {
     });
     view_->clear();
     updateProgress();
+    acquisition_->setShownPipeline(pipelineId_);
 }
 
 void MainWindow::runPipeline() {
@@ -439,7 +440,10 @@ void MainWindow::onStageFinished(const QString& id) {
             views, tr("HSI silhouettes on the blue background (line-grid document §2.3): the "
                       "foot as seen, background darkened, outline in yellow."));
     }
+    if (id == QLatin1String("reflections") || id == QLatin1String("clouds")) showIrMasks();
     if (pipelineId_ == "wound") wound_->onStageFinished(*pipeline_, id);
+    if (id == QLatin1String("calibration"))
+        acquisition_->setPipelineCalibration(pipeline_->result(id));
     if (!workflows::displayStages(pipelineId_).contains(id)) return;
     const auto shown = pipeline_->result(id);
     if (auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(shown)) {
@@ -457,6 +461,30 @@ void MainWindow::onStageFinished(const QString& id) {
         return;
     }
     view_->resetCamera();
+}
+
+void MainWindow::showIrMasks() {
+    const auto masks = workflows::irMaskOverlays(*pipeline_);
+    if (masks.empty()) return;
+    QList<QPair<QString, QImage>> views;
+    QStringList notes;
+    for (const auto& m : masks) {
+        views.append({m.camera, widgets::rgbToImage(m.overlay)});
+        notes << tr("%1 % removed, %2 % outside the band-pass")
+                     .arg(100 * m.removedFraction, 0, 'f', 2)
+                     .arg(100 * m.bandRejectedFraction, 0, 'f', 2);
+    }
+    const auto swatch = [](const std::uint8_t* c) {
+        return QStringLiteral("<span style=\"color:%1\">&#9632;</span>")
+            .arg(QColor(c[0], c[1], c[2]).name());
+    };
+    segmentation_->setViews(
+        views,
+        tr("IR masks (RGB-D document §4.2: Otsu threshold of the IR image, opening; the mask "
+           "selects the depth pixels). %1 removed by the mask (reflections), %2 kept but outside "
+           "the band-pass; grey: the IR image.")
+            .arg(swatch(reconstruction::kIrRemovedRgb), swatch(reconstruction::kIrBandRejectedRgb)),
+        notes);
 }
 
 void MainWindow::updateProgress() {
@@ -827,6 +855,7 @@ void MainWindow::calibrateWoundCamera() {
                         [wizard] { return wizard->photoCount(); });
     connect(wizard, &widgets::ChessboardWizard::saved, this, [this](const QString& path) {
         QSettings().setValue("woundCameraFile", path);
+        acquisition_->refreshCalibrationStatus(session_ ? session_->folder() : QString());
         log(tr("Wound camera calibrated: %1 (File > Import wound photos uses it)")
                 .arg(QDir::toNativeSeparators(path)));
     });
@@ -838,6 +867,13 @@ void MainWindow::importWoundPhotos() {
     dialog.setCameraFactory([this](bool chessboard) { return woundCamera(chessboard); });
     const QString lastCamera = QSettings().value("woundCameraFile").toString();
     if (!lastCamera.isEmpty() && QFileInfo::exists(lastCamera)) dialog.setCameraFile(lastCamera);
+    // The blurred-photo threshold the pipeline applies: the open wound pipeline's value (carried
+    // into the new session below), else the stage's default.
+    const QVariant minSharpness =
+        pipelineId_ == QLatin1String("wound")
+            ? pipeline_->stage("two_view").options().value("min_sharpness")
+            : QVariant();
+    if (minSharpness.isValid()) dialog.setMinSharpness(minSharpness.toDouble());
     connect(dialog.captureButton(), &QPushButton::clicked, &dialog, [&dialog] {
         // openCapture() ran first (connected earlier): its dialog is the newest child.
         const auto all = dialog.findChildren<widgets::WoundCaptureDialog*>();
@@ -863,6 +899,7 @@ void MainWindow::importWoundPhotos() {
     o.rows = dialog.rows();
     o.square_mm = dialog.squareMm();
     o.markerSide_mm = dialog.markerSideMm();
+    if (minSharpness.isValid()) o.twoViewOptions = {{"min_sharpness", minSharpness}};
     QString folder;
     try {
         QApplication::setOverrideCursor(Qt::WaitCursor);

@@ -113,7 +113,7 @@ public:
     widgets::OptionsForm* optionsForm() const { return optionsForm_; }
     QUndoStack* undoStack() const { return undo_; }
     widgets::StageListView* stageList() const { return stageList_; }
-    /// The segmentation overlays dock (colour rig: HSI silhouettes).
+    /// The segmentation overlays dock (colour rig: HSI silhouettes; RGB-D rig: IR masks).
     widgets::SegmentationView* segmentation() const { return segmentation_; }
 
   protected:
@@ -126,6 +126,8 @@ private:
     void runPipeline();
     void onStageFinished(const QString& id);
     void updateProgress();
+    /// The RGB-D rig's IR masks in the segmentation dock (after the reflection filter).
+    void showIrMasks();
     void addRecent(const QString& folder);
     void refreshRecentMenu();
     void log(const QString& text);

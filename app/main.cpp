@@ -2,6 +2,7 @@
 #include <QAbstractButton>
 #include <QApplication>
 #include <QDockWidget>
+#include <QListWidget>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTextStream>
@@ -16,6 +17,8 @@
 #include "Translations.h"
 #include "VtkView.h"
 #include "acquisition/SimulatedCalibrationSources.h"
+#include "records/Connection.h"
+#include "records/RecordsPage.h"
 
 namespace {
 
@@ -75,7 +78,9 @@ int main(int argc, char** argv) {
     // pedis [--screenshot PNG [--screenshot-page PAGE]] [SESSION_FOLDER | MESH_FILE]
     // PAGE (documentation pictures, simulated rigs): acquisition (live previews),
     // calibration-wizard (tower block results with the detection overlay), foot-review,
-    // colour (the HSI silhouettes dock), wound-review; default: the window as it opens.
+    // colour (the HSI silhouettes dock), wound-review, records (the first patient's timeline
+    // and wound-area chart; the argument is the SQLite records file, not a session);
+    // default: the window as it opens.
     QStringList args = app.arguments().mid(1);
     QString screenshot, page;
     if (const qsizetype i = args.indexOf("--screenshot"); i >= 0 && i + 1 < args.size()) {
@@ -86,8 +91,9 @@ int main(int argc, char** argv) {
         page = args[i + 1];
         args.remove(i, 2);
     }
-    const QStringList pages{"",       "acquisition", "calibration-wizard", "foot-review",
-                            "colour", "wound-review"};
+    const QStringList pages{
+        "",       "acquisition", "calibration-wizard", "foot-review", "colour", "wound-review",
+        "records"};
     if (!pages.contains(page)) {
         QTextStream(stderr) << "pedis: unknown --screenshot-page '" << page << "'; choose one of "
                             << pages.mid(1).join(", ") << Qt::endl;
@@ -96,6 +102,7 @@ int main(int argc, char** argv) {
     if (!screenshot.isEmpty())
         window.resize(1200, 800);  // the README's pictures: at most 1200 x 800
     for (const QString& a : args) {
+        if (page == "records") break;  // the records file, opened below
         if (a.endsWith(".stl", Qt::CaseInsensitive) || a.endsWith(".ply", Qt::CaseInsensitive) ||
             a.endsWith(".obj", Qt::CaseInsensitive))
             window.openMesh(a);
@@ -139,6 +146,21 @@ int main(int argc, char** argv) {
                         grabAndQuit(app, w, screenshot);
                     });
             });
+    } else if (!screenshot.isEmpty() && page == "records") {
+        hideDocks(window, {"measurementsDock", "segmentationDock", "optionsDock", "stagesDock"});
+        pedis::app::RecordsPage* records = window.records();
+        const QString err =
+            args.isEmpty()
+                ? QStringLiteral("give the records file (SQLite)")
+                : records->connectTo(pedis::records::ConnectionSettings::sqlite(args.first()));
+        if (!err.isEmpty()) {
+            QTextStream(stderr) << "pedis: records page: " << err << Qt::endl;
+            return 1;
+        }
+        if (records->patientList()->count() > 0) records->patientList()->setCurrentRow(0);
+        records->setMetric("wound_area_mm2");
+        raiseDock(window, "recordsDock", 1000);
+        grabAndQuit(app, &window, screenshot, 1500);
     } else if (!screenshot.isEmpty()) {
         // Once the pipeline has finished (it was started above; its run ends in the event loop).
         const auto grab = [&] {

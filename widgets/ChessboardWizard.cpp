@@ -718,6 +718,8 @@ void ChessboardWizard::accept() {
     wound::CameraCalibration c = *calibration_;
     c.calibratedUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
     c.source = captureFolder_;
+    if (camera_ && !camera_->cameras().isEmpty() && !camera_->cameras().first().name.isEmpty())
+        c.camera = camera_->cameras().first().name;
     try {
         const QString dir = QFileInfo(path).absolutePath();
         if (!QDir().mkpath(dir))

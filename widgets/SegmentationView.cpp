@@ -18,14 +18,17 @@ SegmentationView::SegmentationView(QWidget* parent) : QWidget(parent) {
     layout->addWidget(legend_);
 }
 
-void SegmentationView::setViews(const QList<QPair<QString, QImage>>& views, const QString& legend) {
+void SegmentationView::setViews(const QList<QPair<QString, QImage>>& views, const QString& legend,
+                                const QStringList& notes) {
     views_ = views;
+    notes_ = notes;
     legend_->setText(legend);
     layoutTiles();
 }
 
 void SegmentationView::clear() {
     views_.clear();
+    notes_.clear();
     legend_->setText(
         tr("No segmentation yet: the overlays appear when the segmentation stage has run."));
     layoutTiles();
@@ -41,6 +44,16 @@ QImage SegmentationView::image(const QString& camera) const {
     for (const auto& [name, image] : views_)
         if (name == camera) return image;
     return {};
+}
+
+QString SegmentationView::note(const QString& camera) const {
+    for (int i = 0; i < views_.size() && i < notes_.size(); ++i)
+        if (views_[i].first == camera) return notes_[i];
+    return {};
+}
+
+QString SegmentationView::legend() const {
+    return legend_->text();
 }
 
 void SegmentationView::resizeEvent(QResizeEvent* event) {
@@ -61,8 +74,11 @@ void SegmentationView::layoutTiles() {
         auto* tile = new QLabel(this);
         tile->setAlignment(Qt::AlignCenter);
         tile->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);  // no resize feedback
-        tile->setToolTip(views_[i].first);
-        auto* caption = new QLabel(views_[i].first, tile);
+        const QString note = i < notes_.size() ? notes_[i] : QString();
+        const QString text = note.isEmpty() ? views_[i].first : views_[i].first + '\n' + note;
+        tile->setToolTip(text);
+        auto* caption = new QLabel(text, tile);
+        caption->setObjectName(QStringLiteral("caption"));
         caption->setStyleSheet(
             QStringLiteral("background: rgba(0,0,0,140); color: white; padding: 1px 4px;"));
         caption->move(4, 4);

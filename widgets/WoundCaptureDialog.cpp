@@ -171,6 +171,12 @@ void WoundCaptureDialog::onFrame(const acquisition::FramePtr& frame) {
     refresh();
 }
 
+void WoundCaptureDialog::setThreshold(double minSharpness) {
+    threshold_ = minSharpness;
+    guide_->setSharpness(sharpness_, threshold_);
+    refresh();
+}
+
 bool WoundCaptureDialog::takePhoto() {
     if (photos_.size() >= 2) return false;
     if (!hasFrame_) {

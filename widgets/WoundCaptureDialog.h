@@ -50,6 +50,9 @@ class WoundCaptureDialog : public QDialog {
     QStringList photos() const { return photos_; }   ///< absolute paths, photo 1 first
     double sharpness() const { return sharpness_; }  ///< of the latest frame
     double threshold() const { return threshold_; }
+    /// The blurred-photo threshold (grey levels^2, variance of the Laplacian): the value of
+    /// two_view.min_sharpness the wound pipeline will apply (default TwoViewOptions's).
+    void setThreshold(double minSharpness);
     bool isBlurred() const { return hasFrame_ && sharpness_ < threshold_; }
     bool hasFrame() const { return hasFrame_; }
     /// Takes the next photo (1, then 2) from the latest frame. False, with the reason in the

@@ -23,6 +23,7 @@
 #include "WoundCaptureDialog.h"
 #include "core/Error.h"
 #include "wound/ChessboardCalibration.h"
+#include "wound/TwoViewReconstruction.h"
 #include "wound/WoundData.h"
 
 namespace pedis::widgets {
@@ -44,7 +45,8 @@ QWidget* withBrowse(QWidget* parent, QLineEdit* edit, const std::function<QStrin
 }
 }  // namespace
 
-WoundImportDialog::WoundImportDialog(QWidget* parent) : QDialog(parent) {
+WoundImportDialog::WoundImportDialog(QWidget* parent)
+    : QDialog(parent), minSharpness_(wound::TwoViewOptions{}.minSharpness) {
     setWindowTitle(tr("Import wound photos"));
     auto* layout = new QVBoxLayout(this);
     auto* form = new QFormLayout;
@@ -216,6 +218,7 @@ WoundCaptureDialog* WoundImportDialog::openCapture() {
     }
     if (!source) return nullptr;
     auto* dialog = new WoundCaptureDialog(source.get(), newCaptureFolder("wound"), this);
+    dialog->setThreshold(minSharpness_);
     source.release()->setParent(dialog);  // lives as long as the dialog
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(dialog, &QDialog::accepted, this, [this, dialog] { addPhotos(dialog->photos()); });

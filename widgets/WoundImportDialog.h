@@ -44,6 +44,10 @@ class WoundImportDialog : public QDialog {
     void setCameraFactory(CameraFactory factory);
     /// Where captured photos and chessboard frames are written (a new subfolder per capture).
     void setCaptureFolder(const QString& folder) { captureFolder_ = folder; }
+    /// The blurred-photo threshold the capture dialog checks against: two_view.min_sharpness as
+    /// the wound pipeline will apply it (grey levels^2; default TwoViewOptions's).
+    void setMinSharpness(double minSharpness) { minSharpness_ = minSharpness; }
+    double minSharpness() const { return minSharpness_; }
     void addPhotos(const QStringList& files);
     /// Picks a camera file (the "Camera file" choice) and shows its date and RMS.
     void setCameraFile(const QString& path);
@@ -62,6 +66,7 @@ class WoundImportDialog : public QDialog {
     QString newCaptureFolder(const QString& what) const;
     CameraFactory factory_;
     QString captureFolder_;
+    double minSharpness_;
     QPushButton *capture_, *makeCalibration_;
     QLabel* calibrationInfo_;
     QListWidget* photos_;

@@ -217,6 +217,27 @@ void writeResults(const core::Pipeline& pipeline, const QString& dir, const QJso
         }
         measurements["silhouettes"] = files;
     }
+    // RGB-D rig: each camera's IR mask (document 001 §4.2) as overlays/<camera>.png (IR grey,
+    // removed reflections red, band-pass-rejected blue) with the fractions of its depth pixels.
+    if (const auto masks = workflows::irMaskOverlays(pipeline); !masks.empty()) {
+        const QDir d(dir);
+        if (!d.mkpath("overlays"))
+            throw Error(
+                QStringLiteral("cannot create '%1/overlays'; check that you may write there")
+                    .arg(dir));
+        QJsonArray files;
+        for (const auto& m : masks) {
+            io::writePng(d.filePath("overlays/" + m.camera + ".png"), m.overlay);
+            files.append(QJsonObject{{"camera", m.camera},
+                                     {"overlay", "overlays/" + m.camera + ".png"},
+                                     {"depth_px", qint64(m.depthPixels)},
+                                     {"removed_px", qint64(m.removedPixels)},
+                                     {"band_rejected_px", qint64(m.bandRejectedPixels)},
+                                     {"removed_fraction", m.removedFraction},
+                                     {"band_rejected_fraction", m.bandRejectedFraction}});
+        }
+        measurements["ir_masks"] = files;
+    }
     measurements["timings_ms"] = timings;
     measurements["timeline_ms"] = timeline;
     writeFileAtomically(QDir(dir).filePath("measurements.json"),

@@ -57,6 +57,7 @@ ReflectionFilterResult filterReflections(const acquisition::AveragedCapture& cap
         const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k));
         cv::morphologyEx(bw, bm, cv::MORPH_OPEN, kernel);
         // d) BM_i as an index map on the depth pixels.
+        io::GrayImage removed{v.width, v.height, 1, std::vector<std::uint8_t>(n, 0)};
         for (int y = 0; y < v.height; ++y) {
             const std::uint8_t* m = bm.ptr<std::uint8_t>(y);
             for (int x = 0; x < v.width; ++x) {
@@ -66,11 +67,50 @@ ReflectionFilterResult filterReflections(const acquisition::AveragedCapture& cap
                 if (m[x] == 0) {
                     v.depth_mm[i] = 0;
                     if (i < v.validFrames.size()) v.validFrames[i] = 0;
+                    removed.pixels[i] = 255;
                     ++s.removed;
                 }
             }
         }
         out.stats.push_back(s);
+        out.removed.push_back(std::move(removed));
+    }
+    return out;
+}
+
+std::vector<IrMaskOverlay> irMaskOverlays(const ReflectionFilteredCapture& filtered, double zMin_mm,
+                                          double zMax_mm) {
+    std::vector<IrMaskOverlay> out;
+    for (std::size_t k = 0; k < filtered.views.size() && k < filtered.removed.size(); ++k) {
+        const acquisition::AveragedView& v = filtered.views[k];
+        const io::GrayImage& removed = filtered.removed[k];
+        const std::size_t n = std::size_t(v.width) * std::size_t(v.height);
+        if (v.ir.size() != n || removed.pixels.size() != n || v.depth_mm.size() != n) continue;
+        IrMaskOverlay o;
+        o.camera = v.camera.name;
+        o.overlay = io::RgbImage{v.width, v.height, 3, std::vector<std::uint8_t>(3 * n)};
+        std::size_t nRemoved = 0, nRejected = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint8_t* tint = nullptr;
+            const float z = v.depth_mm[i];
+            if (removed.pixels[i]) {
+                tint = kIrRemovedRgb;
+                ++nRemoved;
+            } else if (z > 0 && (z < zMin_mm || z > zMax_mm)) {
+                tint = kIrBandRejectedRgb;
+                ++nRejected;
+            }
+            for (int c = 0; c < 3; ++c)
+                o.overlay.pixels[3 * i + c] =
+                    tint ? std::uint8_t((v.ir[i] * 3 + tint[c] * 7) / 10) : v.ir[i];
+        }
+        const std::size_t before = k < filtered.stats.size() ? filtered.stats[k].validBefore : 0;
+        o.depthPixels = before;
+        o.removedPixels = nRemoved;
+        o.bandRejectedPixels = nRejected;
+        o.removedFraction = before ? double(nRemoved) / double(before) : 0;
+        o.bandRejectedFraction = before ? double(nRejected) / double(before) : 0;
+        out.push_back(std::move(o));
     }
     return out;
 }
@@ -90,7 +130,11 @@ std::shared_ptr<const acquisition::AveragedCapture> ReflectionFilterStage::compu
     ctx.throwIfCancelled();
     auto result = filterReflections(*capture, options_);
     ctx.progress(1.0, result.report());
-    return std::make_shared<acquisition::AveragedCapture>(std::move(result.capture));
+    auto out = std::make_shared<ReflectionFilteredCapture>();
+    static_cast<acquisition::AveragedCapture&>(*out) = std::move(result.capture);
+    out->stats = std::move(result.stats);
+    out->removed = std::move(result.removed);
+    return out;
 }
 
 }  // namespace pedis::reconstruction

@@ -38,6 +38,7 @@ struct ReflectionFilterStats {
 struct ReflectionFilterResult {
     acquisition::AveragedCapture capture;     ///< depth zeroed (and validFrames 0) outside the mask
     std::vector<ReflectionFilterStats> stats;  ///< one per view
+    std::vector<io::GrayImage> removed;        ///< one per view: 255 = depth pixel the mask zeroed
     /// "camera_1: 1234 of 56789 depth pixels removed (IR threshold 81), ..."
     QString report() const;
 };
@@ -47,9 +48,34 @@ struct ReflectionFilterResult {
 ReflectionFilterResult filterReflections(const acquisition::AveragedCapture& capture,
                                          const ReflectionFilterOptions& options);
 
+/// The stage's output: the filtered capture, with what the mask removed per view (overlays).
+struct ReflectionFilteredCapture : acquisition::AveragedCapture {
+    std::vector<ReflectionFilterStats> stats;  ///< one per view
+    std::vector<io::GrayImage> removed;        ///< one per view: 255 = depth pixel the mask zeroed
+};
+
+/// The IR mask of one camera for review (issue #6): the IR image in grey, the depth pixels the
+/// mask removed (reflections) in red, those it kept but the band-pass rejects in blue.
+struct IrMaskOverlay {
+    QString camera;
+    io::RgbImage overlay;
+    std::size_t depthPixels = 0;         ///< pixels with depth before the filter
+    std::size_t removedPixels = 0;       ///< of them, removed by the mask (red)
+    std::size_t bandRejectedPixels = 0;  ///< kept by the mask, outside [z_min, z_max] (blue)
+    double removedFraction = 0;          ///< removedPixels / depthPixels
+    double bandRejectedFraction = 0;     ///< bandRejectedPixels / depthPixels
+};
+inline constexpr std::uint8_t kIrRemovedRgb[3] = {230, 40, 30};
+inline constexpr std::uint8_t kIrBandRejectedRgb[3] = {40, 130, 255};
+/// One overlay per view; `zMin_mm`, `zMax_mm` the band-pass of reconstruction.depth_to_clouds
+/// (camera depth, mm).
+std::vector<IrMaskOverlay> irMaskOverlays(const ReflectionFilteredCapture& filtered, double zMin_mm,
+                                          double zMax_mm);
+
 /// Stage "reconstruction.reflection_filter": input "capture" (AveragedCapture), output the
-/// filtered AveragedCapture (feed it to reconstruction.depth_to_clouds). The per-camera removed
-/// pixel counts go to the progress message (and the log).
+/// filtered capture as a ReflectionFilteredCapture (an AveragedCapture: feed it to
+/// reconstruction.depth_to_clouds). The per-camera removed pixel counts go to the progress
+/// message (and the log).
 class ReflectionFilterStage
     : public core::TypedStage<ReflectionFilterStage, ReflectionFilterOptions, acquisition::AveragedCapture> {
 public:

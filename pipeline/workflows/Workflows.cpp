@@ -1,5 +1,6 @@
 #include "Workflows.h"
 
+#include "reconstruction/DepthClouds.h"
 #include "workflows/StageRegistry.h"
 
 namespace pedis::workflows {
@@ -128,6 +129,16 @@ QString pipelineForSessionKind(const QString& kind) {
     if (kind == "foot-color") return QStringLiteral("foot-color");
     if (pipelineIds().contains(kind)) return kind;  // sessions saved from a pipeline
     return QStringLiteral("mesh");
+}
+
+std::vector<reconstruction::IrMaskOverlay> irMaskOverlays(const core::Pipeline& pipeline) {
+    if (!pipeline.hasStage("reflections") || !pipeline.hasStage("clouds")) return {};
+    auto filtered = std::dynamic_pointer_cast<const reconstruction::ReflectionFilteredCapture>(
+        pipeline.result("reflections"));
+    if (!filtered) return {};
+    reconstruction::DepthCloudOptions band;
+    core::applyVariantMap(band, pipeline.stage("clouds").options());
+    return reconstruction::irMaskOverlays(*filtered, band.zMin_mm, band.zMax_mm);
 }
 
 }  // namespace pedis::workflows

@@ -10,6 +10,7 @@
 #include <QStringList>
 
 #include "core/Pipeline.h"
+#include "reconstruction/ReflectionFilter.h"
 
 namespace pedis::workflows {
 
@@ -37,5 +38,9 @@ QStringList displayStages(const QString& id);
 QList<QPair<QString, QString>> inputOptions(const QString& id);
 /// The pipeline that processes a session of `kind` ("foot-rgbd" -> "foot", "mesh" -> "mesh"...).
 QString pipelineForSessionKind(const QString& kind);
+
+/// The RGB-D foot pipeline's IR masks: stage "reflections" with the band-pass of stage
+/// "clouds". Empty for other pipelines and before the reflection filter has a result.
+std::vector<reconstruction::IrMaskOverlay> irMaskOverlays(const core::Pipeline& pipeline);
 
 }  // namespace pedis::workflows

@@ -41,7 +41,7 @@ QString CameraCalibration::summary() const {
 
 QJsonObject toJson(const CameraCalibration& c) {
     geometry::Camera cam;
-    cam.name = QStringLiteral("phone");
+    cam.name = c.camera.isEmpty() ? QStringLiteral("phone") : c.camera;
     cam.serial = QStringLiteral("chessboard-calibrated");
     cam.intrinsics = c.intrinsics;
     QJsonObject json = geometry::toJson(cam);
@@ -63,7 +63,9 @@ QJsonObject toJson(const CameraCalibration& c) {
 
 CameraCalibration calibrationFromJson(const QJsonObject& json) {
     CameraCalibration c;
-    c.intrinsics = geometry::cameraFromJson(json).intrinsics;
+    const geometry::Camera camera = geometry::cameraFromJson(json);
+    c.intrinsics = camera.intrinsics;
+    if (!camera.name.isEmpty()) c.camera = camera.name;
     const QJsonObject cal = json.value("calibration").toObject();
     c.rms_px = cal.value("rms_px").toDouble();
     c.calibratedUtc = cal.value("calibrated_utc").toString();

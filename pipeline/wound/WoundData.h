@@ -38,6 +38,7 @@ struct CameraCalibration : core::Data {
     double square_mm = 10;
     QString source;                   ///< folder calibrated or camera file loaded
     QString calibratedUtc;            ///< when it was made (ISO 8601 UTC); "" when not recorded
+    QString camera = QStringLiteral("phone");  ///< the calibrated camera's name
     QString summary() const override;
 };
 

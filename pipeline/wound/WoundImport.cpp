@@ -101,6 +101,7 @@ QString createWoundSession(const QString& folder, const WoundImportOptions& o) {
         s.setStageOptions("calibration",
                           {{"camera_file", QFileInfo(o.cameraFile).absoluteFilePath()}});
     }
+    if (!o.twoViewOptions.isEmpty()) s.setStageOptions("two_view", o.twoViewOptions);
     if (o.markerSide_mm > 0)
         capture["marker"] = QJsonObject{
             {"dictionary", o.markerDictionary}, {"id", o.markerId}, {"side_mm", o.markerSide_mm}};

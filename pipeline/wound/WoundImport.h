@@ -10,6 +10,7 @@
 //   createWoundSession("/scans/wound-3", o);   // then open it: the wound pipeline runs on it
 #include <QString>
 #include <QStringList>
+#include <QVariantMap>
 
 #include "woundtissue/WoundSegmentation.h"
 
@@ -25,6 +26,7 @@ struct WoundImportOptions {
     QString markerDictionary = QStringLiteral("DICT_4X4_50");
     int markerId = 0;
     woundtissue::SegmentOptions segmentation;  ///< outline of photo 1 (net by default)
+    QVariantMap twoViewOptions;  ///< stage two_view's options for the session (e.g. min_sharpness)
 };
 
 /// Writes the session into `folder` (created; refused when it already holds a session.json) and

@@ -15,6 +15,7 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 
 #include "CalibrationWizard.h"
@@ -26,6 +27,8 @@
 #include "acquisition/SimulatedWoundCamera.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/Pipeline.h"
+#include "core/Session.h"
 #include "io/Images.h"
 #include "simulation/wound/WoundPhotos.h"
 #include "wound/TwoViewReconstruction.h"
@@ -354,6 +357,7 @@ class TestWoundCaptureGui : public QObject {
         o.photos = importer.photos();
         o.cameraFile = dir.filePath("camera.json");
         o.markerSide_mm = 20;
+        o.twoViewOptions = {{"min_sharpness", 5.0}};  // the threshold the capture applied
         QString session;
         try {
             session = wound::createWoundSession(dir.filePath("session"), o);
@@ -362,8 +366,53 @@ class TestWoundCaptureGui : public QObject {
         }
         const wound::WoundSessionFiles files = wound::readWoundSession(session);
         QCOMPARE(int(files.photos.size()), 2);
+        QCOMPARE(
+            core::Session::load(session).stageOptions("two_view").value("min_sharpness").toDouble(),
+            5.0);
         QVERIFY(QFileInfo::exists(files.outline1));
         qInfo("capture dialog: %.1f s", clock.elapsed() / 1000.0);
+    }
+
+    void captureUsesThePipelinesSharpnessThreshold() {
+        // The wound pipeline's two_view.min_sharpness, changed from its default, is what the
+        // capture dialog opened from File > Import wound photos checks frames against.
+        app::MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.setWorkflow("wound");
+        const double threshold = 900;
+        QVERIFY(threshold != wound::TwoViewOptions{}.minSharpness);
+        QCOMPARE(w.pipeline()->setOptions("two_view", {{"min_sharpness", threshold}}), QString());
+        double fromImporter = -1, shown = -1, sharpness = -1;
+        bool blurred = false;
+        QString label;
+        QTimer::singleShot(0, this, [&] {
+            auto* importer =
+                qobject_cast<widgets::WoundImportDialog*>(QApplication::activeModalWidget());
+            if (!importer) return;
+            fromImporter = importer->minSharpness();
+            widgets::WoundCaptureDialog* d = importer->openCapture();
+            if (d) {
+                QElapsedTimer t;
+                t.start();
+                while (!d->hasFrame() && t.elapsed() < 120000) QTest::qWait(20);
+                QTest::qWait(100);
+                shown = d->threshold();
+                sharpness = d->sharpness();
+                blurred = d->isBlurred();
+                label = d->sharpnessLabel()->text();
+                d->reject();
+            }
+            importer->reject();
+        });
+        w.importWoundPhotos();
+        qInfo("capture dialog: threshold %.1f, frame sharpness %.1f, label '%s'", shown, sharpness,
+              qPrintable(label));
+        QCOMPARE(fromImporter, threshold);
+        QCOMPARE(shown, threshold);
+        QVERIFY(sharpness > 0);
+        QCOMPARE(blurred, sharpness < threshold);
+        QVERIFY2(label.contains("900"), qPrintable(label));
     }
 
     void calibrateMenuOpensTheWizard() {

@@ -40,3 +40,10 @@ set_tests_properties(test_chessboard_wizard_data PROPERTIES LABELS "gui;data")
 # residuals in the status bar, stale or missing calibrations; the colour capture and pipeline.
 pedis_add_test(test_capture_workflow_gui SOURCES gui/test_capture_workflow_gui.cpp LIBS pedis_app LABEL gui)
 set_tests_properties(test_capture_workflow_gui PROPERTIES TIMEOUT 1200 ENVIRONMENT QTEST_FUNCTION_TIMEOUT=900000)
+# The RGB-D rig's IR masks in the Segmentation dock (removed pixels as the reflection filter's).
+pedis_add_test(test_segmentation_overlays_gui SOURCES gui/test_segmentation_overlays_gui.cpp LIBS pedis_app LABEL gui)
+add_dependencies(test_segmentation_overlays_gui pedis-cli)
+set_tests_properties(test_segmentation_overlays_gui PROPERTIES TIMEOUT 600)
+# The status bar's calibration follows the workflow on screen (rig, colour rig, mesh, wound).
+pedis_add_test(test_calibration_status_gui SOURCES gui/test_calibration_status_gui.cpp LIBS pedis_app LABEL gui)
+set_tests_properties(test_calibration_status_gui PROPERTIES TIMEOUT 600)

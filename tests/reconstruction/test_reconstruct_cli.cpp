@@ -87,6 +87,32 @@ private slots:
             leftViews_ << left + "," + poseFile;
         }
     }
+    void irMaskOverlaysAreWritten() {
+        // One overlay per camera (issue #6): red pixels = removed by the IR mask, blue = outside
+        // the band-pass, as many as measurements.json counts; the removed ones match the
+        // clouds' loss (the mask never removes more than the depth pixels it saw).
+        const QJsonArray masks = readJson(reference_ + "/measurements.json")["ir_masks"].toArray();
+        QCOMPARE(masks.size(), 4);
+        std::size_t removedAll = 0;
+        for (const auto& m : masks) {
+            const QJsonObject o = m.toObject();
+            const io::RgbImage img = io::readRgbImage(reference_ + "/" + o["overlay"].toString());
+            QVERIFY(img.width > 0 && img.height > 0);
+            std::size_t red = 0, blue = 0;
+            for (std::size_t i = 0; i + 2 < img.pixels.size(); i += 3) {
+                const int r = img.pixels[i], g = img.pixels[i + 1], b = img.pixels[i + 2];
+                red += r > g + 60 && r > b + 60;
+                blue += b > r + 60 && b > g + 30;
+            }
+            QCOMPARE(qint64(red), o["removed_px"].toInteger());
+            QCOMPARE(qint64(blue), o["band_rejected_px"].toInteger());
+            QVERIFY(o["depth_px"].toInteger() > o["removed_px"].toInteger());
+            QVERIFY(std::abs(o["removed_fraction"].toDouble() -
+                             double(red) / double(o["depth_px"].toInteger())) < 1e-12);
+            removedAll += red;
+        }
+        QVERIFY2(removedAll > 0, "the simulated rig's platform reflections are not removed");
+    }
     void cloudsFromAnotherRigMeasureLikeTheRig() {
         QStringList args{"reconstruct", "--units", "m", "--out", tmp_.filePath("b")};
         for (const QString& v : views_) args << "--cloud" << v;
