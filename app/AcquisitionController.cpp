@@ -322,17 +322,32 @@ void AcquisitionController::refreshCalibrationStatus(const QString& folder) {
         calibrationLabel_->setToolTip({});
         return;
     }
-    // An open session's pipeline says which rig it came from; a new visit uses the chosen rig.
+    // An open session's pipeline says which rig it came from; a new visit (or a calibration
+    // folder of the wizard) uses the chosen rig.
+    const bool sessionOpen = sessionFolder_ && !sessionFolder_().isEmpty();
     const QString method =
-        folder.isEmpty() ? calibrationMethod()
-                         : workflows::calibrationMethodFor(shownPipeline_ == QLatin1String("foot"));
+        shownPipeline_ == QLatin1String("foot-color") ? workflows::calibrationMethodFor(false)
+        : sessionOpen                                 ? workflows::calibrationMethodFor(true)
+                                                      : calibrationMethod();
     const auto last = savedCalibration(folder, method);
     if (!last && pipelineCalibration_ && !folder.isEmpty()) {  // the session's own frames
-        calibrationLabel_->setText(tr("Calibrated from this session's calibration frames: %1")
-                                       .arg(pipelineCalibration_->summary()));
+        QString text = pipelineCalibration_->summary();
+        if (auto t = std::dynamic_pointer_cast<const calibration::TowerCalibration>(
+                pipelineCalibration_))
+            text = tr("Tower block calibration from this session's frames: mean residual %1 mm, %2 "
+                      "cameras")
+                       .arg(t->meanResidual_mm, 0, 'f', 2)
+                       .arg(t->cameras.size());
+        else if (auto c = std::dynamic_pointer_cast<const colourfoot::ColourCalibration>(
+                     pipelineCalibration_))
+            text = tr("Line-grid calibration from this session's images: RMS %1 px, %2 cameras")
+                       .arg(c->rms_px, 0, 'f', 3)
+                       .arg(c->cameras.size());
+        calibrationLabel_->setText(text);
         calibrationLabel_->setStyleSheet({});
-        calibrationLabel_->setToolTip(tr(
-            "No calibration saved by the wizard; calibrate the rig (Ctrl+Shift+K) to reuse one"));
+        calibrationLabel_->setToolTip(tr("%1\nNo calibration saved by the wizard; calibrate the "
+                                         "rig (Ctrl+Shift+K) to reuse one")
+                                          .arg(pipelineCalibration_->summary()));
         return;
     }
     if (!last) {

@@ -731,6 +731,44 @@ Faire quand même l&apos;acquisition avec cet étalonnage ?</translation>
         <source>This rig has no saved calibration. Calibrate it first (Workflow &gt; Calibrate the rig, Ctrl+Shift+K), then capture.</source>
         <translation>Ce dispositif n&apos;a pas d&apos;étalonnage enregistré. Étalonnez-le d&apos;abord (Flux de travail &gt; Étalonner le dispositif, Ctrl+Maj+K), puis faites l&apos;acquisition.</translation>
     </message>
+    <message>
+        <source>Calibrated from %1</source>
+        <translation>Étalonné à partir de %1</translation>
+    </message>
+    <message>
+        <source>Wound camera calibration unreadable: %1</source>
+        <translation>Étalonnage de la caméra des plaies illisible : %1</translation>
+    </message>
+    <message>
+        <source>Wound camera: calibrated from this session&apos;s chessboard photos when the pipeline runs</source>
+        <translation>Caméra des plaies : étalonnée à partir des photos du damier de cette session quand le pipeline s&apos;exécute</translation>
+    </message>
+    <message>
+        <source>No wound camera calibration: calibrate it (Calibrate &gt; Wound camera) before importing photos</source>
+        <translation>Aucun étalonnage de la caméra des plaies : étalonnez-la (Étalonner &gt; Caméra des plaies) avant d&apos;importer des photos</translation>
+    </message>
+    <message>
+        <source>from this session&apos;s chessboard photos</source>
+        <translation>à partir des photos du damier de cette session</translation>
+    </message>
+    <message>
+        <source>Wound camera %1: chessboard calibration %2, RMS %3 px (%4 photos)</source>
+        <translation>Caméra des plaies %1 : étalonnage au damier %2, RMS %3 px (%4 photos)</translation>
+    </message>
+    <message>
+        <source>Tower block calibration from this session&apos;s frames: mean residual %1 mm, %2 cameras</source>
+        <translation>Étalonnage par bloc-tour à partir des images de cette session : résidu moyen %1 mm, %2 caméras</translation>
+    </message>
+    <message>
+        <source>Line-grid calibration from this session&apos;s images: RMS %1 px, %2 cameras</source>
+        <translation>Étalonnage par mire à lignes à partir des images de cette session : RMS %1 px, %2 caméras</translation>
+    </message>
+    <message>
+        <source>%1
+No calibration saved by the wizard; calibrate the rig (Ctrl+Shift+K) to reuse one</source>
+        <translation>%1
+Aucun étalonnage enregistré par l&apos;assistant ; étalonnez le dispositif (Ctrl+Maj+K) pour en réutiliser un</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::FootReviewController</name>
@@ -1208,6 +1246,14 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
     <message>
         <source>HSI silhouettes on the blue background (line-grid document §2.3): the foot as seen, background darkened, outline in yellow.</source>
         <translation>Silhouettes HSI sur le fond bleu (document de la grille de lignes, §2.3) : le pied tel qu&apos;il est vu, fond assombri, contour en jaune.</translation>
+    </message>
+    <message>
+        <source>%1 % removed, %2 % outside the band-pass</source>
+        <translation>%1 % supprimés, %2 % hors du passe-bande</translation>
+    </message>
+    <message>
+        <source>IR masks (RGB-D document §4.2: Otsu threshold of the IR image, opening; the mask selects the depth pixels). %1 removed by the mask (reflections), %2 kept but outside the band-pass; grey: the IR image.</source>
+        <translation>Masques IR (document RGB-D, §4.2 : seuil d&apos;Otsu de l&apos;image IR, ouverture ; le masque sélectionne les pixels de profondeur). %1 supprimés par le masque (reflets), %2 conservés mais hors du passe-bande ; gris : l&apos;image IR.</translation>
     </message>
 </context>
 <context>

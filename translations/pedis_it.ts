@@ -731,6 +731,44 @@ Acquisire comunque con questa calibrazione?</translation>
         <source>This rig has no saved calibration. Calibrate it first (Workflow &gt; Calibrate the rig, Ctrl+Shift+K), then capture.</source>
         <translation>Questo sistema non ha una calibrazione salvata. Calibratelo prima (Flusso di lavoro &gt; Calibra il sistema, Ctrl+Maiusc+K), poi acquisite.</translation>
     </message>
+    <message>
+        <source>Calibrated from %1</source>
+        <translation>Calibrata da %1</translation>
+    </message>
+    <message>
+        <source>Wound camera calibration unreadable: %1</source>
+        <translation>Calibrazione della fotocamera delle ferite illeggibile: %1</translation>
+    </message>
+    <message>
+        <source>Wound camera: calibrated from this session&apos;s chessboard photos when the pipeline runs</source>
+        <translation>Fotocamera delle ferite: calibrata dalle foto della scacchiera di questa sessione quando la pipeline viene eseguita</translation>
+    </message>
+    <message>
+        <source>No wound camera calibration: calibrate it (Calibrate &gt; Wound camera) before importing photos</source>
+        <translation>Nessuna calibrazione della fotocamera delle ferite: calibratela (Calibra &gt; Fotocamera delle ferite) prima di importare le foto</translation>
+    </message>
+    <message>
+        <source>from this session&apos;s chessboard photos</source>
+        <translation>dalle foto della scacchiera di questa sessione</translation>
+    </message>
+    <message>
+        <source>Wound camera %1: chessboard calibration %2, RMS %3 px (%4 photos)</source>
+        <translation>Fotocamera delle ferite %1: calibrazione con scacchiera %2, RMS %3 px (%4 foto)</translation>
+    </message>
+    <message>
+        <source>Tower block calibration from this session&apos;s frames: mean residual %1 mm, %2 cameras</source>
+        <translation>Calibrazione con blocco a torre dalle immagini di questa sessione: residuo medio %1 mm, %2 telecamere</translation>
+    </message>
+    <message>
+        <source>Line-grid calibration from this session&apos;s images: RMS %1 px, %2 cameras</source>
+        <translation>Calibrazione con modello a linee dalle immagini di questa sessione: RMS %1 px, %2 telecamere</translation>
+    </message>
+    <message>
+        <source>%1
+No calibration saved by the wizard; calibrate the rig (Ctrl+Shift+K) to reuse one</source>
+        <translation>%1
+Nessuna calibrazione salvata dalla procedura guidata; calibrate il sistema (Ctrl+Maiusc+K) per riutilizzarne una</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::FootReviewController</name>
@@ -1208,6 +1246,14 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     <message>
         <source>HSI silhouettes on the blue background (line-grid document §2.3): the foot as seen, background darkened, outline in yellow.</source>
         <translation>Silhouette HSI sullo sfondo blu (documento della griglia di linee, §2.3): il piede come è visto, sfondo scurito, contorno in giallo.</translation>
+    </message>
+    <message>
+        <source>%1 % removed, %2 % outside the band-pass</source>
+        <translation>%1 % rimossi, %2 % fuori dal passa-banda</translation>
+    </message>
+    <message>
+        <source>IR masks (RGB-D document §4.2: Otsu threshold of the IR image, opening; the mask selects the depth pixels). %1 removed by the mask (reflections), %2 kept but outside the band-pass; grey: the IR image.</source>
+        <translation>Maschere IR (documento RGB-D §4.2: soglia di Otsu dell&apos;immagine IR, apertura; la maschera seleziona i pixel di profondità). %1 rimossi dalla maschera (riflessi), %2 mantenuti ma fuori dal passa-banda; grigio: l&apos;immagine IR.</translation>
     </message>
 </context>
 <context>

@@ -730,6 +730,44 @@ Capture with this calibration anyway?</source>
         <source>This rig has no saved calibration. Calibrate it first (Workflow &gt; Calibrate the rig, Ctrl+Shift+K), then capture.</source>
         <translation>该设备没有已保存的标定。请先标定（工作流程 &gt; 标定设备，Ctrl+Shift+K），然后再采集。</translation>
     </message>
+    <message>
+        <source>Calibrated from %1</source>
+        <translation>标定来源：%1</translation>
+    </message>
+    <message>
+        <source>Wound camera calibration unreadable: %1</source>
+        <translation>伤口相机标定无法读取：%1</translation>
+    </message>
+    <message>
+        <source>Wound camera: calibrated from this session&apos;s chessboard photos when the pipeline runs</source>
+        <translation>伤口相机：运行流程时根据本次会话的棋盘格照片标定</translation>
+    </message>
+    <message>
+        <source>No wound camera calibration: calibrate it (Calibrate &gt; Wound camera) before importing photos</source>
+        <translation>没有伤口相机标定：导入照片前请先标定（标定 &gt; 伤口相机）</translation>
+    </message>
+    <message>
+        <source>from this session&apos;s chessboard photos</source>
+        <translation>根据本次会话的棋盘格照片</translation>
+    </message>
+    <message>
+        <source>Wound camera %1: chessboard calibration %2, RMS %3 px (%4 photos)</source>
+        <translation>伤口相机 %1：棋盘格标定 %2，RMS %3 px（%4 张照片）</translation>
+    </message>
+    <message>
+        <source>Tower block calibration from this session&apos;s frames: mean residual %1 mm, %2 cameras</source>
+        <translation>根据本次会话帧的塔形标定块标定：平均残差 %1 mm，%2 台相机</translation>
+    </message>
+    <message>
+        <source>Line-grid calibration from this session&apos;s images: RMS %1 px, %2 cameras</source>
+        <translation>根据本次会话图像的线网格标定：RMS %1 px，%2 台相机</translation>
+    </message>
+    <message>
+        <source>%1
+No calibration saved by the wizard; calibrate the rig (Ctrl+Shift+K) to reuse one</source>
+        <translation>%1
+向导未保存标定；请标定设备（Ctrl+Shift+K）以便重复使用</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::FootReviewController</name>
@@ -1207,6 +1245,14 @@ Recover them? The saved session stays as it is until you save.</source>
     <message>
         <source>HSI silhouettes on the blue background (line-grid document §2.3): the foot as seen, background darkened, outline in yellow.</source>
         <translation>蓝色背景上的 HSI 轮廓（线栅文档 §2.3）：所见的足部，背景变暗，轮廓为黄色。</translation>
+    </message>
+    <message>
+        <source>%1 % removed, %2 % outside the band-pass</source>
+        <translation>已去除 %1 %，%2 % 在带通范围外</translation>
+    </message>
+    <message>
+        <source>IR masks (RGB-D document §4.2: Otsu threshold of the IR image, opening; the mask selects the depth pixels). %1 removed by the mask (reflections), %2 kept but outside the band-pass; grey: the IR image.</source>
+        <translation>IR 掩膜（RGB-D 文档 §4.2：IR 图像的 Otsu 阈值、开运算；掩膜选择深度像素）。%1 被掩膜去除（反射），%2 保留但在带通范围外；灰色：IR 图像。</translation>
     </message>
 </context>
 <context>

@@ -102,7 +102,8 @@ class TestSegmentationOverlaysGui : public QObject {
         // The status bar: the tower calibration the pipeline computed from the session's frames.
         auto* label = w.findChild<QLabel*>("lastCalibration");
         QVERIFY(label && label->isVisible());
-        QVERIFY2(label->text().contains("tower calibration of 4 cameras") &&
+        QVERIFY2(label->text().contains("Tower block calibration from this session's frames") &&
+                     label->text().contains("4 cameras") &&
                      !label->text().contains("No calibration"),
                  qPrintable(label->text()));
     }

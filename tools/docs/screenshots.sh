@@ -30,3 +30,21 @@ shoot foot foot-review "$work/foot-rgbd"
 shoot colour colour "$work/foot-color"
 "$cli" simulate wound --out "$work/wound" --seed 21 > /dev/null 2>&1
 shoot wound wound-review "$work/wound"
+# Records (issue #7): a patient with three wound visits four weeks apart, the ulcer shrinking;
+# the sessions run through the wound pipeline and attached with pedis-cli records.
+db=$work/records.sqlite
+rec() { "$cli" records --db "$db" "$@"; }
+rec patient add --identifier MRN-1001 --family Doe --given Jane --birth-date 1950-03-04 --sex F > /dev/null
+n=0
+for visit in "2026-01-05 44 30" "2026-02-02 36 25" "2026-03-02 26 18"; do
+    read -r date length width <<< "$visit"
+    n=$((n + 1))
+    s=$work/wound-visit-$n
+    "$cli" simulate wound --out "$s" --seed $((30 + n)) --set image_width_px=1600 --set image_height_px=1200 \
+        --set focal_px=2000 --set wound_length_mm="$length" --set wound_width_mm="$width" > /dev/null 2>&1
+    "$cli" run "$s" --out "$s/results" > /dev/null 2>&1
+    v=$(rec visit add MRN-1001 --date "$date")
+    rec scan add --visit "$v" --session "$s" --results "$s/results" --site "left shin" > /dev/null
+done
+rec note add MRN-1001 --visit "$v" --text "Dressing changed to foam; offloading boot." > /dev/null
+shoot records records "$db"
