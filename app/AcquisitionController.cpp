@@ -325,10 +325,10 @@ void AcquisitionController::refreshCalibrationStatus(const QString& folder) {
     // An open session's pipeline says which rig it came from; a new visit (or a calibration
     // folder of the wizard) uses the chosen rig.
     const bool sessionOpen = sessionFolder_ && !sessionFolder_().isEmpty();
-    const QString method =
-        shownPipeline_ == QLatin1String("foot-color") ? workflows::calibrationMethodFor(false)
-        : sessionOpen                                 ? workflows::calibrationMethodFor(true)
-                                                      : calibrationMethod();
+    const QString method = shownPipeline_ == QLatin1String("foot-color")
+                               ? workflows::calibrationMethodFor(false)
+                           : sessionOpen ? workflows::calibrationMethodFor(true)
+                                         : calibrationMethod();
     const auto last = savedCalibration(folder, method);
     if (!last && pipelineCalibration_ && !folder.isEmpty()) {  // the session's own frames
         QString text = pipelineCalibration_->summary();
