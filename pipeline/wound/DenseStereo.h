@@ -8,12 +8,12 @@
 //   DenseStereoOptions o;                            // every 2nd pixel of the ROI
 //   TwoViewReconstruction dense = denseStereo(scaled, o);   // points replaced, same frame/units
 //
-// With further photos (3, 4, ...) and all_pairs (on), photo 1 is matched with each of them too, and
-// the points put on one grid of photo-1 pixels. fusion "holes" (default): the further pairs fill
-// only the cells photos 1-2 left empty; "median": every pair's points fused per cell (median depth,
-// outliers dropped, averaged). On the simulated captures (test_wound_multiview, after the bundle
-// adjustment) "median" made the volume worse (5.2 % / 5.9 % off with 3 / 4 photos against 4.4 %
-// from photos 1-2), "holes" gave 4.3 % / 4.6 %.
+// With further photos (3, 4, ...) and all_pairs (off by default), photo 1 is matched with each of
+// them too, and the points put on one grid of photo-1 pixels. fusion "holes": the further pairs
+// fill only the cells photos 1-2 left empty; "median": every pair's points fused per cell (median
+// depth, outliers dropped, averaged). On the simulated captures (test_wound_multiview, after the
+// bundle adjustment, with the high-pass matching) "holes" made the volume worse (3.2 % / 3.4 % off
+// with 3 / 4 photos against 2.9 % from photos 1-2), so photos 1-2 alone make the surface.
 //
 // Method "none" passes the reconstruction through (the KLT points only).
 #include "core/Stage.h"
@@ -31,7 +31,7 @@ struct DenseStereoOptions {
     bool keepKlt = false;          ///< also keep the KLT points
     int matchMaxSide_px = 2000;    ///< photos with a longer side are matched at 1/2, 1/3 ... of their size
     /// photos 3+: also match photo 1 with each and fuse (off: photos 1-2 only)
-    bool allPairs = true;
+    bool allPairs = false;
     /// all_pairs: "median" of every pair per cell, or "holes" (pair 1-2 first)
     QString fusion = QStringLiteral("holes");
     double equalizeClip = 0;       ///< CLAHE clip limit before matching (0: off)
@@ -77,7 +77,8 @@ struct DenseStereoOptions {
                  "other pairs fill only the cells photos 1-2 left empty");
         b.flag("all_pairs", &O::allPairs,
                "With photos 3+: also match photo 1 with every further photo and fuse the points on "
-               "photo 1's pixel grid (off: photos 1-2 only)");
+               "photo 1's pixel grid (off: photos 1-2 only; on the simulated captures the "
+               "further pairs made the volume less exact)");
     }
 };
 

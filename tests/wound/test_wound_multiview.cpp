@@ -168,7 +168,7 @@ class TestWoundMultiView : public QObject {
             QVERIFY2(ba["final_rms_px"].toDouble() < ba["initial_rms_px"].toDouble(),
                      qPrintable(QJsonDocument(ba).toJson(QJsonDocument::Compact)));
         }
-        QCOMPARE(rec["surface_photos"].toArray().size(), count);  // dense.all_pairs (holes)
+        QCOMPARE(rec["surface_photos"].toArray().size(), 2);  // dense.all_pairs off by default
 
         Errors e;
         e.area = std::abs(j["area_cm2"].toDouble() / gt["area_cm2"].toDouble() - 1);
