@@ -8,7 +8,6 @@
 #include <QVBoxLayout>
 #include <QValueAxis>
 #include <algorithm>
-#include <cmath>
 
 namespace pedis::widgets {
 
@@ -53,8 +52,15 @@ QString FollowUpChart::summary() const {
     return summary_->text();
 }
 
-void FollowUpChart::setSeries(const records::Series& s) {
+void FollowUpChart::setSeries(const records::Series& s, const QString& title) {
     const auto [unit, factor] = displayUnit(s.unit);
+    QString name = title;
+    if (name.isEmpty()) {  // "wound_area_mm2" -> "wound area": the unit is the axis's, in display
+                           // units
+        QStringList words = s.metric.split('_', Qt::SkipEmptyParts);
+        if (words.size() > 1 && words.last() == s.unit) words.removeLast();
+        name = words.join(' ');
+    }
     QList<QPointF> points;
     double lo = 0, hi = 1, last = 1;
     for (const records::SeriesPoint& p : s.points) {
@@ -72,8 +78,8 @@ void FollowUpChart::setSeries(const records::Series& s) {
     x->setTickCount(std::min(9, int(std::max(28.0, last) / 7) + 2));
     y->setRange(std::max(0.0, lo - margin), hi + margin);
     const QString side = s.side.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(s.side);
-    y->setTitleText(QStringLiteral("%1%2 [%3]").arg(s.metric, side, unit));
-    chart()->setTitle(s.metric.isEmpty() ? QString() : QStringLiteral("%1%2").arg(s.metric, side));
+    y->setTitleText(QStringLiteral("%1%2 [%3]").arg(name, side, unit));
+    chart()->setTitle(name.isEmpty() ? QString() : QStringLiteral("%1%2").arg(name, side));
 
     QStringList lines;
     if (s.points.isEmpty()) {

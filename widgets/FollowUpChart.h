@@ -21,7 +21,9 @@ class FollowUpChart : public QWidget {
   public:
     explicit FollowUpChart(QWidget* parent = nullptr);
 
-    void setSeries(const records::Series& series);
+    /// `title`: the metric's name as the user reads it ("Wound area"); without one, the stored
+    /// key without its unit suffix ("wound area"). The axis shows it with the display unit.
+    void setSeries(const records::Series& series, const QString& title = {});
     /// Display unit and factor from the stored unit (mm2 -> cm2: 0.01, mm3 -> cm3: 0.001).
     static std::pair<QString, double> displayUnit(const QString& storedUnit);
 

@@ -479,7 +479,8 @@ void RecordsPage::fillSeries() {
     series_.side = side;
     if (series_.unit.isEmpty())  // no value yet: the unit is the metric name's suffix
         series_.unit = series_.metric.section('_', -1);
-    chart_->setSeries(series_);
+    // The wound entries name the metric ("Wound area"); a foot entry reads as its key and side.
+    chart_->setSeries(series_, side.isEmpty() ? metric_->currentText() : QString());
     const auto [unit, factor] = widgets::FollowUpChart::displayUnit(series_.unit);
     seriesTable_->clear();
     seriesTable_->setColumnCount(6);

@@ -38,7 +38,11 @@ class TestFollowUpChart : public QObject {
         auto* x = qobject_cast<QValueAxis*>(chart.chart()->axes(Qt::Horizontal).first());
         QVERIFY(y->min() <= 3.0 && y->max() >= 20.0);
         QVERIFY(x->min() <= 0 && x->max() >= 56);
-        QVERIFY(y->titleText().contains("cm²"));
+        // The name as read, with the display unit: never the stored key's mm2 beside cm2 values.
+        QCOMPARE(y->titleText(), QStringLiteral("wound area [cm²]"));
+        QCOMPARE(chart.chart()->title(), QStringLiteral("wound area"));
+        chart.setSeries(s, "Wound area");
+        QCOMPARE(y->titleText(), QStringLiteral("Wound area [cm²]"));
         QVERIFY2(chart.summary().contains("45.0 %") && chart.summary().contains("day 27"),
                  qPrintable(chart.summary()));
         QVERIFY2(chart.summary().contains("-85.0 %"), qPrintable(chart.summary()));  // 20 -> 3 cm2
@@ -57,6 +61,8 @@ class TestFollowUpChart : public QObject {
         s.unit = "mm";
         chart.setSeries(s);
         QCOMPARE(chart.line()->count(), 0);
+        auto* y = qobject_cast<QValueAxis*>(chart.chart()->axes(Qt::Vertical).first());
+        QCOMPARE(y->titleText(), QStringLiteral("foot length [mm]"));
         QVERIFY(chart.summary().contains("No values"));
         QCOMPARE(widgets::FollowUpChart::displayUnit("mm3").second, 0.001);
     }
