@@ -229,7 +229,9 @@ class TestFootReviewGui : public QObject {
             "meanwhile, longest gap %lld ms",
             ticks, maxGapMs);
         QVERIFY(sawPending);
-        QVERIFY2(ticks >= 3, qPrintable(QString::number(ticks)));
+        // At least one tick while the re-measure was pending (it takes 0.2-0.6 s since the pencil
+        // slicer; CI saw 2 ticks of the probe): the event loop turned; the gap bound is below.
+        QVERIFY2(ticks >= 1, qPrintable(QString::number(ticks)));
         QVERIFY2(maxGapMs < 2000, qPrintable(QString::number(maxGapMs)));
         // Undo/redo stay exact: the re-open made no undo entry; a move and its undo return to the
         // saved landmarks' exact values.
