@@ -212,16 +212,17 @@ void AcquisitionController::showWoundCalibration(const QString& folder) {
     QString problem;
     QString file = QSettings().value(QStringLiteral("woundCameraFile")).toString();
     bool sessionPhotos = false;
-    if (!folder.isEmpty()) {
+    if (!c && !folder.isEmpty()) {  // the session's camera file (read only when no result)
         file.clear();
         try {
             file = core::Session::load(folder)
                        .stageOptions("calibration")
                        .value("camera_file")
                        .toString();
-        } catch (const Error&) {
+        } catch (const Error& e) {
+            problem = e.message();  // shown instead of a calibration it cannot know
         }
-        sessionPhotos = file.isEmpty();
+        sessionPhotos = file.isEmpty() && problem.isEmpty();
     }
     if (!c && !file.isEmpty()) {
         try {

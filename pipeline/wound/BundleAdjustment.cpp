@@ -57,12 +57,12 @@ struct Reprojection {
     Eigen::Vector2d x_;
 };
 
-/// RMS reprojection residual over every observation of every photo (undistorted px).
-double rms(TwoViewReconstruction r, int* count) {
-    r.computeViewResiduals();
+/// RMS reprojection residual over every observation of every photo (undistorted px), from the
+/// per-photo residuals (TwoViewReconstruction::computeViewResiduals).
+double rms(const std::vector<ViewResidual>& residuals, int* count) {
     double sq = 0;
     int n = 0;
-    for (const ViewResidual& v : r.viewResiduals) {
+    for (const ViewResidual& v : residuals) {
         sq += v.rms_px * v.rms_px * v.points;
         n += v.points;
     }
@@ -94,7 +94,8 @@ TwoViewReconstruction bundleAdjust(const TwoViewReconstruction& in,
     rep.run = true;
     rep.photos = views;
     rep.points = int(n);
-    rep.initialRms_px = rms(r, &rep.observations);
+    r.computeViewResiduals();
+    rep.initialRms_px = rms(r.viewResiduals, &rep.observations);
 
     // Parameters: per photo angle-axis + translation, per point its position.
     std::vector<std::array<double, 6>> cams(static_cast<std::size_t>(views));
@@ -215,13 +216,13 @@ TwoViewReconstruction bundleAdjust(const TwoViewReconstruction& in,
                 .arg(out.points_camera1.size())
                 .arg(n)
                 .arg(o.maxReprojection_px));
-    rep.finalRms_px = rms(out, nullptr);
+    out.computeViewResiduals();
+    rep.finalRms_px = rms(out.viewResiduals, nullptr);
     out.bundle = rep;
     out.densePoints = int(out.points_camera1.size());
     out.reprojectionRms_px =
         std::sqrt(sq12 / std::max<std::size_t>(1, 2 * out.points_camera1.size()));
     out.rotationDeg = Eigen::AngleAxisd(out.T_camera2_camera1.linear()).angle() * 180 / M_PI;
-    out.computeViewResiduals();
     return out;
 }
 

@@ -7,6 +7,7 @@
 #include <map>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
 
 #include "core/Error.h"
 #include "wound/WoundCv.h"
@@ -183,13 +184,13 @@ std::vector<Eigen::Vector3d> densePair(const TwoViewReconstruction& r, int k,
 std::vector<Eigen::Vector3d> fuseOnGrid(const std::vector<std::vector<Eigen::Vector3d>>& pairs,
                                         const Eigen::Matrix3d& K, int step, bool holesOnly) {
     std::map<std::pair<int, int>, std::vector<Eigen::Vector3d>> cells;
-    std::map<std::pair<int, int>, char> first;
+    std::set<std::pair<int, int>> first;  // holesOnly: the cells the pair (1, 2) covers
     for (std::size_t k = 0; k < pairs.size(); ++k)
         for (const auto& p : pairs[k]) {
             const Eigen::Vector2d x = (K * p).hnormalized();
             const std::pair<int, int> cell{int(std::floor(x.y() / step)),
                                            int(std::floor(x.x() / step))};
-            if (holesOnly && k == 0) first[cell] = 1;
+            if (holesOnly && k == 0) first.insert(cell);
             if (holesOnly && k > 0 && first.count(cell)) continue;
             cells[cell].push_back(p);
         }

@@ -24,12 +24,11 @@ void WoundMeasureOptions::describe(core::OptionBinder<WoundMeasureOptions>& b) {
     b.real("ring_width_mm", &O::ringWidth_mm, "mm", 1, 40, "Peri-wound skin ring: its width (the reference surface is fitted to it)");
     b.real("ring_tolerance_mm", &O::ringTolerance_mm, "mm", 0.02, 5,
            "Skin-ring points this close to a RANSAC quadric are the skin; farther ones are "
-           "matching errors (the "
-           "smallest tolerance; see ring_noise_factor)");
+           "matching errors (the smallest tolerance; see ring_noise_factor)");
     b.real("ring_noise_factor", &O::ringNoiseFactor, "", 0, 10,
            "The RANSAC tolerance grows to this many times the ring's measured noise (robust spread "
-           "about its least-median "
-           "quadric) when that is larger than ring_tolerance_mm; 0: fixed tolerance");
+           "about its least-median quadric) when that is larger than ring_tolerance_mm; 0: fixed "
+           "tolerance");
     b.real("ring_max_tolerance_mm", &O::ringMaxTolerance_mm, "mm", 0.02, 5,
            "Largest RANSAC tolerance the ring's noise may set");
     b.real("ring_max_noise_mm", &O::ringMaxNoise_mm, "mm", 0.02, 5,
@@ -59,8 +58,7 @@ struct Reference {
     double rms = 0;
     double ransacInliers = 1;  // share of the ring within the tolerance of the RANSAC quadric
     double tolerance = 0;      // the RANSAC tolerance used (units of the points)
-    double noise =
-        0;  // robust spread of the ring about its least-median quadric (0: not estimated)
+    double noise = 0;          // ring's robust spread about its least-median quadric (0: none)
 
     static int terms(int d) { return (d + 1) * (d + 2) / 2; }
     Eigen::VectorXd basis(double x, double y) const {
@@ -428,7 +426,8 @@ WoundMeasurements measureWoundMask(const TwoViewReconstruction& r, const geometr
                 "noise (at most %2 mm; the model covers %3 % of the ring, %4 mm per pixel): the "
                 "peri-wound skin was not reconstructed reliably. Take the photos again in focus, "
                 "lit evenly (no shadow or glare on the skin) and 10-20 degrees apart; if the skin "
-                "shows little texture, take them a little closer; or widen ring_max_noise_mm")
+                "shows little texture, take them a little closer; or widen "
+                "measure.ring_max_noise_mm")
                 .arg(ref.noise * mmPerUnit, 0, 'f', 2)
                 .arg(o.ringMaxNoise_mm)
                 .arg(100 * ringCoverage, 0, 'f', 0)
@@ -442,7 +441,7 @@ WoundMeasurements measureWoundMask(const TwoViewReconstruction& r, const geometr
                 "whole wound and %5 mm of skin round it in view, in focus, lit evenly (no shadow "
                 "or glare on the skin) and 10-20 degrees apart; if the skin shows little texture, "
                 "take them a little closer; or lower dense.match_max_side_px, or widen "
-                "ring_max_tolerance_mm")
+                "measure.ring_max_tolerance_mm")
                 .arg(100 * ref.ransacInliers, 0, 'f', 0)
                 .arg(ref.tolerance * mmPerUnit, 0, 'f', 2)
                 .arg(100 * ringCoverage, 0, 'f', 0)

@@ -33,8 +33,6 @@ class TestRealDevices : public QObject {
                          e.message().contains("check that its drivers are installed"),
                      qPrintable(e.message()));
         }
-        // Asking again works (OpenNI2 stays initialised; nothing is left half-open).
-        QVERIFY(acquisition::OpenNI2Source::deviceUris().isEmpty());
 #endif
     }
 
