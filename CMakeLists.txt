@@ -36,6 +36,11 @@ endforeach()
 target_include_directories(pedis_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
 target_link_libraries(pedis_pcl INTERFACE ${FLANN_LIBRARIES} Eigen3::Eigen)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+# nanoflann (header-only, Debian libnanoflann-dev): the k-d tree behind geometry::PointIndex.
+find_path(PEDIS_NANOFLANN_INCLUDE_DIR nanoflann.hpp)
+if(NOT PEDIS_NANOFLANN_INCLUDE_DIR)
+  message(FATAL_ERROR "nanoflann.hpp not found: install Debian's libnanoflann-dev (make deps)")
+endif()
 # Bundle adjustment of the wound photos (Debian libceres-dev 2.1; glog, gflags, SuiteSparse, no Qt);
 # private to pipeline/wound's .cpp files.
 find_package(Ceres 2.1 REQUIRED)

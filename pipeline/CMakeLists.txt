@@ -25,6 +25,7 @@ set(PEDIS_PCL_PRIVATE pedis_pcl)
 
 pedis_add_domain(pedis_core core PRIVATE_LIBS pedis_pcl ${OpenCV_LIBS} VTK::CommonCore)
 pedis_add_domain(pedis_geometry geometry DEPENDS pedis_core)
+target_include_directories(pedis_geometry SYSTEM PRIVATE ${PEDIS_NANOFLANN_INCLUDE_DIR})
 pedis_add_domain(pedis_render render DEPENDS pedis_geometry VTK::CommonCore VTK::CommonDataModel
   PRIVATE_LIBS ${PEDIS_VTK_PRIVATE})
 # The OSMesa renderer is its own library (pedis_offscreen below), not part of pedis_render.

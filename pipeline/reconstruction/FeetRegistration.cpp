@@ -7,15 +7,16 @@
 
 #include <pcl/common/transforms.h>
 #include <pcl/features/normal_3d.h>
-#include <pcl/filters/radius_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
-#include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/correspondence_estimation.h>
 #include <pcl/registration/icp.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/surface/mls.h>
+
+#include "geometry/PclPointSearch.h"
+#include "geometry/PointIndex.h"
 
 namespace pedis::reconstruction {
 
@@ -48,9 +49,8 @@ Xyz::Ptr voxel(const Xyz::ConstPtr& in, double leaf) {
 
 Pn::Ptr withNormals(const Xyz::ConstPtr& in, double radius) {
     pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
-    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
     ne.setInputCloud(in);
-    ne.setSearchMethod(tree);
+    ne.setSearchMethod(std::make_shared<geometry::PclPointSearch<pcl::PointXYZ>>(false));
     ne.setRadiusSearch(radius);
     pcl::PointCloud<pcl::Normal> normals;
     ne.compute(normals);
@@ -68,56 +68,51 @@ Pn::Ptr withNormals(const Xyz::ConstPtr& in, double radius) {
     return out;
 }
 
-pcl::PointXYZ p2xyz(const pcl::PointNormal& p) { return pcl::PointXYZ(p.x, p.y, p.z); }
-
-Pn::Ptr asPn(const Xyz& in) {
-    Pn::Ptr out(new Pn);
-    out->reserve(in.size());
-    for (const auto& q : in) {
-        pcl::PointNormal p;
-        p.x = q.x, p.y = q.y, p.z = q.z;
-        p.normal_x = p.normal_y = p.normal_z = 0;
-        out->push_back(p);
-    }
-    return out;
-}
-
 /// Fraction of `source` within `dist` of `target`. A search bounded by `dist` (the nearest point
 /// within it, or none) gives up early on points far from the target, where an unbounded nearest
 /// neighbour search visits much of the tree: most of a view's points when views overlap little.
-double overlapOf(const Xyz& source, const pcl::KdTreeFLANN<pcl::PointXYZ>& target, double dist) {
+double overlapOf(const Xyz& source, const geometry::PointIndex& target, double dist) {
     if (source.empty()) return 0;
-    std::vector<int> idx(1);
-    std::vector<float> d2(1);
     std::size_t close = 0;
     for (const auto& p : source)
-        if (target.radiusSearch(p, dist, idx, d2, 1) > 0) ++close;
+        if (target.nearest({p.x, p.y, p.z}, float(dist)) >= 0) ++close;
     return double(close) / double(source.size());
 }
 
 /// PCL's nearest-point correspondences, each searched only within the round's correspondence
 /// distance (same pairs as PCL's unbounded search followed by its distance test; much faster
-/// for the points of a view that the model does not cover).
+/// for the points of a view that the model does not cover), in a PointIndex of the target built
+/// once per target (the ICP is given an empty search it must not rebuild: see
+/// alignCoarseThenFine).
 template <class Point>
 class BoundedCorrespondences
     : public pcl::registration::CorrespondenceEstimation<Point, Point, float> {
   public:
     void determineCorrespondences(pcl::Correspondences& pairs, double maxDistance) override {
         pairs.clear();
-        if (!this->initCompute()) return;
+        if (!this->target_ || !pcl::PCLBase<Point>::initCompute()) return;
+        if (!index_ || indexed_ != this->target_.get() || indexedSize_ != this->target_->size()) {
+            index_ = std::make_shared<geometry::PointIndex>(geometry::PointIndex::of(*this->target_));
+            indexed_ = this->target_.get(), indexedSize_ = this->target_->size();
+        }
         pairs.reserve(this->indices_->size());
-        pcl::Indices index(1);
-        std::vector<float> d2(1);
-        for (const auto i : *this->indices_)
-            if (this->tree_->radiusSearch((*this->input_)[std::size_t(i)], maxDistance, index, d2,
-                                          1) > 0)
-                pairs.emplace_back(i, index[0], d2[0]);
-        this->deinitCompute();
+        float d2 = 0;
+        for (const auto i : *this->indices_) {
+            const auto& p = (*this->input_)[std::size_t(i)];
+            const int j = index_->nearest({p.x, p.y, p.z}, float(maxDistance), &d2);
+            if (j >= 0) pairs.emplace_back(i, j, d2);
+        }
+        pcl::PCLBase<Point>::deinitCompute();
     }
     typename pcl::registration::CorrespondenceEstimationBase<Point, Point, float>::Ptr clone()
         const override {
         return std::make_shared<BoundedCorrespondences>(*this);
     }
+
+  private:
+    std::shared_ptr<const geometry::PointIndex> index_;
+    const void* indexed_ = nullptr;
+    std::size_t indexedSize_ = 0;
 };
 
 std::vector<Eigen::Vector3f> transformed(const std::vector<Eigen::Vector3f>& pts, const Eigen::Matrix4d& T) {
@@ -137,6 +132,8 @@ bool alignCoarseThenFine(Icp& icp, const CloudPtr& source, const CloudPtr& targe
     icp.setCorrespondenceEstimation(std::make_shared<BoundedCorrespondences<Point>>());
     icp.setInputSource(source);
     icp.setInputTarget(target);
+    // The correspondences search their own index: PCL must not build its k-d tree of the target.
+    icp.setSearchMethodTarget(std::make_shared<pcl::search::KdTree<Point>>(), true);
 
     // Converged when a step moves the view by less than converged_step_mm (the epsilon is
     // squared, mm^2) and turns it by less than 0.8 degrees, or the mean squared pair distance
@@ -196,8 +193,7 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
     }
     for (std::size_t step = 1; step < n; ++step) {
         if (cancelled && cancelled()) throw CancelledError();
-        pcl::KdTreeFLANN<pcl::PointXYZ> modelTree;
-        modelTree.setInputCloud(model);
+        const geometry::PointIndex modelTree = geometry::PointIndex::of(*model);
         // The adjacent view: the unregistered one overlapping the model most.
         std::size_t next = n;
         double best = -1;
@@ -228,13 +224,12 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
         pcl::transformPointCloud(*down[next], moved, T);
         r.overlap = overlapOf(moved, modelTree, o.fineCorrespondence_mm);
         {
-            std::vector<int> idx(1);
-            std::vector<float> d2(1);
             double sum = 0;
             std::size_t k = 0;
+            float d2 = 0;
             for (const auto& p : moved)
-                if (modelTree.radiusSearch(p, o.fineCorrespondence_mm, idx, d2, 1) > 0)
-                    sum += d2[0], ++k;
+                if (modelTree.nearest({p.x, p.y, p.z}, float(o.fineCorrespondence_mm), &d2) >= 0)
+                    sum += d2, ++k;
             r.rms_mm = k ? std::sqrt(sum / double(k)) : 0;
         }
         r.converged = converged && T.allFinite();
@@ -270,12 +265,16 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
     if (o.outlierMinNeighbours > 0 && !thin->empty()) {
         // Stray points (reflections the IR mask missed, mixed pixels) are isolated: the hole
         // filling takes the top and the sole from the extreme points, so drop them first.
-        pcl::RadiusOutlierRemoval<pcl::PointXYZ> ror;
-        ror.setInputCloud(thin);
-        ror.setRadiusSearch(o.outlierRadius_mm);
-        ror.setMinNeighborsInRadius(o.outlierMinNeighbours);
+        // pcl::RadiusOutlierRemoval's rule (a point counts itself: kept with more than
+        // min_neighbours points within the radius), counted in a PointIndex: PCL's filter can
+        // only search with its own k-d tree, at three times the cost here.
+        const geometry::PointIndex index = geometry::PointIndex::of(*thin);
+        const auto atLeast = std::size_t(o.outlierMinNeighbours) + 1;
         Xyz::Ptr kept(new Xyz);
-        ror.filter(*kept);
+        kept->reserve(thin->size());
+        for (const auto& p : *thin)
+            if (index.countWithin({p.x, p.y, p.z}, float(o.outlierRadius_mm), atLeast) >= atLeast)
+                kept->push_back(p);
         thin = kept;
     }
 
@@ -284,9 +283,8 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
     Pn result;
     if (o.smooth && thin->size() > 10) {
         pcl::MovingLeastSquares<pcl::PointXYZ, pcl::PointNormal> mls;
-        pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
         mls.setInputCloud(thin);
-        mls.setSearchMethod(tree);
+        mls.setSearchMethod(std::make_shared<geometry::PclPointSearch<pcl::PointXYZ>>(false));
         mls.setSearchRadius(o.mlsRadius_mm);
         mls.setPolynomialOrder(o.mlsOrder);
         mls.setComputeNormals(true);
@@ -305,8 +303,7 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
     for (std::size_t i = 0; i < viewpoints_mm.size() && i < n; ++i)
         centres.push_back((corr[i].cast<float>() * viewpoints_mm[i].homogeneous()).head<3>());
     const bool byCamera = centres.size() == n && !all->empty();
-    pcl::KdTreeFLANN<pcl::PointXYZ> origin;
-    if (byCamera) origin.setInputCloud(all);
+    const geometry::PointIndex origin = byCamera ? geometry::PointIndex::of(*all) : geometry::PointIndex();
     Eigen::Vector3f c = Eigen::Vector3f::Zero();
     for (const auto& p : result) c += Eigen::Vector3f(p.x, p.y, p.z);
     if (!result.empty()) c /= float(result.size());
@@ -319,7 +316,7 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
         nrm.normalize();
         float vote = 0;
         if (byCamera) {
-            const int found = origin.nearestKSearch(p2xyz(p), kVoters, idx, d2);
+            const int found = origin.nearestK(q, kVoters, idx.data(), d2.data());
             for (int k = 0; k < found; ++k)
                 vote += nrm.dot((centres[std::size_t(viewOf[std::size_t(idx[std::size_t(k)])])] - q).normalized());
         } else {

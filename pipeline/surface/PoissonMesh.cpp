@@ -3,9 +3,7 @@
 #include <pcl/conversions.h>
 #include <pcl/features/normal_3d.h>
 #include <pcl/filters/voxel_grid.h>
-#include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
-#include <pcl/search/kdtree.h>
 
 #include <vtkFillHolesFilter.h>
 #include <vtkNew.h>
@@ -17,6 +15,8 @@
 #include <numeric>
 
 #include "core/Error.h"
+#include "geometry/PclPointSearch.h"
+#include "geometry/PointIndex.h"
 #include "surface/PoissonWorker.h"
 #include "render/VtkConvert.h"
 
@@ -85,15 +85,12 @@ void refineOntoPoints(geometry::TriangleMesh& mesh,
                       const pcl::PointCloud<pcl::PointNormal>::Ptr& points, double radius,
                       int neighbours) {
     if (radius <= 0 || points->empty()) return;
-    pcl::KdTreeFLANN<pcl::PointNormal> tree;
-    tree.setInputCloud(points);
+    const geometry::PointIndex tree = geometry::PointIndex::of(*points);
     std::vector<int> idx(static_cast<std::size_t>(neighbours));
     std::vector<float> d2(static_cast<std::size_t>(neighbours));
     const float r2 = float(radius * radius), s2 = float(radius * radius / 4);
-    pcl::PointNormal q;
     for (auto& v : mesh.vertices_mm) {
-        q.x = v.x(), q.y = v.y(), q.z = v.z();
-        const int found = tree.nearestKSearch(q, neighbours, idx, d2);
+        const int found = tree.nearestK(v, neighbours, idx.data(), d2.data());
         float wSum = 0, offset = 0;
         Eigen::Vector3f normal = Eigen::Vector3f::Zero();
         for (int k = 0; k < found; ++k) {
@@ -138,7 +135,7 @@ geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const Pois
     if (!hasNormals) {
         pcl::NormalEstimation<pcl::PointNormal, pcl::PointNormal> ne;
         ne.setInputCloud(down);
-        ne.setSearchMethod(pcl::search::KdTree<pcl::PointNormal>::Ptr(new pcl::search::KdTree<pcl::PointNormal>));
+        ne.setSearchMethod(std::make_shared<geometry::PclPointSearch<pcl::PointNormal>>(false));
         ne.setKSearch(o.normalNeighbours);
         ne.compute(*down);
     }
