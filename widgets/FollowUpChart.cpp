@@ -2,6 +2,7 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QGraphicsSimpleTextItem>
 #include <QLabel>
 #include <QLegend>
 #include <QLineSeries>
@@ -28,8 +29,9 @@ FollowUpChart::FollowUpChart(QWidget* parent)
     line_->attachAxis(x);
     line_->attachAxis(y);
     line_->setPointsVisible(true);
-    line_->setPointLabelsVisible(true);
-    line_->setPointLabelsClipping(false);
+    // The labels are ours (placePointLabels): Qt 6.4 formats @yPoint with every digit.
+    line_->setPointLabelsVisible(false);
+    connect(chart, &QChart::plotAreaChanged, this, &FollowUpChart::placePointLabels);
     view_->setChart(chart);
     view_->setRenderHint(QPainter::Antialiasing);
     summary_->setWordWrap(true);
@@ -52,7 +54,23 @@ QString FollowUpChart::summary() const {
     return summary_->text();
 }
 
-void FollowUpChart::setSeries(const records::Series& s, const QString& title) {
+QStringList FollowUpChart::pointLabels() const {
+    QStringList texts;
+    for (const QGraphicsSimpleTextItem* l : labels_) texts << l->text();
+    return texts;
+}
+
+void FollowUpChart::placePointLabels() {
+    for (int i = 0; i < labels_.size() && i < line_->count(); ++i) {
+        const QPointF at = chart()->mapToPosition(line_->at(i), line_);
+        const QRectF box = labels_[i]->boundingRect();
+        // Centred above the point, as Qt Charts places its own labels.
+        labels_[i]->setPos(at.x() - box.width() / 2,
+                           at.y() - box.height() - line_->markerSize() / 2);
+    }
+}
+
+void FollowUpChart::setSeries(const records::Series& s, const QString& title, int decimals) {
     const auto [unit, factor] = displayUnit(s.unit);
     QString name = title;
     if (name.isEmpty()) {  // "wound_area_mm2" -> "wound area": the unit is the axis's, in display
@@ -70,7 +88,15 @@ void FollowUpChart::setSeries(const records::Series& s, const QString& title) {
         last = std::max(last, double(p.day));
     }
     line_->replace(points);
-    line_->setPointLabelsFormat(QStringLiteral("@yPoint"));
+    qDeleteAll(labels_);
+    labels_.clear();
+    for (const QPointF& p : points) {
+        auto* label = new QGraphicsSimpleTextItem(QString::number(p.y(), 'f', decimals), chart());
+        label->setFont(line_->pointLabelsFont());
+        label->setBrush(line_->pointLabelsColor());
+        label->setZValue(10);  // above the line and its points
+        labels_ << label;
+    }
     auto* x = qobject_cast<QValueAxis*>(chart()->axes(Qt::Horizontal).value(0));
     auto* y = qobject_cast<QValueAxis*>(chart()->axes(Qt::Vertical).value(0));
     const double margin = std::max((hi - lo) * 0.15, std::abs(hi) * 0.05 + 1e-6);
@@ -80,6 +106,7 @@ void FollowUpChart::setSeries(const records::Series& s, const QString& title) {
     const QString side = s.side.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(s.side);
     y->setTitleText(QStringLiteral("%1%2 [%3]").arg(name, side, unit));
     chart()->setTitle(name.isEmpty() ? QString() : QStringLiteral("%1%2").arg(name, side));
+    placePointLabels();  // the axes' new ranges (plotAreaChanged only follows the geometry)
 
     QStringList lines;
     if (s.points.isEmpty()) {
@@ -87,7 +114,7 @@ void FollowUpChart::setSeries(const records::Series& s, const QString& title) {
     } else {
         const records::SeriesPoint& lastPoint = s.points.last();
         lines << tr("%n visit(s); last: %1 %2 on day %3", nullptr, int(s.points.size()))
-                     .arg(lastPoint.value * factor, 0, 'f', 2)
+                     .arg(lastPoint.value * factor, 0, 'f', decimals)
                      .arg(unit)
                      .arg(lastPoint.day);
         if (lastPoint.changeFromBaselinePct)

@@ -25,6 +25,7 @@
 
 #include "FollowUpChart.h"
 #include "core/Error.h"
+#include "measurement/MeasurementDefinitions.h"
 #include "records/SessionImport.h"
 
 namespace pedis::app {
@@ -45,6 +46,14 @@ QTableWidget* makeTable(QWidget* parent, const QString& name) {
     t->verticalHeader()->hide();
     t->horizontalHeader()->setStretchLastSection(true);
     return t;
+}
+
+/// Decimals of `metric`'s values in display units (cm2, cm3, mm): the measurement panels' and the
+/// report's (MeasurementDefinition::decimals), so that a value reads the same everywhere.
+int displayDecimals(const QString& metric) {
+    if (const auto d = measurement::findMeasurementDefinition(records::resultsKey(metric)))
+        return d->decimals;
+    return metric.endsWith("_mm2") || metric.endsWith("_mm3") ? 2 : 1;  // cm2, cm3; mm
 }
 
 void setRow(QTableWidget* t, int row, const QStringList& cells) {
@@ -114,6 +123,8 @@ RecordsPage::RecordsPage(QWidget* parent) : QWidget(parent) {
     chart_ = new widgets::FollowUpChart(this);
     chart_->setObjectName("followUpChart");
     seriesTable_ = makeTable(this, "seriesTable");
+    // Every header readable in every language ("From previous [%]" was cut to "rom previous [%").
+    seriesTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     auto* followUp = new QWidget(this);
     auto* followLayout = new QVBoxLayout(followUp);
     followLayout->addWidget(metric_);
@@ -480,7 +491,8 @@ void RecordsPage::fillSeries() {
     if (series_.unit.isEmpty())  // no value yet: the unit is the metric name's suffix
         series_.unit = series_.metric.section('_', -1);
     // The wound entries name the metric ("Wound area"); a foot entry reads as its key and side.
-    chart_->setSeries(series_, side.isEmpty() ? metric_->currentText() : QString());
+    const int decimals = displayDecimals(metric);
+    chart_->setSeries(series_, side.isEmpty() ? metric_->currentText() : QString(), decimals);
     const auto [unit, factor] = widgets::FollowUpChart::displayUnit(series_.unit);
     seriesTable_->clear();
     seriesTable_->setColumnCount(6);
@@ -492,7 +504,7 @@ void RecordsPage::fillSeries() {
         const records::SeriesPoint& p = series_.points[r];
         setRow(seriesTable_, r,
                {QString::number(p.visitNumber), p.date.toString(Qt::ISODate),
-                QString::number(p.day), QString::number(p.value * factor, 'f', 2),
+                QString::number(p.day), QString::number(p.value * factor, 'f', decimals),
                 number(p.changeFromPreviousPct, 1), number(p.changeFromBaselinePct, 1)});
     }
 }
@@ -536,7 +548,8 @@ void RecordsPage::fillFootTable() {
         for (const QString& id : visitIds) {
             QString cell = QStringLiteral("–");
             for (const records::SeriesPoint& p : rows[r].s.points)
-                if (p.visitId == id) cell = QString::number(p.value, 'f', 1);
+                if (p.visitId == id)
+                    cell = QString::number(p.value, 'f', displayDecimals(rows[r].metric));
             cells << cell;
         }
         cells << number(rows[r].s.points.last().changeFromBaselinePct, 1);

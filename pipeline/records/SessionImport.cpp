@@ -77,6 +77,14 @@ QStringList knownMetrics(const QString& kind) {
     return names;
 }
 
+QString resultsKey(const QString& metric) {
+    for (const Field& f : kWound)
+        if (metric == QLatin1String(f.metric)) return QString::fromLatin1(f.key);
+    for (const Field& f : kFoot)
+        if (metric == QLatin1String(f.metric)) return QString::fromLatin1(f.key);
+    return {};
+}
+
 Scan readSessionResults(const QString& sessionFolder, const QString& resultsFolder,
                         const QString& site) {
     const core::Session session = core::Session::load(sessionFolder);  // clear errors if not one

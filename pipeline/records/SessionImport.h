@@ -19,6 +19,12 @@ namespace pedis::records {
 /// talus_height_mm, foot_breadth_max_mm, ball/instep/short_heel_girth_section_mm.
 QStringList knownMetrics(const QString& kind);
 
+/// The results file's key of the stored metric `metric`: wound.json's "area_cm2" for
+/// wound_area_mm2, measurements.json's "foot_length" for foot_length_mm; "" for an unknown
+/// metric. measurement::findMeasurementDefinition(resultsKey(m)) gives its display name and the
+/// decimals the measurement panels show.
+QString resultsKey(const QString& metric);
+
 /// A Scan (no id yet) from `sessionFolder` (its session.json gives the session id and the kind:
 /// "wound" is a wound scan, every other kind a foot scan) and the results in `resultsFolder`
 /// (default: the session folder). `site` is stored as given. Throws pedis::Error when the folder

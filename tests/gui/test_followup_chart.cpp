@@ -1,7 +1,9 @@
 // FollowUpChart under Xvfb: the series' points in display units, the axes covering them, the
 // 4-week reduction under the chart, and an empty series.
 #include <QChart>
+#include <QGraphicsSimpleTextItem>
 #include <QLineSeries>
+#include <QRegularExpression>
 #include <QValueAxis>
 #include <QtTest>
 
@@ -52,6 +54,67 @@ class TestFollowUpChart : public QObject {
         for (int yy = 0; yy < img.height(); yy += 7)
             for (int xx = 0; xx < img.width(); xx += 7) colours.insert(img.pixel(xx, yy));
         QVERIFY(colours.size() > 3);
+    }
+
+    // The points' labels read as the measurement panel's values (issue #6: "10.3061"): area in
+    // cm2 with 2 decimals, depth in mm with 1; drawn above their points, Qt's own labels off.
+    void pointLabelsAtDisplayPrecision() {
+        records::Series s;
+        s.metric = "wound_area_mm2";
+        s.unit = "mm2";
+        const QList<std::pair<int, double>> plan = {{0, 1030.61}, {28, 717.668}, {56, 374.344}};
+        int n = 0;
+        for (const auto& [day, v] : plan) {
+            records::SeriesPoint p;
+            p.visitNumber = ++n;
+            p.visitId = QString::number(n);
+            p.date = QDate(2026, 1, 5).addDays(day);
+            p.value = v;
+            s.points << p;
+        }
+        s = records::makeSeries(s);
+        widgets::FollowUpChart chart;
+        chart.resize(640, 420);
+        chart.setSeries(s, "Wound area", 2);
+        chart.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&chart));
+        QVERIFY(!chart.line()->pointLabelsVisible());
+        QCOMPARE(chart.pointLabels(), QStringList({"10.31", "7.18", "3.74"}));
+        QVERIFY2(chart.summary().contains("last: 3.74 cm²"), qPrintable(chart.summary()));
+        const QRegularExpression moreThanTwo(QStringLiteral("\\.\\d{3}"));
+        QVERIFY(!chart.summary().contains(moreThanTwo));
+        // Each label sits just above its point, inside the chart.
+        const auto labels = chart.chart()->childItems();
+        int placed = 0;
+        for (QGraphicsItem* item : labels) {
+            auto* text = dynamic_cast<QGraphicsSimpleTextItem*>(item);
+            if (!text) continue;
+            const int i = int(chart.pointLabels().indexOf(text->text()));
+            QVERIFY(i >= 0);
+            const QPointF at = chart.chart()->mapToPosition(chart.line()->at(i), chart.line());
+            const QRectF box = text->mapRectToParent(text->boundingRect());
+            QVERIFY2(box.bottom() <= at.y() && box.bottom() > at.y() - 20 &&
+                         qAbs(box.center().x() - at.x()) < 1,
+                     qPrintable(QStringLiteral("label %1 at %2,%3; point at %4,%5")
+                                    .arg(text->text())
+                                    .arg(box.center().x())
+                                    .arg(box.bottom())
+                                    .arg(at.x())
+                                    .arg(at.y())));
+            QVERIFY(chart.chart()->rect().contains(box));
+            ++placed;
+        }
+        QCOMPARE(placed, 3);
+        // Depth in mm: one decimal; a new series replaces the labels.
+        s.metric = "wound_depth_mm";
+        s.unit = "mm";
+        s.points[0].value = 4.2634;
+        s.points[1].value = 3.04;
+        s.points[2].value = 2.0;
+        chart.setSeries(s, "Wound depth", 1);
+        QCOMPARE(chart.pointLabels(), QStringList({"4.3", "3.0", "2.0"}));
+        chart.setSeries({});
+        QVERIFY(chart.pointLabels().isEmpty());
     }
 
     void emptySeries() {
