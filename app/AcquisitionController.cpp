@@ -313,10 +313,17 @@ void AcquisitionController::capture(const QString& folder) {
     if (openSession_) openSession_(folder);
 }
 
+void AcquisitionController::setRecordsShown(bool shown) {
+    if (recordsShown_ == shown) return;
+    recordsShown_ = shown;
+    refreshCalibrationStatus(sessionFolder_ ? sessionFolder_() : QString());
+}
+
 void AcquisitionController::refreshCalibrationStatus(const QString& folder) {
     const bool rigPipeline =
         shownPipeline_ == QLatin1String("foot") || shownPipeline_ == QLatin1String("foot-color");
-    calibrationLabel_->setVisible(rigPipeline || shownPipeline_ == QLatin1String("wound"));
+    calibrationLabel_->setVisible(!recordsShown_ &&
+                                  (rigPipeline || shownPipeline_ == QLatin1String("wound")));
     if (shownPipeline_ == QLatin1String("wound")) return showWoundCalibration(folder);
     if (!rigPipeline) {  // a mesh or clouds review: no calibration involved
         calibrationLabel_->clear();

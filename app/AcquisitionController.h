@@ -53,8 +53,11 @@ class AcquisitionController : public QObject {
     /// Rig pipelines: the one saved in `folder`, else the last one the wizard accepted for the
     /// rig (remembered in the settings); its date and residuals, or that it is missing or
     /// stale and what to do. Wound: the wound camera's chessboard calibration. Mesh and cloud
-    /// reviews: nothing.
+    /// reviews, and while the Records page is on screen (setRecordsShown): nothing.
     void refreshCalibrationStatus(const QString& folder);
+    /// The Records page is on screen (its dock visible): the status bar's calibration, which is
+    /// about capturing with the rig, is hidden there (a capture still checks it). Refreshes.
+    void setRecordsShown(bool shown);
     /// The pipeline on screen (MainWindow::pipelineId()): "foot" is the RGB-D rig (the tower
     /// block; with no session open, the chosen rig's pattern), "foot-color" the line grid,
     /// "wound" the wound camera; the others have no calibration. Refreshes the status.
@@ -92,6 +95,7 @@ class AcquisitionController : public QObject {
     QDockWidget* dock_ = nullptr;
     QLabel* calibrationLabel_ = nullptr;
     QString shownPipeline_ = QStringLiteral("foot");
+    bool recordsShown_ = false;
     core::DataPtr pipelineCalibration_;
     widgets::CaptureDialog* dialog_ = nullptr;
     QHash<QString, QList<geometry::Camera>> rigCameras_;

@@ -323,6 +323,10 @@ void MainWindow::buildMenus() {
     acquisition_ = new AcquisitionController(
         this, wf, [this] { return session_ ? session_->folder() : QString(); },
         [this](const QString& folder) { openSession(folder); });
+    // The Records page has nothing to do with the rig's calibration: not shown beside it.
+    if (auto* recordsDock = findChild<QDockWidget*>("recordsDock"))
+        connect(recordsDock, &QDockWidget::visibilityChanged, acquisition_,
+                &AcquisitionController::setRecordsShown);
 
     QMenu* calibrate = menuBar()->addMenu(tr("&Calibrate"));
     calibrate->setObjectName("calibrateMenu");

@@ -47,3 +47,6 @@ set_tests_properties(test_segmentation_overlays_gui PROPERTIES TIMEOUT 600)
 # The status bar's calibration follows the workflow on screen (rig, colour rig, mesh, wound).
 pedis_add_test(test_calibration_status_gui SOURCES gui/test_calibration_status_gui.cpp LIBS pedis_app LABEL gui)
 set_tests_properties(test_calibration_status_gui PROPERTIES TIMEOUT 600)
+# The Records page's cosmetics: values at the panels' precision, readable headers in every
+# language, no rig calibration in the status bar beside the records (issue #6).
+pedis_add_test(test_records_view_gui SOURCES gui/test_records_view_gui.cpp LIBS pedis_app LABEL gui)
