@@ -124,6 +124,9 @@ WoundReviewController::~WoundReviewController() {
 
 void WoundReviewController::clear() {
     ++generation_;  // results still on their way are dropped
+    ++depthRequest_;
+    depthPending_ = false;
+    depthMap_ = {};
     remeasurer_.reset();
     mesh_.reset();
     result_.reset();
@@ -251,9 +254,9 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
     // The automatic measurements at once; the worker adds the tissue map, depth and boundary.
     if (auto m =
             std::dynamic_pointer_cast<const wound::WoundMeasurements>(pipeline.result("measure"))) {
-        wound::WoundReviewResult first;
-        first.measurements = *m;
-        result_ = first;
+        auto first = std::make_shared<wound::WoundReviewResult>();
+        first->measurements = *m;
+        result_ = std::move(first);
     }
     applyMask(current);
 }
@@ -345,7 +348,7 @@ void WoundReviewController::onResult(quint64 generation,
     }
     if (generation != generation_) return;
     if (result) {
-        result_ = *result;
+        result_ = std::move(result);
         error_.clear();
     } else {
         result_.reset();
@@ -445,18 +448,7 @@ void WoundReviewController::refreshPanel() {
 
 void WoundReviewController::draw3d() {
     if (!mesh_ || !result_ || result_->vertexDepth.size() != mesh_->mesh.vertices_mm.size()) return;
-    const bool metric = result_->measurements.metric;
-    // The map spans the wound bed's depths (the reference surface is extrapolated far from the
-    // ring).
-    float hi = 0;
-    for (std::size_t i = 0; i < result_->vertexDepth.size(); ++i)
-        if (i < result_->vertexInWound.size() && result_->vertexInWound[i])
-            hi = std::max(hi, result_->vertexDepth[i]);
-    bar_->setRange(0, std::max(1e-3f, hi),
-                   metric ? tr("Depth below skin (mm)") : tr("Depth (relative)"));
-    geometry::TriangleMesh depth = mesh_->mesh;
-    depth.colors = bar_->colours(result_->vertexDepth);
-    view_->showMesh("wound_depth", depth);
+    requestDepthMap();  // shown when the worker has coloured it (onDepthMap)
     // The edge on the reference surface, lifted 0.3 % towards the camera so that it is not hidden.
     std::vector<Eigen::Vector3d> edge = result_->edge_camera1;
     for (auto& p : edge) p *= 0.997;
@@ -464,6 +456,54 @@ void WoundReviewController::draw3d() {
     toggle3d("texture", panel_->isShown3d("texture"));
     toggle3d("depth", panel_->isShown3d("depth"));
     toggle3d("boundary", panel_->isShown3d("boundary"));
+}
+
+quint64 WoundReviewController::requestDepthMap() {
+    if (!mesh_ || !result_ || result_->vertexDepth.size() != mesh_->mesh.vertices_mm.size())
+        return 0;
+    const quint64 request = ++depthRequest_;
+    depthPending_ = true;
+    QPointer<WoundReviewController> self(this);
+    auto job = [self, request, mesh = mesh_, result = result_] {
+        wound::WoundDepthMap map;
+        QString error;
+        try {
+            map = wound::woundDepthMap(*result, mesh->mesh);
+        } catch (const Error& e) {
+            error = e.message();
+        } catch (const std::exception& e) {
+            error = QString::fromLocal8Bit(e.what());
+        }
+        QMetaObject::invokeMethod(
+            QCoreApplication::instance(),
+            [self, request, mesh, result, map, error] {
+                if (self) self->onDepthMap(request, mesh, result, map, error);
+            },
+            Qt::QueuedConnection);
+    };
+    pool_.start(job);
+    return request;
+}
+
+void WoundReviewController::onDepthMap(
+    quint64 request, const std::shared_ptr<const geometry::MeshData>& mesh,
+    const std::shared_ptr<const wound::WoundReviewResult>& result, const wound::WoundDepthMap& map,
+    const QString& error) {
+    if (request != depthRequest_) return;  // superseded: the newer one is on its way
+    depthPending_ = false;
+    if (mesh != mesh_ || result != result_) return;  // another mesh or outline meanwhile
+    if (!error.isEmpty()) {
+        emit message(tr("The depth colours could not be drawn: %1").arg(error));
+        return;
+    }
+    depthMap_ = map;
+    bar_->setRange(
+        map.lo, map.hi,
+        result_->measurements.metric ? tr("Depth below skin (mm)") : tr("Depth (relative)"));
+    view_->showMesh("wound_depth", *map.mesh);
+    toggle3d("texture", panel_->isShown3d("texture"));
+    toggle3d("depth", panel_->isShown3d("depth"));
+    emit depthMapShown(request);
 }
 
 void WoundReviewController::toggle3d(const QString& what, bool shown) {

@@ -3,7 +3,9 @@
 // tissue overlays and the editing tools (WoundReviewPanel), the 3D wound mesh with its boundary
 // and depth colour map, the measurements panel, undo/redo of every outline edit and of the
 // exudate score, and the session files (masks/photo_1_outline_edited.png, wound.json). Every
-// computation is wound::WoundRemeasurer (pipeline/wound), run on a QThreadPool worker.
+// computation is pipeline/wound's (wound::WoundRemeasurer, wound::woundDepthMap), run on the
+// controller's QThreadPool worker; results come back queued, and a newer request supersedes an
+// older one still on its way.
 #include <QImage>
 #include <QJsonObject>
 #include <QObject>
@@ -63,9 +65,18 @@ class WoundReviewController : public QObject {
     QImage mask() const { return mask_; }
     QImage automaticMask() const { return automatic_; }
     int exudateScore() const { return exudate_; }
-    /// The measurements of the current outline (nullopt before the first or after a failure).
-    const std::optional<wound::WoundReviewResult>& result() const { return result_; }
+    /// The measurements of the current outline (null before the first or after a failure).
+    const std::shared_ptr<const wound::WoundReviewResult>& result() const { return result_; }
     bool isMeasuring() const { return running_; }
+    /// Colours the 3D view's depth map of the current result on the worker (the measurement
+    /// does it by itself); returns the request's number, 0 when there is nothing to colour. The
+    /// map is shown when it arrives unless a newer request was made (or the wound cleared)
+    /// meanwhile: then it is dropped.
+    quint64 requestDepthMap();
+    /// A depth map request is on the worker.
+    bool isDrawingDepth() const { return depthPending_; }
+    /// The depth map on screen (its range and coloured mesh; no mesh before the first).
+    const wound::WoundDepthMap& depthMap() const { return depthMap_; }
 
     /// Undoable edits (QUndoStack).
     void editMask(const QImage& before, const QImage& after, const QString& what);
@@ -80,6 +91,8 @@ class WoundReviewController : public QObject {
     void message(const QString& text);
     /// The exudate score changed (by the user, undo or redo): sessionState() changed.
     void sessionStateChanged();
+    /// The depth map of request `request` (requestDepthMap) is on screen.
+    void depthMapShown(quint64 request);
 
   private:
     void remeasure();
@@ -88,6 +101,9 @@ class WoundReviewController : public QObject {
                   const QString& error);
     void refreshPanel();
     void draw3d();
+    void onDepthMap(quint64 request, const std::shared_ptr<const geometry::MeshData>& mesh,
+                    const std::shared_ptr<const wound::WoundReviewResult>& result,
+                    const wound::WoundDepthMap& map, const QString& error);
     void toggle3d(const QString& what, bool shown);
 
     widgets::WoundReviewPanel* panel_;
@@ -99,13 +115,17 @@ class WoundReviewController : public QObject {
     std::shared_ptr<const geometry::MeshData> mesh_;
     QImage photo_, automatic_, mask_;
     QString automaticPath_;
-    std::optional<wound::WoundReviewResult> result_;
+    std::shared_ptr<const wound::WoundReviewResult> result_;
+    wound::WoundDepthMap depthMap_;
+    quint64 depthRequest_ = 0;  ///< the newest depth map request; older results are dropped
+    bool depthPending_ = false;
     QString error_;
     int exudate_ = 0;
     quint64 generation_ = 0;
     bool running_ = false, pending_ = false;
-    /// The outline's re-measure; not QThreadPool::globalInstance(): Qt's raster painting waits
-    /// on that pool's threads, so a re-measure there stalled every repaint (issue #6 latency).
+    /// The outline's re-measure and depth colours; not QThreadPool::globalInstance(): Qt's raster
+    /// painting waits on that pool's threads, so a re-measure there stalled every repaint (issue #6
+    /// latency).
     QThreadPool pool_;
     // Saved review of the session (loadSaved).
     QString savedMaskPath_;  ///< where savedMask_ came from ("" when recovered)

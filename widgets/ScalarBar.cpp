@@ -9,6 +9,7 @@
 #include <QPointer>
 
 #include "VtkView.h"
+#include "render/ColourMap.h"
 
 namespace pedis::widgets {
 
@@ -22,10 +23,16 @@ struct ScalarBar::Impl {
 
 ScalarBar::ScalarBar(VtkView* view) : d_(std::make_unique<Impl>()) {
     d_->view = view;
-    d_->lut->SetHueRange(0.667, 0.0);  // blue (shallow) to red (deep)
-    d_->lut->SetNumberOfTableValues(256);
+    // The pipeline's colour map (render::ColourMap, which also colours the meshes on workers):
+    // blue (shallow) to red (deep).
+    d_->lut->SetHueRange(0.667, 0.0);
+    d_->lut->SetNumberOfTableValues(render::ColourMap::kSteps);
     d_->lut->SetRange(0, 1);
     d_->lut->Build();
+    for (int i = 0; i < render::ColourMap::kSteps; ++i) {
+        const geometry::Rgb8& c = render::ColourMap::table()[std::size_t(i)];
+        d_->lut->SetTableValue(i, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0, 1.0);
+    }
     d_->bar->SetLookupTable(d_->lut);
     d_->bar->SetNumberOfLabels(5);
     d_->bar->SetWidth(0.08);
@@ -44,21 +51,14 @@ void ScalarBar::setRange(double lo, double hi, const QString& title) {
     if (!(hi > lo)) hi = lo + 1;
     d_->lo = lo;
     d_->hi = hi;
-    d_->lut->SetRange(lo, hi);
-    d_->lut->Build();
+    d_->lut->SetRange(lo, hi);  // the table stays render::ColourMap's
     d_->title = title.toStdString();
     d_->bar->SetTitle(d_->title.c_str());
     if (d_->view) d_->view->update();
 }
 
 std::vector<geometry::Rgb8> ScalarBar::colours(const std::vector<float>& values) const {
-    std::vector<geometry::Rgb8> out(values.size());
-    for (std::size_t i = 0; i < values.size(); ++i) {
-        double rgb[3];
-        d_->lut->GetColor(values[i], rgb);
-        for (int c = 0; c < 3; ++c) out[i][c] = std::uint8_t(std::lround(255 * rgb[c]));
-    }
-    return out;
+    return render::ColourMap{d_->lo, d_->hi}.colours(values);
 }
 
 void ScalarBar::setVisible(bool visible) {

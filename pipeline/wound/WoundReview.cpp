@@ -1,9 +1,11 @@
 #include "WoundReview.h"
 
 #include <QElapsedTimer>
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 #include "core/Error.h"
+#include "render/ColourMap.h"
 #include "wound/WoundCv.h"
 #include "wound/WoundMeasureCore.h"
 
@@ -92,6 +94,23 @@ QJsonObject reviewedWoundJson(const WoundReviewResult& r, int exudateScore,
     j["frame"] = QStringLiteral("camera_1: OpenCV frame of the first photo's camera, mm");
     j["review"] = QJsonObject{{"outline_mask", outlineMask}, {"edited", edited}};
     return j;
+}
+
+WoundDepthMap woundDepthMap(const WoundReviewResult& r, const geometry::TriangleMesh& mesh) {
+    if (r.vertexDepth.size() != mesh.vertices_mm.size())
+        throw Error(QStringLiteral("wound depth map: %1 depths for a mesh of %2 vertices; measure "
+                                   "the outline on this mesh again")
+                        .arg(r.vertexDepth.size())
+                        .arg(mesh.vertices_mm.size()));
+    float deepest = 0;
+    for (std::size_t i = 0; i < r.vertexDepth.size() && i < r.vertexInWound.size(); ++i)
+        if (r.vertexInWound[i]) deepest = std::max(deepest, r.vertexDepth[i]);
+    WoundDepthMap map;
+    map.hi = std::max(1e-3f, deepest);
+    auto coloured = std::make_shared<geometry::TriangleMesh>(mesh);
+    coloured->colors = render::ColourMap{map.lo, map.hi}.colours(r.vertexDepth);
+    map.mesh = std::move(coloured);
+    return map;
 }
 
 }  // namespace pedis::wound

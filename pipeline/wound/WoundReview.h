@@ -60,4 +60,15 @@ class WoundRemeasurer {
 QJsonObject reviewedWoundJson(const WoundReviewResult& r, int exudateScore,
                               const QString& outlineMask, bool edited);
 
+/// The 3D view's depth colour map of a review: the range spans the wound bed's depths, 0 to the
+/// deepest vertex inside the outline (the reference surface is extrapolated far from the skin
+/// ring, so vertices outside would stretch it), and `mesh` with every vertex coloured by its
+/// depth (render::ColourMap: blue shallow, red deep). Pure; the review computes it on a worker.
+struct WoundDepthMap {
+    double lo = 0, hi = 1;  ///< the colour map's range (mm when metric)
+    std::shared_ptr<const geometry::TriangleMesh> mesh;  ///< the mesh with depth colours
+};
+/// Throws pedis::Error when `r` has not one depth per vertex of `mesh`.
+WoundDepthMap woundDepthMap(const WoundReviewResult& r, const geometry::TriangleMesh& mesh);
+
 }  // namespace pedis::wound

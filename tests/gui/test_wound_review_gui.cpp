@@ -19,7 +19,9 @@
 #include <cmath>
 #include <limits>
 
+#include "GuiTestMain.h"
 #include "MainWindow.h"
+#include "TestWound.h"
 #include "VtkView.h"
 #include "WoundImageView.h"
 #include "WoundMeasurementsPanel.h"
@@ -27,9 +29,8 @@
 #include "WoundReviewPanel.h"
 #include "core/AtomicFile.h"
 #include "core/Pipeline.h"
+#include "render/ColourMap.h"
 #include "simulation/wound/WoundSession.h"
-#include "TestWound.h"
-#include "GuiTestMain.h"
 
 using namespace pedis;
 
@@ -73,6 +74,26 @@ bool waitMeasured(app::WoundReviewController* c, QSignalSpy& spy, int before, in
         QTest::qWait(20);
     }
     return false;
+}
+
+/// The depth map on screen is the current result's: range 0 to the deepest vertex inside the
+/// outline, every vertex coloured by its depth (render::ColourMap), the deepest red.
+void checkDepthMap(app::WoundReviewController* c) {
+    const auto& r = c->result();
+    const wound::WoundDepthMap& map = c->depthMap();
+    QVERIFY(r && map.mesh);
+    QCOMPARE(map.mesh->colors.size(), r->vertexDepth.size());
+    float deepest = 0;
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < r->vertexDepth.size(); ++i)
+        if (r->vertexInWound[i] && r->vertexDepth[i] > deepest) deepest = r->vertexDepth[i], at = i;
+    QVERIFY2(deepest > 0.5f, qPrintable(QString::number(deepest)));  // the simulated ulcer
+    QCOMPARE(map.lo, 0.0);
+    QCOMPARE(map.hi, double(deepest));
+    QCOMPARE(map.mesh->colors[at], (geometry::Rgb8{255, 0, 0}));
+    const render::ColourMap colours{map.lo, map.hi};
+    for (std::size_t i = 0; i < r->vertexDepth.size(); i += 97)
+        QCOMPARE(map.mesh->colors[i], colours.colour(r->vertexDepth[i]));
 }
 
 /// Opens `folder`, runs the wound pipeline and waits for the first review measurement.
@@ -154,8 +175,24 @@ class TestWoundReviewGui : public QObject {
         QVERIFY(!c->isEdited());
         QVERIFY(table->rowToolTip("area_cm2").contains("peri-wound skin"));
         QVERIFY(!table->value("tissue_granulation").isEmpty());
+        // The depth colours are coloured on the review's worker and arrive queued.
+        QTRY_VERIFY_WITH_TIMEOUT(!c->isDrawingDepth(), 30000);
         QVERIFY(w.view()->items().contains("wound_edge") &&
                 w.view()->items().contains("wound_depth"));
+        checkDepthMap(c);
+        if (QTest::currentTestFailed()) return;
+        {
+            // Two requests in a row: the first one's colours, superseded, are dropped.
+            QSignalSpy shown(c, &app::WoundReviewController::depthMapShown);
+            const quint64 first = c->requestDepthMap(), second = c->requestDepthMap();
+            QVERIFY(first > 0 && second > first && c->isDrawingDepth());
+            QTRY_VERIFY_WITH_TIMEOUT(!c->isDrawingDepth(), 30000);
+            QTest::qWait(50);  // anything else still queued
+            QCOMPARE(shown.count(), 1);
+            QCOMPARE(shown.first().first().value<quint64>(), second);
+            checkDepthMap(c);
+            if (QTest::currentTestFailed()) return;
+        }
         const double area0 = area(c);
         const QImage automatic = c->mask();
         const int pixels0 = countInside(automatic);

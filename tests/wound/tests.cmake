@@ -15,3 +15,5 @@ pedis_add_test(test_wound_fullsize SOURCES wound/test_wound_fullsize.cpp LIBS pe
 # The same accuracy checks on dark skin (simulation seed 1, and seed 21 with a dark tone).
 pedis_add_test(test_wound_dark_skin SOURCES wound/test_wound_measurement.cpp LIBS pedis_pipeline LABEL integration)
 target_compile_definitions(test_wound_dark_skin PRIVATE PEDIS_WOUND_DARK_SKIN)
+# The depth colour map of the wound's 3D view (computed on the review's worker).
+pedis_add_test(test_wound_depth_map SOURCES wound/test_wound_depth_map.cpp LIBS pedis_pipeline LABEL unit)
