@@ -1832,6 +1832,10 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
         <source>(autosaved)</source>
         <translation>(sauvegarde automatique)</translation>
     </message>
+    <message>
+        <source>The depth colours could not be drawn: %1</source>
+        <translation>Les couleurs de profondeur n&apos;ont pas pu être dessinées : %1</translation>
+    </message>
 </context>
 <context>
     <name>pedis::core::Pipeline</name>

@@ -1832,6 +1832,10 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
         <source>(autosaved)</source>
         <translation>(salvataggio automatico)</translation>
     </message>
+    <message>
+        <source>The depth colours could not be drawn: %1</source>
+        <translation>Non è stato possibile disegnare i colori della profondità: %1</translation>
+    </message>
 </context>
 <context>
     <name>pedis::core::Pipeline</name>

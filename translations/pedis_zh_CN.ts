@@ -1830,6 +1830,10 @@ Recover them? The saved session stays as it is until you save.</source>
         <source>(autosaved)</source>
         <translation>（自动保存）</translation>
     </message>
+    <message>
+        <source>The depth colours could not be drawn: %1</source>
+        <translation>无法绘制深度颜色：%1</translation>
+    </message>
 </context>
 <context>
     <name>pedis::core::Pipeline</name>
