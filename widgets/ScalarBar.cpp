@@ -57,10 +57,6 @@ void ScalarBar::setRange(double lo, double hi, const QString& title) {
     if (d_->view) d_->view->update();
 }
 
-std::vector<geometry::Rgb8> ScalarBar::colours(const std::vector<float>& values) const {
-    return render::ColourMap{d_->lo, d_->hi}.colours(values);
-}
-
 void ScalarBar::setVisible(bool visible) {
     d_->bar->SetVisibility(visible);
     if (d_->view) d_->view->update();
