@@ -1,11 +1,11 @@
 # pedis_widgets: Qt widgets only, no algorithms (those live in pedis_pipeline).
-add_library(pedis_widgets STATIC VtkView.cpp StageListView.cpp MeasurementTable.cpp OptionsForm.cpp
+add_library(pedis_widgets STATIC VtkView.cpp VtkViewContext.cpp StageListView.cpp MeasurementTable.cpp OptionsForm.cpp
   CameraPreviewGrid.cpp CalibrationWizard.cpp CaptureDialog.cpp ChessboardWizard.cpp
   WoundCaptureDialog.cpp SegmentationView.cpp
   WoundImageView.cpp WoundMeasurementsPanel.cpp WoundReviewPanel.cpp WoundImportDialog.cpp ScalarBar.cpp)
 target_include_directories(pedis_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pedis_widgets
-  PUBLIC Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL pedis_pipeline
+  PUBLIC Qt6::Widgets pedis_pipeline
   PRIVATE VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
           VTK::FiltersSources VTK::FiltersCore VTK::CommonColor VTK::RenderingAnnotation)
 

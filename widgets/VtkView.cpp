@@ -6,7 +6,8 @@
 #include <QKeyEvent>
 #include <QLoggingCategory>
 #include <QMouseEvent>
-#include <QOpenGLContext>
+#include <QPaintEvent>
+#include <QPainter>
 #include <QPointer>
 #include <QPromise>
 #include <QScopedValueRollback>
@@ -38,6 +39,7 @@
 #include <vtkIdTypeArray.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
+#include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -51,7 +53,9 @@
 #include <vtkStaticCellLocator.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtk_glew.h>
 
+#include "VtkViewContext.h"
 #include "render/VtkConvert.h"
 
 // Register VTK's OpenGL, interaction-style and font factories wherever VtkView is linked, even
@@ -279,8 +283,8 @@ struct VtkView::Impl {
         pool.setMaxThreadCount(1);
         pool.setObjectName(QStringLiteral("pedis view"));
         window->SetOwnContext(0);
-        window->SetReadyForRendering(false);  // until initializeGL
-        window->SetFrameBlitModeToNoBlit();   // paintGL copies the frame into Qt's FBO
+        window->SetReadyForRendering(false);  // until the context exists
+        window->SetFrameBlitModeToNoBlit();   // the frame stays in VTK's display framebuffer
         window->SetMultiSamples(0);
         window->SetForceMaximumHardwareLineWidth(1);
         window->AddRenderer(renderer);
@@ -300,24 +304,36 @@ struct VtkView::Impl {
         renderObserver =
             interactor->AddObserver(vtkCommand::RenderEvent, this, &Impl::onRenderRequest);
         interactor->Initialize();
+        initGL();
     }
 
     ~Impl() {
         pool.waitForDone();
+        releaseGL();
         for (unsigned long tag : windowObservers) window->RemoveObserver(tag);
         interactor->RemoveObserver(renderObserver);
     }
 
+    /// The view's context and VTK's OpenGL state in it; on failure the view paints the reason.
+    void initGL() {
+        renderError = gl.create();
+        if (!renderError.isEmpty()) {
+            qWarning("VtkView: no 3D rendering: %s", qPrintable(renderError));
+            return;
+        }
+        syncSize();
+        window->SetReadyForRendering(true);
+        window->OpenGLInitContext();
+        glReady = true;
+    }
+
     void onWindowEvent(vtkObject*, unsigned long eventId, void* callData) {
-        QOpenGLContext* ctx = q->context();
         switch (eventId) {
             case vtkCommand::WindowMakeCurrentEvent:
-                // Not QOpenGLWidget::makeCurrent(): rebinding Qt's FBO in the middle of a VTK
-                // render leaves VTK's framebuffers incomplete (black view).
-                if (ctx) ctx->makeCurrent(ctx->surface() ? ctx->surface() : surface);
+                gl.makeCurrent();
                 break;
             case vtkCommand::WindowIsCurrentEvent:
-                *static_cast<bool*>(callData) = ctx && QOpenGLContext::currentContext() == ctx;
+                *static_cast<bool*>(callData) = gl.isCurrent();
                 break;
             case vtkCommand::WindowSupportsOpenGLEvent:
                 *static_cast<int*>(callData) = 1;
@@ -326,7 +342,7 @@ struct VtkView::Impl {
                 *static_cast<int*>(callData) = 1;
                 break;
             case vtkCommand::WindowFrameEvent:
-                if (!inPaint) q->update();  // someone rendered outside paintGL: show it
+                if (!inPaint) q->update();  // someone rendered outside paintEvent: show it
                 break;
             default:
                 break;
@@ -337,10 +353,10 @@ struct VtkView::Impl {
         if (!inPaint) q->update();
     }
 
-    /// Device-pixel size of Qt's framebuffer; VTK's window and interactor must match it.
+    /// Device-pixel size of the widget; VTK's window, interactor and frame must match it.
     void syncSize() {
         const double dpr = q->devicePixelRatioF();
-        const QSize px = q->size() * dpr;  // the rounding QOpenGLWidget uses for its FBO
+        const QSize px = q->size() * dpr;
         const int w = std::max(1, px.width()), h = std::max(1, px.height());
         interactor->UpdateSize(w, h);
         const int* cur = window->GetSize();
@@ -526,7 +542,7 @@ struct VtkView::Impl {
 
     /// Compiles the shaders of one kind of prop the view draws (llvmpipe: 30-150 ms each), on
     /// the first frames after start-up instead of when a stage's result first appears. Renders
-    /// the kind alone (the scene hidden), then restores the scene and its camera. In paintGL.
+    /// the kind alone (the scene hidden), then restores the scene and its camera. In render().
     void warmUpStep() {
         std::vector<vtkSmartPointer<vtkProp>> props;
         const double dpr = q->devicePixelRatioF();
@@ -598,27 +614,76 @@ struct VtkView::Impl {
     }
     static constexpr int kWarmUpSteps = 5;
 
-    /// Runs `f` with the widget's context current (VTK frees VBOs and textures when props
-    /// leave the renderer; with another context current it would free that context's names).
-    template <class F>
-    void withContext(F&& f) {
-        const bool current = glReady && !inPaint && q->context();
-        if (current) q->makeCurrent();
-        f();
-        if (current) q->doneCurrent();
+    /// Renders one frame into `frame` (device pixels, opaque). In paintEvent and grabImage.
+    void render() {
+        if (!glReady) return;
+        syncSize();
+        QScopedValueRollback<bool> rendering(inPaint, true);
+        gl.makeCurrent();
+        QElapsedTimer clock;
+        clock.start();
+        if (warmStep < kWarmUpSteps) {
+            warmUpStep();
+            if (warmStep < kWarmUpSteps) QTimer::singleShot(0, q, [this] { q->update(); });
+            qCDebug(lcView, "shader warm-up step %d: %.1f ms", warmStep,
+                    clock.nsecsElapsed() / 1e6);
+        }
+        window->Render();  // NoBlit: the frame stays in VTK's display framebuffer
+        const double renderMs = clock.nsecsElapsed() / 1e6;
+
+        const int* size = window->GetSize();
+        const int w = size[0], h = size[1];
+        if (frame.size() != QSize(w, h) || frame.format() != QImage::Format_RGB32)
+            frame = QImage(w, h, QImage::Format_RGB32);
+        vtkOpenGLState* state = window->GetState();
+        vtkOpenGLFramebufferObject* fbo = window->GetDisplayFramebuffer();
+        if (!fbo || frame.isNull()) return;
+        state->PushFramebufferBindings();
+        fbo->Bind(GL_FRAMEBUFFER);
+        fbo->ActivateBuffer(0);
+        {
+            vtkOpenGLState::ScopedglColorMask mask(state);
+            vtkOpenGLState::ScopedglClearColor clear(state);
+            vtkOpenGLState::ScopedglViewport viewport(state);
+            vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
+            // Opaque alpha (translucent items leave it below 1): Format_RGB32 needs 0xff.
+            state->vtkglDisable(GL_SCISSOR_TEST);
+            state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+            state->vtkglClearColor(0.f, 0.f, 0.f, 1.f);
+            state->vtkglViewport(0, 0, w, h);
+            state->vtkglClear(GL_COLOR_BUFFER_BIT);
+        }
+        // BGRA bytes are QImage's 0xAARRGGBB on little-endian machines; rows bottom-up.
+        state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+        glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, frame.bits());
+        state->PopFramebufferBindings();
+        frame.mirror(false, true);
+        frame.setDevicePixelRatio(q->devicePixelRatioF());
+        qCDebug(lcView, "frame %.1f ms (render %.1f ms)", clock.nsecsElapsed() / 1e6, renderMs);
     }
 
-    /// Frees VTK's GL resources while the context still exists (widget destroyed/reparented).
+    /// Runs `f` with the view's context current (VTK frees VBOs and textures when props leave
+    /// the renderer; with another context current it would free that context's names).
+    template <class F>
+    void withContext(F&& f) {
+        if (glReady) gl.makeCurrent();
+        f();
+    }
+
+    /// Frees VTK's GL resources while the context exists (the view is destroyed).
     void releaseGL() {
         if (!glReady) return;
-        q->makeCurrent();
+        gl.makeCurrent();
         window->Finalize();
         window->SetReadyForRendering(false);
         glReady = false;
-        q->doneCurrent();
-        surface = nullptr;
+        gl.doneCurrent();
     }
 
+    /// First member: destroyed last, after every VTK object that may hold GL names.
+    VtkViewContext gl;
+    QString renderError;  ///< why the view cannot render (empty when it can)
+    QImage frame;         ///< the last frame, device pixels
     VtkView* q;
     vtkNew<vtkGenericOpenGLRenderWindow> window;
     vtkNew<vtkRenderer> renderer;
@@ -630,8 +695,6 @@ struct VtkView::Impl {
     std::vector<Item> items;
     std::vector<std::unique_ptr<HandleProp>> handles;
     std::optional<Drag> drag;
-    QSurface* surface = nullptr;  ///< the surface Qt made current for initializeGL
-    QMetaObject::Connection contextDestroyed;
     bool glReady = false;
     bool inPaint = false;
     double appliedDpr = 0;
@@ -651,7 +714,8 @@ struct VtkView::Impl {
     int wheelAccumulator = 0;            ///< 1/8 degree units, for high-resolution wheels
 };
 
-VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent), d_(std::make_unique<Impl>(this)) {
+VtkView::VtkView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>(this)) {
+    setAttribute(Qt::WA_OpaquePaintEvent);  // the frame covers the widget: no background first
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(64, 64);
     setAccessibleName(tr("3D view"));
@@ -660,11 +724,7 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent), d_(std::make_unique<I
            "R fits the view."));
 }
 
-VtkView::~VtkView() {
-    // The context outlives this body (QOpenGLWidget destroys it): its signal must not reach d_.
-    QObject::disconnect(d_->contextDestroyed);
-    d_->releaseGL();
-}
+VtkView::~VtkView() = default;
 
 void VtkView::setDefaultSurfaceFormat() {
     QSurfaceFormat fmt;
@@ -689,51 +749,26 @@ vtkRenderWindow* VtkView::renderWindow() const {
     return d_->window;
 }
 
-void VtkView::initializeGL() {
-    d_->surface = context()->surface();
-    // A reparented QOpenGLWidget gets a new context: free VTK's resources in the old one first.
-    d_->contextDestroyed =
-        connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { d_->releaseGL(); });
-    d_->syncSize();
-    d_->window->SetReadyForRendering(true);
-    d_->window->OpenGLInitContext();
-    d_->glReady = true;
-}
-
-void VtkView::resizeGL(int, int) {
-    d_->syncSize();
-}
-
-void VtkView::paintGL() {
-    if (!d_->glReady) return;
-    d_->syncSize();
-    QScopedValueRollback<bool> inPaint(d_->inPaint, true);
-    vtkOpenGLState* state = d_->window->GetState();
-    state->Reset();  // Qt changed GL state behind VTK's cache
-    state->Push();
-    QElapsedTimer clock;
-    clock.start();
-    if (d_->warmStep < Impl::kWarmUpSteps) {
-        d_->warmUpStep();
-        if (d_->warmStep < Impl::kWarmUpSteps) QTimer::singleShot(0, this, [this] { update(); });
-        qCDebug(lcView, "shader warm-up step %d: %.1f ms", d_->warmStep,
-                clock.nsecsElapsed() / 1e6);
+void VtkView::paintEvent(QPaintEvent*) {
+    QPainter painter(this);
+    if (!d_->glReady) {
+        painter.fillRect(rect(), background());
+        painter.setPen(Qt::white);
+        painter.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap,
+                         tr("No 3D view: %1").arg(d_->renderError));
+        return;
     }
-    d_->window->Render();  // NoBlit: the frame stays in VTK's display framebuffer
+    d_->render();
+    painter.drawImage(QPoint(0, 0), d_->frame);
+}
 
-    const int* size = d_->window->GetSize();
-    const int w = size[0], h = size[1];
-    state->ResetFramebufferBindings();
-    state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
-    state->vtkglDisable(GL_SCISSOR_TEST);
-    d_->window->BlitDisplayFramebuffer(0, 0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    // Opaque alpha, otherwise the compositor blends the view with what lies behind it (Mesa).
-    state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-    state->vtkglClearColor(0.f, 0.f, 0.f, 1.f);
-    state->vtkglViewport(0, 0, w, h);
-    state->vtkglClear(GL_COLOR_BUFFER_BIT);
-    state->Pop();
-    qCDebug(lcView, "frame %.1f ms", clock.nsecsElapsed() / 1e6);
+void VtkView::resizeEvent(QResizeEvent* e) {
+    d_->syncSize();
+    QWidget::resizeEvent(e);
+}
+
+QString VtkView::renderError() const {
+    return d_->renderError;
 }
 
 void VtkView::showMesh(const QString& name, const geometry::TriangleMesh& mesh, QColor color,
@@ -943,7 +978,8 @@ bool VtkView::isPickingEnabled() const {
 
 QImage VtkView::grabImage() {
     d_->landAll();
-    return grabFramebuffer();
+    d_->render();
+    return d_->frame;
 }
 
 void VtkView::mousePressEvent(QMouseEvent* e) {
@@ -955,14 +991,14 @@ void VtkView::mousePressEvent(QMouseEvent* e) {
             return;
         }
     d_->setMouseInfo(e->position(), e->modifiers());
-    if (!forwardButtonPress(e)) return QOpenGLWidget::mousePressEvent(e);
+    if (!forwardButtonPress(e)) return QWidget::mousePressEvent(e);
     e->accept();
 }
 
 void VtkView::mouseDoubleClickEvent(QMouseEvent* e) {
     // VTK sees the second click as a press with repeat count 1.
     d_->setMouseInfo(e->position(), e->modifiers(), 1);
-    if (!forwardButtonPress(e)) return QOpenGLWidget::mouseDoubleClickEvent(e);
+    if (!forwardButtonPress(e)) return QWidget::mouseDoubleClickEvent(e);
     e->accept();
 }
 
@@ -1035,7 +1071,7 @@ void VtkView::mouseReleaseEvent(QMouseEvent* e) {
             d_->forward(vtkCommand::RightButtonReleaseEvent, e);
             break;
         default:
-            QOpenGLWidget::mouseReleaseEvent(e);
+            QWidget::mouseReleaseEvent(e);
             return;
     }
     e->accept();
@@ -1064,25 +1100,25 @@ void VtkView::keyPressEvent(QKeyEvent* e) {
         d_->forward(vtkCommand::CharEvent, e);
         e->accept();
     } else {
-        QOpenGLWidget::keyPressEvent(e);  // let shortcuts and parents see it
+        QWidget::keyPressEvent(e);  // let shortcuts and parents see it
     }
 }
 
 void VtkView::keyReleaseEvent(QKeyEvent* e) {
     d_->setKeyInfo(e);
     d_->forward(vtkCommand::KeyReleaseEvent, e);
-    QOpenGLWidget::keyReleaseEvent(e);
+    QWidget::keyReleaseEvent(e);
 }
 
 void VtkView::enterEvent(QEnterEvent* e) {
     d_->setMouseInfo(e->position(), e->modifiers());
     d_->forward(vtkCommand::EnterEvent, e);
-    QOpenGLWidget::enterEvent(e);
+    QWidget::enterEvent(e);
 }
 
 void VtkView::leaveEvent(QEvent* e) {
     d_->forward(vtkCommand::LeaveEvent, e);
-    QOpenGLWidget::leaveEvent(e);
+    QWidget::leaveEvent(e);
 }
 
 }  // namespace pedis::widgets

@@ -1,7 +1,10 @@
 #pragma once
-// VtkView: a Qt6 QOpenGLWidget that hosts a VTK 9.1 scene through vtkGenericOpenGLRenderWindow
-// (VTK's own Qt widget is built for Qt5 and must never be linked). See
-// docs/platform-notes.md, "VTK inside a Qt6 widget".
+// VtkView: a Qt6 widget that shows a VTK 9.1 scene (VTK's own Qt widget is built for Qt5 and must
+// never be linked). The scene is rendered by a vtkGenericOpenGLRenderWindow in the view's own
+// QOpenGLContext on an off-screen surface, and the frame, read back into a QImage, is painted by
+// a plain raster QWidget. No OpenGL is left in the widget tree: a QOpenGLWidget made Qt compose
+// the whole top-level window with OpenGL on every repaint (30-70 ms in software GL for a
+// progress bar, issue #6).
 //
 // Items are named meshes and point clouds drawn as given: coordinates are millimetres in the
 // item's own frame (normally "world"); the view applies no frame transform, so every item shown
@@ -10,16 +13,17 @@
 //
 // Latency (issue #6): the shaders of every kind of item are compiled in the first frames after
 // start-up (one kind per frame), large data is converted on the view's worker (the shared_ptr
-// overloads), and repaints coalesce into one frame per event-loop turn (QWidget::update()).
+// overloads), and repaints coalesce into one frame per event-loop turn (QWidget::update()); each
+// repaint of the view renders one frame, repaints of other widgets render none.
 // QT_LOGGING_RULES="pedis.view.debug=true" logs each frame's and each preparation's duration.
 //
 // Call VtkView::setDefaultSurfaceFormat() before the QApplication is created.
 #include <QColor>
 #include <QImage>
-#include <QOpenGLWidget>
 #include <QPoint>
 #include <QString>
 #include <QStringList>
+#include <QWidget>
 #include <QtGlobal>
 #include <memory>
 #include <optional>
@@ -52,14 +56,14 @@ struct ViewHandle {
     QString toolTip;  ///< shown when the mouse rests on the handle
 };
 
-class VtkView : public QOpenGLWidget {
+class VtkView : public QWidget {
     Q_OBJECT
   public:
     explicit VtkView(QWidget* parent = nullptr);
     ~VtkView() override;
 
-    /// Sets the default QSurfaceFormat VTK needs (OpenGL 3.2 core, depth 24, no multisampling).
-    /// Must run before the QApplication is constructed.
+    /// Sets the default QSurfaceFormat VTK needs (OpenGL 3.2 core, depth 24, no multisampling),
+    /// which the view's context uses. Must run before the QApplication is constructed.
     static void setDefaultSurfaceFormat();
 
     /// The scene, for callers that add their own VTK props. Call update() after changing it.
@@ -124,8 +128,10 @@ class VtkView : public QOpenGLWidget {
     std::optional<QPoint> handleScreenPosition(const QString& group, const QString& id) const;
     QStringList handleGroups() const;
 
-    /// The rendered frame, in device pixels.
+    /// The rendered frame, in device pixels (renders the scene as it is now).
     QImage grabImage();
+    /// Empty when the view can render; else why not (no OpenGL 3.2 context), shown in the view.
+    QString renderError() const;
 
   signals:
     void picked(pedis::widgets::PickResult result);
@@ -139,9 +145,8 @@ class VtkView : public QOpenGLWidget {
                         const Eigen::Vector3d& to_mm);
 
   protected:
-    void initializeGL() override;
-    void resizeGL(int w, int h) override;
-    void paintGL() override;
+    void paintEvent(QPaintEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
