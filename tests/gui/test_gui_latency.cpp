@@ -2,9 +2,11 @@
 // event loop's latency while the RGB-D foot pipeline runs on a simulated capture, while a
 // landmark is dragged on the 3D view and while the exact re-measure after a landmark edit runs;
 // then while the wound pipeline runs and an outline edit is measured. The target (every
-// tick within 50 ms) holds for 95 % of the ticks; single frames of the 3D view in software GL
-// take longer here (see kFreezeMs). PEDIS_LATENCY_TRACE=1 prints each late tick with the events
-// that ran in its gap, and what one frame costs.
+// tick within 50 ms) holds for 99 % of the ticks while either pipeline runs; what exceeds it is a
+// single frame of the 3D view in software GL (see kFrameMs): the view renders off-screen and the
+// window is composed by raster, so repaints of other widgets (progress bar, stage list) cost no
+// 3D frame. PEDIS_LATENCY_TRACE=1 prints each late tick with the events that ran in its gap, and
+// what one frame costs.
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QProcess>
@@ -36,14 +38,18 @@ using namespace pedis;
 
 namespace {
 
-/// The target for every tick (ms); asserted for 90 % of the ticks while the foot
-/// pipeline runs, 95 % while the wound pipeline runs.
+/// The target for every tick (ms); asserted for 99 % of the ticks while a pipeline runs
+/// (p99 measured 5-25 ms at load 2-4, with a second GUI test beside it as in CI's ctest -j2).
 constexpr double kTargetMs = 50;
-/// The longest gap asserted (ms): each frame of the 3D view plus the window's composition costs
-/// 35-100 ms of Mesa software rendering and Xvfb here, stretched 2-3 times when other builds load
-/// the 2 cores (measured maxima 200-350 ms at load 5-8); twice that is no freeze, and robust.
-/// A window holding a QOpenGLWidget is composed with OpenGL on every repaint: the trace shows
-/// a stage's progress report (stage list and progress bar) costing 30-70 ms with no 3D frame.
+/// The longest gap asserted while a pipeline runs (ms): one frame of the 3D view, rendered by
+/// Mesa's llvmpipe on the GUI thread, costs 5-90 ms here (the whole foot scene 45-90 ms) and the
+/// first frame with a stage's large clouds up to 145 ms (their buffers are built then); the
+/// pipelines' maxima were 84-167 ms at load 2-4. Three times that is still one frame, not a
+/// freeze, and leaves room for a loaded CI machine.
+constexpr double kFrameMs = 500;
+/// The longest gap asserted while a landmark is dragged or an edit is re-measured (ms): a tick
+/// there can span a frame per move plus the re-measure's result drawn (drag maxima 76-326 ms at
+/// load 2-4); no freeze.
 constexpr double kFreezeMs = 1000;
 
 /// PEDIS_LATENCY_TRACE: the events the GUI thread dispatched (receiver, type, start), to name
@@ -210,17 +216,16 @@ class TestGuiLatency : public QObject {
         // Before the stages left QThreadPool::globalInstance() (Qt's raster painting waits on
         // it) the GUI froze 7-10 s during Poisson. The shaders are compiled at start-up and the
         // clouds and meshes converted on the view's worker; what remains over 50 ms is one frame
-        // (VTK render and window composition in software GL) when many items change at once.
+        // of the 3D view (VTK render in software GL) when many items change at once: a handful
+        // of the 600-1500 ticks. (With a QOpenGLWidget the whole window was composed in OpenGL
+        // on every repaint: max 119-439 ms, p99 77-131 ms, p95 up to 50.6 ms.)
+        QVERIFY2(probe.maxMs() < kFrameMs,
+                 qPrintable(QString("the GUI stalled %1 ms while the pipeline ran (more than a "
+                                    "3D frame)")
+                                .arg(probe.maxMs())));
         QVERIFY2(
-            probe.maxMs() < kFreezeMs,
-            qPrintable(QString("the GUI froze %1 ms while the pipeline ran").arg(probe.maxMs())));
-        // 90 % of the ticks within the target. The p95 is 9-44 ms alone but reached 50.3 ms in
-        // CI (two tests at a time on the 2 cores, the foot pipeline done in 8.8 s: its frames
-        // and progress repaints are packed into fewer ticks), so it is printed, not asserted.
-        QVERIFY2(
-            probe.percentileMs(0.90) < kTargetMs,
-            qPrintable(
-                QString("p90 latency %1 ms while the pipeline ran").arg(probe.percentileMs(0.90))));
+            probe.p99Ms() < kTargetMs,
+            qPrintable(QString("p99 latency %1 ms while the pipeline ran").arg(probe.p99Ms())));
 
         if (qEnvironmentVariableIsSet("PEDIS_LATENCY_TRACE")) {  // what one frame costs
             widgets::VtkView* v = w.view();
@@ -276,8 +281,8 @@ class TestGuiLatency : public QObject {
                  "the drag did not change the instep girth");
         QVERIFY2(slowestMove < kTargetMs,
                  qPrintable(QString("a drag step's recomputation took %1 ms").arg(slowestMove)));
-        // Each move draws one frame of the 3D view and the window (35-100 ms in software GL
-        // under load): the moves are served a frame late, never frozen.
+        // Each move draws one frame of the 3D view (45-90 ms for the foot scene in software GL,
+        // more under load): the moves are served a frame late, never frozen.
         QVERIFY2(
             probe.maxMs() < kFreezeMs,
             qPrintable(
@@ -357,13 +362,13 @@ class TestGuiLatency : public QObject {
             clock.elapsed() / 1000.0, probe.ticks(), probe.maxMs(), probe.p99Ms(),
             probe.percentileMs(0.95));
         QVERIFY(probe.ticks() > 50);
-        QVERIFY2(
-            probe.maxMs() < kFreezeMs,
-            qPrintable(
-                QString("the GUI froze %1 ms while the wound pipeline ran").arg(probe.maxMs())));
-        QVERIFY2(probe.percentileMs(0.95) < kTargetMs,
-                 qPrintable(QString("p95 latency %1 ms while the wound pipeline ran")
-                                .arg(probe.percentileMs(0.95))));
+        QVERIFY2(probe.maxMs() < kFrameMs,
+                 qPrintable(QString("the GUI stalled %1 ms while the wound pipeline ran (more "
+                                    "than a 3D frame)")
+                                .arg(probe.maxMs())));
+        QVERIFY2(probe.p99Ms() < kTargetMs,
+                 qPrintable(
+                     QString("p99 latency %1 ms while the wound pipeline ran").arg(probe.p99Ms())));
 
         // A brush stroke on photo 1 from inside the outline's right edge outwards; the re-measure
         // runs on the review's worker and its depth colours and boundary are drawn in the 3D view.

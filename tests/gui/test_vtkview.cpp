@@ -352,7 +352,7 @@ class TestVtkView : public QObject {
     }
 
     void survivesReparenting() {
-        // Docking moves a QOpenGLWidget to another window: Qt destroys and recreates its context.
+        // Docking moves the view to another window; its off-screen context is its own and stays.
         auto view = makeView();
         QVERIFY(view);
         QWidget host;
