@@ -15,6 +15,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QToolButton>
+#include <QWindow>
 #include <QtTest>
 #include <algorithm>
 #include <memory>
@@ -39,17 +40,18 @@ using namespace pedis;
 namespace {
 
 /// The target for every tick (ms); asserted for 99 % of the ticks while a pipeline runs
-/// (p99 measured 5-25 ms at load 2-4, with a second GUI test beside it as in CI's ctest -j2).
+/// (p99 measured 4-25 ms at load 2-7, with one or two other GUI tests beside it as in CI's
+/// ctest -j2; it falls under load, the pipelines then lasting more ticks).
 constexpr double kTargetMs = 50;
 /// The longest gap asserted while a pipeline runs (ms): one frame of the 3D view, rendered by
 /// Mesa's llvmpipe on the GUI thread, costs 5-90 ms here (the whole foot scene 45-90 ms) and the
-/// first frame with a stage's large clouds up to 145 ms (their buffers are built then); the
-/// pipelines' maxima were 84-167 ms at load 2-4. Three times that is still one frame, not a
-/// freeze, and leaves room for a loaded CI machine.
+/// first frame with a stage's large clouds up to 145 ms (their buffers are built then). The
+/// pipelines' maxima were 84-186 ms at load 2-4 and 259 ms at load 7 (three GUI tests at once):
+/// the bound is one slow frame on a loaded CI machine with room to spare, not a freeze.
 constexpr double kFrameMs = 500;
 /// The longest gap asserted while a landmark is dragged or an edit is re-measured (ms): a tick
 /// there can span a frame per move plus the re-measure's result drawn (drag maxima 76-326 ms at
-/// load 2-4); no freeze.
+/// load 2-7); no freeze.
 constexpr double kFreezeMs = 1000;
 
 /// PEDIS_LATENCY_TRACE: the events the GUI thread dispatched (receiver, type, start), to name
@@ -189,6 +191,10 @@ class TestGuiLatency : public QObject {
     void pipelineAndRemeasureKeepTheEventLoopResponsive() {
         app::MainWindow w;
         QVERIFY(showIdle(w));
+        // Composed by raster: an OpenGL widget anywhere in the window (a QOpenGLWidget) would make
+        // Qt compose all of it with OpenGL on every repaint (30-70 ms a progress-bar update here).
+        QVERIFY(w.windowHandle());
+        QCOMPARE(w.windowHandle()->surfaceType(), QSurface::RasterSurface);
         LatencyProbe probe(10);
 
         // The whole foot pipeline (calibration to both feet measured) on the workers.
