@@ -40,17 +40,18 @@ using namespace pedis;
 namespace {
 
 /// The target for every tick (ms); asserted for 99 % of the ticks while a pipeline runs
-/// (p99 measured 4-25 ms at load 2-7, with one or two other GUI tests beside it as in CI's
-/// ctest -j2; it falls under load, the pipelines then lasting more ticks).
+/// (p99 measured 4-28 ms at load 2-7, also beside one or two other GUI tests as in CI's
+/// ctest -j2: 4 of 708 and 6 of 1195 ticks over 50 ms where counted).
 constexpr double kTargetMs = 50;
 /// The longest gap asserted while a pipeline runs (ms): one frame of the 3D view, rendered by
 /// Mesa's llvmpipe on the GUI thread, costs 5-90 ms here (the whole foot scene 45-90 ms) and the
 /// first frame with a stage's large clouds up to 145 ms (their buffers are built then). The
-/// pipelines' maxima were 84-186 ms at load 2-4 and 259 ms at load 7 (three GUI tests at once):
-/// the bound is one slow frame on a loaded CI machine with room to spare, not a freeze.
-constexpr double kFrameMs = 500;
+/// pipelines' maxima were 76-186 ms alone at load 2-4 and up to 282 ms beside one or two other
+/// GUI tests (load 4-7): the bound is one slow frame on a loaded CI machine with room to spare
+/// (twice the worst seen), not a freeze.
+constexpr double kFrameMs = 600;
 /// The longest gap asserted while a landmark is dragged or an edit is re-measured (ms): a tick
-/// there can span a frame per move plus the re-measure's result drawn (drag maxima 76-326 ms at
+/// there can span a frame per move plus the re-measure's result drawn (drag maxima 66-326 ms at
 /// load 2-7); no freeze.
 constexpr double kFreezeMs = 1000;
 
@@ -128,6 +129,10 @@ class LatencyProbe : public QObject {
         return v[std::min(v.size() - 1, std::size_t(q * double(v.size())))];
     }
     double p99Ms() const { return percentileMs(0.99); }
+    std::size_t ticksOver(double ms) const {
+        return std::size_t(
+            std::count_if(lateMs_.begin(), lateMs_.end(), [ms](double late) { return late > ms; }));
+    }
 
   private:
     QTimer timer_;
@@ -214,10 +219,10 @@ class TestGuiLatency : public QObject {
         QVERIFY(w.review()->feet().contains("left") && w.review()->feet().contains("right"));
         qInfo(
             "foot pipeline %.1f s (openSession %.0f ms, meshes of %zu and %zu triangles): %zu "
-            "ticks, event-loop latency max %.1f ms, p99 %.1f ms, p95 %.1f ms",
+            "ticks (%zu over 50 ms), event-loop latency max %.1f ms, p99 %.1f ms, p95 %.1f ms",
             clock.elapsed() / 1000.0, openMs, w.review()->mesh("left")->mesh.triangles.size(),
-            w.review()->mesh("right")->mesh.triangles.size(), probe.ticks(), probe.maxMs(),
-            probe.p99Ms(), probe.percentileMs(0.95));
+            w.review()->mesh("right")->mesh.triangles.size(), probe.ticks(),
+            probe.ticksOver(kTargetMs), probe.maxMs(), probe.p99Ms(), probe.percentileMs(0.95));
         QVERIFY(probe.ticks() > 50);
         // Before the stages left QThreadPool::globalInstance() (Qt's raster painting waits on
         // it) the GUI froze 7-10 s during Poisson. The shaders are compiled at start-up and the
@@ -363,10 +368,10 @@ class TestGuiLatency : public QObject {
         probe.stop();
         QVERIFY(review->result());
         qInfo(
-            "wound pipeline %.1f s: %zu ticks, event-loop latency max %.1f ms, p99 %.1f ms, "
-            "p95 %.1f ms",
-            clock.elapsed() / 1000.0, probe.ticks(), probe.maxMs(), probe.p99Ms(),
-            probe.percentileMs(0.95));
+            "wound pipeline %.1f s: %zu ticks (%zu over 50 ms), event-loop latency max %.1f ms, "
+            "p99 %.1f ms, p95 %.1f ms",
+            clock.elapsed() / 1000.0, probe.ticks(), probe.ticksOver(kTargetMs), probe.maxMs(),
+            probe.p99Ms(), probe.percentileMs(0.95));
         QVERIFY(probe.ticks() > 50);
         QVERIFY2(probe.maxMs() < kFrameMs,
                  qPrintable(QString("the GUI stalled %1 ms while the wound pipeline ran (more "
