@@ -373,6 +373,14 @@ int runPipeline(const QCommandLineParser& p, const QString& workflow, const QStr
         for (const QString& id : pipeline.stageIds())
             session->setStageOptions(id, pipeline.stage(id).options());
         session->save(sessionDir);
+        // The session keeps the options its results came from, as the GUI's "Apply and
+        // re-run" does: say so, since later runs of this session start from them.
+        if (!p.values("set").isEmpty() && !p.isSet("json"))
+            out(QStringLiteral(
+                    "session: the options set here (%1) are saved in %2 and apply to its "
+                    "next runs; use --set again or the GUI's Defaults to change them")
+                    .arg(p.values("set").join(QLatin1Char(' ')),
+                         QDir(sessionDir).filePath(core::Session::kFileName)));
     }
     // A failed run writes nothing: the results of an earlier good run stay as they were.
     if (!firstFailure.isEmpty()) throw Error(firstFailure);

@@ -99,6 +99,14 @@ private slots:
         QCOMPARE(core::Session::load(session).stageOptions("load").value("path").toString(), mesh);
         const Run again = cli({"run", "mesh", "--session", session, "--json"});
         QVERIFY2(again.code == 0, qPrintable(again.err));
+        // Without --json, a run that sets options says they stay in the session.
+        const Run told =
+            cli({"run", "mesh", "--set", "load.scale_to_mm=1000", "--session", session});
+        QVERIFY2(told.code == 0, qPrintable(told.err));
+        QVERIFY2(told.out.contains("load.scale_to_mm=1000") && told.out.contains("session.json") &&
+                     told.out.contains("next runs"),
+                 qPrintable(told.out));
+        QVERIFY(!cli({"run", "mesh", "--session", session}).out.contains("next runs"));
     }
     void simulatesAndRunsTheFootCaptureHeadless() {
         QTemporaryDir dir;
