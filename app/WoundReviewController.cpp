@@ -96,6 +96,19 @@ QString tissueName(const char* key) {
     return WoundReviewController::tr("Other (white)");
 }
 
+/// Runs `work` (on a worker) and returns what it threw as a message; empty when it did not.
+template <class Work>
+QString errorOf(Work&& work) {
+    try {
+        work();
+    } catch (const Error& e) {
+        return e.message();
+    } catch (const std::exception& e) {
+        return QString::fromLocal8Bit(e.what());
+    }
+    return {};
+}
+
 }  // namespace
 
 WoundReviewController::WoundReviewController(widgets::WoundReviewPanel* panel,
@@ -319,14 +332,8 @@ void WoundReviewController::startWorker() {
     QPointer<WoundReviewController> self(this);
     auto job = [self, generation, m = remeasurer_, mask = toGray(mask_)] {
         std::shared_ptr<wound::WoundReviewResult> result;
-        QString error;
-        try {
-            result = std::make_shared<wound::WoundReviewResult>(m->measure(mask));
-        } catch (const Error& e) {
-            error = e.message();
-        } catch (const std::exception& e) {
-            error = QString::fromLocal8Bit(e.what());
-        }
+        const QString error =
+            errorOf([&] { result = std::make_shared<wound::WoundReviewResult>(m->measure(mask)); });
         QMetaObject::invokeMethod(
             QCoreApplication::instance(),
             [self, generation, result, error] {
@@ -466,14 +473,7 @@ quint64 WoundReviewController::requestDepthMap() {
     QPointer<WoundReviewController> self(this);
     auto job = [self, request, mesh = mesh_, result = result_] {
         wound::WoundDepthMap map;
-        QString error;
-        try {
-            map = wound::woundDepthMap(*result, mesh->mesh);
-        } catch (const Error& e) {
-            error = e.message();
-        } catch (const std::exception& e) {
-            error = QString::fromLocal8Bit(e.what());
-        }
+        const QString error = errorOf([&] { map = wound::woundDepthMap(*result, mesh->mesh); });
         QMetaObject::invokeMethod(
             QCoreApplication::instance(),
             [self, request, mesh, result, map, error] {

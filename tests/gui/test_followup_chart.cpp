@@ -11,24 +11,30 @@
 
 using namespace pedis;
 
+namespace {
+/// A wound-area series (stored in mm2) of visits (day after 2026-01-05, value).
+records::Series areaSeries(const QList<std::pair<int, double>>& plan) {
+    records::Series s;
+    s.metric = "wound_area_mm2";
+    s.unit = "mm2";
+    int n = 0;
+    for (const auto& [day, v] : plan) {
+        records::SeriesPoint p;
+        p.visitNumber = ++n;
+        p.visitId = QString::number(n);
+        p.date = QDate(2026, 1, 5).addDays(day);
+        p.value = v;
+        s.points << p;
+    }
+    return records::makeSeries(s);
+}
+}  // namespace
+
 class TestFollowUpChart : public QObject {
     Q_OBJECT
   private slots:
     void showsASeries() {
-        records::Series s;
-        s.metric = "wound_area_mm2";
-        s.unit = "mm2";
-        const QList<std::pair<int, double>> plan = {{0, 2000}, {14, 1600}, {27, 1100}, {56, 300}};
-        int n = 0;
-        for (const auto& [day, v] : plan) {
-            records::SeriesPoint p;
-            p.visitNumber = ++n;
-            p.visitId = QString::number(n);
-            p.date = QDate(2026, 1, 5).addDays(day);
-            p.value = v;
-            s.points << p;
-        }
-        s = records::makeSeries(s);
+        const records::Series s = areaSeries({{0, 2000}, {14, 1600}, {27, 1100}, {56, 300}});
         widgets::FollowUpChart chart;
         chart.resize(640, 420);
         chart.setSeries(s);
@@ -59,20 +65,7 @@ class TestFollowUpChart : public QObject {
     // The points' labels read as the measurement panel's values (issue #6: "10.3061"): area in
     // cm2 with 2 decimals, depth in mm with 1; drawn above their points, Qt's own labels off.
     void pointLabelsAtDisplayPrecision() {
-        records::Series s;
-        s.metric = "wound_area_mm2";
-        s.unit = "mm2";
-        const QList<std::pair<int, double>> plan = {{0, 1030.61}, {28, 717.668}, {56, 374.344}};
-        int n = 0;
-        for (const auto& [day, v] : plan) {
-            records::SeriesPoint p;
-            p.visitNumber = ++n;
-            p.visitId = QString::number(n);
-            p.date = QDate(2026, 1, 5).addDays(day);
-            p.value = v;
-            s.points << p;
-        }
-        s = records::makeSeries(s);
+        records::Series s = areaSeries({{0, 1030.61}, {28, 717.668}, {56, 374.344}});
         widgets::FollowUpChart chart;
         chart.resize(640, 420);
         chart.setSeries(s, "Wound area", 2);
