@@ -27,14 +27,17 @@
 #include "CameraPreviewGrid.h"
 #include "PredicatePage.h"
 #include "core/Error.h"
+#include "core/Pipeline.h"
 #include "io/Images.h"
 
 namespace pedis::widgets {
 
 namespace {
 
-/// Runs `work` on the global thread pool and `done` with its result on `context`'s thread;
-/// nothing is called when `context` is gone by then. `work` must not touch `context`.
+/// Runs `work` on the pipeline's pool and `done` with its result on `context`'s thread; nothing
+/// is called when `context` is gone by then. `work` must not touch `context`. Not on
+/// QThreadPool::globalInstance(): Qt 6.4's raster painting waits on it, so a detection or a
+/// calibration there would stall the GUI's repaints.
 template <class R>
 void runAsync(QObject* context, std::function<R()> work, std::function<void(const R&)> done) {
     auto* watcher = new QFutureWatcher<R>(context);
@@ -45,7 +48,7 @@ void runAsync(QObject* context, std::function<R()> work, std::function<void(cons
     });
     watcher->setFuture(promise->future());
     promise->start();
-    QThreadPool::globalInstance()->start([promise, work] {
+    core::Pipeline::defaultPool()->start([promise, work] {
         promise->addResult(work());
         promise->finish();
     });

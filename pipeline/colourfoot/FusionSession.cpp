@@ -64,10 +64,9 @@ simulation::colour::ColourSessionSummary writeColourRgbdSession(
         }
         capture.views.push_back(std::move(v));
     }
-    const reconstruction::ReflectionFilterResult filtered =
-        reconstruction::filterReflections(capture, reconstruction::ReflectionFilterOptions{});
-    const reconstruction::CameraClouds clouds =
-        reconstruction::depthToClouds(filtered.capture, reconstruction::DepthCloudOptions{});
+    const reconstruction::CameraClouds clouds = reconstruction::depthToClouds(
+        reconstruction::filterReflections(capture, reconstruction::ReflectionFilterOptions{}),
+        reconstruction::DepthCloudOptions{});
 
     simulation::colour::ColourSessionSummary summary =
         simulation::colour::writeColourFeetSession(dir, feet, colour, seed);

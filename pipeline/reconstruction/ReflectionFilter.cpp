@@ -6,7 +6,7 @@
 
 namespace pedis::reconstruction {
 
-QString ReflectionFilterResult::report() const {
+QString ReflectionFilteredCapture::report() const {
     QStringList parts;
     for (const auto& s : stats)
         parts << QCoreApplication::translate("Stages", "%1: %2 of %3 depth pixels removed (IR threshold %4)")
@@ -17,11 +17,11 @@ QString ReflectionFilterResult::report() const {
     return parts.join(QStringLiteral(", "));
 }
 
-ReflectionFilterResult filterReflections(const acquisition::AveragedCapture& capture,
-                                         const ReflectionFilterOptions& o) {
-    ReflectionFilterResult out;
-    out.capture = capture;
-    for (auto& v : out.capture.views) {
+ReflectionFilteredCapture filterReflections(const acquisition::AveragedCapture& capture,
+                                            const ReflectionFilterOptions& o) {
+    ReflectionFilteredCapture out;
+    static_cast<acquisition::AveragedCapture&>(out) = capture;
+    for (auto& v : out.views) {
         const std::size_t n = std::size_t(v.width) * std::size_t(v.height);
         if (v.ir.size() != n || v.depth_mm.size() != n)
             throw Error(QCoreApplication::translate("Stages",
@@ -128,12 +128,8 @@ QString ReflectionFilterStage::validate() const {
 std::shared_ptr<const acquisition::AveragedCapture> ReflectionFilterStage::compute(core::StageContext& ctx) const {
     auto capture = ctx.input<acquisition::AveragedCapture>("capture");
     ctx.throwIfCancelled();
-    auto result = filterReflections(*capture, options_);
-    ctx.progress(1.0, result.report());
-    auto out = std::make_shared<ReflectionFilteredCapture>();
-    static_cast<acquisition::AveragedCapture&>(*out) = std::move(result.capture);
-    out->stats = std::move(result.stats);
-    out->removed = std::move(result.removed);
+    auto out = std::make_shared<ReflectionFilteredCapture>(filterReflections(*capture, options_));
+    ctx.progress(1.0, out->report());
     return out;
 }
 

@@ -35,8 +35,9 @@ struct ReflectionFilterStats {
     std::size_t removed = 0;       ///< of them, zeroed by the mask
 };
 
-struct ReflectionFilterResult {
-    acquisition::AveragedCapture capture;     ///< depth zeroed (and validFrames 0) outside the mask
+/// The filtered capture (depth zeroed, and validFrames 0, outside the mask), with what the mask
+/// removed per view (the stage's output; the overlays read `removed`).
+struct ReflectionFilteredCapture : acquisition::AveragedCapture {
     std::vector<ReflectionFilterStats> stats;  ///< one per view
     std::vector<io::GrayImage> removed;        ///< one per view: 255 = depth pixel the mask zeroed
     /// "camera_1: 1234 of 56789 depth pixels removed (IR threshold 81), ..."
@@ -45,14 +46,8 @@ struct ReflectionFilterResult {
 
 /// Filters every view. Views without an IR image (or of a wrong size) throw pedis::Error naming
 /// the camera. The mask keeps pixels whose IR is above the threshold after the opening.
-ReflectionFilterResult filterReflections(const acquisition::AveragedCapture& capture,
-                                         const ReflectionFilterOptions& options);
-
-/// The stage's output: the filtered capture, with what the mask removed per view (overlays).
-struct ReflectionFilteredCapture : acquisition::AveragedCapture {
-    std::vector<ReflectionFilterStats> stats;  ///< one per view
-    std::vector<io::GrayImage> removed;        ///< one per view: 255 = depth pixel the mask zeroed
-};
+ReflectionFilteredCapture filterReflections(const acquisition::AveragedCapture& capture,
+                                            const ReflectionFilterOptions& options);
 
 /// The IR mask of one camera for review (issue #6): the IR image in grey, the depth pixels the
 /// mask removed (reflections) in red, those it kept but the band-pass rejects in blue.

@@ -118,7 +118,7 @@ private slots:
         sim_ = std::make_unique<RgbdSimulator>(defaultRgbdRig(), RgbdScene::withFeet(feet_), RgbdNoiseModel{});
         exact_ = averaged(*sim_, 11);
         perturbed_ = perturbed(exact_);
-        clouds_ = depthToClouds(filterReflections(perturbed_, {}).capture, {});
+        clouds_ = depthToClouds(filterReflections(perturbed_, {}), {});
         // The anatomy: the left foot stands on +X.
         double lx = 0;
         for (const auto& v : feet_.left.vertices_mm) lx += v.x();
@@ -126,7 +126,7 @@ private slots:
     }
 
     void reflectionFilterRemovesTheInvertedImage() {
-        const ReflectionFilterResult r = filterReflections(exact_, {});
+        const ReflectionFilteredCapture r = filterReflections(exact_, {});
         qInfo("%s", qPrintable(r.report()));
         std::size_t below = 0, belowRemoved = 0, foot = 0, footKept = 0;
         for (std::size_t c = 0; c < exact_.views.size(); ++c) {
@@ -138,7 +138,7 @@ private slots:
                     if (z < 240 || z > 750) continue;  // what depth_to_clouds keeps
                     const Eigen::Vector3d pw = v.camera.T_world_camera * v.camera.backProject(x, y, z);
                     if (std::abs(pw.x()) > 200 || std::abs(pw.z()) > 200) continue;
-                    const bool kept = r.capture.views[c].depth_mm[i] > 0;
+                    const bool kept = r.views[c].depth_mm[i] > 0;
                     if (pw.y() < -2) ++below, belowRemoved += !kept;
                     else if (pw.y() > 2) ++foot, footKept += kept;
                 }
@@ -200,8 +200,8 @@ private slots:
 
     void deterministic() {
         const auto a = filterReflections(perturbed_, {}), b = filterReflections(perturbed_, {});
-        for (std::size_t c = 0; c < a.capture.views.size(); ++c)
-            QVERIFY(a.capture.views[c].depth_mm == b.capture.views[c].depth_mm);
+        for (std::size_t c = 0; c < a.views.size(); ++c)
+            QVERIFY(a.views[c].depth_mm == b.views[c].depth_mm);
         const FeetClouds x = registerFeet(clouds_, {}), y = registerFeet(clouds_, {});
         QVERIFY(x.left.points_mm == y.left.points_mm && x.right.points_mm == y.right.points_mm);
         QVERIFY(x.left.normals == y.left.normals && x.right.normals == y.right.normals);
