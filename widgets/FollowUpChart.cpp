@@ -73,8 +73,8 @@ void FollowUpChart::placePointLabels() {
 void FollowUpChart::setSeries(const records::Series& s, const QString& title, int decimals) {
     const auto [unit, factor] = displayUnit(s.unit);
     QString name = title;
-    if (name.isEmpty()) {  // "wound_area_mm2" -> "wound area": the unit is the axis's, in display
-                           // units
+    if (name.isEmpty()) {
+        // "wound_area_mm2" -> "wound area": the axis gives the unit, in display units.
         QStringList words = s.metric.split('_', Qt::SkipEmptyParts);
         if (words.size() > 1 && words.last() == s.unit) words.removeLast();
         name = words.join(' ');

@@ -24,11 +24,9 @@ struct ScalarBar::Impl {
 ScalarBar::ScalarBar(VtkView* view) : d_(std::make_unique<Impl>()) {
     d_->view = view;
     // The pipeline's colour map (render::ColourMap, which also colours the meshes on workers):
-    // blue (shallow) to red (deep).
-    d_->lut->SetHueRange(0.667, 0.0);
+    // blue (shallow) to red (deep), loaded as the table (no hue range built).
     d_->lut->SetNumberOfTableValues(render::ColourMap::kSteps);
     d_->lut->SetRange(0, 1);
-    d_->lut->Build();
     for (int i = 0; i < render::ColourMap::kSteps; ++i) {
         const geometry::Rgb8& c = render::ColourMap::table()[std::size_t(i)];
         d_->lut->SetTableValue(i, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0, 1.0);

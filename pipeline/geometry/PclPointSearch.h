@@ -7,6 +7,7 @@
 #include <pcl/search/search.h>
 
 #include <algorithm>
+#include <type_traits>
 
 #include "geometry/PointIndex.h"
 
@@ -45,14 +46,7 @@ class PclPointSearch : public pcl::search::Search<PointT> {
 
     int nearestKSearch(const PointT& point, int k, pcl::Indices& indices,
                        std::vector<float>& d2) const override {
-        indices.resize(std::size_t(std::max(k, 0)));
-        d2.resize(indices.size());
-        std::vector<int> found(indices.size());
-        const int n = index_.nearestK({point.x, point.y, point.z}, k, found.data(), d2.data());
-        indices.resize(std::size_t(n));
-        d2.resize(std::size_t(n));
-        for (int i = 0; i < n; ++i) indices[std::size_t(i)] = toCloud(found[std::size_t(i)]);
-        return n;
+        return nearestWithin({point.x, point.y, point.z}, k, 0, indices, d2);
     }
 
     int radiusSearch(const PointT& point, double radius, pcl::Indices& indices,
@@ -60,14 +54,8 @@ class PclPointSearch : public pcl::search::Search<PointT> {
         const Eigen::Vector3f q(point.x, point.y, point.z);
         indices.clear();
         d2.clear();
-        if (maxCount > 0 && maxCount < index_.size()) {  // the nearest maxCount within radius
-            std::vector<int> found(maxCount);
-            d2.resize(maxCount);
-            const int n = index_.nearestK(q, int(maxCount), found.data(), d2.data(), float(radius));
-            d2.resize(std::size_t(n));
-            for (int i = 0; i < n; ++i) indices.push_back(toCloud(found[std::size_t(i)]));
-            return n;
-        }
+        if (maxCount > 0 && maxCount < index_.size())  // the nearest maxCount within radius
+            return nearestWithin(q, int(maxCount), float(radius), indices, d2);
         thread_local std::vector<std::pair<int, float>> pairs;  // PCL may search from threads
         index_.withinRadius(q, float(radius), pairs, this->sorted_results_);
         indices.reserve(pairs.size());
@@ -77,6 +65,22 @@ class PclPointSearch : public pcl::search::Search<PointT> {
     }
 
   private:
+    // PointIndex writes int indices; PCL's are the same type (its default 32-bit index_t).
+    static_assert(std::is_same_v<pcl::index_t, int>);
+
+    /// The k nearest (strictly within maxDistance when > 0), written straight into PCL's arrays.
+    int nearestWithin(const Eigen::Vector3f& q, int k, float maxDistance, pcl::Indices& indices,
+                      std::vector<float>& d2) const {
+        indices.resize(std::size_t(std::max(k, 0)));
+        d2.resize(indices.size());
+        const int n = index_.nearestK(q, k, indices.data(), d2.data(), maxDistance);
+        indices.resize(std::size_t(n));
+        d2.resize(std::size_t(n));
+        if (!subset_.empty())
+            for (auto& i : indices) i = toCloud(i);
+        return n;
+    }
+
     pcl::index_t toCloud(int i) const { return subset_.empty() ? i : subset_[std::size_t(i)]; }
 
     PointIndex index_;

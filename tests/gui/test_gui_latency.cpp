@@ -141,6 +141,21 @@ class LatencyProbe : public QObject {
     double p99Ms() const { return percentileMs(0.99); }
     /// Frames of the watched views while the probe ran.
     std::size_t frames() const { return frames_; }
+    /// What breaks the bounds while a pipeline (`what`) runs, empty when nothing does: no gap
+    /// longer than a 3D frame may take (kFrameMs), and no more than 1 % of the ticks over
+    /// kTargetMs without a 3D frame in their gap.
+    QString pipelineProblem(const QString& what) const {
+        if (maxMs() >= kFrameMs)
+            return QString("the GUI stalled %1 ms while %2 ran (more than a 3D frame)")
+                .arg(maxMs())
+                .arg(what);
+        if (ticksOverWithoutFrame(kTargetMs) > ticks() / 100)
+            return QString("%1 of %2 ticks over 50 ms with no 3D frame in their gap while %3 ran")
+                .arg(ticksOverWithoutFrame(kTargetMs))
+                .arg(ticks())
+                .arg(what);
+        return {};
+    }
     /// Ticks later than `ms` in whose gap no 3D frame began.
     std::size_t ticksOverWithoutFrame(double ms) const {
         std::size_t n = 0;
@@ -259,15 +274,8 @@ class TestGuiLatency : public QObject {
         // of the 3D view (VTK render in software GL) when many items change at once: a handful
         // of the 600-1500 ticks. (With a QOpenGLWidget the whole window was composed in OpenGL
         // on every repaint: max 119-439 ms, p99 77-131 ms, p95 up to 50.6 ms.)
-        QVERIFY2(probe.maxMs() < kFrameMs,
-                 qPrintable(QString("the GUI stalled %1 ms while the pipeline ran (more than a "
-                                    "3D frame)")
-                                .arg(probe.maxMs())));
-        QVERIFY2(probe.ticksOverWithoutFrame(kTargetMs) <= probe.ticks() / 100,
-                 qPrintable(QString("%1 of %2 ticks over 50 ms with no 3D frame in their gap while "
-                                    "the pipeline ran")
-                                .arg(probe.ticksOverWithoutFrame(kTargetMs))
-                                .arg(probe.ticks())));
+        const QString problem = probe.pipelineProblem(QStringLiteral("the pipeline"));
+        QVERIFY2(problem.isEmpty(), qPrintable(problem));
 
         if (qEnvironmentVariableIsSet("PEDIS_LATENCY_TRACE")) {  // what one frame costs
             widgets::VtkView* v = w.view();
@@ -406,15 +414,8 @@ class TestGuiLatency : public QObject {
             probe.ticksOverWithoutFrame(kTargetMs), probe.frames(), probe.maxMs(), probe.p99Ms(),
             probe.percentileMs(0.95));
         QVERIFY(probe.ticks() > 50);
-        QVERIFY2(probe.maxMs() < kFrameMs,
-                 qPrintable(QString("the GUI stalled %1 ms while the wound pipeline ran (more "
-                                    "than a 3D frame)")
-                                .arg(probe.maxMs())));
-        QVERIFY2(probe.ticksOverWithoutFrame(kTargetMs) <= probe.ticks() / 100,
-                 qPrintable(QString("%1 of %2 ticks over 50 ms with no 3D frame in their gap while "
-                                    "the wound pipeline ran")
-                                .arg(probe.ticksOverWithoutFrame(kTargetMs))
-                                .arg(probe.ticks())));
+        const QString problem = probe.pipelineProblem(QStringLiteral("the wound pipeline"));
+        QVERIFY2(problem.isEmpty(), qPrintable(problem));
 
         // A brush stroke on photo 1 from inside the outline's right edge outwards; the re-measure
         // runs on the review's worker and its depth colours and boundary are drawn in the 3D view.
