@@ -67,8 +67,8 @@
 #endif
 
 #include <vtkCamera.h>
-#include <vtkNew.h>
 #include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
 
 namespace pedis::app {
 
@@ -611,22 +611,25 @@ QImage MainWindow::viewSnapshot(const std::vector<geometry::TriangleMesh>& meshe
         visible << view_->isItemVisible(item);
         view_->setItemVisible(item, false);
     }
-    vtkNew<vtkCamera> saved;
-    vtkCamera* camera = view_->renderer()->GetActiveCamera();
-    saved->DeepCopy(camera);
     for (std::size_t i = 0; i < meshes.size(); ++i) view_->showMesh(QStringLiteral("report-%1").arg(i), meshes[i]);
-    view_->renderer()->ResetCamera();
-    double focal[3];
-    camera->GetFocalPoint(focal);
-    const Eigen::Vector3d d = direction.normalized() * camera->GetDistance();
-    camera->SetPosition(focal[0] + d.x(), focal[1] + d.y(), focal[2] + d.z());
-    camera->SetViewUp(up.x(), up.y(), up.z());
-    view_->renderer()->ResetCamera();
+    // The camera lives on the 3D view's scene thread: placed there, restored there.
+    vtkSmartPointer<vtkCamera> saved = vtkSmartPointer<vtkCamera>::New();
+    view_->runInScene([&](vtkRenderer* renderer) {
+        vtkCamera* camera = renderer->GetActiveCamera();
+        saved->DeepCopy(camera);
+        renderer->ResetCamera();
+        double focal[3];
+        camera->GetFocalPoint(focal);
+        const Eigen::Vector3d d = direction.normalized() * camera->GetDistance();
+        camera->SetPosition(focal[0] + d.x(), focal[1] + d.y(), focal[2] + d.z());
+        camera->SetViewUp(up.x(), up.y(), up.z());
+        renderer->ResetCamera();
+    });
     const QImage image = view_->grabImage();
     for (std::size_t i = 0; i < meshes.size(); ++i) view_->removeItem(QStringLiteral("report-%1").arg(i));
     for (int i = 0; i < items.size(); ++i) view_->setItemVisible(items[i], visible[i]);
-    camera->DeepCopy(saved);
-    view_->update();
+    view_->postToScene(
+        [saved](vtkRenderer* renderer) { renderer->GetActiveCamera()->DeepCopy(saved); });
     return image;
 }
 

@@ -137,6 +137,8 @@ WoundReviewController::~WoundReviewController() {
 
 void WoundReviewController::clear() {
     ++generation_;  // results still on their way are dropped
+    ++loadRequest_;
+    loading_ = false;
     ++depthRequest_;
     depthPending_ = false;
     depthMap_ = {};
@@ -215,6 +217,17 @@ void WoundReviewController::restoreEdits(const QJsonObject& edits) {
     }
 }
 
+/// What the review reads from the session's files when the pipeline delivers (on the worker:
+/// decoding the photos and the outline took some 55 ms of the GUI thread, issue #6).
+struct WoundReviewController::Loaded {
+    std::shared_ptr<const wound::WoundRemeasurer> remeasurer;
+    std::shared_ptr<const geometry::MeshData> mesh;
+    std::shared_ptr<const wound::WoundMeasurements> measurements;  ///< the measure stage's
+    QImage automatic, photo;
+    QString outlinePath;
+    int exudateScore = 0;  ///< the tissue stage's option
+};
+
 void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, const QString& id) {
     if (id != QLatin1String("measure") || !pipeline.hasStage("dense") || !pipeline.hasStage("mesh"))
         return;
@@ -226,25 +239,54 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
     core::applyVariantMap(mo, pipeline.stage("measure").options());
     woundtissue::TissueOptions to;
     if (pipeline.hasStage("tissue")) core::applyVariantMap(to, pipeline.stage("tissue").options());
-    // The outline the measure stage used (its option, the session's, the reconstruction's).
-    QString outline = mo.outline;
-    const QImage previous = mask_;  // edits made before this run (options changed) are kept
-    try {
-        if (outline.isEmpty() && !mo.session.isEmpty())
-            outline = wound::readWoundSession(mo.session).outline1;
-        if (outline.isEmpty()) outline = r->outlineMask;
-        remeasurer_ = std::make_shared<const wound::WoundRemeasurer>(
-            r, std::shared_ptr<const geometry::TriangleMesh>(mesh, &mesh->mesh),
-            io::readRgbImage(r->photo1), mo, to);
-        automatic_ = fromGray(io::readGrayImage(outline));
-    } catch (const Error& e) {
+    const quint64 request = ++loadRequest_;
+    loading_ = true;
+    QPointer<WoundReviewController> self(this);
+    auto job = [self, request, r, mesh, mo, to,
+                measurements = std::dynamic_pointer_cast<const wound::WoundMeasurements>(
+                    pipeline.result("measure"))] {
+        auto loaded = std::make_shared<Loaded>();
+        const QString error = errorOf([&] {
+            // The outline the measure stage used (its option, the session's, the reconstruction's).
+            QString outline = mo.outline;
+            if (outline.isEmpty() && !mo.session.isEmpty())
+                outline = wound::readWoundSession(mo.session).outline1;
+            if (outline.isEmpty()) outline = r->outlineMask;
+            loaded->remeasurer = std::make_shared<const wound::WoundRemeasurer>(
+                r, std::shared_ptr<const geometry::TriangleMesh>(mesh, &mesh->mesh),
+                io::readRgbImage(r->photo1), mo, to);
+            loaded->automatic = fromGray(io::readGrayImage(outline));
+            loaded->outlinePath = outline;
+            loaded->photo = QImage(r->photo1);
+        });
+        loaded->mesh = mesh;
+        loaded->measurements = measurements;
+        loaded->exudateScore = to.exudateScore;
+        QMetaObject::invokeMethod(
+            QCoreApplication::instance(),
+            [self, request, loaded, error] {
+                if (self) self->onLoaded(request, loaded, error);
+            },
+            Qt::QueuedConnection);
+    };
+    pool_.start(job);
+}
+
+void WoundReviewController::onLoaded(quint64 request, const std::shared_ptr<const Loaded>& loaded,
+                                     const QString& error) {
+    if (request != loadRequest_) return;  // a newer delivery, or cleared
+    loading_ = false;
+    if (!error.isEmpty()) {
         remeasurer_.reset();
-        emit message(tr("Wound review unavailable: %1").arg(e.message()));
+        emit message(tr("Wound review unavailable: %1").arg(error));
         return;
     }
-    automaticPath_ = outline;
-    mesh_ = mesh;
-    photo_ = QImage(r->photo1);
+    const QImage previous = mask_;  // edits made before this run (options changed) are kept
+    remeasurer_ = loaded->remeasurer;
+    automatic_ = loaded->automatic;
+    automaticPath_ = loaded->outlinePath;
+    mesh_ = loaded->mesh;
+    photo_ = loaded->photo;
     QImage current = automatic_;
     if (!previous.isNull() && previous.size() == automatic_.size()) {
         current = previous;
@@ -259,16 +301,15 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
                                       : QDir::toNativeSeparators(savedMaskPath_)));
     }
     if (previous.isNull()) {
-        exudate_ = savedExudateSet_ ? savedExudate_ : std::clamp(to.exudateScore, 0, 3);
+        exudate_ = savedExudateSet_ ? savedExudate_ : std::clamp(loaded->exudateScore, 0, 3);
         exudateChosen_ = savedExudate_ != 0;  // 0: not chosen (the autosave keeps only choices)
     }
     measurements_->setExudateScore(exudate_);
     panel_->imageView()->setPhoto(photo_);
     // The automatic measurements at once; the worker adds the tissue map, depth and boundary.
-    if (auto m =
-            std::dynamic_pointer_cast<const wound::WoundMeasurements>(pipeline.result("measure"))) {
+    if (loaded->measurements) {
         auto first = std::make_shared<wound::WoundReviewResult>();
-        first->measurements = *m;
+        first->measurements = *loaded->measurements;
         result_ = std::move(first);
     }
     applyMask(current);

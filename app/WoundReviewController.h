@@ -67,7 +67,9 @@ class WoundReviewController : public QObject {
     int exudateScore() const { return exudate_; }
     /// The measurements of the current outline (null before the first or after a failure).
     const std::shared_ptr<const wound::WoundReviewResult>& result() const { return result_; }
-    bool isMeasuring() const { return running_; }
+    /// The review's inputs are being read (after the pipeline delivered) or an outline is being
+    /// measured, on the worker.
+    bool isMeasuring() const { return running_ || loading_; }
     /// Colours the 3D view's depth map of the current result on the worker (the measurement
     /// does it by itself); returns the request's number, 0 when there is nothing to colour. The
     /// map is shown when it arrives unless a newer request was made (or the wound cleared)
@@ -95,6 +97,10 @@ class WoundReviewController : public QObject {
     void depthMapShown(quint64 request);
 
   private:
+    struct Loaded;
+    /// On the GUI thread with what the worker read for load request `request`.
+    void onLoaded(quint64 request, const std::shared_ptr<const Loaded>& loaded,
+                  const QString& error);
     void remeasure();
     void startWorker();
     void onResult(quint64 generation, std::shared_ptr<wound::WoundReviewResult> result,
@@ -122,7 +128,8 @@ class WoundReviewController : public QObject {
     QString error_;
     int exudate_ = 0;
     quint64 generation_ = 0;
-    bool running_ = false, pending_ = false;
+    quint64 loadRequest_ = 0;  ///< the newest load (onStageFinished); older ones are dropped
+    bool running_ = false, pending_ = false, loading_ = false;
     /// The outline's re-measure and depth colours; not QThreadPool::globalInstance(): Qt's raster
     /// painting waits on that pool's threads, so a re-measure there stalled every repaint (issue #6
     /// latency).

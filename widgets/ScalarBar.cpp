@@ -1,24 +1,26 @@
 #include "ScalarBar.h"
 
 #include <vtkLookupTable.h>
-#include <vtkNew.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextProperty.h>
 #include <QPointer>
+#include <string>
 
 #include "VtkView.h"
 #include "render/ColourMap.h"
 
 namespace pedis::widgets {
 
+// The VTK objects are built here and then changed only on the view's scene thread (its jobs
+// hold them by smart pointer); low(), high() and isVisible() answer from this side.
 struct ScalarBar::Impl {
     QPointer<VtkView> view;  // the bar may outlive the view (sibling children of a window)
-    vtkNew<vtkLookupTable> lut;
-    vtkNew<vtkScalarBarActor> bar;
-    std::string title;
+    vtkSmartPointer<vtkLookupTable> lut = vtkSmartPointer<vtkLookupTable>::New();
+    vtkSmartPointer<vtkScalarBarActor> bar = vtkSmartPointer<vtkScalarBarActor>::New();
     double lo = 0, hi = 1;
+    bool visible = false;
 };
 
 ScalarBar::ScalarBar(VtkView* view) : d_(std::make_unique<Impl>()) {
@@ -38,30 +40,35 @@ ScalarBar::ScalarBar(VtkView* view) : d_(std::make_unique<Impl>()) {
     d_->bar->SetPosition(0.9, 0.25);
     d_->bar->GetTitleTextProperty()->SetFontSize(12);
     d_->bar->SetVisibility(false);
-    view->renderer()->AddViewProp(d_->bar);
+    view->postToScene([bar = d_->bar](vtkRenderer* r) { r->AddViewProp(bar); });
 }
 
 ScalarBar::~ScalarBar() {
-    if (d_->view && d_->view->renderer()) d_->view->renderer()->RemoveViewProp(d_->bar);
+    if (d_->view)
+        d_->view->postToScene([bar = d_->bar](vtkRenderer* r) { r->RemoveViewProp(bar); });
 }
 
 void ScalarBar::setRange(double lo, double hi, const QString& title) {
     if (!(hi > lo)) hi = lo + 1;
     d_->lo = lo;
     d_->hi = hi;
-    d_->lut->SetRange(lo, hi);  // the table stays render::ColourMap's
-    d_->title = title.toStdString();
-    d_->bar->SetTitle(d_->title.c_str());
-    if (d_->view) d_->view->update();
+    if (!d_->view) return;
+    d_->view->postToScene(
+        [lut = d_->lut, bar = d_->bar, lo, hi, title = title.toStdString()](vtkRenderer*) {
+            lut->SetRange(lo, hi);  // the table stays render::ColourMap's
+            bar->SetTitle(title.c_str());
+        });
 }
 
 void ScalarBar::setVisible(bool visible) {
-    d_->bar->SetVisibility(visible);
-    if (d_->view) d_->view->update();
+    d_->visible = visible;
+    if (d_->view)
+        d_->view->postToScene(
+            [bar = d_->bar, visible](vtkRenderer*) { bar->SetVisibility(visible); });
 }
 
 bool ScalarBar::isVisible() const {
-    return d_->bar->GetVisibility();
+    return d_->visible;
 }
 double ScalarBar::low() const {
     return d_->lo;

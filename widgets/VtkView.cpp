@@ -2,19 +2,17 @@
 
 #include <QElapsedTimer>
 #include <QEnterEvent>
-#include <QFuture>
 #include <QKeyEvent>
 #include <QLoggingCategory>
+#include <QMetaObject>
 #include <QMouseEvent>
+#include <QMutex>
 #include <QPaintEvent>
 #include <QPainter>
-#include <QPointer>
-#include <QPromise>
 #include <QScopedValueRollback>
 #include <QScreen>
 #include <QSurfaceFormat>
-#include <QThreadPool>
-#include <QTimer>
+#include <QThread>
 #include <QToolTip>
 #include <QWheelEvent>
 #include <algorithm>
@@ -38,6 +36,7 @@
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
@@ -99,7 +98,7 @@ const char* vtkKeySym(int qtKey) {
 }
 
 /// A mesh or cloud ready to enter the scene. Built without GL (poly data, mapper, actor,
-/// locator), so workers can build it and hand it to the GUI thread.
+/// locator), so the GUI thread can build it and hand it to the scene thread.
 struct ViewItem {
     QString name;
     bool isCloud = false;
@@ -153,9 +152,9 @@ ViewItem makeMeshItem(const QString& name, const TriangleMesh& mesh, QColor colo
     return item;
 }
 
-/// `dpr`: the view's device pixel ratio.
+/// The point size is set in device pixels when the item enters the scene (Scene::put).
 ViewItem makeCloudItem(const QString& name, const PointCloud& cloud, QColor color,
-                       double pointSizePx, double dpr) {
+                       double pointSizePx) {
     const bool pointColors =
         !color.isValid() && !cloud.colors.empty() && cloud.colors.size() == cloud.points_mm.size();
     vtkSmartPointer<vtkPolyData> poly = render::cloudToPolyData(cloud, pointColors);
@@ -168,7 +167,6 @@ ViewItem makeCloudItem(const QString& name, const PointCloud& cloud, QColor colo
     vtkProperty* prop = item.actor->GetProperty();
     const QColor c = color.isValid() ? color : kDefaultCloudColor;
     prop->SetColor(c.redF(), c.greenF(), c.blueF());
-    prop->SetPointSize(item.pointSizePx * dpr);
     prop->SetLighting(poly->GetPointData()->GetNormals() != nullptr);  // unlit without normals
     return item;
 }
@@ -267,21 +265,78 @@ std::unique_ptr<HandleActors> makeHandleProp(const ViewHandle& h, double radius_
     return prop;
 }
 
-}  // namespace
+/// The thread every VtkView's scene lives and renders on: one for all views, since VTK's text
+/// renderer and GLEW's entry points are process-wide. Jobs run in the order they are posted.
+class SceneThread {
+  public:
+    /// The running thread: started by the first view, stopped after the last (GUI thread).
+    static std::shared_ptr<SceneThread> acquire() {
+        static std::weak_ptr<SceneThread> running;
+        std::shared_ptr<SceneThread> thread = running.lock();
+        if (!thread) running = thread = std::make_shared<SceneThread>();
+        return thread;
+    }
+    SceneThread() {
+        thread_.setObjectName(QStringLiteral("pedis 3D view"));
+        anchor_.moveToThread(&thread_);
+        thread_.start();
+    }
+    ~SceneThread() {
+        thread_.quit();
+        thread_.wait();
+    }
+    SceneThread(const SceneThread&) = delete;
+    SceneThread& operator=(const SceneThread&) = delete;
 
-struct VtkView::Impl {
+    void post(std::function<void()> job) {
+        QMetaObject::invokeMethod(&anchor_, std::move(job), Qt::QueuedConnection);
+    }
+    /// Runs `job` after every job posted before it and waits for it.
+    void run(const std::function<void()>& job) {
+        if (QThread::currentThread() == &thread_) return job();
+        QMetaObject::invokeMethod(&anchor_, job, Qt::BlockingQueuedConnection);
+    }
+
+  private:
+    QThread thread_;
+    QObject anchor_;  ///< lives in thread_: jobs are its queued calls
+};
+
+/// World (mm) to normalised device coordinates, as of the scene's last change; the GUI thread
+/// places handles and tooltips with it without waiting for the scene.
+struct ScreenMap {
+    Eigen::Matrix4d worldToNdc = Eigen::Matrix4d::Identity();
+    int widthPx = 1, heightPx = 1;  ///< device pixels
+    double dpr = 1;
+};
+
+/// Size of the view: device pixels of the widget and the screen, and the pixel ratio.
+struct ViewSize {
+    int widthPx = 1, heightPx = 1;
+    double dpr = 1;
+    int screenWidthPx = 0, screenHeightPx = 0;
+    bool operator==(const ViewSize&) const = default;
+};
+
+/// The view's VTK scene. Created, changed, rendered and destroyed on the scene thread only.
+struct Scene : std::enable_shared_from_this<Scene> {
     using Item = ViewItem;
-
     using HandleProp = HandleActors;
-    struct Drag {
-        HandleProp* prop = nullptr;
-        Eigen::Vector3d from = Eigen::Vector3d::Zero();
-        bool moved = false;
+
+    /// What the scene sends to the GUI thread (each posts a queued call to the view).
+    struct ToGui {
+        std::function<void(QImage)> frame;
+        std::function<void()> cameraMoved;
+        std::function<void(std::function<void()>)> call;
     };
 
-    explicit Impl(VtkView* view) : q(view) {
-        pool.setMaxThreadCount(1);
-        pool.setObjectName(QStringLiteral("pedis view"));
+    Scene(SceneThread* thread, VtkViewContext* context, ToGui toGui, QMutex* screenMutex,
+          ScreenMap* screenMap)
+        : thread(thread),
+          gl(context),
+          gui(std::move(toGui)),
+          screenMutex(screenMutex),
+          screenMap(screenMap) {
         window->SetOwnContext(0);
         window->SetReadyForRendering(false);  // until the context exists
         window->SetFrameBlitModeToNoBlit();   // the frame stays in VTK's display framebuffer
@@ -293,47 +348,61 @@ struct VtkView::Impl {
         renderer->GetActiveCamera();  // create it now: interaction compares its MTime
 
         interactor->SetRenderWindow(window);
-        interactor->EnableRenderOff();  // render requests become update(), see onRenderRequest
+        interactor->EnableRenderOff();  // render requests become frames, see onRenderRequest
         interactor->SetInteractorStyle(style);
 
         for (unsigned long id :
              {vtkCommand::WindowMakeCurrentEvent, vtkCommand::WindowIsCurrentEvent,
               vtkCommand::WindowSupportsOpenGLEvent, vtkCommand::WindowIsDirectEvent,
               vtkCommand::WindowFrameEvent})
-            windowObservers.push_back(window->AddObserver(id, this, &Impl::onWindowEvent));
+            windowObservers.push_back(window->AddObserver(id, this, &Scene::onWindowEvent));
         renderObserver =
-            interactor->AddObserver(vtkCommand::RenderEvent, this, &Impl::onRenderRequest);
+            interactor->AddObserver(vtkCommand::RenderEvent, this, &Scene::onRenderRequest);
         interactor->Initialize();
-        initGL();
     }
 
-    ~Impl() {
-        pool.waitForDone();
+    ~Scene() {
         releaseGL();
         for (unsigned long tag : windowObservers) window->RemoveObserver(tag);
         interactor->RemoveObserver(renderObserver);
     }
 
-    /// The view's context and VTK's OpenGL state in it; on failure the view paints the reason.
-    void initGL() {
-        renderError = gl.create();
-        if (!renderError.isEmpty()) {
-            qWarning("VtkView: no 3D rendering: %s", qPrintable(renderError));
-            return;
-        }
-        syncSize();
+    /// The context and VTK's OpenGL state in it. Empty on success, else why there is no 3D.
+    QString initGL() {
+        const QString error = gl->createContext();
+        if (!error.isEmpty()) return error;
         window->SetReadyForRendering(true);
         window->OpenGLInitContext();
         glReady = true;
+        return {};
+    }
+
+    /// Frees VTK's GL resources, then the context (the view is destroyed).
+    void releaseGL() {
+        if (!glReady) return;
+        glReady = false;  // no more frames
+        gl->makeCurrent();
+        window->Finalize();
+        window->SetReadyForRendering(false);
+        gl->destroyContext();
+    }
+
+    /// Runs a change from the GUI thread in the view's context (VTK frees VBOs and textures
+    /// when props leave the renderer), publishes the camera, and asks for a frame if `redraw`.
+    void apply(const std::function<void(Scene&)>& job, bool redraw) {
+        if (glReady) gl->makeCurrent();
+        job(*this);
+        publishScreenMap();
+        if (redraw) requestFrame();
     }
 
     void onWindowEvent(vtkObject*, unsigned long eventId, void* callData) {
         switch (eventId) {
             case vtkCommand::WindowMakeCurrentEvent:
-                gl.makeCurrent();
+                gl->makeCurrent();
                 break;
             case vtkCommand::WindowIsCurrentEvent:
-                *static_cast<bool*>(callData) = gl.isCurrent();
+                *static_cast<bool*>(callData) = gl->isCurrent();
                 break;
             case vtkCommand::WindowSupportsOpenGLEvent:
                 *static_cast<int*>(callData) = 1;
@@ -342,7 +411,7 @@ struct VtkView::Impl {
                 *static_cast<int*>(callData) = 1;
                 break;
             case vtkCommand::WindowFrameEvent:
-                if (!inPaint) q->update();  // someone rendered outside paintEvent: show it
+                if (!inRender) requestFrame();  // someone rendered outside renderFrame: show it
                 break;
             default:
                 break;
@@ -350,112 +419,57 @@ struct VtkView::Impl {
     }
 
     void onRenderRequest(vtkObject*, unsigned long, void*) {
-        if (!inPaint) q->update();
+        if (!inRender) requestFrame();
     }
 
-    /// Device-pixel size of the widget; VTK's window, interactor and frame must match it.
-    void syncSize() {
-        const double dpr = q->devicePixelRatioF();
-        const QSize px = q->size() * dpr;
-        const int w = std::max(1, px.width()), h = std::max(1, px.height());
-        interactor->UpdateSize(w, h);
+    /// One frame for all the changes queued until it runs (if the view still exists then: a
+    /// job queued before the view's teardown may ask for it).
+    void requestFrame() {
+        if (!glReady || frameQueued) return;
+        frameQueued = true;
+        thread->post([weak = weak_from_this()] {
+            const std::shared_ptr<Scene> self = weak.lock();
+            if (!self) return;
+            self->frameQueued = false;
+            if (self->glReady) self->gui.frame(self->renderFrame());
+        });
+    }
+
+    /// VTK's window, interactor and frame follow the widget. True when something changed.
+    bool setSize(const ViewSize& s) {
+        if (s == size) return false;
+        size = s;
+        interactor->UpdateSize(s.widthPx, s.heightPx);
         const int* cur = window->GetSize();
-        if (cur[0] != w || cur[1] != h) window->SetSize(w, h);
-        if (dpr != appliedDpr) {
-            appliedDpr = dpr;
-            window->SetDPI(static_cast<int>(std::lround(72 * dpr)));
+        if (cur[0] != s.widthPx || cur[1] != s.heightPx) window->SetSize(s.widthPx, s.heightPx);
+        if (s.dpr != appliedDpr) {
+            appliedDpr = s.dpr;
+            window->SetDPI(static_cast<int>(std::lround(72 * s.dpr)));
             for (auto& it : items)
-                if (it.isCloud) it.actor->GetProperty()->SetPointSize(it.pointSizePx * dpr);
+                if (it.isCloud) it.actor->GetProperty()->SetPointSize(it.pointSizePx * s.dpr);
         }
-        if (QScreen* screen = q->screen()) {
-            const QSize s = screen->size() * dpr;
-            window->SetScreenSize(s.width(), s.height());
-        }
+        if (s.screenWidthPx > 0) window->SetScreenSize(s.screenWidthPx, s.screenHeightPx);
+        return true;
     }
 
-    /// Runs an event through the interactor and reports camera changes it caused.
-    void forward(unsigned long vtkEvent, void* callData = nullptr) {
+    void publishScreenMap() {
+        vtkMatrix4x4* m = renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+            renderer->GetTiledAspectRatio(), -1, 1);
+        QMutexLocker lock(screenMutex);
+        for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < 4; ++c) screenMap->worldToNdc(r, c) = m->GetElement(r, c);
+        screenMap->widthPx = size.widthPx;
+        screenMap->heightPx = size.heightPx;
+        screenMap->dpr = size.dpr;
+    }
+
+    /// Runs an interaction event through the interactor; tells the GUI if the camera moved.
+    void forward(unsigned long vtkEvent) {
         vtkCamera* before = renderer->GetActiveCamera();
         const vtkMTimeType t0 = before->GetMTime();
-        interactor->InvokeEvent(vtkEvent, callData);
+        interactor->InvokeEvent(vtkEvent, nullptr);
         vtkCamera* after = renderer->GetActiveCamera();
-        if (after != before || after->GetMTime() != t0) emit q->cameraChanged();
-    }
-
-    void setMouseInfo(const QPointF& posLogical, Qt::KeyboardModifiers mods, int repeat = 0) {
-        const double dpr = q->devicePixelRatioF();
-        interactor->SetEventInformationFlipY(static_cast<int>(std::lround(posLogical.x() * dpr)),
-                                             static_cast<int>(std::lround(posLogical.y() * dpr)),
-                                             (mods & Qt::ControlModifier) ? 1 : 0,
-                                             (mods & Qt::ShiftModifier) ? 1 : 0, 0, repeat);
-        interactor->SetAltKey((mods & Qt::AltModifier) ? 1 : 0);
-    }
-
-    /// Returns the Latin-1 character of the key (0 if none) after setting VTK's key state.
-    char setKeyInfo(QKeyEvent* e) {
-        const QString text = e->text();
-        char code = 0;
-        if (text.size() == 1 && text[0].unicode() >= 32 && text[0].unicode() < 127)
-            code = static_cast<char>(text[0].unicode());
-        const Qt::KeyboardModifiers mods = e->modifiers();
-        const char* sym = vtkKeySym(e->key());
-        const std::string codeSym(1, code);
-        interactor->SetKeyEventInformation(
-            (mods & Qt::ControlModifier) ? 1 : 0, (mods & Qt::ShiftModifier) ? 1 : 0, code,
-            e->isAutoRepeat() ? 1 : 0, sym ? sym : (code ? codeSym.c_str() : nullptr));
-        interactor->SetAltKey((mods & Qt::AltModifier) ? 1 : 0);
-        return code;
-    }
-
-    HandleProp* findHandle(const QString& group, const QString& id) {
-        for (auto& h : handles)
-            if (h->group == group && h->handle.id == id) return h.get();
-        return nullptr;
-    }
-
-    /// Logical widget pixels of a world point (origin top-left).
-    QPointF toScreen(const Eigen::Vector3d& w) {
-        syncSize();
-        renderer->SetWorldPoint(w.x(), w.y(), w.z(), 1.0);
-        renderer->WorldToDisplay();
-        const double* d = renderer->GetDisplayPoint();
-        const double dpr = q->devicePixelRatioF();
-        const int* size = window->GetSize();
-        return {d[0] / dpr, (size[1] - 1 - d[1]) / dpr};
-    }
-
-    /// The handle drawn nearest to `pos` (logical px) within kHandleGrabPx, if any.
-    HandleProp* handleAt(const QPointF& pos) {
-        HandleProp* best = nullptr;
-        double bestD = kHandleGrabPx;
-        for (auto& h : handles) {
-            if (!h->actor->GetVisibility()) continue;
-            const QPointF s = toScreen(h->handle.world_mm);
-            const double dist = std::hypot(s.x() - pos.x(), s.y() - pos.y());
-            if (dist <= bestD) bestD = dist, best = h.get();
-        }
-        return best;
-    }
-
-    void placeHandle(HandleProp& h, const Eigen::Vector3d& w) {
-        h.handle.world_mm = w;
-        h.sphere->SetCenter(w.x(), w.y(), w.z());
-        h.text->SetPosition(w.x(), w.y(), w.z());
-        q->update();
-    }
-
-    void removeHandles(const QString& group) {
-        withContext([&] {
-            for (auto& h : handles)
-                if (h->group == group) {
-                    renderer->RemoveActor(h->actor);
-                    renderer->RemoveActor(h->text);
-                }
-        });
-        if (drag && drag->prop->group == group) drag.reset();
-        handles.erase(std::remove_if(handles.begin(), handles.end(),
-                                     [&](const auto& h) { return h->group == group; }),
-                      handles.end());
+        if (after != before || after->GetMTime() != t0) gui.cameraMoved();
     }
 
     Item* find(const QString& name) {
@@ -464,16 +478,17 @@ struct VtkView::Impl {
         return it == items.end() ? nullptr : &*it;
     }
 
-    /// Replaces or appends an item; GL resources of a replaced actor are freed in our context.
+    /// Replaces or appends an item (a replaced item keeps its visibility).
     void put(Item item) {
         const bool hadGeometry = std::any_of(items.begin(), items.end(), [](const Item& i) {
             return i.poly->GetNumberOfPoints() > 0;
         });
         const bool hasGeometry = item.poly->GetNumberOfPoints() > 0;
         item.actor->SetUseBounds(hasGeometry);  // empty data must not distort camera fitting
+        if (item.isCloud) item.actor->GetProperty()->SetPointSize(item.pointSizePx * size.dpr);
         if (Item* old = find(item.name)) {
             item.actor->SetVisibility(old->actor->GetVisibility());
-            withContext([&] { renderer->RemoveActor(old->actor); });
+            renderer->RemoveActor(old->actor);
             renderer->AddActor(item.actor);
             *old = std::move(item);
         } else {
@@ -481,71 +496,112 @@ struct VtkView::Impl {
             items.push_back(std::move(item));
         }
         if (!hadGeometry && hasGeometry) renderer->ResetCamera();
-        q->update();
     }
 
-    /// Shows item `name` once `make` (run on the view's worker) has built it; an item of that
-    /// name stays drawn until then (a new name gets an empty placeholder: order, visibility
-    /// and items() as for showMesh). A newer show, removeItem or clear supersedes it.
-    void putLater(const QString& name, std::function<Item()> make) {
-        const quint64 serial = ++lastSerial;
-        if (!find(name)) put(placeholderItem(name));
-        auto promise = std::make_shared<QPromise<std::shared_ptr<Item>>>();
-        QFuture<std::shared_ptr<Item>> future = promise->future();
-        promise->start();
-        pool.start([promise, make = std::move(make), name] {
-            std::shared_ptr<Item> item;
-            QElapsedTimer clock;
-            clock.start();
-            try {
-                item = std::make_shared<Item>(make());
-            } catch (const std::exception& e) {
-                qWarning("VtkView: cannot prepare %s for display: %s", qPrintable(name), e.what());
+    void remove(const QString& name) {
+        auto it =
+            std::find_if(items.begin(), items.end(), [&](const Item& i) { return i.name == name; });
+        if (it == items.end()) return;
+        renderer->RemoveActor(it->actor);
+        items.erase(it);
+    }
+
+    void clear() {
+        for (const auto& i : items) renderer->RemoveActor(i.actor);
+        items.clear();
+        for (const auto& h : handles) {
+            renderer->RemoveActor(h->actor);
+            renderer->RemoveActor(h->text);
+        }
+        handles.clear();
+    }
+
+    HandleProp* findHandle(const QString& group, const QString& id) {
+        for (auto& h : handles)
+            if (h->group == group && h->handle.id == id) return h.get();
+        return nullptr;
+    }
+
+    void placeHandle(HandleProp& h, const Eigen::Vector3d& w) {
+        h.handle.world_mm = w;
+        h.sphere->SetCenter(w.x(), w.y(), w.z());
+        h.text->SetPosition(w.x(), w.y(), w.z());
+    }
+
+    void removeHandles(const QString& group) {
+        for (auto& h : handles)
+            if (h->group == group) {
+                renderer->RemoveActor(h->actor);
+                renderer->RemoveActor(h->text);
             }
-            qCDebug(lcView, "%s prepared on the worker in %.1f ms", qPrintable(name),
-                    clock.nsecsElapsed() / 1e6);
-            promise->addResult(item);
-            promise->finish();
-        });
-        pending[name] = Pending{serial, future};
-        QPointer<VtkView> view(q);
-        future.then(q, [view, name, serial](const std::shared_ptr<Item>&) {
-            if (view) view->d_->land(name, serial);
-        });
+        handles.erase(std::remove_if(handles.begin(), handles.end(),
+                                     [&](const auto& h) { return h->group == group; }),
+                      handles.end());
     }
 
-    /// Puts the prepared item `name` into the scene (waits for its worker if needed).
-    void land(const QString& name, quint64 serial) {
-        auto it = pending.find(name);
-        if (it == pending.end() || it->second.serial != serial) return;  // superseded
-        std::shared_ptr<Item> item = it->second.future.result();
-        pending.erase(it);
-        if (item) {
-            put(std::move(*item));
-        } else if (Item* placeholder = find(name)) {
-            withContext([&] { renderer->RemoveActor(placeholder->actor); });
-            items.erase(items.begin() + (placeholder - items.data()));
-        }
-        if (pending.empty() && resetCameraWhenLanded) {
-            resetCameraWhenLanded = false;
-            renderer->ResetCamera();
-            q->update();
+    void setHandles(const QString& group, const QList<ViewHandle>& list, const QString& snapItem,
+                    double radius_mm) {
+        removeHandles(group);
+        for (const ViewHandle& h : list) {
+            std::unique_ptr<HandleProp> prop = makeHandleProp(h, radius_mm, size.dpr);
+            prop->group = group;
+            prop->snapItem = snapItem;
+            placeHandle(*prop, h.world_mm);
+            renderer->AddActor(prop->actor);
+            renderer->AddActor(prop->text);
+            handles.push_back(std::move(prop));
         }
     }
 
-    /// Lands every prepared item now (picking and grabbing see the whole scene).
-    void landAll() {
-        while (!pending.empty()) land(pending.begin()->first, pending.begin()->second.serial);
-    }
+    /// The surface point under device pixel (x, y) (origin top-left), or nullopt.
+    std::optional<PickResult> pick(double xPx, double yPxFromTop) {
+        const int* winSize = window->GetSize();
+        const double x = xPx;
+        const double y = winSize[1] - 1 - yPxFromTop;  // VTK display: origin bottom-left
+        if (x < 0 || y < 0 || x >= winSize[0] || y >= winSize[1]) return std::nullopt;
 
-    void dropPending(const QString& name) { pending.erase(name); }
+        // Points are hit anywhere on their drawn square: widen the tolerance to the largest one.
+        double maxPointPx = 0;
+        for (const auto& item : items)
+            if (item.isCloud && item.actor->GetVisibility())
+                maxPointPx = std::max(maxPointPx, item.pointSizePx * size.dpr);
+        const double diagonalPx = std::hypot(winSize[0], winSize[1]);
+        vtkNew<vtkCellPicker> picker;
+        picker->SetTolerance(std::max(kPickTolerance, (0.5 * maxPointPx + 0.5) / diagonalPx));
+        for (auto& item : items) {
+            if (!item.locator || !item.actor->GetVisibility()) continue;
+            if (!item.locatorBuilt) {
+                item.locator->BuildLocator();
+                item.locatorBuilt = true;
+            }
+            picker->AddLocator(item.locator);
+        }
+        if (!picker->Pick(x, y, 0.0, renderer)) return std::nullopt;
+
+        const auto it = std::find_if(items.begin(), items.end(), [&](const Item& i) {
+            return i.actor.GetPointer() == picker->GetActor();
+        });
+        if (it == items.end()) return std::nullopt;  // a prop added by the caller
+
+        PickResult r;
+        double p[3];
+        picker->GetPickPosition(p);
+        r.world_mm = Eigen::Vector3d(p[0], p[1], p[2]);
+        r.item = it->name;
+        r.cellId = picker->GetCellId();
+        if (!it->cellToTriangle.empty() && r.cellId >= 0 &&
+            r.cellId < static_cast<qint64>(it->cellToTriangle.size()))
+            r.cellId = it->cellToTriangle[static_cast<std::size_t>(r.cellId)];
+        r.pointId = picker->GetPointId();
+        return r;
+    }
 
     /// Compiles the shaders of one kind of prop the view draws (llvmpipe: 30-150 ms each), on
     /// the first frames after start-up instead of when a stage's result first appears. Renders
-    /// the kind alone (the scene hidden), then restores the scene and its camera. In render().
+    /// the kind alone (the scene hidden), then restores the scene and its camera.
     void warmUpStep() {
         std::vector<vtkSmartPointer<vtkProp>> props;
-        const double dpr = q->devicePixelRatioF();
+        const double dpr = size.dpr;
         const auto add = [&](ViewItem item) {
             if (item.isCloud) item.actor->GetProperty()->SetPointSize(item.pointSizePx * dpr);
             props.push_back(item.actor);
@@ -569,11 +625,11 @@ struct VtkView::Impl {
                 add(makeMeshItem({}, tri, {}, 1.0, false));
                 break;
             case 2:  // clouds: unlit, lit (normals), per-point colours
-                add(makeCloudItem({}, cloud, kDefaultCloudColor, 2.0, dpr));
+                add(makeCloudItem({}, cloud, kDefaultCloudColor, 2.0));
                 cloud.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
-                add(makeCloudItem({}, cloud, kDefaultCloudColor, 2.0, dpr));
+                add(makeCloudItem({}, cloud, kDefaultCloudColor, 2.0));
                 cloud.colors = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
-                add(makeCloudItem({}, cloud, {}, 2.0, dpr));
+                add(makeCloudItem({}, cloud, {}, 2.0));
                 break;
             case 3: {  // overlays: a wide polyline and a translucent polygon (the OIT pass)
                 ViewItem line = makeOverlayItem({}, polylinePoly(ring, true), Qt::yellow);
@@ -614,30 +670,29 @@ struct VtkView::Impl {
     }
     static constexpr int kWarmUpSteps = 5;
 
-    /// Renders one frame into `frame` (device pixels, opaque). In paintEvent and grabImage.
-    void render() {
-        if (!glReady) return;
-        syncSize();
-        QScopedValueRollback<bool> rendering(inPaint, true);
-        gl.makeCurrent();
+    /// Renders one frame (device pixels, opaque); null without OpenGL.
+    QImage renderFrame() {
+        if (!glReady) return {};
+        QScopedValueRollback<bool> rendering(inRender, true);
+        gl->makeCurrent();
         QElapsedTimer clock;
         clock.start();
         if (warmStep < kWarmUpSteps) {
             warmUpStep();
-            if (warmStep < kWarmUpSteps) QTimer::singleShot(0, q, [this] { q->update(); });
+            if (warmStep < kWarmUpSteps) requestFrame();
             qCDebug(lcView, "shader warm-up step %d: %.1f ms", warmStep,
                     clock.nsecsElapsed() / 1e6);
         }
         window->Render();  // NoBlit: the frame stays in VTK's display framebuffer
         const double renderMs = clock.nsecsElapsed() / 1e6;
 
-        const int* size = window->GetSize();
-        const int w = size[0], h = size[1];
-        if (frame.size() != QSize(w, h) || frame.format() != QImage::Format_RGB32)
-            frame = QImage(w, h, QImage::Format_RGB32);
+        const int* winSize = window->GetSize();
+        const int w = winSize[0], h = winSize[1];
         vtkOpenGLState* state = window->GetState();
         vtkOpenGLFramebufferObject* fbo = window->GetDisplayFramebuffer();
-        if (!fbo || frame.isNull()) return;
+        if (!fbo) return {};
+        QImage frame(w, h, QImage::Format_RGB32);  // a new one: the GUI may still paint the last
+        if (frame.isNull()) return {};
         state->PushFramebufferBindings();
         fbo->Bind(GL_FRAMEBUFFER);
         fbo->ActivateBuffer(0);
@@ -658,33 +713,17 @@ struct VtkView::Impl {
         glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, frame.bits());
         state->PopFramebufferBindings();
         frame.mirror(false, true);
-        frame.setDevicePixelRatio(q->devicePixelRatioF());
+        frame.setDevicePixelRatio(size.dpr);
+        publishScreenMap();  // the clipping range may have moved with the render
         qCDebug(lcView, "frame %.1f ms (render %.1f ms)", clock.nsecsElapsed() / 1e6, renderMs);
+        return frame;
     }
 
-    /// Runs `f` with the view's context current (VTK frees VBOs and textures when props leave
-    /// the renderer; with another context current it would free that context's names).
-    template <class F>
-    void withContext(F&& f) {
-        if (glReady) gl.makeCurrent();
-        f();
-    }
-
-    /// Frees VTK's GL resources while the context exists (the view is destroyed).
-    void releaseGL() {
-        if (!glReady) return;
-        gl.makeCurrent();
-        window->Finalize();
-        window->SetReadyForRendering(false);
-        glReady = false;
-        gl.doneCurrent();
-    }
-
-    /// First member: destroyed last, after every VTK object that may hold GL names.
-    VtkViewContext gl;
-    QString renderError;  ///< why the view cannot render (empty when it can)
-    QImage frame;         ///< the last frame, device pixels
-    VtkView* q;
+    SceneThread* thread;
+    VtkViewContext* gl;
+    ToGui gui;
+    QMutex* screenMutex;
+    ScreenMap* screenMap;
     vtkNew<vtkGenericOpenGLRenderWindow> window;
     vtkNew<vtkRenderer> renderer;
     vtkNew<vtkGenericRenderWindowInteractor> interactor;
@@ -694,22 +733,240 @@ struct VtkView::Impl {
 
     std::vector<Item> items;
     std::vector<std::unique_ptr<HandleProp>> handles;
-    std::optional<Drag> drag;
-    bool glReady = false;
-    bool inPaint = false;
+    ViewSize size;
     double appliedDpr = 0;
-    bool pickingEnabled = false;
-    struct Pending {
-        quint64 serial = 0;
-        QFuture<std::shared_ptr<Item>> future;
-    };
-    std::map<QString, Pending> pending;  ///< items being built on `pool`
-    quint64 lastSerial = 0;
-    bool resetCameraWhenLanded = false;
+    bool glReady = false;
+    bool inRender = false;
+    bool frameQueued = false;
     int warmStep = 0;
-    /// One thread: items land in the order they were shown. Not the global pool (Qt's raster
-    /// painting waits on that one).
-    QThreadPool pool;
+};
+
+}  // namespace
+
+struct VtkView::Impl {
+    /// What the GUI thread keeps of each item, to answer without waiting for the scene.
+    struct ItemInfo {
+        QString name;
+        bool visible = true;
+    };
+    struct HandleInfo {
+        QString group;
+        QString snapItem;
+        ViewHandle handle;
+    };
+    struct Drag {
+        QString group, id;
+        Eigen::Vector3d from = Eigen::Vector3d::Zero();
+        bool moved = false;
+    };
+
+    explicit Impl(VtkView* view) : q(view) {
+        renderError = gl.createSurface();
+        Scene::ToGui toGui;
+        toGui.call = [view](std::function<void()> f) {
+            QMetaObject::invokeMethod(view, std::move(f), Qt::QueuedConnection);
+        };
+        toGui.frame = [this, call = toGui.call](QImage image) {
+            call([this, image] {
+                frame = image;
+                q->update();
+            });
+        };
+        toGui.cameraMoved = [view, call = toGui.call] {
+            call([view] { emit view->cameraChanged(); });
+        };
+        thread->run([&] {
+            scene = std::make_shared<Scene>(thread.get(), &gl, toGui, &screenMutex, &screenMap);
+            if (renderError.isEmpty()) renderError = scene->initGL();
+        });
+        if (!renderError.isEmpty())
+            qWarning("VtkView: no 3D rendering: %s", qPrintable(renderError));
+    }
+
+    ~Impl() {
+        // After every queued job; the context goes before the surface (gl, on this thread).
+        thread->run([this] { scene.reset(); });
+    }
+
+    /// Queues a change of the scene; `redraw`: draw a frame after it.
+    void post(std::function<void(Scene&)> job, bool redraw = true) {
+        thread->post([s = scene.get(), job = std::move(job), redraw] { s->apply(job, redraw); });
+    }
+
+    /// Runs `job` on the scene after the queued changes, at the view's current size, and waits.
+    void call(const std::function<void(Scene&)>& job, bool redraw = false) {
+        const ViewSize now = currentSize();
+        thread->run([&] {
+            const bool resized = scene->setSize(now);
+            scene->apply(job, redraw || resized);
+        });
+        postedSize = now;
+    }
+
+    ViewSize currentSize() const {
+        ViewSize s;
+        s.dpr = q->devicePixelRatioF();
+        const QSize px = q->size() * s.dpr;
+        s.widthPx = std::max(1, px.width());
+        s.heightPx = std::max(1, px.height());
+        if (QScreen* screen = q->screen()) {
+            const QSize sc = screen->size() * s.dpr;
+            s.screenWidthPx = sc.width();
+            s.screenHeightPx = sc.height();
+        }
+        return s;
+    }
+
+    /// Tells the scene the widget's size when it changed (resize, pixel ratio, screen).
+    void syncSize() {
+        const ViewSize now = currentSize();
+        if (now == postedSize) return;
+        postedSize = now;
+        post([now](Scene& s) { s.setSize(now); });
+    }
+
+    /// Logical widget pixels of a world point (origin top-left), from the scene's last camera.
+    std::optional<QPointF> toScreen(const Eigen::Vector3d& w) const {
+        QMutexLocker lock(&screenMutex);
+        const Eigen::Vector4d p = screenMap.worldToNdc * Eigen::Vector4d(w.x(), w.y(), w.z(), 1.0);
+        if (!(p.w() > 0)) return std::nullopt;  // behind the camera
+        const double dx = (p.x() / p.w() + 1) * screenMap.widthPx / 2;
+        const double dy = (p.y() / p.w() + 1) * screenMap.heightPx / 2;
+        return QPointF(dx / screenMap.dpr, (screenMap.heightPx - 1 - dy) / screenMap.dpr);
+    }
+
+    /// The handle drawn nearest to `pos` (logical px) within kHandleGrabPx, if any; `fresh`:
+    /// after the queued scene changes (a press), else as last drawn (hover).
+    HandleInfo* handleAt(const QPointF& pos, bool fresh) {
+        if (handles.empty()) return nullptr;
+        if (fresh) call([](Scene&) {});
+        HandleInfo* best = nullptr;
+        double bestD = kHandleGrabPx;
+        for (auto& h : handles) {
+            const std::optional<QPointF> s = toScreen(h.handle.world_mm);
+            if (!s) continue;
+            const double dist = std::hypot(s->x() - pos.x(), s->y() - pos.y());
+            if (dist <= bestD) bestD = dist, best = &h;
+        }
+        return best;
+    }
+
+    HandleInfo* findHandle(const QString& group, const QString& id) {
+        for (auto& h : handles)
+            if (h.group == group && h.handle.id == id) return &h;
+        return nullptr;
+    }
+
+    ItemInfo* find(const QString& name) {
+        auto it = std::find_if(items.begin(), items.end(),
+                               [&](const ItemInfo& i) { return i.name == name; });
+        return it == items.end() ? nullptr : &*it;
+    }
+
+    /// Lists item `name` (kept in place and visibility when it exists).
+    void list(const QString& name) {
+        if (!find(name)) items.push_back(ItemInfo{name, true});
+    }
+
+    /// Shows `item`, built on this thread.
+    void put(ViewItem item) {
+        list(item.name);
+        post([item = std::move(item)](Scene& s) { s.put(item); });
+    }
+
+    /// Shows the item `make` builds on the scene thread.
+    void putBuilt(const QString& name, std::function<ViewItem()> make) {
+        list(name);
+        ++building;
+        post([this, name, make = std::move(make)](Scene& s) {
+            QElapsedTimer clock;
+            clock.start();
+            try {
+                s.put(make());
+            } catch (const std::exception& e) {
+                qWarning("VtkView: cannot prepare %s for display: %s", qPrintable(name), e.what());
+                s.remove(name);
+                s.gui.call([this, name] {
+                    items.erase(std::remove_if(items.begin(), items.end(),
+                                               [&](const ItemInfo& i) { return i.name == name; }),
+                                items.end());
+                });
+            }
+            qCDebug(lcView, "%s prepared on the scene thread in %.1f ms", qPrintable(name),
+                    clock.nsecsElapsed() / 1e6);
+            s.gui.call([this] { --building; });
+        });
+    }
+
+    /// Mouse position and modifiers for VTK's next event, in device pixels.
+    struct Pointer {
+        int x = 0, y = 0;
+        bool ctrl = false, shift = false, alt = false;
+        int repeat = 0;
+    };
+    Pointer pointer(const QPointF& posLogical, Qt::KeyboardModifiers mods, int repeat = 0) const {
+        const double dpr = q->devicePixelRatioF();
+        return Pointer{static_cast<int>(std::lround(posLogical.x() * dpr)),
+                       static_cast<int>(std::lround(posLogical.y() * dpr)),
+                       bool(mods & Qt::ControlModifier),
+                       bool(mods & Qt::ShiftModifier),
+                       bool(mods & Qt::AltModifier),
+                       repeat};
+    }
+
+    /// Sends a mouse event to VTK's interactor on the scene thread (frames when it renders).
+    void forwardMouse(unsigned long vtkEvent, const Pointer& p) {
+        post(
+            [vtkEvent, p](Scene& s) {
+                s.interactor->SetEventInformationFlipY(p.x, p.y, p.ctrl, p.shift, 0, p.repeat);
+                s.interactor->SetAltKey(p.alt);
+                s.forward(vtkEvent);
+            },
+            false);
+    }
+
+    /// Sends a key event; returns its Latin-1 character (0 if none). `alsoChar`: VTK's
+    /// CharEvent follows the key press (its keyboard shortcuts).
+    char forwardKey(QKeyEvent* e, unsigned long vtkEvent, bool (*alsoChar)(char)) {
+        const QString text = e->text();
+        char code = 0;
+        if (text.size() == 1 && text[0].unicode() >= 32 && text[0].unicode() < 127)
+            code = static_cast<char>(text[0].unicode());
+        const Qt::KeyboardModifiers mods = e->modifiers();
+        const char* sym = vtkKeySym(e->key());
+        const std::string keySym = sym ? sym : (code ? std::string(1, code) : std::string());
+        const bool ctrl = mods & Qt::ControlModifier, shift = mods & Qt::ShiftModifier,
+                   alt = mods & Qt::AltModifier, repeat = e->isAutoRepeat();
+        const bool chr = alsoChar && alsoChar(code);
+        post(
+            [=](Scene& s) {
+                s.interactor->SetKeyEventInformation(ctrl, shift, code, repeat,
+                                                     keySym.empty() ? nullptr : keySym.c_str());
+                s.interactor->SetAltKey(alt);
+                s.forward(vtkEvent);
+                if (chr) s.forward(vtkCommand::CharEvent);
+            },
+            false);
+        return chr ? code : 0;
+    }
+
+    VtkView* q;
+    std::shared_ptr<SceneThread> thread = SceneThread::acquire();
+    /// Before scene: the surface (this thread) outlives the context (the scene's thread).
+    VtkViewContext gl;
+    mutable QMutex screenMutex;
+    ScreenMap screenMap;
+    /// Lives on `thread`, touched only by its jobs; the one owner (frames hold weak pointers).
+    std::shared_ptr<Scene> scene;
+    QString renderError;  ///< why the view cannot render (empty when it can)
+    QImage frame;         ///< the last frame, device pixels
+    ViewSize postedSize;
+    QColor background = kDefaultBackground;
+    std::vector<ItemInfo> items;
+    std::vector<HandleInfo> handles;
+    std::optional<Drag> drag;
+    int building = 0;  ///< items being built on the scene thread
+    bool pickingEnabled = false;
     std::optional<QPoint> leftPressPos;  ///< logical px, for click-vs-drag
     int wheelAccumulator = 0;            ///< 1/8 degree units, for high-resolution wheels
 };
@@ -742,24 +999,28 @@ void VtkView::setDefaultSurfaceFormat() {
     QSurfaceFormat::setDefaultFormat(fmt);
 }
 
-vtkRenderer* VtkView::renderer() const {
-    return d_->renderer;
+void VtkView::postToScene(std::function<void(vtkRenderer*)> job) {
+    d_->post([job = std::move(job)](Scene& s) { job(s.renderer); });
 }
-vtkRenderWindow* VtkView::renderWindow() const {
-    return d_->window;
+
+void VtkView::runInScene(const std::function<void(vtkRenderer*)>& job) const {
+    d_->call([&](Scene& s) { job(s.renderer); }, true);
 }
 
 void VtkView::paintEvent(QPaintEvent*) {
     QPainter painter(this);
-    if (!d_->glReady) {
+    if (!d_->renderError.isEmpty()) {
         painter.fillRect(rect(), background());
         painter.setPen(Qt::white);
         painter.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap,
                          tr("No 3D view: %1").arg(d_->renderError));
         return;
     }
-    d_->render();
-    painter.drawImage(QPoint(0, 0), d_->frame);
+    d_->syncSize();  // a pixel-ratio or screen change repaints without resizing
+    const QSizeF frameSize = d_->frame.deviceIndependentSize();
+    if (d_->frame.isNull() || frameSize.width() < width() || frameSize.height() < height())
+        painter.fillRect(rect(), background());  // the frame for a new size is on its way
+    if (!d_->frame.isNull()) painter.drawImage(QPoint(0, 0), d_->frame);
 }
 
 void VtkView::resizeEvent(QResizeEvent* e) {
@@ -773,118 +1034,114 @@ QString VtkView::renderError() const {
 
 void VtkView::showMesh(const QString& name, const geometry::TriangleMesh& mesh, QColor color,
                        double opacity) {
-    d_->dropPending(name);
     d_->put(makeMeshItem(name, mesh, color, opacity, false));
 }
 
 void VtkView::showMesh(const QString& name, std::shared_ptr<const geometry::TriangleMesh> mesh,
                        QColor color, double opacity) {
     if (!mesh) return removeItem(name);
-    d_->putLater(name, [name, mesh = std::move(mesh), color, opacity] {
+    d_->putBuilt(name, [name, mesh = std::move(mesh), color, opacity] {
         return makeMeshItem(name, *mesh, color, opacity, true);
     });
 }
 
 void VtkView::showCloud(const QString& name, const geometry::PointCloud& cloud, QColor color,
                         double pointSizePx) {
-    d_->dropPending(name);
-    d_->put(makeCloudItem(name, cloud, color, pointSizePx, devicePixelRatioF()));
+    d_->put(makeCloudItem(name, cloud, color, pointSizePx));
 }
 
 void VtkView::showCloud(const QString& name, std::shared_ptr<const geometry::PointCloud> cloud,
                         QColor color, double pointSizePx) {
     if (!cloud) return removeItem(name);
-    d_->putLater(name,
-                 [name, cloud = std::move(cloud), color, pointSizePx, dpr = devicePixelRatioF()] {
-                     return makeCloudItem(name, *cloud, color, pointSizePx, dpr);
-                 });
+    d_->putBuilt(name, [name, cloud = std::move(cloud), color, pointSizePx] {
+        return makeCloudItem(name, *cloud, color, pointSizePx);
+    });
 }
 
 bool VtkView::isPreparing() const {
-    return !d_->pending.empty();
-}
-
-vtkProperty* VtkView::putOverlay(const QString& name, vtkPolyData* poly, QColor color) {
-    ViewItem item = makeOverlayItem(name, poly, color);
-    vtkProperty* prop = item.actor->GetProperty();
-    d_->dropPending(name);
-    d_->put(std::move(item));
-    return prop;
+    return d_->building > 0;
 }
 
 void VtkView::showPolyline(const QString& name, const std::vector<Eigen::Vector3d>& points_mm,
                            bool closed, QColor color, double lineWidthPx) {
-    vtkProperty* prop = putOverlay(name, polylinePoly(points_mm, closed), color);
-    prop->SetLineWidth(float(lineWidthPx * devicePixelRatioF()));
+    ViewItem item = makeOverlayItem(name, polylinePoly(points_mm, closed), color);
+    item.actor->GetProperty()->SetLineWidth(float(lineWidthPx * devicePixelRatioF()));
+    d_->put(std::move(item));
 }
 
 void VtkView::showPolygon(const QString& name, const std::vector<Eigen::Vector3d>& points_mm,
                           QColor color, double opacity) {
-    vtkProperty* prop = putOverlay(name, polygonPoly(points_mm), color);
-    prop->SetOpacity(std::clamp(opacity, 0.0, 1.0));
-    prop->BackfaceCullingOff();
+    ViewItem item = makeOverlayItem(name, polygonPoly(points_mm), color);
+    item.actor->GetProperty()->SetOpacity(std::clamp(opacity, 0.0, 1.0));
+    item.actor->GetProperty()->BackfaceCullingOff();
+    d_->put(std::move(item));
 }
 
 void VtkView::setHandles(const QString& group, const QList<ViewHandle>& handles,
                          const QString& snapItem, double radius_mm) {
-    d_->removeHandles(group);
-    for (const ViewHandle& h : handles) {
-        std::unique_ptr<Impl::HandleProp> prop = makeHandleProp(h, radius_mm, devicePixelRatioF());
-        prop->group = group;
-        prop->snapItem = snapItem;
-        d_->placeHandle(*prop, h.world_mm);
-        d_->renderer->AddActor(prop->actor);
-        d_->renderer->AddActor(prop->text);
-        d_->handles.push_back(std::move(prop));
-    }
+    auto& mine = d_->handles;
+    mine.erase(std::remove_if(mine.begin(), mine.end(),
+                              [&](const Impl::HandleInfo& h) { return h.group == group; }),
+               mine.end());
+    if (d_->drag && d_->drag->group == group) d_->drag.reset();
+    for (const ViewHandle& h : handles) mine.push_back(Impl::HandleInfo{group, snapItem, h});
+    d_->post([group, handles, snapItem, radius_mm](Scene& s) {
+        s.setHandles(group, handles, snapItem, radius_mm);
+    });
     if (!handles.isEmpty()) setMouseTracking(true);  // hover tooltips
-    update();
 }
 
 void VtkView::moveHandle(const QString& group, const QString& id, const Eigen::Vector3d& world_mm) {
-    if (Impl::HandleProp* h = d_->findHandle(group, id)) d_->placeHandle(*h, world_mm);
+    Impl::HandleInfo* h = d_->findHandle(group, id);
+    if (!h) return;
+    h->handle.world_mm = world_mm;
+    d_->post([group, id, world_mm](Scene& s) {
+        if (Scene::HandleProp* p = s.findHandle(group, id)) s.placeHandle(*p, world_mm);
+    });
 }
 
 std::optional<Eigen::Vector3d> VtkView::handlePosition(const QString& group,
                                                        const QString& id) const {
-    if (Impl::HandleProp* h = d_->findHandle(group, id)) return h->handle.world_mm;
+    if (Impl::HandleInfo* h = d_->findHandle(group, id)) return h->handle.world_mm;
     return std::nullopt;
 }
 
 std::optional<QPoint> VtkView::handleScreenPosition(const QString& group, const QString& id) const {
-    if (Impl::HandleProp* h = d_->findHandle(group, id))
-        return d_->toScreen(h->handle.world_mm).toPoint();
+    Impl::HandleInfo* h = d_->findHandle(group, id);
+    if (!h) return std::nullopt;
+    d_->call([](Scene&) {});  // the camera after the queued changes
+    if (const std::optional<QPointF> s = d_->toScreen(h->handle.world_mm)) return s->toPoint();
     return std::nullopt;
 }
 
 QStringList VtkView::handleGroups() const {
     QStringList groups;
     for (const auto& h : d_->handles)
-        if (!groups.contains(h->group)) groups << h->group;
+        if (!groups.contains(h.group)) groups << h.group;
     return groups;
 }
 
 void VtkView::removeItem(const QString& name) {
-    d_->dropPending(name);
     auto& items = d_->items;
-    auto it = std::find_if(items.begin(), items.end(),
-                           [&](const Impl::Item& i) { return i.name == name; });
+    const auto it = std::find_if(items.begin(), items.end(),
+                                 [&](const Impl::ItemInfo& i) { return i.name == name; });
     if (it == items.end()) return;
-    d_->withContext([&] { d_->renderer->RemoveActor(it->actor); });
     items.erase(it);
-    update();
+    d_->post([name](Scene& s) { s.remove(name); });
 }
 
 void VtkView::setItemVisible(const QString& name, bool visible) {
-    if (Impl::Item* item = d_->find(name)) {
-        item->actor->SetVisibility(visible);
-        update();
-    }
+    Impl::ItemInfo* item = d_->find(name);
+    if (!item || item->visible == visible) return;
+    item->visible = visible;
+    d_->post([name, visible](Scene& s) {
+        if (Scene::Item* i = s.find(name)) i->actor->SetVisibility(visible);
+    });
 }
 
 bool VtkView::isItemVisible(const QString& name) const {
-    const Impl::Item* item = d_->find(name);
-    return item && item->actor->GetVisibility();
+    const Impl::ItemInfo* item = d_->find(name);
+    return item && item->visible;
 }
 
 QStringList VtkView::items() const {
@@ -894,79 +1151,33 @@ QStringList VtkView::items() const {
 }
 
 void VtkView::clear() {
-    d_->pending.clear();
-    d_->resetCameraWhenLanded = false;
-    d_->withContext([&] {
-        for (const auto& i : d_->items) d_->renderer->RemoveActor(i.actor);
-    });
     d_->items.clear();
-    for (const QString& g : handleGroups()) d_->removeHandles(g);
-    update();
+    d_->handles.clear();
+    d_->drag.reset();
+    d_->post([](Scene& s) { s.clear(); });
 }
 
 void VtkView::resetCamera() {
-    if (!d_->pending.empty()) {  // fit the items being prepared too, once they are in
-        d_->resetCameraWhenLanded = true;
-        return;
-    }
-    d_->renderer->ResetCamera();  // bounds of visible props only; no-op for an empty scene
-    update();
+    // Queued after the items being built: they are fitted too.
+    d_->post([](Scene& s) { s.renderer->ResetCamera(); });  // visible props; empty: no-op
 }
 
 void VtkView::setBackground(QColor color) {
-    d_->renderer->SetBackground(color.redF(), color.greenF(), color.blueF());
-    update();
+    d_->background = color;
+    d_->post([color](Scene& s) {
+        s.renderer->SetBackground(color.redF(), color.greenF(), color.blueF());
+    });
 }
 
 QColor VtkView::background() const {
-    double rgb[3];
-    d_->renderer->GetBackground(rgb);
-    return QColor::fromRgbF(float(rgb[0]), float(rgb[1]), float(rgb[2]));
+    return d_->background;
 }
 
 std::optional<PickResult> VtkView::pickAt(QPoint pos) const {
-    d_->landAll();   // a mesh still being prepared is picked too
-    d_->syncSize();  // picking works before the first paint too
     const double dpr = devicePixelRatioF();
-    const int* size = d_->window->GetSize();
-    const double x = pos.x() * dpr;
-    const double y = size[1] - 1 - pos.y() * dpr;  // VTK display coordinates: origin bottom-left
-    if (x < 0 || y < 0 || x >= size[0] || y >= size[1]) return std::nullopt;
-
-    // Points are hit anywhere on their drawn square: widen the tolerance to the largest one.
-    double maxPointPx = 0;
-    for (const auto& item : d_->items)
-        if (item.isCloud && item.actor->GetVisibility())
-            maxPointPx = std::max(maxPointPx, item.pointSizePx * dpr);
-    const double diagonalPx = std::hypot(size[0], size[1]);
-    vtkNew<vtkCellPicker> picker;
-    picker->SetTolerance(std::max(kPickTolerance, (0.5 * maxPointPx + 0.5) / diagonalPx));
-    for (auto& item : d_->items) {
-        if (!item.locator || !item.actor->GetVisibility()) continue;
-        if (!item.locatorBuilt) {
-            item.locator->BuildLocator();
-            item.locatorBuilt = true;
-        }
-        picker->AddLocator(item.locator);
-    }
-    if (!picker->Pick(x, y, 0.0, d_->renderer)) return std::nullopt;
-
-    const auto it = std::find_if(d_->items.begin(), d_->items.end(), [&](const Impl::Item& i) {
-        return i.actor.GetPointer() == picker->GetActor();
-    });
-    if (it == d_->items.end()) return std::nullopt;  // a prop added by the caller
-
-    PickResult r;
-    double p[3];
-    picker->GetPickPosition(p);
-    r.world_mm = Eigen::Vector3d(p[0], p[1], p[2]);
-    r.item = it->name;
-    r.cellId = picker->GetCellId();
-    if (!it->cellToTriangle.empty() && r.cellId >= 0 &&
-        r.cellId < static_cast<qint64>(it->cellToTriangle.size()))
-        r.cellId = it->cellToTriangle[static_cast<std::size_t>(r.cellId)];
-    r.pointId = picker->GetPointId();
-    return r;
+    std::optional<PickResult> hit;
+    d_->call([&](Scene& s) { hit = s.pick(pos.x() * dpr, pos.y() * dpr); });
+    return hit;
 }
 
 void VtkView::setPickingEnabled(bool enabled) {
@@ -977,42 +1188,45 @@ bool VtkView::isPickingEnabled() const {
 }
 
 QImage VtkView::grabImage() {
-    d_->landAll();
-    d_->render();
-    return d_->frame;
+    QImage image;
+    d_->call([&](Scene& s) { image = s.renderFrame(); });
+    if (!image.isNull()) {
+        d_->frame = image;
+        update();
+    }
+    return image;
 }
 
 void VtkView::mousePressEvent(QMouseEvent* e) {
     if (e->button() == Qt::LeftButton && e->modifiers() == Qt::NoModifier)
-        if (Impl::HandleProp* h = d_->handleAt(e->position())) {
-            d_->drag = Impl::Drag{h, h->handle.world_mm, false};
+        if (Impl::HandleInfo* h = d_->handleAt(e->position(), true)) {
+            d_->drag = Impl::Drag{h->group, h->handle.id, h->handle.world_mm, false};
             QToolTip::hideText();
             e->accept();
             return;
         }
-    d_->setMouseInfo(e->position(), e->modifiers());
     if (!forwardButtonPress(e)) return QWidget::mousePressEvent(e);
     e->accept();
 }
 
 void VtkView::mouseDoubleClickEvent(QMouseEvent* e) {
     // VTK sees the second click as a press with repeat count 1.
-    d_->setMouseInfo(e->position(), e->modifiers(), 1);
-    if (!forwardButtonPress(e)) return QWidget::mouseDoubleClickEvent(e);
+    if (!forwardButtonPress(e, 1)) return QWidget::mouseDoubleClickEvent(e);
     e->accept();
 }
 
-bool VtkView::forwardButtonPress(QMouseEvent* e) {
+bool VtkView::forwardButtonPress(QMouseEvent* e, int repeat) {
+    const Impl::Pointer p = d_->pointer(e->position(), e->modifiers(), repeat);
     switch (e->button()) {
         case Qt::LeftButton:
             d_->leftPressPos = e->position().toPoint();
-            d_->forward(vtkCommand::LeftButtonPressEvent, e);
+            d_->forwardMouse(vtkCommand::LeftButtonPressEvent, p);
             return true;
         case Qt::MiddleButton:
-            d_->forward(vtkCommand::MiddleButtonPressEvent, e);
+            d_->forwardMouse(vtkCommand::MiddleButtonPressEvent, p);
             return true;
         case Qt::RightButton:
-            d_->forward(vtkCommand::RightButtonPressEvent, e);
+            d_->forwardMouse(vtkCommand::RightButtonPressEvent, p);
             return true;
         default:
             return false;
@@ -1021,10 +1235,10 @@ bool VtkView::forwardButtonPress(QMouseEvent* e) {
 
 void VtkView::mouseMoveEvent(QMouseEvent* e) {
     if (d_->drag) {
-        Impl::HandleProp* h = d_->drag->prop;
-        const auto hit = pickAt(e->position().toPoint());
+        Impl::HandleInfo* h = d_->findHandle(d_->drag->group, d_->drag->id);
+        const auto hit = h ? pickAt(e->position().toPoint()) : std::nullopt;
         if (hit && hit->item == h->snapItem) {
-            d_->placeHandle(*h, hit->world_mm);
+            moveHandle(h->group, h->handle.id, hit->world_mm);
             d_->drag->moved = true;
             emit handleDragged(h->group, h->handle.id, hit->world_mm);
         }
@@ -1032,13 +1246,12 @@ void VtkView::mouseMoveEvent(QMouseEvent* e) {
         return;
     }
     if (e->buttons() == Qt::NoButton && !d_->handles.empty()) {
-        if (Impl::HandleProp* h = d_->handleAt(e->position()))
+        if (Impl::HandleInfo* h = d_->handleAt(e->position(), false))
             QToolTip::showText(e->globalPosition().toPoint(), h->handle.toolTip, this);
         else
             QToolTip::hideText();
     }
-    d_->setMouseInfo(e->position(), e->modifiers());
-    d_->forward(vtkCommand::MouseMoveEvent, e);
+    d_->forwardMouse(vtkCommand::MouseMoveEvent, d_->pointer(e->position(), e->modifiers()));
     e->accept();
 }
 
@@ -1046,15 +1259,15 @@ void VtkView::mouseReleaseEvent(QMouseEvent* e) {
     if (d_->drag && e->button() == Qt::LeftButton) {
         const Impl::Drag drag = *std::exchange(d_->drag, std::nullopt);
         if (drag.moved)
-            emit handleReleased(drag.prop->group, drag.prop->handle.id, drag.from,
-                                drag.prop->handle.world_mm);
+            if (const std::optional<Eigen::Vector3d> to = handlePosition(drag.group, drag.id))
+                emit handleReleased(drag.group, drag.id, drag.from, *to);
         e->accept();
         return;
     }
-    d_->setMouseInfo(e->position(), e->modifiers());
+    const Impl::Pointer p = d_->pointer(e->position(), e->modifiers());
     switch (e->button()) {
         case Qt::LeftButton: {
-            d_->forward(vtkCommand::LeftButtonReleaseEvent, e);
+            d_->forwardMouse(vtkCommand::LeftButtonReleaseEvent, p);
             const std::optional<QPoint> press = std::exchange(d_->leftPressPos, std::nullopt);
             const QPoint release = e->position().toPoint();
             if (d_->pickingEnabled && press) {
@@ -1065,10 +1278,10 @@ void VtkView::mouseReleaseEvent(QMouseEvent* e) {
             break;
         }
         case Qt::MiddleButton:
-            d_->forward(vtkCommand::MiddleButtonReleaseEvent, e);
+            d_->forwardMouse(vtkCommand::MiddleButtonReleaseEvent, p);
             break;
         case Qt::RightButton:
-            d_->forward(vtkCommand::RightButtonReleaseEvent, e);
+            d_->forwardMouse(vtkCommand::RightButtonReleaseEvent, p);
             break;
         default:
             QWidget::mouseReleaseEvent(e);
@@ -1078,46 +1291,41 @@ void VtkView::mouseReleaseEvent(QMouseEvent* e) {
 }
 
 void VtkView::wheelEvent(QWheelEvent* e) {
-    d_->setMouseInfo(e->position(), e->modifiers());
+    const Impl::Pointer p = d_->pointer(e->position(), e->modifiers());
     d_->wheelAccumulator += e->angleDelta().y();
     while (d_->wheelAccumulator >= 120) {
-        d_->forward(vtkCommand::MouseWheelForwardEvent, e);
+        d_->forwardMouse(vtkCommand::MouseWheelForwardEvent, p);
         d_->wheelAccumulator -= 120;
     }
     while (d_->wheelAccumulator <= -120) {
-        d_->forward(vtkCommand::MouseWheelBackwardEvent, e);
+        d_->forwardMouse(vtkCommand::MouseWheelBackwardEvent, p);
         d_->wheelAccumulator += 120;
     }
     e->accept();
 }
 
 void VtkView::keyPressEvent(QKeyEvent* e) {
-    const char code = d_->setKeyInfo(e);
-    d_->forward(vtkCommand::KeyPressEvent, e);
     // Only VTK's harmless shortcuts: r = fit camera, w/s = wireframe/surface. Others (3 =
     // stereo, e/q = exit, j/t = joystick, f = fly-to, p = pick...) make no sense here.
-    if (code != 0 && std::strchr("rRwWsS", code)) {
-        d_->forward(vtkCommand::CharEvent, e);
+    const auto harmless = [](char code) { return code != 0 && std::strchr("rRwWsS", code); };
+    if (d_->forwardKey(e, vtkCommand::KeyPressEvent, +harmless) != 0)
         e->accept();
-    } else {
+    else
         QWidget::keyPressEvent(e);  // let shortcuts and parents see it
-    }
 }
 
 void VtkView::keyReleaseEvent(QKeyEvent* e) {
-    d_->setKeyInfo(e);
-    d_->forward(vtkCommand::KeyReleaseEvent, e);
+    d_->forwardKey(e, vtkCommand::KeyReleaseEvent, nullptr);
     QWidget::keyReleaseEvent(e);
 }
 
 void VtkView::enterEvent(QEnterEvent* e) {
-    d_->setMouseInfo(e->position(), e->modifiers());
-    d_->forward(vtkCommand::EnterEvent, e);
+    d_->forwardMouse(vtkCommand::EnterEvent, d_->pointer(e->position(), e->modifiers()));
     QWidget::enterEvent(e);
 }
 
 void VtkView::leaveEvent(QEvent* e) {
-    d_->forward(vtkCommand::LeaveEvent, e);
+    d_->forwardMouse(vtkCommand::LeaveEvent, d_->pointer({}, {}));
     QWidget::leaveEvent(e);
 }
 

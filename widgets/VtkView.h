@@ -1,21 +1,26 @@
 #pragma once
 // VtkView: a Qt6 widget that shows a VTK 9.1 scene (VTK's own Qt widget is built for Qt5 and must
-// never be linked). The scene is rendered by a vtkGenericOpenGLRenderWindow in the view's own
-// QOpenGLContext on an off-screen surface, and the frame, read back into a QImage, is painted by
-// a plain raster QWidget. No OpenGL is left in the widget tree: a QOpenGLWidget made Qt compose
-// the whole top-level window with OpenGL on every repaint (30-70 ms in software GL for a
-// progress bar, issue #6).
+// never be linked). The scene is rendered by a vtkGenericOpenGLRenderWindow in an OpenGL context
+// of the view's own on an off-screen surface, on the 3D views' scene thread; each frame, read
+// back into a QImage, is painted by a plain raster QWidget. No OpenGL is left in the widget
+// tree (a QOpenGLWidget made Qt compose the whole window with OpenGL on every repaint) and no
+// frame is rendered on the GUI thread (software GL takes 45-280 ms a frame here, issue #6).
+//
+// Threads: every VTK object of the scene lives on the scene thread (one for all views: VTK's
+// text rendering and GLEW are process-wide). The view's methods are called on the GUI thread;
+// scene changes are queued to the scene thread in call order and return at once, and what the
+// view answers at once (items, visibility, handles, background) it keeps on the GUI side.
+// pickAt(), grabImage() and handleScreenPosition() wait for the scene (up to one frame).
+// Changes queued together are drawn in one frame, which arrives in a later event-loop turn.
 //
 // Items are named meshes and point clouds drawn as given: coordinates are millimetres in the
 // item's own frame (normally "world"); the view applies no frame transform, so every item shown
 // together must share one frame. Mouse: left rotates, middle or Shift+left pans, wheel or right
 // zooms, Ctrl+left spins; key R fits the camera to the visible items.
 //
-// Latency (issue #6): the shaders of every kind of item are compiled in the first frames after
-// start-up (one kind per frame), large data is converted on the view's worker (the shared_ptr
-// overloads), and repaints coalesce into one frame per event-loop turn (QWidget::update()); each
-// repaint of the view renders one frame, repaints of other widgets render none.
-// QT_LOGGING_RULES="pedis.view.debug=true" logs each frame's and each preparation's duration.
+// Latency: the shaders of every kind of item are compiled in the first frames after start-up
+// (one kind per frame), and large data (the shared_ptr overloads) is converted on the scene
+// thread. QT_LOGGING_RULES="pedis.view.debug=true" logs each frame's and each item's duration.
 //
 // Call VtkView::setDefaultSurfaceFormat() before the QApplication is created.
 #include <QColor>
@@ -25,6 +30,7 @@
 #include <QStringList>
 #include <QWidget>
 #include <QtGlobal>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -32,10 +38,7 @@
 
 #include "geometry/Mesh.h"
 
-class vtkPolyData;
-class vtkProperty;
 class vtkRenderer;
-class vtkRenderWindow;
 
 namespace pedis::widgets {
 
@@ -66,9 +69,13 @@ class VtkView : public QWidget {
     /// which the view's context uses. Must run before the QApplication is constructed.
     static void setDefaultSurfaceFormat();
 
-    /// The scene, for callers that add their own VTK props. Call update() after changing it.
-    vtkRenderer* renderer() const;
-    vtkRenderWindow* renderWindow() const;
+    /// Runs `job` on the scene thread with the view's renderer, after the scene changes asked
+    /// for before it, then draws a frame; for callers that place the camera or add their own
+    /// VTK props. `job` must touch only VTK objects (captured by value or smart pointer), never
+    /// widgets. Returns at once.
+    void postToScene(std::function<void(vtkRenderer*)> job);
+    /// The same, and waits until `job` has run (up to one frame on the GUI thread).
+    void runInScene(const std::function<void(vtkRenderer*)>& job) const;
 
     /// Shows (or replaces) item `name`. An invalid `color` means: the mesh's per-vertex colours
     /// when it has them, else a neutral default. Replacing an item keeps its visibility. The
@@ -79,15 +86,13 @@ class VtkView : public QWidget {
     void showCloud(const QString& name, const pedis::geometry::PointCloud& cloud, QColor color = {},
                    double pointSizePx = 2.0);
     /// As above for large shared data (a stage's result): the VTK poly data, actor and picking
-    /// locator are built on the view's worker thread and the item enters the scene in a later
-    /// event-loop turn; until then an item of that name keeps its old geometry (a new one is
-    /// listed by items() without geometry). pickAt() and grabImage() wait for pending items,
-    /// resetCamera() fits them once they are in. Null data removes the item.
+    /// locator are built on the scene thread, not the GUI thread. items() lists the item at
+    /// once; pickAt(), grabImage() and resetCamera() see it built. Null data removes the item.
     void showMesh(const QString& name, std::shared_ptr<const pedis::geometry::TriangleMesh> mesh,
                   QColor color = {}, double opacity = 1.0);
     void showCloud(const QString& name, std::shared_ptr<const pedis::geometry::PointCloud> cloud,
                    QColor color = {}, double pointSizePx = 2.0);
-    /// True while items shown from shared data are still being built.
+    /// True while items shown from shared data are still being built on the scene thread.
     bool isPreparing() const;
     /// A polyline (e.g. a girth's section curve), mm in the items' frame; never picked.
     void showPolyline(const QString& name, const std::vector<Eigen::Vector3d>& points_mm,
@@ -128,7 +133,7 @@ class VtkView : public QWidget {
     std::optional<QPoint> handleScreenPosition(const QString& group, const QString& id) const;
     QStringList handleGroups() const;
 
-    /// The rendered frame, in device pixels (renders the scene as it is now).
+    /// The rendered frame, in device pixels (renders the scene as it is now; waits for it).
     QImage grabImage();
     /// Empty when the view can render; else why not (no OpenGL 3.2 context), shown in the view.
     QString renderError() const;
@@ -152,8 +157,9 @@ class VtkView : public QWidget {
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
     void mouseDoubleClickEvent(QMouseEvent* event) override;
-    /// Forwards a button press to VTK; false for buttons VTK does not use.
-    bool forwardButtonPress(QMouseEvent* e);
+    /// Forwards a button press to VTK (`repeat` 1: a double click); false for buttons VTK
+    /// does not use.
+    bool forwardButtonPress(QMouseEvent* e, int repeat = 0);
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void keyReleaseEvent(QKeyEvent* event) override;
@@ -161,8 +167,6 @@ class VtkView : public QWidget {
     void leaveEvent(QEvent* event) override;
 
   private:
-    /// Adds (or replaces) item `name`: `poly` flat in `color`, not pickable; returns its property.
-    vtkProperty* putOverlay(const QString& name, vtkPolyData* poly, QColor color);
     struct Impl;
     std::unique_ptr<Impl> d_;
 };

@@ -6,48 +6,61 @@
 
 namespace pedis::widgets {
 
+namespace {
+// What to do is the same for each failure: the machine's OpenGL (Mesa or the graphics driver).
+QString withFix(const QString& what) {
+    return what + QStringLiteral(
+                      "; install Mesa's OpenGL drivers (Debian libgl1-mesa-dri) or the graphics "
+                      "card's driver, then restart Pedis");
+}
+}  // namespace
+
 struct VtkViewContext::Impl {
-    QOpenGLContext context;
-    QOffscreenSurface surface;
+    std::unique_ptr<QOffscreenSurface> surface;
+    std::unique_ptr<QOpenGLContext> context;  ///< lives on the rendering thread
 };
 
 VtkViewContext::VtkViewContext() : d_(std::make_unique<Impl>()) {}
 
-VtkViewContext::~VtkViewContext() {
-    doneCurrent();
+VtkViewContext::~VtkViewContext() = default;
+
+QString VtkViewContext::createSurface() {
+    d_->surface = std::make_unique<QOffscreenSurface>();
+    d_->surface->setFormat(QSurfaceFormat::defaultFormat());
+    d_->surface->create();
+    if (!d_->surface->isValid()) return withFix(QStringLiteral("no off-screen OpenGL surface"));
+    return {};
 }
 
-QString VtkViewContext::create() {
-    d_->context.setFormat(QSurfaceFormat::defaultFormat());
-    // What to do is the same for each: the machine's OpenGL (Mesa or the graphics driver).
-    const QString fix = QStringLiteral(
-        "; install Mesa's OpenGL drivers (Debian libgl1-mesa-dri) or the graphics card's driver, "
-        "then restart Pedis");
-    if (!d_->context.create()) return QStringLiteral("no OpenGL context") + fix;
-    const QSurfaceFormat f = d_->context.format();
+QString VtkViewContext::createContext() {
+    if (!d_->surface || !d_->surface->isValid())
+        return withFix(QStringLiteral("no off-screen OpenGL surface"));
+    d_->context = std::make_unique<QOpenGLContext>();
+    d_->context->setFormat(d_->surface->format());
+    if (!d_->context->create()) return withFix(QStringLiteral("no OpenGL context"));
+    const QSurfaceFormat f = d_->context->format();
     if (f.version() < qMakePair(3, 2))
-        return QStringLiteral("OpenGL %1.%2; 3.2 is needed")
-                   .arg(f.majorVersion())
-                   .arg(f.minorVersion()) +
-               fix;
-    d_->surface.setFormat(f);
-    d_->surface.create();
-    if (!d_->surface.isValid()) return QStringLiteral("no off-screen OpenGL surface") + fix;
-    if (!makeCurrent()) return QStringLiteral("the OpenGL context cannot be made current") + fix;
+        return withFix(QStringLiteral("OpenGL %1.%2; 3.2 is needed")
+                           .arg(f.majorVersion())
+                           .arg(f.minorVersion()));
+    if (!makeCurrent()) return withFix(QStringLiteral("the OpenGL context cannot be made current"));
     return {};
 }
 
 bool VtkViewContext::makeCurrent() {
-    return isCurrent() || (d_->surface.isValid() && d_->context.makeCurrent(&d_->surface));
+    if (!d_->context || !d_->surface) return false;
+    return isCurrent() || d_->context->makeCurrent(d_->surface.get());
 }
 
 bool VtkViewContext::isCurrent() const {
-    return QOpenGLContext::currentContext() == &d_->context &&
-           d_->context.surface() == &d_->surface;
+    return d_->context && QOpenGLContext::currentContext() == d_->context.get() &&
+           d_->context->surface() == d_->surface.get();
 }
 
-void VtkViewContext::doneCurrent() {
-    if (QOpenGLContext::currentContext() == &d_->context) d_->context.doneCurrent();
+void VtkViewContext::destroyContext() {
+    if (!d_->context) return;
+    if (QOpenGLContext::currentContext() == d_->context.get()) d_->context->doneCurrent();
+    d_->context.reset();
 }
 
 }  // namespace pedis::widgets

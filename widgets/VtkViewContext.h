@@ -1,9 +1,12 @@
 #pragma once
-// VtkViewContext: the OpenGL context VtkView renders in, on an off-screen surface (a GLX
+// VtkViewContext: the OpenGL context a VtkView renders in, on an off-screen surface (a GLX
 // pbuffer under xcb). VTK draws into its own framebuffer objects and VtkView reads the frame
 // back; nothing of it is in the widget tree, so Qt keeps composing the window by raster.
 // Not EGL surfaceless: Debian's GLEW is built for GLX, and its glewInit() (hence VTK's
 // initialisation) fails without a current GLX display.
+//
+// Threads: the surface is created and destroyed on the GUI thread (Qt requires it), the
+// context on the scene thread that renders with it.
 //
 // Its own file: Qt's OpenGL headers cannot be included after GLEW's (VtkView.cpp uses VTK's).
 #include <QString>
@@ -18,13 +21,16 @@ class VtkViewContext {
     VtkViewContext(const VtkViewContext&) = delete;
     VtkViewContext& operator=(const VtkViewContext&) = delete;
 
-    /// Creates the context in the default QSurfaceFormat (VtkView::setDefaultSurfaceFormat) and
-    /// makes it current. Empty on success, else why there is no usable context.
-    QString create();
+    /// GUI thread: the off-screen surface in the default QSurfaceFormat
+    /// (VtkView::setDefaultSurfaceFormat). Empty on success, else why there is none.
+    QString createSurface();
+    /// Rendering thread, after createSurface(): creates the context there and makes it
+    /// current. Empty on success, else why there is no usable context.
+    QString createContext();
     bool makeCurrent();
     bool isCurrent() const;
-    /// Releases the context if it is current (before it is destroyed).
-    void doneCurrent();
+    /// Rendering thread: releases and destroys the context (before the surface goes).
+    void destroyContext();
 
   private:
     struct Impl;

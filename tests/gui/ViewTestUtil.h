@@ -31,13 +31,28 @@ inline void dragWithMoves(QWidget* w, QPoint from, QPoint to, int steps,
 /// Looks straight down (-y) on `p` (world mm) from 400 mm, +z up the screen (the toes up for a
 /// foot on the platform).
 inline void lookDownOn(widgets::VtkView* view, const Eigen::Vector3d& p) {
-    vtkCamera* c = view->renderer()->GetActiveCamera();
-    c->SetFocalPoint(p.x(), p.y(), p.z());
-    c->SetPosition(p.x(), p.y() + 400, p.z());
-    c->SetViewUp(0, 0, 1);
-    c->SetViewAngle(30);
-    view->renderer()->ResetCameraClippingRange();
-    view->update();
+    view->postToScene([p](vtkRenderer* r) {
+        vtkCamera* c = r->GetActiveCamera();
+        c->SetFocalPoint(p.x(), p.y(), p.z());
+        c->SetPosition(p.x(), p.y() + 400, p.z());
+        c->SetViewUp(0, 0, 1);
+        c->SetViewAngle(30);
+        r->ResetCameraClippingRange();
+    });
+}
+
+/// The camera's position (world mm) once the view's queued changes are in.
+inline Eigen::Vector3d cameraPosition(const widgets::VtkView* view) {
+    Eigen::Vector3d eye;
+    view->runInScene([&](vtkRenderer* r) { r->GetActiveCamera()->GetPosition(eye.data()); });
+    return eye;
+}
+
+/// The camera's distance to its focal point (mm) once the view's queued changes are in.
+inline double cameraDistance(const widgets::VtkView* view) {
+    double d = 0;
+    view->runInScene([&](vtkRenderer* r) { d = r->GetActiveCamera()->GetDistance(); });
+    return d;
 }
 
 }  // namespace pedis::test

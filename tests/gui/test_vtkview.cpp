@@ -160,21 +160,16 @@ class TestVtkView : public QObject {
         auto view = makeView();
         QVERIFY(view);
         view->grabImage();
-        vtkCamera* cam = view->renderer()->GetActiveCamera();
-        double before[3], after[3];
-        cam->GetPosition(before);
+        const Eigen::Vector3d before = pedis::test::cameraPosition(view.get());
         QSignalSpy changed(view.get(), &VtkView::cameraChanged);
         QSignalSpy picked(view.get(), &VtkView::picked);
         view->setPickingEnabled(true);  // a drag is no click: picked must stay silent
 
         const QPoint c = view->rect().center();
         pedis::test::dragWithMoves(view.get(), c, c + QPoint(60, 25), 10);
-        view->renderer()->GetActiveCamera()->GetPosition(after);
-        const double moved =
-            std::sqrt(std::pow(after[0] - before[0], 2) + std::pow(after[1] - before[1], 2) +
-                      std::pow(after[2] - before[2], 2));
+        const double moved = (pedis::test::cameraPosition(view.get()) - before).norm();
         QVERIFY2(moved > 1.0, qPrintable(QString::number(moved)));
-        QVERIFY(changed.count() > 0);
+        QTRY_VERIFY(changed.count() > 0);  // sent from the scene thread
         QCOMPARE(picked.count(), 0);
         // The rotated sphere is still drawn.
         QVERIFY(differs(centrePixel(view->grabImage()), kBackground));
@@ -183,24 +178,22 @@ class TestVtkView : public QObject {
     void wheelZooms() {
         auto view = makeView();
         QVERIFY(view);
-        vtkCamera* cam = view->renderer()->GetActiveCamera();
-        const double d0 = cam->GetDistance();
+        const double d0 = pedis::test::cameraDistance(view.get());
         QSignalSpy changed(view.get(), &VtkView::cameraChanged);
         const QPointF c = QPointF(view->rect().center());
         QWheelEvent wheel(c, view->mapToGlobal(c), QPoint(), QPoint(0, 120), Qt::NoButton,
                           Qt::NoModifier, Qt::NoScrollPhase, false);
         QApplication::sendEvent(view.get(), &wheel);
-        QVERIFY(cam->GetDistance() < d0);
-        QCOMPARE(changed.count(), 1);
+        QVERIFY(pedis::test::cameraDistance(view.get()) < d0);
+        QTRY_COMPARE(changed.count(), 1);
 
         // R fits the camera again (VTK's own shortcut); other VTK keys such as 3 (stereo) or
         // e/q (exit) are not forwarded.
         QTest::keyClick(view.get(), Qt::Key_3);
         QTest::keyClick(view.get(), Qt::Key_E);
-        QCOMPARE(changed.count(), 1);
         QTest::keyClick(view.get(), Qt::Key_R);
-        QCOMPARE(changed.count(), 2);
-        QVERIFY(std::abs(cam->GetDistance() - d0) < 1e-6 * d0);
+        QTRY_COMPARE(changed.count(), 2);  // R only (in order after 3 and E)
+        QVERIFY(std::abs(pedis::test::cameraDistance(view.get()) - d0) < 1e-6 * d0);
         QVERIFY(differs(centrePixel(view->grabImage()), kBackground));
     }
 
@@ -217,8 +210,7 @@ class TestVtkView : public QObject {
         view->setHandles("marks", {h}, "sphere", 3.0);
         QCOMPARE(view->handleGroups(), QStringList({"marks"}));
         QVERIFY(!view->pickAt(view->rect().center()).value().item.isEmpty());  // not the handle
-        double camBefore[3];
-        view->renderer()->GetActiveCamera()->GetPosition(camBefore);
+        const Eigen::Vector3d camBefore = pedis::test::cameraPosition(view.get());
         QSignalSpy dragged(view.get(), &VtkView::handleDragged);
         QSignalSpy released(view.get(), &VtkView::handleReleased);
         const QPoint from = *view->handleScreenPosition("marks", "H");
@@ -232,10 +224,8 @@ class TestVtkView : public QObject {
         QVERIFY(at.x() > front.x() + 5 && at.y() > front.y() + 5);              // right and up
         QCOMPARE(released.first().at(2).value<Eigen::Vector3d>(), front);
         QCOMPARE(released.first().at(3).value<Eigen::Vector3d>(), at);
-        double camAfter[3];
-        view->renderer()->GetActiveCamera()->GetPosition(camAfter);
-        QVERIFY(camAfter[0] == camBefore[0] && camAfter[1] == camBefore[1] &&
-                camAfter[2] == camBefore[2]);  // a handle drag does not rotate the view
+        // A handle drag does not rotate the view.
+        QVERIFY(pedis::test::cameraPosition(view.get()) == camBefore);
         // Dragged off the mesh, it stays at the last surface point.
         const QPoint now = *view->handleScreenPosition("marks", "H");
         pedis::test::dragWithMoves(view.get(), now, QPoint(3, 3), 10);
@@ -257,25 +247,25 @@ class TestVtkView : public QObject {
         QVERIFY(hit->cellId >= 0 && hit->cellId < 1280);
         QVERIFY(hit->pointId >= 0 && hit->pointId < 642);
         // The hit faces the camera.
-        double camPos[3];
-        view->renderer()->GetActiveCamera()->GetPosition(camPos);
-        const Eigen::Vector3d eye(camPos[0], camPos[1], camPos[2]);
+        const Eigen::Vector3d eye = pedis::test::cameraPosition(view.get());
         QVERIFY((eye - hit->world_mm).norm() < (eye - kCentre.cast<double>()).norm());
 
         // Off-centre picks land where the pixel is: project the hit back to display coordinates
         // (origin bottom-left, device pixels) and compare with the clicked pixel.
         const double dpr = view->devicePixelRatioF();
-        const int heightPx = view->renderer()->GetRenderWindow()->GetSize()[1];
+        int heightPx = 0;
+        view->runInScene([&](vtkRenderer* r) { heightPx = r->GetRenderWindow()->GetSize()[1]; });
         for (const QPoint offset : {QPoint(0, -40), QPoint(55, 0), QPoint(-30, 35)}) {
             const QPoint p = c + offset;
             const auto off = view->pickAt(p);
             QVERIFY(off.has_value());
             QVERIFY(std::abs((off->world_mm - kCentre.cast<double>()).norm() - kRadius) < 2.0);
-            view->renderer()->SetWorldPoint(off->world_mm.x(), off->world_mm.y(), off->world_mm.z(),
-                                            1.0);
-            view->renderer()->WorldToDisplay();
             double d[3];
-            view->renderer()->GetDisplayPoint(d);
+            view->runInScene([&](vtkRenderer* r) {
+                r->SetWorldPoint(off->world_mm.x(), off->world_mm.y(), off->world_mm.z(), 1.0);
+                r->WorldToDisplay();
+                r->GetDisplayPoint(d);
+            });
             QVERIFY2(std::abs(d[0] - p.x() * dpr) < 1.5 &&
                          std::abs(d[1] - (heightPx - 1 - p.y() * dpr)) < 1.5,
                      qPrintable(QString("%1 %2").arg(d[0]).arg(d[1])));
@@ -385,16 +375,15 @@ class TestVtkView : public QObject {
         QVERIFY(countNonBackground(b->grabImage()) > 0);
     }
 
-    void renderOutsidePaintSchedulesRepaint() {
-        // Callers may render the VTK window directly; the frame must reach the widget.
+    void framesArriveWithoutWaiting() {
+        // Scene changes return at once; the frame showing them is painted in a later turn.
         auto view = makeView();
         QVERIFY(view);
-        view->grabImage();
-        view->renderer()->GetActiveCamera()->Azimuth(90);
-        view->renderWindow()->Render();
-        QTest::qWait(50);
-        QVERIFY(differs(centrePixel(view->grabImage()), kBackground));
-        QVERIFY(!differs(view->grabImage().pixelColor(2, 2), kBackground, 6));
+        QTRY_VERIFY(differs(centrePixel(view->grab().toImage()), kBackground));
+        view->setItemVisible("sphere", false);
+        QTRY_COMPARE(countNonBackground(view->grab().toImage()), 0);
+        view->showMesh("moved", icosphere(kRadius, kCentre + Eigen::Vector3f(0, 0, -10)));
+        QTRY_VERIFY(countNonBackground(view->grab().toImage()) > 1000);
     }
 
     void emptyMeshDoesNotBreakCamera() {

@@ -49,8 +49,13 @@ private slots:
         QVERIFY(!w.writeReport(tmp.filePath("none.pdf")).isEmpty());  // no session yet
         QVERIFY(w.openSession(session));
         w.view()->showMesh("sphere", test::sphere(30.f));
-        double before[3];
-        w.view()->renderer()->GetActiveCamera()->GetPosition(before);
+        const auto cameraPosition = [&] {
+            Eigen::Vector3d eye;
+            w.view()->runInScene(
+                [&](vtkRenderer* r) { r->GetActiveCamera()->GetPosition(eye.data()); });
+            return eye;
+        };
+        const Eigen::Vector3d before = cameraPosition();
 
         const QString pdf = tmp.filePath("visit.pdf");
         const QString error = w.writeReport(pdf);
@@ -59,9 +64,7 @@ private slots:
         // The view is as it was: the user's item shown, the report's meshes gone, same camera.
         QCOMPARE(w.view()->items(), QStringList{"sphere"});
         QVERIFY(w.view()->isItemVisible("sphere"));
-        double after[3];
-        w.view()->renderer()->GetActiveCamera()->GetPosition(after);
-        for (int i = 0; i < 3; ++i) QCOMPARE(after[i], before[i]);
+        QCOMPARE(cameraPosition(), before);
 
         QProcess text;
         text.start("pdftotext", {pdf, "-"});
