@@ -1,12 +1,11 @@
 // The GUI never freezes (issue #6, "For both"): a QTimer probe on the GUI thread measures the
 // event loop's latency while the RGB-D foot pipeline runs on a simulated capture, while a
 // landmark is dragged on the 3D view and while the exact re-measure after a landmark edit runs;
-// then while the wound pipeline runs and an outline edit is measured. The issue's target (every
-// tick within 50 ms) holds for 99 % of the ticks while either pipeline runs; what exceeds it is a
-// single frame of the 3D view in software GL (see kFrameMs): the view renders off-screen and the
-// window is composed by raster, so repaints of other widgets (progress bar, stage list) cost no
-// 3D frame. PEDIS_LATENCY_TRACE=1 prints each late tick with the events that ran in its gap, and
-// what one frame costs.
+// then while the wound pipeline runs and an outline edit is measured. The issue's target holds
+// for every tick: the 3D view renders on its scene thread (a frame in software GL takes 12-90 ms
+// there) and the window is composed by raster, so no frame and no repaint of another widget
+// stalls the GUI thread. CTest runs this test alone (RUN_SERIAL). PEDIS_LATENCY_TRACE=1 prints
+// each tick later than 50 ms with the events that ran in its gap, and what one frame costs.
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QProcess>
@@ -39,23 +38,11 @@ using namespace pedis;
 
 namespace {
 
-/// The issue's target for every tick (ms). While a pipeline runs, every tick over it must have a
-/// frame of the 3D view in its gap (a frame is bounded by kFrameMs below), but for 1 % of the
-/// ticks (scheduling on a loaded 2-core machine). p99 measured 4-33 ms at load 2-7, also beside
-/// one or two other GUI tests as in CI's ctest -j2 (4 of 708, 6 of 1195, 2 of 317 ticks over
-/// 50 ms): a fast pipeline gives few ticks, so a p99 of all ticks depended on its speed.
+/// The issue's target for every tick (ms), while a pipeline runs, a landmark is dragged or an
+/// edit is re-measured. Measured alone: maxima 12-25 ms (foot pipeline), 14-20 ms (wound),
+/// 10-17 ms (drag), 5-21 ms (re-measures). Beside two other GUI tests (load 3) the scheduler
+/// alone made one tick of 60-80 ms in some 850, hence RUN_SERIAL.
 constexpr double kTargetMs = 50;
-/// The longest gap asserted while a pipeline runs (ms): one frame of the 3D view, rendered by
-/// Mesa's llvmpipe on the GUI thread, costs 5-90 ms here (the whole foot scene 45-90 ms) and the
-/// first frame with a stage's large clouds up to 145 ms (their buffers are built then). The
-/// pipelines' maxima were 76-186 ms alone at load 2-4 and up to 282 ms beside one or two other
-/// GUI tests (load 4-7): the bound is one slow frame on a loaded CI machine with room to spare
-/// (twice the worst seen), not a freeze.
-constexpr double kFrameMs = 600;
-/// The longest gap asserted while a landmark is dragged or an edit is re-measured (ms): a tick
-/// there can span a frame per move plus the re-measure's result drawn (drag maxima 66-326 ms at
-/// load 2-7); no freeze.
-constexpr double kFreezeMs = 1000;
 
 /// PEDIS_LATENCY_TRACE: the events the GUI thread dispatched (receiver, type, start), to name
 /// the work behind a late tick.
@@ -92,8 +79,8 @@ class EventTrace : public QObject {
     std::vector<Entry> events_;
 };
 
-/// Fires every `intervalMs` and records how late each tick was (ms), and whether a frame of a
-/// watched 3D view began in its gap (each repaint of a VtkView renders one frame).
+/// Fires every `intervalMs` and records how late each tick was (ms), and counts the frames of
+/// the watched 3D views painted meanwhile (each is one paint event of the view).
 class LatencyProbe : public QObject {
   public:
     explicit LatencyProbe(int intervalMs) : interval_(intervalMs) {
@@ -102,8 +89,6 @@ class LatencyProbe : public QObject {
         connect(&timer_, &QTimer::timeout, this, [this] {
             const double now = clock_.nsecsElapsed() / 1e6;
             lateMs_.push_back(std::max(0.0, now - last_ - interval_));
-            withFrame_.push_back(framesInGap_ > 0);
-            framesInGap_ = 0;
             if (lateMs_.back() > 50 && qEnvironmentVariableIsSet("PEDIS_LATENCY_TRACE")) {
                 qInfo("late %.0f ms at %.0f ms, events that began the gap:", lateMs_.back(), now);
                 if (trace_) trace_->dump(now - lateMs_.back() - interval_, now);
@@ -115,8 +100,6 @@ class LatencyProbe : public QObject {
     void watchFrames(QWidget* view) { view->installEventFilter(this); }
     void start() {
         lateMs_.clear();
-        withFrame_.clear();
-        framesInGap_ = 0;
         frames_ = 0;
         clock_.start();
         if (qEnvironmentVariableIsSet("PEDIS_LATENCY_TRACE"))
@@ -141,26 +124,15 @@ class LatencyProbe : public QObject {
     double p99Ms() const { return percentileMs(0.99); }
     /// Frames of the watched views while the probe ran.
     std::size_t frames() const { return frames_; }
-    /// What breaks the bounds while a pipeline (`what`) runs, empty when nothing does: no gap
-    /// longer than a 3D frame may take (kFrameMs), and no more than 1 % of the ticks over
-    /// kTargetMs without a 3D frame in their gap.
-    QString pipelineProblem(const QString& what) const {
-        if (maxMs() >= kFrameMs)
-            return QString("the GUI stalled %1 ms while %2 ran (more than a 3D frame)")
-                .arg(maxMs())
-                .arg(what);
-        if (ticksOverWithoutFrame(kTargetMs) > ticks() / 100)
-            return QString("%1 of %2 ticks over 50 ms with no 3D frame in their gap while %3 ran")
-                .arg(ticksOverWithoutFrame(kTargetMs))
-                .arg(ticks())
-                .arg(what);
-        return {};
-    }
-    /// Ticks later than `ms` in whose gap no 3D frame began.
-    std::size_t ticksOverWithoutFrame(double ms) const {
-        std::size_t n = 0;
-        for (std::size_t i = 0; i < lateMs_.size(); ++i) n += lateMs_[i] > ms && !withFrame_[i];
-        return n;
+    /// Why the target was missed while `what` ran, empty when every tick was within it.
+    QString problem(const QString& what) const {
+        if (maxMs() < kTargetMs) return {};
+        return QString("%1 of %2 ticks later than %3 ms while %4 ran (max %5 ms)")
+            .arg(ticksOver(kTargetMs))
+            .arg(ticks())
+            .arg(kTargetMs)
+            .arg(what)
+            .arg(maxMs(), 0, 'f', 1);
     }
     std::size_t ticksOver(double ms) const {
         return std::size_t(
@@ -169,7 +141,7 @@ class LatencyProbe : public QObject {
 
   protected:
     bool eventFilter(QObject*, QEvent* e) override {
-        if (e->type() == QEvent::Paint && timer_.isActive()) ++framesInGap_, ++frames_;
+        if (e->type() == QEvent::Paint && timer_.isActive()) ++frames_;
         return false;
     }
 
@@ -179,8 +151,7 @@ class LatencyProbe : public QObject {
     double last_ = 0;
     int interval_;
     std::vector<double> lateMs_;
-    std::vector<bool> withFrame_;  ///< per tick: a 3D frame began in its gap
-    std::size_t framesInGap_ = 0, frames_ = 0;
+    std::size_t frames_ = 0;
     std::unique_ptr<EventTrace> trace_;
 };
 
@@ -261,20 +232,20 @@ class TestGuiLatency : public QObject {
         QVERIFY(w.review()->feet().contains("left") && w.review()->feet().contains("right"));
         qInfo(
             "foot pipeline %.1f s (openSession %.0f ms, meshes of %zu and %zu triangles): %zu "
-            "ticks (%zu over 50 ms, %zu of them without a 3D frame; %zu frames), event-loop "
-            "latency max %.1f ms, p99 %.1f ms, p95 %.1f ms",
+            "ticks (%zu over 50 ms; %zu 3D frames painted), event-loop latency max %.1f ms, "
+            "p99 %.1f ms, p95 %.1f ms",
             clock.elapsed() / 1000.0, openMs, w.review()->mesh("left")->mesh.triangles.size(),
             w.review()->mesh("right")->mesh.triangles.size(), probe.ticks(),
-            probe.ticksOver(kTargetMs), probe.ticksOverWithoutFrame(kTargetMs), probe.frames(),
-            probe.maxMs(), probe.p99Ms(), probe.percentileMs(0.95));
+            probe.ticksOver(kTargetMs), probe.frames(), probe.maxMs(), probe.p99Ms(),
+            probe.percentileMs(0.95));
         QVERIFY(probe.ticks() > 50);
-        // Before the stages left QThreadPool::globalInstance() (Qt's raster painting waits on
-        // it) the GUI froze 7-10 s during Poisson. The shaders are compiled at start-up and the
-        // clouds and meshes converted on the view's worker; what remains over 50 ms is one frame
-        // of the 3D view (VTK render in software GL) when many items change at once: a handful
-        // of the 600-1500 ticks. (With a QOpenGLWidget the whole window was composed in OpenGL
-        // on every repaint: max 119-439 ms, p99 77-131 ms, p95 up to 50.6 ms.)
-        const QString problem = probe.pipelineProblem(QStringLiteral("the pipeline"));
+        // The view drew the stages' clouds and meshes meanwhile (its frames do not count on the
+        // GUI thread). History: with the stages on QThreadPool::globalInstance() (Qt's raster
+        // painting waits on it) the GUI froze 7-10 s during Poisson; with a QOpenGLWidget the
+        // window was composed in OpenGL on every repaint (max 119-439 ms); with the frames
+        // rendered on the GUI thread one frame took 45-280 ms.
+        QVERIFY2(probe.frames() >= 2, "the 3D view showed nothing while the pipeline ran");
+        const QString problem = probe.problem(QStringLiteral("the pipeline"));
         QVERIFY2(problem.isEmpty(), qPrintable(problem));
 
         if (qEnvironmentVariableIsSet("PEDIS_LATENCY_TRACE")) {  // what one frame costs
@@ -331,12 +302,10 @@ class TestGuiLatency : public QObject {
                  "the drag did not change the instep girth");
         QVERIFY2(slowestMove < kTargetMs,
                  qPrintable(QString("a drag step's recomputation took %1 ms").arg(slowestMove)));
-        // Each move draws one frame of the 3D view (45-90 ms for the foot scene in software GL,
-        // more under load): the moves are served a frame late, never frozen.
-        QVERIFY2(
-            probe.maxMs() < kFreezeMs,
-            qPrintable(
-                QString("the GUI froze %1 ms while a landmark was dragged").arg(probe.maxMs())));
+        // Each move picks the mesh on the scene thread (waiting for a frame in progress there)
+        // and queues the handle's new place and girth curves; the frames follow on that thread.
+        const QString dragProblem = probe.problem(QStringLiteral("a landmark was dragged"));
+        QVERIFY2(dragProblem.isEmpty(), qPrintable(dragProblem));
 
         // The exact re-measure after a landmark release (0.6-2 s) runs on a worker; its result
         // equals the synchronous measurement.
@@ -364,12 +333,8 @@ class TestGuiLatency : public QObject {
               remeasureMs, callMs, probe.maxMs());
         QVERIFY2(callMs < 20,
                  qPrintable(QString("moveLandmark blocked the GUI thread %1 ms").arg(callMs)));
-        QVERIFY2(
-            probe.maxMs() < kFreezeMs,
-            qPrintable(QString("the GUI froze %1 ms during the re-measure").arg(probe.maxMs())));
-        // Drawing the new girth curves is one software-GL frame (see kFreezeMs); the re-measure
-        // lasts only some 40 ticks, too few for a percentile to mean anything, so no freeze and a
-        // non-blocking call are what is asserted.
+        const QString remeasureProblem = probe.problem(QStringLiteral("the re-measure"));
+        QVERIFY2(remeasureProblem.isEmpty(), qPrintable(remeasureProblem));
         const auto& after = w.review()->feet()["right"];
         QCOMPARE(after.value("instep_girth"), expected.instepGirth.convex_mm);
         QVERIFY(after.value("instep_girth") != before);
@@ -408,13 +373,13 @@ class TestGuiLatency : public QObject {
         probe.stop();
         QVERIFY(review->result());
         qInfo(
-            "wound pipeline %.1f s: %zu ticks (%zu over 50 ms, %zu of them without a 3D frame; "
-            "%zu frames), event-loop latency max %.1f ms, p99 %.1f ms, p95 %.1f ms",
-            clock.elapsed() / 1000.0, probe.ticks(), probe.ticksOver(kTargetMs),
-            probe.ticksOverWithoutFrame(kTargetMs), probe.frames(), probe.maxMs(), probe.p99Ms(),
-            probe.percentileMs(0.95));
+            "wound pipeline %.1f s: %zu ticks (%zu over 50 ms; %zu 3D frames painted), event-loop "
+            "latency max %.1f ms, p99 %.1f ms, p95 %.1f ms",
+            clock.elapsed() / 1000.0, probe.ticks(), probe.ticksOver(kTargetMs), probe.frames(),
+            probe.maxMs(), probe.p99Ms(), probe.percentileMs(0.95));
         QVERIFY(probe.ticks() > 50);
-        const QString problem = probe.pipelineProblem(QStringLiteral("the wound pipeline"));
+        QVERIFY2(probe.frames() >= 2, "the 3D view showed nothing while the wound pipeline ran");
+        const QString problem = probe.problem(QStringLiteral("the wound pipeline"));
         QVERIFY2(problem.isEmpty(), qPrintable(problem));
 
         // A brush stroke on photo 1 from inside the outline's right edge outwards; the re-measure
@@ -456,9 +421,9 @@ class TestGuiLatency : public QObject {
         qInfo("outline edit and re-measure %.0f ms: area %.3f -> %.3f cm2, max latency %.1f ms",
               editMs, areaBefore, areaAfter, probe.maxMs());
         QVERIFY2(areaAfter > areaBefore, "the brush stroke did not grow the outline");
-        QVERIFY2(probe.maxMs() < kFreezeMs,
-                 qPrintable(QString("the GUI froze %1 ms while the edited outline was measured")
-                                .arg(probe.maxMs())));
+        const QString editProblem =
+            probe.problem(QStringLiteral("the edited outline was measured"));
+        QVERIFY2(editProblem.isEmpty(), qPrintable(editProblem));
     }
 
   private:

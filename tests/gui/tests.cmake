@@ -20,9 +20,12 @@ pedis_add_test(test_records_connect_gui SOURCES gui/test_records_connect_gui.cpp
 pedis_add_test(test_autosave_edits_gui SOURCES gui/test_autosave_edits_gui.cpp LIBS pedis_app LABEL gui)
 add_dependencies(test_autosave_edits_gui pedis-cli)
 set_tests_properties(test_autosave_edits_gui PROPERTIES TIMEOUT 900)
-# Event-loop latency under 50 ms while the foot pipeline and a landmark re-measure run.
+# Event-loop latency under 50 ms while the foot and wound pipelines run, a landmark is dragged
+# and an edit is re-measured. Alone: a latency measured beside other tests on 2 cores measures
+# the scheduler (one tick of 60-80 ms in some 850 at load 3, with no work of the GUI in it).
 pedis_add_test(test_gui_latency SOURCES gui/test_gui_latency.cpp LIBS pedis_app LABEL gui)
 add_dependencies(test_gui_latency pedis-cli)
+set_tests_properties(test_gui_latency PROPERTIES RUN_SERIAL ON)
 # Live previews, the tower and line-grid calibration wizards and the capture on simulated rigs.
 pedis_add_test(test_acquisition_gui SOURCES gui/test_acquisition_gui.cpp LIBS pedis_app LABEL gui)
 add_dependencies(test_acquisition_gui pedis-cli)
