@@ -66,7 +66,9 @@
 #include "devices/WebcamSource.h"
 #endif
 
+#include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
@@ -455,7 +457,7 @@ void MainWindow::onStageFinished(const QString& id) {
         if (foot)  // a foot mesh replaces the camera clouds
             for (const QString& item : view_->items())
                 if (item.startsWith("camera_")) view_->removeItem(item);
-        // Converted for display on the view's worker, not on the GUI thread (issue #6).
+        // Converted for display on the view's scene thread, not on the GUI thread (issue #6).
         view_->showMesh(foot ? id : QStringLiteral("mesh"),
                         std::shared_ptr<const geometry::TriangleMesh>(mesh, &mesh->mesh));
     } else if (auto clouds = std::dynamic_pointer_cast<const reconstruction::CameraClouds>(shown)) {
@@ -605,32 +607,38 @@ bool MainWindow::saveSessionTo(const QString& folder) {
 
 QImage MainWindow::viewSnapshot(const std::vector<geometry::TriangleMesh>& meshes,
                                 const Eigen::Vector3d& direction, const Eigen::Vector3d& up) {
-    const QStringList items = view_->items();
-    QList<bool> visible;
-    for (const QString& item : items) {
-        visible << view_->isItemVisible(item);
-        view_->setItemVisible(item, false);
-    }
-    for (std::size_t i = 0; i < meshes.size(); ++i) view_->showMesh(QStringLiteral("report-%1").arg(i), meshes[i]);
-    // The camera lives on the 3D view's scene thread: placed there, restored there.
+    // One job of the 3D view's scene (it lives on the view's thread): everything shown hidden,
+    // the report's meshes seen from `direction` (as pedis-cli's report draws them), then the
+    // scene and camera as they were. The live view never shows the snapshot.
+    std::vector<vtkSmartPointer<vtkActor>> actors;
+    for (const auto& m : meshes) actors.push_back(render::makeMeshActor(m));
     vtkSmartPointer<vtkCamera> saved = vtkSmartPointer<vtkCamera>::New();
-    view_->runInScene([&](vtkRenderer* renderer) {
-        vtkCamera* camera = renderer->GetActiveCamera();
-        saved->DeepCopy(camera);
-        renderer->ResetCamera();
-        double focal[3];
-        camera->GetFocalPoint(focal);
-        const Eigen::Vector3d d = direction.normalized() * camera->GetDistance();
-        camera->SetPosition(focal[0] + d.x(), focal[1] + d.y(), focal[2] + d.z());
-        camera->SetViewUp(up.x(), up.y(), up.z());
-        renderer->ResetCamera();
-    });
-    const QImage image = view_->grabImage();
-    for (std::size_t i = 0; i < meshes.size(); ++i) view_->removeItem(QStringLiteral("report-%1").arg(i));
-    for (int i = 0; i < items.size(); ++i) view_->setItemVisible(items[i], visible[i]);
-    view_->postToScene(
-        [saved](vtkRenderer* renderer) { renderer->GetActiveCamera()->DeepCopy(saved); });
-    return image;
+    std::vector<vtkProp*> hidden;
+    return view_->grabImageWith(
+        [&](vtkRenderer* renderer) {
+            vtkPropCollection* props = renderer->GetViewProps();
+            props->InitTraversal();
+            while (vtkProp* p = props->GetNextProp())
+                if (p->GetVisibility()) {
+                    p->VisibilityOff();
+                    hidden.push_back(p);
+                }
+            for (const auto& a : actors) renderer->AddActor(a);
+            vtkCamera* camera = renderer->GetActiveCamera();
+            saved->DeepCopy(camera);
+            renderer->ResetCamera();
+            double focal[3];
+            camera->GetFocalPoint(focal);
+            const Eigen::Vector3d d = direction.normalized() * camera->GetDistance();
+            camera->SetPosition(focal[0] + d.x(), focal[1] + d.y(), focal[2] + d.z());
+            camera->SetViewUp(up.x(), up.y(), up.z());
+            renderer->ResetCamera();
+        },
+        [&](vtkRenderer* renderer) {
+            for (const auto& a : actors) renderer->RemoveActor(a);
+            for (vtkProp* p : hidden) p->VisibilityOn();
+            renderer->GetActiveCamera()->DeepCopy(saved);
+        });
 }
 
 namespace {

@@ -148,7 +148,8 @@ private:
     QJsonObject sessionEdits();
     /// Gives recovered edits (sessionEdits()) to the reviews, applied when the pipeline delivers.
     void applyRecoveredEdits(const QJsonObject& edits);
-    /// snapshots); the view's items and camera are restored afterwards.
+    /// The 3D view's rendering of `meshes` (world mm) alone from `direction`, `up` up (report
+    /// snapshots); the view never shows it, its items and camera stay as they were.
     QImage viewSnapshot(const std::vector<geometry::TriangleMesh>& meshes, const Eigen::Vector3d& direction,
                         const Eigen::Vector3d& up);
 

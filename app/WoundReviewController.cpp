@@ -241,6 +241,11 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
     if (pipeline.hasStage("tissue")) core::applyVariantMap(to, pipeline.stage("tissue").options());
     const quint64 request = ++loadRequest_;
     loading_ = true;
+    // Results of the previous run still on the worker (it runs jobs in order: they come before
+    // this load) are dropped.
+    ++generation_;
+    ++depthRequest_;
+    depthPending_ = false;
     QPointer<WoundReviewController> self(this);
     auto job = [self, request, r, mesh, mo, to,
                 measurements = std::dynamic_pointer_cast<const wound::WoundMeasurements>(
@@ -541,7 +546,7 @@ void WoundReviewController::onDepthMap(
     bar_->setRange(
         map.lo, map.hi,
         result_->measurements.metric ? tr("Depth below skin (mm)") : tr("Depth (relative)"));
-    view_->showMesh("wound_depth", *map.mesh);
+    view_->showMesh("wound_depth", map.mesh);  // converted on the view's scene thread
     toggle3d("texture", panel_->isShown3d("texture"));
     toggle3d("depth", panel_->isShown3d("depth"));
     emit depthMapShown(request);
@@ -563,6 +568,12 @@ void WoundReviewController::toggle3d(const QString& what, bool shown) {
 }
 
 void WoundReviewController::save(const QString& folder) {
+    const QString notMeasured =
+        tr("wound.json was not written: the current outline is not measured (%1).");
+    if (loading_ && mask_.isNull()) {  // the pipeline delivered; its outline is being read
+        emit message(notMeasured.arg(tr("still measuring")));
+        return;
+    }
     if (!remeasurer_ || mask_.isNull()) return;
     const QDir dir(folder);
     const bool edited = isEdited();
@@ -574,9 +585,9 @@ void WoundReviewController::save(const QString& folder) {
         io::writePng(dir.filePath(kEditedMask), toGray(mask_));
         outline = kEditedMask;
     }
-    if (!result_ || running_ || pending_) {
-        emit message(tr("wound.json was not written: the current outline is not measured (%1).")
-                         .arg(error_.isEmpty() ? tr("still measuring") : error_));
+    if (!result_ || running_ || pending_ || loading_) {
+        emit message(
+            notMeasured.arg(error_.isEmpty() || loading_ ? tr("still measuring") : error_));
         return;
     }
     writeFileAtomically(dir.filePath("wound.json"),

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <functional>
 #include <map>
 #include <string>
@@ -539,11 +540,12 @@ struct Scene : std::enable_shared_from_this<Scene> {
                       handles.end());
     }
 
+    /// `dpr`: the view's pixel ratio now (the scene's size may not be known yet).
     void setHandles(const QString& group, const QList<ViewHandle>& list, const QString& snapItem,
-                    double radius_mm) {
+                    double radius_mm, double dpr) {
         removeHandles(group);
         for (const ViewHandle& h : list) {
-            std::unique_ptr<HandleProp> prop = makeHandleProp(h, radius_mm, size.dpr);
+            std::unique_ptr<HandleProp> prop = makeHandleProp(h, radius_mm, dpr);
             prop->group = group;
             prop->snapItem = snapItem;
             placeHandle(*prop, h.world_mm);
@@ -794,13 +796,20 @@ struct VtkView::Impl {
     }
 
     /// Runs `job` on the scene after the queued changes, at the view's current size, and waits.
+    /// What `job` throws reaches the caller.
     void call(const std::function<void(Scene&)>& job, bool redraw = false) {
         const ViewSize now = currentSize();
+        std::exception_ptr thrown;
         thread->run([&] {
-            const bool resized = scene->setSize(now);
-            scene->apply(job, redraw || resized);
+            try {
+                const bool resized = scene->setSize(now);
+                scene->apply(job, redraw || resized);
+            } catch (...) {
+                thrown = std::current_exception();
+            }
         });
         postedSize = now;
+        if (thrown) std::rethrow_exception(thrown);
     }
 
     ViewSize currentSize() const {
@@ -863,22 +872,24 @@ struct VtkView::Impl {
         return it == items.end() ? nullptr : &*it;
     }
 
-    /// Lists item `name` (kept in place and visibility when it exists).
-    void list(const QString& name) {
+    /// Lists item `name` (kept in place and visibility when it exists); returns the number of
+    /// this show of the name.
+    quint64 list(const QString& name) {
         if (!find(name)) items.push_back(ItemInfo{name, true});
+        return ++shows[name];
     }
 
     /// Shows `item`, built on this thread.
     void put(ViewItem item) {
-        list(item.name);
+        list(item.name);  // (the count matters only for items built on the scene thread)
         post([item = std::move(item)](Scene& s) { s.put(item); });
     }
 
     /// Shows the item `make` builds on the scene thread.
     void putBuilt(const QString& name, std::function<ViewItem()> make) {
-        list(name);
+        const quint64 show = list(name);
         ++building;
-        post([this, name, make = std::move(make)](Scene& s) {
+        post([this, name, show, make = std::move(make)](Scene& s) {
             QElapsedTimer clock;
             clock.start();
             try {
@@ -886,7 +897,8 @@ struct VtkView::Impl {
             } catch (const std::exception& e) {
                 qWarning("VtkView: cannot prepare %s for display: %s", qPrintable(name), e.what());
                 s.remove(name);
-                s.gui.call([this, name] {
+                s.gui.call([this, name, show] {
+                    if (shows[name] != show) return;  // shown again since: that one is listed
                     items.erase(std::remove_if(items.begin(), items.end(),
                                                [&](const ItemInfo& i) { return i.name == name; }),
                                 items.end());
@@ -963,6 +975,7 @@ struct VtkView::Impl {
     ViewSize postedSize;
     QColor background = kDefaultBackground;
     std::vector<ItemInfo> items;
+    std::map<QString, quint64> shows;  ///< per item name: how many times it was shown
     std::vector<HandleInfo> handles;
     std::optional<Drag> drag;
     int building = 0;  ///< items being built on the scene thread
@@ -1085,8 +1098,8 @@ void VtkView::setHandles(const QString& group, const QList<ViewHandle>& handles,
                mine.end());
     if (d_->drag && d_->drag->group == group) d_->drag.reset();
     for (const ViewHandle& h : handles) mine.push_back(Impl::HandleInfo{group, snapItem, h});
-    d_->post([group, handles, snapItem, radius_mm](Scene& s) {
-        s.setHandles(group, handles, snapItem, radius_mm);
+    d_->post([group, handles, snapItem, radius_mm, dpr = devicePixelRatioF()](Scene& s) {
+        s.setHandles(group, handles, snapItem, radius_mm, dpr);
     });
     if (!handles.isEmpty()) setMouseTracking(true);  // hover tooltips
 }
@@ -1190,10 +1203,17 @@ bool VtkView::isPickingEnabled() const {
 QImage VtkView::grabImage() {
     QImage image;
     d_->call([&](Scene& s) { image = s.renderFrame(); });
-    if (!image.isNull()) {
-        d_->frame = image;
-        update();
-    }
+    return image;
+}
+
+QImage VtkView::grabImageWith(const std::function<void(vtkRenderer*)>& setUp,
+                              const std::function<void(vtkRenderer*)>& restore) {
+    QImage image;
+    d_->call([&](Scene& s) {
+        setUp(s.renderer);
+        image = s.renderFrame();
+        restore(s.renderer);
+    });
     return image;
 }
 

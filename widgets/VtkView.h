@@ -74,7 +74,8 @@ class VtkView : public QWidget {
     /// VTK props. `job` must touch only VTK objects (captured by value or smart pointer), never
     /// widgets. Returns at once.
     void postToScene(std::function<void(vtkRenderer*)> job);
-    /// The same, and waits until `job` has run (up to one frame on the GUI thread).
+    /// The same, and waits until `job` has run (up to one frame on the GUI thread); what `job`
+    /// throws reaches the caller.
     void runInScene(const std::function<void(vtkRenderer*)>& job) const;
 
     /// Shows (or replaces) item `name`. An invalid `color` means: the mesh's per-vertex colours
@@ -135,6 +136,10 @@ class VtkView : public QWidget {
 
     /// The rendered frame, in device pixels (renders the scene as it is now; waits for it).
     QImage grabImage();
+    /// A frame of the scene as `setUp` changes it, then `restore` undoes the change, in one
+    /// scene job: the view never shows it (e.g. a report's snapshot). Waits for it.
+    QImage grabImageWith(const std::function<void(vtkRenderer*)>& setUp,
+                         const std::function<void(vtkRenderer*)>& restore);
     /// Empty when the view can render; else why not (no OpenGL 3.2 context), shown in the view.
     QString renderError() const;
 

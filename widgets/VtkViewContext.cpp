@@ -37,14 +37,19 @@ QString VtkViewContext::createContext() {
         return withFix(QStringLiteral("no off-screen OpenGL surface"));
     d_->context = std::make_unique<QOpenGLContext>();
     d_->context->setFormat(d_->surface->format());
-    if (!d_->context->create()) return withFix(QStringLiteral("no OpenGL context"));
-    const QSurfaceFormat f = d_->context->format();
-    if (f.version() < qMakePair(3, 2))
-        return withFix(QStringLiteral("OpenGL %1.%2; 3.2 is needed")
-                           .arg(f.majorVersion())
-                           .arg(f.minorVersion()));
-    if (!makeCurrent()) return withFix(QStringLiteral("the OpenGL context cannot be made current"));
-    return {};
+    QString error;
+    if (!d_->context->create()) {
+        error = QStringLiteral("no OpenGL context");
+    } else if (const QSurfaceFormat f = d_->context->format(); f.version() < qMakePair(3, 2)) {
+        error = QStringLiteral("OpenGL %1.%2; 3.2 is needed")
+                    .arg(f.majorVersion())
+                    .arg(f.minorVersion());
+    } else if (!makeCurrent()) {
+        error = QStringLiteral("the OpenGL context cannot be made current");
+    }
+    if (error.isEmpty()) return {};
+    destroyContext();  // here, on the thread it belongs to
+    return withFix(error);
 }
 
 bool VtkViewContext::makeCurrent() {

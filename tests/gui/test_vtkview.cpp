@@ -6,9 +6,11 @@
 #include <map>
 #include <utility>
 
+#include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
@@ -191,8 +193,11 @@ class TestVtkView : public QObject {
         // e/q (exit) are not forwarded.
         QTest::keyClick(view.get(), Qt::Key_3);
         QTest::keyClick(view.get(), Qt::Key_E);
+        view->runInScene([](vtkRenderer*) {});  // the keys are through VTK: its signals queued
+        QCoreApplication::processEvents();
+        QCOMPARE(changed.count(), 1);
         QTest::keyClick(view.get(), Qt::Key_R);
-        QTRY_COMPARE(changed.count(), 2);  // R only (in order after 3 and E)
+        QTRY_COMPARE(changed.count(), 2);
         QVERIFY(std::abs(pedis::test::cameraDistance(view.get()) - d0) < 1e-6 * d0);
         QVERIFY(differs(centrePixel(view->grabImage()), kBackground));
     }
@@ -373,6 +378,34 @@ class TestVtkView : public QObject {
         QCOMPARE(b->items(), QStringList{"dots"});
         a.reset();  // destroying one view leaves the other working
         QVERIFY(countNonBackground(b->grabImage()) > 0);
+    }
+
+    void grabImageWithLeavesTheViewAsItWas() {
+        // A report's snapshot: the scene changed, drawn and restored in one scene job.
+        auto view = makeView();
+        QVERIFY(view);
+        QTRY_VERIFY(differs(centrePixel(view->grab().toImage()), kBackground));
+        const Eigen::Vector3d eye = pedis::test::cameraPosition(view.get());
+        vtkActor* sphere = nullptr;
+        const QImage shot = view->grabImageWith(
+            [&](vtkRenderer* r) {
+                sphere = vtkActor::SafeDownCast(r->GetViewProps()->GetLastProp());
+                if (sphere) sphere->VisibilityOff();
+                r->GetActiveCamera()->Azimuth(90);
+            },
+            [&](vtkRenderer* r) {
+                if (sphere) sphere->VisibilityOn();
+                r->GetActiveCamera()->Azimuth(-90);
+            });
+        QVERIFY(sphere);
+        QCOMPARE(countNonBackground(shot), 0);  // the snapshot: sphere hidden
+        QVERIFY((pedis::test::cameraPosition(view.get()) - eye).norm() < 1e-6);
+        QVERIFY(view->isItemVisible("sphere"));
+        // The view never painted the snapshot: every frame it paints shows the sphere.
+        for (int i = 0; i < 5; ++i) {
+            QVERIFY(differs(centrePixel(view->grab().toImage()), kBackground));
+            QTest::qWait(20);
+        }
     }
 
     void framesArriveWithoutWaiting() {
