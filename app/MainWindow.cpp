@@ -68,7 +68,6 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
-#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
@@ -616,13 +615,7 @@ QImage MainWindow::viewSnapshot(const std::vector<geometry::TriangleMesh>& meshe
     std::vector<vtkProp*> hidden;
     return view_->grabImageWith(
         [&](vtkRenderer* renderer) {
-            vtkPropCollection* props = renderer->GetViewProps();
-            props->InitTraversal();
-            while (vtkProp* p = props->GetNextProp())
-                if (p->GetVisibility()) {
-                    p->VisibilityOff();
-                    hidden.push_back(p);
-                }
+            hidden = render::hideVisibleProps(renderer);
             for (const auto& a : actors) renderer->AddActor(a);
             vtkCamera* camera = renderer->GetActiveCamera();
             saved->DeepCopy(camera);

@@ -109,6 +109,17 @@ QString errorOf(Work&& work) {
     return {};
 }
 
+/// Runs `f` with the controller on the GUI thread (from a worker), unless it is gone by then.
+template <class F>
+void onGuiThread(const QPointer<WoundReviewController>& self, F f) {
+    QMetaObject::invokeMethod(
+        QCoreApplication::instance(),
+        [self, f = std::move(f)] {
+            if (self) f(*self);
+        },
+        Qt::QueuedConnection);
+}
+
 }  // namespace
 
 WoundReviewController::WoundReviewController(widgets::WoundReviewPanel* panel,
@@ -267,12 +278,9 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
         loaded->mesh = mesh;
         loaded->measurements = measurements;
         loaded->exudateScore = to.exudateScore;
-        QMetaObject::invokeMethod(
-            QCoreApplication::instance(),
-            [self, request, loaded, error] {
-                if (self) self->onLoaded(request, loaded, error);
-            },
-            Qt::QueuedConnection);
+        onGuiThread(self, [request, loaded, error](WoundReviewController& c) {
+            c.onLoaded(request, loaded, error);
+        });
     };
     pool_.start(job);
 }
@@ -380,12 +388,9 @@ void WoundReviewController::startWorker() {
         std::shared_ptr<wound::WoundReviewResult> result;
         const QString error =
             errorOf([&] { result = std::make_shared<wound::WoundReviewResult>(m->measure(mask)); });
-        QMetaObject::invokeMethod(
-            QCoreApplication::instance(),
-            [self, generation, result, error] {
-                if (self) self->onResult(generation, result, error);
-            },
-            Qt::QueuedConnection);
+        onGuiThread(self, [generation, result, error](WoundReviewController& c) {
+            c.onResult(generation, result, error);
+        });
     };
     pool_.start(job);
 }
@@ -520,12 +525,9 @@ quint64 WoundReviewController::requestDepthMap() {
     auto job = [self, request, mesh = mesh_, result = result_] {
         wound::WoundDepthMap map;
         const QString error = errorOf([&] { map = wound::woundDepthMap(*result, mesh->mesh); });
-        QMetaObject::invokeMethod(
-            QCoreApplication::instance(),
-            [self, request, mesh, result, map, error] {
-                if (self) self->onDepthMap(request, mesh, result, map, error);
-            },
-            Qt::QueuedConnection);
+        onGuiThread(self, [request, mesh, result, map, error](WoundReviewController& c) {
+            c.onDepthMap(request, mesh, result, map, error);
+        });
     };
     pool_.start(job);
     return request;

@@ -45,7 +45,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -653,14 +652,7 @@ struct Scene : std::enable_shared_from_this<Scene> {
                 break;
             }
         }
-        std::vector<vtkProp*> hidden;
-        vtkPropCollection* all = renderer->GetViewProps();
-        all->InitTraversal();
-        while (vtkProp* p = all->GetNextProp())
-            if (p->GetVisibility()) {
-                p->VisibilityOff();
-                hidden.push_back(p);
-            }
+        const std::vector<vtkProp*> hidden = render::hideVisibleProps(renderer);
         vtkNew<vtkCamera> saved;
         saved->DeepCopy(renderer->GetActiveCamera());
         for (auto& p : props) renderer->AddViewProp(p);

@@ -2,7 +2,6 @@
 
 #include <vtkActor.h>
 
-#include <cstring>
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
@@ -10,9 +9,12 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
+#include <vtkRenderer.h>
 #include <vtkTriangleFilter.h>
 #include <vtkUnsignedCharArray.h>
+#include <cstring>
 
 namespace pedis::render {
 namespace {
@@ -192,6 +194,18 @@ vtkSmartPointer<vtkActor> makeCloudActor(const geometry::PointCloud& cloud, cons
     actor->GetProperty()->SetPointSize(float(pointSizePx));
     actor->GetProperty()->SetLighting(false);
     return actor;
+}
+
+std::vector<vtkProp*> hideVisibleProps(vtkRenderer* renderer) {
+    std::vector<vtkProp*> hidden;
+    vtkPropCollection* props = renderer->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* p = props->GetNextProp())
+        if (p->GetVisibility()) {
+            p->VisibilityOff();
+            hidden.push_back(p);
+        }
+    return hidden;
 }
 
 const double* categoryColor(int index) {

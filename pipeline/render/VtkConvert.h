@@ -10,6 +10,8 @@
 
 class vtkPolyData;
 class vtkActor;
+class vtkProp;
+class vtkRenderer;
 
 namespace pedis::render {
 
@@ -35,6 +37,10 @@ vtkSmartPointer<vtkActor> makeMeshActor(const geometry::TriangleMesh& mesh,
 /// An actor for a point cloud: its colours when present and `rgb` is null, else `rgb` (0-1).
 vtkSmartPointer<vtkActor> makeCloudActor(const geometry::PointCloud& cloud,
                                          const double* rgb = nullptr, double pointSizePx = 2.0);
+
+/// Hides every visible prop of `renderer` and returns them (to show them again after a frame
+/// of something else, e.g. a report's snapshot).
+std::vector<vtkProp*> hideVisibleProps(vtkRenderer* renderer);
 
 /// A distinct colour (RGB 0-1) for item `index` (cameras, feet): a fixed qualitative palette.
 const double* categoryColor(int index);
