@@ -324,10 +324,21 @@ void MainWindow::buildMenus() {
     acquisition_ = new AcquisitionController(
         this, wf, [this] { return session_ ? session_->folder() : QString(); },
         [this](const QString& folder) { openSession(folder); });
-    // The Records page has nothing to do with the rig's calibration: not shown beside it.
-    if (auto* recordsDock = findChild<QDockWidget*>("recordsDock"))
+    // The Records page has nothing to do with the rig's calibration: not shown beside it while
+    // it takes the window's place (docked and shown); floated, the workspace stays beside it.
+    if (auto* recordsDock = findChild<QDockWidget*>("recordsDock")) {
+        // (A tabbed dock behind another stays isVisible(): visibilityChanged tells.)
+        auto onScreen = std::make_shared<bool>(false);
+        const auto update = [this, recordsDock, onScreen] {
+            acquisition_->setRecordsShown(*onScreen && !recordsDock->isFloating());
+        };
         connect(recordsDock, &QDockWidget::visibilityChanged, acquisition_,
-                &AcquisitionController::setRecordsShown);
+                [onScreen, update](bool visible) {
+                    *onScreen = visible;
+                    update();
+                });
+        connect(recordsDock, &QDockWidget::topLevelChanged, acquisition_, update);
+    }
 
     QMenu* calibrate = menuBar()->addMenu(tr("&Calibrate"));
     calibrate->setObjectName("calibrateMenu");

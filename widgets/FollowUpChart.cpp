@@ -64,9 +64,12 @@ void FollowUpChart::placePointLabels() {
     for (int i = 0; i < labels_.size() && i < line_->count(); ++i) {
         const QPointF at = chart()->mapToPosition(line_->at(i), line_);
         const QRectF box = labels_[i]->boundingRect();
-        // Centred above the point, as Qt Charts places its own labels.
-        labels_[i]->setPos(at.x() - box.width() / 2,
-                           at.y() - box.height() - line_->markerSize() / 2);
+        // Centred above the point, as Qt Charts places its own labels, but inside the plot area
+        // (day 0's label crossed the y axis' tick labels).
+        const QRectF plot = chart()->plotArea();
+        const double left = std::clamp(at.x() - box.width() / 2, plot.left(),
+                                       std::max(plot.left(), plot.right() - box.width()));
+        labels_[i]->setPos(left, at.y() - box.height() - line_->markerSize() / 2);
     }
 }
 
@@ -100,9 +103,16 @@ void FollowUpChart::setSeries(const records::Series& s, const QString& title, in
     auto* x = qobject_cast<QValueAxis*>(chart()->axes(Qt::Horizontal).value(0));
     auto* y = qobject_cast<QValueAxis*>(chart()->axes(Qt::Vertical).value(0));
     const double margin = std::max((hi - lo) * 0.15, std::abs(hi) * 0.05 + 1e-6);
-    x->setRange(0, std::max(28.0, last) + 2);
-    x->setTickCount(std::min(9, int(std::max(28.0, last) / 7) + 2));
+    // Days in whole weeks (two, four... when the follow-up is long), the last visit inside.
+    int weeks = 1;
+    while (std::max(28.0, last) / (7.0 * weeks) > 8) weeks *= 2;
+    const int stepDays = 7 * weeks;
+    const int lastTick = std::max(28, (int(last) / stepDays + 1) * stepDays);
+    x->setRange(0, lastTick);
+    x->setTickCount(lastTick / stepDays + 1);
+    x->setLabelFormat(QStringLiteral("%d"));
     y->setRange(std::max(0.0, lo - margin), hi + margin);
+    y->applyNiceNumbers();  // ticks at 1, 2 or 5 times a power of ten
     const QString side = s.side.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(s.side);
     y->setTitleText(QStringLiteral("%1%2 [%3]").arg(name, side, unit));
     chart()->setTitle(name.isEmpty() ? QString() : QStringLiteral("%1%2").arg(name, side));

@@ -6,6 +6,7 @@
 #include <QRegularExpression>
 #include <QValueAxis>
 #include <QtTest>
+#include <cmath>
 
 #include "FollowUpChart.h"
 
@@ -46,6 +47,18 @@ class TestFollowUpChart : public QObject {
         auto* x = qobject_cast<QValueAxis*>(chart.chart()->axes(Qt::Horizontal).first());
         QVERIFY(y->min() <= 3.0 && y->max() >= 20.0);
         QVERIFY(x->min() <= 0 && x->max() >= 56);
+        // Whole weeks on the x axis; y ticks at 1, 2 or 5 times a power of ten.
+        const double xStep = (x->max() - x->min()) / (x->tickCount() - 1);
+        QVERIFY2(x->min() == 0 && std::fmod(xStep, 7.0) == 0 && x->max() > 56,
+                 qPrintable(
+                     QString("x %1-%2, %3 ticks").arg(x->min()).arg(x->max()).arg(x->tickCount())));
+        const double yStep = (y->max() - y->min()) / (y->tickCount() - 1);
+        const double mantissa = yStep / std::pow(10.0, std::floor(std::log10(yStep)));
+        QVERIFY2(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 ||
+                     std::abs(mantissa - 5) < 1e-9 || std::abs(mantissa - 10) < 1e-9,
+                 qPrintable(
+                     QString("y %1-%2, %3 ticks").arg(y->min()).arg(y->max()).arg(y->tickCount())));
+        QVERIFY(std::abs(std::round(y->min() / yStep) * yStep - y->min()) < 1e-9 * yStep);
         // The name as read, with the display unit: never the stored key's mm2 beside cm2 values.
         QCOMPARE(y->titleText(), QStringLiteral("wound area [cm²]"));
         QCOMPARE(chart.chart()->title(), QStringLiteral("wound area"));
@@ -86,8 +99,12 @@ class TestFollowUpChart : public QObject {
             QVERIFY(i >= 0);
             const QPointF at = chart.chart()->mapToPosition(chart.line()->at(i), chart.line());
             const QRectF box = text->mapRectToParent(text->boundingRect());
-            QVERIFY2(box.bottom() <= at.y() && box.bottom() > at.y() - 20 &&
-                         qAbs(box.center().x() - at.x()) < 1,
+            // Above the point and over it, inside the plot area: day 0's label stays clear of the
+            // y axis' tick labels.
+            const QRectF plot = chart.chart()->plotArea();
+            QVERIFY2(box.bottom() <= at.y() && box.bottom() > at.y() - 20 && box.left() <= at.x() &&
+                         box.right() >= at.x() && box.left() >= plot.left() - 0.5 &&
+                         box.right() <= plot.right() + 0.5,
                      qPrintable(QStringLiteral("label %1 at %2,%3; point at %4,%5")
                                     .arg(text->text())
                                     .arg(box.center().x())

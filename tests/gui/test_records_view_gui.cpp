@@ -160,6 +160,13 @@ class TestRecordsViewGui : public QObject {
         QVERIFY(!label->isVisible());
         w.setWorkflow("foot");
         QVERIFY(!label->isVisible());
+        // Floated, the records leave the workspace beside them: the calibration shows; docked
+        // again (and on screen), it hides.
+        records->setFloating(true);
+        QTRY_VERIFY(label->isVisible());
+        records->setFloating(false);
+        records->raise();
+        QTRY_VERIFY(!label->isVisible());
         // Back to the measurements: the rig's calibration again.
         w.findChild<QDockWidget*>("measurementsDock")->raise();
         QTRY_VERIFY(!shown.last().first().toBool());
