@@ -20,8 +20,10 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QToolBar>
 #include <QUndoCommand>
 #include <QUndoStack>
 #include <algorithm>
@@ -42,6 +44,7 @@
 #include "WoundReviewController.h"
 #include "WoundReviewPanel.h"
 #include "acquisition/SimulatedWoundCamera.h"
+#include "colourfoot/Fusion.h"
 #include "colourfoot/HsiSegmentation.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
@@ -55,6 +58,7 @@
 #include "measurement/FootReview.h"
 #include "measurement/MeasureFootStage.h"
 #include "reconstruction/DepthClouds.h"
+#include "reconstruction/FeetRegistration.h"
 #include "records/MainWindowRecords.h"
 #include "records/PreferencesDialog.h"
 #include "records/RecordsPage.h"
@@ -356,6 +360,42 @@ void MainWindow::buildMenus() {
     viewMenu->addAction(tr("&Reset camera"), QKeySequence(Qt::Key_Home), this,
                         [this] { view_->resetCamera(); });
     for (QDockWidget* dock : findChildren<QDockWidget*>()) viewMenu->addAction(dock->toggleViewAction());
+    // The foot review's 3D items (issue #6, part 6), in the View menu and a toolbar: each camera's
+    // cloud (one colour each), the fused clouds, the meshes, and either foot.
+    QMenu* items3d = viewMenu->addMenu(tr("3D &items"));
+    QToolBar* itemsBar = addToolBar(tr("3D items"));
+    itemsBar->setObjectName("viewItemsBar");
+    const struct {
+        const char* key;
+        QString text, tip;
+        QKeySequence shortcut;
+    } toggles[] = {
+        {"cameras", tr("Camera clouds"), tr("Each camera's cloud, one colour per camera"),
+         QKeySequence(Qt::ALT | Qt::Key_1)},
+        {"fused", tr("Fused clouds"), tr("Each foot's registered (fused) cloud"),
+         QKeySequence(Qt::ALT | Qt::Key_2)},
+        {"meshes", tr("Meshes"), tr("Each foot's mesh with its girths and landmarks"),
+         QKeySequence(Qt::ALT | Qt::Key_3)},
+        {"left", tr("Left foot"), tr("Everything of the left foot"),
+         QKeySequence(Qt::ALT | Qt::Key_L)},
+        {"right", tr("Right foot"), tr("Everything of the right foot"),
+         QKeySequence(Qt::ALT | Qt::Key_R)},
+    };
+    for (const auto& t : toggles) {
+        auto* a = new QAction(t.text, this);
+        a->setObjectName(QStringLiteral("actionShow_%1").arg(QLatin1String(t.key)));
+        a->setCheckable(true);
+        a->setChecked(true);
+        a->setShortcut(t.shortcut);
+        a->setToolTip(
+            QStringLiteral("%1 (%2)").arg(t.tip, t.shortcut.toString(QKeySequence::NativeText)));
+        connect(a, &QAction::toggled, this, [this] { applyViewToggles(); });
+        items3d->addAction(a);
+        itemsBar->addAction(a);
+        viewToggles_.insert(QLatin1String(t.key), a);
+    }
+    connect(view_, &widgets::VtkView::itemAdded, this,
+            [this](const QString& name) { applyViewToggles(name); });
 
     QMenu* settingsMenu = menuBar()->addMenu(tr("&Settings"));
     settingsMenu->addAction(tr("&Preferences..."), QKeySequence::Preferences, this, [this] { showPreferences(); })
@@ -419,6 +459,11 @@ void MainWindow::rebuildPipeline() {
         statusLabel_->setText(ok ? tr("Pipeline finished.") : tr("Pipeline stopped: see the stage list."));
     });
     view_->clear();
+    cameraItems_.clear();
+    for (QAction* a : viewToggles_) {
+        const QSignalBlocker quiet(a);
+        a->setChecked(true);
+    }
     updateProgress();
     acquisition_->setShownPipeline(pipelineId_);
 }
@@ -464,14 +509,26 @@ void MainWindow::onStageFinished(const QString& id) {
     const auto shown = pipeline_->result(id);
     if (auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(shown)) {
         const bool foot = id.endsWith("_mesh");
-        if (foot)  // a foot mesh replaces the camera clouds
-            for (const QString& item : view_->items())
-                if (item.startsWith("camera_")) view_->removeItem(item);
+        if (foot) {  // a foot mesh takes the clouds' place (the toggles show them again)
+            viewToggles_.value("cameras")->setChecked(false);
+            viewToggles_.value("fused")->setChecked(false);
+        }
         // Converted for display on the view's scene thread, not on the GUI thread (issue #6).
         view_->showMesh(foot ? id : QStringLiteral("mesh"),
                         std::shared_ptr<const geometry::TriangleMesh>(mesh, &mesh->mesh));
+    } else if (auto feet = std::dynamic_pointer_cast<const reconstruction::FeetClouds>(shown)) {
+        // The registered clouds of both feet (RGB-D document §4.3), before hole filling.
+        const QColor fused(235, 235, 240);
+        view_->showCloud("left_fused",
+                         std::shared_ptr<const geometry::PointCloud>(feet, &feet->left), fused);
+        view_->showCloud("right_fused",
+                         std::shared_ptr<const geometry::PointCloud>(feet, &feet->right), fused);
+    } else if (auto fusion = std::dynamic_pointer_cast<const colourfoot::FusionData>(shown)) {
+        view_->showCloud(id, std::shared_ptr<const geometry::PointCloud>(fusion, &fusion->cloud),
+                         QColor(235, 235, 240));
     } else if (auto clouds = std::dynamic_pointer_cast<const reconstruction::CameraClouds>(shown)) {
         for (std::size_t i = 0; i < clouds->clouds.size(); ++i) {
+            cameraItems_.insert(clouds->cameras[i]);
             const double* c = render::categoryColor(int(i));
             view_->showCloud(
                 clouds->cameras[i],
@@ -482,6 +539,33 @@ void MainWindow::onStageFinished(const QString& id) {
         return;
     }
     view_->resetCamera();
+}
+
+void MainWindow::applyViewToggles(const QString& name) {
+    if (workflow_ != QLatin1String("foot") || viewToggles_.isEmpty()) return;
+    const auto on = [&](const char* key) {
+        return viewToggles_.value(QLatin1String(key))->isChecked();
+    };
+    bool visible = true;
+    if (cameraItems_.contains(name))
+        visible = on("cameras");
+    else if (name.endsWith(QLatin1String("_fused")))
+        visible = on("fused");
+    else if (name.endsWith(QLatin1String("_mesh")) || name == QLatin1String("mesh") ||
+             name.contains(QLatin1String("_girth_")) || name.contains(QLatin1String("_plane_")))
+        visible = on("meshes");  // a foot's girth curves and planes go with its mesh
+    if (name.startsWith(QLatin1String("left"))) visible = visible && on("left");
+    if (name.startsWith(QLatin1String("right"))) visible = visible && on("right");
+    view_->setItemVisible(name, visible);
+}
+
+void MainWindow::applyViewToggles() {
+    if (workflow_ != QLatin1String("foot") || viewToggles_.isEmpty()) return;
+    for (const QString& item : view_->items()) applyViewToggles(item);
+    // The landmark handles go with their foot's mesh.
+    const bool meshes = viewToggles_.value("meshes")->isChecked();
+    for (const QString& side : {QStringLiteral("left"), QStringLiteral("right")})
+        view_->setHandlesVisible(side, meshes && viewToggles_.value(side)->isChecked());
 }
 
 void MainWindow::showIrMasks() {

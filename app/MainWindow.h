@@ -2,6 +2,8 @@
 // The Pedis main window: workflow choice, stage list (PipelineModel), 3D view, log panel,
 // progress with Cancel, sessions (open/save/recent), settings and the About box.
 #include <QMainWindow>
+#include <QMap>
+#include <QSet>
 #include <memory>
 #include <optional>
 
@@ -125,6 +127,10 @@ private:
     void rebuildPipeline();
     void runPipeline();
     void onStageFinished(const QString& id);
+    /// The foot review's 3D toggles (camera clouds, fused clouds, meshes, left, right foot):
+    /// what they say of item `name` (items of other workflows are left alone).
+    void applyViewToggles(const QString& name);
+    void applyViewToggles();
     void updateProgress();
     /// The RGB-D rig's IR masks in the segmentation dock (after the reflection filter).
     void showIrMasks();
@@ -154,6 +160,10 @@ private:
                         const Eigen::Vector3d& up);
 
     QString workflow_;
+    /// The 3D toggles (View > 3D items and the "3D items" toolbar), by key: "cameras", "fused",
+    /// "meshes", "left", "right".
+    QMap<QString, QAction*> viewToggles_;
+    QSet<QString> cameraItems_;  ///< the 3D view's per-camera clouds
     QString pipelineId_;
     std::unique_ptr<core::Pipeline> pipeline_;
     std::unique_ptr<core::PipelineModel> model_;

@@ -11,6 +11,7 @@
 #include <QPainter>
 #include <QScopedValueRollback>
 #include <QScreen>
+#include <QSet>
 #include <QSurfaceFormat>
 #include <QThread>
 #include <QToolTip>
@@ -539,6 +540,14 @@ struct Scene : std::enable_shared_from_this<Scene> {
                       handles.end());
     }
 
+    void setHandlesVisible(const QString& group, bool visible) {
+        for (auto& h : handles)
+            if (h->group == group) {
+                h->actor->SetVisibility(visible);
+                h->text->SetVisibility(visible);
+            }
+    }
+
     /// `dpr`: the view's pixel ratio now (the scene's size may not be known yet).
     void setHandles(const QString& group, const QList<ViewHandle>& list, const QString& snapItem,
                     double radius_mm, double dpr) {
@@ -844,6 +853,7 @@ struct VtkView::Impl {
         HandleInfo* best = nullptr;
         double bestD = kHandleGrabPx;
         for (auto& h : handles) {
+            if (hiddenGroups.contains(h.group)) continue;
             const std::optional<QPointF> s = toScreen(h.handle.world_mm);
             if (!s) continue;
             const double dist = std::hypot(s->x() - pos.x(), s->y() - pos.y());
@@ -867,8 +877,12 @@ struct VtkView::Impl {
     /// Lists item `name` (kept in place and visibility when it exists); returns the number of
     /// this show of the name.
     quint64 list(const QString& name) {
-        if (!find(name)) items.push_back(ItemInfo{name, true});
-        return ++shows[name];
+        const quint64 show = ++shows[name];
+        if (!find(name)) {
+            items.push_back(ItemInfo{name, true});
+            emit q->itemAdded(name);
+        }
+        return show;
     }
 
     /// Shows `item`, built on this thread.
@@ -968,6 +982,7 @@ struct VtkView::Impl {
     QColor background = kDefaultBackground;
     std::vector<ItemInfo> items;
     std::map<QString, quint64> shows;  ///< per item name: how many times it was shown
+    QSet<QString> hiddenGroups;        ///< handle groups not drawn (setHandlesVisible)
     std::vector<HandleInfo> handles;
     std::optional<Drag> drag;
     int building = 0;  ///< items being built on the scene thread
@@ -1090,8 +1105,10 @@ void VtkView::setHandles(const QString& group, const QList<ViewHandle>& handles,
                mine.end());
     if (d_->drag && d_->drag->group == group) d_->drag.reset();
     for (const ViewHandle& h : handles) mine.push_back(Impl::HandleInfo{group, snapItem, h});
-    d_->post([group, handles, snapItem, radius_mm, dpr = devicePixelRatioF()](Scene& s) {
+    d_->post([group, handles, snapItem, radius_mm, dpr = devicePixelRatioF(),
+              visible = !d_->hiddenGroups.contains(group)](Scene& s) {
         s.setHandles(group, handles, snapItem, radius_mm, dpr);
+        s.setHandlesVisible(group, visible);
     });
     if (!handles.isEmpty()) setMouseTracking(true);  // hover tooltips
 }
@@ -1117,6 +1134,20 @@ std::optional<QPoint> VtkView::handleScreenPosition(const QString& group, const 
     d_->call([](Scene&) {});  // the camera after the queued changes
     if (const std::optional<QPointF> s = d_->toScreen(h->handle.world_mm)) return s->toPoint();
     return std::nullopt;
+}
+
+void VtkView::setHandlesVisible(const QString& group, bool visible) {
+    if (visible == !d_->hiddenGroups.contains(group)) return;
+    if (visible)
+        d_->hiddenGroups.remove(group);
+    else
+        d_->hiddenGroups.insert(group);
+    if (!visible && d_->drag && d_->drag->group == group) d_->drag.reset();
+    d_->post([group, visible](Scene& s) { s.setHandlesVisible(group, visible); });
+}
+
+bool VtkView::areHandlesVisible(const QString& group) const {
+    return !d_->hiddenGroups.contains(group);
 }
 
 QStringList VtkView::handleGroups() const {

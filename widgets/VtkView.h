@@ -133,6 +133,10 @@ class VtkView : public QWidget {
     /// Where a handle is drawn, in logical pixels of the widget (nullopt when unknown).
     std::optional<QPoint> handleScreenPosition(const QString& group, const QString& id) const;
     QStringList handleGroups() const;
+    /// Shows or hides the handles of `group` (kept across setHandles); hidden handles are
+    /// neither drawn nor grabbed.
+    void setHandlesVisible(const QString& group, bool visible);
+    bool areHandlesVisible(const QString& group) const;
 
     /// The rendered frame, in device pixels (renders the scene as it is now; waits for it).
     QImage grabImage();
@@ -144,6 +148,8 @@ class VtkView : public QWidget {
     QString renderError() const;
 
   signals:
+    /// An item name not listed before was shown (e.g. to apply the caller's visibility rules).
+    void itemAdded(const QString& name);
     void picked(pedis::widgets::PickResult result);
     /// Emitted after mouse, wheel or key interaction changed the camera (not after resetCamera()
     /// or programmatic camera changes).

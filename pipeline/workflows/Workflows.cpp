@@ -112,8 +112,8 @@ void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
 }
 
 QStringList displayStages(const QString& id) {
-    if (id == "foot" || id == "clouds") return {"clouds", "left_mesh", "right_mesh"};
-    if (id == "foot-color") return {"left_mesh", "right_mesh"};
+    if (id == "foot" || id == "clouds") return {"clouds", "register", "left_mesh", "right_mesh"};
+    if (id == "foot-color") return {"left_fused", "right_fused", "left_mesh", "right_mesh"};
     if (id == "foot-mesh") return {"place"};
     if (id == "wound") return {"mesh"};
     return {"load"};

@@ -82,6 +82,40 @@ class TestFootReviewGui : public QObject {
         for (const char* item :
              {"right_girth_ball_girth", "right_plane_instep_girth", "left_girth_short_heel_girth"})
             QVERIFY2(view->items().contains(item), item);
+        // The 3D items (part 6): each camera's cloud and both fused clouds are kept, hidden once
+        // the meshes are in; the toggles show and hide them, and either foot with its girths
+        // and landmarks.
+        QStringList cameras;
+        for (const QString& item : view->items())
+            if (item.startsWith("camera_")) cameras << item;
+        QCOMPARE(cameras.size(), 4);
+        for (const QString& item : cameras + QStringList{"left_fused", "right_fused"}) {
+            QVERIFY2(view->items().contains(item), qPrintable(item));
+            QVERIFY2(!view->isItemVisible(item), qPrintable(item));
+        }
+        QVERIFY(view->isItemVisible("left_mesh") && view->isItemVisible("right_mesh"));
+        const auto toggle = [&](const char* key) {
+            QAction* a = w.findChild<QAction*>(QStringLiteral("actionShow_%1").arg(key));
+            if (a) a->trigger();
+            return a != nullptr;
+        };
+        QVERIFY(toggle("cameras"));
+        for (const QString& item : cameras) QVERIFY(view->isItemVisible(item));
+        QVERIFY(!view->isItemVisible("right_fused"));
+        QVERIFY(toggle("right"));
+        for (const char* item :
+             {"right_mesh", "right_girth_ball_girth", "right_plane_instep_girth"})
+            QVERIFY2(!view->isItemVisible(item), item);
+        QVERIFY(!view->areHandlesVisible("right") && view->areHandlesVisible("left"));
+        QVERIFY(view->isItemVisible("left_mesh") &&
+                view->isItemVisible("left_girth_short_heel_girth"));
+        for (const QString& item : cameras) QVERIFY(view->isItemVisible(item));  // no side
+        QVERIFY(toggle("meshes"));
+        QVERIFY(!view->isItemVisible("left_mesh") && !view->areHandlesVisible("left"));
+        QVERIFY(toggle("meshes") && toggle("right") && toggle("cameras"));
+        QVERIFY(view->isItemVisible("right_mesh") && view->areHandlesVisible("right"));
+        QVERIFY(view->isItemVisible("right_girth_ball_girth") && !view->isItemVisible(cameras[0]));
+
         widgets::MeasurementTable* table = w.measurementTable();
         QCOMPARE(table->cellSource("right", "instep_girth"), QString("automatic"));
         QVERIFY(table->item(table->rowOf("ball_girth"), 0)->toolTip().contains("metatarsale"));
