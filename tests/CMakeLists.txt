@@ -45,6 +45,15 @@ add_test(NAME no_qt5_in_binaries
     $<TARGET_FILE:test_acquisition_gui> $<TARGET_FILE:test_records_gui> $<TARGET_FILE:test_wound_capture_gui>)
 set_tests_properties(no_qt5_in_binaries PROPERTIES LABELS unit)
 
+# Every tr() string is translated in the French, Italian and Chinese catalogues (issue #6).
+find_program(PEDIS_LUPDATE lupdate HINTS /usr/lib/qt6/bin ${QT6_INSTALL_PREFIX}/bin NO_DEFAULT_PATH)
+if(NOT PEDIS_LUPDATE)
+  find_program(PEDIS_LUPDATE lupdate REQUIRED)
+endif()
+add_test(NAME translations_complete
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_translations.sh ${CMAKE_SOURCE_DIR} ${PEDIS_LUPDATE})
+set_tests_properties(translations_complete PROPERTIES LABELS unit)
+
 # `make package` gives an installable .deb with the desktop entry, metainfo, icon and dependencies.
 add_test(NAME debian_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_package.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(debian_package PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL ON)

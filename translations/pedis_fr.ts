@@ -1259,6 +1259,54 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
         <source>IR masks (RGB-D document §4.2: Otsu threshold of the IR image, opening; the mask selects the depth pixels). %1 removed by the mask (reflections), %2 kept but outside the band-pass; grey: the IR image.</source>
         <translation>Masques IR (document RGB-D, §4.2 : seuil d&apos;Otsu de l&apos;image IR, ouverture ; le masque sélectionne les pixels de profondeur). %1 supprimés par le masque (reflets), %2 conservés mais hors du passe-bande ; gris : l&apos;image IR.</translation>
     </message>
+    <message>
+        <source>3D &amp;items</source>
+        <translation>&amp;Éléments 3D</translation>
+    </message>
+    <message>
+        <source>3D items</source>
+        <translation>Éléments 3D</translation>
+    </message>
+    <message>
+        <source>Camera clouds</source>
+        <translation>Nuages des caméras</translation>
+    </message>
+    <message>
+        <source>Each camera&apos;s cloud, one colour per camera</source>
+        <translation>Le nuage de chaque caméra, une couleur par caméra</translation>
+    </message>
+    <message>
+        <source>Fused clouds</source>
+        <translation>Nuages fusionnés</translation>
+    </message>
+    <message>
+        <source>Each foot&apos;s registered (fused) cloud</source>
+        <translation>Le nuage recalé (fusionné) de chaque pied</translation>
+    </message>
+    <message>
+        <source>Meshes</source>
+        <translation>Maillages</translation>
+    </message>
+    <message>
+        <source>Each foot&apos;s mesh with its girths and landmarks</source>
+        <translation>Le maillage de chaque pied avec ses périmètres et ses repères</translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation>Pied gauche</translation>
+    </message>
+    <message>
+        <source>Everything of the left foot</source>
+        <translation>Tout le pied gauche</translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation>Pied droit</translation>
+    </message>
+    <message>
+        <source>Everything of the right foot</source>
+        <translation>Tout le pied droit</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::PreferencesDialog</name>
@@ -2749,6 +2797,10 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
     <message>
         <source>Left drag rotates, middle or Shift+left drag pans, wheel or right drag zooms, R fits the view.</source>
         <translation>Glisser avec le bouton gauche pour faire pivoter, avec le bouton du milieu ou Maj+gauche pour déplacer, molette ou glisser avec le bouton droit pour zoomer, R ajuste la vue.</translation>
+    </message>
+    <message>
+        <source>No 3D view: %1</source>
+        <translation>Pas de vue 3D : %1</translation>
     </message>
 </context>
 <context>

@@ -1259,6 +1259,54 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
         <source>IR masks (RGB-D document §4.2: Otsu threshold of the IR image, opening; the mask selects the depth pixels). %1 removed by the mask (reflections), %2 kept but outside the band-pass; grey: the IR image.</source>
         <translation>Maschere IR (documento RGB-D §4.2: soglia di Otsu dell&apos;immagine IR, apertura; la maschera seleziona i pixel di profondità). %1 rimossi dalla maschera (riflessi), %2 mantenuti ma fuori dal passa-banda; grigio: l&apos;immagine IR.</translation>
     </message>
+    <message>
+        <source>3D &amp;items</source>
+        <translation>&amp;Elementi 3D</translation>
+    </message>
+    <message>
+        <source>3D items</source>
+        <translation>Elementi 3D</translation>
+    </message>
+    <message>
+        <source>Camera clouds</source>
+        <translation>Nuvole delle telecamere</translation>
+    </message>
+    <message>
+        <source>Each camera&apos;s cloud, one colour per camera</source>
+        <translation>La nuvola di ogni telecamera, un colore per telecamera</translation>
+    </message>
+    <message>
+        <source>Fused clouds</source>
+        <translation>Nuvole fuse</translation>
+    </message>
+    <message>
+        <source>Each foot&apos;s registered (fused) cloud</source>
+        <translation>La nuvola registrata (fusa) di ogni piede</translation>
+    </message>
+    <message>
+        <source>Meshes</source>
+        <translation>Mesh</translation>
+    </message>
+    <message>
+        <source>Each foot&apos;s mesh with its girths and landmarks</source>
+        <translation>La mesh di ogni piede con le sue circonferenze e i suoi punti di repere</translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation>Piede sinistro</translation>
+    </message>
+    <message>
+        <source>Everything of the left foot</source>
+        <translation>Tutto il piede sinistro</translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation>Piede destro</translation>
+    </message>
+    <message>
+        <source>Everything of the right foot</source>
+        <translation>Tutto il piede destro</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::PreferencesDialog</name>
@@ -2749,6 +2797,10 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     <message>
         <source>Left drag rotates, middle or Shift+left drag pans, wheel or right drag zooms, R fits the view.</source>
         <translation>Trascina con il tasto sinistro per ruotare, con il tasto centrale o Maiusc+sinistro per spostare, usa la rotellina o trascina con il tasto destro per lo zoom, R adatta la vista.</translation>
+    </message>
+    <message>
+        <source>No 3D view: %1</source>
+        <translation>Nessuna vista 3D: %1</translation>
     </message>
 </context>
 <context>

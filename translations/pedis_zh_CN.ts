@@ -1258,6 +1258,54 @@ Recover them? The saved session stays as it is until you save.</source>
         <source>IR masks (RGB-D document §4.2: Otsu threshold of the IR image, opening; the mask selects the depth pixels). %1 removed by the mask (reflections), %2 kept but outside the band-pass; grey: the IR image.</source>
         <translation>IR 掩膜（RGB-D 文档 §4.2：IR 图像的 Otsu 阈值、开运算；掩膜选择深度像素）。%1 被掩膜去除（反射），%2 保留但在带通范围外；灰色：IR 图像。</translation>
     </message>
+    <message>
+        <source>3D &amp;items</source>
+        <translation>三维项目(&amp;I)</translation>
+    </message>
+    <message>
+        <source>3D items</source>
+        <translation>三维项目</translation>
+    </message>
+    <message>
+        <source>Camera clouds</source>
+        <translation>相机点云</translation>
+    </message>
+    <message>
+        <source>Each camera&apos;s cloud, one colour per camera</source>
+        <translation>每台相机的点云，每台相机一种颜色</translation>
+    </message>
+    <message>
+        <source>Fused clouds</source>
+        <translation>融合点云</translation>
+    </message>
+    <message>
+        <source>Each foot&apos;s registered (fused) cloud</source>
+        <translation>每只脚配准（融合）后的点云</translation>
+    </message>
+    <message>
+        <source>Meshes</source>
+        <translation>网格</translation>
+    </message>
+    <message>
+        <source>Each foot&apos;s mesh with its girths and landmarks</source>
+        <translation>每只脚的网格及其围长和标志点</translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation>左脚</translation>
+    </message>
+    <message>
+        <source>Everything of the left foot</source>
+        <translation>左脚的全部内容</translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation>右脚</translation>
+    </message>
+    <message>
+        <source>Everything of the right foot</source>
+        <translation>右脚的全部内容</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::PreferencesDialog</name>
@@ -2746,6 +2794,10 @@ Recover them? The saved session stays as it is until you save.</source>
     <message>
         <source>Left drag rotates, middle or Shift+left drag pans, wheel or right drag zooms, R fits the view.</source>
         <translation>左键拖动旋转，中键或 Shift+左键拖动平移，滚轮或右键拖动缩放，按 R 键使视图适配模型。</translation>
+    </message>
+    <message>
+        <source>No 3D view: %1</source>
+        <translation>无三维视图：%1</translation>
     </message>
 </context>
 <context>
