@@ -130,6 +130,8 @@ class TestVtkView : public QObject {
         const QImage img = view->grabImage();
         QVERIFY(!img.isNull());
         QCOMPARE(img.size(), QSize(400, 300) * view->devicePixelRatioF());
+        if (qEnvironmentVariableIsSet("QT_SCALE_FACTOR"))  // test_vtkview_hidpi: really scaled
+            QCOMPARE(view->devicePixelRatioF(), qEnvironmentVariable("QT_SCALE_FACTOR").toDouble());
         const int drawn = countNonBackground(img);
         QVERIFY2(drawn > img.width() * img.height() / 10, qPrintable(QString::number(drawn)));
         QVERIFY(differs(centrePixel(img), kBackground));

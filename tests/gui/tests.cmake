@@ -1,4 +1,9 @@
 pedis_add_test(test_vtkview SOURCES gui/test_vtkview.cpp LIBS pedis_widgets LABEL gui)
+# The same at a device pixel ratio of 2 (high-DPI screens): frames, picking, handles, point sizes.
+add_test(NAME test_vtkview_hidpi
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_vtkview>)
+set_tests_properties(test_vtkview_hidpi PROPERTIES LABELS gui TIMEOUT 300
+  ENVIRONMENT "QT_SCALE_FACTOR=2;QT_QPA_PLATFORM_PLUGIN_PATH=;HOME=${CMAKE_CURRENT_BINARY_DIR}/home-test_vtkview_hidpi;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home-test_vtkview_hidpi/.config")
 pedis_add_test(test_mainwindow SOURCES gui/test_mainwindow.cpp LIBS pedis_app LABEL gui)
 # `make run` without cameras: the window opens on a simulated capture.
 add_test(NAME gui_opens_simulated_capture
