@@ -4,6 +4,9 @@
 #include <QProgressBar>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <QSettings>
+#include <QToolBar>
+#include <QDockWidget>
 
 #include "MainWindow.h"
 #include "TestMeshes.h"
@@ -40,6 +43,34 @@ private slots:
         QCOMPARE(w.workflow(), QString("wound"));
         // The wound pipeline: calibration, two views, scale, dense matching, mesh, measurements.
         QVERIFY(w.pipeline()->stageIds().contains("two_view") && w.pipeline()->stageIds().contains("measure"));
+    }
+
+    void windowLayoutIsRemembered() {
+        // A dock moved and the 3D items toolbar hidden, the window closed: the next window (the
+        // next start) opens with the same layout and size.
+        QSize size;
+        {
+            app::MainWindow w;
+            w.resize(1100, 760);
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            auto* log = w.findChild<QDockWidget*>("logDock");
+            auto* bar = w.findChild<QToolBar*>("viewItemsBar");
+            QVERIFY(log && bar);
+            QVERIFY(w.dockWidgetArea(log) != Qt::LeftDockWidgetArea);
+            w.addDockWidget(Qt::LeftDockWidgetArea, log);
+            bar->hide();
+            size = w.size();
+            w.close();
+        }
+        app::MainWindow again;
+        again.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&again));
+        auto* log = again.findChild<QDockWidget*>("logDock");
+        QCOMPARE(again.dockWidgetArea(log), Qt::LeftDockWidgetArea);
+        QVERIFY(!again.findChild<QToolBar*>("viewItemsBar")->isVisible());
+        QCOMPARE(again.size(), size);
+        QSettings().remove("window");  // the other tests start from the default layout
     }
 
     void frenchCatalogueChangesMainMenu() {
