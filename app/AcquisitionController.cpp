@@ -6,10 +6,12 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 
 #include "CalibrationWizard.h"
@@ -39,15 +41,20 @@ AcquisitionController::AcquisitionController(QMainWindow* window, QMenu* menu,
                                              std::function<void(const QString&)> openSession)
     : QObject(window), window_(window), sessionFolder_(std::move(sessionFolder)), openSession_(std::move(openSession)) {
     menu->addSeparator();
+    menu->addAction(tr("New &visit..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N), this,
+                    [this] { newVisit(); })
+        ->setObjectName("actionNewVisit");
     QMenu* rigs = menu->addMenu(tr("&Rig"));
     rigs->setObjectName("rigMenu");
     auto* group = new QActionGroup(this);
+    rigGroup_ = group;
     for (const auto& [id, title] : {std::pair{QStringLiteral("sim-rgbd"), tr("Simulated RGB-D rig (4 cameras)")},
                                     std::pair{QStringLiteral("sim-colour"), tr("Simulated colour rig (5 cameras)")}}) {
         QAction* a = rigs->addAction(title);
         a->setCheckable(true);
         a->setChecked(id == rig_);
         a->setData(id);
+        rigs_.append({id, title});
         group->addAction(a);
         connect(a, &QAction::triggered, this, [this, id = id] { chooseRig(id); });
     }
@@ -63,6 +70,7 @@ AcquisitionController::AcquisitionController(QMainWindow* window, QMenu* menu,
         QAction* a = rigs->addAction(title);
         a->setCheckable(true);
         a->setData(id);
+        rigs_.append({id, title});
         group->addAction(a);
         connect(a, &QAction::triggered, this, [this, id = id] { chooseRig(id); });
     }
@@ -111,6 +119,8 @@ std::unique_ptr<acquisition::FrameSource> AcquisitionController::makeSource(bool
 
 void AcquisitionController::chooseRig(const QString& rig) {
     rig_ = rig;
+    if (rigGroup_)
+        for (QAction* a : rigGroup_->actions()) a->setChecked(a->data().toString() == rig);
     if (dock_ && dock_->isVisible()) showPreviews();
     refreshCalibrationStatus(sessionFolder_ ? sessionFolder_() : QString());
 }
@@ -258,8 +268,55 @@ void AcquisitionController::showWoundCalibration(const QString& folder) {
 }
 
 void AcquisitionController::capture() {
-    const QString folder = folderForWriting(tr("capture"));
-    if (!folder.isEmpty()) capture(folder);
+    const QString open = sessionFolder_ ? sessionFolder_() : QString();
+    if (open.isEmpty()) return newVisit();
+    QMessageBox box(QMessageBox::Question, tr("Capture"),
+                    tr("Capture the open visit %1 again? Its frames are kept aside in the visit's "
+                       "folder; the patient and visit stay the same.")
+                        .arg(QDir::toNativeSeparators(open)),
+                    QMessageBox::Cancel, window_);
+    QPushButton* again = box.addButton(tr("Capture again"), QMessageBox::AcceptRole);
+    QPushButton* fresh = box.addButton(tr("New visit..."), QMessageBox::ActionRole);
+    box.setDefaultButton(fresh);
+    box.exec();
+    if (box.clickedButton() == again) return capture(open);
+    if (box.clickedButton() == fresh) newVisit();
+}
+
+void AcquisitionController::newVisit() {
+    QStringList titles;
+    int current = 0;
+    for (const auto& [id, title] : rigs_) {
+        if (id == rig_) current = int(titles.size());
+        titles << title;
+    }
+    bool ok = false;
+    const QString title = QInputDialog::getItem(window_, tr("New visit"), tr("Rig of this visit:"),
+                                                titles, current, false, &ok);
+    if (!ok) return;
+    const QString rig = rigs_.value(int(titles.indexOf(title))).first;
+    const QString folder =
+        QFileDialog::getExistingDirectory(window_, tr("Folder of the new visit (an empty one)"));
+    if (folder.isEmpty()) return;
+    const QString error = newVisit(rig, folder);
+    if (!error.isEmpty()) QMessageBox::warning(window_, tr("New visit"), error);
+}
+
+QString AcquisitionController::newVisit(const QString& rig, const QString& folder) {
+    const bool known =
+        std::any_of(rigs_.begin(), rigs_.end(), [&](const auto& r) { return r.first == rig; });
+    if (!known) {
+        QStringList ids;
+        for (const auto& r : rigs_) ids << r.first;
+        return tr("Unknown rig '%1'; choose one of: %2.").arg(rig, ids.join(", "));
+    }
+    if (QFileInfo::exists(QDir(folder).filePath("session.json")))
+        return tr("%1 already holds a visit; choose an empty folder for the new one (or open that "
+                  "visit and capture it again).")
+            .arg(QDir::toNativeSeparators(folder));
+    chooseRig(rig);
+    capture(folder);
+    return {};
 }
 
 void AcquisitionController::capture(const QString& folder) {

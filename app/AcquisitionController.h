@@ -15,6 +15,7 @@
 
 class QDockWidget;
 class QLabel;
+class QActionGroup;
 class QMainWindow;
 class QMenu;
 
@@ -40,7 +41,15 @@ class AcquisitionController : public QObject {
     QString rig() const { return rig_; }
     void showPreviews();
     void calibrate();
+    /// Captures the feet: with a visit open, asks whether to capture it again (its frames are
+    /// kept aside) or to start a new visit; without one, a new visit.
     void capture();
+    /// A new visit: asks for the rig (the current one first) and the visit's folder, then
+    /// captures into it.
+    void newVisit();
+    /// The same without dialogs: rig `rig` (see chooseRig) into `folder`, which must not hold
+    /// a visit yet. Returns what is wrong ("" when the capture started).
+    QString newVisit(const QString& rig, const QString& folder);
     /// The same into the visit folder `folder` (no folder dialog).
     void calibrate(const QString& folder);
     void capture(const QString& folder);
@@ -90,6 +99,8 @@ class AcquisitionController : public QObject {
     std::function<QString()> sessionFolder_;
     std::function<void(const QString&)> openSession_;
     QString rig_ = QStringLiteral("sim-rgbd");
+    QList<std::pair<QString, QString>> rigs_;  ///< (id, title) of the rigs offered
+    QActionGroup* rigGroup_ = nullptr;
     std::unique_ptr<acquisition::FrameSource> previewSource_;
     widgets::CameraPreviewGrid* grid_ = nullptr;
     QDockWidget* dock_ = nullptr;

@@ -704,10 +704,6 @@
         <translation>Acquisition</translation>
     </message>
     <message>
-        <source>capture</source>
-        <translation>acquisition</translation>
-    </message>
-    <message>
         <source>Saved in %1</source>
         <translation>Enregistré dans %1</translation>
     </message>
@@ -772,6 +768,42 @@ Faire quand même l&apos;acquisition avec cet étalonnage ?</translation>
 No calibration saved by the wizard; calibrate the rig (Ctrl+Shift+K) to reuse one</source>
         <translation>%1
 Aucun étalonnage enregistré par l&apos;assistant ; étalonnez le dispositif (Ctrl+Maj+K) pour en réutiliser un</translation>
+    </message>
+    <message>
+        <source>New &amp;visit...</source>
+        <translation>Nouvelle &amp;visite...</translation>
+    </message>
+    <message>
+        <source>Capture the open visit %1 again? Its frames are kept aside in the visit&apos;s folder; the patient and visit stay the same.</source>
+        <translation>Capturer à nouveau la visite ouverte %1 ? Ses images sont mises de côté dans le dossier de la visite ; le patient et la visite restent les mêmes.</translation>
+    </message>
+    <message>
+        <source>Capture again</source>
+        <translation>Capturer à nouveau</translation>
+    </message>
+    <message>
+        <source>New visit...</source>
+        <translation>Nouvelle visite...</translation>
+    </message>
+    <message>
+        <source>New visit</source>
+        <translation>Nouvelle visite</translation>
+    </message>
+    <message>
+        <source>Rig of this visit:</source>
+        <translation>Banc de cette visite :</translation>
+    </message>
+    <message>
+        <source>Folder of the new visit (an empty one)</source>
+        <translation>Dossier de la nouvelle visite (un dossier vide)</translation>
+    </message>
+    <message>
+        <source>Unknown rig &apos;%1&apos;; choose one of: %2.</source>
+        <translation>Banc « %1 » inconnu ; choisissez parmi : %2.</translation>
+    </message>
+    <message>
+        <source>%1 already holds a visit; choose an empty folder for the new one (or open that visit and capture it again).</source>
+        <translation>%1 contient déjà une visite ; choisissez un dossier vide pour la nouvelle (ou ouvrez cette visite et capturez-la à nouveau).</translation>
     </message>
 </context>
 <context>

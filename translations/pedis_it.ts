@@ -704,10 +704,6 @@
         <translation>Acquisizione</translation>
     </message>
     <message>
-        <source>capture</source>
-        <translation>acquisizione</translation>
-    </message>
-    <message>
         <source>Saved in %1</source>
         <translation>Salvato in %1</translation>
     </message>
@@ -772,6 +768,42 @@ Acquisire comunque con questa calibrazione?</translation>
 No calibration saved by the wizard; calibrate the rig (Ctrl+Shift+K) to reuse one</source>
         <translation>%1
 Nessuna calibrazione salvata dalla procedura guidata; calibrate il sistema (Ctrl+Maiusc+K) per riutilizzarne una</translation>
+    </message>
+    <message>
+        <source>New &amp;visit...</source>
+        <translation>Nuova &amp;visita...</translation>
+    </message>
+    <message>
+        <source>Capture the open visit %1 again? Its frames are kept aside in the visit&apos;s folder; the patient and visit stay the same.</source>
+        <translation>Acquisire di nuovo la visita aperta %1? I suoi fotogrammi sono conservati a parte nella cartella della visita; il paziente e la visita restano gli stessi.</translation>
+    </message>
+    <message>
+        <source>Capture again</source>
+        <translation>Acquisisci di nuovo</translation>
+    </message>
+    <message>
+        <source>New visit...</source>
+        <translation>Nuova visita...</translation>
+    </message>
+    <message>
+        <source>New visit</source>
+        <translation>Nuova visita</translation>
+    </message>
+    <message>
+        <source>Rig of this visit:</source>
+        <translation>Sistema di questa visita:</translation>
+    </message>
+    <message>
+        <source>Folder of the new visit (an empty one)</source>
+        <translation>Cartella della nuova visita (una cartella vuota)</translation>
+    </message>
+    <message>
+        <source>Unknown rig &apos;%1&apos;; choose one of: %2.</source>
+        <translation>Sistema «%1» sconosciuto; scegliere tra: %2.</translation>
+    </message>
+    <message>
+        <source>%1 already holds a visit; choose an empty folder for the new one (or open that visit and capture it again).</source>
+        <translation>%1 contiene già una visita; scegliere una cartella vuota per la nuova (oppure aprire quella visita e acquisirla di nuovo).</translation>
     </message>
 </context>
 <context>

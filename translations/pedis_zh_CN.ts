@@ -703,10 +703,6 @@
         <translation>采集</translation>
     </message>
     <message>
-        <source>capture</source>
-        <translation>采集</translation>
-    </message>
-    <message>
         <source>Saved in %1</source>
         <translation>保存在 %1</translation>
     </message>
@@ -771,6 +767,42 @@ Capture with this calibration anyway?</source>
 No calibration saved by the wizard; calibrate the rig (Ctrl+Shift+K) to reuse one</source>
         <translation>%1
 向导未保存标定；请标定设备（Ctrl+Shift+K）以便重复使用</translation>
+    </message>
+    <message>
+        <source>New &amp;visit...</source>
+        <translation>新建就诊(&amp;V)...</translation>
+    </message>
+    <message>
+        <source>Capture the open visit %1 again? Its frames are kept aside in the visit&apos;s folder; the patient and visit stay the same.</source>
+        <translation>重新采集已打开的就诊 %1？其帧将另存于该就诊的文件夹中；患者和就诊保持不变。</translation>
+    </message>
+    <message>
+        <source>Capture again</source>
+        <translation>重新采集</translation>
+    </message>
+    <message>
+        <source>New visit...</source>
+        <translation>新建就诊...</translation>
+    </message>
+    <message>
+        <source>New visit</source>
+        <translation>新建就诊</translation>
+    </message>
+    <message>
+        <source>Rig of this visit:</source>
+        <translation>本次就诊的采集装置：</translation>
+    </message>
+    <message>
+        <source>Folder of the new visit (an empty one)</source>
+        <translation>新就诊的文件夹（空文件夹）</translation>
+    </message>
+    <message>
+        <source>Unknown rig &apos;%1&apos;; choose one of: %2.</source>
+        <translation>未知的采集装置“%1”；请从以下选择：%2。</translation>
+    </message>
+    <message>
+        <source>%1 already holds a visit; choose an empty folder for the new one (or open that visit and capture it again).</source>
+        <translation>%1 已包含一次就诊；请为新就诊选择一个空文件夹（或打开该就诊并重新采集）。</translation>
     </message>
 </context>
 <context>

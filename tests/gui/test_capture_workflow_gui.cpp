@@ -4,6 +4,7 @@
 // ones, nothing is recalibrated), the status bar shows its date and residuals, a stale or
 // missing calibration says so; the same on the five-camera colour rig, whose capture then runs
 // the colour pipeline on the workers.
+#include <QAction>
 #include <QApplication>
 #include <QDir>
 #include <QJsonArray>
@@ -16,6 +17,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
+#include <functional>
 
 #include "AcquisitionController.h"
 #include "CalibrationWizard.h"
@@ -161,7 +163,7 @@ class TestCaptureWorkflowGui : public QObject {
         bool stepOff = false, written = false;
         QTimer::singleShot(0, this, [&] { driveCapture(a, 4, 10, &stepOff, &written); });
         clock.restart();
-        a->capture(visit);
+        QCOMPARE(a->newVisit("sim-rgbd", visit), QString());  // the new visit's rig, then capture
         QVERIFY(written && stepOff);
         qInfo("RGB-D capture (4 cameras x 10 frames) and session writing: %.1f s",
               clock.elapsed() / 1000.0);
@@ -211,6 +213,27 @@ class TestCaptureWorkflowGui : public QObject {
         QVERIFY2(label->toolTip().contains("copied from"), qPrintable(label->toolTip()));
         w.pipeline()->cancel();
         QVERIFY(w.pipeline()->waitForFinished(60000));
+
+        // With the visit open, Capture asks before capturing it again (cancelled here: nothing
+        // is written); a new visit refuses a folder that already holds one, and unknown rigs.
+        const QDateTime written0 = QFileInfo(visit + "/session.json").lastModified();
+        QString asked;
+        QTimer::singleShot(0, this, [&] {
+            std::function<void()> answer = [&] {
+                auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+                if (!box) return void(QTimer::singleShot(20, this, answer));
+                asked = box->text();
+                box->button(QMessageBox::Cancel)->click();
+            };
+            answer();
+        });
+        w.findChild<QAction*>("actionCapture")->trigger();
+        QVERIFY2(asked.contains("again") && asked.contains("visit-rgbd"), qPrintable(asked));
+        QCOMPARE(QFileInfo(visit + "/session.json").lastModified(), written0);
+        QVERIFY(a->newVisit("sim-rgbd", visit).contains("already holds a visit"));
+        QVERIFY(a->newVisit("no-such-rig", dir_.filePath("other")).contains("Unknown rig"));
+        QCOMPARE(a->rig(), QString("sim-rgbd"));
+        QVERIFY(w.findChild<QAction*>("actionNewVisit"));
 
         // Stale: the same calibration dated 30 days back says to calibrate again.
         const QString staleDir = dir_.filePath("stale");
@@ -268,7 +291,7 @@ class TestCaptureWorkflowGui : public QObject {
         bool stepOff = false, written = false;
         QTimer::singleShot(0, this, [&] { driveCapture(a, 5, 3, &stepOff, &written); });
         clock.restart();
-        a->capture(visit);
+        QCOMPARE(a->newVisit("sim-colour", visit), QString());
         QVERIFY(written && stepOff);
         qInfo("colour capture (5 cameras x 3 frames) and session writing: %.1f s",
               clock.elapsed() / 1000.0);
