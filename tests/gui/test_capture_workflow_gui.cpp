@@ -2,8 +2,9 @@
 // "saved in the session and reused"): the calibration wizard accepts and saves, the next
 // capture into a new visit folder reuses that calibration (the pipeline's poses are the saved
 // ones, nothing is recalibrated), the status bar shows its date and residuals, a stale or
-// missing calibration says so; the same on the five-camera colour rig, whose capture then runs
-// the colour pipeline on the workers.
+// missing calibration says so; the captured visit is processed and reviewed end to end (a
+// landmark dragged and undone, export, save and re-open); the same on the five-camera colour
+// rig, whose capture then runs the colour pipeline on the workers.
 #include <QAction>
 #include <QApplication>
 #include <QDir>
@@ -23,6 +24,7 @@
 #include "CalibrationWizard.h"
 #include "CaptureDialog.h"
 #include "FootReviewController.h"
+#include "FootReviewSteps.h"
 #include "GuiTestMain.h"
 #include "MainWindow.h"
 #include "SegmentationView.h"
@@ -211,8 +213,16 @@ class TestCaptureWorkflowGui : public QObject {
         QVERIFY2(label->text().contains(when) && label->text().contains("tower block"),
                  qPrintable(label->text()));
         QVERIFY2(label->toolTip().contains("copied from"), qPrintable(label->toolTip()));
-        w.pipeline()->cancel();
-        QVERIFY(w.pipeline()->waitForFinished(60000));
+
+        // Processed to both feet measured, then reviewed on this captured visit: P6 dragged on
+        // the 3D view changes the instep girth and undo restores it; export; save and re-open.
+        QVERIFY(w.pipeline()->waitForFinished(240000));
+        QTRY_VERIFY_WITH_TIMEOUT(
+            w.review()->feet().contains("left") && w.review()->feet().contains("right"), 30000);
+        qInfo("foot pipeline of the captured visit: %.1f s", clock.elapsed() / 1000.0);
+        const QString review =
+            test::reviewDragUndoExportReopen(w, visit, dir_.filePath("export-rgbd"));
+        QVERIFY2(review.isEmpty(), qPrintable(review));
 
         // With the visit open, Capture asks before capturing it again (cancelled here: nothing
         // is written); a new visit refuses a folder that already holds one, and unknown rigs.
@@ -334,6 +344,10 @@ class TestCaptureWorkflowGui : public QObject {
         const double length = w.review()->feet()["right"].value("foot_length");
         qInfo("colour rig, right foot length %.1f mm", length);
         QVERIFY2(length > 200 && length < 300, qPrintable(QString::number(length)));
+        // And reviewed end to end as the RGB-D visit.
+        const QString review =
+            test::reviewDragUndoExportReopen(w, visit, dir_.filePath("export-colour"));
+        QVERIFY2(review.isEmpty(), qPrintable(review));
     }
 
   private:
