@@ -15,6 +15,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QPointer>
 #include <QPrintDialog>
 #include <QPrinter>
 #include <QProgressBar>
@@ -431,6 +432,7 @@ void MainWindow::rebuildPipeline() {
     review_->clear();
     wound_->clear();
     segmentation_->clear();
+    ++segmentationRequest_;  // overlays still being converted are dropped
     undo_->clear();
     optionsForm_->setOptions({}, tr("no stage"), {}, {});
     stageList_->setModel(nullptr);
@@ -495,11 +497,27 @@ void MainWindow::onStageFinished(const QString& id) {
     onFootMeasured(id);
     if (auto sil =
             std::dynamic_pointer_cast<const colourfoot::SilhouetteSet>(pipeline_->result(id))) {
-        QList<QPair<QString, QImage>> views;
-        for (const auto& v : sil->views) views.append({v.camera, widgets::rgbToImage(v.overlay)});
-        segmentation_->setViews(
-            views, tr("HSI silhouettes on the blue background (line-grid document §2.3): the "
-                      "foot as seen, background darkened, outline in yellow."));
+        // Converted and reduced to the tiles' size on a worker: five full photos converted and
+        // smoothly scaled here took 25-40 ms of the GUI thread (issue #6 latency).
+        QPointer<MainWindow> self(this);
+        const QString legend =
+            tr("HSI silhouettes on the blue background (line-grid document §2.3): the foot as "
+               "seen, background darkened, outline in yellow.");
+        const quint64 request = ++segmentationRequest_;
+        core::Pipeline::defaultPool()->start([self, sil, legend, request] {
+            QList<QPair<QString, QImage>> views;
+            for (const auto& v : sil->views)
+                views.append(
+                    {v.camera, widgets::rgbToImage(v.overlay).scaled(960, 960, Qt::KeepAspectRatio,
+                                                                     Qt::SmoothTransformation)});
+            QMetaObject::invokeMethod(
+                qApp,
+                [self, views, legend, request] {
+                    if (self && request == self->segmentationRequest_)
+                        self->segmentation_->setViews(views, legend);
+                },
+                Qt::QueuedConnection);
+        });
     }
     if (id == QLatin1String("reflections") || id == QLatin1String("clouds")) showIrMasks();
     if (pipelineId_ == "wound") wound_->onStageFinished(*pipeline_, id);

@@ -164,6 +164,7 @@ private:
     /// "meshes", "left", "right".
     QMap<QString, QAction*> viewToggles_;
     QSet<QString> cameraItems_;  ///< the 3D view's per-camera clouds
+    quint64 segmentationRequest_ = 0;  ///< the newest silhouette overlays being converted
     QString pipelineId_;
     std::unique_ptr<core::Pipeline> pipeline_;
     std::unique_ptr<core::PipelineModel> model_;

@@ -335,9 +335,10 @@ class TestCaptureWorkflowGui : public QObject {
         }
         for (const char* stage : {"silhouettes", "hull", "left_measure", "right_measure"})
             QVERIFY2(w.pipeline()->result(stage) != nullptr, stage);
-        // The HSI silhouettes overlaid on each camera's image, in the Segmentation dock.
-        QCOMPARE(w.segmentation()->cameras(),
-                 QStringList({"colour_1", "colour_2", "colour_3", "colour_4", "colour_5"}));
+        // The HSI silhouettes overlaid on each camera's image, in the Segmentation dock
+        // (converted on a worker).
+        QTRY_COMPARE(w.segmentation()->cameras(),
+                     QStringList({"colour_1", "colour_2", "colour_3", "colour_4", "colour_5"}));
         QVERIFY(!w.segmentation()->image("colour_5").isNull());
         QTRY_VERIFY_WITH_TIMEOUT(
             w.review()->feet().contains("left") && w.review()->feet().contains("right"), 30000);

@@ -5,7 +5,8 @@
 // for every tick: the 3D view renders on its scene thread (a frame in software GL takes 12-90 ms
 // there) and the window is composed by raster, so no frame and no repaint of another widget
 // stalls the GUI thread. CTest runs this test alone (RUN_SERIAL). PEDIS_LATENCY_TRACE=1 prints
-// each tick later than 50 ms with the events that ran in its gap, and what one frame costs.
+// each tick later than 50 ms (PEDIS_LATENCY_TRACE=20: 20 ms) with the events that ran in its
+// gap, and what one frame costs.
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QProcess>
@@ -43,6 +44,13 @@ namespace {
 /// 10-17 ms (drag), 5-21 ms (re-measures). Beside two other GUI tests (load 3) the scheduler
 /// alone made one tick of 60-80 ms in some 850, hence RUN_SERIAL.
 constexpr double kTargetMs = 50;
+
+/// Ticks later than this are traced: PEDIS_LATENCY_TRACE=N (ms), 50 when it is not a number.
+double traceMs() {
+    bool ok = false;
+    const double ms = qEnvironmentVariable("PEDIS_LATENCY_TRACE").toDouble(&ok);
+    return ok && ms > 0 ? ms : 50;
+}
 
 /// PEDIS_LATENCY_TRACE: the events the GUI thread dispatched (receiver, type, start), to name
 /// the work behind a late tick.
@@ -89,7 +97,7 @@ class LatencyProbe : public QObject {
         connect(&timer_, &QTimer::timeout, this, [this] {
             const double now = clock_.nsecsElapsed() / 1e6;
             lateMs_.push_back(std::max(0.0, now - last_ - interval_));
-            if (lateMs_.back() > 50 && qEnvironmentVariableIsSet("PEDIS_LATENCY_TRACE")) {
+            if (qEnvironmentVariableIsSet("PEDIS_LATENCY_TRACE") && lateMs_.back() > traceMs()) {
                 qInfo("late %.0f ms at %.0f ms, events that began the gap:", lateMs_.back(), now);
                 if (trace_) trace_->dump(now - lateMs_.back() - interval_, now);
             }
@@ -239,6 +247,8 @@ class TestGuiLatency : public QObject {
             probe.ticksOver(kTargetMs), probe.frames(), probe.maxMs(), probe.p99Ms(),
             probe.percentileMs(0.95));
         QVERIFY(probe.ticks() > 50);
+        // Opening the session (reading it, building the pipeline) is on the GUI thread too.
+        QVERIFY2(openMs < kTargetMs, qPrintable(QString("openSession took %1 ms").arg(openMs)));
         // The view drew the stages' clouds and meshes meanwhile (its frames do not count on the
         // GUI thread). History: with the stages on QThreadPool::globalInstance() (Qt's raster
         // painting waits on it) the GUI froze 7-10 s during Poisson; with a QOpenGLWidget the
@@ -340,6 +350,39 @@ class TestGuiLatency : public QObject {
         QVERIFY(after.value("instep_girth") != before);
         QCOMPARE(after.value("ball_girth"), expected.ballGirth.convex_mm);
         QCOMPARE(after.value("foot_length"), expected.footLength_mm);
+    }
+
+    void colourPipelineKeepsTheEventLoopResponsive() {
+        // The colour rig: line-grid calibration, HSI silhouettes (their five overlays shown in
+        // the Segmentation dock), carving, Hoppe surfaces, measurements.
+        const QString session = dir_.filePath("colour");
+        QProcess sim;
+        sim.start(PEDIS_CLI, {"simulate", "foot-color", "--out", session, "--seed", "1"});
+        QVERIFY(sim.waitForFinished(240000));
+        QVERIFY2(sim.exitCode() == 0, sim.readAllStandardError().constData());
+        app::MainWindow w;
+        QVERIFY(showIdle(w));
+        LatencyProbe probe(10);
+        for (auto* view : w.findChildren<widgets::VtkView*>()) probe.watchFrames(view);
+        QElapsedTimer clock;
+        clock.start();
+        QVERIFY(w.openSession(session));
+        const double openMs = clock.elapsed();
+        probe.start();
+        QVERIFY2(spinUntil([&] { return !w.pipeline()->isRunning(); }, 240000),
+                 "the colour pipeline did not finish");
+        probe.stop();
+        QVERIFY(w.review()->feet().contains("left") && w.review()->feet().contains("right"));
+        qInfo(
+            "colour pipeline %.1f s (openSession %.0f ms): %zu ticks (%zu over 50 ms; %zu 3D "
+            "frames painted), event-loop latency max %.1f ms, p99 %.1f ms",
+            clock.elapsed() / 1000.0, openMs, probe.ticks(), probe.ticksOver(kTargetMs),
+            probe.frames(), probe.maxMs(), probe.p99Ms());
+        QVERIFY(probe.ticks() > 50);
+        QVERIFY2(openMs < kTargetMs, qPrintable(QString("openSession took %1 ms").arg(openMs)));
+        QVERIFY2(probe.frames() >= 2, "the 3D view showed nothing while the colour pipeline ran");
+        const QString problem = probe.problem(QStringLiteral("the colour pipeline"));
+        QVERIFY2(problem.isEmpty(), qPrintable(problem));
     }
 
     void woundPipelineAndOutlineEditKeepTheEventLoopResponsive() {
