@@ -129,6 +129,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     progress_->setRange(0, 100);
     progress_->setMaximumWidth(220);
     cancelButton_ = new QPushButton(tr("Cancel"), this);
+    cancelButton_->setObjectName("cancelPipeline");
+    cancelButton_->setToolTip(tr("Stop the running stages (Esc); finished results are kept"));
     cancelButton_->setEnabled(false);
     statusLabel_ = new QLabel(this);
     statusBar()->addWidget(statusLabel_, 1);

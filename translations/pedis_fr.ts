@@ -1339,6 +1339,10 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
         <source>Everything of the right foot</source>
         <translation>Tout le pied droit</translation>
     </message>
+    <message>
+        <source>Stop the running stages (Esc); finished results are kept</source>
+        <translation>Arrêter les étapes en cours (Échap) ; les résultats terminés sont conservés</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::PreferencesDialog</name>

@@ -1339,6 +1339,10 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
         <source>Everything of the right foot</source>
         <translation>Tutto il piede destro</translation>
     </message>
+    <message>
+        <source>Stop the running stages (Esc); finished results are kept</source>
+        <translation>Interrompe le fasi in corso (Esc); i risultati già ottenuti sono conservati</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::PreferencesDialog</name>

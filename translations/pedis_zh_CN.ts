@@ -1338,6 +1338,10 @@ Recover them? The saved session stays as it is until you save.</source>
         <source>Everything of the right foot</source>
         <translation>右脚的全部内容</translation>
     </message>
+    <message>
+        <source>Stop the running stages (Esc); finished results are kept</source>
+        <translation>停止正在运行的阶段（Esc）；已完成的结果会保留</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::PreferencesDialog</name>

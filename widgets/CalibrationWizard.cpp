@@ -148,6 +148,13 @@ CalibrationWizard::CalibrationWizard(RigCalibrationMethod method, acquisition::F
     buildPlacementPage();
     buildCapturePage();
     buildResultsPage();
+    // A new threshold (Back to the placement page) judges the cameras again at once.
+    connect(threshold_, &QDoubleSpinBox::valueChanged, this, [this](double value) {
+        if (run_->isBusy()) return;  // the capture takes the threshold when it ends
+        run_->setThreshold(value);
+        refreshResults();
+        static_cast<PredicatePage*>(page(ResultsPage))->refresh();
+    });
     connect(this, &QWizard::currentIdChanged, this, [this](int id) {
         if (id == CapturePage && !run_->isBusy()) {
             run_->setThreshold(threshold_->value());

@@ -136,11 +136,17 @@ class TestAcquisitionGui : public QObject {
         QVERIFY(!w.overlay()->image().isNull());
         QVERIFY(w.button(QWizard::FinishButton)->isEnabled());
 
-        // A threshold below the residuals fails the cameras; Finish is then refused.
+        // A threshold below camera_3's residual (typed on the placement page) fails it at once:
+        // the table says so and Finish is refused; the default threshold passes it again.
         const double residual = w.run()->checks()[2]->residual;
-        w.run()->setThreshold(residual / 2);
+        QVERIFY2(residual > 0.02, qPrintable(QString::number(residual)));  // the box has 2 decimals
+        w.thresholdBox()->setValue(residual / 2);
         QVERIFY(!w.run()->allPass());
-        w.run()->setThreshold(0.5);
+        QCOMPARE(t->item(2, 4)->text(), QString("above the threshold"));
+        QVERIFY(!w.button(QWizard::FinishButton)->isEnabled());
+        w.thresholdBox()->setValue(0.5);
+        QCOMPARE(t->item(2, 4)->text(), QString("pass"));
+        QVERIFY(w.button(QWizard::FinishButton)->isEnabled());
 
         // Retry camera_3 alone: the others keep their result.
         const auto before0 = w.run()->checks()[0]->residual;

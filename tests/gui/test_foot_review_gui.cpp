@@ -8,10 +8,12 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLabel>
 #include <QMenuBar>
 #include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -64,6 +66,36 @@ class TestFootReviewGui : public QObject {
                               "voxel_mm=2"});
         QVERIFY(sim.waitForFinished(240000));
         QVERIFY2(sim.exitCode() == 0, sim.readAllStandardError().constData());
+    }
+
+    void cancelStopsThePipeline() {
+        // Cancel in the status bar (and Esc, Pipeline > Cancel) stops the running stages; the
+        // stage list says so, the finished results stay, the window is usable and runs again.
+        app::MainWindow w;
+        w.resize(1200, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* cancel = w.findChild<QPushButton*>("cancelPipeline");
+        QVERIFY(cancel && !cancel->isEnabled());
+        QVERIFY(w.openSession(gSession));
+        QTRY_VERIFY_WITH_TIMEOUT(w.pipeline()->result("clouds") != nullptr, 120000);
+        QVERIFY(w.pipeline()->isRunning() && cancel->isEnabled());
+        QTest::mouseClick(cancel, Qt::LeftButton);
+        QVERIFY(w.pipeline()->waitForFinished(60000));
+        QTRY_VERIFY(!cancel->isEnabled());
+        QVERIFY(w.pipeline()->result("clouds") != nullptr);  // kept
+        int cancelled = 0;
+        for (const QString& id : w.pipeline()->stageIds())
+            cancelled += w.pipeline()->state(id).status == core::StageStatus::Cancelled;
+        QVERIFY2(cancelled > 0, "no stage is marked cancelled");
+        QVERIFY(!w.review()->feet().contains("left") || !w.review()->feet().contains("right"));
+        bool said = false;
+        for (const QLabel* l : w.statusBar()->findChildren<QLabel*>())
+            said = said || l->text().contains("Pipeline stopped");
+        QVERIFY2(said, "the status bar does not say that the pipeline stopped");
+        // Run again: both feet measured.
+        w.pipeline()->run();
+        QVERIFY(runAndWait(w));
     }
 
     void reviewEndToEnd() {
