@@ -8,6 +8,10 @@
 namespace pedis::widgets {
 
 namespace {
+constexpr int kLegendWidthPx = 54;  ///< the depth legend beside the images
+}  // namespace
+
+namespace {
 constexpr int kDisplayRateHz = 10;
 constexpr qint64 kSilentMs = 2000;  // a streaming camera silent this long is shown as such
 
@@ -227,6 +231,12 @@ void CameraPreviewTile::setStatus(const QString& text, bool bad) {
     update();
 }
 
+QRect CameraPreviewTile::legendBar() const {
+    if (depth_.isNull()) return {};
+    const int titleH = fontMetrics().height() + 6;
+    return {width() - kLegendWidthPx + 2, titleH + 4, 12, height() - titleH - 4 - 8};
+}
+
 void CameraPreviewTile::paintEvent(QPaintEvent*) {
     QPainter p(this);
     p.fillRect(rect(), QColor(30, 30, 34));
@@ -242,7 +252,7 @@ void CameraPreviewTile::paintEvent(QPaintEvent*) {
     if (!ir_.isNull()) images << ir_;
     if (!colour_.isNull()) images << colour_;
     const bool legend = !depth_.isNull();
-    const int legendW = legend ? 54 : 0;
+    const int legendW = legend ? kLegendWidthPx : 0;
     const QRect area(4, titleH, width() - 8 - legendW, height() - titleH - 4);
     if (images.isEmpty()) {
         p.setPen(Qt::gray);
@@ -260,7 +270,7 @@ void CameraPreviewTile::paintEvent(QPaintEvent*) {
     }
     if (legend) {
         // Range legend of the depth colour map, near at the top.
-        const QRect bar(width() - legendW + 2, titleH + 4, 12, area.height() - 8);
+        const QRect bar = legendBar();
         for (int y = 0; y < bar.height(); ++y)
             p.fillRect(bar.x(), bar.y() + y, bar.width(), 1,
                        depthColour(min_ + (max_ - min_) * y / std::max(1, bar.height() - 1), min_, max_));

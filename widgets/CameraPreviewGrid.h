@@ -91,6 +91,11 @@ class CameraPreviewTile : public QWidget {
     QImage colour() const { return colour_; }
     QString status() const { return status_; }
     bool isBad() const { return bad_; }
+    /// Where the depth map's range legend is drawn (logical px; empty without a depth image):
+    /// its top row is the near end (legendMin_mm), the bottom row the far end.
+    QRect legendBar() const;
+    double legendMin_mm() const { return min_; }
+    double legendMax_mm() const { return max_; }
     QSize sizeHint() const override { return {360, 240}; }
 
   protected:

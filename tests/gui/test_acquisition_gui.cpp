@@ -82,6 +82,18 @@ class TestAcquisitionGui : public QObject {
         // The depth colour map: far pixels blue, near red; no return black.
         QCOMPARE(widgets::depthColour(240, 240, 750).red(), 255);
         QCOMPARE(widgets::depthColour(750, 240, 750).blue(), 255);
+        // Each depth tile draws the map's range legend: near (240 mm, red) at the top, far
+        // (750 mm, blue) at the bottom.
+        widgets::CameraPreviewTile* tile = grid.tile(cams[0]);
+        QCOMPARE(tile->legendMin_mm(), 240.0);
+        QCOMPARE(tile->legendMax_mm(), 750.0);
+        const QRect bar = tile->legendBar();
+        QVERIFY(bar.height() > 20);
+        const QImage shot = tile->grab().toImage();
+        const auto near = shot.pixelColor(bar.center().x(), bar.top()),
+                   far = shot.pixelColor(bar.center().x(), bar.bottom());
+        QCOMPARE(near.rgb(), widgets::depthColour(240, 240, 750).rgb());
+        QCOMPARE(far.rgb(), widgets::depthColour(750, 240, 750).rgb());
 
         // camera_2's cable is pulled: its tile says so, the others go on, the app keeps running.
         source.simulateDisconnect(1, 0);
