@@ -968,6 +968,54 @@ struct VtkView::Impl {
         return chr ? code : 0;
     }
 
+    /// Moves the dragged handle towards `pos` (logical px): picks there on the scene thread
+    /// without waiting for it (the GUI thread never waits for a frame during a drag).
+    void dragTo(QPoint pos) {
+        dragTarget = pos;
+        if (!dragPicking) pickForDrag();
+    }
+
+    void pickForDrag() {
+        if (!drag || !dragTarget) return;
+        const double dpr = q->devicePixelRatioF();
+        const QPoint pos = *std::exchange(dragTarget, std::nullopt);
+        dragPicking = true;
+        post(
+            [this, x = pos.x() * dpr, y = pos.y() * dpr, size = currentSize()](Scene& s) {
+                s.setSize(size);
+                const std::optional<PickResult> hit = s.pick(x, y);
+                s.gui.call([this, hit] { onDragPicked(hit); });
+            },
+            false);
+    }
+
+    void onDragPicked(const std::optional<PickResult>& hit) {
+        dragPicking = false;
+        if (!drag) return;  // the handles were replaced meanwhile
+        HandleInfo* h = findHandle(drag->group, drag->id);
+        if (h && hit && hit->item == h->snapItem) {
+            q->moveHandle(h->group, h->handle.id, hit->world_mm);
+            drag->moved = true;
+            emit q->handleDragged(h->group, h->handle.id, hit->world_mm);
+        }
+        if (!drag) return;  // a handleDragged slot replaced the handles
+        if (dragTarget)
+            pickForDrag();
+        else if (dragReleased)
+            finishDrag();
+    }
+
+    /// Ends the drag where the handle is now (after its last pick).
+    void finishDrag() {
+        if (!drag) return;
+        const Drag done = *std::exchange(drag, std::nullopt);
+        dragTarget.reset();
+        dragReleased = false;
+        if (done.moved)
+            if (HandleInfo* h = findHandle(done.group, done.id))
+                emit q->handleReleased(done.group, done.id, done.from, h->handle.world_mm);
+    }
+
     VtkView* q;
     std::shared_ptr<SceneThread> thread = SceneThread::acquire();
     /// Before scene: the surface (this thread) outlives the context (the scene's thread).
@@ -985,6 +1033,10 @@ struct VtkView::Impl {
     QSet<QString> hiddenGroups;        ///< handle groups not drawn (setHandlesVisible)
     std::vector<HandleInfo> handles;
     std::optional<Drag> drag;
+    /// The drag's picks run on the scene thread, one at a time; moves meanwhile coalesce into
+    /// the newest position, and a release waits for the pick in flight.
+    std::optional<QPoint> dragTarget;  ///< logical px, not yet picked
+    bool dragPicking = false, dragReleased = false;
     int building = 0;  ///< items being built on the scene thread
     bool pickingEnabled = false;
     std::optional<QPoint> leftPressPos;  ///< logical px, for click-vs-drag
@@ -1103,7 +1155,7 @@ void VtkView::setHandles(const QString& group, const QList<ViewHandle>& handles,
     mine.erase(std::remove_if(mine.begin(), mine.end(),
                               [&](const Impl::HandleInfo& h) { return h.group == group; }),
                mine.end());
-    if (d_->drag && d_->drag->group == group) d_->drag.reset();
+    if (d_->drag && d_->drag->group == group) d_->drag.reset(), d_->dragTarget.reset();
     for (const ViewHandle& h : handles) mine.push_back(Impl::HandleInfo{group, snapItem, h});
     d_->post([group, handles, snapItem, radius_mm, dpr = devicePixelRatioF(),
               visible = !d_->hiddenGroups.contains(group)](Scene& s) {
@@ -1241,9 +1293,12 @@ QImage VtkView::grabImageWith(const std::function<void(vtkRenderer*)>& setUp,
 }
 
 void VtkView::mousePressEvent(QMouseEvent* e) {
+    if (d_->drag) d_->finishDrag();  // released, its last pick still on the way
     if (e->button() == Qt::LeftButton && e->modifiers() == Qt::NoModifier)
         if (Impl::HandleInfo* h = d_->handleAt(e->position(), true)) {
             d_->drag = Impl::Drag{h->group, h->handle.id, h->handle.world_mm, false};
+            d_->dragTarget.reset();
+            d_->dragReleased = false;
             QToolTip::hideText();
             e->accept();
             return;
@@ -1278,13 +1333,7 @@ bool VtkView::forwardButtonPress(QMouseEvent* e, int repeat) {
 
 void VtkView::mouseMoveEvent(QMouseEvent* e) {
     if (d_->drag) {
-        Impl::HandleInfo* h = d_->findHandle(d_->drag->group, d_->drag->id);
-        const auto hit = h ? pickAt(e->position().toPoint()) : std::nullopt;
-        if (hit && hit->item == h->snapItem) {
-            moveHandle(h->group, h->handle.id, hit->world_mm);
-            d_->drag->moved = true;
-            emit handleDragged(h->group, h->handle.id, hit->world_mm);
-        }
+        if (!d_->dragReleased) d_->dragTo(e->position().toPoint());
         e->accept();
         return;
     }
@@ -1300,10 +1349,10 @@ void VtkView::mouseMoveEvent(QMouseEvent* e) {
 
 void VtkView::mouseReleaseEvent(QMouseEvent* e) {
     if (d_->drag && e->button() == Qt::LeftButton) {
-        const Impl::Drag drag = *std::exchange(d_->drag, std::nullopt);
-        if (drag.moved)
-            if (const std::optional<Eigen::Vector3d> to = handlePosition(drag.group, drag.id))
-                emit handleReleased(drag.group, drag.id, drag.from, *to);
+        if (d_->dragPicking || d_->dragTarget)
+            d_->dragReleased = true;  // ends after the picks on the way
+        else
+            d_->finishDrag();
         e->accept();
         return;
     }

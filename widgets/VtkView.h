@@ -123,7 +123,9 @@ class VtkView : public QWidget {
     /// Shows the handles of `group` (replacing that group's handles) as spheres of
     /// `radius_mm` with their labels. A handle dragged with the left button follows the
     /// surface of item `snapItem` under the mouse (it never leaves it) and emits handleDragged,
-    /// then handleReleased. An empty list removes the group.
+    /// then handleReleased. The drag's picks run on the scene thread: handleDragged comes in a
+    /// later event-loop turn (moves made meanwhile coalesce into the newest), handleReleased
+    /// after the last of them. An empty list removes the group.
     void setHandles(const QString& group, const QList<ViewHandle>& handles,
                     const QString& snapItem, double radius_mm = 2.5);
     /// Moves one handle (no signal).

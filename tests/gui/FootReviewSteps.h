@@ -34,12 +34,14 @@ inline QString reviewDragUndoExportReopen(app::MainWindow& w, const QString& ses
     const QPoint from = *view->handleScreenPosition("right", "P6");
     const double before = instep(w);
     const int entries = w.undoStack()->count();
-    dragWithMoves(view, from, from + QPoint(0, -25), 10);
+    dragWithMoves(view, from, from + QPoint(0, -25), 10, [](int) { QTest::qWait(20); });
+    // The release comes after the drag's last pick (scene thread), then the exact re-measure.
+    if (!QTest::qWaitFor([&] { return w.undoStack()->count() == entries + 1; }, 10000))
+        return "the drag made no undo entry";
     if (!w.review()->waitForRemeasure()) return "the re-measure after the drag did not finish";
     const double after = instep(w);
     if (!(std::abs(after - before) > 0.1))
         return QString("the drag left the instep girth at %1 mm (was %2)").arg(after).arg(before);
-    if (w.undoStack()->count() != entries + 1) return "the drag made no undo entry";
     w.undoStack()->undo();
     w.review()->waitForRemeasure();
     if (instep(w) != before)

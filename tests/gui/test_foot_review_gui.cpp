@@ -161,13 +161,14 @@ class TestFootReviewGui : public QObject {
         const QString shownBefore = table->cellText("right", "instep_girth");
         QStringList shownWhileDragging;
         test::dragWithMoves(view, from, from + QPoint(0, -25), 10, [&](int) {
+            QTest::qWait(20);  // a hand's pace: the move's pick lands (scene thread)
             shownWhileDragging << table->cellText("right", "instep_girth");
         });
         QVERIFY2(shownWhileDragging.last() != shownBefore,
                  qPrintable("the table did not follow the drag: " + shownWhileDragging.join(" ")));
         QVERIFY(w.review()->lastDragRemeasureMs() >= 0);
         qInfo("recomputation while dragging: %.1f ms", w.review()->lastDragRemeasureMs());
-        QCOMPARE(w.undoStack()->count(), 1);
+        QTRY_COMPARE(w.undoStack()->count(), 1);  // released after the drag's last pick
         QVERIFY(w.review()->waitForRemeasure());  // the exact re-measure runs on a worker
         const Eigen::Vector3d moved = *view->handlePosition("right", "P6");
         QVERIFY2((moved - p6).norm() > 3 && moved.z() > p6.z(),

@@ -5,8 +5,8 @@
 // for every tick: the 3D view renders on its scene thread (a frame in software GL takes 12-90 ms
 // there) and the window is composed by raster, so no frame and no repaint of another widget
 // stalls the GUI thread. CTest runs this test alone (RUN_SERIAL). PEDIS_LATENCY_TRACE=1 prints
-// each tick later than 50 ms (PEDIS_LATENCY_TRACE=20: 20 ms) with the events that ran in its
-// gap, and what one frame costs.
+// each gap between ticks longer than 50 ms (PEDIS_LATENCY_TRACE=20: 20 ms) with the events that
+// ran in it, and what one frame costs.
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QProcess>
@@ -15,6 +15,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QWindow>
 #include <QtTest>
 #include <algorithm>
@@ -45,7 +46,7 @@ namespace {
 /// alone made one tick of 60-80 ms in some 850, hence RUN_SERIAL.
 constexpr double kTargetMs = 50;
 
-/// Ticks later than this are traced: PEDIS_LATENCY_TRACE=N (ms), 50 when it is not a number.
+/// Gaps longer than this are traced: PEDIS_LATENCY_TRACE=N (ms), 50 when it is not a number.
 double traceMs() {
     bool ok = false;
     const double ms = qEnvironmentVariable("PEDIS_LATENCY_TRACE").toDouble(&ok);
@@ -87,19 +88,22 @@ class EventTrace : public QObject {
     std::vector<Entry> events_;
 };
 
-/// Fires every `intervalMs` and records how late each tick was (ms), and counts the frames of
+/// Fires every `intervalMs` and records each gap between ticks (ms: the interval when the loop is
+/// free, more when it was busy; the latency an input event could meet), and counts the frames of
 /// the watched 3D views painted meanwhile (each is one paint event of the view).
 class LatencyProbe : public QObject {
   public:
-    explicit LatencyProbe(int intervalMs) : interval_(intervalMs) {
+    explicit LatencyProbe(int intervalMs) {
         timer_.setTimerType(Qt::PreciseTimer);
         timer_.setInterval(intervalMs);
         connect(&timer_, &QTimer::timeout, this, [this] {
             const double now = clock_.nsecsElapsed() / 1e6;
-            lateMs_.push_back(std::max(0.0, now - last_ - interval_));
-            if (qEnvironmentVariableIsSet("PEDIS_LATENCY_TRACE") && lateMs_.back() > traceMs()) {
-                qInfo("late %.0f ms at %.0f ms, events that began the gap:", lateMs_.back(), now);
-                if (trace_) trace_->dump(now - lateMs_.back() - interval_, now);
+            // The whole gap since the last tick, not its lateness (gap - interval): an input
+            // event that came just after the last tick waited that long.
+            gapMs_.push_back(now - last_);
+            if (qEnvironmentVariableIsSet("PEDIS_LATENCY_TRACE") && gapMs_.back() > traceMs()) {
+                qInfo("gap %.0f ms at %.0f ms, events that began in it:", gapMs_.back(), now);
+                if (trace_) trace_->dump(now - gapMs_.back(), now);
             }
             last_ = now;
         });
@@ -107,7 +111,7 @@ class LatencyProbe : public QObject {
     /// Counts the frames of `view` (its paint events) from now on.
     void watchFrames(QWidget* view) { view->installEventFilter(this); }
     void start() {
-        lateMs_.clear();
+        gapMs_.clear();
         frames_ = 0;
         clock_.start();
         if (qEnvironmentVariableIsSet("PEDIS_LATENCY_TRACE"))
@@ -120,12 +124,12 @@ class LatencyProbe : public QObject {
         trace_.reset();
     }
     double maxMs() const {
-        return lateMs_.empty() ? 0 : *std::max_element(lateMs_.begin(), lateMs_.end());
+        return gapMs_.empty() ? 0 : *std::max_element(gapMs_.begin(), gapMs_.end());
     }
-    std::size_t ticks() const { return lateMs_.size(); }
+    std::size_t ticks() const { return gapMs_.size(); }
     double percentileMs(double q) const {
-        if (lateMs_.empty()) return 0;
-        std::vector<double> v = lateMs_;
+        if (gapMs_.empty()) return 0;
+        std::vector<double> v = gapMs_;
         std::sort(v.begin(), v.end());
         return v[std::min(v.size() - 1, std::size_t(q * double(v.size())))];
     }
@@ -135,7 +139,7 @@ class LatencyProbe : public QObject {
     /// Why the target was missed while `what` ran, empty when every tick was within it.
     QString problem(const QString& what) const {
         if (maxMs() < kTargetMs) return {};
-        return QString("%1 of %2 ticks later than %3 ms while %4 ran (max %5 ms)")
+        return QString("%1 of %2 gaps between ticks longer than %3 ms while %4 ran (max %5 ms)")
             .arg(ticksOver(kTargetMs))
             .arg(ticks())
             .arg(kTargetMs)
@@ -144,7 +148,7 @@ class LatencyProbe : public QObject {
     }
     std::size_t ticksOver(double ms) const {
         return std::size_t(
-            std::count_if(lateMs_.begin(), lateMs_.end(), [ms](double late) { return late > ms; }));
+            std::count_if(gapMs_.begin(), gapMs_.end(), [ms](double late) { return late > ms; }));
     }
 
   protected:
@@ -157,8 +161,7 @@ class LatencyProbe : public QObject {
     QTimer timer_;
     QElapsedTimer clock_;
     double last_ = 0;
-    int interval_;
-    std::vector<double> lateMs_;
+    std::vector<double> gapMs_;
     std::size_t frames_ = 0;
     std::unique_ptr<EventTrace> trace_;
 };
@@ -300,6 +303,8 @@ class TestGuiLatency : public QObject {
             dragMs.push_back(w.review()->lastDragRemeasureMs());
             spinFor(16);
         });
+        // Released after the drag's last pick (scene thread); then the exact re-measure.
+        QVERIFY(spinUntil([&] { return w.undoStack()->count() > 0; }, 10000));
         QVERIFY(w.review()->waitForRemeasure());
         spinFor(100);
         probe.stop();
@@ -312,8 +317,8 @@ class TestGuiLatency : public QObject {
                  "the drag did not change the instep girth");
         QVERIFY2(slowestMove < kTargetMs,
                  qPrintable(QString("a drag step's recomputation took %1 ms").arg(slowestMove)));
-        // Each move picks the mesh on the scene thread (waiting for a frame in progress there)
-        // and queues the handle's new place and girth curves; the frames follow on that thread.
+        // Each move's pick runs on the scene thread (after a frame in progress there) without
+        // the GUI thread waiting; its result moves the handle and recomputes the girths.
         const QString dragProblem = probe.problem(QStringLiteral("a landmark was dragged"));
         QVERIFY2(dragProblem.isEmpty(), qPrintable(dragProblem));
 

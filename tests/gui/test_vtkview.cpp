@@ -222,9 +222,11 @@ class TestVtkView : public QObject {
         QSignalSpy released(view.get(), &VtkView::handleReleased);
         const QPoint from = *view->handleScreenPosition("marks", "H");
         QVERIFY((from - view->rect().center()).manhattanLength() <= 2);
-        pedis::test::dragWithMoves(view.get(), from, from + QPoint(40, -30), 10);
-        QVERIFY(dragged.count() >= 5);
-        QCOMPARE(released.count(), 1);
+        // At a hand's pace (the picks run on the scene thread; moves meanwhile coalesce).
+        pedis::test::dragWithMoves(view.get(), from, from + QPoint(40, -30), 10,
+                                   [](int) { QTest::qWait(20); });
+        QTRY_COMPARE(released.count(), 1);
+        QVERIFY2(dragged.count() >= 5, qPrintable(QString::number(dragged.count())));
         const Eigen::Vector3d at = *view->handlePosition("marks", "H");
         const double r = (at - kCentre.cast<double>()).norm();
         QVERIFY2(std::abs(r - kRadius) < 2.0, qPrintable(QString::number(r)));  // on the surface
@@ -235,7 +237,9 @@ class TestVtkView : public QObject {
         QVERIFY(pedis::test::cameraPosition(view.get()) == camBefore);
         // Dragged off the mesh, it stays at the last surface point.
         const QPoint now = *view->handleScreenPosition("marks", "H");
-        pedis::test::dragWithMoves(view.get(), now, QPoint(3, 3), 10);
+        pedis::test::dragWithMoves(view.get(), now, QPoint(3, 3), 10,
+                                   [](int) { QTest::qWait(20); });
+        QTRY_COMPARE(released.count(), 2);
         QVERIFY(std::abs((*view->handlePosition("marks", "H") - kCentre.cast<double>()).norm() -
                          kRadius) < 2.0);
         view->setHandles("marks", {}, "sphere");
