@@ -199,6 +199,43 @@ bool showIdle(app::MainWindow& w) {
     return true;
 }
 
+/// Opens `session` in `w` and runs its foot pipeline (`what`: "foot" or "colour") to both
+/// feet measured with `probe` on, and prints the figures. Empty when the feet were measured
+/// with every gap within the target, openSession (on the GUI thread) too, and the 3D view
+/// painting frames meanwhile; else what failed.
+QString footPipelineProblem(app::MainWindow& w, const QString& session, LatencyProbe& probe,
+                            const QString& what) {
+    QElapsedTimer clock;
+    clock.start();
+    if (!w.openSession(session)) return QString("the %1 session did not open").arg(what);
+    const double openMs = clock.elapsed();
+    QMetaObject::Connection trace;
+    if (qEnvironmentVariableIsSet("PEDIS_LATENCY_TRACE"))  // which stage a long gap belongs to
+        trace = QObject::connect(w.pipeline(), &core::Pipeline::stageStateChanged, &w,
+                                 [&](const QString& id) {
+                                     qInfo("%.0f ms: %s %d", clock.nsecsElapsed() / 1e6,
+                                           qPrintable(id), int(w.pipeline()->state(id).status));
+                                 });
+    probe.start();
+    const bool finished = spinUntil([&] { return !w.pipeline()->isRunning(); }, 240000);
+    probe.stop();
+    QObject::disconnect(trace);
+    qInfo(
+        "%s pipeline %.1f s (openSession %.0f ms): %zu ticks (%zu over 50 ms; %zu 3D frames "
+        "painted), event-loop latency max %.1f ms, p99 %.1f ms, p95 %.1f ms",
+        qPrintable(what), clock.elapsed() / 1000.0, openMs, probe.ticks(),
+        probe.ticksOver(kTargetMs), probe.frames(), probe.maxMs(), probe.p99Ms(),
+        probe.percentileMs(0.95));
+    if (!finished) return QString("the %1 pipeline did not finish").arg(what);
+    if (!w.review()->feet().contains("left") || !w.review()->feet().contains("right"))
+        return QString("the %1 pipeline did not measure both feet").arg(what);
+    if (probe.ticks() <= 50) return QString("only %1 ticks").arg(probe.ticks());
+    if (openMs >= kTargetMs) return QString("openSession took %1 ms").arg(openMs);
+    if (probe.frames() < 2)
+        return QString("the 3D view showed nothing while the %1 pipeline ran").arg(what);
+    return probe.problem(QString("the %1 pipeline").arg(what));
+}
+
 }  // namespace
 
 class TestGuiLatency : public QObject {
@@ -226,40 +263,18 @@ class TestGuiLatency : public QObject {
         LatencyProbe probe(10);
         for (auto* view : w.findChildren<widgets::VtkView*>()) probe.watchFrames(view);
 
-        // The whole foot pipeline (calibration to both feet measured) on the workers.
-        QElapsedTimer clock;
-        clock.start();
-        QVERIFY(w.openSession(session_));
-        const double openMs = clock.elapsed();
-        if (qEnvironmentVariableIsSet("PEDIS_LATENCY_TRACE"))  // which stage a long gap belongs to
-            connect(w.pipeline(), &core::Pipeline::stageStateChanged, this, [&](const QString& id) {
-                qInfo("%.0f ms: %s %d", clock.nsecsElapsed() / 1e6, qPrintable(id),
-                      int(w.pipeline()->state(id).status));
-            });
-        probe.start();
-        QVERIFY2(spinUntil([&] { return !w.pipeline()->isRunning(); }, 240000),
-                 "the pipeline did not finish");
-        probe.stop();
-        QVERIFY(w.review()->feet().contains("left") && w.review()->feet().contains("right"));
-        qInfo(
-            "foot pipeline %.1f s (openSession %.0f ms, meshes of %zu and %zu triangles): %zu "
-            "ticks (%zu over 50 ms; %zu 3D frames painted), event-loop latency max %.1f ms, "
-            "p99 %.1f ms, p95 %.1f ms",
-            clock.elapsed() / 1000.0, openMs, w.review()->mesh("left")->mesh.triangles.size(),
-            w.review()->mesh("right")->mesh.triangles.size(), probe.ticks(),
-            probe.ticksOver(kTargetMs), probe.frames(), probe.maxMs(), probe.p99Ms(),
-            probe.percentileMs(0.95));
-        QVERIFY(probe.ticks() > 50);
-        // Opening the session (reading it, building the pipeline) is on the GUI thread too.
-        QVERIFY2(openMs < kTargetMs, qPrintable(QString("openSession took %1 ms").arg(openMs)));
-        // The view drew the stages' clouds and meshes meanwhile (its frames do not count on the
-        // GUI thread). History: with the stages on QThreadPool::globalInstance() (Qt's raster
+        // The whole foot pipeline (calibration to both feet measured) on the workers. The view
+        // drew the stages' clouds and meshes meanwhile (its frames do not count on the GUI
+        // thread). History: with the stages on QThreadPool::globalInstance() (Qt's raster
         // painting waits on it) the GUI froze 7-10 s during Poisson; with a QOpenGLWidget the
         // window was composed in OpenGL on every repaint (max 119-439 ms); with the frames
         // rendered on the GUI thread one frame took 45-280 ms.
-        QVERIFY2(probe.frames() >= 2, "the 3D view showed nothing while the pipeline ran");
-        const QString problem = probe.problem(QStringLiteral("the pipeline"));
+        const QString problem = footPipelineProblem(w, session_, probe, "foot");
         QVERIFY2(problem.isEmpty(), qPrintable(problem));
+        qInfo("foot meshes of %zu and %zu triangles",
+              w.review()->mesh("left")->mesh.triangles.size(),
+              w.review()->mesh("right")->mesh.triangles.size());
+        QElapsedTimer clock;
 
         if (qEnvironmentVariableIsSet("PEDIS_LATENCY_TRACE")) {  // what one frame costs
             widgets::VtkView* v = w.view();
@@ -369,24 +384,7 @@ class TestGuiLatency : public QObject {
         QVERIFY(showIdle(w));
         LatencyProbe probe(10);
         for (auto* view : w.findChildren<widgets::VtkView*>()) probe.watchFrames(view);
-        QElapsedTimer clock;
-        clock.start();
-        QVERIFY(w.openSession(session));
-        const double openMs = clock.elapsed();
-        probe.start();
-        QVERIFY2(spinUntil([&] { return !w.pipeline()->isRunning(); }, 240000),
-                 "the colour pipeline did not finish");
-        probe.stop();
-        QVERIFY(w.review()->feet().contains("left") && w.review()->feet().contains("right"));
-        qInfo(
-            "colour pipeline %.1f s (openSession %.0f ms): %zu ticks (%zu over 50 ms; %zu 3D "
-            "frames painted), event-loop latency max %.1f ms, p99 %.1f ms",
-            clock.elapsed() / 1000.0, openMs, probe.ticks(), probe.ticksOver(kTargetMs),
-            probe.frames(), probe.maxMs(), probe.p99Ms());
-        QVERIFY(probe.ticks() > 50);
-        QVERIFY2(openMs < kTargetMs, qPrintable(QString("openSession took %1 ms").arg(openMs)));
-        QVERIFY2(probe.frames() >= 2, "the 3D view showed nothing while the colour pipeline ran");
-        const QString problem = probe.problem(QStringLiteral("the colour pipeline"));
+        const QString problem = footPipelineProblem(w, session, probe, "colour");
         QVERIFY2(problem.isEmpty(), qPrintable(problem));
     }
 
