@@ -313,10 +313,14 @@ class TestWoundReviewGui : public QObject {
         QVERIFY(std::abs(area(w2.woundReview()) - area2) < 1e-9);
         QCOMPARE(w2.findChild<widgets::WoundMeasurementsPanel*>()->exudateScore(), 2);
         // The score is review state of the session: session.json holds it too.
-        const auto sessionScore = [] {
+        // A QJsonValue by value: operator[] on the temporary objects would return a
+        // QJsonValueRef into them, dangling once the lambda returns.
+        const auto sessionScore = []() -> QJsonValue {
             return QJsonDocument::fromJson(readWholeFile(gSession + "/session.json"))
-                .object()["wound_review"]
-                .toObject()["exudate_score"];
+                .object()
+                .value("wound_review")
+                .toObject()
+                .value("exudate_score");
         };
         QCOMPARE(sessionScore().toInt(-1), 2);
         // Score 3, undone to 2 and redone; session.json saves the score shown.
