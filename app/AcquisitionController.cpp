@@ -17,7 +17,7 @@
 #include "CalibrationWizard.h"
 #include "CameraPreviewGrid.h"
 #include "CaptureDialog.h"
-#include "acquisition/SimulatedCalibrationSources.h"
+#include "simulation/sources/SimulatedCalibrationSources.h"
 #include "core/Error.h"
 #include "core/Session.h"
 #ifdef PEDIS_HAVE_OPENNI2
@@ -26,7 +26,7 @@
 #ifdef PEDIS_HAVE_QT_MULTIMEDIA
 #include "devices/WebcamSource.h"
 #endif
-#include "workflows/RigCalibration.h"
+#include "calibration/RigCalibration.h"
 
 namespace pedis::app {
 
@@ -96,8 +96,8 @@ bool AcquisitionController::isDepthRig() const { return rig_ == QLatin1String("s
 
 std::unique_ptr<acquisition::FrameSource> AcquisitionController::makeSource(bool calibration, QJsonObject* pattern) const {
     if (rig_ == QLatin1String("sim-colour")) {
-        if (!calibration) return std::make_unique<acquisition::SimulatedColourSource>(1);
-        auto grid = std::make_unique<acquisition::SimulatedLineGridSource>(1);
+        if (!calibration) return std::make_unique<simulation::SimulatedColourSource>(1);
+        auto grid = std::make_unique<simulation::SimulatedLineGridSource>(1);
         if (pattern) *pattern = grid->patternFile();
         return grid;
     }
@@ -113,8 +113,8 @@ std::unique_ptr<acquisition::FrameSource> AcquisitionController::makeSource(bool
         return std::make_unique<WebcamSource>();
     }
 #endif
-    if (calibration) return acquisition::makeSimulatedTowerSource(1);
-    return std::make_unique<acquisition::SimulatedRgbdSource>(1);
+    if (calibration) return simulation::makeSimulatedTowerSource(1);
+    return std::make_unique<simulation::SimulatedRgbdSource>(1);
 }
 
 void AcquisitionController::chooseRig(const QString& rig) {
@@ -170,7 +170,7 @@ void AcquisitionController::calibrate(const QString& folder) {
         return;
     }
     widgets::CalibrationWizard wizard(
-        tower ? workflows::RigCalibrationMethod::Tower : workflows::RigCalibrationMethod::LineGrid,
+        tower ? calibration::RigCalibrationMethod::Tower : calibration::RigCalibrationMethod::LineGrid,
         source.get(), folder, tower ? towerFrames_ : 1, window_);
     if (!tower) wizard.run()->setLineGridPattern(pattern);
     wizard.resize(1100, 720);
@@ -185,21 +185,21 @@ void AcquisitionController::calibrate(const QString& folder) {
 }
 
 QString AcquisitionController::calibrationMethod() const {
-    return workflows::calibrationMethodFor(isDepthRig());
+    return calibration::calibrationMethodFor(isDepthRig());
 }
 
-std::optional<workflows::LastCalibration> AcquisitionController::currentCalibration(
+std::optional<calibration::LastCalibration> AcquisitionController::currentCalibration(
     const QString& folder) const {
     return savedCalibration(folder, calibrationMethod());
 }
 
-std::optional<workflows::LastCalibration> AcquisitionController::savedCalibration(
+std::optional<calibration::LastCalibration> AcquisitionController::savedCalibration(
     const QString& folder, const QString& method) const {
     if (!folder.isEmpty())
-        if (auto here = workflows::lastCalibration(folder, method)) return here;
+        if (auto here = calibration::lastCalibration(folder, method)) return here;
     const QString remembered = QSettings().value(settingsKey(method)).toString();
     if (remembered.isEmpty()) return std::nullopt;
-    return workflows::lastCalibration(remembered, method);
+    return calibration::lastCalibration(remembered, method);
 }
 
 void AcquisitionController::setShownPipeline(const QString& pipelineId) {
@@ -337,7 +337,7 @@ void AcquisitionController::capture(const QString& folder) {
                "rig, Ctrl+Shift+K), then capture."));
         return;
     }
-    const QString problem = workflows::calibrationProblem(*calibration, source->cameras(),
+    const QString problem = calibration::calibrationProblem(*calibration, source->cameras(),
                                                           QDateTime::currentDateTimeUtc());
     if (!problem.isEmpty() &&
         QMessageBox::question(
@@ -345,7 +345,7 @@ void AcquisitionController::capture(const QString& folder) {
             QMessageBox::Yes | QMessageBox::No, QMessageBox::No) != QMessageBox::Yes)
         return;
     try {
-        workflows::adoptCalibration(*calibration, folder);
+        calibration::adoptCalibration(*calibration, folder);
     } catch (const Error& e) {
         QMessageBox::warning(window_, tr("Capture"), e.message());
         return;
@@ -363,7 +363,7 @@ void AcquisitionController::capture(const QString& folder) {
     source->stop();
     if (!written) return;
     try {
-        workflows::recordCalibrationInSession(folder, calibrationMethod());
+        calibration::recordCalibrationInSession(folder, calibrationMethod());
     } catch (const Error& e) {
         QMessageBox::warning(window_, tr("Capture"), e.message());
     }
@@ -391,8 +391,8 @@ void AcquisitionController::refreshCalibrationStatus(const QString& folder) {
     // folder of the wizard) uses the chosen rig.
     const bool sessionOpen = sessionFolder_ && !sessionFolder_().isEmpty();
     const QString method = shownPipeline_ == QLatin1String("foot-color")
-                               ? workflows::calibrationMethodFor(false)
-                           : sessionOpen ? workflows::calibrationMethodFor(true)
+                               ? calibration::calibrationMethodFor(false)
+                           : sessionOpen ? calibration::calibrationMethodFor(true)
                                          : calibrationMethod();
     const auto last = savedCalibration(folder, method);
     if (!last && pipelineCalibration_ && !folder.isEmpty()) {  // the session's own frames
@@ -403,7 +403,7 @@ void AcquisitionController::refreshCalibrationStatus(const QString& folder) {
                       "cameras")
                        .arg(t->meanResidual_mm, 0, 'f', 2)
                        .arg(t->cameras.size());
-        else if (auto c = std::dynamic_pointer_cast<const colourfoot::ColourCalibration>(
+        else if (auto c = std::dynamic_pointer_cast<const calibration::ColourCalibration>(
                      pipelineCalibration_))
             text = tr("Line-grid calibration from this session's images: RMS %1 px, %2 cameras")
                        .arg(c->rms_px, 0, 'f', 3)
@@ -433,7 +433,7 @@ void AcquisitionController::refreshCalibrationStatus(const QString& folder) {
     const QList<geometry::Camera> cameras =
         method == calibrationMethod() ? rigCameras_.value(rig_) : QList<geometry::Camera>{};
     const QString problem =
-        workflows::calibrationProblem(*last, cameras, QDateTime::currentDateTimeUtc());
+        calibration::calibrationProblem(*last, cameras, QDateTime::currentDateTimeUtc());
     calibrationLabel_->setText(
         problem.isEmpty() ? last->summary() : last->summary() + QStringLiteral(" - ") + problem);
     calibrationLabel_->setStyleSheet(problem.isEmpty() ? QString()

@@ -10,7 +10,7 @@
 #include <memory>
 
 #include "acquisition/FrameSource.h"
-#include "workflows/RigCalibration.h"
+#include "calibration/RigCalibration.h"
 #include "wound/WoundData.h"
 
 class QDockWidget;
@@ -76,7 +76,7 @@ class AcquisitionController : public QObject {
     /// wound camera.
     void setPipelineCalibration(core::DataPtr calibration);
     /// The calibration a capture into `folder` would use (see refreshCalibrationStatus).
-    std::optional<workflows::LastCalibration> currentCalibration(const QString& folder) const;
+    std::optional<calibration::LastCalibration> currentCalibration(const QString& folder) const;
     /// "tower" or "linegrid" for the chosen rig.
     QString calibrationMethod() const;
     /// The capture dialog while it is open (tests), else nullptr.
@@ -91,7 +91,7 @@ class AcquisitionController : public QObject {
     /// its calibration object (true; simulated rigs only). Throws pedis::Error.
     std::unique_ptr<acquisition::FrameSource> makeSource(bool calibration, QJsonObject* pattern = nullptr) const;
     bool isDepthRig() const;
-    std::optional<workflows::LastCalibration> savedCalibration(const QString& folder,
+    std::optional<calibration::LastCalibration> savedCalibration(const QString& folder,
                                                                const QString& method) const;
     void showWoundCalibration(const QString& folder);
 

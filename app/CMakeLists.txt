@@ -8,7 +8,7 @@ add_library(pedis_app STATIC MainWindow.cpp FootReviewController.cpp Acquisition
   Translations.cpp records/RecordsPage.cpp records/PreferencesDialog.cpp records/MainWindowRecords.cpp
   ${CMAKE_SOURCE_DIR}/resources/pedis.qrc)
 target_include_directories(pedis_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pedis_app PUBLIC pedis_widgets pedis_followup_chart pedis_records pedis_pipeline pedis_report
+target_link_libraries(pedis_app PUBLIC pedis_widgets pedis_followup_chart pedis_records pedis_pipeline pedis_simulators pedis_report
   Qt6::Widgets Qt6::PrintSupport)
 
 # Real devices for the GUI's rigs: webcams through Qt Multimedia (links QtGui, hence here and
@@ -37,7 +37,7 @@ pedis_vtk_autoinit(pedis)
 file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_library(pedis_cli_commands STATIC ${_cli_sources})
 target_include_directories(pedis_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pedis_cli_commands PUBLIC pedis_pipeline pedis_report pedis_records pedis_offscreen VTK::RenderingCore)
+target_link_libraries(pedis_cli_commands PUBLIC pedis_pipeline pedis_simulators pedis_report pedis_records pedis_offscreen VTK::RenderingCore)
 # The commands create the renderers: VTK's OpenGL factories must be registered in their sources
 # (autoinit on the executable alone, whose main() includes no VTK header, renders nothing).
 pedis_vtk_autoinit(pedis_cli_commands)

@@ -44,9 +44,9 @@
 #include "WoundMeasurementsPanel.h"
 #include "WoundReviewController.h"
 #include "WoundReviewPanel.h"
-#include "acquisition/SimulatedWoundCamera.h"
-#include "colourfoot/Fusion.h"
-#include "colourfoot/HsiSegmentation.h"
+#include "simulation/sources/SimulatedWoundCamera.h"
+#include "reconstruction/colour/Fusion.h"
+#include "segmentation/HsiSegmentation.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/Pipeline.h"
@@ -58,8 +58,8 @@
 #include "io/export/SessionRecord.h"
 #include "measurement/FootReview.h"
 #include "measurement/MeasureFootStage.h"
-#include "reconstruction/DepthClouds.h"
-#include "reconstruction/FeetRegistration.h"
+#include "reconstruction/rgbd/DepthClouds.h"
+#include "reconstruction/rgbd/FeetRegistration.h"
 #include "records/MainWindowRecords.h"
 #include "records/PreferencesDialog.h"
 #include "records/RecordsPage.h"
@@ -498,7 +498,7 @@ void MainWindow::openMesh(const QString& path) {
 void MainWindow::onStageFinished(const QString& id) {
     onFootMeasured(id);
     if (auto sil =
-            std::dynamic_pointer_cast<const colourfoot::SilhouetteSet>(pipeline_->result(id))) {
+            std::dynamic_pointer_cast<const segmentation::SilhouetteSet>(pipeline_->result(id))) {
         // Converted and reduced to the tiles' size on a worker: five full photos converted and
         // smoothly scaled here took 25-40 ms of the GUI thread (issue #6 latency).
         QPointer<MainWindow> self(this);
@@ -543,10 +543,10 @@ void MainWindow::onStageFinished(const QString& id) {
                          std::shared_ptr<const geometry::PointCloud>(feet, &feet->left), fused);
         view_->showCloud("right_fused",
                          std::shared_ptr<const geometry::PointCloud>(feet, &feet->right), fused);
-    } else if (auto fusion = std::dynamic_pointer_cast<const colourfoot::FusionData>(shown)) {
+    } else if (auto fusion = std::dynamic_pointer_cast<const reconstruction::FusionData>(shown)) {
         view_->showCloud(id, std::shared_ptr<const geometry::PointCloud>(fusion, &fusion->cloud),
                          QColor(235, 235, 240));
-    } else if (auto clouds = std::dynamic_pointer_cast<const reconstruction::CameraClouds>(shown)) {
+    } else if (auto clouds = std::dynamic_pointer_cast<const geometry::CameraClouds>(shown)) {
         for (std::size_t i = 0; i < clouds->clouds.size(); ++i) {
             cameraItems_.insert(clouds->cameras[i]);
             const double* c = render::categoryColor(int(i));
@@ -952,9 +952,9 @@ std::unique_ptr<acquisition::FrameSource> MainWindow::woundCamera(bool chessboar
 #endif
     // No camera connected: the simulated one, which "moves" to its next viewpoint after each
     // photo as the clinician would.
-    auto sim = std::make_unique<acquisition::SimulatedWoundCamera>(
-        chessboard ? acquisition::SimulatedWoundCamera::Scene::Chessboard
-                   : acquisition::SimulatedWoundCamera::Scene::Wound,
+    auto sim = std::make_unique<simulation::SimulatedWoundCamera>(
+        chessboard ? simulation::SimulatedWoundCamera::Scene::Chessboard
+                   : simulation::SimulatedWoundCamera::Scene::Wound,
         1);
     return sim;
 }
@@ -964,7 +964,7 @@ namespace {
 template <class D, class S>
 void moveSimulatedCamera(D* dialog, S signal, std::function<int()> next) {
     if (!dialog) return;
-    if (auto* sim = dialog->template findChild<acquisition::SimulatedWoundCamera*>())
+    if (auto* sim = dialog->template findChild<simulation::SimulatedWoundCamera*>())
         QObject::connect(dialog, signal, sim,
                          [sim, next] { sim->setPose(next() % sim->poseCount()); });
 }

@@ -23,7 +23,7 @@
 #include "io/Images.h"
 #include "measurement/MeasurementDefinitions.h"
 #include "wound/WoundData.h"
-#include "woundtissue/WoundTissue.h"
+#include "segmentation/wound/WoundTissue.h"
 
 namespace pedis::app {
 
@@ -248,7 +248,7 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
     if (!r || !mesh) return;
     wound::WoundMeasureOptions mo;
     core::applyVariantMap(mo, pipeline.stage("measure").options());
-    woundtissue::TissueOptions to;
+    segmentation::TissueOptions to;
     if (pipeline.hasStage("tissue")) core::applyVariantMap(to, pipeline.stage("tissue").options());
     const quint64 request = ++loadRequest_;
     loading_ = true;

@@ -16,7 +16,7 @@
 #include "MainWindow.h"
 #include "Translations.h"
 #include "VtkView.h"
-#include "acquisition/SimulatedCalibrationSources.h"
+#include "simulation/sources/SimulatedCalibrationSources.h"
 #include "records/Connection.h"
 #include "records/RecordsPage.h"
 
@@ -127,9 +127,9 @@ int main(int argc, char** argv) {
         raiseDock(window, "previewsDock", 900);
         grabAndQuit(app, &window, screenshot, 4000);  // a few frames per camera
     } else if (!screenshot.isEmpty() && page == "calibration-wizard") {
-        towerSource = pedis::acquisition::makeSimulatedTowerSource(1);
+        towerSource = pedis::simulation::makeSimulatedTowerSource(1);
         wizard = std::make_unique<pedis::widgets::CalibrationWizard>(
-            pedis::workflows::RigCalibrationMethod::Tower, towerSource.get(), scratch.path(), 5,
+            pedis::calibration::RigCalibrationMethod::Tower, towerSource.get(), scratch.path(), 5,
             &window);
         wizard->resize(1100, 720);
         wizard->show();

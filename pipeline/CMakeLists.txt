@@ -2,14 +2,16 @@
 # through the interface target pedis_pipeline. QtCore only (never QtGui/QtWidgets).
 # Heavy third-party headers (PCL, OpenCV) stay private to each folder's .cpp files.
 
-# pedis_add_domain(NAME folder [DEPENDS pedis_x ...] [PRIVATE_LIBS ...])
+# pedis_add_domain(NAME folder [RECURSE] [DEPENDS pedis_x ...] [PRIVATE_LIBS ...])
+# One library per top folder of pipeline/; RECURSE takes its method subfolders too
+# (calibration/tower, reconstruction/rgbd, ...). The folder is the first word of its stages' names
+# (tools/checks/layout.py, CTest pipeline_layout).
 function(pedis_add_domain name folder)
-  cmake_parse_arguments(D "" "" "DEPENDS;PRIVATE_LIBS" ${ARGN})
-  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
-  if(NOT _sources)  # a domain whose first sources have not landed yet
-    add_library(${name} INTERFACE)
-    target_link_libraries(${name} INTERFACE ${D_DEPENDS})
-    return()
+  cmake_parse_arguments(D "RECURSE" "" "DEPENDS;PRIVATE_LIBS" ${ARGN})
+  if(D_RECURSE)
+    file(GLOB_RECURSE _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  else()
+    file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   endif()
   add_library(${name} STATIC ${_sources})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -23,8 +25,10 @@ set(PEDIS_VTK_PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionM
   VTK::IOGeometry VTK::IOPLY VTK::IOImage VTK::ImagingCore VTK::RenderingCore)
 set(PEDIS_PCL_PRIVATE pedis_pcl)
 
+# --- The methods (production libraries). None of them includes simulation/ (CTest
+# pipeline_layout) or links a simulator.
 pedis_add_domain(pedis_core core PRIVATE_LIBS pedis_pcl ${OpenCV_LIBS} VTK::CommonCore)
-pedis_add_domain(pedis_geometry geometry DEPENDS pedis_core)
+pedis_add_domain(pedis_geometry geometry DEPENDS pedis_core PRIVATE_LIBS ${OpenCV_LIBS} opencv_calib3d)
 target_include_directories(pedis_geometry SYSTEM PRIVATE ${PEDIS_NANOFLANN_INCLUDE_DIR})
 pedis_add_domain(pedis_render render DEPENDS pedis_geometry VTK::CommonCore VTK::CommonDataModel
   PRIVATE_LIBS ${PEDIS_VTK_PRIVATE})
@@ -34,17 +38,10 @@ list(FILTER _render_sources EXCLUDE REGEX "OffscreenRenderer\\.cpp$")
 set_target_properties(pedis_render PROPERTIES SOURCES "${_render_sources}")
 pedis_add_domain(pedis_io io DEPENDS pedis_render PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS})
 pedis_add_domain(pedis_measurement measurement DEPENDS pedis_io
-  PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${OpenCV_LIBS})
-pedis_add_domain(pedis_surface surface DEPENDS pedis_io pedis_measurement
-  PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE})
-pedis_add_domain(pedis_simulation simulation DEPENDS pedis_io pedis_measurement
   PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS})
-pedis_add_domain(pedis_sim_colour simulation/colour DEPENDS pedis_simulation
-  PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${OpenCV_LIBS})
-pedis_add_domain(pedis_sim_wound simulation/wound DEPENDS pedis_simulation
-  PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${OpenCV_LIBS} opencv_aruco)
-pedis_add_domain(pedis_acquisition acquisition DEPENDS pedis_simulation pedis_sim_colour
-  pedis_sim_wound PRIVATE_LIBS ${OpenCV_LIBS})
+pedis_add_domain(pedis_surface surface DEPENDS pedis_io pedis_measurement
+  PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} VTK::ImagingHybrid)
+pedis_add_domain(pedis_acquisition acquisition DEPENDS pedis_io PRIVATE_LIBS ${OpenCV_LIBS})
 # Real depth cameras behind acquisition::FrameSource, each only when its library is found.
 # OpenNI2 (Debian libopenni2-dev): pedis_openni2, linked by the GUI (no hardware test).
 find_path(PEDIS_OPENNI2_INCLUDE_DIR OpenNI.h PATH_SUFFIXES openni2)
@@ -65,55 +62,67 @@ if(realsense2_FOUND)
 else()
   set_property(GLOBAL APPEND PROPERTY PEDIS_DEVICE_BACKENDS_MISSING "librealsense2 (not in Debian 12)")
 endif()
-pedis_add_domain(pedis_calibration calibration DEPENDS pedis_acquisition
-  PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${OpenCV_LIBS})
-pedis_add_domain(pedis_reconstruction reconstruction DEPENDS pedis_acquisition pedis_surface
-  PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS})
-# Colour-camera foot rig (line-grid document): line-grid calibration, HSI segmentation,
-# reconstruction by projection, Hoppe surface.
-pedis_add_domain(pedis_colourfoot colourfoot DEPENDS pedis_acquisition pedis_surface pedis_measurement
-  pedis_reconstruction
-  PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS} opencv_calib3d VTK::ImagingHybrid)
-# Wound document: chessboard calibration, two-view reconstruction, ArUco scale, meshing, 3D
-# measurements (wound), and the Wound Viewer's segmentation and tissue classes (woundtissue).
-# opencv_dnn (no Qt dependency) runs the shipped wound U-Net (resources/wound/fuseg_unet.onnx).
-pedis_add_domain(pedis_woundtissue woundtissue DEPENDS pedis_io
+# HSI background segmentation (line-grid document), the wound segmentation and tissue classes
+# (ulcer document, Wound Viewer; opencv_dnn runs resources/wound/fuseg_unet.onnx).
+pedis_add_domain(pedis_segmentation segmentation RECURSE DEPENDS pedis_io
   PRIVATE_LIBS ${OpenCV_LIBS} opencv_ml opencv_dnn)
-pedis_add_domain(pedis_wound wound DEPENDS pedis_acquisition pedis_surface pedis_woundtissue
+# Wound document: two-view reconstruction, ArUco scale, meshing, 3D measurements (wound.*).
+pedis_add_domain(pedis_wound wound DEPENDS pedis_acquisition pedis_surface pedis_segmentation
   PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS} opencv_calib3d
   opencv_features2d opencv_video opencv_aruco Ceres::ceres)
+# tower/ (RGB-D), linegrid/ (colour), chessboard/ (wound camera), the rig calibration workflow and
+# the calibration.apply stage. The chessboard calibration writes the wound document's camera data.
+pedis_add_domain(pedis_calibration calibration RECURSE DEPENDS pedis_acquisition pedis_wound
+  PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${OpenCV_LIBS} opencv_calib3d)
+# rgbd/ (RGB-D document: depth to clouds, reflections, registration) and colour/ (line-grid
+# document: visual hull, fusion with the RGB-D clouds, surface IoU).
+pedis_add_domain(pedis_reconstruction reconstruction RECURSE DEPENDS pedis_acquisition pedis_surface
+  pedis_calibration pedis_segmentation
+  PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS} opencv_calib3d VTK::ImagingHybrid)
 # Reports' and exports' data (io/export): a session's record, CSV/JSON/FHIR, DICOM (DCMTK private).
 pedis_add_domain(pedis_export io/export DEPENDS pedis_io pedis_measurement
   PRIVATE_LIBS DCMTK::dcmdata)
 pedis_add_domain(pedis_workflows workflows DEPENDS pedis_surface pedis_acquisition pedis_reconstruction
-  pedis_colourfoot pedis_wound pedis_woundtissue PRIVATE_LIBS ${PEDIS_VTK_PRIVATE})
+  pedis_calibration pedis_wound pedis_segmentation PRIVATE_LIBS ${PEDIS_VTK_PRIVATE})
 
 # Patient records and follow-up queries (QtCore + QtSql only; SQLite and PostgreSQL drivers).
 # Not part of pedis_pipeline: linked by its users (pedis-cli, the widgets, the records tests).
 pedis_add_domain(pedis_records records DEPENDS pedis_core Qt6::Sql)
 
 add_library(pedis_pipeline INTERFACE)
-target_link_libraries(pedis_pipeline INTERFACE pedis_workflows pedis_export pedis_colourfoot pedis_wound
-  pedis_woundtissue pedis_reconstruction pedis_calibration pedis_surface pedis_measurement
-  pedis_simulation pedis_sim_colour pedis_sim_wound pedis_acquisition pedis_io pedis_render
-  pedis_geometry pedis_core)
+target_link_libraries(pedis_pipeline INTERFACE pedis_workflows pedis_export pedis_wound
+  pedis_segmentation pedis_reconstruction pedis_calibration pedis_surface pedis_measurement
+  pedis_acquisition pedis_io pedis_render pedis_geometry pedis_core)
 
-# The pipeline must never pull in Qt's GUI modules.
-foreach(_t pedis_core pedis_geometry pedis_render pedis_io pedis_measurement pedis_surface
-        pedis_simulation pedis_sim_colour pedis_sim_wound pedis_acquisition pedis_calibration
-        pedis_reconstruction pedis_colourfoot pedis_wound pedis_woundtissue pedis_workflows pedis_export pedis_records
-        pedis_openni2)
+# --- The simulator: a leaf. Only the tests, `pedis-cli simulate`, the GUI's simulated rigs and
+# `make run` link it (pedis_simulators).
+pedis_add_domain(pedis_simulation simulation DEPENDS pedis_io pedis_measurement pedis_calibration
+  pedis_segmentation PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS})
+pedis_add_domain(pedis_sim_colour simulation/colour DEPENDS pedis_simulation pedis_acquisition
+  pedis_reconstruction PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${OpenCV_LIBS})
+pedis_add_domain(pedis_sim_wound simulation/wound DEPENDS pedis_simulation
+  PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${OpenCV_LIBS} opencv_aruco)
+pedis_add_domain(pedis_sim_sources simulation/sources DEPENDS pedis_acquisition pedis_simulation
+  pedis_sim_colour pedis_sim_wound PRIVATE_LIBS ${OpenCV_LIBS})
+add_library(pedis_simulators INTERFACE)
+target_link_libraries(pedis_simulators INTERFACE pedis_sim_sources pedis_sim_colour pedis_sim_wound
+  pedis_simulation pedis_pipeline)
+
+# The pipeline must never pull in Qt's GUI modules, and no method links a simulator.
+set(_pedis_methods pedis_core pedis_geometry pedis_render pedis_io pedis_measurement pedis_surface
+  pedis_acquisition pedis_segmentation pedis_wound pedis_calibration pedis_reconstruction
+  pedis_export pedis_workflows pedis_records pedis_openni2)
+foreach(_t ${_pedis_methods} pedis_simulation pedis_sim_colour pedis_sim_wound pedis_sim_sources)
   if(NOT TARGET ${_t})
-    continue()
-  endif()
-  get_target_property(_type ${_t} TYPE)
-  if(_type STREQUAL "INTERFACE_LIBRARY")
     continue()
   endif()
   get_target_property(_libs ${_t} LINK_LIBRARIES)
   foreach(_lib IN LISTS _libs)
     if(_lib MATCHES "Qt6::(Gui|Widgets|OpenGL)|GUISupportQt|opencv_highgui|pcl_visualization")
       message(FATAL_ERROR "${_t} must not link ${_lib}")
+    endif()
+    if(_t IN_LIST _pedis_methods AND _lib MATCHES "^pedis_sim")
+      message(FATAL_ERROR "${_t} must not link the simulator (${_lib}): the simulator is a leaf")
     endif()
   endforeach()
 endforeach()

@@ -7,7 +7,7 @@ set(PEDIS_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Third-par
 function(pedis_add_test name)
   cmake_parse_arguments(T "OFFSCREEN" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
+  target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS} pedis_simulators)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     PEDIS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PEDIS_SHARED_DATA="${PEDIS_SHARED_DATA}"
@@ -57,3 +57,13 @@ set_tests_properties(translations_complete PROPERTIES LABELS unit)
 # `make package` gives an installable .deb with the desktop entry, metainfo, icon and dependencies.
 add_test(NAME debian_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_package.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(debian_package PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL ON)
+
+# The layout rules (docs/architecture.md): folder = stage prefix; the simulator is a leaf. The
+# second test breaks each rule in a scratch tree and expects the checker to report it.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME pipeline_layout
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/checks/layout.py
+    --root ${CMAKE_SOURCE_DIR} --cli $<TARGET_FILE:pedis-cli>)
+add_test(NAME pipeline_layout_detects_breaches
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/checks/layout.py --self-test)
+set_tests_properties(pipeline_layout pipeline_layout_detects_breaches PROPERTIES LABELS unit)

@@ -603,28 +603,28 @@
     </message>
 </context>
 <context>
-    <name>pedis::acquisition::SimulatedColourSource</name>
+    <name>pedis::simulation::SimulatedColourSource</name>
     <message>
         <source>Simulated colour rig (5 cameras, %1 x %2, blue booth)</source>
         <translation>Dispositif couleur simulé (5 caméras, %1 x %2, cabine bleue)</translation>
     </message>
 </context>
 <context>
-    <name>pedis::acquisition::SimulatedLineGridSource</name>
+    <name>pedis::simulation::SimulatedLineGridSource</name>
     <message>
         <source>Simulated colour rig (5 cameras) facing the line-grid pattern</source>
         <translation>Dispositif couleur simulé (5 caméras) face à la mire à lignes</translation>
     </message>
 </context>
 <context>
-    <name>pedis::acquisition::SimulatedRgbdSource</name>
+    <name>pedis::simulation::SimulatedRgbdSource</name>
     <message>
         <source>Simulated RGB-D rig (4 x SR300, 640 x 480, 30 fps per camera)</source>
         <translation>Dispositif RGB-D simulé (4 x SR300, 640 x 480, 30 fps par caméra)</translation>
     </message>
 </context>
 <context>
-    <name>pedis::acquisition::SimulatedWoundCamera</name>
+    <name>pedis::simulation::SimulatedWoundCamera</name>
     <message>
         <source>Simulated wound camera (leg with an ulcer and a marker)</source>
         <translation>Caméra de plaie simulée (jambe avec un ulcère et un marqueur)</translation>
@@ -3163,7 +3163,7 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
     </message>
 </context>
 <context>
-    <name>pedis::workflows::CalibrationRun</name>
+    <name>pedis::calibration::CalibrationRun</name>
     <message>
         <source>no line-grid pattern description was given</source>
         <translation>aucune description de la mire à lignes n&apos;a été fournie</translation>

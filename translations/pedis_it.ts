@@ -603,28 +603,28 @@
     </message>
 </context>
 <context>
-    <name>pedis::acquisition::SimulatedColourSource</name>
+    <name>pedis::simulation::SimulatedColourSource</name>
     <message>
         <source>Simulated colour rig (5 cameras, %1 x %2, blue booth)</source>
         <translation>Sistema a colori simulato (5 telecamere, %1 x %2, cabina blu)</translation>
     </message>
 </context>
 <context>
-    <name>pedis::acquisition::SimulatedLineGridSource</name>
+    <name>pedis::simulation::SimulatedLineGridSource</name>
     <message>
         <source>Simulated colour rig (5 cameras) facing the line-grid pattern</source>
         <translation>Sistema a colori simulato (5 telecamere) davanti al modello a linee</translation>
     </message>
 </context>
 <context>
-    <name>pedis::acquisition::SimulatedRgbdSource</name>
+    <name>pedis::simulation::SimulatedRgbdSource</name>
     <message>
         <source>Simulated RGB-D rig (4 x SR300, 640 x 480, 30 fps per camera)</source>
         <translation>Sistema RGB-D simulato (4 x SR300, 640 x 480, 30 fps per telecamera)</translation>
     </message>
 </context>
 <context>
-    <name>pedis::acquisition::SimulatedWoundCamera</name>
+    <name>pedis::simulation::SimulatedWoundCamera</name>
     <message>
         <source>Simulated wound camera (leg with an ulcer and a marker)</source>
         <translation>Fotocamera per ferite simulata (gamba con un&apos;ulcera e un marcatore)</translation>
@@ -3163,7 +3163,7 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     </message>
 </context>
 <context>
-    <name>pedis::workflows::CalibrationRun</name>
+    <name>pedis::calibration::CalibrationRun</name>
     <message>
         <source>no line-grid pattern description was given</source>
         <translation>non è stata fornita alcuna descrizione del modello a linee</translation>

@@ -602,28 +602,28 @@
     </message>
 </context>
 <context>
-    <name>pedis::acquisition::SimulatedColourSource</name>
+    <name>pedis::simulation::SimulatedColourSource</name>
     <message>
         <source>Simulated colour rig (5 cameras, %1 x %2, blue booth)</source>
         <translation>模拟彩色采集装置（5 台相机，%1 x %2，蓝色拍摄舱）</translation>
     </message>
 </context>
 <context>
-    <name>pedis::acquisition::SimulatedLineGridSource</name>
+    <name>pedis::simulation::SimulatedLineGridSource</name>
     <message>
         <source>Simulated colour rig (5 cameras) facing the line-grid pattern</source>
         <translation>模拟彩色装置（5 台相机）对准线网格图案</translation>
     </message>
 </context>
 <context>
-    <name>pedis::acquisition::SimulatedRgbdSource</name>
+    <name>pedis::simulation::SimulatedRgbdSource</name>
     <message>
         <source>Simulated RGB-D rig (4 x SR300, 640 x 480, 30 fps per camera)</source>
         <translation>模拟 RGB-D 采集装置（4 x SR300，640 x 480，每台相机 30 fps）</translation>
     </message>
 </context>
 <context>
-    <name>pedis::acquisition::SimulatedWoundCamera</name>
+    <name>pedis::simulation::SimulatedWoundCamera</name>
     <message>
         <source>Simulated wound camera (leg with an ulcer and a marker)</source>
         <translation>模拟伤口相机（带溃疡和标记的腿部）</translation>
@@ -3160,7 +3160,7 @@ Recover them? The saved session stays as it is until you save.</source>
     </message>
 </context>
 <context>
-    <name>pedis::workflows::CalibrationRun</name>
+    <name>pedis::calibration::CalibrationRun</name>
     <message>
         <source>no line-grid pattern description was given</source>
         <translation>未提供线网格图案的描述</translation>

@@ -19,7 +19,7 @@
 
 namespace pedis::widgets {
 
-using workflows::RigCalibrationMethod;
+using calibration::RigCalibrationMethod;
 
 namespace {
 
@@ -139,7 +139,7 @@ void PlacementPicture::paintEvent(QPaintEvent*) {
 
 CalibrationWizard::CalibrationWizard(RigCalibrationMethod method, acquisition::FrameSource* source,
                                      const QString& sessionDir, int framesPerCamera, QWidget* parent)
-    : QWizard(parent), run_(new workflows::CalibrationRun(method, source, framesPerCamera, this)), sessionDir_(sessionDir) {
+    : QWizard(parent), run_(new calibration::CalibrationRun(method, source, framesPerCamera, this)), sessionDir_(sessionDir) {
     setObjectName(method == RigCalibrationMethod::Tower ? "towerWizard" : "lineGridWizard");
     setWindowTitle(method == RigCalibrationMethod::Tower ? tr("Calibrate the RGB-D rig (tower block)")
                                                          : tr("Calibrate the colour rig (line-grid pattern)"));
@@ -167,25 +167,25 @@ CalibrationWizard::CalibrationWizard(RigCalibrationMethod method, acquisition::F
             selectCamera(0);
         }
     });
-    connect(run_, &workflows::CalibrationRun::progress, this, [this](int i, const QString& cam, int done, int total) {
+    connect(run_, &calibration::CalibrationRun::progress, this, [this](int i, const QString& cam, int done, int total) {
         if (QProgressBar* b = bars_.value(i)) {
             b->setMaximum(total);
             b->setValue(done);
         }
         captureStatus_->setText(tr("%1: frame %2 of %3").arg(cam).arg(done).arg(total));
     });
-    connect(run_, &workflows::CalibrationRun::cameraChecked, this, [this](int) {
+    connect(run_, &calibration::CalibrationRun::cameraChecked, this, [this](int) {
         refreshResults();
         static_cast<PredicatePage*>(page(CapturePage))->refresh();
         static_cast<PredicatePage*>(page(ResultsPage))->refresh();
     });
-    connect(run_, &workflows::CalibrationRun::finished, this, [this] {
+    connect(run_, &calibration::CalibrationRun::finished, this, [this] {
         captureStatus_->setText(tr("Every camera is captured and checked: press Next for the results."));
         refreshResults();
         static_cast<PredicatePage*>(page(CapturePage))->refresh();
         static_cast<PredicatePage*>(page(ResultsPage))->refresh();
     });
-    connect(run_, &workflows::CalibrationRun::failed, this, [this](const QString& m) {
+    connect(run_, &calibration::CalibrationRun::failed, this, [this](const QString& m) {
         captureStatus_->setText(tr("Capture stopped: %1").arg(m));
         if (verdict_) verdict_->setText(tr("Capture stopped: %1").arg(m));
         static_cast<PredicatePage*>(page(CapturePage))->refresh();
@@ -299,7 +299,7 @@ void CalibrationWizard::selectCamera(int index) {
         overlay_->setDetection({}, {}, {}, {});
         return;
     }
-    const workflows::CameraCheck& c = *checks[std::size_t(index)];
+    const calibration::CameraCheck& c = *checks[std::size_t(index)];
     overlay_->setDetection(rgbToImage(c.image), c.points_px, c.pointIds, c.lines);
 }
 
@@ -351,7 +351,7 @@ void CalibrationWizard::accept() {
         QMessageBox::warning(this, windowTitle(), error);
         return;
     }
-    const auto last = workflows::lastCalibration(sessionDir_);
+    const auto last = calibration::lastCalibration(sessionDir_);
     savedSummary_ = last ? last->summary() : QString();
     emit saved(savedSummary_);
     QWizard::accept();

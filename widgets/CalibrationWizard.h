@@ -3,11 +3,11 @@
 // pattern (colour rig). Pages: placement instructions with a picture and the pass/fail
 // threshold, capture with progress per camera, per-camera results with the detection overlay
 // (numbered marks or line intersections) and residuals against the threshold, retry of one
-// camera; Finish saves into the session folder (workflows::CalibrationRun::save).
+// camera; Finish saves into the session folder (calibration::CalibrationRun::save).
 #include <QWizard>
 #include <QWizardPage>
 
-#include "workflows/RigCalibration.h"
+#include "calibration/RigCalibration.h"
 
 class QDoubleSpinBox;
 class QLabel;
@@ -42,14 +42,14 @@ class DetectionOverlay : public QWidget {
 class PlacementPicture : public QWidget {
     Q_OBJECT
   public:
-    PlacementPicture(workflows::RigCalibrationMethod method, int cameras, QWidget* parent = nullptr);
+    PlacementPicture(calibration::RigCalibrationMethod method, int cameras, QWidget* parent = nullptr);
     QSize sizeHint() const override { return {360, 260}; }
 
   protected:
     void paintEvent(QPaintEvent*) override;
 
   private:
-    workflows::RigCalibrationMethod method_;
+    calibration::RigCalibrationMethod method_;
     int cameras_;
 };
 
@@ -59,11 +59,11 @@ class CalibrationWizard : public QWizard {
     enum Page { PlacementPage, CapturePage, ResultsPage };
     /// `source` streams the rig looking at its calibration object (not owned); the result is
     /// saved into `sessionDir` on Finish.
-    CalibrationWizard(workflows::RigCalibrationMethod method, acquisition::FrameSource* source,
+    CalibrationWizard(calibration::RigCalibrationMethod method, acquisition::FrameSource* source,
                       const QString& sessionDir, int framesPerCamera, QWidget* parent = nullptr);
     ~CalibrationWizard() override;
 
-    workflows::CalibrationRun* run() const { return run_; }
+    calibration::CalibrationRun* run() const { return run_; }
     QDoubleSpinBox* thresholdBox() const { return threshold_; }
     QTableWidget* resultsTable() const { return table_; }
     DetectionOverlay* overlay() const { return overlay_; }
@@ -76,7 +76,7 @@ class CalibrationWizard : public QWizard {
     void accept() override;  ///< saves; stays open with the reason when saving fails
 
   signals:
-    /// Saved; `summary` as workflows::LastCalibration::summary().
+    /// Saved; `summary` as calibration::LastCalibration::summary().
     void saved(const QString& summary);
 
   private:
@@ -85,7 +85,7 @@ class CalibrationWizard : public QWizard {
     void buildResultsPage();
     void refreshResults();
 
-    workflows::CalibrationRun* run_;
+    calibration::CalibrationRun* run_;
     QString sessionDir_, savedSummary_;
     QDoubleSpinBox* threshold_ = nullptr;
     QList<QProgressBar*> bars_;

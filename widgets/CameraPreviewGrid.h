@@ -2,7 +2,7 @@
 // Live previews of every camera of a rig (issue #6, foot workflow part 2): depth in a colour
 // map with its range legend (mm), IR, colour; frame rate and status per camera.
 //
-//   acquisition::SimulatedRgbdSource source;
+//   simulation::SimulatedRgbdSource source;
 //   widgets::CameraPreviewGrid grid;
 //   grid.setSource(&source);   // not owned; frames are produced on the source's thread
 //   source.start();

@@ -59,7 +59,7 @@ struct CalibrationJob {
     QString error;
 };
 
-QString patternKey(const wound::ChessboardOptions& o) {
+QString patternKey(const calibration::ChessboardOptions& o) {
     return QStringLiteral("%1x%2/%3").arg(o.cols).arg(o.rows).arg(o.subpixWindow_px);
 }
 
@@ -166,8 +166,8 @@ ChessboardWizard::~ChessboardWizard() {
     if (camera_ && cameraStarted_) camera_->stop();
 }
 
-wound::ChessboardOptions ChessboardWizard::options() const {
-    wound::ChessboardOptions o;
+calibration::ChessboardOptions ChessboardWizard::options() const {
+    calibration::ChessboardOptions o;
     o.cols = cols_->value();
     o.rows = rows_->value();
     o.square_mm = square_->value();
@@ -192,7 +192,7 @@ void ChessboardWizard::buildInstructionsPage() {
            "whole board in every photo, in focus, seen straight on and tilted 20 to 40 degrees to "
            "each side, near the middle and near each corner of the frame. At least %1 photos "
            "must show the whole board.")
-            .arg(wound::kChessboardMinViews),
+            .arg(calibration::kChessboardMinViews),
         pg);
     text->setWordWrap(true);
     layout->addWidget(text);
@@ -227,7 +227,7 @@ void ChessboardWizard::buildInstructionsPage() {
     threshold_->setObjectName("threshold");
     threshold_->setRange(0.01, 10);
     threshold_->setDecimals(2);
-    threshold_->setValue(wound::kChessboardPassRms_px);
+    threshold_->setValue(calibration::kChessboardPassRms_px);
     threshold_->setSuffix(tr(" px"));
     threshold_->setToolTip(
         tr("The calibration passes when its RMS reprojection error over every "
@@ -257,7 +257,7 @@ void ChessboardWizard::buildPhotosPage() {
         if (running_ > 0) return false;
         int found = 0;
         for (const Photo& p : photos_) found += p.detection && p.detection->found;
-        return found >= wound::kChessboardMinViews;
+        return found >= calibration::kChessboardMinViews;
     };
     auto* layout = new QVBoxLayout(pg);
     auto* row = new QHBoxLayout;
@@ -396,11 +396,11 @@ int ChessboardWizard::indexOf(int id) const {
 void ChessboardWizard::detect(Photo& p) {
     p.detection.reset();
     ++running_;
-    const wound::ChessboardOptions o = options();
+    const calibration::ChessboardOptions o = options();
     const QString path = p.path;
-    runAsync<wound::ChessboardDetection>(
-        this, [path, o] { return wound::detectChessboard(path, o); },
-        [this, id = p.id, key = patternKey(o)](const wound::ChessboardDetection& d) {
+    runAsync<calibration::ChessboardDetection>(
+        this, [path, o] { return calibration::detectChessboard(path, o); },
+        [this, id = p.id, key = patternKey(o)](const calibration::ChessboardDetection& d) {
             --running_;
             const int i = indexOf(id);
             if (i >= 0 && key == patternKey(options())) photos_[std::size_t(i)].detection = d;
@@ -498,7 +498,7 @@ void ChessboardWizard::retryPhoto(int index) {
     emit photosChanged();
 }
 
-std::optional<wound::ChessboardDetection> ChessboardWizard::detection(int index) const {
+std::optional<calibration::ChessboardDetection> ChessboardWizard::detection(int index) const {
     if (index < 0 || index >= int(photos_.size())) return std::nullopt;
     return photos_[std::size_t(index)].detection;
 }
@@ -529,7 +529,7 @@ void ChessboardWizard::recalibrate() {
         refreshResults();
         return;
     }
-    std::vector<wound::ChessboardDetection> detections;
+    std::vector<calibration::ChessboardDetection> detections;
     std::vector<int> ids;
     for (const Photo& p : photos_)
         if (p.detection) {
@@ -538,13 +538,13 @@ void ChessboardWizard::recalibrate() {
         }
     calibrating_ = true;
     refreshResults();
-    const wound::ChessboardOptions o = options();
+    const calibration::ChessboardOptions o = options();
     runAsync<CalibrationJob>(
         this,
         [detections, o] {
             CalibrationJob job;
             try {
-                job.calibration = wound::calibrateFromDetections(detections, o);
+                job.calibration = calibration::calibrateFromDetections(detections, o);
             } catch (const Error& e) {
                 job.error = e.message();
             }
@@ -577,7 +577,7 @@ void ChessboardWizard::selectPhoto(int index) {
         detectionLabel_->setText(tr("Looking for the board..."));
         return;
     }
-    const wound::ChessboardDetection& d = *p.detection;
+    const calibration::ChessboardDetection& d = *p.detection;
     std::vector<int> numbers(d.corners_px.size());
     for (std::size_t i = 0; i < numbers.size(); ++i) numbers[i] = int(i) + 1;
     overlay_->setDetection(image, d.corners_px, numbers, {});
@@ -615,7 +615,7 @@ void ChessboardWizard::refreshPhotos() {
     }
     if (status_)
         status_->setText(running_ > 0 ? tr("Looking for the board in %1 photos...").arg(running_)
-                         : found >= wound::kChessboardMinViews
+                         : found >= calibration::kChessboardMinViews
                              ? tr("Board found in %1 of %2 photos: press Next to calibrate.")
                                    .arg(found)
                                    .arg(photos_.size())
@@ -623,7 +623,7 @@ void ChessboardWizard::refreshPhotos() {
                                   "(10-15 advised).")
                                    .arg(found)
                                    .arg(photos_.size())
-                                   .arg(wound::kChessboardMinViews));
+                                   .arg(calibration::kChessboardMinViews));
     const int sel =
         current >= 0 && current < int(photos_.size()) ? current : int(photos_.size()) - 1;
     if (sel >= 0) selectPhoto(sel);

@@ -6,14 +6,14 @@
 // corners found, numbered, or "not found" with the reason); results: each photo's reprojection
 // error and the RMS against the threshold, drop or retry one photo; Finish saves camera.json
 // (atomic, dated; an existing file is replaced only when the user says so). Detection and
-// calibration are wound::detectChessboard / calibrateFromDetections, run on the thread pool.
+// calibration are calibration::detectChessboard / calibrateFromDetections, run on the thread pool.
 #include <QWizard>
 #include <functional>
 #include <optional>
 #include <vector>
 
 #include "acquisition/FrameSource.h"
-#include "wound/ChessboardCalibration.h"
+#include "calibration/chessboard/ChessboardCalibration.h"
 
 class QCheckBox;
 class QDoubleSpinBox;
@@ -55,7 +55,7 @@ class ChessboardWizard : public QWizard {
                      const QString& outputFile, QWidget* parent = nullptr);
     ~ChessboardWizard() override;
 
-    wound::ChessboardOptions options() const;  ///< pattern and lens model of the first page
+    calibration::ChessboardOptions options() const;  ///< pattern and lens model of the first page
     void setPattern(int cols, int rows, double square_mm);
     QDoubleSpinBox* thresholdBox() const { return threshold_; }
 
@@ -73,7 +73,7 @@ class ChessboardWizard : public QWizard {
     int photoCount() const { return int(photos_.size()); }
     QString photo(int index) const { return photos_.at(std::size_t(index)).path; }
     /// Detection of photo `index` (nullopt while it runs).
-    std::optional<wound::ChessboardDetection> detection(int index) const;
+    std::optional<calibration::ChessboardDetection> detection(int index) const;
     bool isBusy() const;  ///< a detection or the calibration is running
     /// The calibration of the photos whose board was found (nullopt before, or with error()).
     const std::optional<wound::CameraCalibration>& calibration() const { return calibration_; }
@@ -110,7 +110,7 @@ class ChessboardWizard : public QWizard {
     struct Photo {
         int id = 0;
         QString path;
-        std::optional<wound::ChessboardDetection> detection;
+        std::optional<calibration::ChessboardDetection> detection;
     };
     void buildInstructionsPage();
     void buildPhotosPage();

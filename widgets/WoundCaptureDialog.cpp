@@ -14,7 +14,7 @@
 #include "CameraPreviewGrid.h"
 #include "core/Error.h"
 #include "io/Images.h"
-#include "wound/ChessboardCalibration.h"
+#include "calibration/chessboard/ChessboardCalibration.h"
 #include "wound/TwoViewReconstruction.h"
 
 namespace pedis::widgets {
@@ -165,7 +165,7 @@ void WoundCaptureDialog::onFrame(const acquisition::FramePtr& frame) {
     // otherwise take the GUI thread's time); a photo is checked on its own frame.
     if (shown_.isValid() && shown_.elapsed() < 66) return;
     shown_.start();
-    sharpness_ = wound::laplacianVariance(frame->colour);
+    sharpness_ = calibration::laplacianVariance(frame->colour);
     guide_->setFrame(rgbToImage(frame->colour));
     guide_->setSharpness(sharpness_, threshold_);
     refresh();
@@ -183,7 +183,7 @@ bool WoundCaptureDialog::takePhoto() {
         hint_->setText(tr("No frame from the camera yet; check that it is connected."));
         return false;
     }
-    sharpness_ = wound::laplacianVariance(last_->colour);  // of the frame taken
+    sharpness_ = calibration::laplacianVariance(last_->colour);  // of the frame taken
     guide_->setFrame(rgbToImage(last_->colour));
     guide_->setSharpness(sharpness_, threshold_);
     if (isBlurred()) {

@@ -22,7 +22,7 @@
 #include "ChessboardWizard.h"
 #include "WoundCaptureDialog.h"
 #include "core/Error.h"
-#include "wound/ChessboardCalibration.h"
+#include "calibration/chessboard/ChessboardCalibration.h"
 #include "wound/TwoViewReconstruction.h"
 #include "wound/WoundData.h"
 
@@ -177,14 +177,14 @@ void WoundImportDialog::showCalibrationInfo() {
         const QDateTime when = QDateTime::fromString(c.calibratedUtc, Qt::ISODate);
         const QString date = when.isValid() ? when.toUTC().toString("yyyy-MM-dd HH:mm 'UTC'")
                                             : tr("date not recorded");
-        const bool pass = c.rms_px > 0 && c.rms_px <= wound::kChessboardPassRms_px;
+        const bool pass = c.rms_px > 0 && c.rms_px <= calibration::kChessboardPassRms_px;
         calibrationInfo_->setText(
             tr("Calibrated %1, RMS %2 px (%3), %4 x %5 px, %6 photos")
                 .arg(date)
                 .arg(c.rms_px, 0, 'f', 3)
                 .arg(c.rms_px <= 0 ? tr("not recorded")
                      : pass        ? tr("pass")
-                                   : tr("above %1 px").arg(wound::kChessboardPassRms_px))
+                                   : tr("above %1 px").arg(calibration::kChessboardPassRms_px))
                 .arg(c.intrinsics.width)
                 .arg(c.intrinsics.height)
                 .arg(c.images.size()));

@@ -24,18 +24,18 @@
 #include "io/MeshIO.h"
 #include "render/OffscreenRenderer.h"
 #include "render/VtkConvert.h"
-#include "calibration/TowerCalibration.h"
-#include "colourfoot/Fusion.h"
-#include "colourfoot/FusionSession.h"
-#include "colourfoot/HsiSegmentation.h"
-#include "colourfoot/LineGridCalibration.h"
-#include "colourfoot/SurfaceIoU.h"
-#include "colourfoot/VisualHull.h"
+#include "calibration/tower/TowerCalibration.h"
+#include "reconstruction/colour/Fusion.h"
+#include "simulation/colour/FusionSession.h"
+#include "segmentation/HsiSegmentation.h"
+#include "calibration/linegrid/LineGridCalibration.h"
+#include "reconstruction/colour/SurfaceIoU.h"
+#include "reconstruction/colour/VisualHull.h"
 #include "core/AtomicFile.h"
 #include "measurement/FootReview.h"
 #include "measurement/MeasureFootStage.h"
-#include "reconstruction/DepthClouds.h"
-#include "reconstruction/FeetRegistration.h"
+#include "reconstruction/rgbd/DepthClouds.h"
+#include "reconstruction/rgbd/FeetRegistration.h"
 #include "simulation/RgbdSession.h"
 #include "simulation/colour/ColourFeetSession.h"
 #include "simulation/wound/WoundSession.h"
@@ -193,23 +193,23 @@ void writeResults(const core::Pipeline& pipeline, const QString& dir, const QJso
         measurements["calibration"] = calibration::toJson(*cal);
     // Colour rig: the line-grid calibration, the hull's reprojection check and every view's
     // silhouette (silhouettes/<camera>.png, 255 = foot) with its overlay on the foot image.
-    if (auto cal = std::dynamic_pointer_cast<const colourfoot::ColourCalibration>(pipeline.result("calibration")))
+    if (auto cal = std::dynamic_pointer_cast<const calibration::ColourCalibration>(pipeline.result("calibration")))
         measurements["calibration"] = cal->toJson();
-    if (auto hull = std::dynamic_pointer_cast<const colourfoot::HullData>(pipeline.result("hull")))
+    if (auto hull = std::dynamic_pointer_cast<const reconstruction::HullData>(pipeline.result("hull")))
         measurements["hull"] = hull->toJson();
     QJsonObject fusion;  // colour rig with RGB-D clouds: points per source, registration residual
     for (const QString& foot : {QStringLiteral("left"), QStringLiteral("right")})
-        if (auto f = std::dynamic_pointer_cast<const colourfoot::FusionData>(pipeline.result(foot + "_fused")))
+        if (auto f = std::dynamic_pointer_cast<const reconstruction::FusionData>(pipeline.result(foot + "_fused")))
             fusion[foot] = f->toJson();
     if (!fusion.isEmpty()) measurements["fusion"] = fusion;
-    if (auto s = std::dynamic_pointer_cast<const colourfoot::SurfaceIoUData>(pipeline.result("surface_iou")))
+    if (auto s = std::dynamic_pointer_cast<const reconstruction::SurfaceIoUData>(pipeline.result("surface_iou")))
         measurements["surface"] = s->toJson();  // the final meshes reprojected (hull: the voxel cubes)
-    if (auto sil = std::dynamic_pointer_cast<const colourfoot::SilhouetteSet>(pipeline.result("silhouettes"))) {
+    if (auto sil = std::dynamic_pointer_cast<const segmentation::SilhouetteSet>(pipeline.result("silhouettes"))) {
         const QDir d(dir);
         if (!d.mkpath("silhouettes") || !d.mkpath("overlays"))
             throw Error(QStringLiteral("cannot create '%1/silhouettes'; check that you may write there").arg(dir));
         QJsonArray files;
-        for (const colourfoot::ViewSilhouette& v : sil->views) {
+        for (const segmentation::ViewSilhouette& v : sil->views) {
             io::writePng(d.filePath("silhouettes/" + v.camera + ".png"), v.mask);
             if (!v.overlay.empty()) io::writePng(d.filePath("overlays/" + v.camera + ".png"), v.overlay);
             files.append(QJsonObject{{"camera", v.camera}, {"silhouette", "silhouettes/" + v.camera + ".png"},
@@ -254,7 +254,7 @@ void writeClouds(const core::Pipeline& pipeline, const QString& dir) {
     for (const QString& id : pipeline.stageIds()) {
         const auto r = pipeline.result(id);
         if (auto c = std::dynamic_pointer_cast<const geometry::CloudData>(r)) io::writeCloud(c->cloud, file(id));
-        if (auto c = std::dynamic_pointer_cast<const reconstruction::CameraClouds>(r))
+        if (auto c = std::dynamic_pointer_cast<const geometry::CameraClouds>(r))
             for (std::size_t i = 0; i < c->clouds.size(); ++i) io::writeCloud(c->clouds[i], file(id + "_" + c->cameras[i]));
         if (auto f = std::dynamic_pointer_cast<const reconstruction::FeetClouds>(r)) {
             io::writeCloud(f->left, file(id + "_left"));
@@ -396,7 +396,7 @@ int runPipeline(const QCommandLineParser& p, const QString& workflow, const QStr
         for (const QString& id : workflows::displayStages(workflow)) {
             const auto shown = pipeline.result(id);
             if (auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(shown)) meshes.push_back(mesh->mesh);
-            else if (auto c = std::dynamic_pointer_cast<const reconstruction::CameraClouds>(shown)) clouds = c->clouds;
+            else if (auto c = std::dynamic_pointer_cast<const geometry::CameraClouds>(shown)) clouds = c->clouds;
         }
         if (!meshes.empty()) clouds.clear();
         snapshot(meshes, clouds, p.value("snapshot"), 800, 600);
@@ -610,20 +610,20 @@ int cmdSimulate(const QStringList& args) {
         simulation::colour::ColourSimOptions o;
         QStringList unknown, rgbdRest;
         applySets(o, rest, "", kind == "foot-color" ? &unknown : &rgbdRest);
-        colourfoot::FusionSimOptions fusion;  // foot-color-rgbd: also the four RGB-D cameras' clouds
+        simulation::colour::FusionSimOptions fusion;  // foot-color-rgbd: also the four RGB-D cameras' clouds
         fusion.frames = frames;
         applySets(fusion.noise, rgbdRest, "", &unknown);
         if (!unknown.isEmpty())
             throw UsageError_{QStringLiteral("simulate: unknown option(s) %1").arg(unknown.join(", "))};
         progress(0.0, QStringLiteral("building the phantom"));
-        const simulation::FootPair feet =
+        const measurement::FootPair feet =
             !p.isSet("phantom")     ? simulation::makeFootPair(phantom)
-            : p.isSet("phantom-pose") ? simulation::placeFootMesh(io::readMesh(p.value("phantom")), p.value("phantom"),
+            : p.isSet("phantom-pose") ? measurement::placeFootMesh(io::readMesh(p.value("phantom")), p.value("phantom"),
                                                                   io::readPose4x4(p.value("phantom-pose")))
-                                      : simulation::placeFootMesh(io::readMesh(p.value("phantom")), p.value("phantom"),
+                                      : measurement::placeFootMesh(io::readMesh(p.value("phantom")), p.value("phantom"),
                                                                   phantom.feetGap_mm);
         progress(0.3, QStringLiteral("rendering five colour cameras"));
-        if (kind == "foot-color-rgbd") colourfoot::writeColourRgbdSession(p.value("out"), feet, o, fusion, seed);
+        if (kind == "foot-color-rgbd") simulation::colour::writeColourRgbdSession(p.value("out"), feet, o, fusion, seed);
         else simulation::colour::writeColourFeetSession(p.value("out"), feet, o, seed);
         progress(1.0, QStringLiteral("done"));
     } else if (kind == "wound") {

@@ -17,11 +17,11 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
-#include "colourfoot/HoppeSurface.h"
-#include "colourfoot/HsiSegmentation.h"
-#include "colourfoot/Middlebury.h"
-#include "colourfoot/ProjectionMatrix.h"
-#include "colourfoot/VisualHull.h"
+#include "surface/HoppeSurface.h"
+#include "segmentation/HsiSegmentation.h"
+#include "io/Middlebury.h"
+#include "geometry/ProjectionMatrix.h"
+#include "reconstruction/colour/VisualHull.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "io/Images.h"
@@ -74,51 +74,51 @@ int cmdCarve(const QStringList& args) {
     if (!ok || tolerance < 0) throw UsageError_{QStringLiteral("carve: --tolerance must be a whole number of views, 0 or more")};
     QElapsedTimer timer;
     timer.start();
-    const std::vector<colourfoot::ParCamera> cams = colourfoot::readMiddleburyPar(p.value("par"));
+    const std::vector<io::ParCamera> cams = io::readMiddleburyPar(p.value("par"));
     const QDir images(p.value("images")), out(p.value("out"));
     if (!QDir().mkpath(out.filePath("silhouettes")) || !QDir().mkpath(out.filePath("overlays")))
         throw Error(QStringLiteral("cannot create the output folder '%1'; check the path and that you may write there")
                         .arg(p.value("out")));
-    colourfoot::SilhouetteOptions so;
+    segmentation::SilhouetteOptions so;
     so.rejectBorderTouch = false;  // imported sets may crop their object (the temple's base) at the border
     std::vector<io::GrayImage> masks, carveMasks;
     masks.reserve(cams.size());
     carveMasks.reserve(cams.size());
-    std::vector<colourfoot::CarveView> views;
+    std::vector<reconstruction::CarveView> views;
     double eq3Worst = 0;
-    for (const colourfoot::ParCamera& c : cams) {
+    for (const io::ParCamera& c : cams) {
         const QString path = images.filePath(c.image);
         if (!QFileInfo::exists(path))
             throw Error(QStringLiteral("camera %1: the image '%2' listed in '%3' is missing").arg(c.image, path, p.value("par")));
         const io::RgbImage img = io::readRgbImage(path);
-        masks.push_back(threshold >= 0 ? colourfoot::segmentBrightness(img, threshold, so, c.image)
-                                       : colourfoot::segmentHsi(img, so, c.image));
+        masks.push_back(threshold >= 0 ? segmentation::segmentBrightness(img, threshold, so, c.image)
+                                       : segmentation::segmentHsi(img, so, c.image));
         carveMasks.push_back(threshold >= 0 ? withUndecided(masks.back(), img, backgroundBelow) : masks.back());
         const QString base = QFileInfo(c.image).completeBaseName() + ".png";
         io::writePng(out.filePath("silhouettes/" + base), masks.back());
-        io::writePng(out.filePath("overlays/" + base), colourfoot::silhouetteOverlay(img, masks.back()));
+        io::writePng(out.filePath("overlays/" + base), segmentation::silhouetteOverlay(img, masks.back()));
         // Eq. 3 on P = K [R | t] must give K, R and t back.
-        const colourfoot::DecomposedProjection d = colourfoot::decomposeProjection(c.P());
+        const geometry::DecomposedProjection d = geometry::decomposeProjection(c.P());
         eq3Worst = std::max({eq3Worst, (d.K - c.K).norm() / c.K.norm(), (d.R_camera_world - c.R_camera_world).norm(),
                              (d.t_camera_world_mm - c.t_camera_world).norm() / std::max(1e-12, c.t_camera_world.norm())});
     }
     for (std::size_t i = 0; i < cams.size(); ++i) views.push_back({cams[i].image, cams[i].P(), &carveMasks[i]});
-    const Eigen::AlignedBox3d box = colourfoot::silhouetteBoundingVolume(views);
+    const Eigen::AlignedBox3d box = reconstruction::silhouetteBoundingVolume(views);
     const double voxel = voxelArg > 0 ? voxelArg : box.sizes().maxCoeff() / 200;
     QElapsedTimer carveTimer;
     carveTimer.start();
-    colourfoot::HullData hull;
-    hull.grid = colourfoot::carveVolume(views, box, voxel, std::numeric_limits<double>::quiet_NaN(), {}, tolerance);
+    reconstruction::HullData hull;
+    hull.grid = reconstruction::carveVolume(views, box, voxel, std::numeric_limits<double>::quiet_NaN(), {}, tolerance);
     hull.carve_s = carveTimer.elapsed() / 1000.0;
-    const geometry::TriangleMesh voxels = colourfoot::voxelBoundaryMesh(hull.grid);
+    const geometry::TriangleMesh voxels = reconstruction::voxelBoundaryMesh(hull.grid);
     // The hull's surface: the occupancy contoured halfway between kept and carved voxel centres.
-    const geometry::TriangleMesh surface = colourfoot::occupancySurface(hull.grid);
+    const geometry::TriangleMesh surface = surface::occupancySurface(hull.grid);
     QJsonArray strictIou;
     if (!QDir().mkpath(out.filePath("reprojection")))
         throw Error(QStringLiteral("cannot create '%1/reprojection'; check that you may write there").arg(p.value("out")));
     for (std::size_t i = 0; i < views.size(); ++i) {
         hull.cameras.push_back(views[i].camera);
-        const io::GrayImage hullMask = colourfoot::projectMeshMask(surface, views[i].M, masks[i].width, masks[i].height);
+        const io::GrayImage hullMask = reconstruction::projectMeshMask(surface, views[i].M, masks[i].width, masks[i].height);
         // IoU over the pixels the view decides: undecided ones (neither silhouette nor
         // background) count for neither.
         std::size_t inter = 0, uni = 0;
@@ -129,7 +129,7 @@ int cmdCarve(const QStringList& args) {
             uni += a || b;
         }
         hull.iou.push_back(uni ? double(inter) / double(uni) : 1.0);
-        strictIou.append(colourfoot::maskIoU(hullMask, masks[i]));
+        strictIou.append(segmentation::maskIoU(hullMask, masks[i]));
         // Grey: both; red: silhouette only (carved away by another view); blue: hull only.
         io::RgbImage diff;
         diff.width = masks[i].width;
@@ -144,12 +144,12 @@ int cmdCarve(const QStringList& args) {
         }
         io::writePng(out.filePath("reprojection/" + QFileInfo(views[i].camera).completeBaseName() + ".png"), diff);
     }
-    colourfoot::HoppeOptions ho;
+    surface::HoppeOptions ho;
     ho.sampleSpacing_mm = voxel;
     ho.clampToPlatform = false;
     std::vector<std::size_t> sizes;
-    const std::vector<int> labels = colourfoot::labelComponents(hull.grid, &sizes);
-    const geometry::TriangleMesh mesh = colourfoot::hoppeSurface(colourfoot::surfacePoints(hull.grid, &labels, 1), ho);
+    const std::vector<int> labels = reconstruction::labelComponents(hull.grid, &sizes);
+    const geometry::TriangleMesh mesh = surface::hoppeSurface(reconstruction::surfacePoints(hull.grid, &labels, 1), ho);
     io::writeMesh(mesh, out.filePath("hull.ply"));
     io::writeMesh(mesh, out.filePath("hull.stl"));
     io::writeMesh(voxels, out.filePath("hull_voxels.ply"));

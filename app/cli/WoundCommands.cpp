@@ -1,7 +1,7 @@
 // pedis-cli commands of the wound review (ulcer document).
 #include "CliCommands.h"
 
-// --- wound segmentation and tissue (woundtissue) ---
+// --- wound segmentation and tissue (segmentation) ---
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -11,14 +11,14 @@
 
 #include "core/Error.h"
 #include "io/Images.h"
-#include "woundtissue/WoundKnowledge.h"
-#include "woundtissue/WoundSegmentation.h"
-#include "woundtissue/WoundTissue.h"
+#include "segmentation/wound/WoundKnowledge.h"
+#include "segmentation/wound/WoundSegmentation.h"
+#include "segmentation/wound/WoundTissue.h"
 // --- end wound segmentation and tissue ---
 
 namespace pedis::cli {
 
-// --- wound segmentation and tissue (woundtissue): `pedis-cli wound train|eval|segment` ---
+// --- wound segmentation and tissue (segmentation): `pedis-cli wound train|eval|segment` ---
 namespace {
 
 void parseWoundArgs(QCommandLineParser& p, const QString& name, const QStringList& args) {
@@ -36,8 +36,8 @@ int intOption(const QCommandLineParser& p, const QString& key, const QString& cm
     return v;
 }
 
-woundtissue::SegmentOptions segmentOptionsFrom(const QCommandLineParser& p, const QString& cmd) {
-    woundtissue::SegmentOptions o;
+segmentation::SegmentOptions segmentOptionsFrom(const QCommandLineParser& p, const QString& cmd) {
+    segmentation::SegmentOptions o;
     QVariantMap values;
     for (const QString& a : p.values("set")) {
         const int eq = int(a.indexOf('='));
@@ -55,9 +55,9 @@ woundtissue::SegmentOptions segmentOptionsFrom(const QCommandLineParser& p, cons
 }
 
 // The knowledge file when the method uses it (method net needs only its network file).
-std::shared_ptr<const woundtissue::WoundKnowledge> knowledgeFor(const woundtissue::SegmentOptions& o) {
-    if (!woundtissue::methodUsesKnowledge(o.method)) return std::make_shared<const woundtissue::WoundKnowledge>();
-    return woundtissue::loadWoundKnowledgeCached(woundtissue::resolveKnowledgePath(o.knowledgeFile));
+std::shared_ptr<const segmentation::WoundKnowledge> knowledgeFor(const segmentation::SegmentOptions& o) {
+    if (!segmentation::methodUsesKnowledge(o.method)) return std::make_shared<const segmentation::WoundKnowledge>();
+    return segmentation::loadWoundKnowledgeCached(segmentation::resolveKnowledgePath(o.knowledgeFile));
 }
 
 int woundTrain(const QStringList& args) {
@@ -78,10 +78,10 @@ int woundTrain(const QStringList& args) {
     if (!p.isSet("images") || !p.isSet("masks") || !p.isSet("out"))
         throw UsageError_{QStringLiteral("wound train: give --images DIR --masks DIR --out FILE")};
     QStringList images, masks;
-    woundtissue::pairImagesAndMasks(p.value("images"), p.value("masks"), &images, &masks,
+    segmentation::pairImagesAndMasks(p.value("images"), p.value("masks"), &images, &masks,
                                     intOption(p, "first", "train", 0, 1 << 30),
                                     intOption(p, "count", "train", -1, 1 << 30));
-    woundtissue::TrainOptions o;
+    segmentation::TrainOptions o;
     o.bitsPerChannel = intOption(p, "bits", "train", 3, 8);
     o.trees = intOption(p, "trees", "train", 1, 1000);
     o.maxDepth = intOption(p, "depth", "train", 1, 30);
@@ -95,8 +95,8 @@ int woundTrain(const QStringList& args) {
         QTextStream(stderr) << QStringLiteral("\r%1 % %2").arg(int(f * 100), 3).arg(m, -50) << Qt::flush;
         return true;
     };
-    const woundtissue::WoundKnowledge k = woundtissue::trainWoundKnowledge(images, masks, o, progress);
-    woundtissue::saveWoundKnowledge(k, p.value("out"));
+    const segmentation::WoundKnowledge k = segmentation::trainWoundKnowledge(images, masks, o, progress);
+    segmentation::saveWoundKnowledge(k, p.value("out"));
     {
         QTextStream err(stderr);
         err << Qt::endl;
@@ -121,18 +121,18 @@ int woundEval(const QStringList& args) {
     parseWoundArgs(p, "eval", args);
     if (!p.isSet("images") || !p.isSet("masks"))
         throw UsageError_{QStringLiteral("wound eval: give --images DIR --masks DIR")};
-    const woundtissue::SegmentOptions o = segmentOptionsFrom(p, "eval");
+    const segmentation::SegmentOptions o = segmentOptionsFrom(p, "eval");
     QStringList images, masks;
-    woundtissue::pairImagesAndMasks(p.value("images"), p.value("masks"), &images, &masks,
+    segmentation::pairImagesAndMasks(p.value("images"), p.value("masks"), &images, &masks,
                                     intOption(p, "first", "eval", 0, 1 << 30),
                                     intOption(p, "count", "eval", -1, 1 << 30));
     const auto k = knowledgeFor(o);
-    woundtissue::EvaluationSummary s;
+    segmentation::EvaluationSummary s;
     QElapsedTimer timer;
     timer.start();
     for (int i = 0; i < images.size(); ++i) {
-        const io::GrayImage pred = woundtissue::segmentWound(io::readRgbImage(images[i]), *k, o);
-        s.add(woundtissue::compareMasks(pred, io::readGrayImage(masks[i])));
+        const io::GrayImage pred = segmentation::segmentWound(io::readRgbImage(images[i]), *k, o);
+        s.add(segmentation::compareMasks(pred, io::readGrayImage(masks[i])));
     }
     s.finish();
     s.secondsPerImage = timer.elapsed() / 1000.0 / images.size();
@@ -161,14 +161,14 @@ int woundSegment(const QStringList& args) {
     parseWoundArgs(p, "segment", args);
     if (p.positionalArguments().size() != 1 || !p.isSet("out"))
         throw UsageError_{QStringLiteral("wound segment: give IMAGE --out MASK.png")};
-    const woundtissue::SegmentOptions o = segmentOptionsFrom(p, "segment");
+    const segmentation::SegmentOptions o = segmentOptionsFrom(p, "segment");
     const auto k = knowledgeFor(o);
     const io::RgbImage photo = io::readRgbImage(p.positionalArguments().first());
-    const io::GrayImage mask = woundtissue::segmentWound(photo, *k, o);
+    const io::GrayImage mask = segmentation::segmentWound(photo, *k, o);
     io::writePng(p.value("out"), mask);
-    woundtissue::TissueOptions to;
+    segmentation::TissueOptions to;
     to.exudateScore = intOption(p, "exudate", "segment", 0, 3);
-    const woundtissue::TissueResult t = woundtissue::classifyTissue(photo, mask, to);
+    const segmentation::TissueResult t = segmentation::classifyTissue(photo, mask, to);
     if (p.isSet("tissue")) io::writePng(p.value("tissue"), t.labels);
     const QJsonObject j{{"method", o.method}, {"wound_pixels", double(t.woundPixels)},
                         {"tissue", QJsonObject{{"granulation", t.granulation}, {"slough", t.slough},

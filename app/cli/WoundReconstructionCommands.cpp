@@ -12,7 +12,7 @@
 #include "CliCommands.h"
 #include "core/Error.h"
 #include "core/Pipeline.h"
-#include "wound/ChessboardCalibration.h"
+#include "calibration/chessboard/ChessboardCalibration.h"
 #include "wound/WoundData.h"
 #include "wound/WoundWorkflow.h"
 #include "workflows/Workflows.h"
@@ -38,7 +38,7 @@ int cmdCalibrate(const QStringList& args) {
         throw UsageError_{QStringLiteral("calibrate: the only pattern is 'chessboard' (pedis-cli calibrate chessboard --images DIR --out camera.json)")};
     if (!p.isSet("images") || !p.isSet("out"))
         throw UsageError_{QStringLiteral("calibrate chessboard: give --images DIR and --out camera.json")};
-    wound::ChessboardOptions o;
+    calibration::ChessboardOptions o;
     QVariantMap values{{"images", p.value("images")}, {"square_mm", p.value("squares-mm")},
                        {"cols", p.value("cols")}, {"rows", p.value("rows")},
                        {"k3", p.isSet("k3")}, {"fix_aspect_ratio", p.isSet("fix-aspect-ratio")}};
@@ -46,14 +46,14 @@ int cmdCalibrate(const QStringList& args) {
         throw UsageError_{QStringLiteral("calibrate chessboard: ") + err};
     // Photo by photo as the GUI's chessboard wizard: the board found or why not, then each
     // used photo's reprojection error.
-    std::vector<wound::ChessboardDetection> detections;
-    for (const QString& photo : wound::chessboardPhotos(o.images)) {
-        wound::ChessboardDetection d = wound::detectChessboard(photo, o);
+    std::vector<calibration::ChessboardDetection> detections;
+    for (const QString& photo : calibration::chessboardPhotos(o.images)) {
+        calibration::ChessboardDetection d = calibration::detectChessboard(photo, o);
         if (d.width == 0) throw Error(QStringLiteral("calibrate chessboard: ") + d.reason);
         d.photo = photo;
         detections.push_back(std::move(d));
     }
-    const wound::CameraCalibration c = wound::calibrateFromDetections(detections, o);
+    const wound::CameraCalibration c = calibration::calibrateFromDetections(detections, o);
     wound::writeCameraFile(c, p.value("out"));
     if (p.isSet("json")) {
         printLine(json(wound::toJson(c)));
@@ -75,8 +75,8 @@ int cmdCalibrate(const QStringList& args) {
         }
         printLine(QStringLiteral("rms %1 px: %2 (threshold %3 px)")
                       .arg(c.rms_px, 0, 'f', 4)
-                      .arg(c.rms_px <= wound::kChessboardPassRms_px ? QStringLiteral("pass") : QStringLiteral("above the threshold"))
-                      .arg(wound::kChessboardPassRms_px));
+                      .arg(c.rms_px <= calibration::kChessboardPassRms_px ? QStringLiteral("pass") : QStringLiteral("above the threshold"))
+                      .arg(calibration::kChessboardPassRms_px));
         printLine(QStringLiteral("camera file written to %1").arg(p.value("out")));
     }
     return Success;

@@ -14,7 +14,7 @@
 #include "core/Error.h"
 #include "io/Images.h"
 #include "io/MeshIO.h"
-#include "woundtissue/WoundTissue.h"
+#include "segmentation/wound/WoundTissue.h"
 
 namespace pedis::report {
 namespace {
@@ -262,7 +262,7 @@ void drawWoundImages(Layout& l, QPainter& p, const exports::SessionRecord& r, Re
     QImage tissueMap = shown.convertToFormat(QImage::Format_Grayscale8).convertToFormat(QImage::Format_RGB32);
     QString legend;
     if (!mask.empty()) {
-        const woundtissue::TissueResult t = woundtissue::classifyTissue(photo, mask, woundtissue::TissueOptions{});
+        const segmentation::TissueResult t = segmentation::classifyTissue(photo, mask, segmentation::TissueOptions{});
         // Outline: wound pixels (at the shown scale) with a non-wound neighbour, drawn 2 px wide.
         const auto inside = [&](int x, int y) {
             const int u = crop.left() + int(x / s), v = crop.top() + int(y / s);

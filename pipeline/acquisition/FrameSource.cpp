@@ -1,4 +1,4 @@
-#include "FrameSource.h"
+#include "acquisition/FrameSource.h"
 
 #include <QElapsedTimer>
 

@@ -1,4 +1,4 @@
-#include "RgbdCapture.h"
+#include "acquisition/RgbdCapture.h"
 
 #include <QCoreApplication>
 #include <QDir>

@@ -1,4 +1,4 @@
-#include "SequentialCapture.h"
+#include "acquisition/SequentialCapture.h"
 
 #include <QDateTime>
 #include <QDir>

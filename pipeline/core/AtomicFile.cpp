@@ -1,9 +1,9 @@
-#include "AtomicFile.h"
+#include "core/AtomicFile.h"
 
 #include <QFile>
 #include <QSaveFile>
 
-#include "Error.h"
+#include "core/Error.h"
 
 namespace pedis {
 

@@ -1,4 +1,4 @@
-#include "Pipeline.h"
+#include "core/Pipeline.h"
 
 #ifdef Q_OS_LINUX
 #include <sys/resource.h>

@@ -17,7 +17,7 @@
 #include <QThreadPool>
 #include <memory>
 
-#include "Stage.h"
+#include "core/Stage.h"
 
 namespace pedis::core {
 

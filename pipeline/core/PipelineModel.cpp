@@ -1,4 +1,4 @@
-#include "PipelineModel.h"
+#include "core/PipelineModel.h"
 
 namespace pedis::core {
 

@@ -4,7 +4,7 @@
 #include <QAbstractTableModel>
 #include <QPointer>
 
-#include "Pipeline.h"
+#include "core/Pipeline.h"
 
 namespace pedis::core {
 

@@ -1,4 +1,4 @@
-#include "Session.h"
+#include "core/Session.h"
 
 #include <QCoreApplication>
 #include <QDateTime>
@@ -10,9 +10,9 @@
 #include <functional>
 #include <map>
 
-#include "AtomicFile.h"
-#include "Error.h"
-#include "SessionAutosave.h"
+#include "core/AtomicFile.h"
+#include "core/Error.h"
+#include "core/SessionAutosave.h"
 
 namespace pedis::core {
 namespace {

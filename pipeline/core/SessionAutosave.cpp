@@ -1,4 +1,4 @@
-#include "SessionAutosave.h"
+#include "core/SessionAutosave.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -8,8 +8,8 @@
 #include <QStandardPaths>
 #include <algorithm>
 
-#include "AtomicFile.h"
-#include "Error.h"
+#include "core/AtomicFile.h"
+#include "core/Error.h"
 
 namespace pedis::core {
 namespace {

@@ -24,8 +24,8 @@
 #include <memory>
 #include <typeindex>
 
-#include "Error.h"
-#include "Options.h"
+#include "core/Error.h"
+#include "core/Options.h"
 
 namespace pedis::core {
 

@@ -1,4 +1,4 @@
-#include "Versions.h"
+#include "core/Versions.h"
 
 #include <pcl/pcl_config.h>
 #include <vtkVersion.h>

@@ -1,4 +1,4 @@
-#include "Camera.h"
+#include "geometry/Camera.h"
 
 #include <QJsonArray>
 #include <cmath>

@@ -1,4 +1,6 @@
-#include "Mesh.h"
+#include "geometry/Mesh.h"
+
+#include <QCoreApplication>
 
 namespace pedis::geometry {
 
@@ -26,6 +28,12 @@ QString MeshData::summary() const {
 
 QString CloudData::summary() const {
     return QStringLiteral("cloud: %1 points").arg(cloud.points_mm.size());
+}
+
+QString CameraClouds::summary() const {
+    std::size_t n = 0;
+    for (const auto& c : clouds) n += c.size();
+    return QCoreApplication::translate("Stages", "%1 clouds, %2 points").arg(clouds.size()).arg(n);
 }
 
 }  // namespace pedis::geometry

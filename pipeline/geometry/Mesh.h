@@ -54,4 +54,12 @@ struct CloudData : core::Data {
     QString summary() const override;
 };
 
+/// One cloud per camera of a rig, in the world frame (mm).
+struct CameraClouds : core::Data {
+    std::vector<geometry::PointCloud> clouds;  ///< one per camera, world frame (mm)
+    std::vector<QString> cameras;
+    std::vector<Eigen::Vector3f> viewpoints_mm;  ///< camera centres, world mm (normal orientation)
+    QString summary() const override;
+};
+
 }  // namespace pedis::geometry

@@ -1,4 +1,4 @@
-#include "PointIndex.h"
+#include "geometry/PointIndex.h"
 
 #include <nanoflann.hpp>
 

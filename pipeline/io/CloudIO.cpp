@@ -1,4 +1,4 @@
-#include "CloudIO.h"
+#include "io/CloudIO.h"
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/conversions.h>

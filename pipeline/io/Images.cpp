@@ -1,4 +1,4 @@
-#include "Images.h"
+#include "io/Images.h"
 
 #include <QFile>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "MeshIO.h"
+#include "io/MeshIO.h"
 
 #include <vtkNew.h>
 #include <vtkOBJReader.h>

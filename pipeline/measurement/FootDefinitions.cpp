@@ -1,4 +1,4 @@
-#include "FootDefinitions.h"
+#include "measurement/FootDefinitions.h"
 
 #include <QCoreApplication>
 

@@ -1,4 +1,4 @@
-#include "FootMeasurement.h"
+#include "measurement/FootMeasurement.h"
 
 #include <Eigen/Geometry>
 #include <QCoreApplication>
@@ -11,8 +11,8 @@
 #include <opencv2/imgproc.hpp>
 #include <unordered_map>
 
-#include "FootReview.h"
-#include "MeshSection.h"
+#include "measurement/FootReview.h"
+#include "measurement/MeshSection.h"
 #include "core/Error.h"
 
 namespace pedis::measurement {

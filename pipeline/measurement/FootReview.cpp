@@ -1,4 +1,4 @@
-#include "FootReview.h"
+#include "measurement/FootReview.h"
 
 #include <Eigen/Geometry>
 #include <QCoreApplication>

@@ -1,4 +1,4 @@
-#include "MeasureFootStage.h"
+#include "measurement/MeasureFootStage.h"
 
 #include <QCoreApplication>
 

@@ -1,4 +1,4 @@
-#include "MeasurementDefinitions.h"
+#include "measurement/MeasurementDefinitions.h"
 
 #include <QCoreApplication>
 

@@ -1,4 +1,4 @@
-#include "MeshSection.h"
+#include "measurement/MeshSection.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "Connection.h"
+#include "records/Connection.h"
 
 #include <QDir>
 #include <QRegularExpression>

@@ -1,4 +1,4 @@
-#include "FollowUp.h"
+#include "records/FollowUp.h"
 
 #include <QJsonArray>
 #include <QSet>

@@ -1,4 +1,4 @@
-#include "RecordsDb.h"
+#include "records/RecordsDb.h"
 
 #include <QDateTime>
 #include <QDir>

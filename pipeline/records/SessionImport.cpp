@@ -1,4 +1,4 @@
-#include "SessionImport.h"
+#include "records/SessionImport.h"
 
 #include <QDir>
 #include <QFileInfo>

@@ -1,4 +1,4 @@
-#include "SessionLink.h"
+#include "records/SessionLink.h"
 
 #include <QDir>
 #include <QFileInfo>

@@ -1,4 +1,4 @@
-#include "ColourMap.h"
+#include "render/ColourMap.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "Image.h"
+#include "render/Image.h"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>

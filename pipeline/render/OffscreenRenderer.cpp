@@ -1,4 +1,4 @@
-#include "OffscreenRenderer.h"
+#include "render/OffscreenRenderer.h"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>

@@ -1,4 +1,4 @@
-#include "VtkConvert.h"
+#include "render/VtkConvert.h"
 
 #include <vtkActor.h>
 

@@ -1,6 +1,6 @@
 #pragma once
-// Parametric left and right foot phantoms (our own construction, no third-party mesh), and
-// placement of any foot mesh on the platform.
+// Parametric left and right foot phantoms (our own construction, no third-party mesh); their
+// placement on the platform is measurement/FootPlacement.h.
 //
 // World frame (mm): origin at the platform centre, Y up, Z from heel to toe, X = Y x Z (to the
 // subject's left). The sole stands on y = 0. The right foot is on the -X side of the platform
@@ -14,6 +14,7 @@
 
 #include "core/Options.h"
 #include "geometry/Mesh.h"
+#include "measurement/FootPlacement.h"
 
 namespace pedis::simulation {
 
@@ -51,43 +52,11 @@ struct FootPhantomParams {
     }
 };
 
-enum class Foot { Left, Right };
-QString footName(Foot foot);  ///< "left" / "right"
-
 /// One right foot in its own frame: pternion at z = 0 on x = 0, sole on y = 0, the foot axis
 /// (pternion to the 2nd toe tip) along +Z, medial side towards +X. Watertight, outward normals.
 geometry::TriangleMesh makeRightFootLocal(const FootPhantomParams& params);
 
-/// Mirrors a foot mesh across x = 0 (right <-> left), keeping triangles outward-facing.
-geometry::TriangleMesh mirrorX(const geometry::TriangleMesh& mesh);
-
-struct FootPair {
-    geometry::TriangleMesh left, right;  ///< world frame, on the platform
-    QString source;                      ///< "parametric" or the mesh file
-    QJsonObject description;             ///< parameters or placement, for ground_truth.json
-};
-
 /// Both parametric feet placed on the platform: heels at z = -L/2, medial borders feet_gap apart.
-FootPair makeFootPair(const FootPhantomParams& params);
-
-/// Any foot mesh (STL/PLY/OBJ, mm): finds its sole, long axis, heel-to-toe direction and side
-/// from the geometry, stands it on y = 0 along +Z and mirrors it for the other foot. Throws
-/// pedis::Error when the mesh does not look like one foot (what was found, what to do).
-FootPair placeFootMesh(const geometry::TriangleMesh& mesh, const QString& source,
-                       double feetGap_mm = 100);
-/// The same with an explicit pose: the given foot stands exactly at p_world = T_world_file *
-/// p_file (its side is read from its anatomy) and the other foot is its mirror image across the
-/// platform's mid-plane x = 0. Throws pedis::Error when the placed foot does not stand on y = 0
-/// or crosses x = 0.
-FootPair placeFootMesh(const geometry::TriangleMesh& mesh, const QString& source,
-                       const Eigen::Matrix4d& T_world_file);
-
-/// The pose found by placeFootMesh: p_world = R * p_file + t for the mesh as given.
-struct Placement {
-    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-    Eigen::Vector3d t = Eigen::Vector3d::Zero();
-    Foot side = Foot::Right;  ///< which foot the given mesh is
-};
-Placement findFootPlacement(const geometry::TriangleMesh& mesh);
+measurement::FootPair makeFootPair(const FootPhantomParams& params);
 
 }  // namespace pedis::simulation

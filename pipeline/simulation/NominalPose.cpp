@@ -1,4 +1,4 @@
-#include "NominalPose.h"
+#include "simulation/NominalPose.h"
 
 #include <cmath>
 

@@ -1,4 +1,6 @@
-#include "RgbdRig.h"
+#include "simulation/RgbdRig.h"
+
+#include "geometry/MeshBuilders.h"
 
 #include "simulation/Random.h"
 
@@ -69,39 +71,39 @@ namespace {
 
 void addRig(RgbdScene& s, const RgbdRig& rig) {
     // Platform: a dark mat 640 x 640 mm, top at y = 0.
-    appendMesh(s.mesh, boxMesh({-320, -20, -320}, {320, 0, 320}));
+    geometry::appendMesh(s.mesh, geometry::boxMesh({-320, -20, -320}, {320, 0, 320}));
     s.part.resize(s.mesh.triangles.size(), RgbdScene::Platform);
     // Each camera body (110 x 30 x 25 mm) on a bracket post from the platform up to it.
     for (const auto& c : rig.cameras) {
         const Eigen::Vector3f p = c.T_world_camera.translation().cast<float>();
-        appendMesh(s.mesh, boxMesh(p - Eigen::Vector3f(15, p.y() + 20, 15),
+        geometry::appendMesh(s.mesh, geometry::boxMesh(p - Eigen::Vector3f(15, p.y() + 20, 15),
                                    Eigen::Vector3f(p.x() + 15, p.y() - 14, p.z() + 15)));
-        geometry::TriangleMesh body = boxMesh({-55, -14, -12}, {55, 14, 12});
+        geometry::TriangleMesh body = geometry::boxMesh({-55, -14, -12}, {55, 14, 12});
         const Eigen::Matrix3f R = c.T_world_camera.rotation().cast<float>();
         for (auto& v : body.vertices_mm) v = R * v + p - R.col(2) * 13.f;  // behind the lens
-        appendMesh(s.mesh, body);
+        geometry::appendMesh(s.mesh, body);
     }
     s.part.resize(s.mesh.triangles.size(), RgbdScene::Rig);
 }
 
 }  // namespace
 
-RgbdScene RgbdScene::withFeet(const FootPair& feet, const RgbdRig& rig) {
+RgbdScene RgbdScene::withFeet(const measurement::FootPair& feet, const RgbdRig& rig) {
     RgbdScene s;
     addRig(s, rig);
-    appendMesh(s.mesh, feet.left);
-    appendMesh(s.mesh, feet.right);
+    geometry::appendMesh(s.mesh, feet.left);
+    geometry::appendMesh(s.mesh, feet.right);
     s.part.resize(s.mesh.triangles.size(), Foot);
     s.mirroredFeet = feet.left;
-    appendMesh(s.mirroredFeet, feet.right);
+    geometry::appendMesh(s.mirroredFeet, feet.right);
     for (auto& v : s.mirroredFeet.vertices_mm) v.y() = -v.y();
     return s;
 }
 
-RgbdScene RgbdScene::withTower(const TowerBlock& tower, const RgbdRig& rig) {
+RgbdScene RgbdScene::withTower(const calibration::TowerBlock& tower, const RgbdRig& rig) {
     RgbdScene s;
     addRig(s, rig);
-    appendMesh(s.mesh, tower.mesh());
+    geometry::appendMesh(s.mesh, tower.mesh());
     s.part.resize(s.mesh.triangles.size(), Tower);
     s.tower = tower;
     s.hasTower = true;
@@ -113,13 +115,13 @@ RgbdSimulator::RgbdSimulator(RgbdRig rig, RgbdScene scene, RgbdNoiseModel noise)
     const double cosGrazing = std::cos(noise_.grazingLimit_deg * M_PI / 180);
     for (const auto& cam : rig_.cameras) {
         View v;
-        v.raster = rasterize(scene_.mesh, cam);
-        const RasterFrame& r = v.raster;
+        v.raster = render::rasterize(scene_.mesh, cam);
+        const render::RasterFrame& r = v.raster;
         const std::size_t n = std::size_t(r.width) * r.height;
         v.depth.assign(n, 0.f);
         v.irIdeal.assign(n, 3.f);  // dark room
-        RasterFrame mirror;
-        if (!scene_.mirroredFeet.triangles.empty()) mirror = rasterize(scene_.mirroredFeet, cam);
+        render::RasterFrame mirror;
+        if (!scene_.mirroredFeet.triangles.empty()) mirror = render::rasterize(scene_.mirroredFeet, cam);
         const Eigen::Matrix3f R_world_camera = cam.T_world_camera.rotation().cast<float>();
         for (int y = 0; y < r.height; ++y)
             for (int x = 0; x < r.width; ++x) {

@@ -16,8 +16,8 @@
 #include "core/Options.h"
 #include "geometry/Camera.h"
 #include "simulation/FootPhantom.h"
-#include "simulation/Rasterizer.h"
-#include "simulation/TowerBlock.h"
+#include "render/Rasterizer.h"
+#include "calibration/tower/TowerBlock.h"
 
 namespace pedis::simulation {
 
@@ -70,11 +70,11 @@ struct RgbdScene {
     geometry::TriangleMesh mesh;           ///< world mm
     std::vector<std::uint8_t> part;        ///< per triangle
     geometry::TriangleMesh mirroredFeet;   ///< the feet mirrored in the platform (reflections)
-    TowerBlock tower;
+    calibration::TowerBlock tower;
     bool hasTower = false;
 
-    static RgbdScene withFeet(const FootPair& feet, const RgbdRig& rig = defaultRgbdRig());
-    static RgbdScene withTower(const TowerBlock& tower = {}, const RgbdRig& rig = defaultRgbdRig());
+    static RgbdScene withFeet(const measurement::FootPair& feet, const RgbdRig& rig = defaultRgbdRig());
+    static RgbdScene withTower(const calibration::TowerBlock& tower = {}, const RgbdRig& rig = defaultRgbdRig());
 };
 
 struct RgbdFrame {
@@ -89,13 +89,13 @@ public:
     const RgbdRig& rig() const { return rig_; }
     /// Noise-free depth (float mm, 0 = invalid after range and grazing checks) of camera `i`.
     const std::vector<float>& idealDepth(int camera) const { return views_[std::size_t(camera)].depth; }
-    const RasterFrame& raster(int camera) const { return views_[std::size_t(camera)].raster; }
+    const render::RasterFrame& raster(int camera) const { return views_[std::size_t(camera)].raster; }
     /// One captured frame: independent noise for every (seed, camera, frameIndex).
     RgbdFrame frame(int camera, std::uint64_t seed, int frameIndex) const;
 
 private:
     struct View {
-        RasterFrame raster;
+        render::RasterFrame raster;
         std::vector<float> depth;      // ideal depth incl. reflections, 0 invalid
         std::vector<float> irIdeal;    // 0-255
         std::vector<std::uint8_t> edge;       // 1 at depth edges

@@ -1,4 +1,4 @@
-#include "RgbdSession.h"
+#include "simulation/RgbdSession.h"
 
 #include <Eigen/Geometry>
 #include <QDir>
@@ -73,13 +73,13 @@ void captureAll(const RgbdSimulator& sim, const QString& root, int frames, std::
 
 }  // namespace
 
-QJsonObject feetGroundTruth(const FootPair& feet) {
+QJsonObject feetGroundTruth(const measurement::FootPair& feet) {
     QJsonObject gt{{"units", "mm"}};
-    for (const Foot foot : {Foot::Left, Foot::Right}) {
-        const auto& mesh = foot == Foot::Left ? feet.left : feet.right;
-        const auto side = foot == Foot::Left ? measurement::FootSide::Left : measurement::FootSide::Right;
+    for (const measurement::Foot foot : {measurement::Foot::Left, measurement::Foot::Right}) {
+        const auto& mesh = foot == measurement::Foot::Left ? feet.left : feet.right;
+        const auto side = foot == measurement::Foot::Left ? measurement::FootSide::Left : measurement::FootSide::Right;
         const auto landmarks = measurement::detectLandmarks(mesh, side, {});
-        gt[footName(foot)] = measurement::toJson(measurement::measureFoot(mesh, landmarks, {}));
+        gt[measurement::footName(foot)] = measurement::toJson(measurement::measureFoot(mesh, landmarks, {}));
     }
     return gt;
 }
@@ -92,10 +92,10 @@ void writeRgbdSession(const QString& dir, const RgbdSimOptions& o, std::uint64_t
         throw Error(QStringLiteral("frames per camera must be 1-600 (got %1)").arg(o.frames));
     const auto report = [&](double f, const QString& m) { return !progress || progress(f, m); };
     report(0.0, QStringLiteral("building the phantom"));
-    const FootPair feet = o.phantomMesh.isEmpty() ? makeFootPair(o.phantom)
+    const measurement::FootPair feet = o.phantomMesh.isEmpty() ? makeFootPair(o.phantom)
                           : o.phantomPose.isEmpty()
-                              ? placeFootMesh(io::readMesh(o.phantomMesh), o.phantomMesh, o.phantom.feetGap_mm)
-                              : placeFootMesh(io::readMesh(o.phantomMesh), o.phantomMesh,
+                              ? measurement::placeFootMesh(io::readMesh(o.phantomMesh), o.phantomMesh, o.phantom.feetGap_mm)
+                              : measurement::placeFootMesh(io::readMesh(o.phantomMesh), o.phantomMesh,
                                               io::readPose4x4(o.phantomPose));
     const RgbdRig rig = defaultRgbdRig();
     if (!QDir().mkpath(dir)) throw Error(QStringLiteral("cannot create the folder '%1'; check the path and that you may write there").arg(dir));

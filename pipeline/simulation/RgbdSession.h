@@ -36,6 +36,6 @@ void writeRgbdSession(const QString& dir, const RgbdSimOptions& options, std::ui
 
 /// Ground truth of a foot pair: per foot the landmarks and the eight measurements computed on
 /// the exact surface (schema of measurements.json: "left", "right", "units").
-QJsonObject feetGroundTruth(const FootPair& feet);
+QJsonObject feetGroundTruth(const measurement::FootPair& feet);
 
 }  // namespace pedis::simulation

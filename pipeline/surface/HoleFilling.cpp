@@ -1,4 +1,4 @@
-#include "HoleFilling.h"
+#include "surface/HoleFilling.h"
 
 #include <QCoreApplication>
 #include <algorithm>

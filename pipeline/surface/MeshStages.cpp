@@ -1,32 +1,11 @@
-#include "MeshStages.h"
+#include "surface/MeshStages.h"
 
 #include <Eigen/Geometry>
-#include <QFileInfo>
 #include <algorithm>
 #include <unordered_map>
 
-#include "io/MeshIO.h"
 
 namespace pedis::surface {
-
-QString LoadMeshStage::title() const { return QCoreApplication::translate("Stages", "Load mesh"); }
-
-QString LoadMeshStage::validate() const {
-    if (options_.path.isEmpty())
-        return QCoreApplication::translate("Stages",
-                                           "no mesh file chosen: open a mesh (STL, PLY or OBJ)");
-    return {};
-}
-
-std::shared_ptr<const geometry::MeshData> LoadMeshStage::compute(core::StageContext& ctx) const {
-    ctx.progress(0.0, QCoreApplication::translate("Stages", "reading %1")
-                          .arg(QFileInfo(options_.path).fileName()));
-    auto out = std::make_shared<geometry::MeshData>();
-    out->mesh = io::readMesh(options_.path, options_.scaleToMm);
-    out->source = options_.path;
-    ctx.progress(1.0);
-    return out;
-}
 
 MeshReport checkMesh(const geometry::TriangleMesh& mesh) {
     MeshReport r;

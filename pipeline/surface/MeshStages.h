@@ -1,27 +1,9 @@
 #pragma once
-// Generic mesh stages available to every workflow: load a mesh file, check and measure a mesh.
+// Generic mesh stage available to every workflow: check and measure a mesh.
 #include "core/Stage.h"
 #include "geometry/Mesh.h"
 
 namespace pedis::surface {
-
-struct LoadMeshOptions {
-    QString path;           ///< STL, PLY or OBJ
-    double scaleToMm = 1.0; ///< 1 for files in mm, 1000 for files in metres
-    static void describe(core::OptionBinder<LoadMeshOptions>& b) {
-        b.text("path", &LoadMeshOptions::path, "Mesh file to load (STL, PLY or OBJ)");
-        b.real("scale_to_mm", &LoadMeshOptions::scaleToMm, "", 1e-3, 1e4,
-               "Factor from the file's unit to millimetres (1000 for metres)");
-    }
-};
-
-class LoadMeshStage : public core::TypedStage<LoadMeshStage, LoadMeshOptions, geometry::MeshData> {
-public:
-    QString typeName() const override { return QStringLiteral("io.load_mesh"); }
-    QString title() const override;
-    QString validate() const override;
-    std::shared_ptr<const geometry::MeshData> compute(core::StageContext& ctx) const override;
-};
 
 /// Surface checks a clinician and the later stages rely on.
 struct MeshReport : core::Data {

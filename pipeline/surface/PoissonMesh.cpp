@@ -1,4 +1,4 @@
-#include "PoissonMesh.h"
+#include "surface/PoissonMesh.h"
 
 #include <pcl/conversions.h>
 #include <pcl/features/normal_3d.h>

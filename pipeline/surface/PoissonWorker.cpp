@@ -1,4 +1,4 @@
-#include "PoissonWorker.h"
+#include "surface/PoissonWorker.h"
 
 #include <pcl/conversions.h>
 #include <pcl/point_types.h>

@@ -1,35 +1,38 @@
-#include "StageRegistry.h"
+#include "workflows/StageRegistry.h"
 
 #include <map>
 
 #include "acquisition/RgbdCapture.h"
 #include "measurement/MeasureFootStage.h"
-#include "calibration/TowerCalibration.h"
-#include "colourfoot/Fusion.h"
-#include "colourfoot/HoppeSurface.h"
-#include "colourfoot/HsiSegmentation.h"
-#include "colourfoot/LineGridCalibration.h"
-#include "colourfoot/SurfaceIoU.h"
-#include "colourfoot/VisualHull.h"
-#include "reconstruction/CloudFiles.h"
-#include "reconstruction/DepthClouds.h"
-#include "reconstruction/FeetRegistration.h"
-#include "reconstruction/FootStages.h"
-#include "reconstruction/ReflectionFilter.h"
-#include "simulation/PlaceFootStage.h"
+#include "calibration/tower/TowerCalibration.h"
+#include "reconstruction/colour/Fusion.h"
+#include "surface/HoppeSurface.h"
+#include "segmentation/HsiSegmentation.h"
+#include "calibration/linegrid/LineGridCalibration.h"
+#include "reconstruction/colour/SurfaceIoU.h"
+#include "reconstruction/colour/VisualHull.h"
+#include "io/CloudFiles.h"
+#include "reconstruction/rgbd/DepthClouds.h"
+#include "reconstruction/rgbd/FeetRegistration.h"
+#include "calibration/ApplyCalibration.h"
+#include "io/LoadMesh.h"
+#include "io/LoadWoundPhoto.h"
+#include "reconstruction/rgbd/FootStages.h"
+#include "reconstruction/rgbd/ReflectionFilter.h"
+#include "measurement/PlaceFootStage.h"
 #include "surface/HoleFilling.h"
 #include "surface/MeshStages.h"
 #include "surface/PoissonMesh.h"
 #include "wound/BundleAdjustment.h"
-#include "wound/ChessboardCalibration.h"
+#include "calibration/chessboard/ChessboardCalibration.h"
 #include "wound/DenseStereo.h"
 #include "wound/MarkerScale.h"
 #include "wound/TwoViewReconstruction.h"
 #include "wound/WoundMeasurement.h"
 #include "wound/WoundMesh.h"
 #include "wound/WoundTissueStage.h"
-#include "woundtissue/WoundSegmentation.h"
-#include "woundtissue/WoundTissue.h"
+#include "segmentation/wound/WoundSegmentation.h"
+#include "segmentation/wound/WoundTissue.h"
 
 namespace pedis::workflows {
 namespace {
@@ -46,29 +49,29 @@ const std::map<QString, Factory>& registry() {
     static const std::map<QString, Factory> factories = {
         entry<acquisition::AverageFramesStage>(),
         entry<reconstruction::DepthToCloudsStage>(),
-        entry<reconstruction::LoadCloudsStage>(),
+        entry<io::LoadCloudsStage>(),
         entry<calibration::TowerCalibrationStage>(),
         entry<calibration::SessionTowerCalibrationStage>(),
-        entry<reconstruction::ApplyCalibrationStage>(),
+        entry<calibration::ApplyCalibrationStage>(),
         entry<reconstruction::ReflectionFilterStage>(),
         entry<reconstruction::RegisterFeetStage>(),
         entry<reconstruction::SelectFootStage>(),
-        entry<surface::LoadMeshStage>(),
+        entry<io::LoadMeshStage>(),
         entry<surface::MeshCheckStage>(),
         entry<surface::FillHolesStage>(),
         entry<surface::PoissonStage>(),
         entry<measurement::MeasureFootStage>(),
-        entry<simulation::PlaceFootStage>(),
-        entry<colourfoot::LineGridCalibrationStage>(),
-        entry<colourfoot::HsiSegmentationStage>(),
-        entry<colourfoot::CarveStage>(),
-        entry<colourfoot::HullFootStage>(),
-        entry<colourfoot::HoppeStage>(),
-        entry<colourfoot::SessionRgbdStage>(),
-        entry<colourfoot::FuseRgbdStage>(),
-        entry<colourfoot::FusedMeshStage>(),
-        entry<colourfoot::SurfaceIoUStage>(),
-        entry<wound::ChessboardCalibrationStage>(),
+        entry<measurement::PlaceFootStage>(),
+        entry<calibration::LineGridCalibrationStage>(),
+        entry<segmentation::HsiSegmentationStage>(),
+        entry<reconstruction::CarveStage>(),
+        entry<reconstruction::HullFootStage>(),
+        entry<surface::HoppeStage>(),
+        entry<reconstruction::SessionRgbdStage>(),
+        entry<reconstruction::FuseRgbdStage>(),
+        entry<reconstruction::FusedMeshStage>(),
+        entry<reconstruction::SurfaceIoUStage>(),
+        entry<calibration::ChessboardCalibrationStage>(),
         entry<wound::TwoViewStage>(),
         entry<wound::MarkerScaleStage>(),
         entry<wound::BundleAdjustmentStage>(),
@@ -76,9 +79,9 @@ const std::map<QString, Factory>& registry() {
         entry<wound::WoundMeshStage>(),
         entry<wound::WoundMeasureStage>(),
         entry<wound::ReconstructionTissueStage>(),
-        entry<woundtissue::LoadWoundPhotoStage>(),
-        entry<woundtissue::SegmentWoundStage>(),
-        entry<woundtissue::WoundTissueStage>(),
+        entry<io::LoadWoundPhotoStage>(),
+        entry<segmentation::SegmentWoundStage>(),
+        entry<segmentation::WoundTissueStage>(),
     };
     return factories;
 }

@@ -1,6 +1,6 @@
-#include "Workflows.h"
+#include "workflows/Workflows.h"
 
-#include "reconstruction/DepthClouds.h"
+#include "reconstruction/rgbd/DepthClouds.h"
 #include "workflows/StageRegistry.h"
 
 namespace pedis::workflows {
@@ -66,13 +66,13 @@ void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
                           {{"calibration", "calibration"}, {"silhouettes", "silhouettes"}});
         // §4 fusion: the session's RGB-D clouds (when it has any) registered onto each foot's
         // hull and merged with it, meshed by Poisson; without clouds the hull alone, by Hoppe.
-        pipeline.addStage("rgbd", createStage("io.session_rgbd"));
+        pipeline.addStage("rgbd", createStage("reconstruction.session_rgbd"));
         for (const QString foot : {QStringLiteral("left"), QStringLiteral("right")}) {
             pipeline.addStage(foot, createStage("reconstruction.hull_foot"), {{"hull", "hull"}});
             pipeline.setOptions(foot, {{"foot", foot}});
             pipeline.addStage(foot + "_fused", createStage("reconstruction.fuse_rgbd"), {{"hull", foot}, {"rgbd", "rgbd"}});
             pipeline.setOptions(foot + "_fused", {{"foot", foot}});
-            pipeline.addStage(foot + "_mesh", createStage("surface.fused_mesh"), {{"cloud", foot + "_fused"}});
+            pipeline.addStage(foot + "_mesh", createStage("reconstruction.fused_mesh"), {{"cloud", foot + "_fused"}});
             pipeline.addStage(foot + "_measure", createStage("measurement.foot"), {{"mesh", foot + "_mesh"}});
             pipeline.setOptions(foot + "_measure", {{"side", foot}});
         }
@@ -84,12 +84,12 @@ void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
     if (id == "foot-mesh") {  // a foot mesh file: stand it on the platform and measure it
         pipeline.addStage("load", createStage("io.load_mesh"));
         pipeline.addStage("check", createStage("surface.mesh_check"), {{"mesh", "load"}});
-        pipeline.addStage("place", createStage("geometry.place_foot"), {{"mesh", "load"}});
+        pipeline.addStage("place", createStage("measurement.place_foot"), {{"mesh", "load"}});
         pipeline.addStage("measure", createStage("measurement.foot"), {{"mesh", "place"}});
         return;
     }
     if (id == "wound") {  // ulcer document ch. 2-3: calibration, two views, marker scale, mesh, measurements
-        pipeline.addStage("calibration", createStage("wound.calibrate_chessboard"));
+        pipeline.addStage("calibration", createStage("calibration.chessboard"));
         pipeline.addStage("two_view", createStage("wound.two_view"), {{"calibration", "calibration"}});
         pipeline.addStage("scale", createStage("wound.marker_scale"), {{"reconstruction", "two_view"}});
         // Photos 3+: one bundle adjustment of every pose and sparse point, on the marker's scale.

@@ -10,7 +10,7 @@
 #include <QStringList>
 
 #include "core/Pipeline.h"
-#include "reconstruction/ReflectionFilter.h"
+#include "reconstruction/rgbd/ReflectionFilter.h"
 
 namespace pedis::workflows {
 

@@ -1,4 +1,4 @@
-#include "BundleAdjustment.h"
+#include "wound/BundleAdjustment.h"
 
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>

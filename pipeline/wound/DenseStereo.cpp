@@ -1,4 +1,4 @@
-#include "DenseStereo.h"
+#include "wound/DenseStereo.h"
 
 #include <Eigen/SVD>
 #include <QCoreApplication>

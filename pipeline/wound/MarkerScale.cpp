@@ -1,4 +1,4 @@
-#include "MarkerScale.h"
+#include "wound/MarkerScale.h"
 
 #include <QCoreApplication>
 #include <algorithm>

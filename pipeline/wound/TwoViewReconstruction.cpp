@@ -1,4 +1,4 @@
-#include "TwoViewReconstruction.h"
+#include "wound/TwoViewReconstruction.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>

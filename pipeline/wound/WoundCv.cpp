@@ -1,4 +1,4 @@
-#include "WoundCv.h"
+#include "wound/WoundCv.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>

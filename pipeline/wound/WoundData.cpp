@@ -1,4 +1,4 @@
-#include "WoundData.h"
+#include "wound/WoundData.h"
 
 #include <QDir>
 #include <QFile>

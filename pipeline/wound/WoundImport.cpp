@@ -1,4 +1,4 @@
-#include "WoundImport.h"
+#include "wound/WoundImport.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -10,7 +10,7 @@
 #include "core/Error.h"
 #include "core/Session.h"
 #include "io/Images.h"
-#include "woundtissue/WoundKnowledge.h"
+#include "segmentation/wound/WoundKnowledge.h"
 
 namespace pedis::wound {
 
@@ -53,12 +53,12 @@ QString createWoundSession(const QString& folder, const WoundImportOptions& o) {
                             .arg(first.width)
                             .arg(first.height));
     }
-    const woundtissue::SegmentOptions& so = o.segmentation;
-    const auto knowledge = woundtissue::methodUsesKnowledge(so.method)
-                               ? woundtissue::loadWoundKnowledgeCached(
-                                     woundtissue::resolveKnowledgePath(so.knowledgeFile))
-                               : std::make_shared<const woundtissue::WoundKnowledge>();
-    const io::GrayImage mask = woundtissue::segmentWound(first, *knowledge, so);
+    const segmentation::SegmentOptions& so = o.segmentation;
+    const auto knowledge = segmentation::methodUsesKnowledge(so.method)
+                               ? segmentation::loadWoundKnowledgeCached(
+                                     segmentation::resolveKnowledgePath(so.knowledgeFile))
+                               : std::make_shared<const segmentation::WoundKnowledge>();
+    const io::GrayImage mask = segmentation::segmentWound(first, *knowledge, so);
     if (std::none_of(mask.pixels.begin(), mask.pixels.end(), [](std::uint8_t v) { return v != 0; }))
         throw Error(QStringLiteral("import wound photos: no wound found in '%1' by the %2 "
                                    "segmentation; check that the "

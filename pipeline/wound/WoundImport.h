@@ -1,7 +1,7 @@
 #pragma once
 // A new wound session from photos taken elsewhere (issue #6, wound workflow part 1; File >
 // Import wound photos): the photos are copied into the session folder, photo 1 is segmented
-// (woundtissue, the U-Net by default) into masks/photo_1_outline.png (the automatic outline the
+// (segmentation, the U-Net by default) into masks/photo_1_outline.png (the automatic outline the
 // review starts from), and session.json names the photos, the calibration (a camera file, or a
 // folder of chessboard photos calibrated by the pipeline's first stage) and the marker.
 //
@@ -12,7 +12,7 @@
 #include <QStringList>
 #include <QVariantMap>
 
-#include "woundtissue/WoundSegmentation.h"
+#include "segmentation/wound/WoundSegmentation.h"
 
 namespace pedis::wound {
 
@@ -25,7 +25,7 @@ struct WoundImportOptions {
     double markerSide_mm = 0;  ///< printed ArUco marker's side, mm; 0 = no marker (relative only)
     QString markerDictionary = QStringLiteral("DICT_4X4_50");
     int markerId = 0;
-    woundtissue::SegmentOptions segmentation;  ///< outline of photo 1 (net by default)
+    segmentation::SegmentOptions segmentation;  ///< outline of photo 1 (net by default)
     QVariantMap twoViewOptions;  ///< stage two_view's options for the session (e.g. min_sharpness)
 };
 

@@ -1,4 +1,4 @@
-#include "WoundMeasurement.h"
+#include "wound/WoundMeasurement.h"
 
 #include <Eigen/Dense>
 #include <QCoreApplication>

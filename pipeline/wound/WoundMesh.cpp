@@ -1,4 +1,4 @@
-#include "WoundMesh.h"
+#include "wound/WoundMesh.h"
 
 #include <QCoreApplication>
 #include <algorithm>

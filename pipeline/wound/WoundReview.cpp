@@ -1,4 +1,4 @@
-#include "WoundReview.h"
+#include "wound/WoundReview.h"
 
 #include <QElapsedTimer>
 #include <algorithm>
@@ -16,14 +16,14 @@ struct WoundRemeasurer::Impl {
     std::shared_ptr<const geometry::TriangleMesh> mesh;
     io::RgbImage photo;
     WoundMeasureOptions measureOptions;
-    woundtissue::TissueOptions tissueOptions;
+    segmentation::TissueOptions tissueOptions;
     cv::Mat zu;  // mesh depth per undistorted pixel
 };
 
 WoundRemeasurer::WoundRemeasurer(std::shared_ptr<const TwoViewReconstruction> reconstruction,
                                  std::shared_ptr<const geometry::TriangleMesh> mesh,
                                  io::RgbImage photo1, WoundMeasureOptions measureOptions,
-                                 woundtissue::TissueOptions tissueOptions) {
+                                 segmentation::TissueOptions tissueOptions) {
     if (!reconstruction || !mesh || mesh->triangles.empty())
         throw Error(QStringLiteral(
             "wound review: no reconstructed wound mesh; run the wound pipeline first"));
@@ -76,7 +76,7 @@ WoundReviewResult WoundRemeasurer::measure(const io::GrayImage& mask) const {
     out.vertexDepth = std::move(extras.vertexDepth);
     out.vertexInWound = std::move(extras.vertexInWound);
     out.edge_camera1 = std::move(extras.edge_camera1);
-    out.tissue = woundtissue::classifyTissue(d_->photo, mask, d_->tissueOptions);
+    out.tissue = segmentation::classifyTissue(d_->photo, mask, d_->tissueOptions);
     out.seconds = double(timer.nsecsElapsed()) * 1e-9;
     return out;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Re-measurement of an edited wound outline on an existing reconstruction (issue #6, wound
 // review): the clinician corrects the segmentation of photo 1 in the GUI, and every edit gives
-// new measurements (WoundMeasurement.h), tissue fractions and WBP score (woundtissue), the
+// new measurements (WoundMeasurement.h), tissue fractions and WBP score (segmentation), the
 // depth of each mesh vertex below the reference surface and the edge lifted onto it.
 //
 //   WoundRemeasurer m(reconstruction, mesh, photo1, measureOptions, tissueOptions);
@@ -20,13 +20,13 @@
 #include "io/Images.h"
 #include "wound/WoundData.h"
 #include "wound/WoundMeasurement.h"
-#include "woundtissue/WoundTissue.h"
+#include "segmentation/wound/WoundTissue.h"
 
 namespace pedis::wound {
 
 struct WoundReviewResult {
     WoundMeasurements measurements;  ///< !metric: relative only (no mm, cm2, cm3)
-    woundtissue::TissueResult tissue;
+    segmentation::TissueResult tissue;
     /// Per mesh vertex: depth below the reference surface (mm when metric; positive under the
     /// skin).
     std::vector<float> vertexDepth;
@@ -42,7 +42,7 @@ class WoundRemeasurer {
     /// the photo's size differs from the camera's or the mesh is empty.
     WoundRemeasurer(std::shared_ptr<const TwoViewReconstruction> reconstruction,
                     std::shared_ptr<const geometry::TriangleMesh> mesh, io::RgbImage photo1,
-                    WoundMeasureOptions measureOptions, woundtissue::TissueOptions tissueOptions);
+                    WoundMeasureOptions measureOptions, segmentation::TissueOptions tissueOptions);
     ~WoundRemeasurer();
     /// `mask`: photo-1 size, non-zero inside the wound edge. Throws pedis::Error (empty mask,
     /// wound touching the photo border, too little of the wound or its skin ring reconstructed).

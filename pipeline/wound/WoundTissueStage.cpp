@@ -1,4 +1,4 @@
-#include "WoundTissueStage.h"
+#include "wound/WoundTissueStage.h"
 
 #include <QCoreApplication>
 
@@ -14,7 +14,7 @@ QString ReconstructionTissueStage::title() const {
     return QCoreApplication::translate("Stages", "Tissue classes and WBP score of the wound");
 }
 
-std::shared_ptr<const woundtissue::WoundTissueData> ReconstructionTissueStage::compute(core::StageContext& ctx) const {
+std::shared_ptr<const segmentation::WoundTissueData> ReconstructionTissueStage::compute(core::StageContext& ctx) const {
     const auto r = ctx.input<TwoViewReconstruction>("reconstruction");
     if (r->outlineMask.isEmpty())
         throw Error(QStringLiteral("tissue classes: the reconstruction has no wound outline of photo 1; give one "
@@ -30,8 +30,8 @@ std::shared_ptr<const woundtissue::WoundTissueData> ReconstructionTissueStage::c
         photo.pixels.assign(rgb.data, rgb.data + rgb.total() * 3);
     }
     const io::GrayImage mask = io::readGrayImage(r->outlineMask);
-    auto out = std::make_shared<woundtissue::WoundTissueData>();
-    out->result = woundtissue::classifyTissue(photo, mask, options_);
+    auto out = std::make_shared<segmentation::WoundTissueData>();
+    out->result = segmentation::classifyTissue(photo, mask, options_);
     out->exudateScore = options_.exudateScore;
     return out;
 }

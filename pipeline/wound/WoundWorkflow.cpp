@@ -1,4 +1,4 @@
-#include "WoundWorkflow.h"
+#include "wound/WoundWorkflow.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -12,7 +12,7 @@
 #include "io/MeshIO.h"
 #include "wound/WoundCv.h"
 #include "wound/WoundData.h"
-#include "woundtissue/WoundTissue.h"
+#include "segmentation/wound/WoundTissue.h"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -65,7 +65,7 @@ QStringList writeWoundResults(const core::Pipeline& pipeline, const QString& dir
             j["camera"] = toJson(*cal);
         j["frame"] = QStringLiteral("camera_1: OpenCV frame of the first photo's camera, mm");
         if (auto t =
-                std::dynamic_pointer_cast<const woundtissue::WoundTissueData>(result("tissue"))) {
+                std::dynamic_pointer_cast<const segmentation::WoundTissueData>(result("tissue"))) {
             // Shares of the outline's pixels in photo 1 (sum 1); the WBP score (domain.md).
             j["tissue"] = QJsonObject{{"granulation", t->result.granulation},
                                       {"slough", t->result.slough},
@@ -78,7 +78,7 @@ QStringList writeWoundResults(const core::Pipeline& pipeline, const QString& dir
                             QJsonDocument(j).toJson(QJsonDocument::Indented));
         written << QDir(dir).filePath("wound.json");
     }
-    if (auto t = std::dynamic_pointer_cast<const woundtissue::WoundTissueData>(result("tissue"));
+    if (auto t = std::dynamic_pointer_cast<const segmentation::WoundTissueData>(result("tissue"));
         t && !t->result.labels.empty()) {
         // The tissue map in the legend's colours: granulation red, slough yellow, necrosis
         // black, other white; transparent outside the wound (RGBA PNG).

@@ -1,7 +1,7 @@
 #pragma once
 // The result files of the wound workflow (pipeline "wound", built in workflows/Workflows.cpp):
 //
-//   calibration  wound.calibrate_chessboard   (session's calibration photos, or a camera file)
+//   calibration  calibration.chessboard    (session's calibration photos, or a camera file)
 //   two_view     wound.two_view               <- calibration
 //   scale        wound.marker_scale           <- two_view
 //   mesh         wound.mesh                   <- scale

@@ -4,11 +4,13 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
-#include "acquisition/SimulatedSources.h"
+#include "acquisition/SessionPlayback.h"
+#include "simulation/sources/SimulatedSources.h"
 #include "simulation/RgbdSession.h"
 
 using namespace pedis;
 using namespace pedis::acquisition;
+using namespace pedis::simulation;
 
 class TestSources : public QObject {
     Q_OBJECT

@@ -25,7 +25,7 @@
 #include "core/Pipeline.h"
 #include "simulation/wound/WoundSession.h"
 #include "workflows/Workflows.h"
-#include "wound/ChessboardCalibration.h"
+#include "calibration/chessboard/ChessboardCalibration.h"
 #include "wound/WoundData.h"
 #include "wound/WoundWorkflow.h"
 
@@ -94,12 +94,12 @@ int main(int argc, char** argv) {
         QElapsedTimer t;
         t.start();
         const wound::WoundSessionFiles s = wound::readWoundSession(session);
-        wound::ChessboardOptions co;
+        calibration::ChessboardOptions co;
         co.cols = s.cols;
         co.rows = s.rows;
         co.square_mm = s.square_mm;
-        const QStringList boards = wound::chessboardPhotos(s.calibrationFolder);
-        wound::writeCameraFile(wound::calibrateChessboard(boards, co), cameraFile);
+        const QStringList boards = calibration::chessboardPhotos(s.calibrationFolder);
+        wound::writeCameraFile(calibration::calibrateChessboard(boards, co), cameraFile);
         calibrationS = t.elapsed() / 1000.0;
         std::printf(
             "camera calibrated once from %lld chessboard photos in %.2f s (not counted; reused "

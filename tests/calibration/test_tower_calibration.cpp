@@ -9,7 +9,7 @@
 #include <QtTest>
 #include <random>
 
-#include "calibration/TowerCalibration.h"
+#include "calibration/tower/TowerCalibration.h"
 #include "core/AtomicFile.h"
 #include "simulation/RgbdSession.h"
 
@@ -102,7 +102,7 @@ private slots:
     }
 
     void groundTruthNumbering() {
-        // simulation::TowerBlock::markCentre numbers 2/3 and 4/5 mirrored with respect to the
+        // calibration::TowerBlock::markCentre numbers 2/3 and 4/5 mirrored with respect to the
         // document (its "left" is the camera's right): report, do not depend on it.
         int mirrored = 0;
         for (const auto& c : cal_.cameras) {

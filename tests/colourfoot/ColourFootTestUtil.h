@@ -10,7 +10,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
-#include "colourfoot/ProjectionMatrix.h"
+#include "geometry/ProjectionMatrix.h"
 
 namespace pedis::test {
 
@@ -34,9 +34,9 @@ inline bool simulateColourSession(const QString& dir, int seed, const QStringLis
 }
 
 /// Exact P of `camera` from ground_truth/projection_matrices.json.
-inline colourfoot::Matrix34 exactProjection(const QString& session, const QString& camera) {
+inline geometry::Matrix34 exactProjection(const QString& session, const QString& camera) {
     const QJsonObject gt = readJsonObject(session + "/ground_truth/projection_matrices.json");
-    colourfoot::Matrix34 P = colourfoot::Matrix34::Zero();
+    geometry::Matrix34 P = geometry::Matrix34::Zero();
     for (const QJsonValue& v : gt.value("cameras").toArray())
         if (v.toObject().value("camera").toString() == camera) {
             const QJsonArray rows = v.toObject().value("P").toArray();

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "../simulation_colour/ColourTestScene.h"
-#include "colourfoot/VisualHull.h"
+#include "reconstruction/colour/VisualHull.h"
 #include "simulation/colour/ColourRig.h"
 
 using namespace pedis;
@@ -22,10 +22,10 @@ int main(int argc, char** argv) {
     const simulation::colour::ColourRig rig = simulation::colour::defaultColourRig();
     const geometry::TriangleMesh foot = test::ellipsoidFoot(100);
     std::vector<io::GrayImage> masks;
-    std::vector<colourfoot::CarveView> views;
+    std::vector<reconstruction::CarveView> views;
     masks.reserve(rig.cameras.size());
     for (const geometry::Camera& c : rig.cameras)
-        masks.push_back(colourfoot::projectMeshMask(foot, c.projectionMatrix(), c.intrinsics.width,
+        masks.push_back(reconstruction::projectMeshMask(foot, c.projectionMatrix(), c.intrinsics.width,
                                                     c.intrinsics.height));
     for (std::size_t i = 0; i < rig.cameras.size(); ++i)
         views.push_back({rig.cameras[i].name, rig.cameras[i].projectionMatrix(), &masks[i]});
@@ -33,17 +33,17 @@ int main(int argc, char** argv) {
     // centres.
     const Eigen::AlignedBox3d box(Eigen::Vector3d(40, 0, -150), Eigen::Vector3d(160, 120, 150));
     std::vector<double> times;
-    colourfoot::VoxelGrid g;
+    geometry::VoxelGrid g;
     for (int run = 0; run < 5; ++run) {
         QElapsedTimer t;
         t.start();
-        g = colourfoot::carveVolume(views, box, 1.0);
+        g = reconstruction::carveVolume(views, box, 1.0);
         times.push_back(t.nsecsElapsed() / 1e9);
     }
     std::sort(times.begin(), times.end());
     QElapsedTimer t;
     t.start();
-    const colourfoot::VoxelGrid ref = colourfoot::carveVolumeReference(views, box, 1.0);
+    const geometry::VoxelGrid ref = reconstruction::carveVolumeReference(views, box, 1.0);
     const double refS = t.nsecsElapsed() / 1e9;
     std::size_t differ = 0;
     for (std::size_t i = 0; i < g.filled.size(); ++i) differ += g.filled[i] != ref.filled[i];

@@ -6,13 +6,15 @@
 #include <random>
 
 #include "ColourFootTestUtil.h"
-#include "colourfoot/LineGridCalibration.h"
-#include "colourfoot/ProjectionMatrix.h"
+#include "calibration/linegrid/LineGridCalibration.h"
+#include "geometry/ProjectionMatrix.h"
 #include "core/Error.h"
 #include "io/Images.h"
 
 using namespace pedis;
-using namespace pedis::colourfoot;
+using namespace pedis::calibration;
+using namespace pedis::geometry;
+using namespace pedis::io;
 
 class TestColourCalibration : public QObject {
     Q_OBJECT

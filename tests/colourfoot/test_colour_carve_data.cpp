@@ -4,7 +4,7 @@
 #include <QtTest>
 
 #include "ColourFootTestUtil.h"
-#include "colourfoot/Middlebury.h"
+#include "io/Middlebury.h"
 
 class TestColourCarveData : public QObject {
     Q_OBJECT
@@ -12,7 +12,7 @@ private slots:
     void templeSparseRing() {
         const QString set = QStringLiteral(PEDIS_SHARED_DATA) + "/multiview/templeSparseRing";
         if (!QFileInfo::exists(set + "/templeSR_par.txt")) QSKIP("templeSparseRing not available");
-        QCOMPARE(int(pedis::colourfoot::readMiddleburyPar(set + "/templeSR_par.txt").size()), 16);
+        QCOMPARE(int(pedis::io::readMiddleburyPar(set + "/templeSR_par.txt").size()), 16);
         QTemporaryDir tmp;
         QProcess p;
         QElapsedTimer t;

@@ -6,14 +6,18 @@
 #include "../simulation_colour/ColourTestScene.h"
 #include "ColourFootTestUtil.h"
 #include "simulation/colour/ColourRig.h"
-#include "colourfoot/HoppeSurface.h"
-#include "colourfoot/HsiSegmentation.h"
-#include "colourfoot/VisualHull.h"
+#include "surface/HoppeSurface.h"
+#include "segmentation/HsiSegmentation.h"
+#include "reconstruction/colour/VisualHull.h"
 #include "core/Error.h"
 #include "io/Images.h"
 
 using namespace pedis;
-using namespace pedis::colourfoot;
+using namespace pedis::geometry;
+using namespace pedis::io;
+using namespace pedis::reconstruction;
+using namespace pedis::segmentation;
+using namespace pedis::surface;
 
 class TestColourFoot : public QObject {
     Q_OBJECT

@@ -40,7 +40,7 @@ class TestColourSurface : public QObject {
         QVERIFY(run(s, tmp_.filePath("poisson"),
                     {"left_mesh.method=poisson", "right_mesh.method=poisson"}));
         const qint64 poissonMs = t.elapsed();
-        const simulation::FootPair exact =
+        const measurement::FootPair exact =
             simulation::makeFootPair(simulation::FootPhantomParams{});
         const QJsonObject gt = test::readJsonObject(s + "/ground_truth.json");
         std::map<QString, std::vector<double>> p95;

@@ -7,7 +7,7 @@ pedis_add_test(test_colour_carve_data SOURCES colourfoot/test_colour_carve_data.
 # Benchmark (not a test): carving 300 x 120 x 120 mm at 1 mm through five 1280 x 960 views;
 # run build/tests/bench_carve by hand.
 add_executable(bench_carve colourfoot/bench_carve.cpp)
-target_link_libraries(bench_carve PRIVATE pedis_pipeline)
+target_link_libraries(bench_carve PRIVATE pedis_simulators)
 target_include_directories(bench_carve PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 pedis_vtk_autoinit(bench_carve)
 # Fusion of the RGB-D clouds with the hull (§4): both rigs on one simulated phantom.

@@ -21,7 +21,7 @@
 #include "CameraPreviewGrid.h"
 #include "CaptureDialog.h"
 #include "acquisition/RgbdCapture.h"
-#include "acquisition/SimulatedCalibrationSources.h"
+#include "simulation/sources/SimulatedCalibrationSources.h"
 #include "core/AtomicFile.h"
 #include "core/Pipeline.h"
 #include "core/Session.h"
@@ -62,7 +62,7 @@ class TestAcquisitionGui : public QObject {
     }
 
     void previewGridShowsEveryCameraAndADisconnect() {
-        acquisition::SimulatedRgbdSource source(3);
+        simulation::SimulatedRgbdSource source(3);
         widgets::CameraPreviewGrid grid;
         grid.resize(1000, 700);
         grid.setSource(&source);
@@ -110,7 +110,7 @@ class TestAcquisitionGui : public QObject {
     }
 
     void previewGridShowsTheColourRig() {
-        acquisition::SimulatedColourSource source(2);
+        simulation::SimulatedColourSource source(2);
         widgets::CameraPreviewGrid grid;
         grid.setSource(&source);
         grid.show();
@@ -123,8 +123,8 @@ class TestAcquisitionGui : public QObject {
     }
 
     void towerWizardCalibratesRetriesAndSaves() {
-        const auto source = acquisition::makeSimulatedTowerSource(5);
-        widgets::CalibrationWizard w(workflows::RigCalibrationMethod::Tower, source.get(), session_, 5);
+        const auto source = simulation::makeSimulatedTowerSource(5);
+        widgets::CalibrationWizard w(calibration::RigCalibrationMethod::Tower, source.get(), session_, 5);
         w.resize(1100, 700);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -181,7 +181,7 @@ class TestAcquisitionGui : public QObject {
         const QJsonObject saved = readJson(session_ + "/calibration/tower_calibration.json");
         QCOMPARE(saved["cameras"].toArray().size(), 4);
         QVERIFY(!saved["date"].toString().isEmpty());
-        const auto last = workflows::lastCalibration(session_);
+        const auto last = calibration::lastCalibration(session_);
         QVERIFY(last && last->method == "tower" && last->residuals.size() == 4);
 
         // Recalibrating from the saved tower frames (use_saved off) gives the same residuals.
@@ -197,9 +197,9 @@ class TestAcquisitionGui : public QObject {
     }
 
     void lineGridWizardCalibratesAndSaves() {
-        acquisition::SimulatedLineGridSource source(7);
+        simulation::SimulatedLineGridSource source(7);
         QTemporaryDir out;
-        widgets::CalibrationWizard w(workflows::RigCalibrationMethod::LineGrid, &source, out.path(), 1);
+        widgets::CalibrationWizard w(calibration::RigCalibrationMethod::LineGrid, &source, out.path(), 1);
         w.run()->setLineGridPattern(source.patternFile());
         w.resize(1100, 700);
         w.show();
@@ -224,12 +224,12 @@ class TestAcquisitionGui : public QObject {
         for (const auto& c : source.cameras())
             QVERIFY(QFile::exists(out.filePath("calibration/linegrid_" + c.name + ".png")));
         QVERIFY(QFile::exists(out.filePath("calibration/linegrid_points.json")));
-        const auto last = workflows::lastCalibration(out.path());
+        const auto last = calibration::lastCalibration(out.path());
         QVERIFY(last && last->method == "linegrid" && last->residuals.size() == 5 && last->unit == "px");
     }
 
     void captureShowsProgressPerCameraAndStepOff() {
-        acquisition::SimulatedRgbdSource source(9);
+        simulation::SimulatedRgbdSource source(9);
         QTemporaryDir out;
         widgets::CaptureDialog d(&source, out.filePath("visit"), 6);
         d.show();

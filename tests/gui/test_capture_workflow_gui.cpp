@@ -30,11 +30,11 @@
 #include "SegmentationView.h"
 #include "TestFiles.h"
 #include "acquisition/RgbdCapture.h"
-#include "calibration/TowerCalibration.h"
-#include "colourfoot/LineGridCalibration.h"
+#include "calibration/tower/TowerCalibration.h"
+#include "calibration/linegrid/LineGridCalibration.h"
 #include "core/AtomicFile.h"
 #include "core/Pipeline.h"
-#include "workflows/RigCalibration.h"
+#include "calibration/RigCalibration.h"
 
 using namespace pedis;
 
@@ -257,18 +257,18 @@ class TestCaptureWorkflowGui : public QObject {
                      label->text().contains("calibrate the rig again"),
                  qPrintable(label->text()));
         // A replaced camera (another serial) too.
-        auto last = workflows::lastCalibration(calDir, "tower");
+        auto last = calibration::lastCalibration(calDir, "tower");
         QVERIFY(last);
         QList<geometry::Camera> cams;
         for (const auto& [name, serial] : last->serials.asKeyValueRange())
             cams.append({name, serial + "-new"});
-        QVERIFY(workflows::calibrationProblem(*last, cams, QDateTime::currentDateTimeUtc())
+        QVERIFY(calibration::calibrationProblem(*last, cams, QDateTime::currentDateTimeUtc())
                     .contains("was replaced"));
         cams.clear();
         for (const auto& [name, serial] : last->serials.asKeyValueRange())
             cams.append({name, serial});
         QVERIFY(
-            workflows::calibrationProblem(*last, cams, QDateTime::currentDateTimeUtc()).isEmpty());
+            calibration::calibrationProblem(*last, cams, QDateTime::currentDateTimeUtc()).isEmpty());
     }
 
     void colourRigCapturesAndRunsTheColourPipeline() {
@@ -321,7 +321,7 @@ class TestCaptureWorkflowGui : public QObject {
         clock.restart();
         QVERIFY(w.pipeline()->waitForFinished(600000));
         qInfo("colour pipeline after the capture: %.1f s", clock.elapsed() / 1000.0);
-        const auto cal = std::dynamic_pointer_cast<const colourfoot::ColourCalibration>(
+        const auto cal = std::dynamic_pointer_cast<const calibration::ColourCalibration>(
             w.pipeline()->result("calibration"));
         QVERIFY(cal);
         QCOMPARE(cal->source, QString("saved"));

@@ -1,7 +1,7 @@
 // The chessboard wizard on OpenCV's sample stereo chessboard (left camera, 9x6 inner corners,
 // 25 mm squares, ../shared/data/calib/opencv_stereo_chessboard; skipped when absent): photos
 // added from files, every board found and numbered, the wizard's calibration identical to
-// wound::calibrateChessboard (pedis-cli calibrate chessboard) on the same photos and near
+// calibration::calibrateChessboard (pedis-cli calibrate chessboard) on the same photos and near
 // OpenCV's published fx = fy = 535.9 px, dropping the worst photo lowers the RMS, the camera
 // file saved with its date.
 #include <QCheckBox>
@@ -14,7 +14,7 @@
 
 #include "CalibrationWizard.h"
 #include "ChessboardWizard.h"
-#include "wound/ChessboardCalibration.h"
+#include "calibration/chessboard/ChessboardCalibration.h"
 
 using namespace pedis;
 
@@ -55,12 +55,12 @@ class TestChessboardWizardData : public QObject {
         QTest::mouseClick(w.button(QWizard::NextButton), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(!w.isBusy() && w.calibration(), 60000);
         const wound::CameraCalibration c = *w.calibration();
-        const wound::CameraCalibration cli = wound::calibrateChessboard(left, w.options());
+        const wound::CameraCalibration cli = calibration::calibrateChessboard(left, w.options());
         qInfo("wizard rms %.4f px, fx %.2f fy %.2f; pipeline rms %.4f px", c.rms_px,
               c.intrinsics.fx, c.intrinsics.fy, cli.rms_px);
         QVERIFY(std::abs(c.rms_px - cli.rms_px) < 1e-9);
         QVERIFY(std::abs(c.intrinsics.fx - cli.intrinsics.fx) < 1e-6);
-        QVERIFY(c.rms_px < wound::kChessboardPassRms_px);
+        QVERIFY(c.rms_px < calibration::kChessboardPassRms_px);
         QVERIFY(w.passes());
         QVERIFY(std::abs(c.intrinsics.fx / 535.9 - 1) < 0.01);
         QCOMPARE(c.intrinsics.fx, c.intrinsics.fy);

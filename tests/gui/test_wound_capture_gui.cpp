@@ -24,7 +24,7 @@
 #include "MainWindow.h"
 #include "WoundCaptureDialog.h"
 #include "WoundImportDialog.h"
-#include "acquisition/SimulatedWoundCamera.h"
+#include "simulation/sources/SimulatedWoundCamera.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/Pipeline.h"
@@ -36,7 +36,7 @@
 #include "wound/WoundImport.h"
 
 using namespace pedis;
-using acquisition::SimulatedWoundCamera;
+using simulation::SimulatedWoundCamera;
 
 namespace {
 
@@ -160,7 +160,7 @@ class TestWoundCaptureGui : public QObject {
             c.intrinsics.k2, truth.k2);
         QCOMPARE(int(c.images.size()), 8);
         QCOMPARE(int(c.rejected.size()), 1);
-        QVERIFY(c.rms_px > 0 && c.rms_px < wound::kChessboardPassRms_px);
+        QVERIFY(c.rms_px > 0 && c.rms_px < calibration::kChessboardPassRms_px);
         QVERIFY(std::abs(c.intrinsics.fx / truth.focalPx - 1) < 0.01);
         QVERIFY(std::abs(c.intrinsics.fy / truth.focalPx - 1) < 0.01);
         QVERIFY(std::abs(c.intrinsics.k1 - truth.k1) < 0.03);

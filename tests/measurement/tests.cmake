@@ -7,7 +7,7 @@ pedis_add_test(test_foot_measurement_data SOURCES measurement/test_foot_measurem
 
 # Benchmark: girthOfSection on a 200k-triangle foot; run build/tests/bench_girth by hand.
 add_executable(bench_girth measurement/bench_girth.cpp)
-target_link_libraries(bench_girth PRIVATE pedis_pipeline)
+target_link_libraries(bench_girth PRIVATE pedis_simulators)
 target_include_directories(bench_girth PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bench_girth PRIVATE PEDIS_SHARED_DATA="${PEDIS_SHARED_DATA}")
 pedis_vtk_autoinit(bench_girth)

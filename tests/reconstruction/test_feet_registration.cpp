@@ -8,13 +8,14 @@
 #include <QtTest>
 #include <algorithm>
 
-#include "reconstruction/FeetRegistration.h"
-#include "reconstruction/ReflectionFilter.h"
+#include "reconstruction/rgbd/FeetRegistration.h"
+#include "reconstruction/rgbd/ReflectionFilter.h"
 #include "render/VtkConvert.h"
 #include "simulation/RgbdRig.h"
 
 using namespace pedis;
 using namespace pedis::simulation;
+using namespace pedis::measurement;
 using namespace pedis::reconstruction;
 
 namespace {
@@ -108,7 +109,7 @@ class TestFeetRegistration : public QObject {
     FootPair feet_;
     std::unique_ptr<RgbdSimulator> sim_;
     acquisition::AveragedCapture exact_, perturbed_;
-    CameraClouds clouds_;  // perturbed, reflection-filtered
+    geometry::CameraClouds clouds_;  // perturbed, reflection-filtered
 
 private slots:
     void initTestCase() {

@@ -3,7 +3,7 @@
 #include <QtTest>
 #include <limits>
 
-#include "reconstruction/FeetRegistration.h"
+#include "reconstruction/rgbd/FeetRegistration.h"
 
 using namespace pedis;
 using namespace pedis::reconstruction;
@@ -15,8 +15,8 @@ void addBox(geometry::PointCloud& c, float x0, float x1, float z0, float z1) {
         for (float y = 2; y <= 60; y += 4)
             for (float z = z0; z <= z1; z += 4) c.points_mm.emplace_back(x, y, z);
 }
-CameraClouds make(const std::function<void(geometry::PointCloud&)>& fill) {
-    CameraClouds cc;
+geometry::CameraClouds make(const std::function<void(geometry::PointCloud&)>& fill) {
+    geometry::CameraClouds cc;
     for (int i = 0; i < 4; ++i) {
         geometry::PointCloud c;
         fill(c);
@@ -25,7 +25,7 @@ CameraClouds make(const std::function<void(geometry::PointCloud&)>& fill) {
     }
     return cc;
 }
-bool throwsContaining(const CameraClouds& cc, const QString& word) {
+bool throwsContaining(const geometry::CameraClouds& cc, const QString& word) {
     try {
         splitFeet(cc, {});
     } catch (const Error& e) {
@@ -75,7 +75,7 @@ private slots:
                                  "effective area"));
     }
     void emptyAndNaN() {
-        QVERIFY(throwsContaining(CameraClouds{}, "no camera clouds"));
+        QVERIFY(throwsContaining(geometry::CameraClouds{}, "no camera clouds"));
         QVERIFY(throwsContaining(make([](auto&) {}), "empty"));
         QVERIFY(throwsContaining(make([](auto& c) { c.points_mm.emplace_back(0, -5, 0); }), "no foot"));
         QVERIFY(throwsContaining(make([](auto& c) {

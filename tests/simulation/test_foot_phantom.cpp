@@ -12,6 +12,7 @@
 
 using namespace pedis;
 using namespace pedis::simulation;
+using namespace pedis::measurement;
 
 class TestFootPhantom : public QObject {
     Q_OBJECT

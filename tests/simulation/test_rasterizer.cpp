@@ -3,7 +3,7 @@
 #include <QtTest>
 
 #include "TestMeshes.h"
-#include "simulation/Rasterizer.h"
+#include "render/Rasterizer.h"
 
 using namespace pedis;
 
@@ -16,7 +16,7 @@ private slots:
         geometry::Camera cam;
         cam.intrinsics = geometry::Intrinsics::fromFov(320, 240, 60, 47);
         cam.T_world_camera = geometry::lookAt({0, 30, 400}, {0, 0, 0});
-        const auto f = simulation::rasterize(mesh, cam);
+        const auto f = render::rasterize(mesh, cam);
         int hits = 0;
         double worst = 0;
         for (int v = 0; v < f.height; ++v)

@@ -8,10 +8,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include "render/VtkConvert.h"
+#include "geometry/MeshBuilders.h"
 #include "simulation/RgbdRig.h"
 
 using namespace pedis;
 using namespace pedis::simulation;
+using namespace pedis::measurement;
 
 class TestRgbdRig : public QObject {
     Q_OBJECT
@@ -40,7 +42,7 @@ private slots:
     void noiseFreeDepthBackProjectsOntoThePhantom() {
         vtkNew<vtkCellLocator> locator;
         geometry::TriangleMesh both = feet_.left;
-        appendMesh(both, feet_.right);
+        geometry::appendMesh(both, feet_.right);
         auto pd = render::meshToPolyData(both, false).poly;
         locator->SetDataSet(pd);
         locator->BuildLocator();

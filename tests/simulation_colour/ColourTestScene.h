@@ -8,7 +8,7 @@
 
 #include "TestMeshes.h"
 #include "simulation/colour/ColourRender.h"
-#include "simulation/colour/Hsi.h"
+#include "segmentation/Hsi.h"
 
 namespace pedis::test {
 

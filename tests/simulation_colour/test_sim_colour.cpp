@@ -6,12 +6,17 @@
 #include <QtTest>
 
 #include "ColourTestScene.h"
-#include "simulation/Rasterizer.h"
+#include "render/Rasterizer.h"
+#include "segmentation/Hsi.h"
 #include "simulation/colour/ColourRig.h"
 #include "simulation/colour/LineGrid.h"
 
 using namespace pedis;
 using namespace pedis::simulation::colour;
+using pedis::segmentation::Hsi;
+using pedis::segmentation::hueDistance_deg;
+using pedis::segmentation::rgbToHsi;
+using pedis::segmentation::rgbToHsi8;
 
 namespace {
 
@@ -142,12 +147,12 @@ private slots:
         left.triangles.resize(std::size_t(feet.leftTriangles));
         right.triangles.erase(right.triangles.begin(), right.triangles.begin() + feet.leftTriangles);
         for (const auto& cam : rig.cameras) {
-            const auto f = simulation::rasterize(feet.both, cam);
+            const auto f = render::rasterize(feet.both, cam);
             const MaskImage all = coverageMask(f);
             const int clearance = test::borderClearance(all);
             // Each foot on its own is entirely inside the image, and shows in the joint view.
-            const int cl = test::borderClearance(coverageMask(simulation::rasterize(left, cam)));
-            const int cr = test::borderClearance(coverageMask(simulation::rasterize(right, cam)));
+            const int cl = test::borderClearance(coverageMask(render::rasterize(left, cam)));
+            const int cr = test::borderClearance(coverageMask(render::rasterize(right, cam)));
             int seenLeft = 0, seenRight = 0;
             for (int t : f.triangle) {
                 if (t >= 0 && t < feet.leftTriangles) ++seenLeft;
@@ -167,7 +172,7 @@ private slots:
         const ColourRig rig = defaultColourRig(smallOptions());
         const test::TestFeet feet = test::testFeet(true);
         for (int i = 0; i < 5; ++i) {
-            const auto b = test::touchedBorders(coverageMask(simulation::rasterize(feet.both, rig.cameras[std::size_t(i)])));
+            const auto b = test::touchedBorders(coverageMask(render::rasterize(feet.both, rig.cameras[std::size_t(i)])));
             if (i < 4) {
                 QVERIFY2(b.top && !b.bottom && !b.left && !b.right, qPrintable(rig.cameras[std::size_t(i)].name));
             } else {
@@ -242,7 +247,7 @@ private slots:
         }
         for (int i = 0; i < 5; ++i) {
             const auto& cam = rig.cameras[std::size_t(i)];
-            const auto frame = simulation::rasterize(pattern.mesh, cam);
+            const auto frame = render::rasterize(pattern.mesh, cam);
             const auto seen = visibleIntersections(pattern, cam, frame);
             std::vector<Eigen::Vector3d> pts;
             const Eigen::Matrix<double, 3, 4> P = cam.projectionMatrix();
@@ -295,7 +300,7 @@ private slots:
         const LineGridPattern pattern = defaultLineGridPattern();
         // From below only the base's bottom and the overhang's underside can be seen.
         const auto& sole = rig.cameras[4];
-        for (const auto& s : visibleIntersections(pattern, sole, simulation::rasterize(pattern.mesh, sole))) {
+        for (const auto& s : visibleIntersections(pattern, sole, render::rasterize(pattern.mesh, sole))) {
             const QString face = pattern.faces[std::size_t(pattern.points[std::size_t(s.pointId)].face)].name;
             QVERIFY2(face == "base_bottom" || face == "upper_underside", qPrintable(face));
         }
@@ -303,7 +308,7 @@ private slots:
         // front of the pattern hides.
         const auto& front = rig.cameras[0];
         const Eigen::Vector3d C = front.T_world_camera.translation();
-        auto frame = simulation::rasterize(pattern.mesh, front);
+        auto frame = render::rasterize(pattern.mesh, front);
         const auto seen = visibleIntersections(pattern, front, frame);
         for (const auto& s : seen) {
             const auto& pt = pattern.points[std::size_t(s.pointId)];
@@ -335,7 +340,7 @@ private slots:
             }
             return t0 <= t1;
         };
-        const auto hidden = visibleIntersections(blocked, front, simulation::rasterize(blocked.mesh, front));
+        const auto hidden = visibleIntersections(blocked, front, render::rasterize(blocked.mesh, front));
         int behindWall = 0;
         for (const auto& s : seen) behindWall += crossesWall(pattern.points[std::size_t(s.pointId)].world_mm);
         qInfo("colour_1: %zu intersections visible, %d of them behind the wall, %zu listed with it",

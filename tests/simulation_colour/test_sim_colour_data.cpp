@@ -8,10 +8,15 @@
 #include "ColourTestScene.h"
 #include "core/AtomicFile.h"
 #include "io/MeshIO.h"
+#include "segmentation/Hsi.h"
 #include "simulation/colour/ColourSession.h"
 
 using namespace pedis;
 using namespace pedis::simulation::colour;
+using pedis::segmentation::Hsi;
+using pedis::segmentation::hueDistance_deg;
+using pedis::segmentation::rgbToHsi;
+using pedis::segmentation::rgbToHsi8;
 
 class TestSimColourData : public QObject {
     Q_OBJECT

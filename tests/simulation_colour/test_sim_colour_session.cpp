@@ -12,12 +12,17 @@
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/Session.h"
-#include "simulation/Rasterizer.h"
+#include "render/Rasterizer.h"
+#include "segmentation/Hsi.h"
 #include "simulation/colour/ColourSession.h"
 #include "TestFiles.h"
 
 using namespace pedis;
 using namespace pedis::simulation::colour;
+using pedis::segmentation::Hsi;
+using pedis::segmentation::hueDistance_deg;
+using pedis::segmentation::rgbToHsi;
+using pedis::segmentation::rgbToHsi8;
 
 namespace {
 
@@ -165,7 +170,7 @@ private slots:
         for (int i = 0; i < 5; ++i) {
             const auto& cam = rig.cameras[std::size_t(i)];
             const MaskImage mask = decodeMaskPng(readWholeFile(dir + "/ground_truth/silhouette_" + cam.name + ".png"), "mask");
-            const MaskImage expect = coverageMask(simulation::rasterize(feet.both, cam));
+            const MaskImage expect = coverageMask(render::rasterize(feet.both, cam));
             QCOMPARE(mask.width, expect.width);
             QCOMPARE(mask.height, expect.height);
             QVERIFY(mask.values == expect.values);

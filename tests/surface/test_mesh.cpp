@@ -5,6 +5,7 @@
 #include "TestMeshes.h"
 #include "core/AtomicFile.h"
 #include "core/Pipeline.h"
+#include "io/LoadMesh.h"
 #include "io/MeshIO.h"
 #include "surface/MeshStages.h"
 
@@ -76,7 +77,7 @@ private slots:
         QTemporaryDir dir;
         io::writeMesh(test::box(100, 50, 250), dir.filePath("box.stl"));
         core::Pipeline p;
-        p.addStage("load", std::make_unique<surface::LoadMeshStage>());
+        p.addStage("load", std::make_unique<io::LoadMeshStage>());
         p.addStage("check", std::make_unique<surface::MeshCheckStage>(), {{"mesh", "load"}});
         p.run();
         QVERIFY(p.waitForFinished(5000));

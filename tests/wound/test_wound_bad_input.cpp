@@ -16,7 +16,7 @@
 #include "core/Pipeline.h"
 #include "simulation/wound/WoundSession.h"
 #include "workflows/Workflows.h"
-#include "wound/ChessboardCalibration.h"
+#include "calibration/chessboard/ChessboardCalibration.h"
 #include "wound/MarkerScale.h"
 #include "wound/TwoViewReconstruction.h"
 #include "wound/WoundData.h"
@@ -55,8 +55,8 @@ class TestWoundBadInput : public QObject {
         session_ = tmp_.filePath("s");
         simulation::wound::writeWoundSession(session_, o, 51);
         files_ = wound::readWoundSession(session_);
-        cal_ = wound::calibrateChessboard(wound::chessboardPhotos(files_.calibrationFolder),
-                                          wound::ChessboardOptions{});
+        cal_ = calibration::calibrateChessboard(calibration::chessboardPhotos(files_.calibrationFolder),
+                                          calibration::ChessboardOptions{});
         // The unspoilt pair is accepted (so each refusal below is due to its one change).
         const auto r =
             wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], files_.photos[1],
@@ -75,7 +75,7 @@ class TestWoundBadInput : public QObject {
 
     void tooFewTrackedPointsOrInliers() {
         // Photo 2 of something else (a calibration photo): nothing tracks, or nothing agrees.
-        const QString other = wound::chessboardPhotos(files_.calibrationFolder).first();
+        const QString other = calibration::chessboardPhotos(files_.calibrationFolder).first();
         try {
             wound::reconstructTwoView(cal_.intrinsics, files_.photos[0], other, files_.outline1,
                                       wound::TwoViewOptions{});

@@ -6,7 +6,7 @@
 
 #include "core/Error.h"
 #include "simulation/wound/WoundSession.h"
-#include "wound/ChessboardCalibration.h"
+#include "calibration/chessboard/ChessboardCalibration.h"
 
 using namespace pedis;
 
@@ -33,8 +33,8 @@ private slots:
     }
 
     void recoversThePhone() {
-        wound::ChessboardOptions o;
-        const wound::CameraCalibration c = wound::calibrateChessboard(wound::chessboardPhotos(session_ + "/calibration"), o);
+        calibration::ChessboardOptions o;
+        const wound::CameraCalibration c = calibration::calibrateChessboard(calibration::chessboardPhotos(session_ + "/calibration"), o);
         qInfo("fx %.2f fy %.2f cx %.2f cy %.2f k1 %.4f k2 %.4f rms %.3f px, %d photos", c.intrinsics.fx, c.intrinsics.fy,
               c.intrinsics.cx, c.intrinsics.cy, c.intrinsics.k1, c.intrinsics.k2, c.rms_px, int(c.images.size()));
         QCOMPARE(c.intrinsics.width, 1000);
@@ -59,14 +59,14 @@ private slots:
 
     void refusesPhotosWithoutBoard() {
         // The wound photos show no chessboard.
-        wound::ChessboardOptions o;
+        calibration::ChessboardOptions o;
         try {
-            wound::calibrateChessboard(wound::chessboardPhotos(session_ + "/photos"), o);
+            calibration::calibrateChessboard(calibration::chessboardPhotos(session_ + "/photos"), o);
             QFAIL("photos without a chessboard were accepted");
         } catch (const Error& e) {
             QVERIFY2(e.message().contains("found in 0 of 2"), qPrintable(e.message()));
         }
-        QVERIFY_THROWS_EXCEPTION(Error, wound::chessboardPhotos(tmp_.filePath("missing")));
+        QVERIFY_THROWS_EXCEPTION(Error, calibration::chessboardPhotos(tmp_.filePath("missing")));
     }
 };
 

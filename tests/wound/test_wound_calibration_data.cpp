@@ -5,7 +5,7 @@
 
 #include <QDir>
 
-#include "wound/ChessboardCalibration.h"
+#include "calibration/chessboard/ChessboardCalibration.h"
 
 using namespace pedis;
 
@@ -18,12 +18,12 @@ private slots:
         QStringList left;
         for (const QString& f : dir.entryList({"left*.jpg"}, QDir::Files, QDir::Name)) left << dir.absoluteFilePath(f);
         QVERIFY(left.size() >= 10);
-        wound::ChessboardOptions o;
+        calibration::ChessboardOptions o;
         o.square_mm = 25;
         o.k3 = true;
         o.fixAspectRatio = true;
         o.subpixWindow_px = 11;  // OpenCV's samples/cpp/calibration.cpp default (a 23 x 23 px search window)
-        const wound::CameraCalibration c = wound::calibrateChessboard(left, o);
+        const wound::CameraCalibration c = calibration::calibrateChessboard(left, o);
         qInfo("rms %.4f px, fx %.2f fy %.2f cx %.2f cy %.2f from %d of %d photos", c.rms_px, c.intrinsics.fx,
               c.intrinsics.fy, c.intrinsics.cx, c.intrinsics.cy, int(c.images.size()), int(left.size()));
         // Issue 8: rms within 0.05 px of OpenCV's published 0.39-0.41.

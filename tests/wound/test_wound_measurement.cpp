@@ -11,7 +11,7 @@
 #include <QTemporaryDir>
 
 #include "simulation/wound/WoundSession.h"
-#include "wound/ChessboardCalibration.h"
+#include "calibration/chessboard/ChessboardCalibration.h"
 #include "wound/DenseStereo.h"
 #include "wound/MarkerScale.h"
 #include "wound/TwoViewReconstruction.h"
@@ -67,8 +67,8 @@ private slots:
         const Eigen::Isometry3d T21_true = T_world_c2.inverse() * T_world_c1;
 
         const wound::WoundSessionFiles s = wound::readWoundSession(dir);
-        wound::ChessboardOptions co;
-        const auto cal = wound::calibrateChessboard(wound::chessboardPhotos(s.calibrationFolder), co);
+        calibration::ChessboardOptions co;
+        const auto cal = calibration::calibrateChessboard(calibration::chessboardPhotos(s.calibrationFolder), co);
         const auto rel = wound::reconstructTwoView(cal.intrinsics, s.photos[0], s.photos[1], s.outline1, wound::TwoViewOptions{});
         QVERIFY(!rel.metric());
         QCOMPARE(rel.T_camera2_camera1.translation().norm(), 1.0);  // baseline units

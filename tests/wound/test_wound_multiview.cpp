@@ -16,7 +16,7 @@
 #include "core/Pipeline.h"
 #include "simulation/wound/WoundSession.h"
 #include "workflows/Workflows.h"
-#include "wound/ChessboardCalibration.h"
+#include "calibration/chessboard/ChessboardCalibration.h"
 #include "wound/TwoViewReconstruction.h"
 #include "wound/WoundData.h"
 #include "wound/WoundWorkflow.h"
@@ -202,9 +202,9 @@ class TestWoundMultiView : public QObject {
         // inliers for it, and the message names the photo.
         const QString dir = session(3);
         const auto s = wound::readWoundSession(dir);
-        const auto cal = wound::calibrateChessboard(wound::chessboardPhotos(s.calibrationFolder),
-                                                    wound::ChessboardOptions{});
-        const QString board = wound::chessboardPhotos(s.calibrationFolder).first();
+        const auto cal = calibration::calibrateChessboard(calibration::chessboardPhotos(s.calibrationFolder),
+                                                    calibration::ChessboardOptions{});
+        const QString board = calibration::chessboardPhotos(s.calibrationFolder).first();
         try {
             wound::reconstructViews(cal.intrinsics, {s.photos[0], s.photos[1], board}, s.outline1,
                                     wound::TwoViewOptions{});

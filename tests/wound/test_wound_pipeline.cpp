@@ -12,7 +12,7 @@
 #include "core/Pipeline.h"
 #include "simulation/wound/WoundSession.h"
 #include "workflows/Workflows.h"
-#include "wound/ChessboardCalibration.h"
+#include "calibration/chessboard/ChessboardCalibration.h"
 #include "wound/TwoViewReconstruction.h"
 #include "wound/WoundData.h"
 #include "wound/WoundWorkflow.h"
@@ -100,7 +100,7 @@ private slots:
     void refusesAPairWithoutBaseline() {
         // The same photo twice: a pure rotation (the identity), as when the camera turns on the spot.
         const auto s = wound::readWoundSession(session_);
-        const auto cal = wound::calibrateChessboard(wound::chessboardPhotos(s.calibrationFolder), wound::ChessboardOptions{});
+        const auto cal = calibration::calibrateChessboard(calibration::chessboardPhotos(s.calibrationFolder), calibration::ChessboardOptions{});
         try {
             wound::reconstructTwoView(cal.intrinsics, s.photos[0], s.photos[0], s.outline1, wound::TwoViewOptions{});
             QFAIL("a pair without baseline was accepted");

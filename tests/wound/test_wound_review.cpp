@@ -17,7 +17,7 @@
 #include "wound/WoundImport.h"
 #include "wound/WoundMeasurement.h"
 #include "wound/WoundReview.h"
-#include "woundtissue/WoundTissue.h"
+#include "segmentation/wound/WoundTissue.h"
 #include "TestWound.h"
 
 using namespace pedis;
@@ -75,7 +75,7 @@ class TestWoundReview : public QObject {
         auto r = result<wound::TwoViewReconstruction>(p_, "dense");
         auto mesh = result<geometry::MeshData>(p_, "mesh");
         auto m = result<wound::WoundMeasurements>(p_, "measure");
-        auto t = result<woundtissue::WoundTissueData>(p_, "tissue");
+        auto t = result<segmentation::WoundTissueData>(p_, "tissue");
         QVERIFY(r && mesh && m && t);
         QElapsedTimer clock;
         clock.start();

@@ -8,11 +8,11 @@
 #include <QTextStream>
 
 #include "io/Images.h"
-#include "woundtissue/WoundKnowledge.h"
-#include "woundtissue/WoundSegmentation.h"
+#include "segmentation/wound/WoundKnowledge.h"
+#include "segmentation/wound/WoundSegmentation.h"
 
 using namespace pedis;
-using namespace pedis::woundtissue;
+using namespace pedis::segmentation;
 
 int main(int argc, char** argv) {
     QCoreApplication app(argc, argv);

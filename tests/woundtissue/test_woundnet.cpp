@@ -11,12 +11,12 @@
 #include "core/Error.h"
 #include "core/Pipeline.h"
 #include "io/Images.h"
-#include "woundtissue/WoundKnowledge.h"
-#include "woundtissue/WoundNet.h"
-#include "woundtissue/WoundSegmentation.h"
+#include "segmentation/wound/WoundKnowledge.h"
+#include "segmentation/wound/WoundNet.h"
+#include "segmentation/wound/WoundSegmentation.h"
 
 using namespace pedis;
-using namespace pedis::woundtissue;
+using namespace pedis::segmentation;
 
 namespace {
 const QString kShippedNet = QStringLiteral(PEDIS_SOURCE_DIR "/resources/wound/fuseg_unet.onnx");
@@ -170,7 +170,7 @@ class TestWoundNet : public QObject {
         const QString photoPath = tmp_.filePath("photo.png");
         io::writePng(photoPath, syntheticPhoto(256, 192));
         core::Pipeline p;
-        p.addStage("photo", std::make_unique<LoadWoundPhotoStage>());
+        p.addStage("photo", std::make_unique<pedis::io::LoadWoundPhotoStage>());
         p.addStage("segment", std::make_unique<SegmentWoundStage>(), {{"photo", "photo"}});
         QCOMPARE(p.setOptions("photo", {{"path", photoPath}}), QString());
         QCOMPARE(p.setOptions("segment", {{"method", "net"}, {"net_file", kShippedNet}}),

@@ -7,11 +7,11 @@
 #include <QElapsedTimer>
 
 #include "io/Images.h"
-#include "woundtissue/WoundKnowledge.h"
-#include "woundtissue/WoundSegmentation.h"
+#include "segmentation/wound/WoundKnowledge.h"
+#include "segmentation/wound/WoundSegmentation.h"
 
 using namespace pedis;
-using namespace pedis::woundtissue;
+using namespace pedis::segmentation;
 
 // Issue #8 acceptance asks dice_mean >= 0.70 of the best shipped method on these 100 images.
 // The shipped U-Net (256 px input, trained on 128 px crops) measures 0.722 here (pooled 0.773,

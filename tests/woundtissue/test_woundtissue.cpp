@@ -10,12 +10,12 @@
 #include "core/Error.h"
 #include "core/Pipeline.h"
 #include "io/Images.h"
-#include "woundtissue/WoundKnowledge.h"
-#include "woundtissue/WoundSegmentation.h"
-#include "woundtissue/WoundTissue.h"
+#include "segmentation/wound/WoundKnowledge.h"
+#include "segmentation/wound/WoundSegmentation.h"
+#include "segmentation/wound/WoundTissue.h"
 
 using namespace pedis;
-using namespace pedis::woundtissue;
+using namespace pedis::segmentation;
 
 namespace {
 
@@ -324,8 +324,8 @@ private slots:
         const QString photo = tmp_.filePath("photo.png");
         io::writePng(photo, s.photo);
         // (StageRegistry lists these three; the CLI's 'stages' command shows them.)
-        QCOMPARE(LoadWoundPhotoStage().typeName(), QString("woundtissue.load_photo"));
-        QCOMPARE(WoundTissueStage().typeName(), QString("woundtissue.tissue"));
+        QCOMPARE(pedis::io::LoadWoundPhotoStage().typeName(), QString("io.load_wound_photo"));
+        QCOMPARE(WoundTissueStage().typeName(), QString("segmentation.tissue"));
         auto seg = std::make_unique<SegmentWoundStage>();
         const QVariantMap defaults = seg->options();
         QCOMPARE(defaults.value("gradient_threshold").toDouble(), 0.75);
@@ -334,7 +334,7 @@ private slots:
         QVERIFY(!seg->setOptions({{"neighbourhood_n", 4}}).isEmpty() || !seg->validate().isEmpty());
 
         core::Pipeline p;
-        p.addStage("photo", std::make_unique<LoadWoundPhotoStage>());
+        p.addStage("photo", std::make_unique<pedis::io::LoadWoundPhotoStage>());
         p.addStage("segment", std::make_unique<SegmentWoundStage>(), {{"photo", "photo"}});
         p.addStage("tissue", std::make_unique<WoundTissueStage>(), {{"photo", "photo"}, {"mask", "segment"}});
         QCOMPARE(p.setOptions("photo", {{"path", photo}}), QString());

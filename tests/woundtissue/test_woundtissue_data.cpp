@@ -11,12 +11,12 @@
 #include <cmath>
 
 #include "io/Images.h"
-#include "woundtissue/WoundKnowledge.h"
-#include "woundtissue/WoundSegmentation.h"
-#include "woundtissue/WoundTissue.h"
+#include "segmentation/wound/WoundKnowledge.h"
+#include "segmentation/wound/WoundSegmentation.h"
+#include "segmentation/wound/WoundTissue.h"
 
 using namespace pedis;
-using namespace pedis::woundtissue;
+using namespace pedis::segmentation;
 
 // Bars just under the figures measured on this machine (report / ATTRIBUTION.md).
 // Measured: forest dice_mean 0.487, pooled 0.622; tissue agreement 88.7 %, fraction error 9.0 points.

@@ -10,12 +10,12 @@
 
 #include "io/Images.h"
 #include "simulation/wound/WoundSession.h"
-#include "woundtissue/WoundKnowledge.h"
-#include "woundtissue/WoundSegmentation.h"
-#include "woundtissue/WoundTissue.h"
+#include "segmentation/wound/WoundKnowledge.h"
+#include "segmentation/wound/WoundSegmentation.h"
+#include "segmentation/wound/WoundTissue.h"
 
 using namespace pedis;
-using namespace pedis::woundtissue;
+using namespace pedis::segmentation;
 namespace sw = pedis::simulation::wound;
 
 class TestWoundTissueSim : public QObject {

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
-"""Trains the wound segmentation network of `woundtissue.segment` method "net" (issue #8 item 5).
+"""Trains the wound segmentation network of `segmentation.wound` method "net" (issue #8 item 5).
 
 A compact U-Net on the photo resized to SIZE x SIZE RGB (box/area averaging), output the wound
 probability. The normalisation is inside the network, so the runtime (OpenCV dnn, see
-pipeline/woundtissue/WoundNet.cpp) feeds plain RGB values 0-255 as float NCHW, and reads one
+pipeline/segmentation/wound/WoundNet.cpp) feeds plain RGB values 0-255 as float NCHW, and reads one
 sigmoid channel of the same size.
 
 Data: the FUSeg subset, sorted by name. Only the first 500 pairs are ever read: pairs 0-449 train,

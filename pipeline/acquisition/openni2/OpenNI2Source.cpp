@@ -1,4 +1,4 @@
-#include "OpenNI2Source.h"
+#include "acquisition/openni2/OpenNI2Source.h"
 
 #include <OpenNI.h>
 

@@ -1,4 +1,4 @@
-#include "DicomExport.h"
+#include "io/export/DicomExport.h"
 
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dctk.h>

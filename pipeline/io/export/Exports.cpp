@@ -1,4 +1,4 @@
-#include "Exports.h"
+#include "io/export/Exports.h"
 
 #include <QCryptographicHash>
 #include <QDir>

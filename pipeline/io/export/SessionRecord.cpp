@@ -1,4 +1,4 @@
-#include "SessionRecord.h"
+#include "io/export/SessionRecord.h"
 
 #include <QDir>
 #include <QFileInfo>

@@ -8,7 +8,7 @@ namespace pedis::simulation::colour {
 
 /// Writes the colour session of `feet` (world mm) into `dir` and its ground_truth.json (left
 /// and right landmarks and measurements from the exact surfaces). Throws pedis::Error.
-ColourSessionSummary writeColourFeetSession(const QString& dir, const FootPair& feet,
+ColourSessionSummary writeColourFeetSession(const QString& dir, const measurement::FootPair& feet,
                                             const ColourSimOptions& options, std::uint64_t seed);
 
 }  // namespace pedis::simulation::colour

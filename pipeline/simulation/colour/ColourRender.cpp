@@ -1,4 +1,4 @@
-#include "ColourRender.h"
+#include "simulation/colour/ColourRender.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -160,7 +160,7 @@ BoothLighting boothLighting(const ColourSimOptions& o, std::uint64_t seed) {
     return b;
 }
 
-MaskImage coverageMask(const RasterFrame& f) {
+MaskImage coverageMask(const render::RasterFrame& f) {
     MaskImage m;
     m.width = f.width;
     m.height = f.height;
@@ -171,7 +171,7 @@ MaskImage coverageMask(const RasterFrame& f) {
 
 FeetView renderFeetView(const geometry::TriangleMesh& feet, const geometry::Camera& camera,
                         const ColourSimOptions& o, std::uint64_t seed, int cameraIndex) {
-    const RasterFrame f = rasterize(feet, camera);
+    const render::RasterFrame f = render::rasterize(feet, camera);
     Renderer r(camera, o, seed);
     r.background();
     const Eigen::Vector3d skin = linearRgb(skinToneSrgb(o.skinTone));
@@ -205,13 +205,13 @@ FeetView renderFeetView(const geometry::TriangleMesh& feet, const geometry::Came
 
 RgbImage renderLineGridView(const LineGridPattern& pattern, const geometry::Camera& camera,
                             const ColourSimOptions& o, std::uint64_t seed, int cameraIndex,
-                            const RasterFrame* frame) {
-    RasterFrame own;
+                            const render::RasterFrame* frame) {
+    render::RasterFrame own;
     if (!frame) {
-        own = rasterize(pattern.mesh, camera);
+        own = render::rasterize(pattern.mesh, camera);
         frame = &own;
     }
-    const RasterFrame& f = *frame;
+    const render::RasterFrame& f = *frame;
     Renderer r(camera, o, seed);
     r.background();
     const Eigen::Vector3d paper = linearRgb(pattern.paperSrgb), ink = linearRgb(pattern.inkSrgb);

@@ -19,10 +19,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "ColourRig.h"
-#include "LineGrid.h"
+#include "simulation/colour/ColourRig.h"
+#include "simulation/colour/LineGrid.h"
 #include "geometry/Mesh.h"
-#include "simulation/Rasterizer.h"
+#include "render/Rasterizer.h"
 
 namespace pedis::simulation::colour {
 
@@ -72,10 +72,10 @@ FeetView renderFeetView(const geometry::TriangleMesh& feet, const geometry::Came
 /// when null.
 RgbImage renderLineGridView(const LineGridPattern& pattern, const geometry::Camera& camera,
                             const ColourSimOptions& options, std::uint64_t seed, int cameraIndex,
-                            const RasterFrame* frame = nullptr);
+                            const render::RasterFrame* frame = nullptr);
 
 /// 255 where the z-buffer holds a triangle.
-MaskImage coverageMask(const RasterFrame& frame);
+MaskImage coverageMask(const render::RasterFrame& frame);
 
 /// PNG bytes (8-bit RGB / 8-bit grey) and back. Decoding throws pedis::Error naming `what`.
 QByteArray encodePng(const RgbImage& image);

@@ -1,4 +1,4 @@
-#include "ColourRig.h"
+#include "simulation/colour/ColourRig.h"
 
 #include <cmath>
 

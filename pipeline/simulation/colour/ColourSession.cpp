@@ -1,18 +1,18 @@
-#include "ColourSession.h"
+#include "simulation/colour/ColourSession.h"
 
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 
-#include "ColourRender.h"
-#include "Hsi.h"
-#include "LineGrid.h"
+#include "simulation/colour/ColourRender.h"
+#include "segmentation/Hsi.h"
+#include "simulation/colour/LineGrid.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/Session.h"
 #include "simulation/NominalPose.h"
-#include "simulation/Rasterizer.h"
+#include "render/Rasterizer.h"
 
 namespace pedis::simulation::colour {
 namespace {
@@ -76,7 +76,7 @@ ColourSessionSummary writeColourSession(const QString& dir, const geometry::Tria
         writeFileAtomically(folder.filePath(frame), encodePng(view.image));
         writeFileAtomically(folder.filePath(silhouette), encodePng(view.silhouette));
 
-        const RasterFrame gridFrame = rasterize(pattern.mesh, cam);
+        const render::RasterFrame gridFrame = render::rasterize(pattern.mesh, cam);
         writeFileAtomically(folder.filePath(grid),
                             encodePng(renderLineGridView(pattern, cam, o, seed, i, &gridFrame)));
         const auto seen = visibleIntersections(pattern, cam, gridFrame);
@@ -133,7 +133,7 @@ ColourSessionSummary writeColourSession(const QString& dir, const geometry::Tria
         }));
 
     const geometry::Bounds b = geometry::boundsOf(feet.vertices_mm);
-    const Hsi bgHsi = rgbToHsi8(std::uint8_t(o.backgroundRed), std::uint8_t(o.backgroundGreen),
+    const segmentation::Hsi bgHsi = segmentation::rgbToHsi8(std::uint8_t(o.backgroundRed), std::uint8_t(o.backgroundGreen),
                                 std::uint8_t(o.backgroundBlue));
     const BoothLighting light = boothLighting(o, seed);
     QJsonArray lamps;

@@ -18,7 +18,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "ColourRig.h"
+#include "simulation/colour/ColourRig.h"
 #include "geometry/Mesh.h"
 
 namespace pedis::simulation::colour {

@@ -1,4 +1,4 @@
-#include "LineGrid.h"
+#include "simulation/colour/LineGrid.h"
 
 #include <Eigen/Geometry>
 #include <QJsonArray>
@@ -116,7 +116,7 @@ LineGridPattern defaultLineGridPattern() {
 
 std::vector<GridObservation> visibleIntersections(const LineGridPattern& pattern,
                                                   const geometry::Camera& camera,
-                                                  const RasterFrame& frame,
+                                                  const render::RasterFrame& frame,
                                                   const VisibilityOptions& o) {
     std::vector<GridObservation> out;
     const Eigen::Matrix<double, 3, 4> P = camera.projectionMatrix();

@@ -20,7 +20,7 @@
 
 #include "geometry/Camera.h"
 #include "geometry/Mesh.h"
-#include "simulation/Rasterizer.h"
+#include "render/Rasterizer.h"
 
 namespace pedis::simulation::colour {
 
@@ -82,7 +82,7 @@ struct VisibilityOptions {
 /// rasterize(pattern.mesh, camera).
 std::vector<GridObservation> visibleIntersections(const LineGridPattern& pattern,
                                                   const geometry::Camera& camera,
-                                                  const RasterFrame& frame,
+                                                  const render::RasterFrame& frame,
                                                   const VisibilityOptions& options = {});
 
 /// The pattern's description for linegrid_points.json: faces, spacing, line width, points.

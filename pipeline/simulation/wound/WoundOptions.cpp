@@ -1,4 +1,4 @@
-#include "WoundOptions.h"
+#include "simulation/wound/WoundOptions.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "WoundPhantom.h"
+#include "simulation/wound/WoundPhantom.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

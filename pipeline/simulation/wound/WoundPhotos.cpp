@@ -1,4 +1,4 @@
-#include "WoundPhotos.h"
+#include "simulation/wound/WoundPhotos.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "core/Error.h"
-#include "simulation/Rasterizer.h"
+#include "render/Rasterizer.h"
 #include "simulation/wound/Noise.h"
 
 namespace pedis::simulation::wound {
@@ -504,7 +504,7 @@ void renderCanvas(const Scene& s, const View& view, const Lens& lens, cv::Mat& r
             for (int j = 0; j < 3; ++j) part.vertices_mm.push_back(s.mesh.vertices_mm[tri[j]]);
             part.triangles.emplace_back(int(3 * k), int(3 * k + 1), int(3 * k + 2));
         }
-        RasterFrame f = rasterize(part, cam);
+        render::RasterFrame f = render::rasterize(part, cam);
         for (auto& t : f.triangle)
             if (t >= 0) t = bin[std::size_t(t)];
         const float fx = float(K.fx), fy = float(K.fy);

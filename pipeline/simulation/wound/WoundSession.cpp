@@ -1,4 +1,4 @@
-#include "WoundSession.h"
+#include "simulation/wound/WoundSession.h"
 
 #include <Eigen/Geometry>
 #include <QDir>

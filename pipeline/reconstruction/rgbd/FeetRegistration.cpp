@@ -1,0 +1,470 @@
+#include "reconstruction/rgbd/FeetRegistration.h"
+
+#include <QCoreApplication>
+#include <QStringList>
+#include <cmath>
+#include <future>
+
+#include <pcl/common/transforms.h>
+#include <pcl/features/normal_3d.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/registration/correspondence_estimation.h>
+#include <pcl/registration/icp.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/surface/mls.h>
+
+#include "geometry/PclPointSearch.h"
+#include "geometry/PointIndex.h"
+
+namespace pedis::reconstruction {
+
+namespace {
+
+QString tr(const char* s) { return QCoreApplication::translate("Stages", s); }
+
+using Xyz = pcl::PointCloud<pcl::PointXYZ>;
+using Pn = pcl::PointCloud<pcl::PointNormal>;
+
+Xyz::Ptr toPcl(const std::vector<Eigen::Vector3f>& pts) {
+    Xyz::Ptr c(new Xyz);
+    c->reserve(pts.size());
+    for (const auto& p : pts) c->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    return c;
+}
+
+Xyz::Ptr voxel(const Xyz::ConstPtr& in, double leaf) {
+    Xyz::Ptr out(new Xyz);
+    if (leaf <= 0 || in->empty()) {
+        *out = *in;
+        return out;
+    }
+    pcl::VoxelGrid<pcl::PointXYZ> vg;
+    vg.setInputCloud(in);
+    vg.setLeafSize(float(leaf), float(leaf), float(leaf));
+    vg.filter(*out);
+    return out;
+}
+
+Pn::Ptr withNormals(const Xyz::ConstPtr& in, double radius) {
+    pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
+    ne.setInputCloud(in);
+    ne.setSearchMethod(std::make_shared<geometry::PclPointSearch<pcl::PointXYZ>>(false));
+    ne.setRadiusSearch(radius);
+    pcl::PointCloud<pcl::Normal> normals;
+    ne.compute(normals);
+    Pn::Ptr out(new Pn);
+    out->reserve(in->size());
+    for (std::size_t i = 0; i < in->size(); ++i) {
+        const auto& n = normals[i];
+        if (!std::isfinite(n.normal_x)) continue;  // too few neighbours
+        pcl::PointNormal p;
+        p.x = (*in)[i].x, p.y = (*in)[i].y, p.z = (*in)[i].z;
+        p.normal_x = n.normal_x, p.normal_y = n.normal_y, p.normal_z = n.normal_z;
+        p.curvature = n.curvature;
+        out->push_back(p);
+    }
+    return out;
+}
+
+/// Fraction of `source` within `dist` of `target`. A search bounded by `dist` (the nearest point
+/// within it, or none) gives up early on points far from the target, where an unbounded nearest
+/// neighbour search visits much of the tree: most of a view's points when views overlap little.
+double overlapOf(const Xyz& source, const geometry::PointIndex& target, double dist) {
+    if (source.empty()) return 0;
+    std::size_t close = 0;
+    for (const auto& p : source)
+        if (target.nearest({p.x, p.y, p.z}, float(dist)) >= 0) ++close;
+    return double(close) / double(source.size());
+}
+
+/// PCL's nearest-point correspondences, each searched only within the round's correspondence
+/// distance (same pairs as PCL's unbounded search followed by its distance test; much faster
+/// for the points of a view that the model does not cover), in a PointIndex of the target built
+/// once per target (the ICP is given an empty search it must not rebuild: see
+/// alignCoarseThenFine).
+template <class Point>
+class BoundedCorrespondences
+    : public pcl::registration::CorrespondenceEstimation<Point, Point, float> {
+  public:
+    void determineCorrespondences(pcl::Correspondences& pairs, double maxDistance) override {
+        pairs.clear();
+        if (!this->target_ || !pcl::PCLBase<Point>::initCompute()) return;
+        if (!index_ || indexed_ != this->target_.get() || indexedSize_ != this->target_->size()) {
+            index_ = std::make_shared<geometry::PointIndex>(geometry::PointIndex::of(*this->target_));
+            indexed_ = this->target_.get(), indexedSize_ = this->target_->size();
+        }
+        pairs.reserve(this->indices_->size());
+        float d2 = 0;
+        for (const auto i : *this->indices_) {
+            const auto& p = (*this->input_)[std::size_t(i)];
+            const int j = index_->nearest({p.x, p.y, p.z}, float(maxDistance), &d2);
+            if (j >= 0) pairs.emplace_back(i, j, d2);
+        }
+        pcl::PCLBase<Point>::deinitCompute();
+    }
+    typename pcl::registration::CorrespondenceEstimationBase<Point, Point, float>::Ptr clone()
+        const override {
+        return std::make_shared<BoundedCorrespondences>(*this);
+    }
+
+  private:
+    std::shared_ptr<const geometry::PointIndex> index_;
+    const void* indexed_ = nullptr;
+    std::size_t indexedSize_ = 0;
+};
+
+std::vector<Eigen::Vector3f> transformed(const std::vector<Eigen::Vector3f>& pts, const Eigen::Matrix4d& T) {
+    const Eigen::Matrix4f Tf = T.cast<float>();
+    std::vector<Eigen::Vector3f> out;
+    out.reserve(pts.size());
+    for (const auto& p : pts) out.push_back(Tf.topLeftCorner<3, 3>() * p + Tf.topRightCorner<3, 1>());
+    return out;
+}
+
+/// Registers the views of one foot and merges them.
+// ICP at the coarse, then the fine correspondence distance, starting from and updating T.
+template <class Icp, class CloudPtr>
+bool alignCoarseThenFine(Icp& icp, const CloudPtr& source, const CloudPtr& target,
+                         const RegisterFeetOptions& o, Eigen::Matrix4f& T) {
+    using Point = typename std::remove_reference_t<decltype(*source)>::PointType;
+    icp.setCorrespondenceEstimation(std::make_shared<BoundedCorrespondences<Point>>());
+    icp.setInputSource(source);
+    icp.setInputTarget(target);
+    // The correspondences search their own index: PCL must not build its k-d tree of the target.
+    icp.setSearchMethodTarget(std::make_shared<pcl::search::KdTree<Point>>(), true);
+
+    // Converged when a step moves the view by less than converged_step_mm (the epsilon is
+    // squared, mm^2) and turns it by less than 0.8 degrees, or the mean squared pair distance
+    // changes by less than 1e-6 mm^2: below the depth noise.
+    icp.setTransformationEpsilon(o.convergedStep_mm * o.convergedStep_mm);
+    icp.setTransformationRotationEpsilon(1 - 1e-4);
+    icp.setEuclideanFitnessEpsilon(1e-6);
+    bool converged = true;
+    for (const auto& [d, iterations] : {std::pair{o.maxCorrespondence_mm, o.coarseIterations},
+                                        std::pair{o.fineCorrespondence_mm, o.maxIterations}}) {
+        if (iterations <= 0) continue;
+        icp.setMaximumIterations(iterations);
+        icp.setMaxCorrespondenceDistance(d);
+        typename std::remove_reference_t<decltype(*source)> aligned;
+        icp.align(aligned, T);
+        converged = converged && icp.hasConverged();
+        T = icp.getFinalTransformation();
+    }
+    return converged;
+}
+
+geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views,
+                                  const std::vector<QString>& cameras, const QString& foot,
+                                  const RegisterFeetOptions& o, std::vector<ViewRegistration>& diag,
+                                  const std::function<bool()>& cancelled,
+                                  const std::vector<Eigen::Vector3f>& viewpoints_mm) {
+    const std::size_t n = views.size();
+    std::size_t ref = std::size_t(std::max(0, o.referenceCamera - 1));
+    if (ref >= n || views[ref].size() < std::size_t(o.minFootPoints)) {
+        // The configured reference does not see this foot well: take the view with most points.
+        ref = 0;
+        for (std::size_t i = 1; i < n; ++i)
+            if (views[i].size() > views[ref].size()) ref = i;
+    }
+    std::vector<Xyz::Ptr> down(n);
+    for (std::size_t i = 0; i < n; ++i) down[i] = voxel(toPcl(views[i].points_mm), o.voxel_mm);
+
+    std::vector<Eigen::Matrix4d> corr(n, Eigen::Matrix4d::Identity());
+    std::vector<bool> done(n, false);
+    Xyz::Ptr model(new Xyz(*down[ref]));
+    // Point-to-plane: every view's normals once (they move with the view), the model's as the
+    // union of its aligned views' (no re-estimation as the model grows).
+    const double normalRadius = std::max(3.0 * o.voxel_mm, 4.0);
+    std::vector<Pn::Ptr> downN(n);
+    Pn::Ptr modelN(new Pn);
+    if (o.pointToPlane) {
+        for (std::size_t i = 0; i < n; ++i) downN[i] = withNormals(down[i], normalRadius);
+        *modelN = *downN[ref];
+    }
+    done[ref] = true;
+    QStringList merged{cameras[ref]};
+    {
+        ViewRegistration r;
+        r.foot = foot, r.camera = cameras[ref], r.registeredTo = tr("reference");
+        r.points = views[ref].size(), r.overlap = 1;
+        diag.push_back(r);
+    }
+    for (std::size_t step = 1; step < n; ++step) {
+        if (cancelled && cancelled()) throw CancelledError();
+        const geometry::PointIndex modelTree = geometry::PointIndex::of(*model);
+        // The adjacent view: the unregistered one overlapping the model most.
+        std::size_t next = n;
+        double best = -1;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (done[i]) continue;
+            const double ov = down[i]->empty() ? 0 : overlapOf(*down[i], modelTree, o.maxCorrespondence_mm);
+            if (ov > best) best = ov, next = i;
+        }
+        done[next] = true;
+        ViewRegistration r;
+        r.foot = foot, r.camera = cameras[next], r.registeredTo = merged.join(QLatin1Char('+'));
+        r.points = views[next].size();
+        if (down[next]->size() < 10) {
+            r.converged = false;
+            diag.push_back(r);
+            continue;
+        }
+        Eigen::Matrix4f T = Eigen::Matrix4f::Identity();
+        bool converged = true;
+        if (o.pointToPlane) {
+            pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal> icp;
+            converged = alignCoarseThenFine(icp, downN[next], modelN, o, T);
+        } else {
+            pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
+            converged = alignCoarseThenFine(icp, down[next], model, o, T);
+        }
+        Xyz moved;
+        pcl::transformPointCloud(*down[next], moved, T);
+        r.overlap = overlapOf(moved, modelTree, o.fineCorrespondence_mm);
+        {
+            double sum = 0;
+            std::size_t k = 0;
+            float d2 = 0;
+            for (const auto& p : moved)
+                if (modelTree.nearest({p.x, p.y, p.z}, float(o.fineCorrespondence_mm), &d2) >= 0)
+                    sum += d2, ++k;
+            r.rms_mm = k ? std::sqrt(sum / double(k)) : 0;
+        }
+        r.converged = converged && T.allFinite();
+        if (r.converged && r.overlap >= o.minOverlap) {
+            corr[next] = T.cast<double>();
+            *model += moved;
+            if (o.pointToPlane) {
+                Pn movedN;
+                pcl::transformPointCloudWithNormals(*downN[next], movedN, T);
+                *modelN += movedN;
+            }
+        } else {
+            r.converged = false;  // left where the calibration put it
+            *model += *down[next];
+            if (o.pointToPlane) *modelN += *downN[next];
+        }
+        r.correction = corr[next];
+        merged << cameras[next];
+        diag.push_back(r);
+    }
+
+    // Merge the full-resolution views with their corrections; the platform and reflections
+    // are cut again in the corrected (reference) frame.
+    Xyz::Ptr all(new Xyz);
+    std::vector<int> viewOf;  // which view each merged point came from (normal orientation)
+    for (std::size_t i = 0; i < n; ++i)
+        for (const auto& p : transformed(views[i].points_mm, corr[i]))
+            if (p.y() >= o.minHeight_mm) {
+                all->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+                viewOf.push_back(int(i));
+            }
+    Xyz::Ptr thin = voxel(all, o.outputVoxel_mm);
+    if (o.outlierMinNeighbours > 0 && !thin->empty()) {
+        // Stray points (reflections the IR mask missed, mixed pixels) are isolated: the hole
+        // filling takes the top and the sole from the extreme points, so drop them first.
+        // pcl::RadiusOutlierRemoval's rule (a point counts itself: kept with more than
+        // min_neighbours points within the radius), counted in a PointIndex: PCL's filter can
+        // only search with its own k-d tree, at three times the cost here.
+        const geometry::PointIndex index = geometry::PointIndex::of(*thin);
+        const auto atLeast = std::size_t(o.outlierMinNeighbours) + 1;
+        Xyz::Ptr kept(new Xyz);
+        kept->reserve(thin->size());
+        for (const auto& p : *thin)
+            if (index.countWithin({p.x, p.y, p.z}, float(o.outlierRadius_mm), atLeast) >= atLeast)
+                kept->push_back(p);
+        thin = kept;
+    }
+
+    geometry::PointCloud out;
+    out.frame = QStringLiteral("world");
+    Pn result;
+    if (o.smooth && thin->size() > 10) {
+        pcl::MovingLeastSquares<pcl::PointXYZ, pcl::PointNormal> mls;
+        mls.setInputCloud(thin);
+        mls.setSearchMethod(std::make_shared<geometry::PclPointSearch<pcl::PointXYZ>>(false));
+        mls.setSearchRadius(o.mlsRadius_mm);
+        mls.setPolynomialOrder(o.mlsOrder);
+        mls.setComputeNormals(true);
+        mls.setNumberOfThreads(1);
+        mls.process(result);
+    } else if (!thin->empty()) {
+        result = *withNormals(thin, std::max(3.0 * o.outputVoxel_mm, 4.0));
+    }
+    // Outward normals. A camera sees only surface that faces it, so the true normal of a point
+    // makes a positive cosine with the direction to the (registered) centre of the camera whose
+    // view it came from. After merging and smoothing a point has no single view: its nearest
+    // merged input points vote, each with the cosine towards its own camera. Where there are no
+    // camera centres (clouds from elsewhere), normals point away from the foot's centroid,
+    // downwards near the sole.
+    std::vector<Eigen::Vector3f> centres;
+    for (std::size_t i = 0; i < viewpoints_mm.size() && i < n; ++i)
+        centres.push_back((corr[i].cast<float>() * viewpoints_mm[i].homogeneous()).head<3>());
+    const bool byCamera = centres.size() == n && !all->empty();
+    const geometry::PointIndex origin = byCamera ? geometry::PointIndex::of(*all) : geometry::PointIndex();
+    Eigen::Vector3f c = Eigen::Vector3f::Zero();
+    for (const auto& p : result) c += Eigen::Vector3f(p.x, p.y, p.z);
+    if (!result.empty()) c /= float(result.size());
+    constexpr int kVoters = 8;
+    std::vector<int> idx(kVoters);
+    std::vector<float> d2(kVoters);
+    for (const auto& p : result) {
+        Eigen::Vector3f q(p.x, p.y, p.z), nrm(p.normal_x, p.normal_y, p.normal_z);
+        if (!q.allFinite() || !nrm.allFinite() || nrm.norm() < 1e-6) continue;
+        nrm.normalize();
+        float vote = 0;
+        if (byCamera) {
+            const int found = origin.nearestK(q, kVoters, idx.data(), d2.data());
+            for (int k = 0; k < found; ++k)
+                vote += nrm.dot((centres[std::size_t(viewOf[std::size_t(idx[std::size_t(k)])])] - q).normalized());
+        } else {
+            const Eigen::Vector3f away = q.y() < 3 * o.minHeight_mm + 3 ? Eigen::Vector3f(-Eigen::Vector3f::UnitY())
+                                                                        : Eigen::Vector3f(q - c);
+            vote = nrm.dot(away);
+        }
+        if (vote < 0) nrm = -nrm;
+        out.points_mm.push_back(q);
+        out.normals.push_back(nrm);
+    }
+    return out;
+}
+
+}  // namespace
+
+SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions& o) {
+    if (clouds.clouds.empty())
+        throw Error(tr("Split into feet: there are no camera clouds; run the depth-to-clouds stage "
+                       "on a capture first."));
+    SplitFeet out;
+    const double half = o.effectiveArea_mm / 2, outer = half + o.areaMargin_mm;
+    std::size_t total = 0, kept = 0, mid = 0, leftOutside = 0, rightOutside = 0;
+    for (std::size_t c = 0; c < clouds.clouds.size(); ++c) {
+        const auto& cloud = clouds.clouds[c];
+        const QString name = c < clouds.cameras.size() ? clouds.cameras[c] : QStringLiteral("camera_%1").arg(c + 1);
+        out.cameras.push_back(name);
+        geometry::PointCloud l, r;
+        for (std::size_t i = 0; i < cloud.size(); ++i) {
+            const Eigen::Vector3f& p = cloud.points_mm[i];
+            ++total;
+            if (!p.allFinite())
+                throw Error(tr("Split into feet: the cloud of %1 holds a point that is not a number "
+                               "(point %2); check the depth images and the camera calibration.")
+                                .arg(name).arg(i));
+            if (p.y() < o.minHeight_mm) { ++out.droppedBelow; continue; }
+            if (std::abs(p.x()) > outer || std::abs(p.z()) > outer) { ++out.droppedOutside; continue; }
+            ++kept;
+            if (std::abs(p.x()) < o.midGap_mm / 2) ++mid;
+            const bool outside = std::abs(p.x()) > half || std::abs(p.z()) > half;
+            const bool toLeft = o.feet == QLatin1String("both") ? p.x() >= 0 : o.feet == QLatin1String("left");
+            auto& dst = toLeft ? l : r;
+            if (outside) ++(toLeft ? leftOutside : rightOutside);
+            dst.points_mm.push_back(p);
+            if (cloud.colors.size() == cloud.size()) dst.colors.push_back(cloud.colors[i]);
+        }
+        out.left.push_back(std::move(l));
+        out.right.push_back(std::move(r));
+    }
+    if (total == 0)
+        throw Error(tr("Split into feet: the camera clouds are empty; check that the cameras see "
+                       "the platform and that the band-pass range suits the rig."));
+    std::size_t nl = 0, nr = 0;
+    for (const auto& c : out.left) nl += c.size();
+    for (const auto& c : out.right) nr += c.size();
+    if (nl < std::size_t(o.minFootPoints) && nr < std::size_t(o.minFootPoints))
+        throw Error(tr("Split into feet: no foot found on the platform (%1 points above it inside "
+                       "the effective area); ask the subject to stand on the platform's centre.")
+                        .arg(kept));
+    if (o.feet != QLatin1String("both")) {
+        if (std::max(nl, nr) < std::size_t(o.minFootPoints))
+            throw Error(tr("Split into feet: the %1 foot has only %2 points (at least %3 needed); "
+                           "check the clouds and their units.")
+                            .arg(o.feet).arg(std::max(nl, nr)).arg(o.minFootPoints));
+        return out;
+    }
+    if (nl < std::size_t(o.minFootPoints) || nr < std::size_t(o.minFootPoints))
+        throw Error(tr("Split into feet: only one foot found - the %1 foot has %2 points (at least "
+                       "%3 needed); ask the subject to stand with both feet on the platform, the "
+                       "left foot on the +X half.")
+                        .arg(nl < nr ? tr("left") : tr("right"))
+                        .arg(std::min(nl, nr))
+                        .arg(o.minFootPoints));
+    if (double(mid) > o.maxMidFraction * double(kept))
+        throw Error(tr("Split into feet: the feet touch or cross the platform's mid-line (%1 of %2 "
+                       "points within %3 mm of x = 0); ask the subject to stand with the feet apart, "
+                       "one on each side of the mid-line.")
+                        .arg(mid).arg(kept).arg(o.midGap_mm / 2));
+    const auto checkOutside = [&](std::size_t outside, std::size_t count, const QString& foot) {
+        if (double(outside) > o.maxOutsideFraction * double(count))
+            throw Error(tr("Split into feet: the %1 foot reaches outside the %2 mm effective area "
+                           "(%3 of its %4 points); ask the subject to stand on the platform's centre.")
+                            .arg(foot).arg(o.effectiveArea_mm).arg(outside).arg(count));
+    };
+    checkOutside(leftOutside, nl, tr("left"));
+    checkOutside(rightOutside, nr, tr("right"));
+    return out;
+}
+
+FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeetOptions& o,
+                        const std::function<void(double)>& progress, const std::function<bool()>& cancelled) {
+    const SplitFeet split = splitFeet(clouds, o);
+    if (progress) progress(0.1);
+    FeetClouds out;
+    // Camera centres in the order of split.cameras (for normal orientation).
+    std::vector<Eigen::Vector3f> viewpoints;
+    for (const QString& cam : split.cameras)
+        for (std::size_t i = 0; i < clouds.cameras.size() && i < clouds.viewpoints_mm.size(); ++i)
+            if (clouds.cameras[i] == cam) viewpoints.push_back(clouds.viewpoints_mm[i]);
+    if (viewpoints.size() != split.cameras.size()) viewpoints.clear();
+    // The two feet are independent: the right one on a second thread, the left one here.
+    // A foot left out by the `feet` option stays empty.
+    const bool withLeft = o.feet != QLatin1String("right"), withRight = o.feet != QLatin1String("left");
+    std::vector<ViewRegistration> rightDiagnostics;
+    auto right = std::async(std::launch::async, [&] {
+        return withRight ? registerFoot(split.right, split.cameras, QStringLiteral("right"), o,
+                                        rightDiagnostics, cancelled, viewpoints)
+                         : geometry::PointCloud{};
+    });
+    try {
+        if (withLeft)
+            out.left = registerFoot(split.left, split.cameras, QStringLiteral("left"), o, out.diagnostics,
+                                    cancelled, viewpoints);
+    } catch (...) {
+        try { right.get(); } catch (...) {}  // let the other foot finish before unwinding
+        throw;
+    }
+    if (progress) progress(0.55);
+    out.right = right.get();
+    out.diagnostics.insert(out.diagnostics.end(), rightDiagnostics.begin(), rightDiagnostics.end());
+    if (progress) progress(1.0);
+    return out;
+}
+
+QString FeetClouds::summary() const {
+    double worst = 0;
+    for (const auto& d : diagnostics) worst = std::max(worst, d.rms_mm);
+    return tr("left foot %1 points, right foot %2 points, ICP rms up to %3 mm")
+        .arg(left.size())
+        .arg(right.size())
+        .arg(worst, 0, 'f', 2);
+}
+
+QString RegisterFeetStage::title() const { return tr("Split and register the feet (ICP, MLS)"); }
+
+QString RegisterFeetStage::validate() const {
+    if (options_.fineCorrespondence_mm > options_.maxCorrespondence_mm)
+        return tr("fine_correspondence_mm must not exceed max_correspondence_mm");
+    if (options_.smooth && options_.mlsRadius_mm < 2 * options_.outputVoxel_mm)
+        return tr("mls_radius_mm must be at least twice output_voxel_mm");
+    return {};
+}
+
+std::shared_ptr<const FeetClouds> RegisterFeetStage::compute(core::StageContext& ctx) const {
+    auto clouds = ctx.input<geometry::CameraClouds>("clouds");
+    ctx.throwIfCancelled();
+    return std::make_shared<FeetClouds>(registerFeet(
+        *clouds, options_, [&](double f) { ctx.progress(f); }, [&] { return ctx.isCancelled(); }));
+}
+
+}  // namespace pedis::reconstruction

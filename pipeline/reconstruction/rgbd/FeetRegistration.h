@@ -1,0 +1,164 @@
+#pragma once
+// From the four coarse-aligned camera clouds to one cloud per foot (RGB-D document §4.3, Fig. 12):
+// split each view into the two feet by the platform's mid-plane x = 0, fine alignment of the
+// views of each foot by ICP, then moving-least-squares smoothing of the merged foot.
+//
+// Frames: world mm (platform centre, Y up, Z heel to toe, X = Y x Z pointing to the subject's
+// LEFT): the left foot stands on +X, the right foot on -X.
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "reconstruction/rgbd/DepthClouds.h"
+
+namespace pedis::reconstruction {
+
+struct SplitFeetOptions {
+    double minHeight_mm = 1.5;      ///< points below are the platform or its reflection
+    double effectiveArea_mm = 360;  ///< side of the square effective area, centred on the platform
+    double areaMargin_mm = 30;      ///< points farther outside the area are background (dropped)
+    double midGap_mm = 10;          ///< band |x| < gap/2 around the mid-plane that must be empty
+    double maxMidFraction = 0.01;   ///< fraction of the points tolerated inside that band
+    double maxOutsideFraction = 0.01;  ///< fraction of a foot tolerated in the margin band
+    int minFootPoints = 500;        ///< fewer points on one side: that foot is missing
+    /// "both": the rig's two feet, split at x = 0; "left" or "right": every point is that foot
+    /// (clouds of one foot from another rig); no split, no mid-line check.
+    QString feet = QStringLiteral("both");
+
+    static void describe(core::OptionBinder<SplitFeetOptions>& b) {
+        b.choice("feet", &SplitFeetOptions::feet,
+                 {QStringLiteral("both"), QStringLiteral("left"), QStringLiteral("right")},
+                 "both: two feet split at the platform's mid-plane x = 0; left or right: the clouds "
+                 "hold that foot only (e.g. from another rig)");
+        b.real("min_height_mm", &SplitFeetOptions::minHeight_mm, "mm", -50, 50,
+               "Points below this height are the platform or its reflection and are dropped");
+        b.real("effective_area_mm", &SplitFeetOptions::effectiveArea_mm, "mm", 100, 1000,
+               "Side of the platform's square effective area (RGB-D document: 360 mm)");
+        b.real("area_margin_mm", &SplitFeetOptions::areaMargin_mm, "mm", 0, 500,
+               "Points farther than this outside the effective area are background and dropped");
+        b.real("mid_gap_mm", &SplitFeetOptions::midGap_mm, "mm", 0, 100,
+               "Width of the band around the mid-plane x = 0 that must be free (feet apart)");
+        b.real("max_mid_fraction", &SplitFeetOptions::maxMidFraction, "", 0, 1,
+               "Fraction of the points tolerated in the mid-plane band before the feet count as touching");
+        b.real("max_outside_fraction", &SplitFeetOptions::maxOutsideFraction, "", 0, 1,
+               "Fraction of a foot's points tolerated in the margin outside the effective area");
+        b.integer("min_foot_points", &SplitFeetOptions::minFootPoints, "points", 1, 10000000,
+                  "Fewest points a foot needs (fewer: the foot is missing)");
+    }
+};
+
+/// The views of each foot (same order as the input cameras; a view may be empty).
+struct SplitFeet {
+    std::vector<geometry::PointCloud> left, right;  ///< world mm; left on +X
+    std::vector<QString> cameras;
+    std::size_t droppedBelow = 0, droppedOutside = 0;
+};
+
+/// Throws pedis::Error (sentences saying what to do) for: no clouds or no points at all, a
+/// non-finite point, fewer than min_foot_points on one side (one foot only), the mid-plane band
+/// populated (feet touching), a foot reaching outside the effective area.
+SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions& options);
+
+/// The split options plus the registration's own (one flat option list for the stage).
+struct RegisterFeetOptions : SplitFeetOptions {
+    int referenceCamera = 1;         ///< camera number whose view anchors each foot
+    double voxel_mm = 2.0;           ///< VoxelGrid leaf for ICP
+    bool pointToPlane = true;        ///< IterativeClosestPointWithNormals instead of point-to-point
+    double maxCorrespondence_mm = 10;  ///< first ICP round
+    double fineCorrespondence_mm = 3;  ///< second ICP round
+    int coarseIterations = 10;       ///< first round (calibration already close)
+    int maxIterations = 50;          ///< second (fine) round
+    double convergedStep_mm = 0.05;  ///< an ICP round ends when a step moves the view less
+    double minOverlap = 0.1;         ///< fraction of a view within fine distance of the model after ICP
+    double outputVoxel_mm = 1.5;     ///< merged cloud leaf before MLS (0: none): the mesh's leaf
+    double outlierRadius_mm = 3;     ///< isolated points: fewer neighbours than this within it
+    int outlierMinNeighbours = 6;    ///< (0: keep every point)
+    bool smooth = true;              ///< MLS smoothing of the merged foot
+    double mlsRadius_mm = 5.0;       ///< MLS search radius
+    int mlsOrder = 2;                ///< MLS polynomial order
+
+    static void describe(core::OptionBinder<RegisterFeetOptions>& b) {
+        b.choice("feet", &RegisterFeetOptions::feet,
+                 {QStringLiteral("both"), QStringLiteral("left"), QStringLiteral("right")},
+                 "both: two feet split at the platform's mid-plane x = 0; left or right: the clouds "
+                 "hold that foot only (e.g. from another rig)");
+        b.real("min_height_mm", &RegisterFeetOptions::minHeight_mm, "mm", -50, 50,
+               "Points below this height are the platform or its reflection and are dropped");
+        b.real("effective_area_mm", &RegisterFeetOptions::effectiveArea_mm, "mm", 100, 1000,
+               "Side of the platform's square effective area (RGB-D document: 360 mm)");
+        b.real("area_margin_mm", &RegisterFeetOptions::areaMargin_mm, "mm", 0, 500,
+               "Points farther than this outside the effective area are background and dropped");
+        b.real("mid_gap_mm", &RegisterFeetOptions::midGap_mm, "mm", 0, 100,
+               "Width of the band around the mid-plane x = 0 that must be free (feet apart)");
+        b.real("max_mid_fraction", &RegisterFeetOptions::maxMidFraction, "", 0, 1,
+               "Fraction of the points tolerated in the mid-plane band before the feet count as touching");
+        b.real("max_outside_fraction", &RegisterFeetOptions::maxOutsideFraction, "", 0, 1,
+               "Fraction of a foot's points tolerated in the margin outside the effective area");
+        b.integer("min_foot_points", &RegisterFeetOptions::minFootPoints, "points", 1, 10000000,
+                  "Fewest points a foot needs (fewer: the foot is missing)");
+        b.integer("reference_camera", &RegisterFeetOptions::referenceCamera, "", 1, 16,
+                  "Camera number whose view anchors each foot; the other views are aligned to it");
+        b.real("voxel_mm", &RegisterFeetOptions::voxel_mm, "mm", 0.2, 20,
+               "Voxel-grid leaf of the clouds ICP works on (speed)");
+        b.flag("point_to_plane", &RegisterFeetOptions::pointToPlane,
+               "Point-to-plane ICP (with normals) instead of point-to-point");
+        b.real("max_correspondence_mm", &RegisterFeetOptions::maxCorrespondence_mm, "mm", 0.5, 100,
+               "Largest point pair distance in the first ICP round");
+        b.real("fine_correspondence_mm", &RegisterFeetOptions::fineCorrespondence_mm, "mm", 0.2, 100,
+               "Largest point pair distance in the second ICP round and for the fitness");
+        b.integer("coarse_iterations", &RegisterFeetOptions::coarseIterations, "", 0, 1000,
+                  "ICP iterations of the first round at max_correspondence_mm (the calibration "
+                  "already places the views within a few mm; 0: skip the round)");
+        b.integer("max_iterations", &RegisterFeetOptions::maxIterations, "", 1, 1000,
+                  "ICP iterations of the second round at fine_correspondence_mm");
+        b.real("converged_step_mm", &RegisterFeetOptions::convergedStep_mm, "mm", 1e-4, 1,
+               "An ICP round ends when an iteration moves the view by less than this");
+        b.real("min_overlap", &RegisterFeetOptions::minOverlap, "", 0, 1,
+               "Fewer of a view's points close to the model after ICP: the view is not corrected");
+        b.real("output_voxel_mm", &RegisterFeetOptions::outputVoxel_mm, "mm", 0, 10,
+               "Voxel-grid leaf of the merged foot before smoothing (0: none)");
+        b.real("outlier_radius_mm", &RegisterFeetOptions::outlierRadius_mm, "mm", 0.5, 50,
+               "Neighbourhood radius of the isolated-point removal on the merged foot");
+        b.integer("outlier_min_neighbours", &RegisterFeetOptions::outlierMinNeighbours, "points", 0, 1000,
+                  "Merged points with fewer neighbours within outlier_radius_mm are dropped (stray "
+                  "reflections would otherwise set the top and the sole of the hole filling; 0: off)");
+        b.flag("smooth", &RegisterFeetOptions::smooth, "Moving-least-squares smoothing of the merged foot");
+        b.real("mls_radius_mm", &RegisterFeetOptions::mlsRadius_mm, "mm", 0.5, 50,
+               "Search radius of the moving least squares");
+        b.integer("mls_order", &RegisterFeetOptions::mlsOrder, "", 0, 4,
+                  "Polynomial order of the moving least squares");
+    }
+};
+
+/// ICP outcome of one view of one foot.
+struct ViewRegistration {
+    QString foot;      ///< "left" or "right"
+    QString camera;
+    QString registeredTo;        ///< cameras already merged when this view was registered
+    Eigen::Matrix4d correction = Eigen::Matrix4d::Identity();  ///< world -> world, applied to the view
+    double rms_mm = 0;           ///< sqrt of PCL's fitness score within fine_correspondence_mm
+    double overlap = 0;          ///< fraction of the view's points within fine_correspondence_mm
+    bool converged = true;
+    std::size_t points = 0;
+};
+
+struct FeetClouds : core::Data {
+    geometry::PointCloud left, right;  ///< merged, smoothed, with unit normals, world mm
+    std::vector<ViewRegistration> diagnostics;
+    QString summary() const override;
+};
+
+FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeetOptions& options,
+                        const std::function<void(double)>& progress = {},
+                        const std::function<bool()>& cancelled = {});
+
+/// Stage "reconstruction.register_feet": input "clouds" (geometry::CameraClouds), output FeetClouds.
+class RegisterFeetStage : public core::TypedStage<RegisterFeetStage, RegisterFeetOptions, FeetClouds> {
+public:
+    QString typeName() const override { return QStringLiteral("reconstruction.register_feet"); }
+    QString title() const override;
+    QString validate() const override;
+    QList<core::InputPort> inputs() const override { return {core::port<geometry::CameraClouds>("clouds")}; }
+    std::shared_ptr<const FeetClouds> compute(core::StageContext& ctx) const override;
+};
+
+}  // namespace pedis::reconstruction
