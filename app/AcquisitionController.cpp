@@ -18,6 +18,7 @@
 #include "CameraPreviewGrid.h"
 #include "CaptureDialog.h"
 #include "simulation/sources/SimulatedCalibrationSources.h"
+#include "workflows/StageIds.h"
 #include "core/Error.h"
 #include "core/Session.h"
 #ifdef PEDIS_HAVE_OPENNI2
@@ -226,7 +227,7 @@ void AcquisitionController::showWoundCalibration(const QString& folder) {
         file.clear();
         try {
             file = core::Session::load(folder)
-                       .stageOptions("calibration")
+                       .stageOptions(workflows::ids::kCalibration)
                        .value("camera_file")
                        .toString();
         } catch (const Error& e) {

@@ -52,6 +52,7 @@
 #include "core/Pipeline.h"
 #include "core/PipelineModel.h"
 #include "core/SessionAutosave.h"
+#include "core/SessionFiles.h"
 #include "core/Versions.h"
 #include "geometry/Mesh.h"
 #include "io/MeshIO.h"
@@ -65,7 +66,12 @@
 #include "records/RecordsPage.h"
 #include "render/VtkConvert.h"
 #include "report/Report.h"
+#include "workflows/Results.h"
+#include "workflows/StageIds.h"
 #include "workflows/Workflows.h"
+#include "calibration/linegrid/LineGridCalibration.h"
+#include "calibration/tower/TowerCalibration.h"
+#include "wound/WoundData.h"
 #include "wound/WoundImport.h"
 #ifdef PEDIS_HAVE_QT_MULTIMEDIA
 #include "devices/WebcamSource.h"
@@ -97,15 +103,6 @@ class OptionsCommand : public QUndoCommand {
     QVariantMap before_, after_;
 };
 
-QJsonObject readJsonObject(const QString& path) {
-    QJsonParseError err;
-    const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(path), &err);
-    if (err.error != QJsonParseError::NoError || !doc.isObject())
-        throw Error(MainWindow::tr("%1 is not a JSON object (%2 at offset %3); fix or remove it.")
-                        .arg(QDir::toNativeSeparators(path), err.errorString())
-                        .arg(err.offset));
-    return doc.object();
-}
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -124,6 +121,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     createAutosave(autosaveSeconds_);
     buildDocks();
     buildMenus();
+    presentResults();
 
     progress_ = new QProgressBar(this);
     progress_->setRange(0, 100);
@@ -486,7 +484,7 @@ void MainWindow::openMesh(const QString& path) {
         pipelineId_ = wanted;
         rebuildPipeline();
     }
-    const QString err = pipeline_->setOptions("load", {{"path", path}});
+    const QString err = pipeline_->setOptions(workflows::ids::kLoad, {{"path", path}});
     if (!err.isEmpty()) {
         QMessageBox::warning(this, tr("Open mesh"), err);
         return;
@@ -495,10 +493,12 @@ void MainWindow::openMesh(const QString& path) {
     runPipeline();
 }
 
-void MainWindow::onStageFinished(const QString& id) {
-    onFootMeasured(id);
-    if (auto sil =
-            std::dynamic_pointer_cast<const segmentation::SilhouetteSet>(pipeline_->result(id))) {
+void MainWindow::presentResults() {
+    namespace ids = workflows::ids;
+    // Beside the 3D view: measured feet, silhouettes, IR masks, calibrations, the wound review.
+    results_.on<measurement::FootMeasurementData>(
+        [this](const QString& id, const auto&) { onFootMeasured(id); });
+    results_.on<segmentation::SilhouetteSet>([this](const QString&, const auto& sil) {
         // Converted and reduced to the tiles' size on a worker: five full photos converted and
         // smoothly scaled here took 25-40 ms of the GUI thread (issue #6 latency).
         QPointer<MainWindow> self(this);
@@ -520,15 +520,23 @@ void MainWindow::onStageFinished(const QString& id) {
                 },
                 Qt::QueuedConnection);
         });
-    }
-    if (id == QLatin1String("reflections") || id == QLatin1String("clouds")) showIrMasks();
-    if (pipelineId_ == "wound") wound_->onStageFinished(*pipeline_, id);
-    if (id == QLatin1String("calibration"))
+    });
+    // The IR masks need the reflection filter's masks and the clouds' band-pass.
+    results_.on<reconstruction::ReflectionFilteredCapture>([this](const QString&, const auto&) { showIrMasks(); });
+    results_.on<geometry::CameraClouds>([this](const QString&, const auto&) { showIrMasks(); });
+    const auto calibrated = [this](const QString& id, const core::DataPtr&) {
         acquisition_->setPipelineCalibration(pipeline_->result(id));
-    if (!workflows::displayStages(pipelineId_).contains(id)) return;
-    const auto shown = pipeline_->result(id);
-    if (auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(shown)) {
-        const bool foot = id.endsWith("_mesh");
+    };
+    results_.on<calibration::TowerCalibration>(calibrated);
+    results_.on<calibration::ColourCalibration>(calibrated);
+    results_.on<wound::CameraCalibration>(calibrated);
+    results_.on<wound::WoundMeasurements>(
+        [this](const QString& id, const auto&) { wound_->onStageFinished(*pipeline_, id); });
+
+    // In the 3D view (the pipeline's display stages).
+    view3d_.on<geometry::MeshData>([this](const QString& id, const auto& mesh) {
+        const bool foot = std::any_of(ids::feet().begin(), ids::feet().end(),
+                                      [&](const QString& side) { return id == ids::footMesh(side); });
         if (foot) {  // a foot mesh takes the clouds' place (the toggles show them again)
             viewToggles_.value("cameras")->setChecked(false);
             viewToggles_.value("fused")->setChecked(false);
@@ -536,17 +544,20 @@ void MainWindow::onStageFinished(const QString& id) {
         // Converted for display on the view's scene thread, not on the GUI thread (issue #6).
         view_->showMesh(foot ? id : QStringLiteral("mesh"),
                         std::shared_ptr<const geometry::TriangleMesh>(mesh, &mesh->mesh));
-    } else if (auto feet = std::dynamic_pointer_cast<const reconstruction::FeetClouds>(shown)) {
+    });
+    view3d_.on<reconstruction::FeetClouds>([this](const QString&, const auto& feet) {
         // The registered clouds of both feet (RGB-D document §4.3), before hole filling.
         const QColor fused(235, 235, 240);
-        view_->showCloud("left_fused",
+        view_->showCloud(ids::footFused("left"),
                          std::shared_ptr<const geometry::PointCloud>(feet, &feet->left), fused);
-        view_->showCloud("right_fused",
+        view_->showCloud(ids::footFused("right"),
                          std::shared_ptr<const geometry::PointCloud>(feet, &feet->right), fused);
-    } else if (auto fusion = std::dynamic_pointer_cast<const reconstruction::FusionData>(shown)) {
+    });
+    view3d_.on<reconstruction::FusionData>([this](const QString& id, const auto& fusion) {
         view_->showCloud(id, std::shared_ptr<const geometry::PointCloud>(fusion, &fusion->cloud),
                          QColor(235, 235, 240));
-    } else if (auto clouds = std::dynamic_pointer_cast<const geometry::CameraClouds>(shown)) {
+    });
+    view3d_.on<geometry::CameraClouds>([this](const QString&, const auto& clouds) {
         for (std::size_t i = 0; i < clouds->clouds.size(); ++i) {
             cameraItems_.insert(clouds->cameras[i]);
             const double* c = render::categoryColor(int(i));
@@ -555,10 +566,14 @@ void MainWindow::onStageFinished(const QString& id) {
                 std::shared_ptr<const geometry::PointCloud>(clouds, &clouds->clouds[i]),
                 QColor::fromRgbF(c[0], c[1], c[2]));
         }
-    } else {
-        return;
-    }
-    view_->resetCamera();
+    });
+}
+
+void MainWindow::onStageFinished(const QString& id) {
+    const core::DataPtr result = pipeline_->result(id);
+    results_.present(id, result);
+    if (workflows::displayStages(pipelineId_).contains(id) && view3d_.present(id, result))
+        view_->resetCamera();
 }
 
 void MainWindow::applyViewToggles(const QString& name) {
@@ -822,8 +837,7 @@ void MainWindow::onFootMeasured(const QString& id) {
         std::dynamic_pointer_cast<const measurement::FootMeasurementData>(pipeline_->result(id));
     if (!m) return;
     // The measured mesh: "<side>_mesh" in the capture pipelines, "place" for a mesh file.
-    const QString meshStage =
-        id == QLatin1String("measure") ? QStringLiteral("place") : id.chopped(8) + "_mesh";
+    const QString meshStage = workflows::ids::meshOfMeasure(id);
     auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(pipeline_->result(meshStage));
     if (!mesh) return;
     if (!view_->items().contains(meshStage == "place" ? QStringLiteral("mesh") : meshStage))
@@ -925,9 +939,12 @@ bool MainWindow::exportMeasurements(const QString& path) {
         return false;
     }
     try {
+        const workflows::FootReviews feet = review_->feet();
+        // JSON: the session's measurements.json as Save writes it.
         writeFileAtomically(path, suffix == "csv"
-                                      ? measurement::measurementsCsv(review_->feet())
-                                      : measurement::reviewMeasurementsJson(review_->feet()));
+                                      ? measurement::measurementsCsv(feet)
+                                      : QJsonDocument(workflows::footMeasurementsJson(*pipeline_, &feet))
+                                            .toJson(QJsonDocument::Indented));
     } catch (const Error& e) {
         QMessageBox::warning(this, tr("Export measurements"), e.message());
         return false;
@@ -938,12 +955,17 @@ bool MainWindow::exportMeasurements(const QString& path) {
 
 void MainWindow::saveReview(const QString& folder) {
     review_->waitForRemeasure();
-    if (pipelineId_ == "wound") wound_->save(folder);
+    // One results folder per session: SESSION/results when `run --out` wrote one there.
+    const QString results = core::files::resultsFolderOf(folder);
+    if (pipelineId_ == QLatin1String(workflows::ids::kWoundPipeline)) {
+        if (const auto state = wound_->reviewToSave(results))
+            workflows::writeWoundResults(*pipeline_, results, &*state,
+                                         {.woundPointsOverlay = false});  // 1 s for a 12 MP PNG
+        return;
+    }
     if (review_->feet().isEmpty()) return;
-    writeFileAtomically(QDir(folder).filePath("landmarks.json"),
-                        measurement::landmarksJson(review_->feet()));
-    writeFileAtomically(QDir(folder).filePath("measurements.json"),
-                        measurement::reviewMeasurementsJson(review_->feet()));
+    const workflows::FootReviews feet = review_->feet();
+    workflows::writeFootResults(*pipeline_, results, &feet);
 }
 
 std::unique_ptr<acquisition::FrameSource> MainWindow::woundCamera(bool chessboard) {
@@ -999,7 +1021,7 @@ void MainWindow::importWoundPhotos() {
     // into the new session below), else the stage's default.
     const QVariant minSharpness =
         pipelineId_ == QLatin1String("wound")
-            ? pipeline_->stage("two_view").options().value("min_sharpness")
+            ? pipeline_->stage(workflows::ids::kTwoView).options().value("min_sharpness")
             : QVariant();
     if (minSharpness.isValid()) dialog.setMinSharpness(minSharpness.toDouble());
     connect(dialog.captureButton(), &QPushButton::clicked, &dialog, [&dialog] {
@@ -1043,13 +1065,11 @@ void MainWindow::importWoundPhotos() {
 }
 
 void MainWindow::loadReview(const QString& folder) {
-    const QString lPath = QDir(folder).filePath("landmarks.json");
-    const QString mPath = QDir(folder).filePath("measurements.json");
+    const QString results = core::files::resultsFolderOf(folder);
     try {
-        const QJsonObject l = QFileInfo::exists(lPath) ? readJsonObject(lPath) : QJsonObject();
-        const QJsonObject m = QFileInfo::exists(mPath) ? readJsonObject(mPath) : QJsonObject();
-        review_->setSavedReview(l, m);
-        wound_->loadSaved(folder);
+        const workflows::FootReviewFiles saved = workflows::readFootReviewFiles(results);
+        review_->setSavedReview(saved.landmarks, saved.measurements);
+        wound_->loadSaved(results);
         if (session_) wound_->setSessionState(session_->json().value("wound_review").toObject());
     } catch (const Error& e) {
         log(tr("The saved landmarks were not read: %1").arg(e.message()));

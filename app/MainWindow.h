@@ -13,6 +13,7 @@
 #include <functional>
 #include <vector>
 
+#include "ResultPresenter.h"
 #include "core/Session.h"
 #include "geometry/Mesh.h"
 
@@ -127,6 +128,8 @@ private:
     void rebuildPipeline();
     void runPipeline();
     void onStageFinished(const QString& id);
+    /// Registers what each result type shows (results_, view3d_); called once.
+    void presentResults();
     /// The foot review's 3D toggles (camera clouds, fused clouds, meshes, left, right foot):
     /// what they say of item `name` (items of other workflows are left alone).
     void applyViewToggles(const QString& name);
@@ -164,6 +167,8 @@ private:
     /// "meshes", "left", "right".
     QMap<QString, QAction*> viewToggles_;
     QSet<QString> cameraItems_;  ///< the 3D view's per-camera clouds
+    ResultPresenter results_;  ///< results shown beside the 3D view, by data type
+    ResultPresenter view3d_;   ///< display stages' results in the 3D view, by data type
     quint64 segmentationRequest_ = 0;  ///< the newest silhouette overlays being converted
     QString pipelineId_;
     std::unique_ptr<core::Pipeline> pipeline_;

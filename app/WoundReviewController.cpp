@@ -20,6 +20,8 @@
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/Pipeline.h"
+#include "core/SessionFiles.h"
+#include "workflows/StageIds.h"
 #include "io/Images.h"
 #include "measurement/MeasurementDefinitions.h"
 #include "wound/WoundData.h"
@@ -29,7 +31,7 @@ namespace pedis::app {
 
 namespace {
 
-constexpr const char* kEditedMask = "masks/photo_1_outline_edited.png";
+constexpr const char* kEditedMask = core::files::kEditedOutline;
 
 class MaskCommand : public QUndoCommand {
   public:
@@ -179,21 +181,24 @@ void WoundReviewController::loadSaved(const QString& folder) {
     savedMask_ = QImage();
     savedExudate_ = 0;
     savedExudateSet_ = false;
-    const QString path = QDir(folder).filePath("wound.json");
-    if (!QFileInfo::exists(path)) return;
-    const QJsonObject j = QJsonDocument::fromJson(readWholeFile(path)).object();
-    savedExudate_ = std::clamp(j.value("exudate_score").toInt(), 0, 3);
-    savedExudateSet_ = j.contains("exudate_score");
-    const QJsonObject review = j.value("review").toObject();
-    if (review.value("edited").toBool()) {
-        const QString mask = QDir(folder).absoluteFilePath(review.value("outline_mask").toString());
-        if (QFileInfo::exists(mask)) {
-            savedMaskPath_ = mask;
-            savedMask_ = QImage(mask);
+    std::optional<workflows::SavedWoundReview> saved;
+    try {
+        saved = workflows::readWoundReview(folder);
+    } catch (const Error& e) {
+        emit message(tr("The saved wound review was not read: %1").arg(e.message()));
+        return;
+    }
+    if (!saved) return;
+    savedExudate_ = saved->exudateScore;
+    savedExudateSet_ = saved->exudateSet;
+    if (saved->edited) {
+        if (QFileInfo::exists(saved->outlineMask)) {
+            savedMaskPath_ = saved->outlineMask;
+            savedMask_ = QImage(saved->outlineMask);
         } else
             emit message(tr("The edited wound outline %1 named in wound.json is missing; the "
                             "automatic outline is shown.")
-                             .arg(QDir::toNativeSeparators(mask)));
+                             .arg(QDir::toNativeSeparators(saved->outlineMask)));
     }
 }
 
@@ -240,16 +245,17 @@ struct WoundReviewController::Loaded {
 };
 
 void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, const QString& id) {
-    if (id != QLatin1String("measure") || !pipeline.hasStage("dense") || !pipeline.hasStage("mesh"))
+    namespace ids = workflows::ids;
+    if (id != QLatin1String(ids::kMeasure) || !pipeline.hasStage(ids::kDense) || !pipeline.hasStage(ids::kMesh))
         return;
     auto r =
-        std::dynamic_pointer_cast<const wound::TwoViewReconstruction>(pipeline.result("dense"));
-    auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(pipeline.result("mesh"));
+        std::dynamic_pointer_cast<const wound::TwoViewReconstruction>(pipeline.result(ids::kDense));
+    auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(pipeline.result(ids::kMesh));
     if (!r || !mesh) return;
     wound::WoundMeasureOptions mo;
-    core::applyVariantMap(mo, pipeline.stage("measure").options());
+    core::applyVariantMap(mo, pipeline.stage(ids::kMeasure).options());
     segmentation::TissueOptions to;
-    if (pipeline.hasStage("tissue")) core::applyVariantMap(to, pipeline.stage("tissue").options());
+    if (pipeline.hasStage(ids::kTissue)) core::applyVariantMap(to, pipeline.stage(ids::kTissue).options());
     const quint64 request = ++loadRequest_;
     loading_ = true;
     // Results of the previous run still on the worker (it runs jobs in order: they come before
@@ -260,7 +266,7 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
     QPointer<WoundReviewController> self(this);
     auto job = [self, request, r, mesh, mo, to,
                 measurements = std::dynamic_pointer_cast<const wound::WoundMeasurements>(
-                    pipeline.result("measure"))] {
+                    pipeline.result(ids::kMeasure))] {
         auto loaded = std::make_shared<Loaded>();
         const QString error = errorOf([&] {
             // The outline the measure stage used (its option, the session's, the reconstruction's).
@@ -569,32 +575,32 @@ void WoundReviewController::toggle3d(const QString& what, bool shown) {
     view_->update();
 }
 
-void WoundReviewController::save(const QString& folder) {
+std::optional<workflows::WoundReviewState> WoundReviewController::reviewToSave(const QString& folder) {
     const QString notMeasured =
         tr("wound.json was not written: the current outline is not measured (%1).");
     if (loading_ && mask_.isNull()) {  // the pipeline delivered; its outline is being read
         emit message(notMeasured.arg(tr("still measuring")));
-        return;
+        return std::nullopt;
     }
-    if (!remeasurer_ || mask_.isNull()) return;
-    const QDir dir(folder);
-    const bool edited = isEdited();
-    QString outline = QDir(folder).relativeFilePath(automaticPath_);
-    if (edited) {
+    if (!remeasurer_ || mask_.isNull()) return std::nullopt;
+    workflows::WoundReviewState state;
+    state.edited = isEdited();
+    state.exudateScore = exudate_;
+    if (state.edited) {
+        const QDir dir(folder);
         if (!dir.mkpath("masks"))
             throw Error(tr("cannot create %1; check that you may write there")
                             .arg(QDir::toNativeSeparators(dir.filePath("masks"))));
         io::writePng(dir.filePath(kEditedMask), toGray(mask_));
-        outline = kEditedMask;
+        state.outlineMask = QString::fromLatin1(kEditedMask);
     }
     if (!result_ || running_ || pending_ || loading_) {
         emit message(
             notMeasured.arg(error_.isEmpty() || loading_ ? tr("still measuring") : error_));
-        return;
+        return std::nullopt;
     }
-    writeFileAtomically(dir.filePath("wound.json"),
-                        QJsonDocument(wound::reviewedWoundJson(*result_, exudate_, outline, edited))
-                            .toJson(QJsonDocument::Indented));
+    state.remeasured = result_;
+    return state;
 }
 
 }  // namespace pedis::app

@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "geometry/Mesh.h"
+#include "workflows/Results.h"
 #include "wound/WoundReview.h"
 
 class QUndoStack;
@@ -51,9 +52,11 @@ class WoundReviewController : public QObject {
     QJsonObject sessionState() const;
     /// Applies the state of session.json (it wins over wound.json's); call after loadSaved().
     void setSessionState(const QJsonObject& state);
-    /// Writes masks/photo_1_outline_edited.png (when edited; the automatic outline is never
-    /// overwritten) and wound.json into the session folder. Throws pedis::Error.
-    void save(const QString& folder);
+    /// The review to save into the results folder `folder` (workflows::writeWoundResults writes
+    /// wound.json from it): writes masks/photo_1_outline_edited.png there when the outline is
+    /// edited (the automatic outline is never overwritten). Nothing, with a message, while the
+    /// current outline is not measured. Throws pedis::Error.
+    std::optional<workflows::WoundReviewState> reviewToSave(const QString& folder);
     /// The user's edits for the autosave: {"exudate_score" (0: not chosen), "outline_edited",
     /// "outline_png" (base64 PNG of the edited outline, photo 1 px)}; {} when nothing is edited.
     QJsonObject edits() const;

@@ -83,7 +83,8 @@ pedis_add_domain(pedis_reconstruction reconstruction RECURSE DEPENDS pedis_acqui
 pedis_add_domain(pedis_export io/export DEPENDS pedis_io pedis_measurement
   PRIVATE_LIBS DCMTK::dcmdata)
 pedis_add_domain(pedis_workflows workflows DEPENDS pedis_surface pedis_acquisition pedis_reconstruction
-  pedis_calibration pedis_wound pedis_segmentation PRIVATE_LIBS ${PEDIS_VTK_PRIVATE})
+  pedis_calibration pedis_wound pedis_segmentation
+  PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${OpenCV_LIBS} opencv_calib3d)
 
 # Patient records and follow-up queries (QtCore + QtSql only; SQLite and PostgreSQL drivers).
 # Not part of pedis_pipeline: linked by its users (pedis-cli, the widgets, the records tests).

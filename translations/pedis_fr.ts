@@ -1920,6 +1920,10 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
         <source>The depth colours could not be drawn: %1</source>
         <translation>Les couleurs de profondeur n&apos;ont pas pu être dessinées : %1</translation>
     </message>
+    <message>
+        <source>The saved wound review was not read: %1</source>
+        <translation>La revue de plaie enregistrée n'a pas été lue : %1</translation>
+    </message>
 </context>
 <context>
     <name>pedis::core::Pipeline</name>

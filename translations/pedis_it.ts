@@ -1920,6 +1920,10 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
         <source>The depth colours could not be drawn: %1</source>
         <translation>Non è stato possibile disegnare i colori della profondità: %1</translation>
     </message>
+    <message>
+        <source>The saved wound review was not read: %1</source>
+        <translation>La revisione della ferita salvata non è stata letta: %1</translation>
+    </message>
 </context>
 <context>
     <name>pedis::core::Pipeline</name>

@@ -1918,6 +1918,10 @@ Recover them? The saved session stays as it is until you save.</source>
         <source>The depth colours could not be drawn: %1</source>
         <translation>无法绘制深度颜色：%1</translation>
     </message>
+    <message>
+        <source>The saved wound review was not read: %1</source>
+        <translation>未能读取已保存的伤口审阅：%1</translation>
+    </message>
 </context>
 <context>
     <name>pedis::core::Pipeline</name>

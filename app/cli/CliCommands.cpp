@@ -18,6 +18,7 @@
 
 #include "core/Pipeline.h"
 #include "core/Session.h"
+#include "workflows/StageIds.h"
 #include "workflows/StageRegistry.h"
 #include "core/Versions.h"
 #include "io/CloudIO.h"
@@ -41,7 +42,8 @@
 #include "simulation/wound/WoundSession.h"
 #include "surface/MeshStages.h"
 #include "workflows/Workflows.h"
-#include "wound/WoundWorkflow.h"
+#include "workflows/Results.h"
+#include "core/SessionFiles.h"
 
 namespace pedis::cli {
 void parseOrThrow(QCommandLineParser& parser, const QString& name, const QStringList& args) {
@@ -163,85 +165,6 @@ void snapshot(const std::vector<geometry::TriangleMesh>& meshes,
         r.renderer()->AddActor(render::makeCloudActor(clouds[i], render::categoryColor(int(i))));
     r.renderer()->ResetCamera();
     render::writePng(r.render(), path);
-}
-
-/// Writes what a pipeline produced into `dir`: the meshes of stages "<foot>_mesh" as <foot>.ply
-/// and <foot>.stl (world frame, mm) and the measurements of "<foot>_measure" stages as
-/// measurements.json (schema of the RGB-D foot issue), with the stage times. Existing result
-/// files are replaced only when they were written by Pedis (never a session.json).
-void writeResults(const core::Pipeline& pipeline, const QString& dir, const QJsonArray& stageRows) {
-    if (!QDir().mkpath(dir)) throw Error(QStringLiteral("cannot create the output folder '%1'; check the path and that you may write there").arg(dir));
-    QJsonObject measurements{{"units", "mm"}};
-    QJsonObject timings;
-    for (const auto& row : stageRows)
-        timings[row.toObject()["stage"].toString()] = row.toObject()["duration_ms"];
-    QJsonObject timeline;  // [started, finished] ms from the first stage's start
-    for (const auto& row : stageRows)
-        if (row.toObject().contains("started_ms"))
-            timeline[row.toObject()["stage"].toString()] =
-                QJsonArray{row.toObject()["started_ms"], row.toObject()["finished_ms"]};
-    for (const QString& foot : {QStringLiteral("left"), QStringLiteral("right")}) {
-        if (auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(pipeline.result(foot + "_mesh"))) {
-            io::writeMesh(mesh->mesh, QDir(dir).filePath(foot + ".ply"));
-            io::writeMesh(mesh->mesh, QDir(dir).filePath(foot + ".stl"));
-        }
-        if (auto m = std::dynamic_pointer_cast<const measurement::FootMeasurementData>(
-                pipeline.result(foot + "_measure")))
-            measurements[foot] = measurement::toJson(m->measurements);
-    }
-    if (auto cal = std::dynamic_pointer_cast<const calibration::TowerCalibration>(pipeline.result("calibration")))
-        measurements["calibration"] = calibration::toJson(*cal);
-    // Colour rig: the line-grid calibration, the hull's reprojection check and every view's
-    // silhouette (silhouettes/<camera>.png, 255 = foot) with its overlay on the foot image.
-    if (auto cal = std::dynamic_pointer_cast<const calibration::ColourCalibration>(pipeline.result("calibration")))
-        measurements["calibration"] = cal->toJson();
-    if (auto hull = std::dynamic_pointer_cast<const reconstruction::HullData>(pipeline.result("hull")))
-        measurements["hull"] = hull->toJson();
-    QJsonObject fusion;  // colour rig with RGB-D clouds: points per source, registration residual
-    for (const QString& foot : {QStringLiteral("left"), QStringLiteral("right")})
-        if (auto f = std::dynamic_pointer_cast<const reconstruction::FusionData>(pipeline.result(foot + "_fused")))
-            fusion[foot] = f->toJson();
-    if (!fusion.isEmpty()) measurements["fusion"] = fusion;
-    if (auto s = std::dynamic_pointer_cast<const reconstruction::SurfaceIoUData>(pipeline.result("surface_iou")))
-        measurements["surface"] = s->toJson();  // the final meshes reprojected (hull: the voxel cubes)
-    if (auto sil = std::dynamic_pointer_cast<const segmentation::SilhouetteSet>(pipeline.result("silhouettes"))) {
-        const QDir d(dir);
-        if (!d.mkpath("silhouettes") || !d.mkpath("overlays"))
-            throw Error(QStringLiteral("cannot create '%1/silhouettes'; check that you may write there").arg(dir));
-        QJsonArray files;
-        for (const segmentation::ViewSilhouette& v : sil->views) {
-            io::writePng(d.filePath("silhouettes/" + v.camera + ".png"), v.mask);
-            if (!v.overlay.empty()) io::writePng(d.filePath("overlays/" + v.camera + ".png"), v.overlay);
-            files.append(QJsonObject{{"camera", v.camera}, {"silhouette", "silhouettes/" + v.camera + ".png"},
-                                     {"background_hue_deg", v.backgroundHue_deg}});
-        }
-        measurements["silhouettes"] = files;
-    }
-    // RGB-D rig: each camera's IR mask (document 001 §4.2) as overlays/<camera>.png (IR grey,
-    // removed reflections red, band-pass-rejected blue) with the fractions of its depth pixels.
-    if (const auto masks = workflows::irMaskOverlays(pipeline); !masks.empty()) {
-        const QDir d(dir);
-        if (!d.mkpath("overlays"))
-            throw Error(
-                QStringLiteral("cannot create '%1/overlays'; check that you may write there")
-                    .arg(dir));
-        QJsonArray files;
-        for (const auto& m : masks) {
-            io::writePng(d.filePath("overlays/" + m.camera + ".png"), m.overlay);
-            files.append(QJsonObject{{"camera", m.camera},
-                                     {"overlay", "overlays/" + m.camera + ".png"},
-                                     {"depth_px", qint64(m.depthPixels)},
-                                     {"removed_px", qint64(m.removedPixels)},
-                                     {"band_rejected_px", qint64(m.bandRejectedPixels)},
-                                     {"removed_fraction", m.removedFraction},
-                                     {"band_rejected_fraction", m.bandRejectedFraction}});
-        }
-        measurements["ir_masks"] = files;
-    }
-    measurements["timings_ms"] = timings;
-    measurements["timeline_ms"] = timeline;
-    writeFileAtomically(QDir(dir).filePath("measurements.json"),
-                        QJsonDocument(measurements).toJson(QJsonDocument::Indented));
 }
 
 /// Writes every point cloud the stages produced into `dir`/clouds as PLY (with normals): a
@@ -384,10 +307,8 @@ int runPipeline(const QCommandLineParser& p, const QString& workflow, const QStr
     }
     // A failed run writes nothing: the results of an earlier good run stay as they were.
     if (!firstFailure.isEmpty()) throw Error(firstFailure);
-    if (p.isSet("out") && pipeline.hasStage("measure") && pipeline.hasStage("two_view"))
-        wound::writeWoundResults(pipeline, p.value("out"));  // wound.json, the wound mesh and cloud
-    else if (p.isSet("out"))
-        writeResults(pipeline, p.value("out"), rows);
+    // measurements.json and the feet's meshes, or wound.json and the wound's mesh and cloud.
+    if (p.isSet("out")) workflows::writeResults(workflow, pipeline, p.value("out"));
     if (p.isSet("out") && p.isSet("clouds")) writeClouds(pipeline, p.value("out"));
     if (p.isSet("snapshot")) {
         // Meshes when the pipeline made them, otherwise the clouds.
@@ -429,10 +350,10 @@ int cmdReconstruct(const QStringList& args) {
     return runPipeline(p, QStringLiteral("clouds"), p.value("session"), [&](core::Pipeline& pipeline) {
         // The foot issue's stages 5-8 on clouds from another rig ("clouds" workflow; one branch
         // when the clouds hold one foot).
-        pipeline.addStage("clouds", workflows::createStage("io.load_clouds"));
-        pipeline.setOptions("clouds", {{"files", p.values("cloud").join(';')}, {"units", units}});
-        pipeline.addStage("register", workflows::createStage("reconstruction.register_feet"), {{"clouds", "clouds"}});
-        pipeline.setOptions("register", {{"feet", feet}});
+        pipeline.addStage(workflows::ids::kClouds, workflows::createStage("io.load_clouds"));
+        pipeline.setOptions(workflows::ids::kClouds, {{"files", p.values("cloud").join(';')}, {"units", units}});
+        pipeline.addStage(workflows::ids::kRegister, workflows::createStage("reconstruction.register_feet"), {{"clouds", "clouds"}});
+        pipeline.setOptions(workflows::ids::kRegister, {{"feet", feet}});
         workflows::addFootBranches(pipeline, feet == "both" ? QStringList{"left", "right"} : QStringList{feet});
     });
 }
@@ -476,26 +397,20 @@ int cmdMeasure(const QStringList& args) {
         if (st.status != core::StageStatus::Done)
             throw Error(QStringLiteral("stage '%1' %2: %3").arg(id, core::statusName(st.status), st.message));
     }
-    const auto m = std::dynamic_pointer_cast<const measurement::FootMeasurementData>(pipeline.result("measure"));
+    const auto m = std::dynamic_pointer_cast<const measurement::FootMeasurementData>(pipeline.result(workflows::ids::kMeasure));
     if (p.isSet("review")) {  // the orthotist's edits, recomputed on this mesh
         const QString side = measurement::footSideName(m->measurements.landmarks.side);
-        const auto readObject = [](const QString& path) {
-            if (!QFileInfo::exists(path)) return QJsonObject();
-            QJsonParseError e;
-            const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(path), &e);
-            if (!doc.isObject())
-                throw Error(QStringLiteral("%1 is not a JSON object (%2); fix or remove it").arg(path, e.errorString()));
-            return doc.object();
-        };
-        const QDir dir(p.value("review"));
-        const QJsonObject l = readObject(dir.filePath("landmarks.json"));
-        const QJsonObject r = readObject(dir.filePath("measurements.json"));
+        // The session's (or results folder's) review, as the GUI saved it.
+        const QDir dir(core::files::resultsFolderOf(p.value("review")));
+        const workflows::FootReviewFiles saved = workflows::readFootReviewFiles(dir.path());
+        const QJsonObject& l = saved.landmarks;
+        const QJsonObject& r = saved.measurements;
         if (!l.contains(side) && !r.value(side).toObject().contains("overrides"))
             throw Error(QStringLiteral("measure: %1 has no review of the %2 foot (landmarks.json or "
                                        "measurements.json with overrides)").arg(dir.path(), side));
         measurement::MeasureFootOptions options;
-        core::applyVariantMap(options, pipeline.stage("measure").options());
-        auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(pipeline.result("place"));
+        core::applyVariantMap(options, pipeline.stage(workflows::ids::kMeasure).options());
+        auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(pipeline.result(workflows::ids::kPlace));
         measurement::FootReview review = measurement::FootReview::fromAutomatic(m->measurements);
         measurement::applySavedReview(review, mesh->mesh, l.value(side).toObject(),
                                       r.value(side).toObject(), options);

@@ -14,7 +14,8 @@
 #include "core/Pipeline.h"
 #include "calibration/chessboard/ChessboardCalibration.h"
 #include "wound/WoundData.h"
-#include "wound/WoundWorkflow.h"
+#include "workflows/StageIds.h"
+#include "workflows/Results.h"
 #include "workflows/Workflows.h"
 
 namespace pedis::cli {
@@ -97,7 +98,7 @@ int cmdMeasureWound(const QStringList& args) {
     const QString session = QFileInfo(p.value("session")).absoluteFilePath();
     for (const auto& [stage, key] : workflows::inputOptions(QStringLiteral("wound")))
         pipeline.setOptions(stage, {{key, session}});
-    if (p.isSet("camera")) pipeline.setOptions("calibration", {{"camera_file", p.value("camera")}});
+    if (p.isSet("camera")) pipeline.setOptions(workflows::ids::kCalibration, {{"camera_file", p.value("camera")}});
     for (const QString& a : p.values("set")) {
         const int dot = int(a.indexOf('.')), eq = int(a.indexOf('='));
         if (dot <= 0 || eq < dot)
@@ -110,7 +111,6 @@ int cmdMeasureWound(const QStringList& args) {
     }
     pipeline.run();
     pipeline.waitForFinished();
-    if (p.isSet("out")) wound::writeWoundResults(pipeline, p.value("out"));  // what the stages produced
     for (const QString& id : pipeline.stageIds()) {
         const core::StageState st = pipeline.state(id);
         if (st.status != core::StageStatus::Done)
@@ -118,7 +118,9 @@ int cmdMeasureWound(const QStringList& args) {
         if (!p.isSet("json"))
             printLine(QStringLiteral("%1: %2 (%3 ms)").arg(id, st.message).arg(st.durationMs));
     }
-    const auto m = std::dynamic_pointer_cast<const wound::WoundMeasurements>(pipeline.result("measure"));
+    // A failed run writes nothing: the results of an earlier good run stay as they were.
+    if (p.isSet("out")) workflows::writeWoundResults(pipeline, p.value("out"));
+    const auto m = std::dynamic_pointer_cast<const wound::WoundMeasurements>(pipeline.result(workflows::ids::kMeasure));
     if (p.isSet("json")) {
         printLine(json(m->toJson()));
     } else if (!m->metric) {

@@ -332,12 +332,9 @@ QString RecordsPage::attachOpenSession(const QString& site) {
     if (!db_ || visit.isEmpty())
         return fail(tr("Attach session"), tr("select the visit the session belongs to"));
     try {
-        // Results written by `pedis-cli run --out SESSION/results` or saved into the session.
-        const QString results = QDir(openSession_).filePath("results");
-        const bool inResults = QFileInfo::exists(results + "/wound.json") ||
-                               QFileInfo::exists(results + "/measurements.json");
-        db_->addScan(visit, records::readSessionResults(openSession_,
-                                                        inResults ? results : QString(), site));
+        // Results written by `pedis-cli run --out SESSION/results` or saved into the session
+        // (readSessionResults takes the session's results folder).
+        db_->addScan(visit, records::readSessionResults(openSession_, QString(), site));
         showPatient(currentPatientId());
         selectVisit(visit);
     } catch (const Error& e) {

@@ -222,19 +222,25 @@ QByteArray landmarksJson(const QMap<QString, FootReview>& feet) {
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
+bool isEdited(const FootReview& review) {
+    return !review.overrides_mm.isEmpty() || !editedKeys(review).isEmpty();
+}
+
+QJsonObject reviewFootJson(const FootReview& review) {
+    QJsonObject foot = toJson(review.measurements);
+    QJsonObject reported, overrides;
+    for (const auto& d : footMeasurementDefinitions()) reported[d.key] = review.value(d.key);
+    for (auto o = review.overrides_mm.begin(); o != review.overrides_mm.end(); ++o)
+        overrides[o.key()] = *o;
+    foot["reported"] = reported;
+    foot["overrides"] = overrides;
+    foot["edited_landmarks"] = QJsonArray::fromStringList(editedKeys(review));
+    return foot;
+}
+
 QByteArray reviewMeasurementsJson(const QMap<QString, FootReview>& feet) {
     QJsonObject root{{"schema_version", 1}, {"units", "mm"}};
-    for (auto it = feet.begin(); it != feet.end(); ++it) {
-        QJsonObject foot = toJson(it->measurements);
-        QJsonObject reported, overrides;
-        for (const auto& d : footMeasurementDefinitions()) reported[d.key] = it->value(d.key);
-        for (auto o = it->overrides_mm.begin(); o != it->overrides_mm.end(); ++o)
-            overrides[o.key()] = *o;
-        foot["reported"] = reported;
-        foot["overrides"] = overrides;
-        foot["edited_landmarks"] = QJsonArray::fromStringList(editedKeys(*it));
-        root[it.key()] = foot;
-    }
+    for (auto it = feet.begin(); it != feet.end(); ++it) root[it.key()] = reviewFootJson(*it);
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

@@ -83,6 +83,11 @@ QByteArray landmarksJson(const QMap<QString, FootReview>& feet);
 /// toJson() (computed values) plus "reported" {key: mm}, "overrides" {key: mm} and
 /// "edited_landmarks" [keys].
 QByteArray reviewMeasurementsJson(const QMap<QString, FootReview>& feet);
+/// One foot of a reviewed measurements.json: toJson() of the current measurements plus
+/// "reported", "overrides" and "edited_landmarks".
+QJsonObject reviewFootJson(const FootReview& review);
+/// True when the clinician moved a landmark or typed a value on this foot.
+bool isEdited(const FootReview& review);
 
 /// Re-applies saved landmarks and overrides onto a foot the pipeline measured again: `review`
 /// starts from its automatic state; `landmarksFoot` is one foot of landmarks.json,

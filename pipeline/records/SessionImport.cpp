@@ -8,6 +8,7 @@
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/Session.h"
+#include "core/SessionFiles.h"
 
 namespace pedis::records {
 namespace {
@@ -93,9 +94,10 @@ Scan readSessionResults(const QString& sessionFolder, const QString& resultsFold
     scan.site = site.trimmed();
     scan.sessionFolder = session.folder();
     scan.sessionId = session.id();
-    const QDir results(resultsFolder.isEmpty() ? sessionFolder : resultsFolder);
-    const QString file =
-        results.absoluteFilePath(scan.kind == "wound" ? "wound.json" : "measurements.json");
+    const QDir results(resultsFolder.isEmpty() ? core::files::resultsFolderOf(sessionFolder)
+                                               : resultsFolder);
+    const QString file = results.absoluteFilePath(scan.kind == "wound" ? core::files::kWound
+                                                                       : core::files::kMeasurements);
     if (!QFileInfo::exists(file))
         throw Error(
             QStringLiteral("'%1' is missing: run the %2 pipeline on the session first "
@@ -114,8 +116,9 @@ Scan readSessionResults(const QString& sessionFolder, const QString& resultsFold
     } else {
         for (const QString side : {QStringLiteral("left"), QStringLiteral("right")})
             if (json.value(side).isObject())
-                for (const Field& f : kFoot)
-                    take(json.value(side).toObject(), f, side, scan.measurements);
+                for (const Field& f : kFoot)  // a reviewed foot: the values the clinician saw
+                    take(core::files::reportedFootValues(json.value(side).toObject()), f, side,
+                         scan.measurements);
     }
     if (scan.measurements.isEmpty())
         throw Error(QStringLiteral("'%1' holds no measurements; run the %2 pipeline again")

@@ -27,7 +27,7 @@
 #include "workflows/Workflows.h"
 #include "calibration/chessboard/ChessboardCalibration.h"
 #include "wound/WoundData.h"
-#include "wound/WoundWorkflow.h"
+#include "workflows/Results.h"
 
 using namespace pedis;
 
@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
             ok = false;
         }
     const qint64 runMs = total.elapsed();
-    if (ok) wound::writeWoundResults(p, out);
+    if (ok) workflows::writeWoundResults(p, out);
     const double pedisS = total.elapsed() / 1000.0;
     const qint64 writeMs = total.elapsed() - runMs;
     const double cpuS = cpuSeconds() - cpu0;

@@ -30,6 +30,7 @@
 #include "StageListView.h"
 #include "ViewTestUtil.h"
 #include "VtkView.h"
+#include "core/AtomicFile.h"
 #include "core/Pipeline.h"
 #include "io/MeshIO.h"
 
@@ -96,6 +97,38 @@ class TestFootReviewGui : public QObject {
         // Run again: both feet measured.
         w.pipeline()->run();
         QVERIFY(runAndWait(w));
+    }
+
+    void guiAndCliWriteTheSameResults() {
+        // One owner of measurements.json (workflows/Results): the GUI's Save and `pedis-cli run
+        // --out` write the same bytes for the same session, timings aside.
+        app::MainWindow w;
+        w.resize(1200, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openSession(gSession));
+        QVERIFY2(runAndWait(w), "the foot pipeline did not measure both feet");
+        QVERIFY(w.saveSessionTo(gSession));
+        QTemporaryDir out;
+        QProcess cli;
+        cli.start(PEDIS_CLI, {"run", gSession, "--out", out.filePath("cli")});
+        QVERIFY(cli.waitForFinished(240000));
+        QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+        QJsonObject guiJson = QJsonDocument::fromJson(readWholeFile(gSession + "/measurements.json")).object();
+        QJsonObject cliJson =
+            QJsonDocument::fromJson(readWholeFile(out.filePath("cli/measurements.json"))).object();
+        for (QJsonObject* o : {&guiJson, &cliJson}) {
+            QVERIFY(o->contains("timings_ms") && o->contains("timeline_ms"));
+            o->remove("timings_ms");
+            o->remove("timeline_ms");
+        }
+        const QByteArray gui = QJsonDocument(guiJson).toJson(QJsonDocument::Indented);
+        const QByteArray cmd = QJsonDocument(cliJson).toJson(QJsonDocument::Indented);
+        QVERIFY(QJsonDocument::fromJson(gui).object().value("left").isObject());
+        QVERIFY(QJsonDocument::fromJson(gui).object().value("ir_masks").isArray());
+        QCOMPARE(gui, cmd);
+        for (const char* f : {"left.ply", "left.stl", "right.ply", "right.stl"})
+            QCOMPARE(readWholeFile(gSession + "/" + f), readWholeFile(out.filePath("cli/") + f));
     }
 
     void reviewEndToEnd() {

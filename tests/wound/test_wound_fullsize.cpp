@@ -14,7 +14,7 @@
 #include "simulation/wound/WoundSession.h"
 #include "workflows/Workflows.h"
 #include "wound/WoundData.h"
-#include "wound/WoundWorkflow.h"
+#include "workflows/Results.h"
 
 using namespace pedis;
 
@@ -43,7 +43,7 @@ class TestWoundFullSize : public QObject {
             QVERIFY2(p.state(id).status == core::StageStatus::Done,
                      qPrintable(id + ": " + p.state(id).message));
         const QString out = tmp_.filePath("out");
-        QVERIFY(wound::writeWoundResults(p, out).contains(out + "/wound.json"));
+        QVERIFY(workflows::writeWoundResults(p, out).contains(out + "/wound.json"));
         const double seconds = t.elapsed() / 1000.0;
 
         const QJsonObject j = test::readJson(out + "/wound.json");

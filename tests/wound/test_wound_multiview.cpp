@@ -19,7 +19,7 @@
 #include "calibration/chessboard/ChessboardCalibration.h"
 #include "wound/TwoViewReconstruction.h"
 #include "wound/WoundData.h"
-#include "wound/WoundWorkflow.h"
+#include "workflows/Results.h"
 #include "TestFiles.h"
 #include "TestWound.h"
 
@@ -98,7 +98,7 @@ class TestWoundMultiView : public QObject {
             QVERIFY2(p.state(id).status == core::StageStatus::Done,
                      qPrintable(id + ": " + p.state(id).message));
         const QString out = tmp_.filePath(QStringLiteral("out%1").arg(count));
-        wound::writeWoundResults(p, out);
+        workflows::writeWoundResults(p, out);
         const QJsonObject j = readJson(out + "/wound.json"),
                           gt = readJson(dir + "/ground_truth.json");
         QCOMPARE(j["scale_source"].toString(), QStringLiteral("marker"));

@@ -15,7 +15,7 @@
 #include "calibration/chessboard/ChessboardCalibration.h"
 #include "wound/TwoViewReconstruction.h"
 #include "wound/WoundData.h"
-#include "wound/WoundWorkflow.h"
+#include "workflows/Results.h"
 #include "TestFiles.h"
 #include "TestWound.h"
 
@@ -55,7 +55,7 @@ private slots:
         for (const auto& [stage, key] : workflows::inputOptions("wound")) QVERIFY(p.setOptions(stage, {{key, session_}}).isEmpty());
         runAll(p);
         const QString out = tmp_.filePath("out");
-        const QStringList files = wound::writeWoundResults(p, out);
+        const QStringList files = workflows::writeWoundResults(p, out);
         QVERIFY(files.contains(out + "/wound.json"));
         QVERIFY(QFile::exists(out + "/wound_mesh.ply"));
         QVERIFY(QFile::exists(out + "/wound_points_overlay.png"));

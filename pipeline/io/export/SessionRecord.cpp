@@ -7,6 +7,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/SessionFiles.h"
 
 namespace pedis::exports {
 namespace {
@@ -20,10 +21,6 @@ QJsonObject readJson(const QString& path) {
                         .arg(path, err.errorString())
                         .arg(err.offset));
     return doc.object();
-}
-
-bool holdsResults(const QDir& dir) {
-    return dir.exists("measurements.json") || dir.exists("wound.json");
 }
 
 void addRows(SessionRecord& r, const QString& group, const QJsonObject& values,
@@ -57,46 +54,53 @@ SessionRecord loadSessionRecord(const QString& sessionFolder, const QString& res
         throw Error(QStringLiteral("session.json: visit date '%1' is not a date; write it as YYYY-MM-DD")
                         .arg(r.patient.visitDate));
 
-    QDir results(resultsFolder.isEmpty() ? session.filePath("results") : resultsFolder);
-    if (resultsFolder.isEmpty() && !holdsResults(results)) results = session;
-    if (!holdsResults(results))
+    const QDir results(resultsFolder.isEmpty() ? core::files::resultsFolderOf(session.path())
+                                               : resultsFolder);
+    if (!core::files::holdsResults(results.path()))
         throw Error(QStringLiteral("'%1' holds no results (measurements.json or wound.json); run "
                                    "'pedis-cli run %2 --out %2/results' first")
                         .arg(results.path(), sessionFolder));
     r.resultsFolder = results.absolutePath();
 
-    if (results.exists("wound.json")) {
+    if (results.exists(core::files::kWound)) {
         r.kind = QStringLiteral("wound");
-        const QJsonObject w = readJson(results.filePath("wound.json"));
+        const QJsonObject w = readJson(results.filePath(core::files::kWound));
         if (w.value("scale_source").toString() == QLatin1String("none"))
             r.notes << QStringLiteral("Relative shape only: no metric scale (%1). No value in mm, "
                                       "cm2 or cm3 is given.")
                            .arg(w.value("message").toString());
         addRows(r, QStringLiteral("wound"), w, measurement::woundMeasurementDefinitions());
-        if (results.exists("wound_mesh.ply")) r.meshFiles << results.absoluteFilePath("wound_mesh.ply");
+        if (results.exists(core::files::kWoundMesh))
+            r.meshFiles << results.absoluteFilePath(core::files::kWoundMesh);
         const QJsonArray photos = s.value("capture").toObject().value("photos").toArray();
         if (!photos.isEmpty()) {
             const QJsonValue p = photos.first();
             const QString file = p.isObject() ? p.toObject().value("file").toString() : p.toString();
             if (!file.isEmpty() && session.exists(file)) r.photo = session.absoluteFilePath(file);
         }
-        if (session.exists("masks/photo_1_outline.png"))
-            r.outlineMask = session.absoluteFilePath("masks/photo_1_outline.png");
+        // The outline the measurements come from: the clinician's edit when there is one.
+        const QString edited = w.value("review").toObject().value("outline_mask").toString();
+        if (!edited.isEmpty() && results.exists(edited))
+            r.outlineMask = results.absoluteFilePath(edited);
+        else if (session.exists(core::files::kAutomaticOutline))
+            r.outlineMask = session.absoluteFilePath(core::files::kAutomaticOutline);
     } else {
-        const QJsonObject m = readJson(results.filePath("measurements.json"));
+        const QJsonObject m = readJson(results.filePath(core::files::kMeasurements));
         for (const QString foot : {QStringLiteral("left"), QStringLiteral("right")}) {
             if (!m.value(foot).isObject()) continue;
-            addRows(r, foot, m.value(foot).toObject(), measurement::footMeasurementDefinitions());
-            for (const QString ext : {QStringLiteral(".ply"), QStringLiteral(".stl")})
-                if (results.exists(foot + ext)) {
-                    r.meshFiles << results.absoluteFilePath(foot + ext);
+            // The values the clinician saw: a reviewed foot's reported values.
+            addRows(r, foot, core::files::reportedFootValues(m.value(foot).toObject()),
+                    measurement::footMeasurementDefinitions());
+            for (const QString ext : {QStringLiteral("ply"), QStringLiteral("stl")})
+                if (results.exists(core::files::footMeshFile(foot, ext))) {
+                    r.meshFiles << results.absoluteFilePath(core::files::footMeshFile(foot, ext));
                     break;
                 }
         }
         if (r.rows.isEmpty())
             throw Error(QStringLiteral("'%1' has no foot measurements; run 'pedis-cli run %2 --out "
                                        "%2/results' again")
-                            .arg(results.filePath("measurements.json"), sessionFolder));
+                            .arg(results.filePath(core::files::kMeasurements), sessionFolder));
     }
     return r;
 }
