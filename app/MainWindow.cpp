@@ -750,14 +750,15 @@ QImage MainWindow::viewSnapshot(const std::vector<geometry::TriangleMesh>& meshe
 }
 
 namespace {
-render::RgbaImage toRgba(const QImage& source) {
+io::RgbaImage toRgba(const QImage& source) {
     const QImage img = source.convertToFormat(QImage::Format_RGBA8888);
-    render::RgbaImage out;
+    io::RgbaImage out;
     out.width = img.width();
     out.height = img.height();
-    out.rgba.resize(std::size_t(out.width) * out.height * 4);
+    out.channels = 4;
+    out.pixels.resize(std::size_t(out.width) * out.height * 4);
     for (int y = 0; y < out.height; ++y)
-        std::copy_n(img.constScanLine(y), std::size_t(out.width) * 4, out.rgba.data() + std::size_t(y) * out.width * 4);
+        std::copy_n(img.constScanLine(y), std::size_t(out.width) * 4, out.pixels.data() + std::size_t(y) * out.width * 4);
     return out;
 }
 }  // namespace

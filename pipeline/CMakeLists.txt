@@ -131,7 +131,7 @@ endforeach()
 # (pedis-cli, render tests); use pedis_link_offscreen() so that OSMesa comes first and the
 # glXGetProcAddress override is exported.
 add_library(pedis_offscreen STATIC render/OffscreenRenderer.cpp)
-target_link_libraries(pedis_offscreen PUBLIC PkgConfig::OSMESA pedis_render
+target_link_libraries(pedis_offscreen PUBLIC PkgConfig::OSMESA pedis_render pedis_io
   VTK::RenderingOpenGL2 VTK::RenderingCore ${CMAKE_DL_LIBS})
 
 # Registers VTK's OpenGL, interaction and font factories in an executable that renders.

@@ -21,6 +21,7 @@
 #include "workflows/StageRegistry.h"
 #include "core/Versions.h"
 #include "io/CloudIO.h"
+#include "io/Images.h"
 #include "io/MeshIO.h"
 #include "render/OffscreenRenderer.h"
 #include "render/VtkConvert.h"
@@ -162,7 +163,7 @@ void snapshot(const std::vector<geometry::TriangleMesh>& meshes,
     for (std::size_t i = 0; i < clouds.size(); ++i)
         r.renderer()->AddActor(render::makeCloudActor(clouds[i], render::categoryColor(int(i))));
     r.renderer()->ResetCamera();
-    render::writePng(r.render(), path);
+    io::writePng(path, r.render());
 }
 
 /// Writes what a pipeline produced into `dir`: the meshes of stages "<foot>_mesh" as <foot>.ply

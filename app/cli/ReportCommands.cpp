@@ -31,8 +31,8 @@ namespace pedis::cli {
 namespace {
 
 /// Headless snapshot through OSMesa: meshes in their own colours (grey when none), framed to fit.
-render::RgbaImage renderHeadless(const std::vector<geometry::TriangleMesh>& meshes,
-                                 const report::SnapshotView& view, int w, int h) {
+io::RgbaImage renderHeadless(const std::vector<geometry::TriangleMesh>& meshes,
+                             const report::SnapshotView& view, int w, int h) {
     render::OffscreenRenderer r(w, h);
     r.renderer()->SetBackground(0.16, 0.18, 0.22);
     for (const auto& m : meshes) r.renderer()->AddActor(render::makeMeshActor(m));

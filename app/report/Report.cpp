@@ -22,17 +22,11 @@ namespace {
 constexpr int kDpi = 300;
 constexpr double kMarginMm = 15;
 
-QImage toQImage(const render::RgbaImage& img) {
-    QImage q(img.width, img.height, QImage::Format_RGBA8888);
-    for (int y = 0; y < img.height; ++y)
-        std::copy_n(img.rgba.data() + std::size_t(y) * img.width * 4, std::size_t(img.width) * 4, q.scanLine(y));
-    return q;
-}
-
-QImage toQImage(const io::RgbImage& img) {
-    QImage q(img.width, img.height, QImage::Format_RGB888);
-    for (int y = 0; y < img.height; ++y)
-        std::copy_n(img.pixels.data() + std::size_t(y) * img.width * 3, std::size_t(img.width) * 3, q.scanLine(y));
+QImage toQImage(const io::Image<std::uint8_t>& img) {
+    const bool rgba = img.channels == 4;
+    QImage q(img.width, img.height, rgba ? QImage::Format_RGBA8888 : QImage::Format_RGB888);
+    const std::size_t row = std::size_t(img.width) * (rgba ? 4 : 3);
+    for (int y = 0; y < img.height; ++y) std::copy_n(img.pixels.data() + std::size_t(y) * row, row, q.scanLine(y));
     return q;
 }
 

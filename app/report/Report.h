@@ -18,7 +18,7 @@
 
 #include "geometry/Mesh.h"
 #include "io/export/SessionRecord.h"
-#include "render/Image.h"
+#include "io/Images.h"
 
 class QPagedPaintDevice;
 
@@ -31,8 +31,8 @@ struct SnapshotView {
     Eigen::Vector3d direction{0, 0, 1};
     Eigen::Vector3d up{0, 1, 0};
 };
-/// Renders `meshes` (mm) to a `widthPx` x `heightPx` image.
-using SnapshotFunction = std::function<render::RgbaImage(
+/// Renders `meshes` (mm) to a `widthPx` x `heightPx` RGBA image (channels = 4).
+using SnapshotFunction = std::function<io::RgbaImage(
     const std::vector<geometry::TriangleMesh>& meshes, const SnapshotView& view, int widthPx, int heightPx)>;
 
 /// The views of a report: foot (world frame: Y up, Z heel to toe) or wound (camera_1 frame).

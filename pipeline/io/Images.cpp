@@ -1,8 +1,9 @@
 #include "io/Images.h"
 
-#include <QFile>
-#include <cstring>
 #include <QFileInfo>
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -18,17 +19,56 @@ cv::Mat wrap(const Image<T>& img, int depth) {
                    const_cast<T*>(img.pixels.data()));
 }
 
-QByteArray encode(const cv::Mat& m) {
+QByteArray encode(const cv::Mat& m, const char* extension, const std::vector<int>& params,
+                  const char* format) {
     std::vector<uchar> buf;
-    if (!cv::imencode(".png", m, buf, {cv::IMWRITE_PNG_COMPRESSION, 1}))
-        throw Error(QStringLiteral("PNG encoding failed"));
+    if (!cv::imencode(extension, m, buf, params))
+        throw Error(QStringLiteral("%1 encoding of a %2x%3 image failed")
+                        .arg(QLatin1String(format))
+                        .arg(m.cols)
+                        .arg(m.rows));
     return QByteArray(reinterpret_cast<const char*>(buf.data()), qsizetype(buf.size()));
+}
+
+template <class T>
+void checkEncodable(const Image<T>& image, const char* format) {
+    if (image.empty() || image.width <= 0 || image.height <= 0)
+        throw Error(QStringLiteral("cannot encode an empty image as %1").arg(QLatin1String(format)));
+    if (image.channels < 1 ||
+        image.pixels.size() != std::size_t(image.width) * std::size_t(image.height) * std::size_t(image.channels))
+        throw Error(QStringLiteral("cannot encode a %1x%2 image of %3 channel(s) and %4 values as %5")
+                        .arg(image.width)
+                        .arg(image.height)
+                        .arg(image.channels)
+                        .arg(qulonglong(image.pixels.size()))
+                        .arg(QLatin1String(format)));
+}
+
+/// The 8-bit image in the codecs' channel order: grey, B G R, or B G R A when `alpha`.
+cv::Mat codecOrder(const Image<std::uint8_t>& image, bool alpha, const char* format) {
+    checkEncodable(image, format);
+    const cv::Mat m = wrap(image, CV_8U);
+    cv::Mat out;
+    if (image.channels == 1) return m;
+    if (image.channels == 3) {
+        cv::cvtColor(m, out, cv::COLOR_RGB2BGR);
+        return out;
+    }
+    if (image.channels == 4 && alpha) {
+        cv::cvtColor(m, out, cv::COLOR_RGBA2BGRA);
+        return out;
+    }
+    throw Error(QStringLiteral("cannot encode an 8-bit image of %1 channels as %2; it takes 1 "
+                               "(grey), 3 (RGB)%3")
+                    .arg(image.channels)
+                    .arg(QLatin1String(format), alpha ? QStringLiteral(" or 4 (RGBA)") : QString()));
 }
 
 cv::Mat readAny(const QString& path, int flags) {
     if (!QFileInfo::exists(path)) throw Error(QStringLiteral("image '%1' does not exist").arg(path));
     const QByteArray bytes = readWholeFile(path);
-    cv::Mat m = cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8U, const_cast<char*>(bytes.data())), flags);
+    cv::Mat m = bytes.isEmpty() ? cv::Mat()
+                                : cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8U, const_cast<char*>(bytes.data())), flags);
     if (m.empty()) throw Error(QStringLiteral("'%1' is not a readable image").arg(path));
     return m;
 }
@@ -45,21 +85,69 @@ Image<T> fromMat(const cv::Mat& m) {
     return img;
 }
 
-}  // namespace
-
-QByteArray encodePng(const DepthImage& image) { return encode(wrap(image, CV_16U)); }
-
-QByteArray encodePng(const GrayImage& image) {
-    if (image.channels == 3) {
-        cv::Mat bgr;
-        cv::cvtColor(wrap(image, CV_8U), bgr, cv::COLOR_RGB2BGR);
-        return encode(bgr);
+/// A decoded image (IMREAD_UNCHANGED: grey, BGR or BGRA, 8 or 16 bits) as 8-bit R G B A.
+cv::Mat toRgba(const cv::Mat& decoded, const QString& what) {
+    cv::Mat m8;
+    if (decoded.depth() == CV_8U) m8 = decoded;
+    else decoded.convertTo(m8, CV_8U, decoded.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
+    cv::Mat out;
+    switch (m8.channels()) {
+        case 1: cv::cvtColor(m8, out, cv::COLOR_GRAY2RGBA); break;
+        case 3: cv::cvtColor(m8, out, cv::COLOR_BGR2RGBA); break;
+        case 4: cv::cvtColor(m8, out, cv::COLOR_BGRA2RGBA); break;
+        default:
+            throw Error(QStringLiteral("'%1' has %2 channels; an RGBA image needs 1, 3 or 4")
+                            .arg(what)
+                            .arg(m8.channels()));
     }
-    return encode(wrap(image, CV_8U));
+    return out;
 }
 
-void writePng(const QString& path, const DepthImage& image) { writeFileAtomically(path, encodePng(image)); }
-void writePng(const QString& path, const GrayImage& image) { writeFileAtomically(path, encodePng(image)); }
+}  // namespace
+
+QByteArray encodePng(const DepthImage& image) {
+    checkEncodable(image, "PNG");
+    return encode(wrap(image, CV_16U), ".png", {cv::IMWRITE_PNG_COMPRESSION, 1}, "PNG");
+}
+
+QByteArray encodePng(const Image<std::uint8_t>& image) {
+    return encode(codecOrder(image, /*alpha=*/true, "PNG"), ".png", {cv::IMWRITE_PNG_COMPRESSION, 1}, "PNG");
+}
+
+QByteArray encodeJpeg(const Image<std::uint8_t>& image, int quality) {
+    return encode(codecOrder(image, /*alpha=*/false, "JPEG"), ".jpg",
+                  {cv::IMWRITE_JPEG_QUALITY, quality, cv::IMWRITE_JPEG_OPTIMIZE, 0}, "JPEG");
+}
+
+Image<std::uint8_t> decodePng(const QByteArray& bytes, int channels, const QString& what) {
+    const auto decode = [&](int flags) {
+        cv::Mat m = bytes.isEmpty()
+                        ? cv::Mat()
+                        : cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8UC1, const_cast<char*>(bytes.constData())), flags);
+        if (m.empty()) throw Error(QStringLiteral("'%1' is not a readable PNG image").arg(what));
+        return m;
+    };
+    cv::Mat out;
+    switch (channels) {
+        case 1: return fromMat<std::uint8_t>(decode(cv::IMREAD_GRAYSCALE));
+        case 3: cv::cvtColor(decode(cv::IMREAD_COLOR), out, cv::COLOR_BGR2RGB); return fromMat<std::uint8_t>(out);
+        case 4: return fromMat<std::uint8_t>(toRgba(decode(cv::IMREAD_UNCHANGED), what));
+        default:
+            throw Error(QStringLiteral("cannot decode '%1' to %2 channels; give 1 (grey), 3 (RGB) or 4 (RGBA)")
+                            .arg(what)
+                            .arg(channels));
+    }
+}
+
+void writePng(const QString& path, const DepthImage& image) {
+    if (image.empty()) throw Error(QStringLiteral("cannot write '%1': the image is empty").arg(path));
+    writeFileAtomically(path, encodePng(image));
+}
+
+void writePng(const QString& path, const Image<std::uint8_t>& image) {
+    if (image.empty()) throw Error(QStringLiteral("cannot write '%1': the image is empty").arg(path));
+    writeFileAtomically(path, encodePng(image));
+}
 
 DepthImage readDepthPng(const QString& path) {
     const cv::Mat m = readAny(path, cv::IMREAD_UNCHANGED);
@@ -80,6 +168,38 @@ RgbImage readRgbImage(const QString& path) {
     cv::Mat rgb;
     cv::cvtColor(readAny(path, cv::IMREAD_COLOR), rgb, cv::COLOR_BGR2RGB);
     return fromMat<std::uint8_t>(rgb);
+}
+
+RgbaImage readRgbaImage(const QString& path) {
+    return fromMat<std::uint8_t>(toRgba(readAny(path, cv::IMREAD_UNCHANGED), path));
+}
+
+ImageDifference compareImages(const Image<std::uint8_t>& a, const Image<std::uint8_t>& b, int pixelThreshold) {
+    ImageDifference d;
+    d.sameSize = a.width == b.width && a.height == b.height && a.channels == b.channels && !a.empty() &&
+                 a.pixels.size() == b.pixels.size();
+    if (!d.sameSize) {
+        d.meanAbsDiff = 255;
+        d.fractionDifferent = 1;
+        return d;
+    }
+    const std::size_t n = std::size_t(a.width) * a.height;
+    const std::size_t stride = std::size_t(a.channels);
+    const int compared = std::min(a.channels, 3);
+    double sum = 0;
+    std::size_t different = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        int worst = 0;
+        for (int c = 0; c < compared; ++c) {
+            const int diff = std::abs(int(a.pixels[i * stride + c]) - int(b.pixels[i * stride + c]));
+            sum += diff;
+            worst = std::max(worst, diff);
+        }
+        if (worst > pixelThreshold) ++different;
+    }
+    d.meanAbsDiff = sum / (double(compared) * n);
+    d.fractionDifferent = double(different) / n;
+    return d;
 }
 
 }  // namespace pedis::io

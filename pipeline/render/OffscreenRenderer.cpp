@@ -108,21 +108,22 @@ OffscreenRenderer::~OffscreenRenderer() {
 vtkRenderer* OffscreenRenderer::renderer() const { return d->renderer; }
 vtkRenderWindow* OffscreenRenderer::renderWindow() const { return d->window; }
 
-RgbaImage OffscreenRenderer::render() {
+io::RgbaImage OffscreenRenderer::render() {
     d->makeCurrent();
     d->window->Render();
     vtkNew<vtkUnsignedCharArray> pixels;
     d->window->GetRGBACharPixelData(0, 0, d->width - 1, d->height - 1, /*front=*/0, pixels);
-    RgbaImage img;
+    io::RgbaImage img;
     img.width = d->width;
     img.height = d->height;
-    img.rgba.resize(std::size_t(d->width) * d->height * 4);
+    img.channels = 4;
+    img.pixels.resize(std::size_t(d->width) * d->height * 4);
     const std::size_t row = std::size_t(d->width) * 4;
     const auto* src = pixels->GetPointer(0);
     for (int y = 0; y < d->height; ++y)  // OpenGL rows start at the bottom
-        std::memcpy(img.rgba.data() + std::size_t(y) * row,
+        std::memcpy(img.pixels.data() + std::size_t(y) * row,
                     src + std::size_t(d->height - 1 - y) * row, row);
-    for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+    for (std::size_t i = 3; i < img.pixels.size(); i += 4) img.pixels[i] = 255;
     return img;
 }
 

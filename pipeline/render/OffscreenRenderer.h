@@ -5,14 +5,14 @@
 //   OffscreenRenderer r(800, 600);
 //   r.renderer()->AddActor(makeMeshActor(mesh));
 //   r.renderer()->ResetCamera();
-//   writePng(r.render(), "snapshot.png");
+//   io::writePng("snapshot.png", r.render());
 //
 // Link it only into executables that do not open a GLX window (the library overrides
 // glXGetProcAddress for GLEW while an OSMesa context is current; see platform-notes.md).
 // Executables that use it need ENABLE_EXPORTS (CMake) so that the override is visible.
 #include <memory>
 
-#include "render/Image.h"
+#include "io/Images.h"
 
 class vtkRenderer;
 class vtkRenderWindow;
@@ -30,8 +30,8 @@ public:
 
     vtkRenderer* renderer() const;
     vtkRenderWindow* renderWindow() const;
-    /// Renders the scene and returns the frame (top row first).
-    RgbaImage render();
+    /// Renders the scene and returns the frame (RGBA, channels = 4, top row first, alpha 255).
+    io::RgbaImage render();
 
 private:
     struct Impl;

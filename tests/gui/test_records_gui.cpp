@@ -38,7 +38,7 @@
 #include "measurement/FootMeasurement.h"
 #include "records/PreferencesDialog.h"
 #include "records/RecordsPage.h"
-#include "render/Image.h"
+#include "io/Images.h"
 #include "TestFiles.h"
 #include "GuiTestMain.h"
 
@@ -102,9 +102,9 @@ int renderedPages(const QString& pdf, const QString& prefix) {
         const QString png = QStringLiteral("%1-%2").arg(prefix).arg(page);
         run("pdftoppm", {"-r", "40", "-png", "-singlefile", "-f", QString::number(page), "-l",
                          QString::number(page), pdf, png});
-        const render::RgbaImage img = render::readPng(png + ".png");
+        const io::RgbaImage img = io::readRgbaImage(png + ".png");
         int notWhite = 0;
-        for (std::size_t i = 0; i < img.rgba.size(); i += 4) notWhite += img.rgba[i] < 240;
+        for (std::size_t i = 0; i < img.pixels.size(); i += 4) notWhite += img.pixels[i] < 240;
         if (img.width < 200 || notWhite < 100) return -page;  // a page that does not render
     }
     return pages;

@@ -9,7 +9,7 @@
 #include <QtTest>
 
 #include "TestMeshes.h"
-#include "render/Image.h"
+#include "io/Images.h"
 #include "render/OffscreenRenderer.h"
 #include "render/VtkConvert.h"
 
@@ -17,7 +17,7 @@ using namespace pedis;
 
 namespace {
 
-render::RgbaImage renderScene(double boxRed) {
+io::RgbaImage renderScene(double boxRed) {
     render::OffscreenRenderer r(320, 240);
     r.renderer()->SetBackground(0.1, 0.1, 0.15);
     r.renderer()->AddActor(render::makeMeshActor(test::sphere(40, {-30, 0, 0})));
@@ -44,18 +44,18 @@ private slots:
         QVERIFY2(qEnvironmentVariableIsEmpty("DISPLAY"), "render tests must run with DISPLAY unset");
     }
     void matchesBaseline() {
-        const render::RgbaImage img = renderScene(0.9);
+        const io::RgbaImage img = renderScene(0.9);
         QCOMPARE(img.width, 320);
         QCOMPARE(img.height, 240);
         if (!QFile::exists(kBaseline)) {
-            render::writePng(img, kBaseline);
+            io::writePng(kBaseline, img);
             QFAIL(qPrintable("no baseline: wrote " + kBaseline + "; look at it and commit it"));
         }
-        const render::RgbaImage baseline = render::readPng(kBaseline);
-        const auto diff = render::compareImages(img, baseline);
+        const io::RgbaImage baseline = io::readRgbaImage(kBaseline);
+        const auto diff = io::compareImages(img, baseline);
         if (diff.fractionDifferent > 0.01 || diff.meanAbsDiff > 2.0) {
             const QString actual = QDir::current().filePath("sphere_box.actual.png");
-            render::writePng(img, actual);
+            io::writePng(actual, img);
             QFAIL(qPrintable(QString("differs from baseline: %1 % pixels, mean %2; actual in %3")
                                  .arg(diff.fractionDifferent * 100)
                                  .arg(diff.meanAbsDiff)
@@ -63,22 +63,22 @@ private slots:
         }
     }
     void detectsAChangedScene() {
-        const auto diff = render::compareImages(renderScene(0.1), render::readPng(kBaseline));
+        const auto diff = io::compareImages(renderScene(0.1), io::readRgbaImage(kBaseline));
         QVERIFY2(diff.fractionDifferent > 0.05, "a recoloured box must not match the baseline");
     }
     void sceneIsActuallyDrawn() {
-        const render::RgbaImage img = renderScene(0.9);
+        const io::RgbaImage img = renderScene(0.9);
         int nonBackground = 0;
-        for (std::size_t i = 0; i < img.rgba.size(); i += 4)
-            if (img.rgba[i] > 60 || img.rgba[i + 1] > 60) ++nonBackground;
+        for (std::size_t i = 0; i < img.pixels.size(); i += 4)
+            if (img.pixels[i] > 60 || img.pixels[i + 1] > 60) ++nonBackground;
         QVERIFY2(nonBackground > img.width * img.height / 10, "too few object pixels");
     }
     void pngRoundTrip() {
-        const render::RgbaImage img = renderScene(0.9);
+        const io::RgbaImage img = renderScene(0.9);
         const QString path = QDir::current().filePath("roundtrip.png");
-        render::writePng(img, path);
-        const auto back = render::readPng(path);
-        QCOMPARE(render::compareImages(img, back).meanAbsDiff, 0.0);
+        io::writePng(path, img);
+        const auto back = io::readRgbaImage(path);
+        QCOMPARE(io::compareImages(img, back).meanAbsDiff, 0.0);
     }
 };
 

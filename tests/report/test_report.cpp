@@ -17,7 +17,7 @@
 
 #include "core/AtomicFile.h"
 #include "measurement/MeasurementDefinitions.h"
-#include "render/Image.h"
+#include "io/Images.h"
 #include "TestFiles.h"
 
 using namespace pedis;
@@ -44,11 +44,11 @@ Run cli(const QStringList& args) { return run(PEDIS_CLI, args); }
 using test::readJson;
 
 /// Pixels of `page` (1-based) of `pdf` rendered at `dpi`.
-render::RgbaImage renderPage(const QString& pdf, int page, const QString& prefix, int dpi = 60) {
+io::RgbaImage renderPage(const QString& pdf, int page, const QString& prefix, int dpi = 60) {
     const Run r = run("pdftoppm", {"-r", QString::number(dpi), "-png", "-singlefile", "-f", QString::number(page),
                                    "-l", QString::number(page), pdf, prefix});
     if (r.code != 0) return {};
-    return render::readPng(prefix + ".png");
+    return io::readRgbaImage(prefix + ".png");
 }
 
 struct AreaStats {
@@ -58,7 +58,7 @@ struct AreaStats {
 };
 
 /// Statistics of the figure `f` (page fractions) in `img`, inset by 5 % to skip its edges.
-AreaStats areaStats(const render::RgbaImage& img, const QJsonObject& f) {
+AreaStats areaStats(const io::RgbaImage& img, const QJsonObject& f) {
     const double x = f["x"].toDouble(), y = f["y"].toDouble(), w = f["width"].toDouble(), h = f["height"].toDouble();
     const int u0 = int((x + 0.05 * w) * img.width), u1 = int((x + 0.95 * w) * img.width);
     const int v0 = int((y + 0.05 * h) * img.height), v1 = int((y + 0.95 * h) * img.height);
@@ -66,7 +66,7 @@ AreaStats areaStats(const render::RgbaImage& img, const QJsonObject& f) {
     int n = 0;
     for (int v = v0; v < v1; ++v)
         for (int u = u0; u < u1; ++u) {
-            const std::uint8_t* p = img.rgba.data() + (std::size_t(v) * img.width + u) * 4;
+            const std::uint8_t* p = img.pixels.data() + (std::size_t(v) * img.width + u) * 4;
             ++n;
             if (p[0] < 235 || p[1] < 235 || p[2] < 235) s.notWhite += 1;
             if (std::abs(p[0] - 41) + std::abs(p[1] - 46) + std::abs(p[2] - 56) > 40) s.notBackground += 1;
@@ -127,14 +127,14 @@ class TestReport : public QObject {
         const Run info = run("pdfinfo", {pdf});
         QVERIFY2(info.out.contains(QRegularExpression(QStringLiteral("Pages:\\s+%1\\n").arg(pages))), qPrintable(info.out));
         for (int page = 1; page <= pages; ++page) {
-            const render::RgbaImage img = renderPage(pdf, page, pdf + QStringLiteral("-check"));
+            const io::RgbaImage img = renderPage(pdf, page, pdf + QStringLiteral("-check"));
             QVERIFY2(!img.empty() && img.width > 400, qPrintable(QStringLiteral("page %1 does not render").arg(page)));
         }
     }
     void checkSnapshot(const QString& pdf, const QJsonObject& summary) {
         const QJsonObject f = figure(summary, "snapshot");
         QVERIFY2(!f.isEmpty(), "no 3D snapshot placed");
-        const render::RgbaImage img = renderPage(pdf, f["page"].toInt(), pdf + "-snapshot", 100);
+        const io::RgbaImage img = renderPage(pdf, f["page"].toInt(), pdf + "-snapshot", 100);
         const AreaStats s = areaStats(img, f);
         qInfo("snapshot area: %.2f not white, %.2f unlike the background", s.notWhite, s.notBackground);
         QVERIFY2(s.notWhite > 0.95, "the snapshot's area is blank");

@@ -15,7 +15,7 @@
 #include "VtkView.h"
 #include "core/AtomicFile.h"
 #include "io/MeshIO.h"
-#include "render/Image.h"
+#include "io/Images.h"
 #include "GuiTestMain.h"
 
 using namespace pedis;
@@ -75,11 +75,11 @@ private slots:
         QProcess ppm;
         ppm.start("pdftoppm", {"-r", "50", "-png", "-singlefile", "-f", "1", "-l", "1", pdf, tmp.filePath("p1")});
         QVERIFY(ppm.waitForFinished(60000));
-        const render::RgbaImage page = render::readPng(tmp.filePath("p1.png"));
+        const io::RgbaImage page = io::readRgbaImage(tmp.filePath("p1.png"));
         int dark = 0, n = 0;
         for (int v = page.height * 25 / 100; v < page.height * 35 / 100; ++v)
             for (int u = page.width * 15 / 100; u < page.width * 85 / 100; ++u, ++n)
-                dark += page.rgba[(std::size_t(v) * page.width + u) * 4] < 200;
+                dark += page.pixels[(std::size_t(v) * page.width + u) * 4] < 200;
         QVERIFY2(dark > n / 2, qPrintable(QStringLiteral("%1 of %2 dark").arg(dark).arg(n)));
     }
 };

@@ -15,7 +15,7 @@
 #include "core/AtomicFile.h"
 #include "core/Session.h"
 #include "measurement/FootMeasurement.h"
-#include "render/Image.h"
+#include "io/Images.h"
 #include "wound/WoundData.h"
 
 using namespace pedis;
@@ -138,7 +138,7 @@ class TestReportRecords : public QObject {
                                      "-l", QString::number(page), pdf, png})
                         .code,
                     0);
-                const render::RgbaImage img = render::readPng(png + ".png");
+                const io::RgbaImage img = io::readRgbaImage(png + ".png");
                 QVERIFY(img.width > 300);
                 if (page != plot["page"].toInt()) continue;
                 int blue = 0;
@@ -148,7 +148,7 @@ class TestReportRecords : public QObject {
                           y1 = int((plot["y"].toDouble() + plot["height"].toDouble()) * img.height);
                 for (int y = y0; y < y1; ++y)
                     for (int x = x0; x < x1; ++x) {
-                        const unsigned char* p = &img.rgba[(std::size_t(y) * img.width + x) * 4];
+                        const unsigned char* p = &img.pixels[(std::size_t(y) * img.width + x) * 4];
                         blue += p[2] > 150 && p[0] < 100;  // the curve's blue
                     }
                 QVERIFY2(blue > 20,
