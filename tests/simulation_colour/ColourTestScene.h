@@ -83,10 +83,15 @@ inline TestFeet testFeet(bool withLegs = false) {
     return f;
 }
 
+/// The R G B values of pixel (u, v) of a 3-channel image.
+inline const std::uint8_t* rgbAt(const io::RgbImage& img, int u, int v) {
+    return img.pixels.data() + (std::size_t(v) * std::size_t(img.width) + std::size_t(u)) * 3;
+}
+
 /// True where every pixel within `r` (square) has the same mask value as the centre: away
 /// from the silhouette boundary, where blur mixes foot and background.
-inline std::vector<bool> interior(const simulation::colour::MaskImage& m, int r) {
-    std::vector<bool> out(m.values.size(), false);
+inline std::vector<bool> interior(const io::GrayImage& m, int r) {
+    std::vector<bool> out(m.pixels.size(), false);
     for (int v = r; v < m.height - r; ++v)
         for (int u = r; u < m.width - r; ++u) {
             const std::uint8_t c = m.at(u, v);
@@ -103,7 +108,7 @@ struct Borders {
     bool top = false, bottom = false, left = false, right = false;
     bool any() const { return top || bottom || left || right; }
 };
-inline Borders touchedBorders(const simulation::colour::MaskImage& m) {
+inline Borders touchedBorders(const io::GrayImage& m) {
     Borders b;
     for (int u = 0; u < m.width; ++u) {
         b.top |= m.at(u, 0) != 0;
@@ -117,7 +122,7 @@ inline Borders touchedBorders(const simulation::colour::MaskImage& m) {
 }
 
 /// Smallest distance (px) from the mask's pixels to the image border; -1 for an empty mask.
-inline int borderClearance(const simulation::colour::MaskImage& m) {
+inline int borderClearance(const io::GrayImage& m) {
     int best = -1;
     for (int v = 0; v < m.height; ++v)
         for (int u = 0; u < m.width; ++u)

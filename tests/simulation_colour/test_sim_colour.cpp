@@ -38,8 +38,8 @@ double planeRms(const std::vector<Eigen::Vector3d>& pts) {
     return Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues()(2) / std::sqrt(double(pts.size()));
 }
 
-double intensityAt(const RgbImage& img, int u, int v) {
-    const std::uint8_t* p = img.at(u, v);
+double intensityAt(const io::RgbImage& img, int u, int v) {
+    const std::uint8_t* p = test::rgbAt(img, u, v);
     return (p[0] + p[1] + p[2]) / (3.0 * 255.0);
 }
 
@@ -148,7 +148,7 @@ private slots:
         right.triangles.erase(right.triangles.begin(), right.triangles.begin() + feet.leftTriangles);
         for (const auto& cam : rig.cameras) {
             const auto f = render::rasterize(feet.both, cam);
-            const MaskImage all = coverageMask(f);
+            const io::GrayImage all = coverageMask(f);
             const int clearance = test::borderClearance(all);
             // Each foot on its own is entirely inside the image, and shows in the joint view.
             const int cl = test::borderClearance(coverageMask(render::rasterize(left, cam)));
@@ -202,10 +202,10 @@ private slots:
                 for (int u = 0; u < view.image.width; ++u) {
                     const std::size_t k = std::size_t(v) * view.image.width + u;
                     if (!inside[k]) continue;
-                    const std::uint8_t* p = view.image.at(u, v);
+                    const std::uint8_t* p = test::rgbAt(view.image, u, v);
                     const Hsi h = rgbToHsi8(p[0], p[1], p[2]);
                     const double d = h.hueDefined ? hueDistance_deg(h.hue_deg, bgHue) : 0;
-                    if (view.silhouette.values[k]) {
+                    if (view.silhouette.pixels[k]) {
                         ++skin;
                         skinFar += d > 90;
                     } else {
@@ -256,7 +256,7 @@ private slots:
             Eigen::Matrix<double, 3, 4> Rt;
             Rt << Tcw.rotation(), Tcw.translation();
             QVERIFY((cam.intrinsics.K() * Rt - P).norm() < 1e-9 * P.norm());
-            const RgbImage img = renderLineGridView(pattern, cam, o, 5, i, &frame);
+            const io::RgbImage img = renderLineGridView(pattern, cam, o, 5, i, &frame);
             int dark = 0;
             double brightCells = 0;
             int cells = 0;

@@ -72,8 +72,8 @@ private slots:
         const double bgHue = rgbToHsi8(97, 155, 204).hue_deg;
         for (int i = 1; i <= 5; ++i) {
             const QString name = QStringLiteral("colour_%1").arg(i);
-            const MaskImage mask = decodeMaskPng(readWholeFile(dir + "/ground_truth/silhouette_" + name + ".png"), name);
-            const RgbImage img = decodeRgbPng(readWholeFile(dir + "/frames/" + name + ".png"), name);
+            const io::GrayImage mask = io::decodePng(readWholeFile(dir + "/ground_truth/silhouette_" + name + ".png"), 1, name);
+            const io::RgbImage img = io::decodePng(readWholeFile(dir + "/frames/" + name + ".png"), 3, name);
             const int clearance = test::borderClearance(mask);
             const auto inside = test::interior(mask, 2);
             std::size_t skin = 0, skinFar = 0, bg = 0, bgNear = 0;
@@ -81,10 +81,10 @@ private slots:
                 for (int u = 0; u < img.width; ++u) {
                     const std::size_t k = std::size_t(v) * img.width + u;
                     if (!inside[k]) continue;
-                    const std::uint8_t* p = img.at(u, v);
+                    const std::uint8_t* p = test::rgbAt(img, u, v);
                     const Hsi h = rgbToHsi8(p[0], p[1], p[2]);
                     const double d = h.hueDefined ? hueDistance_deg(h.hue_deg, bgHue) : 0;
-                    if (mask.values[k]) {
+                    if (mask.pixels[k]) {
                         ++skin;
                         skinFar += d > 90;
                     } else {

@@ -143,7 +143,7 @@ private slots:
         QCOMPARE(perCamera.size(), 5);
         for (int i = 0; i < 5; ++i) {
             const QJsonObject c = perCamera[i].toObject();
-            const RgbImage img = decodeRgbPng(readWholeFile(dir + "/" + c.value("image").toString()), "grid");
+            const io::RgbImage img = io::decodePng(readWholeFile(dir + "/" + c.value("image").toString()), 3, "grid");
             QCOMPARE(img.width, 1280);
             const QJsonArray visible = c.value("visible").toArray();
             QVERIFY2(visible.size() >= 30, qPrintable(c.value("camera").toString()));
@@ -158,7 +158,7 @@ private slots:
                 const QJsonArray px = o.value("pixel_px").toArray();
                 const Eigen::Vector2d uv(px[0].toDouble(), px[1].toDouble());
                 worst = std::max(worst, (h.hnormalized() - uv).norm());
-                const std::uint8_t* p = img.at(int(std::lround(uv.x())), int(std::lround(uv.y())));
+                const std::uint8_t* p = test::rgbAt(img, int(std::lround(uv.x())), int(std::lround(uv.y())));
                 dark += (p[0] + p[1] + p[2]) < 3 * 0.3 * 255;
             }
             QVERIFY2(worst < 1e-9, qPrintable(QString::number(worst)));
@@ -169,16 +169,16 @@ private slots:
         // the frames are colour images of the same size with blue around the feet.
         for (int i = 0; i < 5; ++i) {
             const auto& cam = rig.cameras[std::size_t(i)];
-            const MaskImage mask = decodeMaskPng(readWholeFile(dir + "/ground_truth/silhouette_" + cam.name + ".png"), "mask");
-            const MaskImage expect = coverageMask(render::rasterize(feet.both, cam));
+            const io::GrayImage mask = io::decodePng(readWholeFile(dir + "/ground_truth/silhouette_" + cam.name + ".png"), 1, "mask");
+            const io::GrayImage expect = coverageMask(render::rasterize(feet.both, cam));
             QCOMPARE(mask.width, expect.width);
             QCOMPARE(mask.height, expect.height);
-            QVERIFY(mask.values == expect.values);
+            QVERIFY(mask.pixels == expect.pixels);
             QVERIFY(test::borderClearance(mask) > 40);
-            const RgbImage frame = decodeRgbPng(readWholeFile(dir + "/frames/" + cam.name + ".png"), "frame");
+            const io::RgbImage frame = io::decodePng(readWholeFile(dir + "/frames/" + cam.name + ".png"), 3, "frame");
             QCOMPARE(frame.width, 1280);
             QCOMPARE(frame.height, 960);
-            const std::uint8_t* corner = frame.at(5, 5);
+            const std::uint8_t* corner = test::rgbAt(frame, 5, 5);
             QVERIFY(hueDistance_deg(rgbToHsi8(corner[0], corner[1], corner[2]).hue_deg, 207.2) < 10);
         }
     }

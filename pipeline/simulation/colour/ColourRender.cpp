@@ -1,13 +1,11 @@
 #include "simulation/colour/ColourRender.h"
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/Error.h"
 #include "simulation/Random.h"
 
 namespace pedis::simulation::colour {
@@ -97,7 +95,7 @@ struct Renderer {
     }
 
     // Lens vignetting, optics blur, sRGB encoding, sensor noise, quantisation.
-    RgbImage finish(std::uint64_t stream) {
+    io::RgbImage finish(std::uint64_t stream) {
         const int w = linear.cols, h = linear.rows;
         const double cx = camera.intrinsics.cx, cy = camera.intrinsics.cy;
         const double rr = cx * cx + cy * cy;
@@ -109,10 +107,11 @@ struct Renderer {
         if (options.blurSigma_px > 0)
             cv::GaussianBlur(linear, linear, cv::Size(0, 0), options.blurSigma_px, options.blurSigma_px,
                              cv::BORDER_REFLECT);
-        RgbImage img;
+        io::RgbImage img;
         img.width = w;
         img.height = h;
-        img.rgb.resize(std::size_t(w) * h * 3);
+        img.channels = 3;
+        img.pixels.resize(std::size_t(w) * h * 3);
         for (int v = 0; v < h; ++v)
             for (int u = 0; u < w; ++u) {
                 const cv::Vec3f c = linear.at<cv::Vec3f>(v, u);
@@ -120,7 +119,7 @@ struct Renderer {
                     const std::size_t i = (std::size_t(v) * w + u) * 3 + ch;
                     double value = 255.0 * linearToSrgb(std::clamp(double(c[ch]), 0.0, 1.0));
                     if (options.noiseSigma_dn > 0) value += options.noiseSigma_dn * gaussian(key(seed, stream, i));
-                    img.rgb[i] = std::uint8_t(std::clamp(std::lround(value), 0L, 255L));
+                    img.pixels[i] = std::uint8_t(std::clamp(std::lround(value), 0L, 255L));
                 }
             }
         return img;
@@ -160,12 +159,13 @@ BoothLighting boothLighting(const ColourSimOptions& o, std::uint64_t seed) {
     return b;
 }
 
-MaskImage coverageMask(const render::RasterFrame& f) {
-    MaskImage m;
+io::GrayImage coverageMask(const render::RasterFrame& f) {
+    io::GrayImage m;
     m.width = f.width;
     m.height = f.height;
-    m.values.resize(f.triangle.size());
-    for (std::size_t i = 0; i < f.triangle.size(); ++i) m.values[i] = f.triangle[i] >= 0 ? 255 : 0;
+    m.channels = 1;
+    m.pixels.resize(f.triangle.size());
+    for (std::size_t i = 0; i < f.triangle.size(); ++i) m.pixels[i] = f.triangle[i] >= 0 ? 255 : 0;
     return m;
 }
 
@@ -203,9 +203,9 @@ FeetView renderFeetView(const geometry::TriangleMesh& feet, const geometry::Came
     return view;
 }
 
-RgbImage renderLineGridView(const LineGridPattern& pattern, const geometry::Camera& camera,
-                            const ColourSimOptions& o, std::uint64_t seed, int cameraIndex,
-                            const render::RasterFrame* frame) {
+io::RgbImage renderLineGridView(const LineGridPattern& pattern, const geometry::Camera& camera,
+                                const ColourSimOptions& o, std::uint64_t seed, int cameraIndex,
+                                const render::RasterFrame* frame) {
     render::RasterFrame own;
     if (!frame) {
         own = render::rasterize(pattern.mesh, camera);
@@ -240,50 +240,6 @@ RgbImage renderLineGridView(const LineGridPattern& pattern, const geometry::Came
             r.put(u, v, (paper * (1 - c) + ink * c) * r.lighting.shade(n));
         }
     return r.finish(streamOf(cameraIndex, kLineGrid));
-}
-
-QByteArray encodePng(const RgbImage& image) {
-    cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
-    cv::Mat bgr;
-    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    std::vector<uchar> buf;
-    if (!cv::imencode(".png", bgr, buf)) throw Error(QStringLiteral("cannot encode a colour PNG"));
-    return QByteArray(reinterpret_cast<const char*>(buf.data()), qsizetype(buf.size()));
-}
-
-QByteArray encodePng(const MaskImage& mask) {
-    const cv::Mat m(mask.height, mask.width, CV_8UC1, const_cast<std::uint8_t*>(mask.values.data()));
-    std::vector<uchar> buf;
-    if (!cv::imencode(".png", m, buf)) throw Error(QStringLiteral("cannot encode a mask PNG"));
-    return QByteArray(reinterpret_cast<const char*>(buf.data()), qsizetype(buf.size()));
-}
-
-namespace {
-cv::Mat decode(const QByteArray& bytes, int flags, const QString& what) {
-    const cv::Mat raw(1, int(bytes.size()), CV_8UC1, const_cast<char*>(bytes.constData()));
-    cv::Mat img = bytes.isEmpty() ? cv::Mat() : cv::imdecode(raw, flags);
-    if (img.empty()) throw Error(QStringLiteral("'%1' is not a readable PNG image").arg(what));
-    return img;
-}
-}  // namespace
-
-RgbImage decodeRgbPng(const QByteArray& bytes, const QString& what) {
-    cv::Mat rgb;
-    cv::cvtColor(decode(bytes, cv::IMREAD_COLOR, what), rgb, cv::COLOR_BGR2RGB);
-    RgbImage img;
-    img.width = rgb.cols;
-    img.height = rgb.rows;
-    img.rgb.assign(rgb.data, rgb.data + rgb.total() * 3);
-    return img;
-}
-
-MaskImage decodeMaskPng(const QByteArray& bytes, const QString& what) {
-    const cv::Mat m = decode(bytes, cv::IMREAD_GRAYSCALE, what);
-    MaskImage mask;
-    mask.width = m.cols;
-    mask.height = m.rows;
-    mask.values.assign(m.data, m.data + m.total());
-    return mask;
 }
 
 }  // namespace pedis::simulation::colour

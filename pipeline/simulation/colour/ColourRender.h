@@ -14,31 +14,18 @@
 //
 // Deterministic: the same inputs and seed give the same bytes (noise and texture come from a
 // counter-based hash of the seed, the camera and the pixel, not from a global generator).
-#include <QByteArray>
-#include <QString>
+// Images are io::RgbImage (channels = 3) and io::GrayImage masks (255 inside, 0 outside); encode
+// them with io::encodePng.
 #include <cstdint>
 #include <vector>
 
 #include "simulation/colour/ColourRig.h"
 #include "simulation/colour/LineGrid.h"
 #include "geometry/Mesh.h"
+#include "io/Images.h"
 #include "render/Rasterizer.h"
 
 namespace pedis::simulation::colour {
-
-struct RgbImage {
-    int width = 0, height = 0;
-    std::vector<std::uint8_t> rgb;  ///< row 0 at the top, R G B per pixel
-    const std::uint8_t* at(int u, int v) const { return rgb.data() + (std::size_t(v) * width + u) * 3; }
-    bool empty() const { return rgb.empty(); }
-};
-
-struct MaskImage {
-    int width = 0, height = 0;
-    std::vector<std::uint8_t> values;  ///< 255 inside, 0 outside, row 0 at the top
-    std::uint8_t at(int u, int v) const { return values[std::size_t(v) * width + u]; }
-    bool empty() const { return values.empty(); }
-};
 
 struct Lamp {
     Eigen::Vector3d towards{0, 1, 0};  ///< unit, from the scene towards the lamp (world)
@@ -59,8 +46,8 @@ double srgbToLinear(double c);
 double linearToSrgb(double l);
 
 struct FeetView {
-    RgbImage image;
-    MaskImage silhouette;  ///< exact: the rasterizer's coverage of the feet mesh
+    io::RgbImage image;       ///< channels = 3
+    io::GrayImage silhouette;  ///< exact: the rasterizer's coverage of the feet mesh (255 = feet)
 };
 
 /// The feet (world mm, any per-vertex normals are used for smooth shading) seen by `camera`
@@ -70,17 +57,11 @@ FeetView renderFeetView(const geometry::TriangleMesh& feet, const geometry::Came
 
 /// The line-grid pattern seen by `camera`; `frame` = rasterize(pattern.mesh, camera), computed
 /// when null.
-RgbImage renderLineGridView(const LineGridPattern& pattern, const geometry::Camera& camera,
-                            const ColourSimOptions& options, std::uint64_t seed, int cameraIndex,
-                            const render::RasterFrame* frame = nullptr);
+io::RgbImage renderLineGridView(const LineGridPattern& pattern, const geometry::Camera& camera,
+                                const ColourSimOptions& options, std::uint64_t seed, int cameraIndex,
+                                const render::RasterFrame* frame = nullptr);
 
-/// 255 where the z-buffer holds a triangle.
-MaskImage coverageMask(const render::RasterFrame& frame);
-
-/// PNG bytes (8-bit RGB / 8-bit grey) and back. Decoding throws pedis::Error naming `what`.
-QByteArray encodePng(const RgbImage& image);
-QByteArray encodePng(const MaskImage& mask);
-RgbImage decodeRgbPng(const QByteArray& bytes, const QString& what);
-MaskImage decodeMaskPng(const QByteArray& bytes, const QString& what);
+/// 255 where the z-buffer holds a triangle, 0 elsewhere (one channel).
+io::GrayImage coverageMask(const render::RasterFrame& frame);
 
 }  // namespace pedis::simulation::colour

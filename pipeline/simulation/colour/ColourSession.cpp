@@ -11,6 +11,7 @@
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/Session.h"
+#include "io/Images.h"
 #include "simulation/NominalPose.h"
 #include "render/Rasterizer.h"
 
@@ -73,12 +74,11 @@ ColourSessionSummary writeColourSession(const QString& dir, const geometry::Tria
         const QString grid = QStringLiteral("calibration/linegrid_%1.png").arg(cam.name);
 
         const FeetView view = renderFeetView(feet, cam, o, seed, i);
-        writeFileAtomically(folder.filePath(frame), encodePng(view.image));
-        writeFileAtomically(folder.filePath(silhouette), encodePng(view.silhouette));
+        io::writePng(folder.filePath(frame), view.image);
+        io::writePng(folder.filePath(silhouette), view.silhouette);
 
         const render::RasterFrame gridFrame = render::rasterize(pattern.mesh, cam);
-        writeFileAtomically(folder.filePath(grid),
-                            encodePng(renderLineGridView(pattern, cam, o, seed, i, &gridFrame)));
+        io::writePng(folder.filePath(grid), renderLineGridView(pattern, cam, o, seed, i, &gridFrame));
         const auto seen = visibleIntersections(pattern, cam, gridFrame);
         summary.visiblePointsPerCamera.push_back(int(seen.size()));
         QJsonArray seenJson;

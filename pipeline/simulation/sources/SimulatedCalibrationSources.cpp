@@ -35,14 +35,8 @@ acquisition::Frame SimulatedLineGridSource::produce(int cameraIndex, qint64 sequ
     auto& frames = cache_[std::size_t(cameraIndex)];
     const int k = int(sequence % kNoiseFrames);
     if (int(frames.size()) <= k) {
-        const auto view = simulation::colour::renderLineGridView(
-            pattern_, rig_.cameras[std::size_t(cameraIndex)], options_, seed_ + std::uint64_t(k), cameraIndex);
-        io::RgbImage img;
-        img.width = view.width;
-        img.height = view.height;
-        img.channels = 3;
-        img.pixels = view.rgb;
-        frames.push_back(std::move(img));
+        frames.push_back(simulation::colour::renderLineGridView(
+            pattern_, rig_.cameras[std::size_t(cameraIndex)], options_, seed_ + std::uint64_t(k), cameraIndex));
     }
     acquisition::Frame f;
     f.colour = frames[std::size_t(k)];

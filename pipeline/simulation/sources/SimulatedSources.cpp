@@ -66,14 +66,9 @@ acquisition::Frame SimulatedColourSource::produce(int cameraIndex, qint64 sequen
     auto& frames = cache_[std::size_t(cameraIndex)];
     const int k = int(sequence % kNoiseFrames);
     if (int(frames.size()) <= k) {
-        const auto view = simulation::colour::renderFeetView(feet_, rig_.cameras[std::size_t(cameraIndex)], options_,
-                                                              seed_ + std::uint64_t(k), cameraIndex);
-        io::RgbImage img;
-        img.width = view.image.width;
-        img.height = view.image.height;
-        img.channels = 3;
-        img.pixels = view.image.rgb;
-        frames.push_back(std::move(img));
+        frames.push_back(simulation::colour::renderFeetView(feet_, rig_.cameras[std::size_t(cameraIndex)], options_,
+                                                            seed_ + std::uint64_t(k), cameraIndex)
+                             .image);
     }
     acquisition::Frame f;
     f.colour = frames[std::size_t(k)];
