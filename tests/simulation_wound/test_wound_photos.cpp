@@ -43,7 +43,7 @@ Eigen::Vector3d vec3(const QJsonValue& v) {
     return {a[0].toDouble(), a[1].toDouble(), a[2].toDouble()};
 }
 
-cv::Mat toMat(const Image8& img) {
+cv::Mat toMat(const io::Image<std::uint8_t>& img) {
     cv::Mat m(img.height, img.width, img.channels == 3 ? CV_8UC3 : CV_8UC1,
               const_cast<std::uint8_t*>(img.pixels.data()));
     cv::Mat out;
@@ -311,7 +311,7 @@ private slots:
         const auto cams = woundPhotoCameras(other, kSeed + 1);
         const WoundPhoto photo = renderWoundPhoto(other, cams[0], 1);
         const QByteArray ours = readWholeFile(QDir(dir_).filePath("photos/photo_1.jpg"));
-        QVERIFY(encodeJpeg(photo.rgb, o.jpegQuality) != ours);
+        QVERIFY(io::encodeJpeg(photo.rgb, o.jpegQuality) != ours);
         QVERIFY(other.groundTruth().area_cm2 != result_.truth.area_cm2);
         QVERIFY(!(cams[0].T_world_camera.isApprox(cams_[0].T_world_camera)));
         // Only the noise seed differs: the same scene, slightly different pixels.
@@ -358,7 +358,7 @@ private slots:
         QCOMPARE(photo.rgb.height, 3000);
         QElapsedTimer t;
         t.start();
-        const QByteArray jpeg = encodeJpeg(photo.rgb, o.jpegQuality);
+        const QByteArray jpeg = io::encodeJpeg(photo.rgb, o.jpegQuality);
         const double encodeSeconds = t.elapsed() / 1000.0;
         double mean = 0;
         const double worst = markerCornerError(toMat(photo.rgb), cams[1], phantom.marker().corners_mm, 0, &mean);

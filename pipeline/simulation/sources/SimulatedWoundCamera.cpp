@@ -67,20 +67,10 @@ acquisition::Frame SimulatedWoundCamera::produce(int, qint64) {
     const int k = pose_;
     auto it = rendered_.find(k);
     if (it == rendered_.end()) {
-        const sw::Image8 img =
+        io::RgbImage rgb =
             scene_ == Scene::Wound
                 ? sw::renderWoundPhoto(*phantom_, poses_[std::size_t(k)], seed_ + 11 + k).rgb
                 : sw::renderChessboardPhoto(options_, poses_[std::size_t(k)], seed_ + 12 + k);
-        io::RgbImage rgb;
-        rgb.width = img.width;
-        rgb.height = img.height;
-        rgb.channels = 3;
-        rgb.pixels = img.pixels;
-        if (img.channels == 1) {  // a grey render: the camera is a colour one
-            rgb.pixels.resize(img.pixels.size() * 3);
-            for (std::size_t i = 0; i < img.pixels.size(); ++i)
-                rgb.pixels[3 * i] = rgb.pixels[3 * i + 1] = rgb.pixels[3 * i + 2] = img.pixels[i];
-        }
         it = rendered_.emplace(k, std::move(rgb)).first;
     }
     acquisition::Frame f;

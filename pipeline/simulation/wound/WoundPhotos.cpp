@@ -9,7 +9,6 @@
 #include <mutex>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <thread>
@@ -596,12 +595,12 @@ void renderCanvas(const Scene& s, const View& view, const Lens& lens, cv::Mat& r
 // The optical blur and the resampling act on the display-encoded image, as after the phone's
 // processing: blurring linear light before the sRGB curve would erode dark print by about
 // 0.45 px per edge (a 20 mm marker would look 1 px smaller: a scale bias).
-Image8 develop(cv::Mat& canvas, const Lens& lens, double blurSigmaPx, double readNoiseDn, std::uint64_t seed) {
+io::RgbImage develop(cv::Mat& canvas, const Lens& lens, double blurSigmaPx, double readNoiseDn, std::uint64_t seed) {
     if (blurSigmaPx > 0) cv::GaussianBlur(canvas, canvas, cv::Size(0, 0), blurSigmaPx, blurSigmaPx, cv::BORDER_REPLICATE);
     cv::Mat distorted;
     cv::remap(canvas, distorted, lens.mapX, lens.mapY, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
     canvas.release();
-    Image8 img;
+    io::RgbImage img;
     img.width = lens.k.width;
     img.height = lens.k.height;
     img.channels = 3;
@@ -674,30 +673,6 @@ bool inFrame(const geometry::Camera& cam, const Vector3d& p, double marginFracti
 }  // namespace
 
 // ------------------------------------------------------------------------------ public API
-
-QByteArray encodeJpeg(const Image8& image, int quality) {
-    cv::Mat rgb(image.height, image.width, image.channels == 3 ? CV_8UC3 : CV_8UC1,
-                const_cast<std::uint8_t*>(image.pixels.data()));
-    cv::Mat bgr;
-    if (image.channels == 3) cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    else bgr = rgb;
-    std::vector<std::uint8_t> buffer;
-    if (!cv::imencode(".jpg", bgr, buffer, {cv::IMWRITE_JPEG_QUALITY, quality, cv::IMWRITE_JPEG_OPTIMIZE, 0}))
-        throw Error(QStringLiteral("JPEG encoding of a %1x%2 image failed").arg(image.width).arg(image.height));
-    return QByteArray(reinterpret_cast<const char*>(buffer.data()), qsizetype(buffer.size()));
-}
-
-QByteArray encodePng(const Image8& image) {
-    cv::Mat rgb(image.height, image.width, image.channels == 3 ? CV_8UC3 : CV_8UC1,
-                const_cast<std::uint8_t*>(image.pixels.data()));
-    cv::Mat bgr;
-    if (image.channels == 3) cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    else bgr = rgb;
-    std::vector<std::uint8_t> buffer;
-    if (!cv::imencode(".png", bgr, buffer, {cv::IMWRITE_PNG_COMPRESSION, 1}))
-        throw Error(QStringLiteral("PNG encoding of a %1x%2 image failed").arg(image.width).arg(image.height));
-    return QByteArray(reinterpret_cast<const char*>(buffer.data()), qsizetype(buffer.size()));
-}
 
 geometry::Camera phoneCamera(const WoundSimOptions& o) {
     geometry::Camera cam;
@@ -844,8 +819,8 @@ std::vector<geometry::Camera> chessboardCameras(const WoundSimOptions& o, std::u
     return cams;
 }
 
-Image8 renderChessboardPhoto(const WoundSimOptions& o, const geometry::Camera& camera, std::uint64_t noiseSeed,
-                             double* seconds) {
+io::RgbImage renderChessboardPhoto(const WoundSimOptions& o, const geometry::Camera& camera, std::uint64_t noiseSeed,
+                                   double* seconds) {
     const auto start = Clock::now();
     const auto lens = lensFor(camera.intrinsics);
     const ChessboardTarget target;
@@ -853,7 +828,7 @@ Image8 renderChessboardPhoto(const WoundSimOptions& o, const geometry::Camera& c
     const View view = makeView(camera, Vector3d::Zero());
     cv::Mat canvas, labels;
     renderCanvas(scene, view, *lens, canvas, labels);
-    Image8 img = develop(canvas, *lens, o.blurSigmaPx, o.noiseSigmaDn, noiseSeed);
+    io::RgbImage img = develop(canvas, *lens, o.blurSigmaPx, o.noiseSigmaDn, noiseSeed);
     if (seconds) *seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return img;
 }

@@ -12,38 +12,23 @@
 //   WoundPhantom phantom(options, seed);
 //   auto cams = woundPhotoCameras(phantom, seed);            // two photos, 10-20 degrees apart
 //   WoundPhoto photo = renderWoundPhoto(phantom, cams[0], /*noiseSeed*/ 11);
-//   QByteArray jpeg = encodeJpeg(photo.rgb, options.jpegQuality);
+//   QByteArray jpeg = io::encodeJpeg(photo.rgb, options.jpegQuality);
 //   for (const auto& cam : chessboardCameras(options, seed))
-//       Image8 board = renderChessboardPhoto(options, cam, 12);
+//       io::RgbImage board = renderChessboardPhoto(options, cam, 12);
 //
 // Pixel coordinates follow geometry::Camera (and OpenCV): (0, 0) is the centre of the top-left
 // pixel. The photos' cameras carry the distortion of the options; projectWorld() gives where a
 // point appears in the (distorted) photo.
-#include <QByteArray>
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include "geometry/Camera.h"
+#include "io/Images.h"
 #include "simulation/wound/WoundOptions.h"
 #include "simulation/wound/WoundPhantom.h"
 
 namespace pedis::simulation::wound {
-
-/// An 8-bit image, row 0 at the top; 3 channels are R, G, B (interleaved).
-struct Image8 {
-    int width = 0, height = 0, channels = 0;
-    std::vector<std::uint8_t> pixels;
-    std::uint8_t at(int u, int v, int c = 0) const {
-        return pixels[(std::size_t(v) * std::size_t(width) + std::size_t(u)) * std::size_t(channels) + std::size_t(c)];
-    }
-    bool empty() const { return pixels.empty(); }
-};
-
-/// JPEG with a fixed quality, and PNG (compression level 1: fast); byte-identical for equal images.
-/// Throws pedis::Error if encoding fails.
-QByteArray encodeJpeg(const Image8& image, int quality);
-QByteArray encodePng(const Image8& image);
 
 /// The simulated phone: intrinsics from the options (principal point: see WoundSimOptions),
 /// name "phone", serial "sim-phone-1", pose identity.
@@ -62,9 +47,9 @@ std::vector<geometry::Camera> woundPhotoCameras(const WoundPhantom& phantom, std
 
 struct WoundPhoto {
     geometry::Camera camera;
-    Image8 rgb;           ///< what the phone records (distorted, noisy)
-    Image8 outlineMask;   ///< 1 channel, 255 where the wound (inside its edge) is seen
-    Image8 tissueLabels;  ///< 1 channel, Tissue values (0 outside the wound)
+    io::RgbImage rgb;            ///< what the phone records (distorted, noisy), channels = 3
+    io::GrayImage outlineMask;   ///< 1 channel, 255 where the wound (inside its edge) is seen
+    io::GrayImage tissueLabels;  ///< 1 channel, Tissue values (0 outside the wound)
     double seconds = 0;   ///< wall-clock time of the rendering
 };
 
@@ -89,8 +74,8 @@ struct ChessboardTarget {
 /// anywhere in the frame), each with the whole sheet inside the photo.
 std::vector<geometry::Camera> chessboardCameras(const WoundSimOptions& options, std::uint64_t seed);
 
-/// Renders one calibration photo (RGB, distorted, noisy).
-Image8 renderChessboardPhoto(const WoundSimOptions& options, const geometry::Camera& camera,
-                             std::uint64_t noiseSeed, double* seconds = nullptr);
+/// Renders one calibration photo (RGB, channels = 3, distorted, noisy).
+io::RgbImage renderChessboardPhoto(const WoundSimOptions& options, const geometry::Camera& camera,
+                                   std::uint64_t noiseSeed, double* seconds = nullptr);
 
 }  // namespace pedis::simulation::wound

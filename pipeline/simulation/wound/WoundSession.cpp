@@ -12,6 +12,7 @@
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/Session.h"
+#include "io/Images.h"
 #include "simulation/wound/Noise.h"
 #include "simulation/wound/WoundPhotos.h"
 
@@ -168,21 +169,21 @@ WoundSessionResult writeWoundSession(const QString& dir, const WoundSimOptions& 
     for (int i = 0; i < int(cameras.size()); ++i) {
         const WoundPhoto photo = renderWoundPhoto(phantom, cameras[std::size_t(i)], noise::subSeed(seed, 300 + i));
         const QString name = QStringLiteral("photos/photo_%1.jpg").arg(i + 1);
-        write(name, encodeJpeg(photo.rgb, options.jpegQuality));
+        write(name, io::encodeJpeg(photo.rgb, options.jpegQuality));
         photos << name;
         const QString outline = QStringLiteral("masks/photo_%1_outline.png").arg(i + 1);
         const QString tissue = QStringLiteral("masks/photo_%1_tissue.png").arg(i + 1);
-        write(outline, encodePng(photo.outlineMask));
-        write(tissue, encodePng(photo.tissueLabels));
+        write(outline, io::encodePng(photo.outlineMask));
+        write(tissue, io::encodePng(photo.tissueLabels));
         masks << outline << tissue;
     }
     QStringList boards;
     const auto boardCameras = chessboardCameras(options, seed);
     for (std::size_t i = 0; i < boardCameras.size(); ++i) {
-        const Image8 img = renderChessboardPhoto(options, boardCameras[i], noise::subSeed(seed, 400 + i));
+        const io::RgbImage img = renderChessboardPhoto(options, boardCameras[i], noise::subSeed(seed, 400 + i));
         // Phone photos are JPEG, as the camera writes them (a 12 MP noisy PNG is ~18 MB).
         const QString name = QStringLiteral("calibration/chessboard_%1.jpg").arg(int(i) + 1, 2, 10, QLatin1Char('0'));
-        write(name, encodeJpeg(img, options.jpegQuality));
+        write(name, io::encodeJpeg(img, options.jpegQuality));
         boards << name;
     }
     write(QStringLiteral("ground_truth.json"),
