@@ -77,23 +77,18 @@ QImage fromGray(const io::GrayImage& g) {
     return out;
 }
 
-/// The tissue map in the legend's colours (writeWoundResults' wound_tissue.png).
+/// The tissue map in the classes' colours (as writeWoundResults' wound_tissue.png).
 QImage tissueImage(const io::GrayImage& labels) {
-    QImage out(labels.width, labels.height, QImage::Format_ARGB32);
-    const QRgb colour[5] = {qRgba(0, 0, 0, 0), qRgba(220, 40, 40, 255), qRgba(240, 220, 40, 255),
-                            qRgba(20, 20, 20, 255), qRgba(245, 245, 245, 255)};
-    for (int y = 0; y < labels.height; ++y) {
-        QRgb* row = reinterpret_cast<QRgb*>(out.scanLine(y));
-        for (int x = 0; x < labels.width; ++x) row[x] = colour[std::min<int>(labels.at(x, y), 4)];
-    }
+    const io::RgbaImage map = segmentation::tissueColourMap(labels);
+    QImage out(map.width, map.height, QImage::Format_RGBA8888);
+    for (int y = 0; y < map.height; ++y)
+        std::copy_n(map.pixels.data() + std::size_t(y) * map.width * 4, std::size_t(map.width) * 4, out.scanLine(y));
     return out;
 }
 
-QString tissueName(const char* key) {
-    if (!qstrcmp(key, "granulation")) return WoundReviewController::tr("Granulation");
-    if (!qstrcmp(key, "slough")) return WoundReviewController::tr("Slough (fibrin)");
-    if (!qstrcmp(key, "necrosis")) return WoundReviewController::tr("Necrosis");
-    return WoundReviewController::tr("Other (white)");
+/// The class's translated display name.
+QString tissueName(const segmentation::TissueClassInfo& c) {
+    return QCoreApplication::translate(segmentation::kTissueTranslationContext, c.name);
 }
 
 /// Runs `work` (on a worker) and returns what it threw as a message; empty when it did not.
@@ -465,23 +460,15 @@ void WoundReviewController::refreshPanel() {
     const auto& t = result_->tissue;
     QList<widgets::LegendEntry> legend;
     if (t.woundPixels > 0) {
-        const struct {
-            const char* key;
-            double share;
-            QColor colour;
-        } tissues[] = {{"granulation", t.granulation, QColor(220, 40, 40)},
-                       {"slough", t.slough, QColor(240, 220, 40)},
-                       {"necrosis", t.necrosis, QColor(20, 20, 20)},
-                       {"other", t.other, QColor(245, 245, 245)}};
-        for (const auto& x : tissues) {
-            const QString pct = QString::number(100 * x.share, 'f', 1);
-            rows << widgets::WoundPanelRow{QStringLiteral("tissue_") + x.key, tissueName(x.key),
+        for (const segmentation::TissueClassInfo& c : segmentation::tissueClasses()) {
+            const QString pct = QString::number(100 * t.share(c.cls), 'f', 1);
+            rows << widgets::WoundPanelRow{QStringLiteral("tissue_") + QLatin1String(c.key), tissueName(c),
                                            pct, "%",
                                            tr("Share of the wound's pixels in photo 1 classified "
                                               "by colour (red granulation, yellow slough, "
                                               "black necrosis, white infection or maceration).")};
-            legend << widgets::LegendEntry{x.colour,
-                                           QStringLiteral("%1 %2 %").arg(tissueName(x.key), pct)};
+            legend << widgets::LegendEntry{QColor(c.r, c.g, c.b),
+                                           QStringLiteral("%1 %2 %").arg(tissueName(c), pct)};
         }
         rows << widgets::WoundPanelRow{
             "wbp_tissue", tr("WBP tissue score"), t.wbp, "",

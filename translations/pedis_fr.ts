@@ -552,6 +552,25 @@
     </message>
 </context>
 <context>
+    <name>Tissue</name>
+    <message>
+        <source>Granulation</source>
+        <translation>Granulation</translation>
+    </message>
+    <message>
+        <source>Slough (fibrin)</source>
+        <translation>Fibrine</translation>
+    </message>
+    <message>
+        <source>Necrosis</source>
+        <translation>Nécrose</translation>
+    </message>
+    <message>
+        <source>Other (white)</source>
+        <translation>Autre (blanc)</translation>
+    </message>
+</context>
+<context>
     <name>Workflows</name>
     <message>
         <source>Foot scan</source>
@@ -1779,22 +1798,6 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
     <message>
         <source>Exudate score %1</source>
         <translation>Score d&apos;exsudat %1</translation>
-    </message>
-    <message>
-        <source>Granulation</source>
-        <translation>Granulation</translation>
-    </message>
-    <message>
-        <source>Slough (fibrin)</source>
-        <translation>Fibrine</translation>
-    </message>
-    <message>
-        <source>Necrosis</source>
-        <translation>Nécrose</translation>
-    </message>
-    <message>
-        <source>Other (white)</source>
-        <translation>Autre (blanc)</translation>
     </message>
     <message>
         <source>The edited wound outline %1 named in wound.json is missing; the automatic outline is shown.</source>

@@ -552,6 +552,25 @@
     </message>
 </context>
 <context>
+    <name>Tissue</name>
+    <message>
+        <source>Granulation</source>
+        <translation>Granulazione</translation>
+    </message>
+    <message>
+        <source>Slough (fibrin)</source>
+        <translation>Fibrina</translation>
+    </message>
+    <message>
+        <source>Necrosis</source>
+        <translation>Necrosi</translation>
+    </message>
+    <message>
+        <source>Other (white)</source>
+        <translation>Altro (bianco)</translation>
+    </message>
+</context>
+<context>
     <name>Workflows</name>
     <message>
         <source>Foot scan</source>
@@ -1779,22 +1798,6 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     <message>
         <source>Exudate score %1</source>
         <translation>Punteggio dell&apos;essudato %1</translation>
-    </message>
-    <message>
-        <source>Granulation</source>
-        <translation>Granulazione</translation>
-    </message>
-    <message>
-        <source>Slough (fibrin)</source>
-        <translation>Fibrina</translation>
-    </message>
-    <message>
-        <source>Necrosis</source>
-        <translation>Necrosi</translation>
-    </message>
-    <message>
-        <source>Other (white)</source>
-        <translation>Altro (bianco)</translation>
     </message>
     <message>
         <source>The edited wound outline %1 named in wound.json is missing; the automatic outline is shown.</source>

@@ -551,6 +551,25 @@
     </message>
 </context>
 <context>
+    <name>Tissue</name>
+    <message>
+        <source>Granulation</source>
+        <translation>肉芽组织</translation>
+    </message>
+    <message>
+        <source>Slough (fibrin)</source>
+        <translation>腐肉（纤维蛋白）</translation>
+    </message>
+    <message>
+        <source>Necrosis</source>
+        <translation>坏死</translation>
+    </message>
+    <message>
+        <source>Other (white)</source>
+        <translation>其他（白色）</translation>
+    </message>
+</context>
+<context>
     <name>Workflows</name>
     <message>
         <source>Foot scan</source>
@@ -1777,22 +1796,6 @@ Recover them? The saved session stays as it is until you save.</source>
     <message>
         <source>Exudate score %1</source>
         <translation>渗出评分 %1</translation>
-    </message>
-    <message>
-        <source>Granulation</source>
-        <translation>肉芽组织</translation>
-    </message>
-    <message>
-        <source>Slough (fibrin)</source>
-        <translation>腐肉（纤维蛋白）</translation>
-    </message>
-    <message>
-        <source>Necrosis</source>
-        <translation>坏死</translation>
-    </message>
-    <message>
-        <source>Other (white)</source>
-        <translation>其他（白色）</translation>
     </message>
     <message>
         <source>The edited wound outline %1 named in wound.json is missing; the automatic outline is shown.</source>

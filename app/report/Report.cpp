@@ -30,16 +30,8 @@ QImage toQImage(const io::Image<std::uint8_t>& img) {
     return q;
 }
 
-/// Colours of the tissue classes (labels 1-4) in the map and its legend.
-QColor tissueColour(int label) {
-    switch (label) {
-        case 1: return QColor(220, 40, 40);    // granulation: red
-        case 2: return QColor(235, 200, 40);   // slough: yellow
-        case 3: return QColor(20, 20, 20);     // necrosis: black
-        case 4: return QColor(170, 220, 255);  // other (white: maceration/infection), light blue
-        default: return QColor(0, 0, 0, 0);
-    }
-}
+/// The colour of a tissue class in the map and its legend (segmentation::tissueClasses()).
+QColor tissueColour(const segmentation::TissueClassInfo& c) { return QColor(c.r, c.g, c.b); }
 
 /// Lays the report out top to bottom, starting new pages as needed.
 class Layout {
@@ -266,7 +258,8 @@ void drawWoundImages(Layout& l, QPainter& p, const exports::SessionRecord& r, Re
             for (int x = 0; x < shown.width(); ++x) {
                 const int u = crop.left() + int(x / s), v = crop.top() + int(y / s);
                 const int label = (u < photo.width && v < photo.height) ? t.labels.at(u, v) : 0;
-                if (label > 0) tissueMap.setPixelColor(x, y, tissueColour(label));
+                if (const auto* c = label > 0 ? segmentation::tissueClassInfo(segmentation::TissueClass(label)) : nullptr)
+                    tissueMap.setPixelColor(x, y, tissueColour(*c));
                 if (inside(x, y) && (!inside(x - 2, y) || !inside(x + 2, y) || !inside(x, y - 2) || !inside(x, y + 2)))
                     outlined.setPixelColor(x, y, QColor(255, 230, 0));
             }
@@ -289,14 +282,14 @@ void drawWoundImages(Layout& l, QPainter& p, const exports::SessionRecord& r, Re
     // Legend swatches.
     l.font(9);
     int x = 0;
-    const QStringList names{"granulation", "slough", "necrosis", "other (white)"};
     const int sw = l.px(3);
     l.ensure(sw + l.px(2));
-    for (int i = 0; i < names.size(); ++i) {
-        p.fillRect(QRect(x, l.y(), sw, sw), tissueColour(i + 1));
+    for (const segmentation::TissueClassInfo& c : segmentation::tissueClasses()) {
+        const QString name = QString::fromUtf8(c.name);
+        p.fillRect(QRect(x, l.y(), sw, sw), tissueColour(c));
         p.drawRect(QRect(x, l.y(), sw, sw));
-        const int tw = p.fontMetrics().horizontalAdvance(names[i]);
-        p.drawText(QRect(x + sw + l.px(1), l.y() - l.px(1), tw + l.px(2), sw + l.px(2)), Qt::AlignVCenter, names[i]);
+        const int tw = p.fontMetrics().horizontalAdvance(name);
+        p.drawText(QRect(x + sw + l.px(1), l.y() - l.px(1), tw + l.px(2), sw + l.px(2)), Qt::AlignVCenter, name);
         x += sw + tw + l.px(6);
     }
     l.skip(sw + l.px(2));

@@ -80,22 +80,12 @@ QStringList writeWoundResults(const core::Pipeline& pipeline, const QString& dir
     }
     if (auto t = std::dynamic_pointer_cast<const segmentation::WoundTissueData>(result("tissue"));
         t && !t->result.labels.empty()) {
-        // The tissue map in the legend's colours: granulation red, slough yellow, necrosis
-        // black, other white; transparent outside the wound (RGBA PNG).
-        const io::GrayImage& l = t->result.labels;
-        cv::Mat map(l.height, l.width, CV_8UC4, cv::Scalar(0, 0, 0, 0));
-        const cv::Vec4b colour[5] = {{0, 0, 0, 0},
-                                     {40, 40, 220, 255},
-                                     {40, 220, 240, 255},
-                                     {20, 20, 20, 255},
-                                     {245, 245, 245, 255}};  // BGRA
-        for (int v = 0; v < l.height; ++v) {
-            auto* out = map.ptr<cv::Vec4b>(v);
-            for (int u = 0; u < l.width; ++u)
-                if (const int k = l.at(u, v)) out[u] = colour[std::min(k, 4)];
-        }
+        // The tissue map in the classes' colours (segmentation::tissueClasses(): granulation
+        // red, slough yellow, necrosis black, other white); transparent outside the wound
+        // (RGBA PNG).
         const QString path = QDir(dir).filePath("wound_tissue.png");
-        if (cv::imwrite(path.toStdString(), map)) written << path;
+        io::writePng(path, segmentation::tissueColourMap(t->result.labels));
+        written << path;
     }
     if (auto mesh = std::dynamic_pointer_cast<const geometry::MeshData>(result("mesh"))) {
         io::writeMesh(mesh->mesh, QDir(dir).filePath("wound_mesh.ply"));

@@ -4,6 +4,7 @@
 // the learned forest, the clean-up, the tissue colours, fractions and WBP score, and the stages.
 #include <QtTest>
 
+#include <QSet>
 #include <QTemporaryDir>
 #include <cmath>
 
@@ -315,6 +316,49 @@ private slots:
         QVERIFY(classifyTissue(s.photo, empty, TissueOptions{}).wbp.isEmpty());
         empty.width = 10;
         QVERIFY_THROWS_EXCEPTION(Error, classifyTissue(s.photo, empty, TissueOptions{}));
+    }
+
+    void tissueClassTableHasFourDistinctClasses() {
+        // The one table read by the review, the PDF report and wound_tissue.png.
+        const auto classes = tissueClasses();
+        QCOMPARE(int(classes.size()), 4);
+        QSet<QString> keys, names, colours;
+        for (std::size_t i = 0; i < classes.size(); ++i) {
+            const TissueClassInfo& c = classes[i];
+            QCOMPARE(int(c.cls), int(i) + 1);  // label order: the label values 1-4
+            QVERIFY(tissueClassInfo(c.cls) == &c);
+            QCOMPARE(tissueClassName(c.cls), QString::fromLatin1(c.key));
+            keys.insert(QString::fromLatin1(c.key));
+            names.insert(QString::fromUtf8(c.name));
+            colours.insert(QStringLiteral("%1,%2,%3").arg(c.r).arg(c.g).arg(c.b));
+        }
+        QCOMPARE(keys, (QSet<QString>{"granulation", "slough", "necrosis", "other"}));
+        QCOMPARE(names.size(), 4);
+        QCOMPARE(colours.size(), 4);
+        QVERIFY(tissueClassInfo(TissueClass::None) == nullptr);
+        QCOMPARE(tissueClassName(TissueClass::None), QString("none"));
+        // Other is white, as its name says.
+        const TissueClassInfo* other = tissueClassInfo(TissueClass::Other);
+        QVERIFY(other && other->r > 240 && other->g > 240 && other->b > 240);
+
+        // The colour map: transparent outside the wound, the table's colours inside.
+        io::GrayImage labels;
+        labels.width = 5;
+        labels.height = 1;
+        labels.pixels = {0, 1, 2, 3, 4};
+        const io::RgbaImage map = tissueColourMap(labels);
+        QCOMPARE(map.width, 5);
+        QCOMPARE(map.height, 1);
+        QCOMPARE(map.channels, 4);
+        QCOMPARE(int(map.at(0, 0, 3)), 0);
+        for (int u = 1; u < 5; ++u) {
+            const TissueClassInfo* c = tissueClassInfo(TissueClass(u));
+            QVERIFY(c);
+            QCOMPARE(int(map.at(u, 0, 0)), int(c->r));
+            QCOMPARE(int(map.at(u, 0, 1)), int(c->g));
+            QCOMPARE(int(map.at(u, 0, 2)), int(c->b));
+            QCOMPARE(int(map.at(u, 0, 3)), 255);
+        }
     }
 
     void stagesRunInThePipeline() {

@@ -1,8 +1,10 @@
 #include "segmentation/wound/WoundTissue.h"
 
 #include <QCoreApplication>
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <opencv2/imgproc.hpp>
 
 #include "segmentation/wound/CvInternal.h"
@@ -10,14 +12,60 @@
 
 namespace pedis::segmentation {
 
+namespace {
+
+// clang-format off
+constexpr TissueClassInfo kTissueClasses[] = {
+    {TissueClass::Granulation, "granulation", QT_TRANSLATE_NOOP("Tissue", "Granulation"),     220,  40,  40},
+    {TissueClass::Slough,      "slough",      QT_TRANSLATE_NOOP("Tissue", "Slough (fibrin)"), 240, 220,  40},
+    {TissueClass::Necrosis,    "necrosis",    QT_TRANSLATE_NOOP("Tissue", "Necrosis"),         20,  20,  20},
+    {TissueClass::Other,       "other",       QT_TRANSLATE_NOOP("Tissue", "Other (white)"),   245, 245, 245},
+};
+// clang-format on
+
+}  // namespace
+
+std::span<const TissueClassInfo> tissueClasses() { return kTissueClasses; }
+
+const TissueClassInfo* tissueClassInfo(TissueClass c) {
+    for (const TissueClassInfo& info : kTissueClasses)
+        if (info.cls == c) return &info;
+    return nullptr;
+}
+
 QString tissueClassName(TissueClass c) {
+    const TissueClassInfo* info = tissueClassInfo(c);
+    return info ? QString::fromLatin1(info->key) : QStringLiteral("none");
+}
+
+io::RgbaImage tissueColourMap(const io::GrayImage& labels) {
+    std::array<std::array<std::uint8_t, 4>, 256> rgba{};  // label -> R G B A; 0: transparent
+    for (int label = 1; label < 256; ++label)
+        if (const TissueClassInfo* info =
+                tissueClassInfo(TissueClass(std::min(label, int(TissueClass::Other)))))
+            rgba[std::size_t(label)] = {info->r, info->g, info->b, 255};
+    io::RgbaImage out;
+    out.width = labels.width;
+    out.height = labels.height;
+    out.channels = 4;
+    out.pixels.resize(std::size_t(labels.width) * std::size_t(labels.height) * 4);
+    for (int v = 0; v < labels.height; ++v)
+        for (int u = 0; u < labels.width; ++u) {
+            const auto& c = rgba[labels.at(u, v)];
+            std::copy(c.begin(), c.end(), out.pixels.begin() + ((std::ptrdiff_t(v) * labels.width + u) * 4));
+        }
+    return out;
+}
+
+double TissueResult::share(TissueClass c) const {
     switch (c) {
-    case TissueClass::Granulation: return QStringLiteral("granulation");
-    case TissueClass::Slough: return QStringLiteral("slough");
-    case TissueClass::Necrosis: return QStringLiteral("necrosis");
-    case TissueClass::Other: return QStringLiteral("other");
-    default: return QStringLiteral("none");
+        case TissueClass::Granulation: return granulation;
+        case TissueClass::Slough: return slough;
+        case TissueClass::Necrosis: return necrosis;
+        case TissueClass::Other: return other;
+        case TissueClass::None: break;
     }
+    return 0;
 }
 
 void TissueOptions::describe(core::OptionBinder<TissueOptions>& b) {

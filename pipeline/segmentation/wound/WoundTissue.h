@@ -19,7 +19,12 @@
 //
 // Label values (8-bit, same frame as the photo): 0 outside the wound, 1 granulation, 2 slough,
 // 3 necrosis, 4 other (white: maceration/infection), the Tissue values of the wound simulator.
+//
+// The one table of the classes (tissueClasses()): key, display name and colour, read by the
+// review's overlay and legend, the PDF report's map and legend and wound_tissue.png.
 #include <QString>
+#include <cstdint>
+#include <span>
 
 #include "core/Stage.h"
 #include "io/Images.h"
@@ -28,7 +33,26 @@
 namespace pedis::segmentation {
 
 enum class TissueClass : std::uint8_t { None = 0, Granulation = 1, Slough = 2, Necrosis = 3, Other = 4 };
-QString tissueClassName(TissueClass c);  ///< "granulation", "slough", "necrosis", "other", "none"
+
+/// One tissue class: its key (JSON, CSV, option names), its English display name (translated
+/// with QCoreApplication::translate(kTissueTranslationContext, name)) and the colour of the
+/// tissue maps and legends (sRGB).
+struct TissueClassInfo {
+    TissueClass cls;
+    const char* key;   ///< "granulation", "slough", "necrosis", "other"
+    const char* name;  ///< "Granulation", "Slough (fibrin)", "Necrosis", "Other (white)"
+    std::uint8_t r, g, b;
+};
+/// The translation context of TissueClassInfo::name.
+inline constexpr const char* kTissueTranslationContext = "Tissue";
+/// The four classes in label order (granulation red, slough yellow, necrosis black, other white).
+std::span<const TissueClassInfo> tissueClasses();
+/// The row of `c`; nullptr for None.
+const TissueClassInfo* tissueClassInfo(TissueClass c);
+QString tissueClassName(TissueClass c);  ///< the key; "none" for None
+/// The labels in the classes' colours (RGBA, channels = 4), transparent where the label is 0
+/// (outside the wound); a label above Other is drawn as Other.
+io::RgbaImage tissueColourMap(const io::GrayImage& labels);
 
 struct TissueOptions {
     double lightnessWeight = 2.0;    ///< kL: lightness differences count 1/kL (flash, shading)
@@ -51,6 +75,7 @@ struct TissueResult {
     double unmatched = 0;   ///< share of wound pixels outside every tolerance
     std::uint64_t woundPixels = 0;
     QString wbp;            ///< "A".."D", "" when the mask is empty
+    double share(TissueClass c) const;  ///< the class's share of the wound; 0 for None
 };
 
 /// Classifies the pixels of `photo` where `mask` is non-zero. Throws pedis::Error when the sizes
