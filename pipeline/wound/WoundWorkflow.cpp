@@ -53,8 +53,16 @@ QStringList writeWoundResults(const core::Pipeline& pipeline, const QString& dir
                         cv::drawContours(photo, contours, -1, cv::Scalar(0, 255, 255), 1);
                     }
                 }
+                io::RgbImage rgb;  // io's codec takes R G B; the photo is B G R
+                rgb.width = photo.cols;
+                rgb.height = photo.rows;
+                rgb.channels = 3;
+                rgb.pixels.resize(std::size_t(photo.total()) * 3);
+                cv::Mat wrapped(photo.rows, photo.cols, CV_8UC3, rgb.pixels.data());
+                cv::cvtColor(photo, wrapped, cv::COLOR_BGR2RGB);
                 const QString path = QDir(dir).filePath("wound_points_overlay.png");
-                if (cv::imwrite(path.toStdString(), photo)) return path;
+                io::writePng(path, rgb);
+                return path;
             }
             return {};
         });
