@@ -1,7 +1,7 @@
 # pedis_report: the visit's PDF report (QPdfWriter, QtGui), linked by both executables.
 add_library(pedis_report STATIC report/Report.cpp report/ReportFollowUp.cpp)
 target_include_directories(pedis_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pedis_report PUBLIC pedis_pipeline pedis_records Qt6::Gui)
+target_link_libraries(pedis_report PUBLIC pedis_pipeline pedis_records pedis_qimage Qt6::Gui)
 
 # pedis_app: the GUI's main window and wiring (a library so the GUI tests can drive it).
 add_library(pedis_app STATIC MainWindow.cpp FootReviewController.cpp AcquisitionController.cpp WoundReviewController.cpp
@@ -17,7 +17,7 @@ find_package(Qt6 QUIET COMPONENTS Multimedia)
 if(TARGET Qt6::Multimedia)
   add_library(pedis_webcam STATIC devices/WebcamSource.cpp)
   target_include_directories(pedis_webcam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(pedis_webcam PUBLIC pedis_acquisition Qt6::Multimedia)
+  target_link_libraries(pedis_webcam PUBLIC pedis_acquisition pedis_qimage Qt6::Multimedia)
   target_compile_definitions(pedis_webcam PUBLIC PEDIS_HAVE_QT_MULTIMEDIA)
   target_link_libraries(pedis_app PUBLIC pedis_webcam)
   set_property(GLOBAL APPEND PROPERTY PEDIS_DEVICE_BACKENDS "webcams (Qt Multimedia ${Qt6Multimedia_VERSION})")

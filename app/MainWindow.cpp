@@ -31,6 +31,7 @@
 
 #include "AcquisitionController.h"
 #include "CameraPreviewGrid.h"
+#include "ImageConvert.h"
 #include "ChessboardWizard.h"
 #include "FootReviewController.h"
 #include "MeasurementTable.h"
@@ -510,8 +511,8 @@ void MainWindow::onStageFinished(const QString& id) {
             QList<QPair<QString, QImage>> views;
             for (const auto& v : sil->views)
                 views.append(
-                    {v.camera, widgets::rgbToImage(v.overlay).scaled(960, 960, Qt::KeepAspectRatio,
-                                                                     Qt::SmoothTransformation)});
+                    {v.camera, widgets::toQImage(v.overlay).scaled(960, 960, Qt::KeepAspectRatio,
+                                                                   Qt::SmoothTransformation)});
             QMetaObject::invokeMethod(
                 qApp,
                 [self, views, legend, request] {
@@ -594,7 +595,7 @@ void MainWindow::showIrMasks() {
     QList<QPair<QString, QImage>> views;
     QStringList notes;
     for (const auto& m : masks) {
-        views.append({m.camera, widgets::rgbToImage(m.overlay)});
+        views.append({m.camera, widgets::toQImage(m.overlay)});
         notes << tr("%1 % removed, %2 % outside the band-pass")
                      .arg(100 * m.removedFraction, 0, 'f', 2)
                      .arg(100 * m.bandRejectedFraction, 0, 'f', 2);
@@ -749,25 +750,11 @@ QImage MainWindow::viewSnapshot(const std::vector<geometry::TriangleMesh>& meshe
         });
 }
 
-namespace {
-io::RgbaImage toRgba(const QImage& source) {
-    const QImage img = source.convertToFormat(QImage::Format_RGBA8888);
-    io::RgbaImage out;
-    out.width = img.width();
-    out.height = img.height();
-    out.channels = 4;
-    out.pixels.resize(std::size_t(out.width) * out.height * 4);
-    for (int y = 0; y < out.height; ++y)
-        std::copy_n(img.constScanLine(y), std::size_t(out.width) * 4, out.pixels.data() + std::size_t(y) * out.width * 4);
-    return out;
-}
-}  // namespace
-
 QString MainWindow::writeReport(const QString& pdfPath, bool anonymise) {
     if (!session_ || session_->folder().isEmpty())
         return tr("Open or save a session first: the report is of a visit's session.");
     const report::SnapshotFunction snapshot = [this](const auto& meshes, const report::SnapshotView& v, int, int) {
-        return toRgba(viewSnapshot(meshes, v.direction, v.up));
+        return widgets::fromQImage(viewSnapshot(meshes, v.direction, v.up), 4);
     };
     try {
         report::ReportOptions o;
@@ -801,7 +788,7 @@ QString MainWindow::printReportTo(QPrinter& printer) {
     try {
         const exports::SessionRecord record = exports::loadSessionRecord(session_->folder());
         const report::SnapshotFunction snapshot = [this](const auto& meshes, const report::SnapshotView& v, int, int) {
-            return toRgba(viewSnapshot(meshes, v.direction, v.up));
+            return widgets::fromQImage(viewSnapshot(meshes, v.direction, v.up), 4);
         };
         report::ReportOptions o;
         const report::ReportFollowUps f =

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ImageConvert.h"
 #include "ScalarBar.h"
 #include "VtkView.h"
 #include "WoundMeasurementsPanel.h"
@@ -58,33 +59,6 @@ class ExudateCommand : public QUndoCommand {
     WoundReviewController* c_;
     int before_, after_;
 };
-
-io::GrayImage toGray(const QImage& image) {
-    const QImage g = image.convertToFormat(QImage::Format_Grayscale8);
-    io::GrayImage out;
-    out.width = g.width();
-    out.height = g.height();
-    out.pixels.resize(std::size_t(out.width) * out.height);
-    for (int y = 0; y < out.height; ++y)
-        std::copy_n(g.constScanLine(y), out.width, out.pixels.data() + std::size_t(y) * out.width);
-    return out;
-}
-
-QImage fromGray(const io::GrayImage& g) {
-    QImage out(g.width, g.height, QImage::Format_Grayscale8);
-    for (int y = 0; y < g.height; ++y)
-        std::copy_n(g.pixels.data() + std::size_t(y) * g.width, g.width, out.scanLine(y));
-    return out;
-}
-
-/// The tissue map in the classes' colours (as writeWoundResults' wound_tissue.png).
-QImage tissueImage(const io::GrayImage& labels) {
-    const io::RgbaImage map = segmentation::tissueColourMap(labels);
-    QImage out(map.width, map.height, QImage::Format_RGBA8888);
-    for (int y = 0; y < map.height; ++y)
-        std::copy_n(map.pixels.data() + std::size_t(y) * map.width * 4, std::size_t(map.width) * 4, out.scanLine(y));
-    return out;
-}
 
 /// The class's translated display name.
 QString tissueName(const segmentation::TissueClassInfo& c) {
@@ -266,7 +240,7 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
             loaded->remeasurer = std::make_shared<const wound::WoundRemeasurer>(
                 r, std::shared_ptr<const geometry::TriangleMesh>(mesh, &mesh->mesh),
                 io::readRgbImage(r->photo1), mo, to);
-            loaded->automatic = fromGray(io::readGrayImage(outline));
+            loaded->automatic = widgets::toQImage(io::readGrayImage(outline));
             loaded->outlinePath = outline;
             loaded->photo = QImage(r->photo1);
         });
@@ -379,7 +353,7 @@ void WoundReviewController::startWorker() {
     measurements_->setStatus(tr("Measuring the outline..."));
     const quint64 generation = generation_;
     QPointer<WoundReviewController> self(this);
-    auto job = [self, generation, m = remeasurer_, mask = toGray(mask_)] {
+    auto job = [self, generation, m = remeasurer_, mask = widgets::fromQImage(mask_, 1)] {
         std::shared_ptr<wound::WoundReviewResult> result;
         const QString error =
             errorOf([&] { result = std::make_shared<wound::WoundReviewResult>(m->measure(mask)); });
@@ -475,7 +449,7 @@ void WoundReviewController::refreshPanel() {
             tr("Wound Bed Preparation tissue score: A 100 % granulation; B 50-100 % granulation "
                "with fibrin; C below "
                "50 % granulation with fibrin; D necrosis present.")};
-        panel_->imageView()->setTissueMap(tissueImage(t.labels));
+        panel_->imageView()->setTissueMap(widgets::toQImage(segmentation::tissueColourMap(t.labels)));
     }
     rows << widgets::WoundPanelRow{
         "exudate_score", tr("Exudate score"),
@@ -571,7 +545,7 @@ void WoundReviewController::save(const QString& folder) {
         if (!dir.mkpath("masks"))
             throw Error(tr("cannot create %1; check that you may write there")
                             .arg(QDir::toNativeSeparators(dir.filePath("masks"))));
-        io::writePng(dir.filePath(kEditedMask), toGray(mask_));
+        io::writePng(dir.filePath(kEditedMask), widgets::fromQImage(mask_, 1));
         outline = kEditedMask;
     }
     if (!result_ || running_ || pending_ || loading_) {

@@ -15,6 +15,7 @@
 #include <functional>
 
 #include "CameraPreviewGrid.h"
+#include "ImageConvert.h"
 #include "PredicatePage.h"
 
 namespace pedis::widgets {
@@ -300,7 +301,7 @@ void CalibrationWizard::selectCamera(int index) {
         return;
     }
     const calibration::CameraCheck& c = *checks[std::size_t(index)];
-    overlay_->setDetection(rgbToImage(c.image), c.points_px, c.pointIds, c.lines);
+    overlay_->setDetection(toQImage(c.image), c.points_px, c.pointIds, c.lines);
 }
 
 void CalibrationWizard::refreshResults() {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ImageConvert.h"
+
 namespace pedis::widgets {
 
 namespace {
@@ -50,23 +52,6 @@ QImage depthToImage(const io::DepthImage& d, double lo, double hi) {
             line[u] = lut[int(std::clamp((z[u] - lo) * scale, 0.0, 255.0))];
         }
     }
-    return img;
-}
-
-QImage grayToImage(const io::GrayImage& g) {
-    if (g.empty()) return {};
-    QImage img(g.width, g.height, QImage::Format_Grayscale8);
-    for (int v = 0; v < g.height; ++v)
-        std::copy_n(g.pixels.data() + std::size_t(v) * g.width * g.channels, g.width, img.scanLine(v));
-    return img;
-}
-
-QImage rgbToImage(const io::RgbImage& c) {
-    if (c.empty()) return {};
-    if (c.channels == 1) return grayToImage(c);
-    QImage img(c.width, c.height, QImage::Format_RGB888);
-    for (int v = 0; v < c.height; ++v)
-        std::copy_n(c.pixels.data() + std::size_t(v) * c.width * 3, std::size_t(c.width) * 3, img.scanLine(v));
     return img;
 }
 
@@ -193,7 +178,7 @@ void CameraPreviewGrid::refresh() {
         if (!tile) continue;
         if (it->fresh && it->latest) {
             const acquisition::Frame& f = *it->latest;
-            tile->setImages(depthToImage(f.depth, depthMin_, depthMax_), grayToImage(f.ir), rgbToImage(f.colour));
+            tile->setImages(depthToImage(f.depth, depthMin_, depthMax_), toQImage(f.ir), toQImage(f.colour));
             it->fresh = false;
         }
         const QString text = computeStatus(it.key());

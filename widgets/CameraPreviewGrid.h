@@ -108,10 +108,9 @@ class CameraPreviewTile : public QWidget {
     double min_ = 240, max_ = 750;
 };
 
-/// Display helpers (no algorithm: a colour lookup). Depth in mm -> RGB (0 = black).
+/// Display helper (no algorithm: a colour lookup). Depth in mm -> RGB (0 = black). Grey and
+/// colour images: toQImage (ImageConvert.h).
 QImage depthToImage(const io::DepthImage& depth, double min_mm, double max_mm);
-QImage grayToImage(const io::GrayImage& gray);
-QImage rgbToImage(const io::RgbImage& rgb);
 /// The colour of depth `z_mm` in the range (red near, blue far).
 QColor depthColour(double z_mm, double min_mm, double max_mm);
 

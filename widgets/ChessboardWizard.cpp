@@ -25,6 +25,7 @@
 
 #include "CalibrationWizard.h"
 #include "CameraPreviewGrid.h"
+#include "ImageConvert.h"
 #include "PredicatePage.h"
 #include "core/Error.h"
 #include "core/Pipeline.h"
@@ -140,7 +141,7 @@ ChessboardWizard::ChessboardWizard(acquisition::FrameSource* camera, const QStri
                     if (!f || f->colour.empty() || f->cameraIndex != 0) return;
                     lastFrame_ = f;
                     if (preview_ && preview_->isVisible())
-                        preview_->setPixmap(QPixmap::fromImage(rgbToImage(f->colour))
+                        preview_->setPixmap(QPixmap::fromImage(toQImage(f->colour))
                                                 .scaled(preview_->size(), Qt::KeepAspectRatio,
                                                         Qt::SmoothTransformation));
                 });

@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "CameraPreviewGrid.h"
+#include "ImageConvert.h"
 #include "core/Error.h"
 #include "io/Images.h"
 #include "calibration/chessboard/ChessboardCalibration.h"
@@ -166,7 +167,7 @@ void WoundCaptureDialog::onFrame(const acquisition::FramePtr& frame) {
     if (shown_.isValid() && shown_.elapsed() < 66) return;
     shown_.start();
     sharpness_ = calibration::laplacianVariance(frame->colour);
-    guide_->setFrame(rgbToImage(frame->colour));
+    guide_->setFrame(toQImage(frame->colour));
     guide_->setSharpness(sharpness_, threshold_);
     refresh();
 }
@@ -184,7 +185,7 @@ bool WoundCaptureDialog::takePhoto() {
         return false;
     }
     sharpness_ = calibration::laplacianVariance(last_->colour);  // of the frame taken
-    guide_->setFrame(rgbToImage(last_->colour));
+    guide_->setFrame(toQImage(last_->colour));
     guide_->setSharpness(sharpness_, threshold_);
     if (isBlurred()) {
         refresh();

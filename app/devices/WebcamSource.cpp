@@ -10,6 +10,8 @@
 #include <QVideoSink>
 #include <memory>
 
+#include "ImageConvert.h"
+
 namespace pedis::app {
 
 WebcamSource::WebcamSource(QObject* parent) : FrameSource(parent) {
@@ -66,20 +68,14 @@ void WebcamSource::start() {
             session->setVideoSink(sink);
             auto sequence = std::make_shared<qint64>(0);
             connect(sink, &QVideoSink::videoFrameChanged, worker_, [this, i, name, sequence, clock](const QVideoFrame& vf) {
-                const QImage img = vf.toImage().convertToFormat(QImage::Format_RGB888);
-                if (img.isNull()) return;
+                io::RgbImage colour = widgets::fromQImage(vf.toImage(), 3);
+                if (colour.empty()) return;
                 auto f = std::make_shared<acquisition::Frame>();
                 f->camera = name;
                 f->cameraIndex = i;
                 f->sequence = (*sequence)++;
                 f->timestamp_us = clock->nsecsElapsed() / 1000;
-                f->colour.width = img.width();
-                f->colour.height = img.height();
-                f->colour.channels = 3;
-                f->colour.pixels.resize(std::size_t(img.width()) * img.height() * 3);
-                for (int v = 0; v < img.height(); ++v)
-                    std::copy_n(img.constScanLine(v), std::size_t(img.width()) * 3,
-                                f->colour.pixels.data() + std::size_t(v) * img.width() * 3);
+                f->colour = std::move(colour);
                 emit frameReady(std::move(f));
             });
             connect(camera, &QCamera::errorOccurred, worker_, [this, name](QCamera::Error, const QString& text) {

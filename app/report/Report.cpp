@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ImageConvert.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "io/Images.h"
@@ -21,14 +22,6 @@ namespace {
 
 constexpr int kDpi = 300;
 constexpr double kMarginMm = 15;
-
-QImage toQImage(const io::Image<std::uint8_t>& img) {
-    const bool rgba = img.channels == 4;
-    QImage q(img.width, img.height, rgba ? QImage::Format_RGBA8888 : QImage::Format_RGB888);
-    const std::size_t row = std::size_t(img.width) * (rgba ? 4 : 3);
-    for (int y = 0; y < img.height; ++y) std::copy_n(img.pixels.data() + std::size_t(y) * row, row, q.scanLine(y));
-    return q;
-}
 
 /// The colour of a tissue class in the map and its legend (segmentation::tissueClasses()).
 QColor tissueColour(const segmentation::TissueClassInfo& c) { return QColor(c.r, c.g, c.b); }
@@ -136,7 +129,7 @@ void drawSnapshots(Layout& l, QPainter& p, const exports::SessionRecord& r, cons
     for (int i = 0; i < views.size(); ++i) {
         // Rendered at the printed size (300 dpi), at most 1600 px wide.
         const int rw = std::min(w, 1600), rh = rw * 3 / 4;
-        const QImage img = toQImage(snapshot(meshes, views[i], rw, rh));
+        const QImage img = widgets::toQImage(snapshot(meshes, views[i], rw, rh));
         const QRect target(i * (w + gap), l.y(), w, h);
         p.drawImage(target, img);
         all = all.united(target);
@@ -239,7 +232,7 @@ void drawWoundImages(Layout& l, QPainter& p, const exports::SessionRecord& r, Re
     const int h = int(double(w) * crop.height() / crop.width());
     l.ensure(h + l.px(20));
     l.text(QStringLiteral("Wound photo, outline and tissue"), 12, true);
-    const QImage full = toQImage(photo).copy(crop);
+    const QImage full = widgets::toQImage(photo).copy(crop);
     const int shownW = std::min(crop.width(), 1400);
     const QImage shown = full.scaledToWidth(shownW, Qt::SmoothTransformation);
     const double s = double(shownW) / crop.width();
