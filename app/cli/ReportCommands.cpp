@@ -18,6 +18,7 @@
 #include "CliCommands.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/JsonFile.h"
 #include "io/export/DicomExport.h"
 #include "io/export/Exports.h"
 #include "records/RecordsDb.h"
@@ -101,13 +102,10 @@ int cmdReport(const QStringList& args) {
     report::ReportOptions o;
     o.anonymise = p.isSet("anonymise");
     o.overwrite = p.isSet("overwrite");
-    if (p.isSet("follow-up")) {
-        QJsonParseError err{};
-        const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(p.value("follow-up")), &err);
-        if (!doc.isObject())
-            throw Error(QStringLiteral("follow-up series '%1' is not a JSON object (%2)").arg(p.value("follow-up"), err.errorString()));
-        o.followUps = {exports::followUpFromJson(doc.object())};
-    }
+    if (p.isSet("follow-up"))
+        o.followUps = {exports::followUpFromJson(core::readRequiredJsonObjectFile(
+            p.value("follow-up"),
+            QStringLiteral("give --follow-up a follow-up series (JSON: label, unit, points)")))};
     if (p.isSet("db")) {
         const records::RecordsDb db(databaseFrom(p.value("db")));
         QString patient = p.value("patient");

@@ -9,6 +9,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/JsonFile.h"
 #include "core/Session.h"
 
 namespace pedis::calibration {
@@ -27,11 +28,7 @@ io::RgbImage grayToRgb(int w, int h, const std::vector<std::uint8_t>& g) {
 }
 
 QJsonObject readObject(const QString& path) {
-    QJsonParseError err;
-    const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(path), &err);
-    if (err.error != QJsonParseError::NoError || !doc.isObject())
-        throw Error(QStringLiteral("'%1' is not a JSON object (%2); fix or remove it").arg(path, err.errorString()));
-    return doc.object();
+    return core::readRequiredJsonObjectFile(path, QStringLiteral("fix or remove it"));
 }
 
 void writeJson(const QString& dir, const QString& relative, const QJsonObject& json) {

@@ -12,6 +12,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/JsonFile.h"
 #include "core/SessionAutosave.h"
 
 namespace pedis::core {
@@ -80,14 +81,9 @@ Session Session::load(const QString& folder) {
     if (!QFileInfo::exists(path))
         throw Error(QStringLiteral("'%1' has no %2; it is not a Pedis session folder")
                         .arg(folder, kFileName));
-    QJsonParseError parseError;
-    const QJsonDocument json = QJsonDocument::fromJson(readWholeFile(path), &parseError);
-    if (parseError.error != QJsonParseError::NoError || !json.isObject())
-        throw Error(QStringLiteral("'%1' is damaged: %2 at byte %3; restore it from a backup")
-                        .arg(path, parseError.errorString())
-                        .arg(parseError.offset));
     Session s;
-    s.doc_ = json.object();
+    s.doc_ = readRequiredJsonObjectFile(
+        path, QStringLiteral("the session file is damaged: restore it from a backup"));
     migrate(s.doc_);
     if (s.doc_.value("session_id").toString().isEmpty())
         throw Error(QStringLiteral("'%1' has no session_id; it is not a Pedis session").arg(path));

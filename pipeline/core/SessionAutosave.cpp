@@ -10,6 +10,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/JsonFile.h"
 
 namespace pedis::core {
 namespace {
@@ -19,13 +20,13 @@ QString unsavedFolder() {
         .filePath("autosave");
 }
 
+/// The JSON object at `path`; nothing when the file is missing, unreadable or not an object.
 std::optional<QJsonObject> readObject(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) return std::nullopt;
-    QJsonParseError e;
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &e);
-    if (e.error != QJsonParseError::NoError || !doc.isObject()) return std::nullopt;
-    return doc.object();
+    try {
+        return readJsonObjectFile(path, QString());
+    } catch (const Error&) {
+        return std::nullopt;
+    }
 }
 
 // Session content without the save stamps, for "same as saved" comparisons.

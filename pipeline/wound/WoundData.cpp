@@ -1,7 +1,6 @@
 #include "wound/WoundData.h"
 
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -11,20 +10,10 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/JsonFile.h"
 
 namespace pedis::wound {
 namespace {
-
-QJsonObject readJsonFile(const QString& path, const QString& what) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        throw Error(QStringLiteral("%1 '%2' cannot be read; check the path").arg(what, path));
-    QJsonParseError err;
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &err);
-    if (err.error != QJsonParseError::NoError || !doc.isObject())
-        throw Error(QStringLiteral("%1 '%2' is not valid JSON (%3)").arg(what, path, err.errorString()));
-    return doc.object();
-}
 
 QJsonArray numbers(const std::vector<double>& v) {
     QJsonArray a;
@@ -86,7 +75,9 @@ CameraCalibration calibrationFromJson(const QJsonObject& json) {
 }
 
 CameraCalibration readCameraFile(const QString& path) {
-    CameraCalibration c = calibrationFromJson(readJsonFile(path, QStringLiteral("camera file")));
+    CameraCalibration c = calibrationFromJson(core::readRequiredJsonObjectFile(
+        path, QStringLiteral("the camera file cannot be read: check its path, or calibrate the "
+                             "phone again (chessboard)")));
     c.source = QFileInfo(path).absoluteFilePath();
     return c;
 }
@@ -219,7 +210,9 @@ QString WoundMeasurements::summary() const {
 
 WoundSessionFiles readWoundSession(const QString& folder) {
     const QDir dir(folder);
-    const QJsonObject s = readJsonFile(dir.filePath("session.json"), QStringLiteral("wound session"));
+    const QJsonObject s = core::readRequiredJsonObjectFile(
+        dir.filePath("session.json"),
+        QStringLiteral("the wound session cannot be read: check that the folder is a wound capture"));
     WoundSessionFiles w;
     w.folder = QFileInfo(folder).absoluteFilePath();
     const QJsonObject capture = s.value("capture").toObject();

@@ -6,10 +6,8 @@
 #include <Eigen/Dense>
 #include <QCoreApplication>
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
-#include <QJsonDocument>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -21,19 +19,6 @@
 
 namespace pedis::calibration {
 namespace {
-
-QJsonObject readJsonFile(const QString& path, const QString& what) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        throw Error(QStringLiteral("cannot read %1 '%2'; check that the session is complete").arg(what, path));
-    QJsonParseError err;
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &err);
-    if (err.error != QJsonParseError::NoError || !doc.isObject())
-        throw Error(QStringLiteral("%1 '%2' is not valid JSON (%3 at offset %4)")
-                        .arg(what, path, err.errorString())
-                        .arg(err.offset));
-    return doc.object();
-}
 
 Eigen::Vector3d vec3(const QJsonValue& v) {
     const QJsonArray a = v.toArray();
@@ -122,7 +107,9 @@ std::vector<geometry::Correspondence> matchPoints(const std::vector<Eigen::Vecto
 }  // namespace
 
 LineGridPattern3d readLineGridPattern(const QString& path) {
-    const QJsonObject root = readJsonFile(path, QStringLiteral("the line-grid pattern file"));
+    const QJsonObject root = core::readRequiredJsonObjectFile(
+        path, QStringLiteral("the line-grid pattern file cannot be read: check that the session is "
+                             "complete"));
     const QJsonObject p = root.value("pattern").toObject();
     if (p.isEmpty())
         throw Error(QStringLiteral("'%1' has no \"pattern\" object; it is not a line-grid pattern file").arg(path));
