@@ -27,10 +27,6 @@ io::RgbImage grayToRgb(int w, int h, const std::vector<std::uint8_t>& g) {
     return out;
 }
 
-QJsonObject readObject(const QString& path) {
-    return core::readRequiredJsonObjectFile(path, QStringLiteral("fix or remove it"));
-}
-
 void writeJson(const QString& dir, const QString& relative, const QJsonObject& json) {
     acquisition::keepPrevious(dir, relative);
     writeFileAtomically(QDir(dir).filePath(relative), QJsonDocument(json).toJson(QJsonDocument::Indented));
@@ -121,7 +117,7 @@ std::optional<LastCalibration> lastCalibration(const QString& sessionDir, const 
         const QString path = QDir(sessionDir).filePath(rel);
         if (!QFileInfo::exists(path)) continue;
         try {
-            const QJsonObject j = readObject(path);
+            const QJsonObject j = core::readRequiredJsonObjectFile(path, QStringLiteral("fix or remove it"));
             LastCalibration l;
             l.method = method;
             l.folder = sessionDir;
@@ -181,7 +177,7 @@ void adoptCalibration(const LastCalibration& last, const QString& toDir) {
     if (!QDir().mkpath(to.filePath("calibration")))
         throw Error(QStringLiteral("cannot create the folder %1; check the path and your rights")
                         .arg(to.filePath("calibration")));
-    QJsonObject j = readObject(from.filePath(last.file));
+    QJsonObject j = core::readRequiredJsonObjectFile(from.filePath(last.file), QStringLiteral("fix or remove it"));
     j["copied_from"] = from.absolutePath();
     QStringList extra;  // the line grid's pattern and images: the calibration can be redone here
     if (last.method == "linegrid") {
