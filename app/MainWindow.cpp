@@ -31,9 +31,9 @@
 
 #include "AcquisitionController.h"
 #include "CameraPreviewGrid.h"
-#include "ImageConvert.h"
 #include "ChessboardWizard.h"
 #include "FootReviewController.h"
+#include "ImageConvert.h"
 #include "MeasurementTable.h"
 #include "OptionsForm.h"
 #include "SegmentationView.h"

@@ -1,10 +1,12 @@
-// Sessions: round trip, atomic writes, refusal to overwrite another session, clear errors.
+// Sessions: round trip, atomic writes, refusal to overwrite another session, clear errors;
+// the JSON-file reader (core/JsonFile.h).
 #include <QJsonDocument>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/JsonFile.h"
 #include "core/Session.h"
 
 using namespace pedis;
@@ -83,6 +85,32 @@ private slots:
         } catch (const Error& e) {
             QVERIFY(e.message().contains("has no session.json"));
         }
+    }
+
+    void jsonFilesNameThePathTheProblemAndWhatToDo() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("x.json");
+        QVERIFY(!readJsonObjectFile(path, "do this").has_value());  // missing: nothing
+        try {
+            readRequiredJsonObjectFile(path, "do this");
+            QFAIL("read a missing file");
+        } catch (const Error& e) {
+            QCOMPARE(e.message(), QStringLiteral("'%1' does not exist; do this").arg(path));
+        }
+        writeFileAtomically(path, "{\"a\": 1,");
+        try {
+            readRequiredJsonObjectFile(path, "do this");
+            QFAIL("read a broken file");
+        } catch (const Error& e) {
+            QVERIFY2(e.message().startsWith("'" + path + "' is not a JSON object (") &&
+                         e.message().contains(" at offset ") && e.message().endsWith("; do this"),
+                     qPrintable(e.message()));
+        }
+        writeFileAtomically(path, "[1, 2]");
+        QVERIFY_THROWS_EXCEPTION(Error, readJsonObjectFile(path, "do this"));
+        writeFileAtomically(path, "{\"a\": 1}");
+        QCOMPARE(readRequiredJsonObjectFile(path, "do this").value("a").toInt(), 1);
+        QCOMPARE(readJsonObjectFile(path, "do this")->value("a").toInt(), 1);
     }
 
     void atomicWriteReplacesWholeFile() {
