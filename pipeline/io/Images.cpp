@@ -24,7 +24,7 @@ QByteArray encode(const cv::Mat& m, const char* extension, const std::vector<int
     std::vector<uchar> buf;
     if (!cv::imencode(extension, m, buf, params))
         throw Error(QStringLiteral("%1 encoding of a %2x%3 image failed")
-                        .arg(QLatin1String(format))
+                        .arg(QString::fromLatin1(format))
                         .arg(m.cols)
                         .arg(m.rows));
     return QByteArray(reinterpret_cast<const char*>(buf.data()), qsizetype(buf.size()));
@@ -33,7 +33,7 @@ QByteArray encode(const cv::Mat& m, const char* extension, const std::vector<int
 template <class T>
 void checkEncodable(const Image<T>& image, const char* format) {
     if (image.empty() || image.width <= 0 || image.height <= 0)
-        throw Error(QStringLiteral("cannot encode an empty image as %1").arg(QLatin1String(format)));
+        throw Error(QStringLiteral("cannot encode an empty image as %1").arg(QString::fromLatin1(format)));
     if (image.channels < 1 ||
         image.pixels.size() != std::size_t(image.width) * std::size_t(image.height) * std::size_t(image.channels))
         throw Error(QStringLiteral("cannot encode a %1x%2 image of %3 channel(s) and %4 values as %5")
@@ -41,7 +41,7 @@ void checkEncodable(const Image<T>& image, const char* format) {
                         .arg(image.height)
                         .arg(image.channels)
                         .arg(qulonglong(image.pixels.size()))
-                        .arg(QLatin1String(format)));
+                        .arg(QString::fromLatin1(format)));
 }
 
 /// The 8-bit image in the codecs' channel order: grey, B G R, or B G R A when `alpha`.
@@ -61,7 +61,7 @@ cv::Mat codecOrder(const Image<std::uint8_t>& image, bool alpha, const char* for
     throw Error(QStringLiteral("cannot encode an 8-bit image of %1 channels as %2; it takes 1 "
                                "(grey), 3 (RGB)%3")
                     .arg(image.channels)
-                    .arg(QLatin1String(format), alpha ? QStringLiteral(" or 4 (RGBA)") : QString()));
+                    .arg(QString::fromLatin1(format), alpha ? QStringLiteral(" or 4 (RGBA)") : QString()));
 }
 
 cv::Mat readAny(const QString& path, int flags) {
