@@ -332,7 +332,7 @@ private slots:
             names.insert(QString::fromUtf8(c.name));
             colours.insert(QStringLiteral("%1,%2,%3").arg(c.r).arg(c.g).arg(c.b));
         }
-        QCOMPARE(keys, (QSet<QString>{"granulation", "slough", "necrosis", "other"}));
+        QVERIFY(keys == (QSet<QString>{"granulation", "slough", "necrosis", "other"}));
         QCOMPARE(names.size(), 4);
         QCOMPARE(colours.size(), 4);
         QVERIFY(tissueClassInfo(TissueClass::None) == nullptr);
