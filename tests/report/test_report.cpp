@@ -17,6 +17,7 @@
 
 #include "core/AtomicFile.h"
 #include "measurement/MeasurementDefinitions.h"
+#include "segmentation/wound/WoundTissue.h"
 #include "io/Images.h"
 #include "TestFiles.h"
 
@@ -74,6 +75,22 @@ AreaStats areaStats(const io::RgbaImage& img, const QJsonObject& f) {
         }
     if (n > 0) s.notWhite /= n, s.notBackground /= n, s.notGrey /= n;
     return s;
+}
+
+/// Share of the pixels of the figure `f` in `img` (inset as areaStats) whose every channel is
+/// within `tolerance` of (r, g, b).
+double shareNear(const io::RgbaImage& img, const QJsonObject& f, int r, int g, int b, int tolerance = 45) {
+    const double x = f["x"].toDouble(), y = f["y"].toDouble(), w = f["width"].toDouble(), h = f["height"].toDouble();
+    const int u0 = int((x + 0.05 * w) * img.width), u1 = int((x + 0.95 * w) * img.width);
+    const int v0 = int((y + 0.05 * h) * img.height), v1 = int((y + 0.95 * h) * img.height);
+    int n = 0, hits = 0;
+    for (int v = v0; v < v1; ++v)
+        for (int u = u0; u < u1; ++u) {
+            const std::uint8_t* p = img.pixels.data() + (std::size_t(v) * img.width + u) * 4;
+            ++n;
+            hits += std::abs(p[0] - r) <= tolerance && std::abs(p[1] - g) <= tolerance && std::abs(p[2] - b) <= tolerance;
+        }
+    return n > 0 ? double(hits) / n : 0.0;
 }
 
 QJsonObject figure(const QJsonObject& summary, const QString& what) {
@@ -215,6 +232,18 @@ private slots:
             qInfo("%s area: %.3f not white, %.3f coloured", what, s.notWhite, s.notGrey);
             QVERIFY2(s.notWhite > (QByteArray(what) == "follow-up" ? 0.005 : 0.9), what);
             QVERIFY2(s.notGrey > 0.002, what);  // outline, tissue colours, the blue curve
+        }
+        // The tissue map is drawn in the tissue-class table's colours: granulation, most of the
+        // simulated wound bed, shows in its red (the map's background is the photo in grey).
+        {
+            const QJsonObject f = figure(summary, "tissue");
+            const segmentation::TissueClassInfo* red =
+                segmentation::tissueClassInfo(segmentation::TissueClass::Granulation);
+            QVERIFY(red);
+            const double share = shareNear(renderPage(pdf, f["page"].toInt(), pdf + "-tissue-colour", 100), f,
+                                           red->r, red->g, red->b);
+            qInfo("tissue map: %.3f of its area in the granulation colour", share);
+            QVERIFY2(share > 0.01, qPrintable(QString::number(share)));
         }
         const QString text = pdfText(pdf);
         const QJsonObject w = readJson(session + "/results/wound.json");
