@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ImageConvert.h"
 #include "ScalarBar.h"
 #include "VtkView.h"
 #include "WoundMeasurementsPanel.h"
@@ -61,41 +62,9 @@ class ExudateCommand : public QUndoCommand {
     int before_, after_;
 };
 
-io::GrayImage toGray(const QImage& image) {
-    const QImage g = image.convertToFormat(QImage::Format_Grayscale8);
-    io::GrayImage out;
-    out.width = g.width();
-    out.height = g.height();
-    out.pixels.resize(std::size_t(out.width) * out.height);
-    for (int y = 0; y < out.height; ++y)
-        std::copy_n(g.constScanLine(y), out.width, out.pixels.data() + std::size_t(y) * out.width);
-    return out;
-}
-
-QImage fromGray(const io::GrayImage& g) {
-    QImage out(g.width, g.height, QImage::Format_Grayscale8);
-    for (int y = 0; y < g.height; ++y)
-        std::copy_n(g.pixels.data() + std::size_t(y) * g.width, g.width, out.scanLine(y));
-    return out;
-}
-
-/// The tissue map in the legend's colours (writeWoundResults' wound_tissue.png).
-QImage tissueImage(const io::GrayImage& labels) {
-    QImage out(labels.width, labels.height, QImage::Format_ARGB32);
-    const QRgb colour[5] = {qRgba(0, 0, 0, 0), qRgba(220, 40, 40, 255), qRgba(240, 220, 40, 255),
-                            qRgba(20, 20, 20, 255), qRgba(245, 245, 245, 255)};
-    for (int y = 0; y < labels.height; ++y) {
-        QRgb* row = reinterpret_cast<QRgb*>(out.scanLine(y));
-        for (int x = 0; x < labels.width; ++x) row[x] = colour[std::min<int>(labels.at(x, y), 4)];
-    }
-    return out;
-}
-
-QString tissueName(const char* key) {
-    if (!qstrcmp(key, "granulation")) return WoundReviewController::tr("Granulation");
-    if (!qstrcmp(key, "slough")) return WoundReviewController::tr("Slough (fibrin)");
-    if (!qstrcmp(key, "necrosis")) return WoundReviewController::tr("Necrosis");
-    return WoundReviewController::tr("Other (white)");
+/// The class's translated display name.
+QString tissueName(const segmentation::TissueClassInfo& c) {
+    return QCoreApplication::translate(segmentation::kTissueTranslationContext, c.name);
 }
 
 /// Runs `work` (on a worker) and returns what it threw as a message; empty when it did not.
@@ -277,7 +246,7 @@ void WoundReviewController::onStageFinished(const core::Pipeline& pipeline, cons
             loaded->remeasurer = std::make_shared<const wound::WoundRemeasurer>(
                 r, std::shared_ptr<const geometry::TriangleMesh>(mesh, &mesh->mesh),
                 io::readRgbImage(r->photo1), mo, to);
-            loaded->automatic = fromGray(io::readGrayImage(outline));
+            loaded->automatic = widgets::toQImage(io::readGrayImage(outline));
             loaded->outlinePath = outline;
             loaded->photo = QImage(r->photo1);
         });
@@ -390,7 +359,7 @@ void WoundReviewController::startWorker() {
     measurements_->setStatus(tr("Measuring the outline..."));
     const quint64 generation = generation_;
     QPointer<WoundReviewController> self(this);
-    auto job = [self, generation, m = remeasurer_, mask = toGray(mask_)] {
+    auto job = [self, generation, m = remeasurer_, mask = widgets::fromQImage(mask_, 1)] {
         std::shared_ptr<wound::WoundReviewResult> result;
         const QString error =
             errorOf([&] { result = std::make_shared<wound::WoundReviewResult>(m->measure(mask)); });
@@ -471,30 +440,22 @@ void WoundReviewController::refreshPanel() {
     const auto& t = result_->tissue;
     QList<widgets::LegendEntry> legend;
     if (t.woundPixels > 0) {
-        const struct {
-            const char* key;
-            double share;
-            QColor colour;
-        } tissues[] = {{"granulation", t.granulation, QColor(220, 40, 40)},
-                       {"slough", t.slough, QColor(240, 220, 40)},
-                       {"necrosis", t.necrosis, QColor(20, 20, 20)},
-                       {"other", t.other, QColor(245, 245, 245)}};
-        for (const auto& x : tissues) {
-            const QString pct = QString::number(100 * x.share, 'f', 1);
-            rows << widgets::WoundPanelRow{QStringLiteral("tissue_") + x.key, tissueName(x.key),
+        for (const segmentation::TissueClassInfo& c : segmentation::tissueClasses()) {
+            const QString pct = QString::number(100 * t.share(c.cls), 'f', 1);
+            rows << widgets::WoundPanelRow{QStringLiteral("tissue_") + QLatin1String(c.key), tissueName(c),
                                            pct, "%",
                                            tr("Share of the wound's pixels in photo 1 classified "
                                               "by colour (red granulation, yellow slough, "
                                               "black necrosis, white infection or maceration).")};
-            legend << widgets::LegendEntry{x.colour,
-                                           QStringLiteral("%1 %2 %").arg(tissueName(x.key), pct)};
+            legend << widgets::LegendEntry{QColor(c.r, c.g, c.b),
+                                           QStringLiteral("%1 %2 %").arg(tissueName(c), pct)};
         }
         rows << widgets::WoundPanelRow{
             "wbp_tissue", tr("WBP tissue score"), t.wbp, "",
             tr("Wound Bed Preparation tissue score: A 100 % granulation; B 50-100 % granulation "
                "with fibrin; C below "
                "50 % granulation with fibrin; D necrosis present.")};
-        panel_->imageView()->setTissueMap(tissueImage(t.labels));
+        panel_->imageView()->setTissueMap(widgets::toQImage(segmentation::tissueColourMap(t.labels)));
     }
     rows << widgets::WoundPanelRow{
         "exudate_score", tr("Exudate score"),
@@ -591,7 +552,7 @@ std::optional<workflows::WoundReviewState> WoundReviewController::reviewToSave(c
         if (!dir.mkpath("masks"))
             throw Error(tr("cannot create %1; check that you may write there")
                             .arg(QDir::toNativeSeparators(dir.filePath("masks"))));
-        io::writePng(dir.filePath(kEditedMask), toGray(mask_));
+        io::writePng(dir.filePath(kEditedMask), widgets::fromQImage(mask_, 1));
         state.outlineMask = QString::fromLatin1(kEditedMask);
     }
     if (!result_ || running_ || pending_ || loading_) {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ImageConvert.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "io/Images.h"
@@ -22,30 +23,8 @@ namespace {
 constexpr int kDpi = 300;
 constexpr double kMarginMm = 15;
 
-QImage toQImage(const render::RgbaImage& img) {
-    QImage q(img.width, img.height, QImage::Format_RGBA8888);
-    for (int y = 0; y < img.height; ++y)
-        std::copy_n(img.rgba.data() + std::size_t(y) * img.width * 4, std::size_t(img.width) * 4, q.scanLine(y));
-    return q;
-}
-
-QImage toQImage(const io::RgbImage& img) {
-    QImage q(img.width, img.height, QImage::Format_RGB888);
-    for (int y = 0; y < img.height; ++y)
-        std::copy_n(img.pixels.data() + std::size_t(y) * img.width * 3, std::size_t(img.width) * 3, q.scanLine(y));
-    return q;
-}
-
-/// Colours of the tissue classes (labels 1-4) in the map and its legend.
-QColor tissueColour(int label) {
-    switch (label) {
-        case 1: return QColor(220, 40, 40);    // granulation: red
-        case 2: return QColor(235, 200, 40);   // slough: yellow
-        case 3: return QColor(20, 20, 20);     // necrosis: black
-        case 4: return QColor(170, 220, 255);  // other (white: maceration/infection), light blue
-        default: return QColor(0, 0, 0, 0);
-    }
-}
+/// The colour of a tissue class in the map and its legend (segmentation::tissueClasses()).
+QColor tissueColour(const segmentation::TissueClassInfo& c) { return QColor(c.r, c.g, c.b); }
 
 /// Lays the report out top to bottom, starting new pages as needed.
 class Layout {
@@ -150,7 +129,7 @@ void drawSnapshots(Layout& l, QPainter& p, const exports::SessionRecord& r, cons
     for (int i = 0; i < views.size(); ++i) {
         // Rendered at the printed size (300 dpi), at most 1600 px wide.
         const int rw = std::min(w, 1600), rh = rw * 3 / 4;
-        const QImage img = toQImage(snapshot(meshes, views[i], rw, rh));
+        const QImage img = widgets::toQImage(snapshot(meshes, views[i], rw, rh));
         const QRect target(i * (w + gap), l.y(), w, h);
         p.drawImage(target, img);
         all = all.united(target);
@@ -253,7 +232,7 @@ void drawWoundImages(Layout& l, QPainter& p, const exports::SessionRecord& r, Re
     const int h = int(double(w) * crop.height() / crop.width());
     l.ensure(h + l.px(20));
     l.text(QStringLiteral("Wound photo, outline and tissue"), 12, true);
-    const QImage full = toQImage(photo).copy(crop);
+    const QImage full = widgets::toQImage(photo).copy(crop);
     const int shownW = std::min(crop.width(), 1400);
     const QImage shown = full.scaledToWidth(shownW, Qt::SmoothTransformation);
     const double s = double(shownW) / crop.width();
@@ -272,7 +251,8 @@ void drawWoundImages(Layout& l, QPainter& p, const exports::SessionRecord& r, Re
             for (int x = 0; x < shown.width(); ++x) {
                 const int u = crop.left() + int(x / s), v = crop.top() + int(y / s);
                 const int label = (u < photo.width && v < photo.height) ? t.labels.at(u, v) : 0;
-                if (label > 0) tissueMap.setPixelColor(x, y, tissueColour(label));
+                if (const auto* c = label > 0 ? segmentation::tissueClassInfo(segmentation::TissueClass(label)) : nullptr)
+                    tissueMap.setPixelColor(x, y, tissueColour(*c));
                 if (inside(x, y) && (!inside(x - 2, y) || !inside(x + 2, y) || !inside(x, y - 2) || !inside(x, y + 2)))
                     outlined.setPixelColor(x, y, QColor(255, 230, 0));
             }
@@ -295,14 +275,14 @@ void drawWoundImages(Layout& l, QPainter& p, const exports::SessionRecord& r, Re
     // Legend swatches.
     l.font(9);
     int x = 0;
-    const QStringList names{"granulation", "slough", "necrosis", "other (white)"};
     const int sw = l.px(3);
     l.ensure(sw + l.px(2));
-    for (int i = 0; i < names.size(); ++i) {
-        p.fillRect(QRect(x, l.y(), sw, sw), tissueColour(i + 1));
+    for (const segmentation::TissueClassInfo& c : segmentation::tissueClasses()) {
+        const QString name = QString::fromUtf8(c.name);
+        p.fillRect(QRect(x, l.y(), sw, sw), tissueColour(c));
         p.drawRect(QRect(x, l.y(), sw, sw));
-        const int tw = p.fontMetrics().horizontalAdvance(names[i]);
-        p.drawText(QRect(x + sw + l.px(1), l.y() - l.px(1), tw + l.px(2), sw + l.px(2)), Qt::AlignVCenter, names[i]);
+        const int tw = p.fontMetrics().horizontalAdvance(name);
+        p.drawText(QRect(x + sw + l.px(1), l.y() - l.px(1), tw + l.px(2), sw + l.px(2)), Qt::AlignVCenter, name);
         x += sw + tw + l.px(6);
     }
     l.skip(sw + l.px(2));

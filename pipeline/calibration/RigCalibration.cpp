@@ -9,6 +9,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/JsonFile.h"
 #include "core/Session.h"
 
 namespace pedis::calibration {
@@ -24,14 +25,6 @@ io::RgbImage grayToRgb(int w, int h, const std::vector<std::uint8_t>& g) {
     for (std::size_t i = 0; i < g.size() && i * 3 + 2 < out.pixels.size(); ++i)
         out.pixels[3 * i] = out.pixels[3 * i + 1] = out.pixels[3 * i + 2] = g[i];
     return out;
-}
-
-QJsonObject readObject(const QString& path) {
-    QJsonParseError err;
-    const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(path), &err);
-    if (err.error != QJsonParseError::NoError || !doc.isObject())
-        throw Error(QStringLiteral("'%1' is not a JSON object (%2); fix or remove it").arg(path, err.errorString()));
-    return doc.object();
 }
 
 void writeJson(const QString& dir, const QString& relative, const QJsonObject& json) {
@@ -124,7 +117,7 @@ std::optional<LastCalibration> lastCalibration(const QString& sessionDir, const 
         const QString path = QDir(sessionDir).filePath(rel);
         if (!QFileInfo::exists(path)) continue;
         try {
-            const QJsonObject j = readObject(path);
+            const QJsonObject j = core::readRequiredJsonObjectFile(path, QStringLiteral("fix or remove it"));
             LastCalibration l;
             l.method = method;
             l.folder = sessionDir;
@@ -184,7 +177,7 @@ void adoptCalibration(const LastCalibration& last, const QString& toDir) {
     if (!QDir().mkpath(to.filePath("calibration")))
         throw Error(QStringLiteral("cannot create the folder %1; check the path and your rights")
                         .arg(to.filePath("calibration")));
-    QJsonObject j = readObject(from.filePath(last.file));
+    QJsonObject j = core::readRequiredJsonObjectFile(from.filePath(last.file), QStringLiteral("fix or remove it"));
     j["copied_from"] = from.absolutePath();
     QStringList extra;  // the line grid's pattern and images: the calibration can be redone here
     if (last.method == "linegrid") {

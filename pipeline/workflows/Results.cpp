@@ -105,23 +105,6 @@ QJsonObject tissueJson(const segmentation::TissueResult& t) {
                        {"other", t.other}};
 }
 
-/// The tissue map in the legend's colours: granulation red, slough yellow, necrosis black, other
-/// white; transparent outside the wound (RGBA PNG).
-bool writeTissueMap(const io::GrayImage& l, const QString& path) {
-    cv::Mat map(l.height, l.width, CV_8UC4, cv::Scalar(0, 0, 0, 0));
-    const cv::Vec4b colour[5] = {{0, 0, 0, 0},
-                                 {40, 40, 220, 255},
-                                 {40, 220, 240, 255},
-                                 {20, 20, 20, 255},
-                                 {245, 245, 245, 255}};  // BGRA
-    for (int v = 0; v < l.height; ++v) {
-        auto* out = map.ptr<cv::Vec4b>(v);
-        for (int u = 0; u < l.width; ++u)
-            if (const int k = l.at(u, v)) out[u] = colour[std::min(k, 4)];
-    }
-    return cv::imwrite(path.toStdString(), map);
-}
-
 /// Photo 1 with the reconstructed points (green) and the outline used (yellow).
 QString writePointsOverlay(const wound::TwoViewReconstruction& r, const QString& dir) {
     cv::Mat photo = QFileInfo::exists(r.photo1) ? wound::readPhoto(r.photo1) : cv::Mat();
@@ -140,8 +123,16 @@ QString writePointsOverlay(const wound::TwoViewReconstruction& r, const QString&
             cv::drawContours(photo, contours, -1, cv::Scalar(0, 255, 255), 1);
         }
     }
+    io::RgbImage rgb;  // io's codec takes R G B; the photo is B G R
+    rgb.width = photo.cols;
+    rgb.height = photo.rows;
+    rgb.channels = 3;
+    rgb.pixels.resize(std::size_t(photo.total()) * 3);
+    cv::Mat wrapped(photo.rows, photo.cols, CV_8UC3, rgb.pixels.data());
+    cv::cvtColor(photo, wrapped, cv::COLOR_BGR2RGB);
     const QString path = QDir(dir).filePath(QString::fromLatin1(kWoundPointsOverlay));
-    return cv::imwrite(path.toStdString(), photo) ? path : QString();
+    io::writePng(path, rgb);
+    return path;
 }
 
 }  // namespace
@@ -275,8 +266,12 @@ QStringList writeWoundResults(const core::Pipeline& pipeline, const QString& dir
     const io::GrayImage* labels = edited ? &review->remeasured->tissue.labels
                                   : tissue ? &tissue->result.labels
                                            : nullptr;
-    if (labels && !labels->empty() && writeTissueMap(*labels, d.filePath(QString::fromLatin1(kWoundTissue))))
+    if (labels && !labels->empty()) {
+        // The tissue map in the classes' colours (segmentation::tissueClasses()); transparent
+        // outside the wound (RGBA PNG).
+        io::writePng(d.filePath(QString::fromLatin1(kWoundTissue)), segmentation::tissueColourMap(*labels));
         written << d.filePath(QString::fromLatin1(kWoundTissue));
+    }
     if (auto mesh = resultAs<geometry::MeshData>(pipeline, ids::kMesh)) {
         io::writeMesh(mesh->mesh, d.filePath(QString::fromLatin1(kWoundMesh)));
         written << d.filePath(QString::fromLatin1(kWoundMesh));
