@@ -120,7 +120,7 @@ QString AverageFramesStage::validate() const {
 
 std::shared_ptr<const AveragedCapture> AverageFramesStage::compute(core::StageContext& ctx) const {
     return std::make_shared<AveragedCapture>(averageCapture(
-        options_, [&](double f) { ctx.progress(f); }, [&] { return ctx.isCancelled(); }));
+        options_, [&](double f) { ctx.report(f); }, [&] { return ctx.isCancelled(); }));
 }
 
 }  // namespace pedis::acquisition

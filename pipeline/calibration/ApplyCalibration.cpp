@@ -18,7 +18,7 @@ QList<core::InputPort> ApplyCalibrationStage::inputs() const {
 std::shared_ptr<const acquisition::AveragedCapture> ApplyCalibrationStage::compute(core::StageContext& ctx) const {
     auto out = std::make_shared<acquisition::AveragedCapture>(*ctx.input<acquisition::AveragedCapture>("capture"));
     applyCalibration(*out, *ctx.input<TowerCalibration>("calibration"));
-    ctx.progress(1.0);
+    ctx.report(1.0);
     return out;
 }
 

@@ -69,9 +69,9 @@ Q_GLOBAL_STATIC(QThreadPool, pipelinePool)
 
 namespace {
 std::atomic_int workerNice{0};
+}  // namespace
 
-/// Applies workerNice to the calling stage thread (Linux), when it changed.
-void lowerWorkerPriority() {
+void Pipeline::applyWorkerNice() {
 #ifdef Q_OS_LINUX
     thread_local int applied = 0;
     const int nice = workerNice.load();
@@ -81,7 +81,6 @@ void lowerWorkerPriority() {
     }
 #endif
 }
-}  // namespace
 
 void Pipeline::setWorkerNice(int nice) { workerNice.store(std::clamp(nice, 0, 19)); }
 
@@ -273,8 +272,9 @@ void Pipeline::startTask(Node& n) {
         QMutexLocker lock(&shared->mutex);
         ++shared->running;
     }
+    QThreadPool* pool = pool_;
     pool_->start([=]() {
-        lowerWorkerPriority();
+        applyWorkerNice();
         const qint64 startedAt = monotonicMs();
         shared->post([=] { onTaskStarted(id, generation); });
         DataPtr result;
@@ -291,7 +291,7 @@ void Pipeline::startTask(Node& n) {
                 lastSent = f;
                 lastMessage = m;
                 shared->post([=] { onTaskProgress(id, generation, f, m); });
-            });
+            }, pool);
             try {
                 result = stage->run(ctx);
                 if (!result) {

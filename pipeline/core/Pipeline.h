@@ -9,7 +9,13 @@
 //   p.setOptions("load", {{"path", "/tmp/foot.stl"}});  // invalidates "load" and "check" only
 //
 // The Pipeline lives on one thread (the GUI's); it never blocks it. Workers run clones of the
-// stages and post progress and results back through queued calls.
+// stages and post progress and results back through queued calls. Each stage's StageContext
+// hands the pool to its algorithms (core::Progress::pool(), core::parallelFor), which borrow its
+// free threads and start none of their own.
+//
+// Cancel contract (core/Progress.h, the only one): stages check at least every 50 ms of work; a
+// cancelled stage ends with CancelledError within 200 ms, but for the uninterruptible library
+// calls listed in core/Progress.h (each at most the rest of that one call).
 #include <QElapsedTimer>
 #include <QObject>
 #include <QStringList>
@@ -44,7 +50,11 @@ public:
     /// Niceness of the stage threads (Linux; 0-19, default 0). The GUI sets 10 so that its
     /// thread and Mesa's rendering threads win the cores while stages run; the CLI keeps 0.
     static void setWorkerNice(int nice);
-    /// Cancels running stages and waits for their workers to stop (they check within 200 ms).
+    /// Applies setWorkerNice's value to the calling thread (Linux; once per change and thread).
+    /// Every task on the stages' pool calls it: the stages and parallelFor's helpers.
+    static void applyWorkerNice();
+    /// Cancels running stages and waits for their workers to stop (the cancel contract of
+    /// core/Progress.h: within 200 ms, but for one uninterruptible library call).
     ~Pipeline() override;
 
     /// Adds a stage fed by earlier stages: connections map the stage's input port to an upstream

@@ -7,13 +7,17 @@
 //       QList<InputPort> inputs() const override { return {port<MeshData>("mesh")}; }
 //       std::shared_ptr<const MeshData> compute(StageContext& ctx) const override {
 //           auto mesh = ctx.input<MeshData>("mesh");
-//           for (...) { ctx.throwIfCancelled(); ctx.progress(i / double(n)); }
-//           return result;
+//           for (...) { ctx.throwIfCancelled(); ctx.report(i / double(n)); }
+//           return surface::smooth(*mesh, options_, ctx);  // algorithms take the context last
 //       }
 //   };
 //
 // run() executes on a QThreadPool worker, on a clone of the stage: it may read its options and
-// inputs freely, must not touch the GUI, and should call throwIfCancelled() at least every 50 ms.
+// inputs freely and must not touch the GUI. The StageContext is the stage's core::Progress
+// (core/Progress.h): it is passed as the last argument to the algorithms the stage calls, which
+// run their parallel parts on its pool(). Cancel contract (core/Progress.h, the only one): check
+// at least every 50 ms of work; a cancelled stage ends with CancelledError within 200 ms, but
+// for the uninterruptible library calls listed there.
 #include <QCoreApplication>
 #include <QList>
 #include <QMap>
@@ -22,10 +26,14 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <typeindex>
 
 #include "core/Error.h"
 #include "core/Options.h"
+#include "core/Progress.h"
+
+class QThreadPool;
 
 namespace pedis::core {
 
@@ -48,12 +56,15 @@ InputPort port(const QString& name) {
     return InputPort{name, std::type_index(typeid(T)), QString::fromLatin1(typeid(T).name())};
 }
 
-/// What a running stage sees: its inputs, a progress sink and the cancel token.
-class StageContext {
+/// What a running stage sees: its inputs, and, as its core::Progress, the progress sink, the
+/// cancel token and the pool its algorithms may borrow threads of.
+class StageContext : public Progress {
 public:
     using ProgressSink = std::function<void(double fraction, const QString& message)>;
+    /// `pool`: what pool() returns (Pipeline passes its own; nullptr: algorithms run serially).
     StageContext(QString stageId, QMap<QString, DataPtr> inputs,
-                 std::shared_ptr<std::atomic_bool> cancelFlag, ProgressSink sink);
+                 std::shared_ptr<std::atomic_bool> cancelFlag, ProgressSink sink,
+                 QThreadPool* pool = nullptr);
 
     const QString& stageId() const { return stageId_; }
 
@@ -68,18 +79,19 @@ public:
     }
     DataPtr rawInput(const QString& name) const;
 
-    /// Reports progress in [0, 1]; values are clamped so that progress never goes backwards.
-    void progress(double fraction, const QString& message = {});
-    bool isCancelled() const { return cancel_->load(std::memory_order_relaxed); }
-    void throwIfCancelled() const {
-        if (isCancelled()) throw CancelledError();
-    }
+    /// Reports progress in [0, 1]; values are clamped so that progress never goes backwards (NaN
+    /// keeps the last value). Thread-safe: calls are serialised.
+    void report(double fraction, const QString& message = {}) override;
+    bool isCancelled() const override { return cancel_->load(std::memory_order_relaxed); }
+    QThreadPool* pool() const override { return pool_; }
 
 private:
     QString stageId_;
     QMap<QString, DataPtr> inputs_;
     std::shared_ptr<std::atomic_bool> cancel_;
     ProgressSink sink_;
+    QThreadPool* pool_ = nullptr;
+    std::mutex reportMutex_;
     double lastFraction_ = 0.0;
 };
 

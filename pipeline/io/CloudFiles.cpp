@@ -53,7 +53,7 @@ QString LoadCloudsStage::validate() const {
 
 std::shared_ptr<const geometry::CameraClouds> LoadCloudsStage::compute(core::StageContext& ctx) const {
     auto out = std::make_shared<geometry::CameraClouds>(loadClouds(options_));
-    ctx.progress(1.0);
+    ctx.report(1.0);
     return out;
 }
 

@@ -17,12 +17,12 @@ QString LoadMeshStage::validate() const {
 }
 
 std::shared_ptr<const geometry::MeshData> LoadMeshStage::compute(core::StageContext& ctx) const {
-    ctx.progress(0.0, QCoreApplication::translate("Stages", "reading %1")
+    ctx.report(0.0, QCoreApplication::translate("Stages", "reading %1")
                           .arg(QFileInfo(options_.path).fileName()));
     auto out = std::make_shared<geometry::MeshData>();
     out->mesh = readMesh(options_.path, options_.scaleToMm);
     out->source = options_.path;
-    ctx.progress(1.0);
+    ctx.report(1.0);
     return out;
 }
 

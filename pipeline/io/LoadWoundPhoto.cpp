@@ -19,11 +19,11 @@ QString LoadWoundPhotoStage::validate() const {
 }
 
 std::shared_ptr<const WoundPhotoData> LoadWoundPhotoStage::compute(core::StageContext& ctx) const {
-    ctx.progress(0.0, QCoreApplication::translate("Stages", "reading %1").arg(QFileInfo(options_.path).fileName()));
+    ctx.report(0.0, QCoreApplication::translate("Stages", "reading %1").arg(QFileInfo(options_.path).fileName()));
     auto out = std::make_shared<WoundPhotoData>();
     out->image = readRgbImage(options_.path);
     out->path = options_.path;
-    ctx.progress(1.0);
+    ctx.report(1.0);
     return out;
 }
 

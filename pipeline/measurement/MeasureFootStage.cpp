@@ -39,7 +39,7 @@ std::shared_ptr<const FootMeasurementData> MeasureFootStage::compute(
     const auto mesh = ctx.input<geometry::MeshData>("mesh");
     const MeasureFootOptions& o = options_;
     auto out = std::make_shared<FootMeasurementData>();
-    ctx.progress(0.0, QCoreApplication::translate("Stages", "finding landmarks"));
+    ctx.report(0.0, QCoreApplication::translate("Stages", "finding landmarks"));
     FootSide side = FootSide::Right;
     if (o.side == QLatin1String("auto")) {
         side = decideFootSide(mesh->mesh, o.autoCentreMargin_mm, o, &out->sideReason);
@@ -51,12 +51,12 @@ std::shared_ptr<const FootMeasurementData> MeasureFootStage::compute(
     ctx.throwIfCancelled();
     const FootLandmarks landmarks = detectLandmarks(mesh->mesh, side, o);
     ctx.throwIfCancelled();
-    ctx.progress(0.2, QCoreApplication::translate("Stages", "measuring girths"));
+    ctx.report(0.2, QCoreApplication::translate("Stages", "measuring girths"));
     out->measurements = measureFoot(mesh->mesh, landmarks, o, [&ctx](double f) {
         ctx.throwIfCancelled();
-        ctx.progress(0.2 + 0.8 * f);
+        ctx.report(0.2 + 0.8 * f);
     });
-    ctx.progress(1.0);
+    ctx.report(1.0);
     return out;
 }
 

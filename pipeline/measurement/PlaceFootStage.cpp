@@ -19,7 +19,7 @@ std::shared_ptr<const geometry::MeshData> PlaceFootStage::compute(core::StageCon
         for (auto& p : out->mesh.vertices_mm) p = (pl.R * p.cast<double>() + pl.t).cast<float>();
         for (auto& n : out->mesh.normals) n = (pl.R * n.cast<double>()).cast<float>();
     }
-    ctx.progress(1.0);
+    ctx.report(1.0);
     return out;
 }
 

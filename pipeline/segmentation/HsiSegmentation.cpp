@@ -212,7 +212,7 @@ std::shared_ptr<const SilhouetteSet> HsiSegmentationStage::compute(core::StageCo
         throw Error(QStringLiteral("session '%1' lists no cameras; it is not a colour-rig capture").arg(options_.session));
     for (int i = 0; i < names.size(); ++i) {
         ctx.throwIfCancelled();
-        ctx.progress(double(i) / names.size(), QStringLiteral("segmenting %1").arg(names[i]));
+        ctx.report(double(i) / names.size(), QStringLiteral("segmenting %1").arg(names[i]));
         const QString rel = frames.value(names[i]).toString(QStringLiteral("frames/%1.png").arg(names[i]));
         if (!QFileInfo::exists(dir.filePath(rel)))
             throw Error(QStringLiteral("camera %1: the foot image '%2' is missing; capture again with every camera")

@@ -189,7 +189,7 @@ std::shared_ptr<const geometry::CloudData> FillHolesStage::compute(core::StageCo
     out->cloud = fillHoles(in->cloud, options_, &r);
     out->source = in->source;
     out->seenPoints = std::min(in->seenPoints, in->cloud.size());  // fillHoles appends
-    ctx.progress(1.0, QCoreApplication::translate("Stages", "%1 points on top, %2 under the sole")
+    ctx.report(1.0, QCoreApplication::translate("Stages", "%1 points on top, %2 under the sole")
                           .arg(r.topPoints)
                           .arg(r.bottomPoints));
     return out;

@@ -313,7 +313,7 @@ geometry::TriangleMesh occupancySurface(const geometry::VoxelGrid& g) {
 
 std::shared_ptr<const geometry::MeshData> HoppeStage::compute(core::StageContext& ctx) const {
     const auto cloud = ctx.input<geometry::CloudData>("cloud");
-    ctx.progress(0.1, QStringLiteral("signed distance and contour"));
+    ctx.report(0.1, QStringLiteral("signed distance and contour"));
     auto out = std::make_shared<geometry::MeshData>();
     if (options_.method == QLatin1String("poisson")) {
         surface::PoissonOptions po;

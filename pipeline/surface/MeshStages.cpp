@@ -53,7 +53,7 @@ std::shared_ptr<const MeshReport> MeshCheckStage::compute(core::StageContext& ct
     auto mesh = ctx.input<geometry::MeshData>("mesh");
     ctx.throwIfCancelled();
     auto report = std::make_shared<MeshReport>(checkMesh(mesh->mesh));
-    ctx.progress(1.0);
+    ctx.report(1.0);
     return report;
 }
 

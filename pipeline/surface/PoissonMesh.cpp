@@ -214,7 +214,7 @@ std::shared_ptr<const geometry::MeshData> PoissonStage::compute(core::StageConte
     auto out = std::make_shared<geometry::MeshData>();
     out->mesh = poissonMesh(in->cloud, options_, in->seenPoints);
     out->source = in->source;
-    ctx.progress(1.0);
+    ctx.report(1.0);
     return out;
 }
 

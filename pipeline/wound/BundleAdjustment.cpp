@@ -242,7 +242,7 @@ std::shared_ptr<const TwoViewReconstruction> BundleAdjustmentStage::compute(
     clock.start();
     auto out = std::make_shared<TwoViewReconstruction>(bundleAdjust(*in, options_));
     const BundleReport& b = out->bundle;
-    ctx.progress(1.0, b.run ? QStringLiteral(
+    ctx.report(1.0, b.run ? QStringLiteral(
                                   "%1 photos, %2 points: rms %3 -> %4 px in %5 iterations (%6 ms)")
                                   .arg(b.photos)
                                   .arg(b.points)

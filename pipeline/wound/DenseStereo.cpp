@@ -275,7 +275,7 @@ std::shared_ptr<const TwoViewReconstruction> DenseStereoStage::compute(
     core::StageContext& ctx) const {
     auto in = ctx.input<TwoViewReconstruction>("reconstruction");
     auto out = std::make_shared<TwoViewReconstruction>(denseStereo(*in, options_));
-    ctx.progress(1.0, QStringLiteral("%1 points (%2 from semi-global matching)")
+    ctx.report(1.0, QStringLiteral("%1 points (%2 from semi-global matching)")
                           .arg(out->densePoints)
                           .arg(out->stereoPoints));
     return out;

@@ -405,7 +405,7 @@ std::shared_ptr<const TwoViewReconstruction> MarkerScaleStage::compute(core::Sta
     auto in = ctx.input<TwoViewReconstruction>("reconstruction");
     QString message;
     auto out = std::make_shared<TwoViewReconstruction>(applyMarkerScale(*in, options_, &message));
-    ctx.progress(1.0, message);
+    ctx.report(1.0, message);
     return out;
 }
 

@@ -887,7 +887,7 @@ std::shared_ptr<const TwoViewReconstruction> TwoViewStage::compute(core::StageCo
     TwoViewOptions o = options_;
     if (outline.isEmpty() && o.roi == QLatin1String("wound")) o.roi = QStringLiteral("border");
     return std::make_shared<TwoViewReconstruction>(reconstructViews(
-        cal->intrinsics, QStringList{p1, p2} + extra, outline, o, [&](double f, const QString& m) { ctx.progress(f, m); },
+        cal->intrinsics, QStringList{p1, p2} + extra, outline, o, [&](double f, const QString& m) { ctx.report(f, m); },
         [&] { ctx.throwIfCancelled(); }));
 }
 

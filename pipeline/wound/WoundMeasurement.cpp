@@ -613,7 +613,7 @@ std::shared_ptr<const WoundMeasurements> WoundMeasureStage::compute(core::StageC
     auto r = ctx.input<TwoViewReconstruction>("reconstruction");
     auto mesh = ctx.input<geometry::MeshData>("mesh");
     auto m = std::make_shared<WoundMeasurements>(measureWound(*r, mesh->mesh, options_));
-    ctx.progress(1.0, m->summary());
+    ctx.report(1.0, m->summary());
     return m;
 }
 

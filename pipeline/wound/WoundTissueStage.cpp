@@ -19,7 +19,7 @@ std::shared_ptr<const segmentation::WoundTissueData> ReconstructionTissueStage::
     if (r->outlineMask.isEmpty())
         throw Error(QStringLiteral("tissue classes: the reconstruction has no wound outline of photo 1; give one "
                                    "(a mask, 255 inside the wound edge) or segment the wound first"));
-    ctx.progress(0.1, QCoreApplication::translate("Stages", "classifying the wound bed's tissue"));
+    ctx.report(0.1, QCoreApplication::translate("Stages", "classifying the wound bed's tissue"));
     io::RgbImage photo;  // photo 1 as the other stages decoded it (readPhoto keeps it), in RGB order
     {
         cv::Mat rgb;

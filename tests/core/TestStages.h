@@ -59,7 +59,7 @@ public:
             if (options_.fail && i >= steps / 2)
                 throw Error(QStringLiteral("simulated failure in %1").arg(ctx.stageId()));
             QThread::msleep(5);
-            ctx.progress(double(i + 1) / steps, QStringLiteral("step %1").arg(i + 1));
+            ctx.report(double(i + 1) / steps, QStringLiteral("step %1").arg(i + 1));
         }
         auto out = std::make_shared<Number>();
         out->value = options_.value;

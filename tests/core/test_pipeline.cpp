@@ -89,9 +89,9 @@ private slots:
         QList<double> sent;
         StageContext ctx("x", {}, std::make_shared<std::atomic_bool>(false),
                          [&](double f, const QString&) { sent << f; });
-        ctx.progress(0.5);
-        ctx.progress(0.2);
-        ctx.progress(1.7);
+        ctx.report(0.5);
+        ctx.report(0.2);
+        ctx.report(1.7);
         QCOMPARE(sent, QList<double>({0.5, 0.5, 1.0}));
     }
 

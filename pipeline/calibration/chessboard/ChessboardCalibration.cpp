@@ -219,7 +219,7 @@ QString ChessboardCalibrationStage::validate() const {
 std::shared_ptr<const wound::CameraCalibration> ChessboardCalibrationStage::compute(core::StageContext& ctx) const {
     if (!options_.cameraFile.isEmpty()) {
         auto c = std::make_shared<wound::CameraCalibration>(wound::readCameraFile(options_.cameraFile));
-        ctx.progress(1.0, QStringLiteral("camera file %1: %2").arg(options_.cameraFile, c->summary()));
+        ctx.report(1.0, QStringLiteral("camera file %1: %2").arg(options_.cameraFile, c->summary()));
         return c;
     }
     ChessboardOptions o = options_;
@@ -235,7 +235,7 @@ std::shared_ptr<const wound::CameraCalibration> ChessboardCalibrationStage::comp
         o.square_mm = s.square_mm;
     }
     auto c = std::make_shared<wound::CameraCalibration>(calibrateChessboard(
-        chessboardPhotos(folder), o, [&](double f, const QString& m) { ctx.progress(f, m); },
+        chessboardPhotos(folder), o, [&](double f, const QString& m) { ctx.report(f, m); },
         [&] { ctx.throwIfCancelled(); }));
     c->source = QFileInfo(folder).absoluteFilePath();
     return c;

@@ -506,7 +506,7 @@ std::shared_ptr<const ColourCalibration> LineGridCalibrationStage::compute(core:
                             .arg(c.name, o.session));
             }
             auto out = std::make_shared<ColourCalibration>(std::move(*saved));
-            ctx.progress(1.0, out->summary());
+            ctx.report(1.0, out->summary());
             return out;
         }
     }
@@ -522,7 +522,7 @@ std::shared_ptr<const ColourCalibration> LineGridCalibrationStage::compute(core:
     std::size_t n = 0;
     for (std::size_t i = 0; i < cams.size(); ++i) {
         ctx.throwIfCancelled();
-        ctx.progress(double(i) / cams.size(), QStringLiteral("calibrating %1").arg(cams[i].name));
+        ctx.report(double(i) / cams.size(), QStringLiteral("calibrating %1").arg(cams[i].name));
         const QString rel = files.value("calibration").toObject().value(cams[i].name).toString(
             QStringLiteral("calibration/linegrid_%1.png").arg(cams[i].name));
         if (!QFileInfo::exists(dir.filePath(rel)))
@@ -538,7 +538,7 @@ std::shared_ptr<const ColourCalibration> LineGridCalibrationStage::compute(core:
     }
     out->rms_px = n ? std::sqrt(sum / double(n)) : 0.0;
     out->source = QStringLiteral("images");
-    ctx.progress(1.0, out->summary());
+    ctx.report(1.0, out->summary());
     return out;
 }
 

@@ -483,8 +483,8 @@ std::shared_ptr<const TowerCalibration> TowerCalibrationStage::compute(core::Sta
     auto capture = ctx.input<acquisition::AveragedCapture>("capture");
     ctx.throwIfCancelled();
     auto out = std::make_shared<TowerCalibration>(calibrateTower(
-        *capture, options_, {}, [&](double f) { ctx.progress(f); }, [&] { return ctx.isCancelled(); }));
-    ctx.progress(1.0);
+        *capture, options_, {}, [&](double f) { ctx.report(f); }, [&] { return ctx.isCancelled(); }));
+    ctx.report(1.0);
     return out;
 }
 
@@ -519,7 +519,7 @@ std::shared_ptr<const TowerCalibration> SessionTowerCalibrationStage::compute(
     if (options_.useSaved) {
         if (auto saved = readSavedTowerCalibration(options_.session)) {
             auto out = std::make_shared<TowerCalibration>(std::move(*saved));
-            ctx.progress(1.0,
+            ctx.report(1.0,
                          QStringLiteral("saved calibration of %1, mean residual %2 mm")
                              .arg(out->date.isEmpty() ? QStringLiteral("unknown date") : out->date)
                              .arg(out->meanResidual_mm, 0, 'f', 3));
@@ -537,14 +537,14 @@ std::shared_ptr<const TowerCalibration> SessionTowerCalibrationStage::compute(
     ao.session = options_.session;
     ao.capture = QStringLiteral("calibration/tower");
     ao.maxFrames = options_.maxFrames;
-    ctx.progress(0.0, QStringLiteral("averaging the tower frames"));
+    ctx.report(0.0, QStringLiteral("averaging the tower frames"));
     const acquisition::AveragedCapture tower = acquisition::averageCapture(ao);
     ctx.throwIfCancelled();
     auto out = std::make_shared<TowerCalibration>(calibrateTower(
-        tower, options_, {}, [&](double f) { ctx.progress(0.3 + 0.7 * f); },
+        tower, options_, {}, [&](double f) { ctx.report(0.3 + 0.7 * f); },
         [&] { return ctx.isCancelled(); }));
     out->source = QStringLiteral("tower frames");
-    ctx.progress(1.0,
+    ctx.report(1.0,
                  QStringLiteral("calibrated from the session's tower frames, mean residual %1 mm")
                      .arg(out->meanResidual_mm, 0, 'f', 3));
     return out;

@@ -221,10 +221,10 @@ QString SessionRgbdStage::title() const {
 }
 
 std::shared_ptr<const RgbdFeetData> SessionRgbdStage::compute(core::StageContext& ctx) const {
-    ctx.progress(0.05, QStringLiteral("reading the RGB-D clouds"));
+    ctx.report(0.05, QStringLiteral("reading the RGB-D clouds"));
     auto out = std::make_shared<RgbdFeetData>(
         loadSessionRgbdFeet(options_, [&] { return ctx.isCancelled(); }));
-    ctx.progress(1.0, out->message);
+    ctx.report(1.0, out->message);
     return out;
 }
 
@@ -380,13 +380,13 @@ std::shared_ptr<const FusionData> FuseRgbdStage::compute(core::StageContext& ctx
         out->message = QCoreApplication::translate("Stages", "%1 foot: hull only (%2)")
                            .arg(options_.foot, rgbd->message);
     } else {
-        ctx.progress(0.1, QStringLiteral("ICP of the depth points onto the hull"));
+        ctx.report(0.1, QStringLiteral("ICP of the depth points onto the hull"));
         const auto& depth =
             options_.foot == QLatin1String("left") ? rgbd->feet.left : rgbd->feet.right;
         out = std::make_shared<FusionData>(
             fuseHullAndDepth(hull->cloud, depth, options_, rgbd->depthViews));
     }
-    ctx.progress(1.0, out->message);
+    ctx.report(1.0, out->message);
     return out;
 }
 
@@ -397,7 +397,7 @@ QString FusedMeshStage::title() const {
 std::shared_ptr<const geometry::MeshData> FusedMeshStage::compute(core::StageContext& ctx) const {
     const auto in = ctx.input<FusionData>("cloud");
     const QString method = in->fused ? options_.fusedMethod : options_.method;
-    ctx.progress(0.1, method);
+    ctx.report(0.1, method);
     auto out = std::make_shared<geometry::MeshData>();
     if (method == QLatin1String("poisson")) {
         surface::PoissonOptions po;

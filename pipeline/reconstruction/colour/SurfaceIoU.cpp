@@ -70,7 +70,7 @@ std::shared_ptr<const SurfaceIoUData> SurfaceIoUStage::compute(core::StageContex
                                        : s->mask;
         out->cameras.push_back(c.camera);
         out->iou.push_back(segmentation::maskIoU(projectMeshMask(both, c.M, mask.width, mask.height), mask));
-        ctx.progress(double(i + 1) / double(cal->cameras.size()));
+        ctx.report(double(i + 1) / double(cal->cameras.size()));
     }
     return out;
 }

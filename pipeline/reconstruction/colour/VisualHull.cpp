@@ -489,13 +489,13 @@ std::shared_ptr<const HullData> CarveStage::compute(core::StageContext& ctx) con
         if (!found)
             throw Error(QStringLiteral("camera %1 has a silhouette but no calibration; calibrate every camera").arg(v.camera));
     }
-    ctx.progress(0.05, QStringLiteral("bounding volume"));
+    ctx.report(0.05, QStringLiteral("bounding volume"));
     QElapsedTimer t;
     t.start();
     Eigen::AlignedBox3d box = silhouetteBoundingVolume(views);
     const double minY = options_.clipBelowPlatform ? options_.platformY_mm : std::numeric_limits<double>::quiet_NaN();
     if (options_.clipBelowPlatform) box.min().y() = std::max(box.min().y(), options_.platformY_mm);
-    ctx.progress(0.2, QStringLiteral("carving"));
+    ctx.report(0.2, QStringLiteral("carving"));
     auto out = std::make_shared<HullData>();
     out->grid = carveVolume(views, box, options_.voxel_mm, minY, [&] { return ctx.isCancelled(); });
     out->carve_s = t.elapsed() / 1000.0;
@@ -504,7 +504,7 @@ std::shared_ptr<const HullData> CarveStage::compute(core::StageContext& ctx) con
         const geometry::TriangleMesh hull = voxelBoundaryMesh(out->grid);
         for (std::size_t i = 0; i < views.size(); ++i) {
             ctx.throwIfCancelled();
-            ctx.progress(0.6 + 0.4 * i / views.size(), QStringLiteral("reprojecting into %1").arg(views[i].camera));
+            ctx.report(0.6 + 0.4 * i / views.size(), QStringLiteral("reprojecting into %1").arg(views[i].camera));
             out->iou.push_back(segmentation::maskIoU(projectMeshMask(hull, views[i].M, views[i].silhouette->width, views[i].silhouette->height),
                                        *views[i].silhouette));
         }

@@ -40,7 +40,7 @@ std::shared_ptr<const geometry::CameraClouds> DepthToCloudsStage::compute(core::
     auto capture = ctx.input<acquisition::AveragedCapture>("capture");
     ctx.throwIfCancelled();
     auto out = std::make_shared<geometry::CameraClouds>(depthToClouds(*capture, options_));
-    ctx.progress(1.0);
+    ctx.report(1.0);
     return out;
 }
 

@@ -464,7 +464,7 @@ std::shared_ptr<const FeetClouds> RegisterFeetStage::compute(core::StageContext&
     auto clouds = ctx.input<geometry::CameraClouds>("clouds");
     ctx.throwIfCancelled();
     return std::make_shared<FeetClouds>(registerFeet(
-        *clouds, options_, [&](double f) { ctx.progress(f); }, [&] { return ctx.isCancelled(); }));
+        *clouds, options_, [&](double f) { ctx.report(f); }, [&] { return ctx.isCancelled(); }));
 }
 
 }  // namespace pedis::reconstruction

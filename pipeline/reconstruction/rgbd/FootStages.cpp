@@ -24,7 +24,7 @@ std::shared_ptr<const geometry::CloudData> SelectFootStage::compute(core::StageC
                                                 "registration's 'feet' option leaves it out).")
                         .arg(options_.foot));
     out->source = options_.foot;
-    ctx.progress(1.0);
+    ctx.report(1.0);
     return out;
 }
 

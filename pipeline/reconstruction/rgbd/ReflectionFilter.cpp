@@ -129,7 +129,7 @@ std::shared_ptr<const acquisition::AveragedCapture> ReflectionFilterStage::compu
     auto capture = ctx.input<acquisition::AveragedCapture>("capture");
     ctx.throwIfCancelled();
     auto out = std::make_shared<ReflectionFilteredCapture>(filterReflections(*capture, options_));
-    ctx.progress(1.0, out->report());
+    ctx.report(1.0, out->report());
     return out;
 }
 

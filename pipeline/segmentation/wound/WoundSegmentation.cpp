@@ -253,14 +253,14 @@ QString SegmentWoundStage::title() const {
 std::shared_ptr<const WoundMaskData> SegmentWoundStage::compute(core::StageContext& ctx) const {
     const auto photo = ctx.input<io::WoundPhotoData>("photo");
     const bool usesKnowledge = methodUsesKnowledge(options_.method);
-    ctx.progress(0.0, usesKnowledge ? QCoreApplication::translate("Stages", "loading the wound knowledge")
+    ctx.report(0.0, usesKnowledge ? QCoreApplication::translate("Stages", "loading the wound knowledge")
                                     : QCoreApplication::translate("Stages", "loading the wound network"));
     const QString path = usesKnowledge ? resolveKnowledgePath(options_.knowledgeFile)
                                        : resolveWoundNetPath(options_.netFile);
     const auto knowledge = usesKnowledge ? loadWoundKnowledgeCached(path)
                                          : std::make_shared<const WoundKnowledge>();
     ctx.throwIfCancelled();
-    ctx.progress(0.2, QCoreApplication::translate("Stages", "segmenting (%1)").arg(options_.method));
+    ctx.report(0.2, QCoreApplication::translate("Stages", "segmenting (%1)").arg(options_.method));
     auto out = std::make_shared<WoundMaskData>();
     out->mask = segmentWound(photo->image, *knowledge, options_);
     ctx.throwIfCancelled();
@@ -269,9 +269,9 @@ std::shared_ptr<const WoundMaskData> SegmentWoundStage::compute(core::StageConte
     out->photoPath = photo->path;
     for (auto p : out->mask.pixels) out->woundPixels += p > 127;
     if (out->woundPixels == 0)
-        ctx.progress(1.0, QCoreApplication::translate("Stages", "no wound found; check the photo or draw the outline"));
+        ctx.report(1.0, QCoreApplication::translate("Stages", "no wound found; check the photo or draw the outline"));
     else
-        ctx.progress(1.0);
+        ctx.report(1.0);
     return out;
 }
 

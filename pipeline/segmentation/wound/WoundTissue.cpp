@@ -175,12 +175,12 @@ QString WoundTissueStage::title() const {
 std::shared_ptr<const WoundTissueData> WoundTissueStage::compute(core::StageContext& ctx) const {
     const auto photo = ctx.input<io::WoundPhotoData>("photo");
     const auto mask = ctx.input<WoundMaskData>("mask");
-    ctx.progress(0.0, QCoreApplication::translate("Stages", "classifying wound tissue"));
+    ctx.report(0.0, QCoreApplication::translate("Stages", "classifying wound tissue"));
     auto out = std::make_shared<WoundTissueData>();
     out->result = classifyTissue(photo->image, mask->mask, options_);
     out->exudateScore = options_.exudateScore;
     ctx.throwIfCancelled();
-    ctx.progress(1.0);
+    ctx.report(1.0);
     return out;
 }
 
