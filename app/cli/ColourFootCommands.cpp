@@ -24,6 +24,8 @@
 #include "reconstruction/colour/VisualHull.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/Pipeline.h"
+#include "core/Progress.h"
 #include "io/Images.h"
 #include "io/MeshIO.h"
 
@@ -103,12 +105,15 @@ int cmdCarve(const QStringList& args) {
                              (d.t_camera_world_mm - c.t_camera_world).norm() / std::max(1e-12, c.t_camera_world.norm())});
     }
     for (std::size_t i = 0; i < cams.size(); ++i) views.push_back({cams[i].image, cams[i].P(), &carveMasks[i]});
-    const Eigen::AlignedBox3d box = reconstruction::silhouetteBoundingVolume(views);
+    // The carve and the surface borrow the stages' pool's threads (as the stages do).
+    core::CallbackProgress onPool({}, {}, core::Pipeline::defaultPool());
+    const Eigen::AlignedBox3d box = reconstruction::silhouetteBoundingVolume(views, 2, onPool);
     const double voxel = voxelArg > 0 ? voxelArg : box.sizes().maxCoeff() / 200;
     QElapsedTimer carveTimer;
     carveTimer.start();
     reconstruction::HullData hull;
-    hull.grid = reconstruction::carveVolume(views, box, voxel, std::numeric_limits<double>::quiet_NaN(), {}, tolerance);
+    hull.grid = reconstruction::carveVolume(views, box, voxel, std::numeric_limits<double>::quiet_NaN(), tolerance,
+                                            onPool);
     hull.carve_s = carveTimer.elapsed() / 1000.0;
     const geometry::TriangleMesh voxels = reconstruction::voxelBoundaryMesh(hull.grid);
     // The hull's surface: the occupancy contoured halfway between kept and carved voxel centres.
@@ -149,7 +154,8 @@ int cmdCarve(const QStringList& args) {
     ho.clampToPlatform = false;
     std::vector<std::size_t> sizes;
     const std::vector<int> labels = reconstruction::labelComponents(hull.grid, &sizes);
-    const geometry::TriangleMesh mesh = surface::hoppeSurface(reconstruction::surfacePoints(hull.grid, &labels, 1), ho);
+    const geometry::TriangleMesh mesh =
+        surface::hoppeSurface(reconstruction::surfacePoints(hull.grid, &labels, 1), ho, onPool);
     io::writeMesh(mesh, out.filePath("hull.ply"));
     io::writeMesh(mesh, out.filePath("hull.stl"));
     io::writeMesh(voxels, out.filePath("hull_voxels.ply"));

@@ -69,8 +69,7 @@ AveragedView DepthAccumulator::finish() const {
     return view;
 }
 
-AveragedCapture averageCapture(const AverageOptions& o, const std::function<void(double)>& progress,
-                               const std::function<bool()>& cancelled) {
+AveragedCapture averageCapture(const AverageOptions& o, core::Progress& progress) {
     const core::Session session = core::Session::load(o.session);
     AveragedCapture out;
     out.session = session.folder();
@@ -89,7 +88,7 @@ AveragedCapture averageCapture(const AverageOptions& o, const std::function<void
         const int n = std::min<int>(int(files.size()), o.maxFrames);
         DepthAccumulator acc(view.camera, o);
         for (int k = 0; k < n; ++k) {
-            if (cancelled && cancelled()) throw CancelledError();
+            progress.throwIfCancelled();
             const QString depthPath = dir.filePath(files[k]);
             const QString irPath = dir.filePath(QString(files[k]).replace("depth_", "ir_"));
             try {
@@ -98,7 +97,7 @@ AveragedCapture averageCapture(const AverageOptions& o, const std::function<void
             } catch (const Error& e) {
                 throw Error(QStringLiteral("%1 (frame '%2')").arg(e.message(), depthPath));
             }
-            if (progress) progress((c + double(k + 1) / n) / cams.size());
+            progress.report((c + double(k + 1) / n) / cams.size());
         }
         view = acc.finish();
         out.views.push_back(std::move(view));
@@ -119,8 +118,7 @@ QString AverageFramesStage::validate() const {
 }
 
 std::shared_ptr<const AveragedCapture> AverageFramesStage::compute(core::StageContext& ctx) const {
-    return std::make_shared<AveragedCapture>(averageCapture(
-        options_, [&](double f) { ctx.report(f); }, [&] { return ctx.isCancelled(); }));
+    return std::make_shared<AveragedCapture>(averageCapture(options_, ctx));
 }
 
 }  // namespace pedis::acquisition

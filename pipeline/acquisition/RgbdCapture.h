@@ -67,10 +67,9 @@ private:
 
 /// Averages the frames of every camera of `options.session`. Throws pedis::Error naming the
 /// camera and file: a camera with no frames, unreadable or mis-sized frames, all-invalid depth.
-/// `progress` gets a fraction in [0, 1]; `cancelled` is polled between frames.
+/// Cancel is polled between frames (core/Progress.h).
 AveragedCapture averageCapture(const AverageOptions& options,
-                               const std::function<void(double)>& progress = {},
-                               const std::function<bool()>& cancelled = {});
+                               core::Progress& progress = core::Progress::none());
 
 class AverageFramesStage
     : public core::TypedStage<AverageFramesStage, AverageOptions, AveragedCapture> {

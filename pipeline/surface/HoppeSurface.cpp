@@ -20,9 +20,9 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <thread>
 
 #include "core/Error.h"
+#include "core/Progress.h"
 #include "render/VtkConvert.h"
 
 namespace pedis::surface {
@@ -87,7 +87,8 @@ private:
 // within `band` of a centre get f = (x - o_j) . n_j of their nearest centre o_j (exact), the
 // others +band outside (the region of undefined nodes connected to the grid's border) or -band
 // inside, so the contour lies only where f is defined.
-vtkSmartPointer<vtkImageData> orientedSignedDistance(const geometry::PointCloud& cloud, int k, double spacing) {
+vtkSmartPointer<vtkImageData> orientedSignedDistance(const geometry::PointCloud& cloud, int k, double spacing,
+                                                     core::Progress& progress) {
     const std::size_t n = cloud.size();
     std::vector<Eigen::Vector3d> pts(n);
     for (std::size_t i = 0; i < n; ++i) pts[i] = cloud.points_mm[i].cast<double>();
@@ -118,10 +119,11 @@ vtkSmartPointer<vtkImageData> orientedSignedDistance(const geometry::PointCloud&
                 normal[i] = nn;
             }
         };
-        std::thread t(planes, n / 2, n);
-        planes(0, n / 2);
-        t.join();
+        // Every point's plane is its own: chunks of 2000 points (~10-20 ms), any thread.
+        core::parallelFor(progress, int(n), [&](int from, int to) { planes(std::size_t(from), std::size_t(to)); },
+                          2000);
     }
+    progress.report(0.3, QStringLiteral("nearest tangent planes"));
 
     const Eigen::Vector3d lo = box.min() - Eigen::Vector3d::Constant(2 * spacing);
     const Eigen::Vector3d hi = box.max() + Eigen::Vector3d::Constant(2 * spacing);
@@ -157,11 +159,10 @@ vtkSmartPointer<vtkImageData> orientedSignedDistance(const geometry::PointCloud&
                     }
         }
     };
-    {
-        std::thread t(claim, dim.z() / 2, dim.z());
-        claim(0, dim.z() / 2);
-        t.join();
-    }
+    // Slabs of z (about 32): a node is written only by the chunk of its z, which visits the
+    // centres in index order, so its nearest centre does not depend on the split or threads.
+    core::parallelFor(progress, dim.z(), [&](int z0, int z1) { claim(z0, z1); }, std::max(1, (dim.z() + 31) / 32));
+    progress.report(0.5, QStringLiteral("signed distance"));
     auto image = vtkSmartPointer<vtkImageData>::New();
     image->SetOrigin(lo.x(), lo.y(), lo.z());
     image->SetSpacing(spacing, spacing, spacing);
@@ -172,7 +173,8 @@ vtkSmartPointer<vtkImageData> orientedSignedDistance(const geometry::PointCloud&
     float* f = values->GetPointer(0);
     std::vector<std::uint8_t> outside(N, 0);
     std::vector<std::size_t> stack;
-    for (int z = 0; z < dim.z(); ++z)
+    for (int z = 0; z < dim.z(); ++z) {
+        if (z % 8 == 0) progress.throwIfCancelled();
         for (int y = 0; y < dim.y(); ++y)
             for (int x = 0; x < dim.x(); ++x) {
                 const std::size_t a = at(x, y, z);
@@ -184,8 +186,10 @@ vtkSmartPointer<vtkImageData> orientedSignedDistance(const geometry::PointCloud&
                     stack.push_back(a);
                 }
             }
+    }
     // Undefined nodes connected (6-neighbourhood) to the border are outside.
-    while (!stack.empty()) {
+    for (std::size_t popped = 0; !stack.empty(); ++popped) {
+        if ((popped & 0xfffff) == 0) progress.throwIfCancelled();  // every million nodes
         const std::size_t a = stack.back();
         stack.pop_back();
         const int x = int(a % std::size_t(dim.x())), y = int((a / std::size_t(dim.x())) % std::size_t(dim.y())),
@@ -200,6 +204,7 @@ vtkSmartPointer<vtkImageData> orientedSignedDistance(const geometry::PointCloud&
             }
         }
     }
+    progress.throwIfCancelled();
     for (std::size_t a = 0; a < N; ++a)
         if (nearest[a] < 0) f[a] = outside[a] ? float(band) : float(-band);
     image->GetPointData()->SetScalars(values);
@@ -208,7 +213,8 @@ vtkSmartPointer<vtkImageData> orientedSignedDistance(const geometry::PointCloud&
 
 }  // namespace
 
-geometry::TriangleMesh hoppeSurface(const geometry::PointCloud& cloud, const HoppeOptions& o) {
+geometry::TriangleMesh hoppeSurface(const geometry::PointCloud& cloud, const HoppeOptions& o,
+                                    core::Progress& progress) {
     if (cloud.size() < 50)
         throw Error(QStringLiteral("Hoppe's surface needs at least 50 points, the cloud has %1").arg(cloud.size()));
     const bool propagate = o.orientation == QLatin1String("propagate");
@@ -238,8 +244,9 @@ geometry::TriangleMesh hoppeSurface(const geometry::PointCloud& cloud, const Hop
             for (const auto& p : cloud.points_mm) b.extend(p);
             spacing = std::cbrt(double(b.sizes().prod()) / double(cloud.size()));
         }
-        contour->SetInputData(orientedSignedDistance(cloud, o.neighbourhoodSize, spacing));
+        contour->SetInputData(orientedSignedDistance(cloud, o.neighbourhoodSize, spacing, progress));
     }
+    progress.throwIfCancelled();
     contour->SetValue(0, 0.0);
     contour->ComputeNormalsOff();
     contour->ComputeScalarsOff();
@@ -249,7 +256,9 @@ geometry::TriangleMesh hoppeSurface(const geometry::PointCloud& cloud, const Hop
     largest->SetInputConnection(tri->GetOutputPort());
     largest->SetExtractionModeToLargestRegion();
     vtkAlgorithm* last = o.keepLargest ? static_cast<vtkAlgorithm*>(largest) : static_cast<vtkAlgorithm*>(tri);
-    last->Update();
+    last->Update();  // one uninterruptible VTK call (core/Progress.h)
+    progress.throwIfCancelled();
+    progress.report(0.9, QStringLiteral("contour"));
     vtkPolyData* out = vtkPolyData::SafeDownCast(last->GetOutputDataObject(0));
     geometry::TriangleMesh mesh = render::toTriangleMesh(out, cloud.frame);
     // Drop the vertices the connectivity filter left unused.
@@ -323,10 +332,10 @@ std::shared_ptr<const geometry::MeshData> HoppeStage::compute(core::StageContext
         // for this pipeline (README).
         po.samplesPerNode = 2;
         po.refineRadius_mm = 0;
-        out->mesh = surface::poissonMesh(cloud->cloud, po);
+        out->mesh = surface::poissonMesh(cloud->cloud, po, SIZE_MAX, ctx);
         out->source = QStringLiteral("Poisson surface of %1").arg(cloud->source);
     } else {
-        out->mesh = hoppeSurface(cloud->cloud, options_);
+        out->mesh = hoppeSurface(cloud->cloud, options_, ctx);
         out->source = QStringLiteral("Hoppe surface of %1").arg(cloud->source);
     }
     return out;

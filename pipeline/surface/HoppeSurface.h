@@ -52,8 +52,13 @@ struct HoppeOptions {
 };
 
 /// Throws pedis::Error for fewer than 50 points, orientation "normals" on a cloud without
-/// normals, a grid too large, or an empty contour. Deterministic (two threads, fixed split).
-geometry::TriangleMesh hoppeSurface(const geometry::PointCloud& cloud, const HoppeOptions& options);
+/// normals, a grid too large, or an empty contour. Deterministic: the tangent planes and the
+/// nodes' nearest centres run in chunks on progress.pool() (core::parallelFor), each chunk
+/// writing its own points and nodes, the same result however the chunks are run. Cancel: polled
+/// per chunk and between the steps; the VTK filters (contour, connectivity; orientation
+/// "propagate": vtkSurfaceReconstructionFilter) are single uninterruptible calls.
+geometry::TriangleMesh hoppeSurface(const geometry::PointCloud& cloud, const HoppeOptions& options,
+                                    core::Progress& progress = core::Progress::none());
 
 /// The carved hull's surface: the occupancy (1 inside, 0 carved, 0 around the grid) contoured
 /// at 0.5, halfway between the outermost kept voxel centres and the first carved ones (the

@@ -83,13 +83,15 @@ geometry::TriangleMesh largestComponent(const geometry::TriangleMesh& m) {
 // measured points are already smoothed (MLS), so they are the better surface where they exist.
 void refineOntoPoints(geometry::TriangleMesh& mesh,
                       const pcl::PointCloud<pcl::PointNormal>::Ptr& points, double radius,
-                      int neighbours) {
+                      int neighbours, const core::Progress& progress) {
     if (radius <= 0 || points->empty()) return;
     const geometry::PointIndex tree = geometry::PointIndex::of(*points);
     std::vector<int> idx(static_cast<std::size_t>(neighbours));
     std::vector<float> d2(static_cast<std::size_t>(neighbours));
     const float r2 = float(radius * radius), s2 = float(radius * radius / 4);
+    std::size_t visited = 0;
     for (auto& v : mesh.vertices_mm) {
+        if ((visited++ & 4095) == 0) progress.throwIfCancelled();
         const int found = tree.nearestK(v, neighbours, idx.data(), d2.data());
         float wSum = 0, offset = 0;
         Eigen::Vector3f normal = Eigen::Vector3f::Zero();
@@ -110,7 +112,7 @@ void refineOntoPoints(geometry::TriangleMesh& mesh,
 }  // namespace
 
 geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const PoissonOptions& o,
-                                   std::size_t seenPoints) {
+                                   std::size_t seenPoints, core::Progress& progress) {
     if (cloud.size() < 100)
         throw Error(QStringLiteral("meshing: only %1 points in the foot cloud; at least 100 are needed "
                                    "(check the capture and the filters)").arg(cloud.size()));
@@ -127,6 +129,7 @@ geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const Pois
             n.norm() > 0.5f)
             seen->push_back(p);
     }
+    progress.throwIfCancelled();
     pcl::PointCloud<pcl::PointNormal>::Ptr down(new pcl::PointCloud<pcl::PointNormal>);
     pcl::VoxelGrid<pcl::PointNormal> grid;
     grid.setInputCloud(pts);
@@ -139,6 +142,7 @@ geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const Pois
         ne.setKSearch(o.normalNeighbours);
         ne.compute(*down);
     }
+    progress.throwIfCancelled();
     if (o.reorientNormals || !hasNormals) {
         // A foot is a tube along Z: normals point away from its axis, a segment at mid-height
         // between the heel and the toes (so the back of the heel and the toe tips point outwards
@@ -176,7 +180,9 @@ geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const Pois
     input.depth = o.depth;
     input.samplesPerNode = float(o.samplesPerNode);
     for (const auto& p : *clean) input.points.push_back({p.x, p.y, p.z, p.normal_x, p.normal_y, p.normal_z});
-    const PoissonOutput result = poissonAnywhere(input);
+    progress.report(0.1, QStringLiteral("Poisson reconstruction"));
+    const PoissonOutput result = poissonAnywhere(input, progress);
+    progress.report(0.8, QStringLiteral("closing pin-holes"));
     geometry::TriangleMesh mesh;
     mesh.frame = cloud.frame;
     for (const auto& v : result.vertices) mesh.vertices_mm.emplace_back(v[0], v[1], v[2]);
@@ -189,7 +195,8 @@ geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const Pois
     vtkNew<vtkFillHolesFilter> fill;
     fill->SetInputData(render::meshToPolyData(largestComponent(weld(mesh)), false).poly);
     fill->SetHoleSize(30.0);
-    fill->Update();
+    fill->Update();  // one uninterruptible VTK call
+    progress.throwIfCancelled();
     geometry::TriangleMesh closed = largestComponent(weld(render::toTriangleMesh(fill->GetOutput(), cloud.frame)));
     // Only clouds whose normals came with them (oriented by the registration) pull vertices.
     if (hasNormals && !o.reorientNormals && o.refineRadius_mm > 0) {
@@ -199,7 +206,7 @@ geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const Pois
         thin.setLeafSize(float(o.voxel_mm), float(o.voxel_mm), float(o.voxel_mm));
         thin.filter(*target);
         for (auto& p : *target) p.getNormalVector3fMap().normalize();
-        refineOntoPoints(closed, target, o.refineRadius_mm, o.refineNeighbours);
+        refineOntoPoints(closed, target, o.refineRadius_mm, o.refineNeighbours, progress);
     }
     if (o.clampToPlatform)
         for (auto& v : closed.vertices_mm) v.y() = std::max(v.y(), float(o.platformY_mm));
@@ -212,7 +219,7 @@ std::shared_ptr<const geometry::MeshData> PoissonStage::compute(core::StageConte
     auto in = ctx.input<geometry::CloudData>("cloud");
     ctx.throwIfCancelled();
     auto out = std::make_shared<geometry::MeshData>();
-    out->mesh = poissonMesh(in->cloud, options_, in->seenPoints);
+    out->mesh = poissonMesh(in->cloud, options_, in->seenPoints, ctx);
     out->source = in->source;
     ctx.report(1.0);
     return out;

@@ -51,9 +51,12 @@ struct PoissonOptions {
 
 /// Throws pedis::Error for fewer than 100 points or a failed reconstruction. The first
 /// `seenPoints` points of `cloud` were measured (the rest inserted, e.g. by the hole filling):
-/// only they pull the vertices in the refinement (refine_radius_mm). World mm.
+/// only they pull the vertices in the refinement (refine_radius_mm). World mm. Cancel: between
+/// the steps; the reconstruction runs in a worker process that is killed on cancel
+/// (surface/PoissonWorker.h); vtkFillHolesFilter is one uninterruptible call.
 geometry::TriangleMesh poissonMesh(const geometry::PointCloud& cloud, const PoissonOptions& options,
-                                   std::size_t seenPoints = SIZE_MAX);
+                                   std::size_t seenPoints = SIZE_MAX,
+                                   core::Progress& progress = core::Progress::none());
 
 class PoissonStage : public core::TypedStage<PoissonStage, PoissonOptions, geometry::MeshData> {
 public:

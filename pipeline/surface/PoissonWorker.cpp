@@ -10,18 +10,24 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <mutex>
 
+#include "core/Error.h"
+
 namespace pedis::surface {
 namespace {
 
-std::mutex& turn() {
-    static std::mutex m;
+std::timed_mutex& turn() {
+    static std::timed_mutex m;
     return m;
 }
+
+// How often a wait (for the turn, for the worker) looks at the cancel.
+constexpr int kCancelPollMs = 20;
 
 PoissonOutput reconstruct(const PoissonInput& in) {
     pcl::PointCloud<pcl::PointNormal>::Ptr cloud(new pcl::PointCloud<pcl::PointNormal>);
@@ -52,22 +58,30 @@ PoissonOutput reconstruct(const PoissonInput& in) {
 // reconstructs in-process instead of waiting for ever.
 constexpr int kWorkerTimeoutMs = 120000;
 
-/// Reads n bytes; with `deadline` (a steady-clock time) gives up when it passes.
-bool readAll(int fd, void* data, std::size_t n,
-             std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt) {
+enum class Read { ok, failed, cancelled };
+
+/// Reads n bytes; gives up when `deadline` (a steady-clock time) passes, stops when the caller
+/// cancels (polled every kCancelPollMs while waiting for data).
+Read readAll(int fd, void* data, std::size_t n, std::chrono::steady_clock::time_point deadline,
+             const core::Progress& progress) {
     auto* p = static_cast<char*>(data);
     while (n > 0) {
-        if (deadline) {
+        for (;;) {
+            if (progress.isCancelled()) return Read::cancelled;
             const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-                *deadline - std::chrono::steady_clock::now());
+                deadline - std::chrono::steady_clock::now());
+            if (left.count() <= 0) return Read::failed;
             pollfd wait{fd, POLLIN, 0};
-            if (left.count() <= 0 || ::poll(&wait, 1, int(left.count())) <= 0) return false;
+            const int ready =
+                ::poll(&wait, 1, int(std::min<std::int64_t>(left.count(), kCancelPollMs)));
+            if (ready > 0) break;
+            if (ready < 0 && errno != EINTR) return Read::failed;
         }
         const ssize_t r = ::read(fd, p, n);
-        if (r <= 0) return false;
+        if (r <= 0) return Read::failed;
         p += r, n -= std::size_t(r);
     }
-    return true;
+    return Read::ok;
 }
 
 bool writeAll(int fd, const void* data, std::size_t n) {
@@ -88,25 +102,28 @@ bool sendOutput(int fd, const PoissonOutput& out) {
            writeAll(fd, out.triangles.data(), nt * 12);
 }
 
-bool receiveOutput(int fd, PoissonOutput& out) {
+Read receiveOutput(int fd, PoissonOutput& out, const core::Progress& progress) {
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::milliseconds(kWorkerTimeoutMs);
     std::uint64_t nv = 0, nt = 0;
-    if (!readAll(fd, &nv, 8, deadline) || nv > (1ull << 28)) return false;
+    if (const Read r = readAll(fd, &nv, 8, deadline, progress); r != Read::ok) return r;
+    if (nv > (1ull << 28)) return Read::failed;
     out.vertices.resize(nv);
-    if (!readAll(fd, out.vertices.data(), nv * 12, deadline) || !readAll(fd, &nt, 8, deadline) ||
-        nt > (1ull << 28))
-        return false;
+    if (const Read r = readAll(fd, out.vertices.data(), nv * 12, deadline, progress); r != Read::ok)
+        return r;
+    if (const Read r = readAll(fd, &nt, 8, deadline, progress); r != Read::ok) return r;
+    if (nt > (1ull << 28)) return Read::failed;
     out.triangles.resize(nt);
-    return readAll(fd, out.triangles.data(), nt * 12, deadline);
+    return readAll(fd, out.triangles.data(), nt * 12, deadline, progress);
 }
 
 // The worker is a fork of this process: it has the input already, and starts in a few ms where
 // starting the executable again took 0.5-1 s (loading and relocating its libraries). Only the
 // forking thread lives on in the child; it runs the reconstruction (its own copy of PCL's static
 // state, reset by the reconstruction), writes the mesh to the pipe and leaves by _exit (no
-// destructors, no Qt, no stdio flush).
-std::optional<PoissonOutput> inWorker(const PoissonInput& in) {
+// destructors, no Qt, no stdio flush). On cancel the worker is killed and reaped, then
+// CancelledError thrown.
+std::optional<PoissonOutput> inWorker(const PoissonInput& in, const core::Progress& progress) {
     int fromChild[2];
     if (::pipe2(fromChild, O_CLOEXEC) != 0) return std::nullopt;
     const pid_t pid = ::fork();
@@ -119,35 +136,46 @@ std::optional<PoissonOutput> inWorker(const PoissonInput& in) {
     }
     ::close(fromChild[1]);
     std::optional<PoissonOutput> out;
+    bool cancelled = false;
     if (pid > 0) {
         PoissonOutput o;
-        if (receiveOutput(fromChild[0], o))
+        const Read r = receiveOutput(fromChild[0], o, progress);
+        if (r == Read::ok)
             out = std::move(o);
         else
-            ::kill(pid, SIGKILL);  // failed or timed out: no worker left behind
+            ::kill(pid, SIGKILL);  // failed, timed out or cancelled: no worker left behind
+        cancelled = r == Read::cancelled;
         int status = 0;
         while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
         }
         if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) out.reset();
     }
     ::close(fromChild[0]);
+    if (cancelled) throw CancelledError();
     return out;
 }
 
 }  // namespace
 
-PoissonOutput poissonInProcess(const PoissonInput& input) {
-    std::lock_guard lock(turn());
-    return reconstruct(input);
+PoissonOutput poissonInProcess(const PoissonInput& input, core::Progress& progress) {
+    std::unique_lock lock(turn(), std::defer_lock);
+    while (!lock.try_lock_for(std::chrono::milliseconds(kCancelPollMs))) progress.throwIfCancelled();
+    progress.throwIfCancelled();
+    PoissonOutput out = reconstruct(input);  // the one uninterruptible PCL call
+    progress.throwIfCancelled();
+    return out;
 }
 
-PoissonOutput poissonAnywhere(const PoissonInput& input) {
-    {
+PoissonOutput poissonAnywhere(const PoissonInput& input, core::Progress& progress) {
+    progress.throwIfCancelled();
+    // Nobody can cancel: this process's turn when it is free (no fork). A caller that can cancel
+    // gets the worker, which can be stopped.
+    if (&progress == &core::Progress::none()) {
         std::unique_lock lock(turn(), std::try_to_lock);
         if (lock.owns_lock()) return reconstruct(input);
     }
-    if (auto out = inWorker(input)) return *out;
-    return poissonInProcess(input);
+    if (auto out = inWorker(input, progress)) return *out;
+    return poissonInProcess(input, progress);
 }
 
 }  // namespace pedis::surface

@@ -94,8 +94,8 @@ private slots:
         // With a tolerance of one view: the same too, and a superset of the strict hull.
         {
             const Eigen::AlignedBox3d box(Eigen::Vector3d(-160, 0, -150), Eigen::Vector3d(160, 90, 150));
-            const VoxelGrid fast = carveVolume(views, box, 2.0, std::nan(""), {}, 1);
-            QVERIFY(fast.filled == carveVolumeReference(views, box, 2.0, std::nan(""), {}, 1).filled);
+            const VoxelGrid fast = carveVolume(views, box, 2.0, std::nan(""), 1);
+            QVERIFY(fast.filled == carveVolumeReference(views, box, 2.0, std::nan(""), 1).filled);
             QVERIFY(fast.count() > carveVolume(views, box, 2.0).count());
         }
         // Clipped below the platform: the same too.

@@ -316,17 +316,16 @@ CameraTowerCalibration calibrateCamera(const acquisition::AveragedView& view,
 
 TowerCalibration calibrateTower(const acquisition::AveragedCapture& capture,
                                 const TowerCalibrationOptions& o, const calibration::TowerBlock& block,
-                                const std::function<void(double)>& progress,
-                                const std::function<bool()>& cancelled) {
+                                core::Progress& progress) {
     if (capture.views.empty())
         throw Error(QStringLiteral("the tower capture of '%1' has no cameras").arg(capture.session));
     TowerCalibration out;
     double sum = 0;
     for (std::size_t i = 0; i < capture.views.size(); ++i) {
-        if (cancelled && cancelled()) throw CancelledError();
+        progress.throwIfCancelled();
         out.cameras.push_back(calibrateCamera(capture.views[i], o, block));
         for (const auto& m : out.cameras.back().marks) sum += m.residual_mm;
-        if (progress) progress(double(i + 1) / double(capture.views.size()));
+        progress.report(double(i + 1) / double(capture.views.size()));
     }
     out.meanResidual_mm = sum / double(5 * out.cameras.size());
     return out;
@@ -482,8 +481,7 @@ QString TowerCalibrationStage::validate() const {
 std::shared_ptr<const TowerCalibration> TowerCalibrationStage::compute(core::StageContext& ctx) const {
     auto capture = ctx.input<acquisition::AveragedCapture>("capture");
     ctx.throwIfCancelled();
-    auto out = std::make_shared<TowerCalibration>(calibrateTower(
-        *capture, options_, {}, [&](double f) { ctx.report(f); }, [&] { return ctx.isCancelled(); }));
+    auto out = std::make_shared<TowerCalibration>(calibrateTower(*capture, options_, {}, ctx));
     ctx.report(1.0);
     return out;
 }
@@ -538,11 +536,10 @@ std::shared_ptr<const TowerCalibration> SessionTowerCalibrationStage::compute(
     ao.capture = QStringLiteral("calibration/tower");
     ao.maxFrames = options_.maxFrames;
     ctx.report(0.0, QStringLiteral("averaging the tower frames"));
-    const acquisition::AveragedCapture tower = acquisition::averageCapture(ao);
+    core::SubProgress averaging(ctx, 0.0, 0.3), calibrating(ctx, 0.3, 1.0);
+    const acquisition::AveragedCapture tower = acquisition::averageCapture(ao, averaging);
     ctx.throwIfCancelled();
-    auto out = std::make_shared<TowerCalibration>(calibrateTower(
-        tower, options_, {}, [&](double f) { ctx.report(0.3 + 0.7 * f); },
-        [&] { return ctx.isCancelled(); }));
+    auto out = std::make_shared<TowerCalibration>(calibrateTower(tower, options_, {}, calibrating));
     out->source = QStringLiteral("tower frames");
     ctx.report(1.0,
                  QStringLiteral("calibrated from the session's tower frames, mean residual %1 mm")

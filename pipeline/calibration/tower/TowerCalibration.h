@@ -131,8 +131,7 @@ CameraTowerCalibration calibrateCamera(const acquisition::AveragedView& view,
 TowerCalibration calibrateTower(const acquisition::AveragedCapture& capture,
                                 const TowerCalibrationOptions& o,
                                 const calibration::TowerBlock& block = {},
-                                const std::function<void(double)>& progress = {},
-                                const std::function<bool()>& cancelled = {});
+                                core::Progress& progress = core::Progress::none());
 
 /// Replaces each view's T_world_camera by the calibrated one (matched by camera name). Throws
 /// pedis::Error when a view has no calibration or its serial differs from the calibrated one.

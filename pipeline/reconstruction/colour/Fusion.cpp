@@ -146,8 +146,7 @@ DepthView depthViewOf(const geometry::Camera& camera, const geometry::PointCloud
     return v;
 }
 
-RgbdFeetData loadSessionRgbdFeet(const SessionRgbdOptions& o,
-                                 const std::function<bool()>& cancelled) {
+RgbdFeetData loadSessionRgbdFeet(const SessionRgbdOptions& o, core::Progress& progress) {
     RgbdFeetData out;
     const auto hullOnly = [&](const QString& why) {
         out.available = false;
@@ -175,6 +174,7 @@ RgbdFeetData loadSessionRgbdFeet(const SessionRgbdOptions& o,
         cameras[cam.name] = cam;
     }
     for (auto it = files.begin(); it != files.end(); ++it) {  // sorted by camera name
+        progress.throwIfCancelled();
         const QString path = QDir(o.session).filePath(it.value().toString());
         try {
             clouds.clouds.push_back(io::readCloud(path));
@@ -194,8 +194,7 @@ RgbdFeetData loadSessionRgbdFeet(const SessionRgbdOptions& o,
     if (clouds.viewpoints_mm.size() != clouds.clouds.size()) clouds.viewpoints_mm.clear();
     out.views = clouds.clouds.size();
     try {
-        out.feet = reconstruction::registerFeet(clouds, reconstruction::RegisterFeetOptions{}, {},
-                                                cancelled);
+        out.feet = reconstruction::registerFeet(clouds, reconstruction::RegisterFeetOptions{}, progress);
     } catch (const CancelledError&) {
         throw;
     } catch (const Error& e) {
@@ -223,7 +222,7 @@ QString SessionRgbdStage::title() const {
 std::shared_ptr<const RgbdFeetData> SessionRgbdStage::compute(core::StageContext& ctx) const {
     ctx.report(0.05, QStringLiteral("reading the RGB-D clouds"));
     auto out = std::make_shared<RgbdFeetData>(
-        loadSessionRgbdFeet(options_, [&] { return ctx.isCancelled(); }));
+        loadSessionRgbdFeet(options_, ctx));
     ctx.report(1.0, out->message);
     return out;
 }
@@ -407,14 +406,14 @@ std::shared_ptr<const geometry::MeshData> FusedMeshStage::compute(core::StageCon
         // for this pipeline (README).
         po.samplesPerNode = 2;
         po.refineRadius_mm = 0;
-        out->mesh = surface::poissonMesh(in->cloud, po);
+        out->mesh = surface::poissonMesh(in->cloud, po, SIZE_MAX, ctx);
     } else {
         surface::HoppeOptions ho;
         ho.neighbourhoodSize = options_.neighbourhoodSize;
         ho.sampleSpacing_mm = options_.sampleSpacing_mm;
         ho.clampToPlatform = options_.clampToPlatform;
         ho.platformY_mm = options_.platformY_mm;
-        out->mesh = surface::hoppeSurface(in->cloud, ho);
+        out->mesh = surface::hoppeSurface(in->cloud, ho, ctx);
     }
     out->source = QStringLiteral("%1 surface of the %2 cloud")
                       .arg(method == QLatin1String("poisson") ? QStringLiteral("Poisson")

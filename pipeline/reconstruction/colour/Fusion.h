@@ -54,7 +54,7 @@ struct SessionRgbdOptions {
 /// off, or clouds that the registration rejects (e.g. one foot only, outside the platform) give
 /// available = false and a message saying so; only an unreadable session.json throws.
 RgbdFeetData loadSessionRgbdFeet(const SessionRgbdOptions& options,
-                                 const std::function<bool()>& cancelled = {});
+                                 core::Progress& progress = core::Progress::none());
 
 /// Stage "reconstruction.session_rgbd": no input, output RgbdFeetData.
 class SessionRgbdStage

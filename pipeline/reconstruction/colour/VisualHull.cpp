@@ -10,12 +10,11 @@
 #include <QJsonArray>
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
-#include <thread>
 
 #include "calibration/linegrid/LineGridCalibration.h"
 #include "core/Error.h"
+#include "core/Progress.h"
 #include "render/Rasterizer.h"
 
 namespace pedis::reconstruction {
@@ -52,27 +51,14 @@ geometry::VoxelGrid emptyGrid(const std::vector<CarveView>& views, const Eigen::
     return g;
 }
 
-// Runs row(j, k) for every row of voxels along x on two threads, slices handed out in turn;
-// `cancelled` polled per slice.
-void forEachRow(const geometry::VoxelGrid& g, const std::function<bool()>& cancelled, const std::function<void(int, int)>& row) {
-    std::atomic<int> nextSlice{0};
-    std::atomic<bool> stop{false};
-    const auto worker = [&] {
-        for (int k; (k = nextSlice.fetch_add(1)) < g.dims.z();) {
-            if (stop.load()) return;
-            if (cancelled && cancelled()) {
-                stop = true;
-                return;
-            }
+// Runs row(j, k) for every row of voxels along x, slices handed out in turn to the caller and
+// the free threads of progress.pool(); the cancel polled per slice. Every row writes its own
+// voxels only: the result does not depend on the threads.
+void forEachRow(const geometry::VoxelGrid& g, core::Progress& progress, const std::function<void(int, int)>& row) {
+    core::parallelFor(progress, g.dims.z(), [&](int k0, int k1) {
+        for (int k = k0; k < k1; ++k)
             for (int j = 0; j < g.dims.y(); ++j) row(j, k);
-        }
-    };
-    const unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-    if (stop.load()) throw CancelledError();
+    });
 }
 
 // Per view, over the image rectangle `roi`: for every pixel, a lower bound of the chessboard
@@ -125,9 +111,9 @@ cv::Rect projectedRect(const geometry::Matrix34& M, const Eigen::AlignedBox3d& b
 }  // namespace
 
 geometry::VoxelGrid carveVolumeReference(const std::vector<CarveView>& views, const Eigen::AlignedBox3d& box, double s, double minY,
-                               const std::function<bool()>& cancelled, int tolerance) {
+                               int tolerance, core::Progress& progress) {
     geometry::VoxelGrid g = emptyGrid(views, box, s);
-    forEachRow(g, cancelled, [&](int j, int k) {
+    forEachRow(g, progress, [&](int j, int k) {
         const Eigen::Vector3d row0 = g.centre(0, j, k);
         if (!std::isnan(minY) && row0.y() < minY) return;
         std::uint8_t* out = &g.filled[g.index(0, j, k)];
@@ -145,22 +131,18 @@ geometry::VoxelGrid carveVolumeReference(const std::vector<CarveView>& views, co
 }
 
 geometry::VoxelGrid carveVolume(const std::vector<CarveView>& views, const Eigen::AlignedBox3d& box, double s, double minY,
-                      const std::function<bool()>& cancelled, int tolerance) {
+                      int tolerance, core::Progress& progress) {
     geometry::VoxelGrid g = emptyGrid(views, box, s);
-    // Distance images, one view per thread.
+    // Distance images, one view per chunk (on the pool's free threads).
     std::vector<ClassDistance> dist(views.size());
     {
         const Eigen::AlignedBox3d centres(g.centre(0, 0, 0), g.centre(g.dims.x() - 1, g.dims.y() - 1, g.dims.z() - 1));
-        std::atomic<std::size_t> next{0};
-        const auto work = [&] {
-            for (std::size_t c; (c = next.fetch_add(1)) < views.size();) {
-                const io::GrayImage& m = *views[c].silhouette;
-                dist[c] = classDistance(m, projectedRect(views[c].M, centres, m.width, m.height));
+        core::parallelFor(progress, int(views.size()), [&](int c0, int c1) {
+            for (int c = c0; c < c1; ++c) {
+                const io::GrayImage& m = *views[std::size_t(c)].silhouette;
+                dist[std::size_t(c)] = classDistance(m, projectedRect(views[std::size_t(c)].M, centres, m.width, m.height));
             }
-        };
-        std::thread other(work);
-        work();
-        other.join();
+        });
     }
     const int nx = g.dims.x();
     // Along a row of voxels each view's projection (u(i), v(i)) is monotonic in i (a ratio of
@@ -169,7 +151,7 @@ geometry::VoxelGrid carveVolume(const std::vector<CarveView>& views, const Eigen
     // voxel in between rounds to a pixel of the same class: its voxels take voxel i's answer
     // without being projected. Voxel i itself is projected exactly as carveVolumeReference does,
     // so the result is the same voxel for voxel.
-    forEachRow(g, cancelled, [&](int j, int k) {
+    forEachRow(g, progress, [&](int j, int k) {
         const Eigen::Vector3d row0 = g.centre(0, j, k);
         if (!std::isnan(minY) && row0.y() < minY) return;
         thread_local std::vector<std::uint8_t> rowIn;
@@ -235,7 +217,8 @@ geometry::VoxelGrid carveVolume(const std::vector<CarveView>& views, const Eigen
     return g;
 }
 
-Eigen::AlignedBox3d silhouetteBoundingVolume(const std::vector<CarveView>& views, int margin) {
+Eigen::AlignedBox3d silhouetteBoundingVolume(const std::vector<CarveView>& views, int margin,
+                                             core::Progress& progress) {
     if (views.size() < 2) throw Error(QStringLiteral("the bounding volume needs at least two views"));
     // Centroid ray of each silhouette; the point nearest to all rays (least squares).
     Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
@@ -278,7 +261,8 @@ Eigen::AlignedBox3d silhouetteBoundingVolume(const std::vector<CarveView>& views
     Eigen::AlignedBox3d box(centre - Eigen::Vector3d::Constant(R), centre + Eigen::Vector3d::Constant(R));
     for (int attempt = 0; attempt < 4; ++attempt) {
         const double coarse = box.sizes().maxCoeff() / 48;
-        const geometry::VoxelGrid g = carveVolumeReference(views, box, coarse);
+        const geometry::VoxelGrid g =
+            carveVolumeReference(views, box, coarse, std::numeric_limits<double>::quiet_NaN(), 0, progress);
         Eigen::Vector3i lo = g.dims, hi = -Eigen::Vector3i::Ones();
         for (int k = 0; k < g.dims.z(); ++k)
             for (int j = 0; j < g.dims.y(); ++j)
@@ -492,12 +476,12 @@ std::shared_ptr<const HullData> CarveStage::compute(core::StageContext& ctx) con
     ctx.report(0.05, QStringLiteral("bounding volume"));
     QElapsedTimer t;
     t.start();
-    Eigen::AlignedBox3d box = silhouetteBoundingVolume(views);
+    Eigen::AlignedBox3d box = silhouetteBoundingVolume(views, 2, ctx);
     const double minY = options_.clipBelowPlatform ? options_.platformY_mm : std::numeric_limits<double>::quiet_NaN();
     if (options_.clipBelowPlatform) box.min().y() = std::max(box.min().y(), options_.platformY_mm);
     ctx.report(0.2, QStringLiteral("carving"));
     auto out = std::make_shared<HullData>();
-    out->grid = carveVolume(views, box, options_.voxel_mm, minY, [&] { return ctx.isCancelled(); });
+    out->grid = carveVolume(views, box, options_.voxel_mm, minY, 0, ctx);
     out->carve_s = t.elapsed() / 1000.0;
     for (const CarveView& v : views) out->cameras.push_back(v.camera);
     if (options_.reprojectionCheck) {

@@ -37,24 +37,27 @@ struct CarveView {
 /// meet (least squares) at the object's centre, the silhouettes' extreme points (farthest from
 /// their centroid) give its radius, and a coarse carve in that box (enlarged when the object
 /// touches it) shrinks it to the hull's extent plus `margin` coarse voxels. Throws pedis::Error
-/// for fewer than 2 views or silhouettes that do not intersect.
-Eigen::AlignedBox3d silhouetteBoundingVolume(const std::vector<CarveView>& views, int margin = 2);
+/// for fewer than 2 views or silhouettes that do not intersect. The coarse carves run on
+/// progress.pool() (core::parallelFor) and poll its cancel.
+Eigen::AlignedBox3d silhouetteBoundingVolume(const std::vector<CarveView>& views, int margin = 2,
+                                             core::Progress& progress = core::Progress::none());
 
 /// Carves `box` at `voxel_mm` (voxel centres inside the box): a voxel stays when its centre
 /// projects (nearest pixel) inside every silhouette. Voxels projecting outside an image are
 /// carved (every camera of the rig sees the working volume). `minY` clips voxels below a plane
-/// y = minY (the platform; NaN: none). `cancelled` is polled per slice. Two threads. Skips runs
+/// y = minY (the platform; NaN: none). Slices of the grid are spread over progress.pool()
+/// (core::parallelFor; serial without one) and the cancel is polled per slice. Skips runs
 /// of voxels whose pixels are provably of one class (distance transforms of the silhouettes):
 /// the same voxels as carveVolumeReference, many times faster.
 /// `tolerance`: a voxel also stays when at most this many views see it outside their
 /// silhouette (0: the strict intersection of every view's cone).
 geometry::VoxelGrid carveVolume(const std::vector<CarveView>& views, const Eigen::AlignedBox3d& box, double voxel_mm,
-                      double minY = std::numeric_limits<double>::quiet_NaN(),
-                      const std::function<bool()>& cancelled = {}, int tolerance = 0);
+                      double minY = std::numeric_limits<double>::quiet_NaN(), int tolerance = 0,
+                      core::Progress& progress = core::Progress::none());
 /// The definition: every voxel projected through every view.
 geometry::VoxelGrid carveVolumeReference(const std::vector<CarveView>& views, const Eigen::AlignedBox3d& box, double voxel_mm,
-                               double minY = std::numeric_limits<double>::quiet_NaN(),
-                               const std::function<bool()>& cancelled = {}, int tolerance = 0);
+                               double minY = std::numeric_limits<double>::quiet_NaN(), int tolerance = 0,
+                               core::Progress& progress = core::Progress::none());
 
 /// 6-connected components of the filled voxels, largest first: a label per voxel (0 = empty).
 std::vector<int> labelComponents(const geometry::VoxelGrid& grid, std::vector<std::size_t>* sizes);

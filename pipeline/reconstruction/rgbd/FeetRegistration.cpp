@@ -2,8 +2,10 @@
 
 #include <QCoreApplication>
 #include <QStringList>
+#include <atomic>
 #include <cmath>
-#include <future>
+#include <exception>
+#include <numeric>
 
 #include <pcl/common/transforms.h>
 #include <pcl/features/normal_3d.h>
@@ -15,6 +17,7 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/surface/mls.h>
 
+#include "core/Progress.h"
 #include "geometry/PclPointSearch.h"
 #include "geometry/PointIndex.h"
 
@@ -84,11 +87,16 @@ double overlapOf(const Xyz& source, const geometry::PointIndex& target, double d
 /// for the points of a view that the model does not cover), in a PointIndex of the target built
 /// once per target (the ICP is given an empty search it must not rebuild: see
 /// alignCoarseThenFine).
+///
+/// The search runs once per ICP iteration: it is also where the cancel is polled (one iteration
+/// takes a few ms), by throwing CancelledError out of PCL's align().
 template <class Point>
 class BoundedCorrespondences
     : public pcl::registration::CorrespondenceEstimation<Point, Point, float> {
   public:
+    explicit BoundedCorrespondences(const core::Progress* progress = nullptr) : progress_(progress) {}
     void determineCorrespondences(pcl::Correspondences& pairs, double maxDistance) override {
+        if (progress_) progress_->throwIfCancelled();
         pairs.clear();
         if (!this->target_ || !pcl::PCLBase<Point>::initCompute()) return;
         if (!index_ || indexed_ != this->target_.get() || indexedSize_ != this->target_->size()) {
@@ -110,9 +118,26 @@ class BoundedCorrespondences
     }
 
   private:
+    const core::Progress* progress_ = nullptr;
     std::shared_ptr<const geometry::PointIndex> index_;
     const void* indexed_ = nullptr;
     std::size_t indexedSize_ = 0;
+};
+
+/// PclPointSearch that keeps its index when given the same cloud again (no indices): MLS run in
+/// chunks of points calls setInputCloud with its whole input once per chunk.
+template <class PointT>
+class IndexedOnce : public geometry::PclPointSearch<PointT> {
+    using Base = geometry::PclPointSearch<PointT>;
+    using Search = pcl::search::Search<PointT>;
+
+  public:
+    using Base::Base;
+    void setInputCloud(const typename Search::PointCloudConstPtr& cloud,
+                       const typename Search::IndicesConstPtr& indices = {}) override {
+        if (cloud && cloud == this->input_ && !indices && !this->indices_) return;
+        Base::setInputCloud(cloud, indices);
+    }
 };
 
 std::vector<Eigen::Vector3f> transformed(const std::vector<Eigen::Vector3f>& pts, const Eigen::Matrix4d& T) {
@@ -127,9 +152,10 @@ std::vector<Eigen::Vector3f> transformed(const std::vector<Eigen::Vector3f>& pts
 // ICP at the coarse, then the fine correspondence distance, starting from and updating T.
 template <class Icp, class CloudPtr>
 bool alignCoarseThenFine(Icp& icp, const CloudPtr& source, const CloudPtr& target,
-                         const RegisterFeetOptions& o, Eigen::Matrix4f& T) {
+                         const RegisterFeetOptions& o, Eigen::Matrix4f& T,
+                         const core::Progress& progress) {
     using Point = typename std::remove_reference_t<decltype(*source)>::PointType;
-    icp.setCorrespondenceEstimation(std::make_shared<BoundedCorrespondences<Point>>());
+    icp.setCorrespondenceEstimation(std::make_shared<BoundedCorrespondences<Point>>(&progress));
     icp.setInputSource(source);
     icp.setInputTarget(target);
     // The correspondences search their own index: PCL must not build its k-d tree of the target.
@@ -158,8 +184,8 @@ bool alignCoarseThenFine(Icp& icp, const CloudPtr& source, const CloudPtr& targe
 geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views,
                                   const std::vector<QString>& cameras, const QString& foot,
                                   const RegisterFeetOptions& o, std::vector<ViewRegistration>& diag,
-                                  const std::function<bool()>& cancelled,
-                                  const std::vector<Eigen::Vector3f>& viewpoints_mm) {
+                                  const std::vector<Eigen::Vector3f>& viewpoints_mm,
+                                  core::Progress& progress) {
     const std::size_t n = views.size();
     std::size_t ref = std::size_t(std::max(0, o.referenceCamera - 1));
     if (ref >= n || views[ref].size() < std::size_t(o.minFootPoints)) {
@@ -169,7 +195,10 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
             if (views[i].size() > views[ref].size()) ref = i;
     }
     std::vector<Xyz::Ptr> down(n);
-    for (std::size_t i = 0; i < n; ++i) down[i] = voxel(toPcl(views[i].points_mm), o.voxel_mm);
+    for (std::size_t i = 0; i < n; ++i) {
+        progress.throwIfCancelled();
+        down[i] = voxel(toPcl(views[i].points_mm), o.voxel_mm);
+    }
 
     std::vector<Eigen::Matrix4d> corr(n, Eigen::Matrix4d::Identity());
     std::vector<bool> done(n, false);
@@ -180,7 +209,10 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
     std::vector<Pn::Ptr> downN(n);
     Pn::Ptr modelN(new Pn);
     if (o.pointToPlane) {
-        for (std::size_t i = 0; i < n; ++i) downN[i] = withNormals(down[i], normalRadius);
+        for (std::size_t i = 0; i < n; ++i) {
+            progress.throwIfCancelled();
+            downN[i] = withNormals(down[i], normalRadius);
+        }
         *modelN = *downN[ref];
     }
     done[ref] = true;
@@ -192,7 +224,7 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
         diag.push_back(r);
     }
     for (std::size_t step = 1; step < n; ++step) {
-        if (cancelled && cancelled()) throw CancelledError();
+        progress.throwIfCancelled();
         const geometry::PointIndex modelTree = geometry::PointIndex::of(*model);
         // The adjacent view: the unregistered one overlapping the model most.
         std::size_t next = n;
@@ -215,10 +247,10 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
         bool converged = true;
         if (o.pointToPlane) {
             pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal> icp;
-            converged = alignCoarseThenFine(icp, downN[next], modelN, o, T);
+            converged = alignCoarseThenFine(icp, downN[next], modelN, o, T, progress);
         } else {
             pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
-            converged = alignCoarseThenFine(icp, down[next], model, o, T);
+            converged = alignCoarseThenFine(icp, down[next], model, o, T, progress);
         }
         Xyz moved;
         pcl::transformPointCloud(*down[next], moved, T);
@@ -253,6 +285,7 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
 
     // Merge the full-resolution views with their corrections; the platform and reflections
     // are cut again in the corrected (reference) frame.
+    progress.throwIfCancelled();
     Xyz::Ptr all(new Xyz);
     std::vector<int> viewOf;  // which view each merged point came from (normal orientation)
     for (std::size_t i = 0; i < n; ++i)
@@ -262,6 +295,7 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
                 viewOf.push_back(int(i));
             }
     Xyz::Ptr thin = voxel(all, o.outputVoxel_mm);
+    progress.throwIfCancelled();
     if (o.outlierMinNeighbours > 0 && !thin->empty()) {
         // Stray points (reflections the IR mask missed, mixed pixels) are isolated: the hole
         // filling takes the top and the sole from the extreme points, so drop them first.
@@ -277,6 +311,7 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
                 kept->push_back(p);
         thin = kept;
     }
+    progress.throwIfCancelled();
 
     geometry::PointCloud out;
     out.frame = QStringLiteral("world");
@@ -284,15 +319,30 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
     if (o.smooth && thin->size() > 10) {
         pcl::MovingLeastSquares<pcl::PointXYZ, pcl::PointNormal> mls;
         mls.setInputCloud(thin);
-        mls.setSearchMethod(std::make_shared<geometry::PclPointSearch<pcl::PointXYZ>>(false));
+        mls.setSearchMethod(std::make_shared<IndexedOnce<pcl::PointXYZ>>(false));
         mls.setSearchRadius(o.mlsRadius_mm);
         mls.setPolynomialOrder(o.mlsOrder);
         mls.setComputeNormals(true);
         mls.setNumberOfThreads(1);
-        mls.process(result);
+        // In chunks of points with a cancel check between (~20-50 ms each): every point's fit
+        // reads the whole input cloud (searched in full, the index built once), and process()
+        // appends the points of its indices in their order, so the chunks' outputs joined in
+        // order are one process() call's output, point for point.
+        constexpr int kMlsChunk = 1000;
+        const int total = int(thin->size());
+        for (int begin = 0; begin < total; begin += kMlsChunk) {
+            progress.throwIfCancelled();
+            pcl::IndicesPtr chunk(new pcl::Indices(std::size_t(std::min(kMlsChunk, total - begin))));
+            std::iota(chunk->begin(), chunk->end(), begin);
+            mls.setIndices(chunk);
+            Pn part;
+            mls.process(part);
+            result += part;
+        }
     } else if (!thin->empty()) {
         result = *withNormals(thin, std::max(3.0 * o.outputVoxel_mm, 4.0));
     }
+    progress.throwIfCancelled();
     // Outward normals. A camera sees only surface that faces it, so the true normal of a point
     // makes a positive cosine with the direction to the (registered) centre of the camera whose
     // view it came from. After merging and smoothing a point has no single view: its nearest
@@ -407,9 +457,9 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
 }
 
 FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeetOptions& o,
-                        const std::function<void(double)>& progress, const std::function<bool()>& cancelled) {
+                        core::Progress& progress) {
     const SplitFeet split = splitFeet(clouds, o);
-    if (progress) progress(0.1);
+    progress.report(0.1);
     FeetClouds out;
     // Camera centres in the order of split.cameras (for normal orientation).
     std::vector<Eigen::Vector3f> viewpoints;
@@ -417,27 +467,33 @@ FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeet
         for (std::size_t i = 0; i < clouds.cameras.size() && i < clouds.viewpoints_mm.size(); ++i)
             if (clouds.cameras[i] == cam) viewpoints.push_back(clouds.viewpoints_mm[i]);
     if (viewpoints.size() != split.cameras.size()) viewpoints.clear();
-    // The two feet are independent: the right one on a second thread, the left one here.
-    // A foot left out by the `feet` option stays empty.
+    // The two feet are independent: one chunk each of parallelFor (both at once when the pool
+    // has a free thread), each writing only its own results. A foot left out by the `feet`
+    // option stays empty. A foot's error is rethrown after both ended, the left foot's first.
     const bool withLeft = o.feet != QLatin1String("right"), withRight = o.feet != QLatin1String("left");
     std::vector<ViewRegistration> rightDiagnostics;
-    auto right = std::async(std::launch::async, [&] {
-        return withRight ? registerFoot(split.right, split.cameras, QStringLiteral("right"), o,
-                                        rightDiagnostics, cancelled, viewpoints)
-                         : geometry::PointCloud{};
+    std::exception_ptr failed[2];
+    std::atomic<int> feetDone{0};
+    core::parallelFor(progress, 2, [&](int begin, int end) {
+        for (int foot = begin; foot < end; ++foot) {
+            try {
+                if (foot == 0 && withLeft)
+                    out.left = registerFoot(split.left, split.cameras, QStringLiteral("left"), o,
+                                            out.diagnostics, viewpoints, progress);
+                else if (foot == 1 && withRight)
+                    out.right = registerFoot(split.right, split.cameras, QStringLiteral("right"), o,
+                                             rightDiagnostics, viewpoints, progress);
+            } catch (...) {
+                failed[foot] = std::current_exception();
+                continue;
+            }
+            progress.report(0.1 + 0.45 * (feetDone.fetch_add(1) + 1));
+        }
     });
-    try {
-        if (withLeft)
-            out.left = registerFoot(split.left, split.cameras, QStringLiteral("left"), o, out.diagnostics,
-                                    cancelled, viewpoints);
-    } catch (...) {
-        try { right.get(); } catch (...) {}  // let the other foot finish before unwinding
-        throw;
-    }
-    if (progress) progress(0.55);
-    out.right = right.get();
+    for (const std::exception_ptr& e : failed)
+        if (e) std::rethrow_exception(e);
     out.diagnostics.insert(out.diagnostics.end(), rightDiagnostics.begin(), rightDiagnostics.end());
-    if (progress) progress(1.0);
+    progress.report(1.0);
     return out;
 }
 
@@ -463,8 +519,7 @@ QString RegisterFeetStage::validate() const {
 std::shared_ptr<const FeetClouds> RegisterFeetStage::compute(core::StageContext& ctx) const {
     auto clouds = ctx.input<geometry::CameraClouds>("clouds");
     ctx.throwIfCancelled();
-    return std::make_shared<FeetClouds>(registerFeet(
-        *clouds, options_, [&](double f) { ctx.report(f); }, [&] { return ctx.isCancelled(); }));
+    return std::make_shared<FeetClouds>(registerFeet(*clouds, options_, ctx));
 }
 
 }  // namespace pedis::reconstruction

@@ -147,9 +147,10 @@ struct FeetClouds : core::Data {
     QString summary() const override;
 };
 
+/// Both feet at once when progress.pool() has a free thread (core::parallelFor). Cancel: polled
+/// per view, per ICP iteration and per chunk of 1000 points of the MLS (core/Progress.h).
 FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeetOptions& options,
-                        const std::function<void(double)>& progress = {},
-                        const std::function<bool()>& cancelled = {});
+                        core::Progress& progress = core::Progress::none());
 
 /// Stage "reconstruction.register_feet": input "clouds" (geometry::CameraClouds), output FeetClouds.
 class RegisterFeetStage : public core::TypedStage<RegisterFeetStage, RegisterFeetOptions, FeetClouds> {
