@@ -577,11 +577,10 @@ int cmdSimulate(const QStringList& args) {
         throw UsageError_{QStringLiteral("simulate: --frames must be 1-600")};
     QElapsedTimer timer;
     timer.start();
-    const auto progress = [](double f, const QString& m) {
+    core::CallbackProgress progress([](double f, const QString& m) {
         QTextStream err(stderr);
         err << QStringLiteral("\r%1 % %2").arg(int(f * 100), 3).arg(m, -40) << Qt::flush;
-        return true;
-    };
+    });
     if (kind == "foot-rgbd") {
         simulation::RgbdSimOptions o;
         o.frames = frames;
@@ -615,26 +614,26 @@ int cmdSimulate(const QStringList& args) {
         applySets(fusion.noise, rgbdRest, "", &unknown);
         if (!unknown.isEmpty())
             throw UsageError_{QStringLiteral("simulate: unknown option(s) %1").arg(unknown.join(", "))};
-        progress(0.0, QStringLiteral("building the phantom"));
+        progress.report(0.0, QStringLiteral("building the phantom"));
         const measurement::FootPair feet =
             !p.isSet("phantom")     ? simulation::makeFootPair(phantom)
             : p.isSet("phantom-pose") ? measurement::placeFootMesh(io::readMesh(p.value("phantom")), p.value("phantom"),
                                                                   io::readPose4x4(p.value("phantom-pose")))
                                       : measurement::placeFootMesh(io::readMesh(p.value("phantom")), p.value("phantom"),
                                                                   phantom.feetGap_mm);
-        progress(0.3, QStringLiteral("rendering five colour cameras"));
+        progress.report(0.3, QStringLiteral("rendering five colour cameras"));
         if (kind == "foot-color-rgbd") simulation::colour::writeColourRgbdSession(p.value("out"), feet, o, fusion, seed);
         else simulation::colour::writeColourFeetSession(p.value("out"), feet, o, seed);
-        progress(1.0, QStringLiteral("done"));
+        progress.report(1.0, QStringLiteral("done"));
     } else if (kind == "wound") {
         simulation::wound::WoundSimOptions o;
         QStringList unknown;
         applySets(o, p.values("set"), "", &unknown);
         if (!unknown.isEmpty())
             throw UsageError_{QStringLiteral("simulate: unknown option(s) %1").arg(unknown.join(", "))};
-        progress(0.0, QStringLiteral("rendering the wound photos and the chessboard"));
+        progress.report(0.0, QStringLiteral("rendering the wound photos and the chessboard"));
         simulation::wound::writeWoundSession(p.value("out"), o, seed);
-        progress(1.0, QStringLiteral("done"));
+        progress.report(1.0, QStringLiteral("done"));
     } else {
         throw UsageError_{QStringLiteral("simulate: unknown kind '%1'; choose foot-rgbd, foot-color, foot-color-rgbd or wound").arg(kind)};
     }

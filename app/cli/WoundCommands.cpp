@@ -91,10 +91,9 @@ int woundTrain(const QStringList& args) {
     o.attribution = p.value("attribution");
     QElapsedTimer timer;
     timer.start();
-    const auto progress = [](double f, const QString& m) {
+    core::CallbackProgress progress([](double f, const QString& m) {
         QTextStream(stderr) << QStringLiteral("\r%1 % %2").arg(int(f * 100), 3).arg(m, -50) << Qt::flush;
-        return true;
-    };
+    });
     const segmentation::WoundKnowledge k = segmentation::trainWoundKnowledge(images, masks, o, progress);
     segmentation::saveWoundKnowledge(k, p.value("out"));
     {

@@ -575,7 +575,7 @@ GirthResult girthNear(const TriangleMesh& mesh, const Vector3d& point, const Vec
 /// and a point Px moving along the sole outline: sampled every `step` mm of outline, then the
 /// best interval refined by golden-section search.
 GirthResult instepSearch(const TriangleMesh& mesh, const FootLandmarks& lm, const FootFrame& frame,
-                         const MeasureOptions& o, const std::function<void(double)>& progress,
+                         const MeasureOptions& o, core::Progress& progress,
                          QStringList& warnings) {
     const bool literal = o.instepRule == QLatin1String("p6_p7");
     if (!literal && o.instepRule != QLatin1String("transverse"))
@@ -635,7 +635,10 @@ GirthResult instepSearch(const TriangleMesh& mesh, const FootLandmarks& lm, cons
     for (int k = 0; k < samples; ++k) {
         const double v = value(girthAt(k * h));
         if (v < bestValue) bestValue = v, bestK = k;
-        if (progress && k % 16 == 0) progress(0.9 * k / samples);
+        if (k % 16 == 0) {
+            progress.throwIfCancelled();
+            progress.report(0.9 * k / samples);
+        }
     }
     if (bestK < 0) {
         warnings << tr(
@@ -661,7 +664,8 @@ GirthResult instepSearch(const TriangleMesh& mesh, const FootLandmarks& lm, cons
     }
     GirthResult refined = girthAt(0.5 * (a + b));
     GirthResult sampled = girthAt(bestK * h);
-    if (progress) progress(1.0);
+    progress.throwIfCancelled();
+    progress.report(1.0);
     return value(refined) <= value(sampled) ? refined : sampled;
 }
 
@@ -806,7 +810,7 @@ FootSide decideFootSide(const TriangleMesh& foot_world, double centreMargin_mm,
 }
 
 FootMeasurements measureFoot(const TriangleMesh& foot_world, const FootLandmarks& lm,
-                             const MeasureOptions& o, const std::function<void(double)>& progress) {
+                             const MeasureOptions& o, core::Progress& progress) {
     // The sole was checked by detectLandmarks with its own tolerance; edited or stored
     // landmarks come with the mesh they were placed on.
     checkFootMesh(foot_world, LandmarkOptions{}, false);
@@ -855,7 +859,8 @@ FootMeasurements measureFoot(const TriangleMesh& foot_world, const FootLandmarks
     // frame's YOZ plane, i.e. containing x'.
     m.shortHeelGirth =
         girthNear(foot_world, lm.P4, frame.across.cross(lm.P8 - lm.P4), {lm.P4, lm.P8});
-    if (progress) progress(0.05);
+    progress.throwIfCancelled();
+    progress.report(0.05);
     // Step 7: instep girth.
     m.instepGirth = instepSearch(foot_world, m.landmarks, frame, o, progress, m.warnings);
 

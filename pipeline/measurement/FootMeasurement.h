@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "core/Options.h"
+#include "core/Progress.h"
 #include "geometry/Mesh.h"
 
 namespace pedis::measurement {
@@ -286,13 +287,13 @@ FootSide decideFootSide(const geometry::TriangleMesh& foot_world, double centreM
                         const LandmarkOptions& options = {}, QString* reason = nullptr);
 
 /// Steps 4-8 of §4.6: L, W, H1-H3 and the girths C1-C3 of a world-frame mesh (mm) from its
-/// landmarks (world mm; e.g. from detectLandmarks, possibly edited). `progress` (optional) is
-/// called with a fraction in [0, 1] during the instep search; it may throw to cancel.
+/// landmarks (world mm; e.g. from detectLandmarks, possibly edited). Progress is reported and
+/// the cancel polled (CancelledError) during the instep search, every 16 planes.
 /// Throws pedis::Error for an empty, corrupt or non-finite mesh, a mesh in another frame, or
 /// non-finite landmarks (the sole height is not checked again: detectLandmarks did).
 FootMeasurements measureFoot(const geometry::TriangleMesh& foot_world,
                              const FootLandmarks& landmarks, const MeasureOptions& options = {},
-                             const std::function<void(double)>& progress = {});
+                             core::Progress& progress = core::Progress::none());
 
 /// The girth in the plane through `planePoint_mm` with normal `planeNormal` (world frame, mm;
 /// the normal needs no unit length): the closed section loop passing nearest to `near_mm`, its

@@ -52,10 +52,8 @@ std::shared_ptr<const FootMeasurementData> MeasureFootStage::compute(
     const FootLandmarks landmarks = detectLandmarks(mesh->mesh, side, o);
     ctx.throwIfCancelled();
     ctx.report(0.2, QCoreApplication::translate("Stages", "measuring girths"));
-    out->measurements = measureFoot(mesh->mesh, landmarks, o, [&ctx](double f) {
-        ctx.throwIfCancelled();
-        ctx.report(0.2 + 0.8 * f);
-    });
+    core::SubProgress measuring(ctx, 0.2, 1.0);
+    out->measurements = measureFoot(mesh->mesh, landmarks, o, measuring);
     ctx.report(1.0);
     return out;
 }

@@ -85,12 +85,15 @@ QJsonObject feetGroundTruth(const measurement::FootPair& feet) {
 }
 
 void writeRgbdSession(const QString& dir, const RgbdSimOptions& o, std::uint64_t seed,
-                      const SimProgress& progress) {
+                      core::Progress& progress) {
     if (QFileInfo::exists(QDir(dir).filePath(core::Session::kFileName)))
         throw Error(QStringLiteral("'%1' already holds a session; choose an empty folder").arg(dir));
     if (o.frames < 1 || o.frames > 600)
         throw Error(QStringLiteral("frames per camera must be 1-600 (got %1)").arg(o.frames));
-    const auto report = [&](double f, const QString& m) { return !progress || progress(f, m); };
+    const auto report = [&](double f, const QString& m) {
+        progress.report(f, m);
+        return !progress.isCancelled();
+    };
     report(0.0, QStringLiteral("building the phantom"));
     const measurement::FootPair feet = o.phantomMesh.isEmpty() ? makeFootPair(o.phantom)
                           : o.phantomPose.isEmpty()

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <functional>
 
+#include "core/Progress.h"
 #include "simulation/FootPhantom.h"
 #include "simulation/RgbdRig.h"
 
@@ -26,13 +27,12 @@ struct RgbdSimOptions {
     RgbdNoiseModel noise;
 };
 
-/// Reports (fraction 0-1, message) and returns false to cancel.
-using SimProgress = std::function<bool(double, const QString&)>;
-
 /// Writes the session into `dir` (created; must not already hold a session). Throws pedis::Error.
-/// The same options and seed give byte-identical files.
+/// The same options and seed give byte-identical files. Progress is reported from the
+/// simulator's frame threads too (Progress::report is thread-safe); the cancel is polled after
+/// every frame (CancelledError).
 void writeRgbdSession(const QString& dir, const RgbdSimOptions& options, std::uint64_t seed,
-                      const SimProgress& progress = {});
+                      core::Progress& progress = core::Progress::none());
 
 /// Ground truth of a foot pair: per foot the landmarks and the eight measurements computed on
 /// the exact surface (schema of measurements.json: "left", "right", "units").

@@ -4,12 +4,14 @@
 #include <ceres/rotation.h>
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
 
 #include "core/Error.h"
+#include "core/Progress.h"
 
 namespace pedis::wound {
 
@@ -57,6 +59,23 @@ struct Reprojection {
     Eigen::Vector2d x_;
 };
 
+/// Reports the solver's iterations and aborts the solve (SOLVER_ABORT, termination USER_FAILURE)
+/// once the caller cancels. Runs after every iteration; changes nothing else.
+class CancelCallback : public ceres::IterationCallback {
+  public:
+    CancelCallback(core::Progress& progress, int maxIterations)
+        : progress_(progress), maxIterations_(std::max(1, maxIterations)) {}
+    ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+        if (progress_.isCancelled()) return ceres::SOLVER_ABORT;
+        progress_.report(0.05 + 0.85 * std::min(1.0, double(summary.iteration) / maxIterations_));
+        return ceres::SOLVER_CONTINUE;
+    }
+
+  private:
+    core::Progress& progress_;
+    int maxIterations_;
+};
+
 /// RMS reprojection residual over every observation of every photo (undistorted px), from the
 /// per-photo residuals (TwoViewReconstruction::computeViewResiduals).
 double rms(const std::vector<ViewResidual>& residuals, int* count) {
@@ -73,7 +92,7 @@ double rms(const std::vector<ViewResidual>& residuals, int* count) {
 }  // namespace
 
 TwoViewReconstruction bundleAdjust(const TwoViewReconstruction& in,
-                                   const BundleAdjustmentOptions& o) {
+                                   const BundleAdjustmentOptions& o, core::Progress& progress) {
     TwoViewReconstruction r = in;
     if (!o.enabled) {
         r.bundle = BundleReport{};
@@ -145,8 +164,12 @@ TwoViewReconstruction bundleAdjust(const TwoViewReconstruction& in,
     so.num_threads = 1;  // deterministic
     so.logging_type = ceres::SILENT;
     so.minimizer_progress_to_stdout = false;
+    CancelCallback cancel(progress, o.maxIterations);
+    so.callbacks.push_back(&cancel);
+    progress.throwIfCancelled();
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);
+    progress.throwIfCancelled();  // an aborted solve ends here, before its USER_FAILURE is read
     if (!summary.IsSolutionUsable())
         throw Error(
             QStringLiteral(
@@ -240,7 +263,7 @@ std::shared_ptr<const TwoViewReconstruction> BundleAdjustmentStage::compute(
     auto in = ctx.input<TwoViewReconstruction>("reconstruction");
     QElapsedTimer clock;
     clock.start();
-    auto out = std::make_shared<TwoViewReconstruction>(bundleAdjust(*in, options_));
+    auto out = std::make_shared<TwoViewReconstruction>(bundleAdjust(*in, options_, ctx));
     const BundleReport& b = out->bundle;
     ctx.report(1.0, b.run ? QStringLiteral(
                                   "%1 photos, %2 points: rms %3 -> %4 px in %5 iterations (%6 ms)")

@@ -33,9 +33,11 @@ struct BundleAdjustmentOptions {
 };
 
 /// Adjusts `r` (any units; photo 2's baseline length is kept). Fills r.bundle. Throws
-/// pedis::Error when the solver fails or too few points survive.
+/// pedis::Error when the solver fails or too few points survive. Cancel: polled after every
+/// solver iteration (a ceres::IterationCallback that aborts the solve), then CancelledError.
 TwoViewReconstruction bundleAdjust(const TwoViewReconstruction& r,
-                                   const BundleAdjustmentOptions& options);
+                                   const BundleAdjustmentOptions& options,
+                                   core::Progress& progress = core::Progress::none());
 
 class BundleAdjustmentStage
     : public core::TypedStage<BundleAdjustmentStage, BundleAdjustmentOptions,

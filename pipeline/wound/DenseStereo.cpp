@@ -10,6 +10,7 @@
 #include <set>
 
 #include "core/Error.h"
+#include "core/Progress.h"
 #include "wound/WoundCv.h"
 
 namespace pedis::wound {
@@ -19,7 +20,8 @@ namespace {
 /// Semi-global matching of photo 1 with photo `k` + 1 (k >= 1) rectified by their pose; the ROI's
 /// points in the camera-1 frame.
 std::vector<Eigen::Vector3d> densePair(const TwoViewReconstruction& r, int k,
-                                       const DenseStereoOptions& o) {
+                                       const DenseStereoOptions& o, core::Progress& progress) {
+    progress.throwIfCancelled();
     const Eigen::Isometry3d T_k1 = r.pose(k);
     const QString photoK = k == 1 ? r.photo2 : r.extraViews.at(std::size_t(k - 2)).photo;
     // Large photos are rectified and matched on a level reduced by an integer factor (area
@@ -33,8 +35,10 @@ std::vector<Eigen::Vector3d> densePair(const TwoViewReconstruction& r, int k,
     cv::Mat g1, g2;
     cv::cvtColor(readPhoto(r.photo1), g1, cv::COLOR_BGR2GRAY);
     cv::cvtColor(readPhoto(photoK), g2, cv::COLOR_BGR2GRAY);
+    progress.throwIfCancelled();
     g1 = reduceImage(g1, f);
     g2 = reduceImage(g2, f);
+    progress.throwIfCancelled();
     cv::Mat Rm(3, 3, CV_64F), T(3, 1, CV_64F);
     for (int i = 0; i < 3; ++i) {
         T.at<double>(i) = T_k1.translation()(i);
@@ -51,6 +55,7 @@ std::vector<Eigen::Vector3d> densePair(const TwoViewReconstruction& r, int k,
     cv::initUndistortRectifyMap(K, D, R2, P2, size, CV_32FC1, m2x, m2y);
     cv::remap(g1, r1, m1x, m1y, cv::INTER_LINEAR);
     cv::remap(g2, r2, m2x, m2y, cv::INTER_LINEAR);
+    progress.throwIfCancelled();
     mask = reduceMask(readMask(r.outlineMask, cv::Size(full.width, full.height)), f);
     {
         const double area = cv::countNonZero(mask);
@@ -132,14 +137,17 @@ std::vector<Eigen::Vector3d> densePair(const TwoViewReconstruction& r, int k,
         ac = ae;
         bc = be;
     }
-    sgbm->compute(ac, bc, dispC);
+    progress.throwIfCancelled();
+    sgbm->compute(ac, bc, dispC);  // one uninterruptible call (core/Progress.h)
+    progress.throwIfCancelled();
     // Back to rectified photo-1 coordinates, triangulated with P1, P2 (eq. 2.51), then camera 1.
-    // Rows in parallel, each into its own list, joined in row order (deterministic).
+    // Chunks of rows on the pool's free threads, each row into its own list, joined in row order
+    // (deterministic).
     const int W = a.cols;
     const int rows = (crop.height + o.step_px - 1) / o.step_px;
     std::vector<std::vector<Eigen::Vector3d>> perRow(std::size_t(std::max(0, rows)));
-    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& range) {
-        for (int row = range.start; row < range.end; ++row) {
+    core::parallelFor(progress, rows, [&](int rowBegin, int rowEnd) {
+        for (int row = rowBegin; row < rowEnd; ++row) {
             const int y = row * o.step_px;
             std::vector<Eigen::Vector3d>& lifted = perRow[std::size_t(row)];
             for (int x = 0; x < crop.width; x += o.step_px) {
@@ -166,7 +174,7 @@ std::vector<Eigen::Vector3d> densePair(const TwoViewReconstruction& r, int k,
                 lifted.push_back(p);
             }
         }
-    });
+    }, 8);
     std::vector<Eigen::Vector3d> lifted;
     for (const auto& row : perRow) lifted.insert(lifted.end(), row.begin(), row.end());
     if (lifted.size() < 50)
@@ -215,7 +223,8 @@ std::vector<Eigen::Vector3d> fuseOnGrid(const std::vector<std::vector<Eigen::Vec
 
 }  // namespace
 
-TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseStereoOptions& o) {
+TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseStereoOptions& o,
+                                  core::Progress& progress) {
     if (o.method == QLatin1String("none")) return r;
     if (r.outlineMask.isEmpty())
         throw Error(QStringLiteral(
@@ -225,13 +234,18 @@ TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseSte
     const cv::Size size(cam.width, cam.height);
     const cv::Mat K = cameraMatrix(cam), D = distortion(cam);
     const Eigen::Matrix3d Ke = cam.K();
-    std::vector<Eigen::Vector3d> pts = densePair(r, 1, o);
+    std::vector<Eigen::Vector3d> pts = densePair(r, 1, o, progress);
     if (r.viewCount() > 2 && o.allPairs) {
         std::vector<std::vector<Eigen::Vector3d>> pairs{std::move(pts)};
-        for (int k = 2; k < r.viewCount(); ++k) pairs.push_back(densePair(r, k, o));
+        for (int k = 2; k < r.viewCount(); ++k) {
+            progress.report(double(k - 1) / (r.viewCount() - 1),
+                            QStringLiteral("matching photos 1 and %1").arg(k + 1));
+            pairs.push_back(densePair(r, k, o, progress));
+        }
         const int f = workingFactor(cam.width, cam.height, o.matchMaxSide_px);
         pts = fuseOnGrid(pairs, Ke, o.step_px * f, o.fusion == QLatin1String("holes"));
     }
+    progress.throwIfCancelled();
     TwoViewReconstruction out = r;
     if (!o.keepKlt) {
         out.points_camera1.clear();
@@ -274,7 +288,7 @@ QString DenseStereoStage::title() const {
 std::shared_ptr<const TwoViewReconstruction> DenseStereoStage::compute(
     core::StageContext& ctx) const {
     auto in = ctx.input<TwoViewReconstruction>("reconstruction");
-    auto out = std::make_shared<TwoViewReconstruction>(denseStereo(*in, options_));
+    auto out = std::make_shared<TwoViewReconstruction>(denseStereo(*in, options_, ctx));
     ctx.report(1.0, QStringLiteral("%1 points (%2 from semi-global matching)")
                           .arg(out->densePoints)
                           .arg(out->stereoPoints));

@@ -82,8 +82,12 @@ struct DenseStereoOptions {
     }
 };
 
-/// Throws pedis::Error without an outline (the ROI) or when the rectified search fails.
-TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseStereoOptions& options);
+/// Throws pedis::Error without an outline (the ROI) or when the rectified search fails. The
+/// triangulation runs in chunks of rows on progress.pool() (core::parallelFor; joined in row
+/// order); cancel is polled between the steps and the chunks. cv::StereoSGBM::compute is one
+/// uninterruptible call (checked right before and after).
+TwoViewReconstruction denseStereo(const TwoViewReconstruction& r, const DenseStereoOptions& options,
+                                  core::Progress& progress = core::Progress::none());
 
 class DenseStereoStage : public core::TypedStage<DenseStereoStage, DenseStereoOptions, TwoViewReconstruction> {
 public:

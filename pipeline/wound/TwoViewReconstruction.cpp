@@ -378,7 +378,7 @@ void retriangulate(TwoViewReconstruction& r) {
 /// triangulated again from all of them; the gauge |t2| = 1 is kept.
 void registerExtraViews(TwoViewReconstruction& r, const std::vector<cv::Mat>& pyr1, int f, const cv::Mat& mapX,
                         const cv::Mat& mapY, const QStringList& photos, const TwoViewOptions& o,
-                        const std::function<void()>& cancel) {
+                        const core::Progress& progress) {
     // mapX, mapY: the undistortion maps of the working level (reduced by f).
     const geometry::Intrinsics& cam = r.intrinsics;
     const cv::Size size(cam.width, cam.height);
@@ -467,7 +467,7 @@ void registerExtraViews(TwoViewReconstruction& r, const std::vector<cv::Mat>& py
         for (int k : inl) px[std::size_t(t.index[std::size_t(k)])] = Vec2(img[std::size_t(k)].x, img[std::size_t(k)].y);
         r.extraViews.push_back(e);
         r.pixelsExtra.push_back(std::move(px));
-        cancel();
+        progress.throwIfCancelled();
     }
     // Joint refinement.
     for (int round = 0; round < 3; ++round) {
@@ -503,7 +503,7 @@ void registerExtraViews(TwoViewReconstruction& r, const std::vector<cv::Mat>& py
             }
         }
         retriangulate(r);
-        cancel();
+        progress.throwIfCancelled();
     }
     r.rotationDeg = Eigen::AngleAxisd(r.T_camera2_camera1.linear()).angle() * 180 / M_PI;
 }
@@ -512,23 +512,20 @@ void registerExtraViews(TwoViewReconstruction& r, const std::vector<cv::Mat>& py
 
 TwoViewReconstruction reconstructTwoView(const geometry::Intrinsics& cam, const QString& photo1,
                                          const QString& photo2, const QString& outline,
-                                         const TwoViewOptions& o,
-                                         const std::function<void(double, const QString&)>& progressFn,
-                                         const std::function<void()>& checkCancel) {
-    return reconstructViews(cam, {photo1, photo2}, outline, o, progressFn, checkCancel);
+                                         const TwoViewOptions& o, core::Progress& progressSink) {
+    return reconstructViews(cam, {photo1, photo2}, outline, o, progressSink);
 }
 
 TwoViewReconstruction reconstructViews(const geometry::Intrinsics& cam, const QStringList& photos,
                                        const QString& outline, const TwoViewOptions& o,
-                                       const std::function<void(double, const QString&)>& progressFn,
-                                       const std::function<void()>& checkCancel) {
+                                       core::Progress& progressSink) {
     if (photos.size() < 2)
         throw Error(QStringLiteral("reconstruction: %1 photo(s) given; two or more photos of the wound are needed, "
                                    "10-20 degrees apart (§2.3)").arg(photos.size()));
     const QString& photo1 = photos[0];
     const QString& photo2 = photos[1];
-    const auto progress = [&](double f, const QString& m) { if (progressFn) progressFn(f, m); };
-    const auto cancel = [&] { if (checkCancel) checkCancel(); };
+    const auto progress = [&](double f, const QString& m) { progressSink.report(f, m); };
+    const auto cancel = [&] { progressSink.throwIfCancelled(); };
     cv::setRNGSeed(4242);  // findEssentialMat's RANSAC draws from cv::theRNG(): reproducible runs
     const cv::Mat colour1 = readPhoto(photo1), colour2 = readPhoto(photo2);
     for (const auto& [img, path] : {std::pair{colour1, photo1}, std::pair{colour2, photo2}})
@@ -854,7 +851,7 @@ TwoViewReconstruction reconstructViews(const geometry::Intrinsics& cam, const QS
     r.reprojectionRms_px = std::sqrt(sq / std::max<std::size_t>(1, 2 * pts.size()));
     if (photos.size() > 2) {
         progress(0.9, QStringLiteral("registering %1 further photo(s)").arg(photos.size() - 2));
-        registerExtraViews(r, pyr1, f, mapX, mapY, photos.mid(2), o, cancel);
+        registerExtraViews(r, pyr1, f, mapX, mapY, photos.mid(2), o, progressSink);
     }
     r.computeViewResiduals();
     progress(1.0, r.summary());
@@ -887,8 +884,7 @@ std::shared_ptr<const TwoViewReconstruction> TwoViewStage::compute(core::StageCo
     TwoViewOptions o = options_;
     if (outline.isEmpty() && o.roi == QLatin1String("wound")) o.roi = QStringLiteral("border");
     return std::make_shared<TwoViewReconstruction>(reconstructViews(
-        cal->intrinsics, QStringList{p1, p2} + extra, outline, o, [&](double f, const QString& m) { ctx.report(f, m); },
-        [&] { ctx.throwIfCancelled(); }));
+        cal->intrinsics, QStringList{p1, p2} + extra, outline, o, ctx));
 }
 
 }  // namespace pedis::wound

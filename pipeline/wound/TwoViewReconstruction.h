@@ -64,8 +64,7 @@ struct TwoViewOptions {
 TwoViewReconstruction reconstructTwoView(const geometry::Intrinsics& camera, const QString& photo1,
                                          const QString& photo2, const QString& outline,
                                          const TwoViewOptions& options,
-                                         const std::function<void(double, const QString&)>& progress = {},
-                                         const std::function<void()>& checkCancel = {});
+                                         core::Progress& progress = core::Progress::none());
 
 /// The same from two or more photos: the first pair as above, then photos 3, 4, ... registered
 /// to it (PnP on the tracked points with known 3D) and refined together (each pose by LM, the
@@ -73,8 +72,7 @@ TwoViewReconstruction reconstructTwoView(const geometry::Intrinsics& camera, con
 /// reprojection residuals in `viewResiduals`. Throws as above, naming the photo.
 TwoViewReconstruction reconstructViews(const geometry::Intrinsics& camera, const QStringList& photos,
                                        const QString& outline, const TwoViewOptions& options,
-                                       const std::function<void(double, const QString&)>& progress = {},
-                                       const std::function<void()>& checkCancel = {});
+                                       core::Progress& progress = core::Progress::none());
 
 class TwoViewStage : public core::TypedStage<TwoViewStage, TwoViewOptions, TwoViewReconstruction> {
 public:

@@ -36,10 +36,10 @@ int main(int argc, char** argv) {
         o.attribution = QStringLiteral(
             "Learned from images 0-499 (name order) of a 600-image subset of the FUSeg 2021 training "
             "set (Foot Ulcer Segmentation Challenge, MICCAI 2021; Wang et al.), CC BY-NC 4.0");
-        k = trainWoundKnowledge(trainImages, trainMasks, o, [&](double f, const QString& m) {
+        core::CallbackProgress progress([&](double f, const QString& m) {
             QTextStream(stderr) << QStringLiteral("\r%1 % %2").arg(int(f * 100), 3).arg(m, -50) << Qt::flush;
-            return true;
         });
+        k = trainWoundKnowledge(trainImages, trainMasks, o, progress);
         out << "\ntrained on " << trainImages.size() << " images in " << t.elapsed() / 1000.0 << " s\n";
         if (!value("--out").isEmpty()) saveWoundKnowledge(k, value("--out"));
     }

@@ -185,24 +185,23 @@ wound::CameraCalibration calibrateFromDetections(const std::vector<ChessboardDet
 }
 
 wound::CameraCalibration calibrateChessboard(const QStringList& photos, const ChessboardOptions& o,
-                                      const std::function<void(double, const QString&)>& progress,
-                                      const std::function<void()>& checkCancel) {
+                                      core::Progress& progress) {
     std::vector<ChessboardDetection> detections;
     for (int i = 0; i < photos.size(); ++i) {
-        if (checkCancel) checkCancel();
+        progress.throwIfCancelled();
         ChessboardDetection d = detectChessboard(photos[i], o);
         if (d.width == 0) throw Error(QStringLiteral("chessboard calibration: ") + d.reason);
         d.photo = photos[i];
-        if (progress)
-            progress(0.8 * (i + 1) / photos.size(),
-                     QStringLiteral("%1 of %2 photos: board %3")
-                         .arg(i + 1)
-                         .arg(photos.size())
-                         .arg(d.found ? QStringLiteral("found") : QStringLiteral("not found")));
+        progress.report(0.8 * (i + 1) / photos.size(),
+                        QStringLiteral("%1 of %2 photos: board %3")
+                            .arg(i + 1)
+                            .arg(photos.size())
+                            .arg(d.found ? QStringLiteral("found") : QStringLiteral("not found")));
         detections.push_back(std::move(d));
     }
+    progress.throwIfCancelled();
     wound::CameraCalibration result = calibrateFromDetections(detections, o);
-    if (progress) progress(1.0, result.summary());
+    progress.report(1.0, result.summary());
     return result;
 }
 
@@ -235,8 +234,7 @@ std::shared_ptr<const wound::CameraCalibration> ChessboardCalibrationStage::comp
         o.square_mm = s.square_mm;
     }
     auto c = std::make_shared<wound::CameraCalibration>(calibrateChessboard(
-        chessboardPhotos(folder), o, [&](double f, const QString& m) { ctx.report(f, m); },
-        [&] { ctx.throwIfCancelled(); }));
+        chessboardPhotos(folder), o, ctx));
     c->source = QFileInfo(folder).absoluteFilePath();
     return c;
 }

@@ -81,11 +81,11 @@ double laplacianVariance(const io::RgbImage& image);
 /// Throws pedis::Error for a missing or empty folder.
 QStringList chessboardPhotos(const QString& folder);
 
-/// Calibrates from `photos`. `progress(fraction, message)` and `cancelled()` are optional.
-/// Throws pedis::Error when photos differ in size or fewer than 3 show the whole board.
+/// Calibrates from `photos`; progress per photo, the cancel polled before each (one board search
+/// and cv::calibrateCamera are single uninterruptible calls). Throws pedis::Error when photos
+/// differ in size or fewer than 3 show the whole board.
 wound::CameraCalibration calibrateChessboard(const QStringList& photos, const ChessboardOptions& options,
-                                      const std::function<void(double, const QString&)>& progress = {},
-                                      const std::function<void()>& checkCancel = {});
+                                      core::Progress& progress = core::Progress::none());
 
 class ChessboardCalibrationStage
     : public core::TypedStage<ChessboardCalibrationStage, ChessboardOptions, wound::CameraCalibration> {

@@ -139,7 +139,7 @@ void pairImagesAndMasks(const QString& imageDir, const QString& maskDir, QString
 }
 
 WoundKnowledge trainWoundKnowledge(const QStringList& images, const QStringList& masks,
-                                   const TrainOptions& o, const TrainProgress& progress) {
+                                   const TrainOptions& o, core::Progress& progress) {
     if (images.isEmpty())
         throw Error(QStringLiteral("wound training: no photos given; give labelled photos and masks"));
     if (images.size() != masks.size())
@@ -148,7 +148,8 @@ WoundKnowledge trainWoundKnowledge(const QStringList& images, const QStringList&
     if (o.bitsPerChannel < 3 || o.bitsPerChannel > 8)
         throw Error(QStringLiteral("wound training: bits per channel must be 3-8 (got %1)").arg(o.bitsPerChannel));
     const auto report = [&](double f, const QString& m) {
-        if (progress && !progress(f, m)) throw CancelledError();
+        progress.throwIfCancelled();
+        progress.report(f, m);
     };
     WoundKnowledge k;
     k.colour.bitsPerChannel = o.bitsPerChannel;

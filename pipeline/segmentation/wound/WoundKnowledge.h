@@ -34,6 +34,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/Progress.h"
 #include "io/Images.h"
 
 namespace pedis::segmentation {
@@ -93,13 +94,13 @@ struct TrainOptions {
     QString attribution;           ///< stored in the file (data set, licence, citation)
 };
 
-/// Progress sink: fraction in [0, 1] and a message; return false to cancel (throws CancelledError).
-using TrainProgress = std::function<bool(double, const QString&)>;
-
 /// Learns the knowledge from photos and 0/255 masks of the same size (paired by position).
 /// Throws pedis::Error for no images, unequal list lengths, unreadable files or size mismatches.
+/// Progress per photo, the cancel polled with each report (CancelledError); the forest's
+/// training is one uninterruptible OpenCV call.
 WoundKnowledge trainWoundKnowledge(const QStringList& images, const QStringList& masks,
-                                   const TrainOptions& options, const TrainProgress& progress = {});
+                                   const TrainOptions& options,
+                                   core::Progress& progress = core::Progress::none());
 
 /// Pairs DIR images with MASKDIR masks by file base name (any of png/jpg/jpeg/bmp/tif), sorted by
 /// name; `first` and `count` (-1 = all) select a contiguous range. Throws pedis::Error when a
