@@ -18,7 +18,7 @@ QString LoadMeshStage::validate() const {
 
 std::shared_ptr<const geometry::MeshData> LoadMeshStage::compute(core::StageContext& ctx) const {
     ctx.report(0.0, QCoreApplication::translate("Stages", "reading %1")
-                          .arg(QFileInfo(options_.path).fileName()));
+                        .arg(QFileInfo(options_.path).fileName()));
     auto out = std::make_shared<geometry::MeshData>();
     out->mesh = readMesh(options_.path, options_.scaleToMm);
     out->source = options_.path;

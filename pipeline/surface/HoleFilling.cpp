@@ -190,8 +190,8 @@ std::shared_ptr<const geometry::CloudData> FillHolesStage::compute(core::StageCo
     out->source = in->source;
     out->seenPoints = std::min(in->seenPoints, in->cloud.size());  // fillHoles appends
     ctx.report(1.0, QCoreApplication::translate("Stages", "%1 points on top, %2 under the sole")
-                          .arg(r.topPoints)
-                          .arg(r.bottomPoints));
+                        .arg(r.topPoints)
+                        .arg(r.bottomPoints));
     return out;
 }
 

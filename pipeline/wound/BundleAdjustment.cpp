@@ -266,14 +266,14 @@ std::shared_ptr<const TwoViewReconstruction> BundleAdjustmentStage::compute(
     auto out = std::make_shared<TwoViewReconstruction>(bundleAdjust(*in, options_, ctx));
     const BundleReport& b = out->bundle;
     ctx.report(1.0, b.run ? QStringLiteral(
-                                  "%1 photos, %2 points: rms %3 -> %4 px in %5 iterations (%6 ms)")
-                                  .arg(b.photos)
-                                  .arg(b.points)
-                                  .arg(b.initialRms_px, 0, 'f', 3)
-                                  .arg(b.finalRms_px, 0, 'f', 3)
-                                  .arg(b.iterations)
-                                  .arg(clock.elapsed())
-                            : QStringLiteral("not run: ") + b.note);
+                                "%1 photos, %2 points: rms %3 -> %4 px in %5 iterations (%6 ms)")
+                                .arg(b.photos)
+                                .arg(b.points)
+                                .arg(b.initialRms_px, 0, 'f', 3)
+                                .arg(b.finalRms_px, 0, 'f', 3)
+                                .arg(b.iterations)
+                                .arg(clock.elapsed())
+                          : QStringLiteral("not run: ") + b.note);
     return out;
 }
 

@@ -290,8 +290,8 @@ std::shared_ptr<const TwoViewReconstruction> DenseStereoStage::compute(
     auto in = ctx.input<TwoViewReconstruction>("reconstruction");
     auto out = std::make_shared<TwoViewReconstruction>(denseStereo(*in, options_, ctx));
     ctx.report(1.0, QStringLiteral("%1 points (%2 from semi-global matching)")
-                          .arg(out->densePoints)
-                          .arg(out->stereoPoints));
+                        .arg(out->densePoints)
+                        .arg(out->stereoPoints));
     return out;
 }
 

@@ -153,7 +153,7 @@ std::shared_ptr<const geometry::MeshData> WoundMeshStage::compute(core::StageCon
     out->mesh = meshWound(*r, options_);
     out->source = typeName();
     ctx.report(1.0, QStringLiteral("%1 vertices, %2 triangles (%3)")
-                          .arg(out->mesh.vertices_mm.size()).arg(out->mesh.triangles.size()).arg(options_.method));
+                        .arg(out->mesh.vertices_mm.size()).arg(out->mesh.triangles.size()).arg(options_.method));
     return out;
 }
 

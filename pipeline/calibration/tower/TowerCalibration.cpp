@@ -518,9 +518,9 @@ std::shared_ptr<const TowerCalibration> SessionTowerCalibrationStage::compute(
         if (auto saved = readSavedTowerCalibration(options_.session)) {
             auto out = std::make_shared<TowerCalibration>(std::move(*saved));
             ctx.report(1.0,
-                         QStringLiteral("saved calibration of %1, mean residual %2 mm")
-                             .arg(out->date.isEmpty() ? QStringLiteral("unknown date") : out->date)
-                             .arg(out->meanResidual_mm, 0, 'f', 3));
+                       QStringLiteral("saved calibration of %1, mean residual %2 mm")
+                           .arg(out->date.isEmpty() ? QStringLiteral("unknown date") : out->date)
+                           .arg(out->meanResidual_mm, 0, 'f', 3));
             return out;
         }
     }
@@ -542,8 +542,8 @@ std::shared_ptr<const TowerCalibration> SessionTowerCalibrationStage::compute(
     auto out = std::make_shared<TowerCalibration>(calibrateTower(tower, options_, {}, calibrating));
     out->source = QStringLiteral("tower frames");
     ctx.report(1.0,
-                 QStringLiteral("calibrated from the session's tower frames, mean residual %1 mm")
-                     .arg(out->meanResidual_mm, 0, 'f', 3));
+               QStringLiteral("calibrated from the session's tower frames, mean residual %1 mm")
+                   .arg(out->meanResidual_mm, 0, 'f', 3));
     return out;
 }
 

@@ -254,7 +254,7 @@ std::shared_ptr<const WoundMaskData> SegmentWoundStage::compute(core::StageConte
     const auto photo = ctx.input<io::WoundPhotoData>("photo");
     const bool usesKnowledge = methodUsesKnowledge(options_.method);
     ctx.report(0.0, usesKnowledge ? QCoreApplication::translate("Stages", "loading the wound knowledge")
-                                    : QCoreApplication::translate("Stages", "loading the wound network"));
+                                  : QCoreApplication::translate("Stages", "loading the wound network"));
     const QString path = usesKnowledge ? resolveKnowledgePath(options_.knowledgeFile)
                                        : resolveWoundNetPath(options_.netFile);
     const auto knowledge = usesKnowledge ? loadWoundKnowledgeCached(path)
