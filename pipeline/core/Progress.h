@@ -74,7 +74,8 @@ private:
 };
 
 /// Progress through lambdas (the CLI, tests, tools). Either may be empty: no report, never
-/// cancelled. report() calls are serialised (the lambda needs no lock of its own).
+/// cancelled. report() calls are serialised (the lambda needs no lock of its own); `cancelled`
+/// may be called from several threads at once (let it read an atomic flag).
 class CallbackProgress : public Progress {
 public:
     using ReportFunction = std::function<void(double fraction, const QString& message)>;
