@@ -316,17 +316,16 @@ CameraTowerCalibration calibrateCamera(const acquisition::AveragedView& view,
 
 TowerCalibration calibrateTower(const acquisition::AveragedCapture& capture,
                                 const TowerCalibrationOptions& o, const calibration::TowerBlock& block,
-                                const std::function<void(double)>& progress,
-                                const std::function<bool()>& cancelled) {
+                                core::Progress& progress) {
     if (capture.views.empty())
         throw Error(QStringLiteral("the tower capture of '%1' has no cameras").arg(capture.session));
     TowerCalibration out;
     double sum = 0;
     for (std::size_t i = 0; i < capture.views.size(); ++i) {
-        if (cancelled && cancelled()) throw CancelledError();
+        progress.throwIfCancelled();
         out.cameras.push_back(calibrateCamera(capture.views[i], o, block));
         for (const auto& m : out.cameras.back().marks) sum += m.residual_mm;
-        if (progress) progress(double(i + 1) / double(capture.views.size()));
+        progress.report(double(i + 1) / double(capture.views.size()));
     }
     out.meanResidual_mm = sum / double(5 * out.cameras.size());
     return out;
@@ -482,9 +481,8 @@ QString TowerCalibrationStage::validate() const {
 std::shared_ptr<const TowerCalibration> TowerCalibrationStage::compute(core::StageContext& ctx) const {
     auto capture = ctx.input<acquisition::AveragedCapture>("capture");
     ctx.throwIfCancelled();
-    auto out = std::make_shared<TowerCalibration>(calibrateTower(
-        *capture, options_, {}, [&](double f) { ctx.progress(f); }, [&] { return ctx.isCancelled(); }));
-    ctx.progress(1.0);
+    auto out = std::make_shared<TowerCalibration>(calibrateTower(*capture, options_, {}, ctx));
+    ctx.report(1.0);
     return out;
 }
 
@@ -519,10 +517,10 @@ std::shared_ptr<const TowerCalibration> SessionTowerCalibrationStage::compute(
     if (options_.useSaved) {
         if (auto saved = readSavedTowerCalibration(options_.session)) {
             auto out = std::make_shared<TowerCalibration>(std::move(*saved));
-            ctx.progress(1.0,
-                         QStringLiteral("saved calibration of %1, mean residual %2 mm")
-                             .arg(out->date.isEmpty() ? QStringLiteral("unknown date") : out->date)
-                             .arg(out->meanResidual_mm, 0, 'f', 3));
+            ctx.report(1.0,
+                       QStringLiteral("saved calibration of %1, mean residual %2 mm")
+                           .arg(out->date.isEmpty() ? QStringLiteral("unknown date") : out->date)
+                           .arg(out->meanResidual_mm, 0, 'f', 3));
             return out;
         }
     }
@@ -537,16 +535,15 @@ std::shared_ptr<const TowerCalibration> SessionTowerCalibrationStage::compute(
     ao.session = options_.session;
     ao.capture = QStringLiteral("calibration/tower");
     ao.maxFrames = options_.maxFrames;
-    ctx.progress(0.0, QStringLiteral("averaging the tower frames"));
-    const acquisition::AveragedCapture tower = acquisition::averageCapture(ao);
+    ctx.report(0.0, QStringLiteral("averaging the tower frames"));
+    core::SubProgress averaging(ctx, 0.0, 0.3), calibrating(ctx, 0.3, 1.0);
+    const acquisition::AveragedCapture tower = acquisition::averageCapture(ao, averaging);
     ctx.throwIfCancelled();
-    auto out = std::make_shared<TowerCalibration>(calibrateTower(
-        tower, options_, {}, [&](double f) { ctx.progress(0.3 + 0.7 * f); },
-        [&] { return ctx.isCancelled(); }));
+    auto out = std::make_shared<TowerCalibration>(calibrateTower(tower, options_, {}, calibrating));
     out->source = QStringLiteral("tower frames");
-    ctx.progress(1.0,
-                 QStringLiteral("calibrated from the session's tower frames, mean residual %1 mm")
-                     .arg(out->meanResidual_mm, 0, 'f', 3));
+    ctx.report(1.0,
+               QStringLiteral("calibrated from the session's tower frames, mean residual %1 mm")
+                   .arg(out->meanResidual_mm, 0, 'f', 3));
     return out;
 }
 

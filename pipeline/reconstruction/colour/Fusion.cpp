@@ -146,8 +146,7 @@ DepthView depthViewOf(const geometry::Camera& camera, const geometry::PointCloud
     return v;
 }
 
-RgbdFeetData loadSessionRgbdFeet(const SessionRgbdOptions& o,
-                                 const std::function<bool()>& cancelled) {
+RgbdFeetData loadSessionRgbdFeet(const SessionRgbdOptions& o, core::Progress& progress) {
     RgbdFeetData out;
     const auto hullOnly = [&](const QString& why) {
         out.available = false;
@@ -175,6 +174,7 @@ RgbdFeetData loadSessionRgbdFeet(const SessionRgbdOptions& o,
         cameras[cam.name] = cam;
     }
     for (auto it = files.begin(); it != files.end(); ++it) {  // sorted by camera name
+        progress.throwIfCancelled();
         const QString path = QDir(o.session).filePath(it.value().toString());
         try {
             clouds.clouds.push_back(io::readCloud(path));
@@ -194,8 +194,7 @@ RgbdFeetData loadSessionRgbdFeet(const SessionRgbdOptions& o,
     if (clouds.viewpoints_mm.size() != clouds.clouds.size()) clouds.viewpoints_mm.clear();
     out.views = clouds.clouds.size();
     try {
-        out.feet = reconstruction::registerFeet(clouds, reconstruction::RegisterFeetOptions{}, {},
-                                                cancelled);
+        out.feet = reconstruction::registerFeet(clouds, reconstruction::RegisterFeetOptions{}, progress);
     } catch (const CancelledError&) {
         throw;
     } catch (const Error& e) {
@@ -221,10 +220,10 @@ QString SessionRgbdStage::title() const {
 }
 
 std::shared_ptr<const RgbdFeetData> SessionRgbdStage::compute(core::StageContext& ctx) const {
-    ctx.progress(0.05, QStringLiteral("reading the RGB-D clouds"));
+    ctx.report(0.05, QStringLiteral("reading the RGB-D clouds"));
     auto out = std::make_shared<RgbdFeetData>(
-        loadSessionRgbdFeet(options_, [&] { return ctx.isCancelled(); }));
-    ctx.progress(1.0, out->message);
+        loadSessionRgbdFeet(options_, ctx));
+    ctx.report(1.0, out->message);
     return out;
 }
 
@@ -380,13 +379,13 @@ std::shared_ptr<const FusionData> FuseRgbdStage::compute(core::StageContext& ctx
         out->message = QCoreApplication::translate("Stages", "%1 foot: hull only (%2)")
                            .arg(options_.foot, rgbd->message);
     } else {
-        ctx.progress(0.1, QStringLiteral("ICP of the depth points onto the hull"));
+        ctx.report(0.1, QStringLiteral("ICP of the depth points onto the hull"));
         const auto& depth =
             options_.foot == QLatin1String("left") ? rgbd->feet.left : rgbd->feet.right;
         out = std::make_shared<FusionData>(
             fuseHullAndDepth(hull->cloud, depth, options_, rgbd->depthViews));
     }
-    ctx.progress(1.0, out->message);
+    ctx.report(1.0, out->message);
     return out;
 }
 
@@ -397,7 +396,7 @@ QString FusedMeshStage::title() const {
 std::shared_ptr<const geometry::MeshData> FusedMeshStage::compute(core::StageContext& ctx) const {
     const auto in = ctx.input<FusionData>("cloud");
     const QString method = in->fused ? options_.fusedMethod : options_.method;
-    ctx.progress(0.1, method);
+    ctx.report(0.1, method);
     auto out = std::make_shared<geometry::MeshData>();
     if (method == QLatin1String("poisson")) {
         surface::PoissonOptions po;
@@ -407,14 +406,14 @@ std::shared_ptr<const geometry::MeshData> FusedMeshStage::compute(core::StageCon
         // for this pipeline (README).
         po.samplesPerNode = 2;
         po.refineRadius_mm = 0;
-        out->mesh = surface::poissonMesh(in->cloud, po);
+        out->mesh = surface::poissonMesh(in->cloud, po, SIZE_MAX, ctx);
     } else {
         surface::HoppeOptions ho;
         ho.neighbourhoodSize = options_.neighbourhoodSize;
         ho.sampleSpacing_mm = options_.sampleSpacing_mm;
         ho.clampToPlatform = options_.clampToPlatform;
         ho.platformY_mm = options_.platformY_mm;
-        out->mesh = surface::hoppeSurface(in->cloud, ho);
+        out->mesh = surface::hoppeSurface(in->cloud, ho, ctx);
     }
     out->source = QStringLiteral("%1 surface of the %2 cloud")
                       .arg(method == QLatin1String("poisson") ? QStringLiteral("Poisson")
