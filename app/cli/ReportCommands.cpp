@@ -4,7 +4,6 @@
 //   pedis-cli export measurements|fhir|dicom|mesh SESSION --out FILE|DIR [--format F] [--anonymise]
 // `report` needs a QGuiApplication; cli_main.cpp creates one on the offscreen platform for it.
 #include <vtkActor.h>
-#include <vtkCamera.h>
 #include <vtkRenderer.h>
 
 #include <QCommandLineParser>
@@ -24,6 +23,7 @@
 #include "records/RecordsDb.h"
 #include "records/SessionLink.h"
 #include "render/OffscreenRenderer.h"
+#include "render/SnapshotCamera.h"
 #include "render/VtkConvert.h"
 #include "report/Report.h"
 #include "report/ReportFollowUp.h"
@@ -37,16 +37,7 @@ io::RgbaImage renderHeadless(const std::vector<geometry::TriangleMesh>& meshes,
     render::OffscreenRenderer r(w, h);
     r.renderer()->SetBackground(0.16, 0.18, 0.22);
     for (const auto& m : meshes) r.renderer()->AddActor(render::makeMeshActor(m));
-    r.renderer()->ResetCamera();
-    vtkCamera* cam = r.renderer()->GetActiveCamera();
-    double focal[3];
-    cam->GetFocalPoint(focal);
-    const double distance = cam->GetDistance();
-    const Eigen::Vector3d d = view.direction.normalized();
-    cam->SetPosition(focal[0] + d.x() * distance, focal[1] + d.y() * distance, focal[2] + d.z() * distance);
-    cam->SetViewUp(view.up.x(), view.up.y(), view.up.z());
-    r.renderer()->ResetCamera();
-    r.renderer()->ResetCameraClippingRange();
+    render::frameForReport(r.renderer(), view.direction, view.up);  // as the GUI's report
     return r.render();
 }
 

@@ -11,6 +11,7 @@
 #include "TestMeshes.h"
 #include "io/Images.h"
 #include "render/OffscreenRenderer.h"
+#include "render/SnapshotCamera.h"
 #include "render/VtkConvert.h"
 
 using namespace pedis;
@@ -79,6 +80,27 @@ private slots:
         io::writePng(path, img);
         const auto back = io::readRgbaImage(path);
         QCOMPARE(io::compareImages(img, back).meanAbsDiff, 0.0);
+    }
+    void framesTheReportView() {
+        // The report's snapshot camera (GUI and pedis-cli): at the visible props' centre, looking
+        // along -direction with `up` up; a hidden prop is not framed.
+        render::OffscreenRenderer r(320, 240);
+        r.renderer()->AddActor(render::makeMeshActor(test::sphere(30, {100, 0, 0})));
+        auto hidden = render::makeMeshActor(test::sphere(30, {-500, 0, 0}));
+        hidden->VisibilityOff();
+        r.renderer()->AddActor(hidden);
+        const Eigen::Vector3d direction(0, 2, 2), up(0, 1, -1);
+        render::frameForReport(r.renderer(), direction, up);
+        vtkCamera* cam = r.renderer()->GetActiveCamera();
+        Eigen::Vector3d position, focal, viewUp;
+        cam->GetPosition(position.data());
+        cam->GetFocalPoint(focal.data());
+        cam->GetViewUp(viewUp.data());
+        QVERIFY2((focal - Eigen::Vector3d(100, 0, 0)).norm() < 1.0, "focal point at the sphere");
+        QVERIFY((position - focal).normalized().dot(direction.normalized()) > 0.9999);
+        QVERIFY(viewUp.normalized().dot(up.normalized()) > 0.9999);
+        const io::RgbaImage img = r.render();
+        QCOMPARE(img.width, 320);
     }
 };
 
