@@ -4,7 +4,8 @@ target_include_directories(pedis_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pedis_report PUBLIC pedis_pipeline pedis_records pedis_qimage Qt6::Gui)
 
 # pedis_app: the GUI's main window and wiring (a library so the GUI tests can drive it).
-add_library(pedis_app STATIC MainWindow.cpp FootReviewController.cpp AcquisitionController.cpp WoundReviewController.cpp
+add_library(pedis_app STATIC MainWindow.cpp SessionController.cpp ReportController.cpp FootReviewController.cpp
+  AcquisitionController.cpp WoundReviewController.cpp
   Translations.cpp records/RecordsPage.cpp records/PreferencesDialog.cpp records/MainWindowRecords.cpp
   ${CMAKE_SOURCE_DIR}/resources/pedis.qrc)
 target_include_directories(pedis_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

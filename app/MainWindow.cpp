@@ -16,7 +16,6 @@
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPointer>
-#include <QPrintDialog>
 #include <QPrinter>
 #include <QProgressBar>
 #include <QPushButton>
@@ -33,10 +32,12 @@
 #include "CameraPreviewGrid.h"
 #include "ChessboardWizard.h"
 #include "FootReviewController.h"
+#include "ReportController.h"
 #include "ImageConvert.h"
 #include "MeasurementTable.h"
 #include "OptionsForm.h"
 #include "SegmentationView.h"
+#include "SessionController.h"
 #include "StageListView.h"
 #include "Translations.h"
 #include "VtkView.h"
@@ -62,7 +63,6 @@
 #include "measurement/MeasureFootStage.h"
 #include "reconstruction/rgbd/DepthClouds.h"
 #include "reconstruction/rgbd/FeetRegistration.h"
-#include "records/MainWindowRecords.h"
 #include "records/PreferencesDialog.h"
 #include "records/RecordsPage.h"
 #include "render/VtkConvert.h"
@@ -78,15 +78,9 @@
 #include "devices/WebcamSource.h"
 #endif
 
-#include <vtkActor.h>
-#include <vtkCamera.h>
-#include <vtkRenderer.h>
-#include <vtkSmartPointer.h>
-
 namespace pedis::app {
 
 namespace {
-constexpr int kMaxRecent = 8;
 
 /// A change of a stage's options (the form's "Apply and re-run"), undoable.
 class OptionsCommand : public QUndoCommand {
@@ -115,11 +109,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     view_->setObjectName("view3d");
     setCentralWidget(view_);
     undo_ = new QUndoStack(this);
-    autosaveSeconds_ = [] {
-        QSettings s;
-        return PreferencesDialog::autosaveSeconds(s);
-    }();
-    createAutosave(autosaveSeconds_);
     buildDocks();
     buildMenus();
     presentResults();
@@ -218,24 +207,40 @@ void MainWindow::buildDocks() {
     woundTableDock->setWidget(woundTable);
     addDockWidget(Qt::RightDockWidgetArea, woundTableDock);
     wound_ = new WoundReviewController(woundPanel, woundTable, view_, undo_, this);
-    // The exudate score is review state of the session: session.json keeps it (and autosaves it).
-    connect(wound_, &WoundReviewController::sessionStateChanged, this, [this] {
-        if (!session_ || pipelineId_ != "wound") return;
-        session_->json()["wound_review"] = wound_->sessionState();
-        noteSessionEdit();
-    });
+
+    // The open session (it keeps the exudate score in session.json and autosaves every edit).
+    SessionController::Window host;
+    host.dialogParent = this;
+    host.footReview = review_;
+    host.woundReview = wound_;
+    host.pipeline = [this] { return pipeline_.get(); };
+    host.pipelineId = [this] { return pipelineId_; };
+    host.rebuildPipeline = [this] { rebuildPipeline(); };
+    host.showSessionKind = [this](const QString& kind) { showSessionKind(kind); };
+    host.runPipeline = [this] { runPipeline(); };
+    const int autosaveSeconds = [] {
+        QSettings s;
+        return PreferencesDialog::autosaveSeconds(s);
+    }();
+    sessions_ = new SessionController(std::move(host), autosaveSeconds, this);
+    connect(sessions_, &SessionController::message, this, &MainWindow::log);
+    connect(sessions_, &SessionController::openSessionChanged, records_, &RecordsPage::setOpenSession);
+    connect(sessions_, &SessionController::opened, this,
+            [this](const QString& folder) { acquisition_->refreshCalibrationStatus(folder); });
+    connect(sessions_, &SessionController::recentSessionsChanged, this, &MainWindow::refreshRecentMenu);
+    reports_ = new ReportController(this, view_, sessions_, records_, this);
+    connect(reports_, &ReportController::message, this, &MainWindow::log);
+
     connect(wound_, &WoundReviewController::message, this, [this](const QString& text) {
         statusLabel_->setText(text);
         log(text);
     });
     // Every user edit (landmarks, overrides, outline, exudate score, options) goes through the
     // undo stack: each one, undo and redo included, is autosaved. A landmark's exact re-measure
-    // lands later and is autosaved again. A cleared stack (new pipeline) is no edit.
+    // lands later and is autosaved again (SessionController). A cleared stack (new pipeline) is
+    // no edit.
     connect(undo_, &QUndoStack::indexChanged, this, [this] {
-        if (undo_->count() > 0) noteSessionEdit();
-    });
-    connect(review_, &FootReviewController::remeasured, this, [this] {
-        if (editedSinceSave_ && autosaveSeconds_ > 0) autosave_->markChanged();
+        if (undo_->count() > 0) sessions_->noteEdit();
     });
 }
 
@@ -243,15 +248,10 @@ void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->setObjectName("fileMenu");
     file->addAction(tr("&New session"), QKeySequence::New, this, [this] {
-        session_.reset();
-        rebuildPipeline();
-        sessionOpened();
+        sessions_->closeSession();
         log(tr("New session"));
     });
-    file->addAction(tr("&Open session..."), QKeySequence::Open, this, [this] {
-        const QString dir = QFileDialog::getExistingDirectory(this, tr("Open session folder"));
-        if (!dir.isEmpty()) openSession(dir);
-    });
+    file->addAction(tr("&Open session..."), QKeySequence::Open, sessions_, &SessionController::openWithDialog);
     file->addAction(tr("Open &mesh..."), this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open mesh"), {},
                                                           tr("Meshes (*.stl *.ply *.obj)"));
@@ -261,28 +261,12 @@ void MainWindow::buildMenus() {
                     [this] { importWoundPhotos(); });
     recentMenu_ = file->addMenu(tr("Recent sessions"));
     file->addSeparator();
-    file->addAction(tr("&Save session"), QKeySequence::Save, this, [this] {
-        if (session_ && !session_->folder().isEmpty()) {
-            saveSessionTo(session_->folder());
-            return;
-        }
-        const QString dir = QFileDialog::getExistingDirectory(this, tr("Save session in folder"));
-        if (!dir.isEmpty()) saveSessionTo(dir);
-    });
-    file->addAction(tr("Save session &as..."), QKeySequence::SaveAs, this, [this] {
-        const QString dir = QFileDialog::getExistingDirectory(this, tr("Save session in folder"));
-        if (!dir.isEmpty()) saveSessionTo(dir);
-    });
+    file->addAction(tr("&Save session"), QKeySequence::Save, sessions_, &SessionController::save);
+    file->addAction(tr("Save session &as..."), QKeySequence::SaveAs, sessions_, &SessionController::saveAs);
     file->addSeparator();
     file->addSeparator();
-    file->addAction(tr("&Report as PDF..."), this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Report as PDF"), QString(), tr("PDF (*.pdf)"));
-        if (path.isEmpty()) return;
-        const QString error = writeReport(path);
-        if (!error.isEmpty()) QMessageBox::warning(this, tr("Report"), error);
-        else log(tr("Report written to %1").arg(QDir::toNativeSeparators(path)));
-    });
-    file->addAction(tr("&Print report..."), QKeySequence::Print, this, [this] { printReport(); });
+    file->addAction(tr("&Report as PDF..."), reports_, &ReportController::reportAsPdf);
+    file->addAction(tr("&Print report..."), QKeySequence::Print, reports_, &ReportController::printReport);
     QMenu* exportMenu = file->addMenu(tr("&Export"));
     exportMenu->addAction(tr("Foot &meshes..."), QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] {
         QString filter;
@@ -328,7 +312,7 @@ void MainWindow::buildMenus() {
         connect(a, &QAction::triggered, this, [this, id = w.id] { setWorkflow(id); });
     }
     acquisition_ = new AcquisitionController(
-        this, wf, [this] { return session_ ? session_->folder() : QString(); },
+        this, wf, [this] { return sessions_->folder(); },
         [this](const QString& folder) { openSession(folder); });
     // The Records page has nothing to do with the rig's calibration: not shown beside it while
     // it takes the window's place (docked and shown); floated, the workspace stays beside it.
@@ -422,11 +406,16 @@ void MainWindow::setWorkflow(const QString& id) {
     const bool known = std::any_of(all.begin(), all.end(), [&](const auto& w) { return w.id == id; });
     workflow_ = known ? id : QStringLiteral("foot");
     pipelineId_ = workflow_;  // foot: the RGB-D capture pipeline; wound: the wound pipeline
-    session_.reset();
     for (QAction* a : workflowGroup_->actions()) a->setChecked(a->data().toString() == workflow_);
     QSettings().setValue("workflow", workflow_);
+    sessions_->closeSession();  // no session: the workflow's pipeline with its default options
+}
+
+void MainWindow::showSessionKind(const QString& kind) {
+    workflow_ = kind == "wound" ? QStringLiteral("wound") : QStringLiteral("foot");
+    pipelineId_ = workflows::pipelineForSessionKind(kind);
+    for (QAction* a : workflowGroup_->actions()) a->setChecked(a->data().toString() == workflow_);
     rebuildPipeline();
-    sessionOpened();
 }
 
 void MainWindow::rebuildPipeline() {
@@ -440,9 +429,9 @@ void MainWindow::rebuildPipeline() {
     model_.reset();
     pipeline_ = std::make_unique<core::Pipeline>();
     workflows::buildWorkflow(pipelineId_, *pipeline_);
-    if (session_)
+    if (const core::Session* session = sessions_->session())
         for (const QString& id : pipeline_->stageIds()) {
-            const QString err = pipeline_->setOptions(id, session_->stageOptions(id));
+            const QString err = pipeline_->setOptions(id, session->stageOptions(id));
             if (!err.isEmpty()) log(tr("Session options not applied: %1").arg(err));
         }
     model_ = std::make_unique<core::PipelineModel>(pipeline_.get());
@@ -636,188 +625,20 @@ void MainWindow::updateProgress() {
     cancelButton_->setEnabled(pipeline_->isRunning());
 }
 
-bool MainWindow::openSession(const QString& folder) {
-    bool recovered = false;
-    QJsonObject recoveredEdits;
-    try {
-        core::Session s = core::Session::load(folder);
-        // Changes autosaved but never saved (a crash): recover them or not, the user says.
-        if (auto r = core::SessionAutosave::pending(folder)) {
-            const RecoveryChoice c = recoverOnOpen_ ? RecoveryChoice::Recover
-                                     : recoveryPrompt_ ? recoveryPrompt_(r->session.folder(), r->autosavedUtc)
-                                                       : askRecovery(this, r->session.folder(), r->autosavedUtc);
-            if (c == RecoveryChoice::Recover) {
-                s = r->session;
-                recoveredEdits = r->edits;
-                recovered = true;
-            } else if (c == RecoveryChoice::Discard) {
-                core::SessionAutosave::discard(r->path);
-            }
-        }
-        session_ = std::move(s);
-    } catch (const Error& e) {
-        recoverOnOpen_ = false;
-        QMessageBox::warning(this, tr("Open session"), e.message());
-        return false;
-    }
-    recoverOnOpen_ = false;
-    const QString kind = session_->kind();
-    workflow_ = kind == "wound" ? QStringLiteral("wound") : QStringLiteral("foot");
-    pipelineId_ = workflows::pipelineForSessionKind(kind);
-    for (QAction* a : workflowGroup_->actions()) a->setChecked(a->data().toString() == workflow_);
-    rebuildPipeline();
-    loadReview(session_->folder());
-    if (recovered) applyRecoveredEdits(recoveredEdits);
-    bool hasInput = true;
-    for (const auto& [stage, key] : workflows::inputOptions(pipelineId_)) {
-        if (key == "session" && pipeline_->stage(stage).options().value(key).toString().isEmpty())
-            pipeline_->setOptions(stage, {{key, session_->folder()}});  // a capture is its own input
-        hasInput = hasInput && !pipeline_->stage(stage).options().value(key).toString().isEmpty();
-    }
-    addRecent(session_->folder());
-    sessionOpened();
-    if (recovered) {
-        editedSinceSave_ = true;
-        if (autosaveSeconds_ > 0) autosave_->markChanged();  // still unsaved: the files untouched
-        log(tr("Recovered the autosaved changes; save the session to keep them."));
-    }
-    acquisition_->refreshCalibrationStatus(session_->folder());
-    log(tr("Opened session %1").arg(QDir::toNativeSeparators(session_->folder())));
-    if (hasInput) runPipeline();
-    return true;
-}
+bool MainWindow::openSession(const QString& folder) { return sessions_->open(folder); }
 
-bool MainWindow::saveSessionTo(const QString& folder) {
-    if (!session_) session_ = core::Session::create(pipelineId_ == "foot" ? "foot-rgbd" : pipelineId_);
-    for (const QString& id : pipeline_->stageIds())
-        session_->setStageOptions(id, pipeline_->stage(id).options());
-    if (pipelineId_ == "wound" && wound_->hasWound())
-        session_->json()["wound_review"] = wound_->sessionState();
-    // Saving in place: the review files first, so that the autosave (removed by the session's
-    // save) outlives every file it holds edits for.
-    const bool inPlace = !session_->folder().isEmpty() &&
-                         QFileInfo(folder).absoluteFilePath() == session_->folder() &&
-                         QFileInfo::exists(QDir(folder).filePath(core::Session::kFileName));
-    if (inPlace) {
-        try {
-            saveReview(folder);
-        } catch (const Error& e) {
-            QMessageBox::warning(this, tr("Save session"), e.message());
-            return false;
-        }
-    }
-    try {
-        try {
-            session_->save(folder);
-        } catch (const Error& e) {
-            // Another session lives there: replace it only if the user says so.
-            if (!QFileInfo::exists(QDir(folder).filePath(core::Session::kFileName))) throw;
-            const auto answer = QMessageBox::question(
-                this, tr("Replace session?"),
-                tr("%1\n\nReplace the session in this folder? This cannot be undone.").arg(e.message()),
-                QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel);
-            if (answer != QMessageBox::Yes) return false;
-            session_->save(folder, core::Session::Overwrite::Allow);
-        }
-    } catch (const Error& e) {
-        QMessageBox::warning(this, tr("Save session"), e.message());
-        return false;
-    }
-    try {
-        if (!inPlace) saveReview(session_->folder());
-    } catch (const Error& e) {
-        QMessageBox::warning(this, tr("Save session"), e.message());
-        return false;
-    }
-    addRecent(session_->folder());
-    sessionOpened();
-    log(tr("Saved session %1").arg(QDir::toNativeSeparators(session_->folder())));
-    return true;
-}
+bool MainWindow::saveSessionTo(const QString& folder) { return sessions_->saveTo(folder); }
 
-QImage MainWindow::viewSnapshot(const std::vector<geometry::TriangleMesh>& meshes,
-                                const Eigen::Vector3d& direction, const Eigen::Vector3d& up) {
-    // One job of the 3D view's scene (it lives on the view's thread): everything shown hidden,
-    // the report's meshes seen from `direction` (as pedis-cli's report draws them), then the
-    // scene and camera as they were. The live view never shows the snapshot.
-    std::vector<vtkSmartPointer<vtkActor>> actors;
-    for (const auto& m : meshes) actors.push_back(render::makeMeshActor(m));
-    vtkSmartPointer<vtkCamera> saved = vtkSmartPointer<vtkCamera>::New();
-    std::vector<vtkProp*> hidden;
-    return view_->grabImageWith(
-        [&](vtkRenderer* renderer) {
-            hidden = render::hideVisibleProps(renderer);
-            for (const auto& a : actors) renderer->AddActor(a);
-            vtkCamera* camera = renderer->GetActiveCamera();
-            saved->DeepCopy(camera);
-            renderer->ResetCamera();
-            double focal[3];
-            camera->GetFocalPoint(focal);
-            const Eigen::Vector3d d = direction.normalized() * camera->GetDistance();
-            camera->SetPosition(focal[0] + d.x(), focal[1] + d.y(), focal[2] + d.z());
-            camera->SetViewUp(up.x(), up.y(), up.z());
-            renderer->ResetCamera();
-        },
-        [&](vtkRenderer* renderer) {
-            for (const auto& a : actors) renderer->RemoveActor(a);
-            for (vtkProp* p : hidden) p->VisibilityOn();
-            renderer->GetActiveCamera()->DeepCopy(saved);
-        });
-}
+bool MainWindow::offerRecovery() { return sessions_->offerRecovery(); }
 
 QString MainWindow::writeReport(const QString& pdfPath, bool anonymise) {
-    if (!session_ || session_->folder().isEmpty())
-        return tr("Open or save a session first: the report is of a visit's session.");
-    const report::SnapshotFunction snapshot = [this](const auto& meshes, const report::SnapshotView& v, int, int) {
-        return widgets::fromQImage(viewSnapshot(meshes, v.direction, v.up), 4);
-    };
-    try {
-        report::ReportOptions o;
-        o.anonymise = anonymise;
-        o.overwrite = true;  // the file dialog already asked before replacing a file
-        const report::ReportFollowUps f =
-            recordsFollowUps(records_, *session_, [this](const QString& m) { log(m); });
-        o.followUps = f.series;
-        o.followUpAsTable = f.asTable;
-        report::writeVisitReport(exports::loadSessionRecord(session_->folder()), o, snapshot, pdfPath);
-    } catch (const Error& e) {
-        return e.message();
-    }
-    return {};
+    return reports_->writeReport(pdfPath, anonymise);
 }
 
-void MainWindow::printReport() {
-    if (!session_ || session_->folder().isEmpty()) {
-        QMessageBox::warning(this, tr("Print report"), tr("Open or save a session first: the report is of a visit's session."));
-        return;
-    }
-    QPrinter printer(QPrinter::HighResolution);
-    if (printSetup_ ? !printSetup_(printer) : QPrintDialog(&printer, this).exec() != QDialog::Accepted) return;
-    const QString error = printReportTo(printer);
-    if (!error.isEmpty()) QMessageBox::warning(this, tr("Print report"), error);
-}
+QString MainWindow::printReportTo(QPrinter& printer) { return reports_->printReportTo(printer); }
 
-QString MainWindow::printReportTo(QPrinter& printer) {
-    if (!session_ || session_->folder().isEmpty())
-        return tr("Open or save a session first: the report is of a visit's session.");
-    try {
-        const exports::SessionRecord record = exports::loadSessionRecord(session_->folder());
-        const report::SnapshotFunction snapshot = [this](const auto& meshes, const report::SnapshotView& v, int, int) {
-            return widgets::fromQImage(viewSnapshot(meshes, v.direction, v.up), 4);
-        };
-        report::ReportOptions o;
-        const report::ReportFollowUps f =
-            recordsFollowUps(records_, *session_, [this](const QString& m) { log(m); });
-        o.followUps = f.series;
-        o.followUpAsTable = f.asTable;
-        report::paintVisitReport(printer, record, o, snapshot);
-        log(printer.outputFormat() == QPrinter::PdfFormat
-                ? tr("Report printed to %1").arg(QDir::toNativeSeparators(printer.outputFileName()))
-                : tr("Report sent to the printer %1").arg(printer.printerName()));
-    } catch (const Error& e) {
-        return e.message();
-    }
-    return {};
+void MainWindow::setPrintSetup(std::function<bool(QPrinter&)> setup) {
+    reports_->setPrintSetup(std::move(setup));
 }
 
 void MainWindow::onFootMeasured(const QString& id) {
@@ -868,7 +689,7 @@ void MainWindow::applyStageOptions(const QString& stageId, const QVariantMap& va
         return;
     }
     if (optionsForm_->stageId() == stageId) showStageOptions(stageId);
-    noteSessionEdit();
+    sessions_->noteEdit();
     log(tr("Options of %1 changed; re-running from there.").arg(stageId));
     runPipeline();
 }
@@ -941,21 +762,6 @@ bool MainWindow::exportMeasurements(const QString& path) {
     return true;
 }
 
-void MainWindow::saveReview(const QString& folder) {
-    review_->waitForRemeasure();
-    // One results folder per session: SESSION/results when `run --out` wrote one there.
-    const QString results = core::files::resultsFolderOf(folder);
-    if (pipelineId_ == QLatin1String(workflows::ids::kWoundPipeline)) {
-        if (const auto state = wound_->reviewToSave(results))
-            workflows::writeWoundResults(*pipeline_, results, &*state,
-                                         {.woundPointsOverlay = false});  // 1 s for a 12 MP PNG
-        return;
-    }
-    if (review_->feet().isEmpty()) return;
-    const workflows::FootReviews feet = review_->feet();
-    workflows::writeFootResults(*pipeline_, results, &feet);
-}
-
 std::unique_ptr<acquisition::FrameSource> MainWindow::woundCamera(bool chessboard) {
 #ifdef PEDIS_HAVE_QT_MULTIMEDIA
     if (WebcamSource::available() > 0) return std::make_unique<WebcamSource>();
@@ -993,7 +799,7 @@ void MainWindow::calibrateWoundCamera() {
                         [wizard] { return wizard->photoCount(); });
     connect(wizard, &widgets::ChessboardWizard::saved, this, [this](const QString& path) {
         QSettings().setValue("woundCameraFile", path);
-        acquisition_->refreshCalibrationStatus(session_ ? session_->folder() : QString());
+        acquisition_->refreshCalibrationStatus(sessions_->folder());
         log(tr("Wound camera calibrated: %1 (File > Import wound photos uses it)")
                 .arg(QDir::toNativeSeparators(path)));
     });
@@ -1052,30 +858,7 @@ void MainWindow::importWoundPhotos() {
     openSession(folder);
 }
 
-void MainWindow::loadReview(const QString& folder) {
-    const QString results = core::files::resultsFolderOf(folder);
-    try {
-        const workflows::FootReviewFiles saved = workflows::readFootReviewFiles(results);
-        review_->setSavedReview(saved.landmarks, saved.measurements);
-        wound_->loadSaved(results);
-        if (session_) wound_->setSessionState(session_->json().value("wound_review").toObject());
-    } catch (const Error& e) {
-        log(tr("The saved landmarks were not read: %1").arg(e.message()));
-    }
-}
-
-QStringList MainWindow::recentSessions() const {
-    return QSettings().value("recentSessions").toStringList();
-}
-
-void MainWindow::addRecent(const QString& folder) {
-    QStringList list = recentSessions();
-    list.removeAll(folder);
-    list.prepend(folder);
-    while (list.size() > kMaxRecent) list.removeLast();
-    QSettings().setValue("recentSessions", list);
-    refreshRecentMenu();
-}
+QStringList MainWindow::recentSessions() const { return sessions_->recentSessions(); }
 
 void MainWindow::refreshRecentMenu() {
     recentMenu_->clear();

@@ -1,6 +1,8 @@
 #pragma once
 // The Pedis main window: workflow choice, stage list (PipelineModel), 3D view, log panel,
-// progress with Cancel, sessions (open/save/recent), settings and the About box.
+// progress with Cancel, settings and the About box: the docks, menus and toolbars and their
+// wiring. The open session (open, save, autosave, recovery, recents) is SessionController's, the
+// visit report ReportController's; the methods below that name them forward to them.
 #include <QMainWindow>
 #include <QMap>
 #include <QSet>
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "ResultPresenter.h"
+#include "SessionController.h"
 #include "core/Session.h"
 #include "geometry/Mesh.h"
 
@@ -47,6 +50,7 @@ namespace pedis::app {
 class AcquisitionController;
 class FootReviewController;
 class RecordsPage;
+class ReportController;
 class WoundReviewController;
 
 class MainWindow : public QMainWindow {
@@ -62,13 +66,19 @@ public:
     widgets::VtkView* view() const { return view_; }
     /// Opens a mesh in the current workflow and runs it (also File > Open mesh).
     void openMesh(const QString& path);
-    /// Opens a session folder; returns false and shows why when it cannot.
+    /// The open session: open, save, autosave, recovery, recent sessions.
+    SessionController* sessions() const { return sessions_; }
+    /// The visit report (File > Report as PDF, File > Print report).
+    ReportController* reports() const { return reports_; }
+    /// Opens a session folder; returns false and shows why when it cannot (sessions()->open).
     bool openSession(const QString& folder);
-    /// Saves to `folder`; asks before replacing another session there. Returns success.
+    /// Saves to `folder`; asks before replacing another session there. Returns success
+    /// (sessions()->saveTo).
     bool saveSessionTo(const QString& folder);
     QStringList recentSessions() const;
     /// Writes the open session's visit report (File > Report as PDF); the 3D snapshots are taken
-    /// in the 3D view. Returns "" or, when there is no session or no results, what to do.
+    /// in the 3D view. Returns "" or, when there is no session or no results, what to do
+    /// (reports()->writeReport).
     QString writeReport(const QString& pdfPath, bool anonymise = false);
 
     /// Writes each measured foot's mesh as <folder>/<side>.<format> (stl, ply or obj; world
@@ -81,14 +91,14 @@ public:
     /// Applied by the undo command: sets the options and re-runs.
     void applyStageOptions(const QString& stageId, const QVariantMap& values);
 
-    // Records, preferences, autosave and recovery (issue #7; app/records/).
+    // Records, preferences (issue #7; app/records/), autosave and recovery (SessionController).
     RecordsPage* records() const { return records_; }
-    core::SessionAutosave* autosave() const { return autosave_; }
-    enum class RecoveryChoice { Recover, Discard, Later };
+    core::SessionAutosave* autosave() const { return sessions_->autosave(); }
+    using RecoveryChoice = SessionController::RecoveryChoice;
     /// Asks whether to recover an autosave (folder "" for a session never saved, time in UTC).
     /// Default: a message box; tests inject an answer.
-    using RecoveryPrompt = std::function<RecoveryChoice(const QString& folder, const QString& autosavedUtc)>;
-    void setRecoveryPrompt(RecoveryPrompt prompt) { recoveryPrompt_ = std::move(prompt); }
+    using RecoveryPrompt = SessionController::RecoveryPrompt;
+    void setRecoveryPrompt(RecoveryPrompt prompt) { sessions_->setRecoveryPrompt(std::move(prompt)); }
     /// At start-up: offers the autosaves newer than their saved sessions (the recent sessions and
     /// sessions never saved); a recovered one becomes the open, unsaved session. Returns it.
     bool offerRecovery();
@@ -99,7 +109,7 @@ public:
     /// Prints the open session's report on `printer` (File > Print report after its dialog).
     QString printReportTo(QPrinter& printer);
     /// Replaces File > Print report's dialog (tests: a PDF printer, no dialog). Returns accepted.
-    void setPrintSetup(std::function<bool(QPrinter&)> setup) { printSetup_ = std::move(setup); }
+    void setPrintSetup(std::function<bool(QPrinter&)> setup);
 
     FootReviewController* review() const { return review_; }
     AcquisitionController* acquisition() const { return acquisition_; }
@@ -126,6 +136,9 @@ private:
     void buildMenus();
     void buildDocks();
     void rebuildPipeline();
+    /// The workflow of a session of `kind` (menu checked), its pipeline rebuilt with the open
+    /// session's options (SessionController, on open and recovery).
+    void showSessionKind(const QString& kind);
     void runPipeline();
     void onStageFinished(const QString& id);
     /// Registers what each result type shows (results_, view3d_); called once.
@@ -137,30 +150,12 @@ private:
     void updateProgress();
     /// The RGB-D rig's IR masks in the segmentation dock (after the reflection filter).
     void showIrMasks();
-    void addRecent(const QString& folder);
     void refreshRecentMenu();
     void log(const QString& text);
     void showStageOptions(const QString& stageId);
     void onFootMeasured(const QString& id);
-    void saveReview(const QString& folder);
-    void loadReview(const QString& folder);
     void showAbout();
     void chooseLanguage(const QString& code);
-    void printReport();
-    void noteSessionEdit();
-    void sessionOpened();
-    /// The meshes alone in the 3D view, seen along `direction` with `up` up (the report's
-    void createAutosave(int seconds);
-    /// The open session's edits beside session.json, as the autosave keeps them: "foot"
-    /// {"landmarks", "measurements"} (the objects Save writes), "wound" {"exudate_score",
-    /// "outline_edited", "outline_png" (base64 PNG, photo 1 px)}.
-    QJsonObject sessionEdits();
-    /// Gives recovered edits (sessionEdits()) to the reviews, applied when the pipeline delivers.
-    void applyRecoveredEdits(const QJsonObject& edits);
-    /// The 3D view's rendering of `meshes` (world mm) alone from `direction`, `up` up (report
-    /// snapshots); the view never shows it, its items and camera stay as they were.
-    QImage viewSnapshot(const std::vector<geometry::TriangleMesh>& meshes, const Eigen::Vector3d& direction,
-                        const Eigen::Vector3d& up);
 
     QString workflow_;
     /// The 3D toggles (View > 3D items and the "3D items" toolbar), by key: "cameras", "fused",
@@ -173,7 +168,6 @@ private:
     QString pipelineId_;
     std::unique_ptr<core::Pipeline> pipeline_;
     std::unique_ptr<core::PipelineModel> model_;
-    std::optional<core::Session> session_;
     widgets::VtkView* view_ = nullptr;
     widgets::StageListView* stageList_ = nullptr;
     QPlainTextEdit* logPanel_ = nullptr;
@@ -188,14 +182,9 @@ private:
     widgets::SegmentationView* segmentation_ = nullptr;
     FootReviewController* review_ = nullptr;
     RecordsPage* records_ = nullptr;
-    core::SessionAutosave* autosave_ = nullptr;
-    const core::Session* autosaving_ = nullptr;
-    RecoveryPrompt recoveryPrompt_;
-    std::function<bool(QPrinter&)> printSetup_;
+    SessionController* sessions_ = nullptr;
+    ReportController* reports_ = nullptr;
     QString recordsPassword_;  ///< typed in the preferences; memory only
-    int autosaveSeconds_ = 30;
-    bool recoverOnOpen_ = false;  ///< offerRecovery() chose to recover the session being opened
-    bool editedSinceSave_ = false;  ///< an edit of the open session since it was opened or saved
     AcquisitionController* acquisition_ = nullptr;
     WoundReviewController* wound_ = nullptr;
 };

@@ -141,13 +141,6 @@
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
-    <message>
-        <source>The report has no follow-up plot: %1</source>
-        <translation>Le rapport n&apos;a pas de courbe de suivi : %1</translation>
-    </message>
-</context>
-<context>
     <name>Measurement</name>
     <message numerus="yes">
         <source> (%n warning(s))</source>
@@ -913,10 +906,6 @@ Faites-le glisser pour le déplacer sur la surface.</translation>
         <translation>&amp;Ouvrir une session...</translation>
     </message>
     <message>
-        <source>Open session folder</source>
-        <translation>Ouvrir le dossier de session</translation>
-    </message>
-    <message>
         <source>Open &amp;mesh...</source>
         <translation>Ouvrir un &amp;maillage...</translation>
     </message>
@@ -937,44 +926,12 @@ Faites-le glisser pour le déplacer sur la surface.</translation>
         <translation>&amp;Enregistrer la session</translation>
     </message>
     <message>
-        <source>Save session in folder</source>
-        <translation>Enregistrer la session dans un dossier</translation>
-    </message>
-    <message>
         <source>&amp;Report as PDF...</source>
         <translation>&amp;Rapport en PDF...</translation>
     </message>
     <message>
         <source>&amp;Print report...</source>
         <translation>&amp;Imprimer le rapport...</translation>
-    </message>
-    <message>
-        <source>Report as PDF</source>
-        <translation>Rapport en PDF</translation>
-    </message>
-    <message>
-        <source>PDF (*.pdf)</source>
-        <translation>PDF (*.pdf)</translation>
-    </message>
-    <message>
-        <source>Report</source>
-        <translation>Rapport</translation>
-    </message>
-    <message>
-        <source>Report written to %1</source>
-        <translation>Rapport écrit dans %1</translation>
-    </message>
-    <message>
-        <source>Open or save a session first: the report is of a visit&apos;s session.</source>
-        <translation>Ouvrez ou enregistrez d&apos;abord une session : le rapport porte sur la session d&apos;une visite.</translation>
-    </message>
-    <message>
-        <source>Print report</source>
-        <translation>Imprimer le rapport</translation>
-    </message>
-    <message>
-        <source>Report sent to the printer %1</source>
-        <translation>Rapport envoyé à l&apos;imprimante %1</translation>
     </message>
     <message>
         <source>Save session &amp;as...</source>
@@ -1047,34 +1004,6 @@ Faites-le glisser pour le déplacer sur la surface.</translation>
     <message>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
-    </message>
-    <message>
-        <source>Open session</source>
-        <translation>Ouvrir une session</translation>
-    </message>
-    <message>
-        <source>Opened session %1</source>
-        <translation>Session %1 ouverte</translation>
-    </message>
-    <message>
-        <source>Replace session?</source>
-        <translation>Remplacer la session ?</translation>
-    </message>
-    <message>
-        <source>%1
-
-Replace the session in this folder? This cannot be undone.</source>
-        <translation>%1
-
-Remplacer la session contenue dans ce dossier ? Cette action est irréversible.</translation>
-    </message>
-    <message>
-        <source>Save session</source>
-        <translation>Enregistrer la session</translation>
-    </message>
-    <message>
-        <source>Saved session %1</source>
-        <translation>Session %1 enregistrée</translation>
     </message>
     <message>
         <source>About Pedis</source>
@@ -1191,48 +1120,8 @@ Les remplacer ?</translation>
         <translation>Choisissez un fichier se terminant par .csv ou .json.</translation>
     </message>
     <message>
-        <source>The saved landmarks were not read: %1</source>
-        <translation>Les repères enregistrés n&apos;ont pas été lus : %1</translation>
-    </message>
-    <message>
         <source>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Foot scanning and skin-ulcer review workstation.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.&lt;/p&gt;&lt;p&gt;The default wound segmentation is learned from the Foot Ulcer Segmentation Challenge data (Wang et al., FUSeg, MICCAI 2021), licensed CC BY-NC 4.0: non-commercial use.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Poste de numérisation du pied et de suivi des ulcères cutanés.&lt;/p&gt;&lt;p&gt;Construit avec Qt %2, VTK %3, PCL %4, OpenCV %5 et Eigen %6.&lt;/p&gt;&lt;p&gt;La segmentation des plaies par défaut est apprise sur les données du Foot Ulcer Segmentation Challenge (Wang et al., FUSeg, MICCAI 2021), sous licence CC BY-NC 4.0 : usage non commercial.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>Recover unsaved changes?</source>
-        <translation>Récupérer les modifications non enregistrées ?</translation>
-    </message>
-    <message>
-        <source>Pedis found changes autosaved at %1 (UTC) that were never saved, to %2.
-
-Recover them? The saved session stays as it is until you save.</source>
-        <translation>Pedis a trouvé des modifications sauvegardées automatiquement à %1 (UTC) et jamais enregistrées, pour %2.
-
-Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;enregistrez pas.</translation>
-    </message>
-    <message>
-        <source>a session never saved</source>
-        <translation>une session jamais enregistrée</translation>
-    </message>
-    <message>
-        <source>the session in %1</source>
-        <translation>la session dans %1</translation>
-    </message>
-    <message>
-        <source>Recover</source>
-        <translation>Récupérer</translation>
-    </message>
-    <message>
-        <source>Discard</source>
-        <translation>Abandonner</translation>
-    </message>
-    <message>
-        <source>Later</source>
-        <translation>Plus tard</translation>
-    </message>
-    <message>
-        <source>Autosave failed: %1</source>
-        <translation>Échec de la sauvegarde automatique : %1</translation>
     </message>
     <message>
         <source>Records</source>
@@ -1241,22 +1130,6 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
     <message>
         <source>&amp;Preferences...</source>
         <translation>&amp;Préférences...</translation>
-    </message>
-    <message>
-        <source>Recovered the autosaved changes; save the session to keep them.</source>
-        <translation>Modifications sauvegardées automatiquement récupérées ; enregistrez la session pour les conserver.</translation>
-    </message>
-    <message>
-        <source>Report printed to %1</source>
-        <translation>Rapport imprimé dans %1</translation>
-    </message>
-    <message>
-        <source>An autosave was not read: %1</source>
-        <translation>Une sauvegarde automatique n&apos;a pas été lue : %1</translation>
-    </message>
-    <message>
-        <source>Recovered an autosaved session that was never saved; save it to keep it.</source>
-        <translation>Session jamais enregistrée récupérée depuis la sauvegarde automatique ; enregistrez-la pour la conserver.</translation>
     </message>
     <message>
         <source>Records: %1</source>
@@ -1772,6 +1645,136 @@ Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;
     <message>
         <source>Records: connecting to %1...</source>
         <translation>Dossiers : connexion à %1...</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::ReportController</name>
+    <message>
+        <source>The report has no follow-up plot: %1</source>
+        <translation>Le rapport n&apos;a pas de courbe de suivi : %1</translation>
+    </message>
+    <message>
+        <source>Open or save a session first: the report is of a visit&apos;s session.</source>
+        <translation>Ouvrez ou enregistrez d&apos;abord une session : le rapport porte sur la session d&apos;une visite.</translation>
+    </message>
+    <message>
+        <source>Report printed to %1</source>
+        <translation>Rapport imprimé dans %1</translation>
+    </message>
+    <message>
+        <source>Report sent to the printer %1</source>
+        <translation>Rapport envoyé à l&apos;imprimante %1</translation>
+    </message>
+    <message>
+        <source>Report as PDF</source>
+        <translation>Rapport en PDF</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>Rapport</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>Rapport écrit dans %1</translation>
+    </message>
+    <message>
+        <source>Print report</source>
+        <translation>Imprimer le rapport</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::SessionController</name>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Échec de la sauvegarde automatique : %1</translation>
+    </message>
+    <message>
+        <source>Recover unsaved changes?</source>
+        <translation>Récupérer les modifications non enregistrées ?</translation>
+    </message>
+    <message>
+        <source>Pedis found changes autosaved at %1 (UTC) that were never saved, to %2.
+
+Recover them? The saved session stays as it is until you save.</source>
+        <translation>Pedis a trouvé des modifications sauvegardées automatiquement à %1 (UTC) et jamais enregistrées, pour %2.
+
+Les récupérer ? La session enregistrée reste inchangée tant que vous n&apos;enregistrez pas.</translation>
+    </message>
+    <message>
+        <source>a session never saved</source>
+        <translation>une session jamais enregistrée</translation>
+    </message>
+    <message>
+        <source>the session in %1</source>
+        <translation>la session dans %1</translation>
+    </message>
+    <message>
+        <source>Recover</source>
+        <translation>Récupérer</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>Abandonner</translation>
+    </message>
+    <message>
+        <source>Later</source>
+        <translation>Plus tard</translation>
+    </message>
+    <message>
+        <source>An autosave was not read: %1</source>
+        <translation>Une sauvegarde automatique n&apos;a pas été lue : %1</translation>
+    </message>
+    <message>
+        <source>Recovered an autosaved session that was never saved; save it to keep it.</source>
+        <translation>Session jamais enregistrée récupérée depuis la sauvegarde automatique ; enregistrez-la pour la conserver.</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>Ouvrir une session</translation>
+    </message>
+    <message>
+        <source>Recovered the autosaved changes; save the session to keep them.</source>
+        <translation>Modifications sauvegardées automatiquement récupérées ; enregistrez la session pour les conserver.</translation>
+    </message>
+    <message>
+        <source>Opened session %1</source>
+        <translation>Session %1 ouverte</translation>
+    </message>
+    <message>
+        <source>Save session</source>
+        <translation>Enregistrer la session</translation>
+    </message>
+    <message>
+        <source>Replace session?</source>
+        <translation>Remplacer la session ?</translation>
+    </message>
+    <message>
+        <source>%1
+
+Replace the session in this folder? This cannot be undone.</source>
+        <translation>%1
+
+Remplacer la session contenue dans ce dossier ? Cette action est irréversible.</translation>
+    </message>
+    <message>
+        <source>Saved session %1</source>
+        <translation>Session %1 enregistrée</translation>
+    </message>
+    <message>
+        <source>Open session folder</source>
+        <translation>Ouvrir le dossier de session</translation>
+    </message>
+    <message>
+        <source>Save session in folder</source>
+        <translation>Enregistrer la session dans un dossier</translation>
+    </message>
+    <message>
+        <source>The saved landmarks were not read: %1</source>
+        <translation>Les repères enregistrés n&apos;ont pas été lus : %1</translation>
     </message>
 </context>
 <context>

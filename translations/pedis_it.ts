@@ -141,13 +141,6 @@
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
-    <message>
-        <source>The report has no follow-up plot: %1</source>
-        <translation>Il referto non ha il grafico di follow-up: %1</translation>
-    </message>
-</context>
-<context>
     <name>Measurement</name>
     <message numerus="yes">
         <source> (%n warning(s))</source>
@@ -913,10 +906,6 @@ Trascinalo per spostarlo sulla superficie.</translation>
         <translation>&amp;Apri sessione...</translation>
     </message>
     <message>
-        <source>Open session folder</source>
-        <translation>Apri cartella della sessione</translation>
-    </message>
-    <message>
         <source>Open &amp;mesh...</source>
         <translation>Apri &amp;mesh...</translation>
     </message>
@@ -937,44 +926,12 @@ Trascinalo per spostarlo sulla superficie.</translation>
         <translation>&amp;Salva sessione</translation>
     </message>
     <message>
-        <source>Save session in folder</source>
-        <translation>Salva sessione nella cartella</translation>
-    </message>
-    <message>
         <source>&amp;Report as PDF...</source>
         <translation>&amp;Rapporto in PDF...</translation>
     </message>
     <message>
         <source>&amp;Print report...</source>
         <translation>Stam&amp;pa rapporto...</translation>
-    </message>
-    <message>
-        <source>Report as PDF</source>
-        <translation>Rapporto in PDF</translation>
-    </message>
-    <message>
-        <source>PDF (*.pdf)</source>
-        <translation>PDF (*.pdf)</translation>
-    </message>
-    <message>
-        <source>Report</source>
-        <translation>Rapporto</translation>
-    </message>
-    <message>
-        <source>Report written to %1</source>
-        <translation>Rapporto scritto in %1</translation>
-    </message>
-    <message>
-        <source>Open or save a session first: the report is of a visit&apos;s session.</source>
-        <translation>Aprire o salvare prima una sessione: il rapporto riguarda la sessione di una visita.</translation>
-    </message>
-    <message>
-        <source>Print report</source>
-        <translation>Stampa rapporto</translation>
-    </message>
-    <message>
-        <source>Report sent to the printer %1</source>
-        <translation>Rapporto inviato alla stampante %1</translation>
     </message>
     <message>
         <source>Save session &amp;as...</source>
@@ -1047,34 +1004,6 @@ Trascinalo per spostarlo sulla superficie.</translation>
     <message>
         <source>Opening %1</source>
         <translation>Apertura di %1</translation>
-    </message>
-    <message>
-        <source>Open session</source>
-        <translation>Apri sessione</translation>
-    </message>
-    <message>
-        <source>Opened session %1</source>
-        <translation>Sessione %1 aperta</translation>
-    </message>
-    <message>
-        <source>Replace session?</source>
-        <translation>Sostituire la sessione?</translation>
-    </message>
-    <message>
-        <source>%1
-
-Replace the session in this folder? This cannot be undone.</source>
-        <translation>%1
-
-Sostituire la sessione in questa cartella? L&apos;operazione non può essere annullata.</translation>
-    </message>
-    <message>
-        <source>Save session</source>
-        <translation>Salva sessione</translation>
-    </message>
-    <message>
-        <source>Saved session %1</source>
-        <translation>Sessione %1 salvata</translation>
     </message>
     <message>
         <source>About Pedis</source>
@@ -1191,48 +1120,8 @@ Sostituirli?</translation>
         <translation>Scegli un file che termina con .csv o .json.</translation>
     </message>
     <message>
-        <source>The saved landmarks were not read: %1</source>
-        <translation>I punti di repere salvati non sono stati letti: %1</translation>
-    </message>
-    <message>
         <source>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Foot scanning and skin-ulcer review workstation.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.&lt;/p&gt;&lt;p&gt;The default wound segmentation is learned from the Foot Ulcer Segmentation Challenge data (Wang et al., FUSeg, MICCAI 2021), licensed CC BY-NC 4.0: non-commercial use.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Postazione per la scansione del piede e il monitoraggio delle ulcere cutanee.&lt;/p&gt;&lt;p&gt;Realizzato con Qt %2, VTK %3, PCL %4, OpenCV %5 ed Eigen %6.&lt;/p&gt;&lt;p&gt;La segmentazione predefinita delle ferite è appresa dai dati del Foot Ulcer Segmentation Challenge (Wang et al., FUSeg, MICCAI 2021), con licenza CC BY-NC 4.0: uso non commerciale.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>Recover unsaved changes?</source>
-        <translation>Recuperare le modifiche non salvate?</translation>
-    </message>
-    <message>
-        <source>Pedis found changes autosaved at %1 (UTC) that were never saved, to %2.
-
-Recover them? The saved session stays as it is until you save.</source>
-        <translation>Pedis ha trovato modifiche salvate automaticamente alle %1 (UTC) e mai salvate, per %2.
-
-Recuperarle? La sessione salvata resta invariata finché non si salva.</translation>
-    </message>
-    <message>
-        <source>a session never saved</source>
-        <translation>una sessione mai salvata</translation>
-    </message>
-    <message>
-        <source>the session in %1</source>
-        <translation>la sessione in %1</translation>
-    </message>
-    <message>
-        <source>Recover</source>
-        <translation>Recupera</translation>
-    </message>
-    <message>
-        <source>Discard</source>
-        <translation>Scarta</translation>
-    </message>
-    <message>
-        <source>Later</source>
-        <translation>Più tardi</translation>
-    </message>
-    <message>
-        <source>Autosave failed: %1</source>
-        <translation>Salvataggio automatico non riuscito: %1</translation>
     </message>
     <message>
         <source>Records</source>
@@ -1241,22 +1130,6 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     <message>
         <source>&amp;Preferences...</source>
         <translation>&amp;Preferenze...</translation>
-    </message>
-    <message>
-        <source>Recovered the autosaved changes; save the session to keep them.</source>
-        <translation>Modifiche salvate automaticamente recuperate; salvare la sessione per conservarle.</translation>
-    </message>
-    <message>
-        <source>Report printed to %1</source>
-        <translation>Referto stampato in %1</translation>
-    </message>
-    <message>
-        <source>An autosave was not read: %1</source>
-        <translation>Un salvataggio automatico non è stato letto: %1</translation>
-    </message>
-    <message>
-        <source>Recovered an autosaved session that was never saved; save it to keep it.</source>
-        <translation>Recuperata una sessione mai salvata dal salvataggio automatico; salvarla per conservarla.</translation>
     </message>
     <message>
         <source>Records: %1</source>
@@ -1772,6 +1645,136 @@ Recuperarle? La sessione salvata resta invariata finché non si salva.</translat
     <message>
         <source>Records: connecting to %1...</source>
         <translation>Cartelle: connessione a %1...</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::ReportController</name>
+    <message>
+        <source>The report has no follow-up plot: %1</source>
+        <translation>Il referto non ha il grafico di follow-up: %1</translation>
+    </message>
+    <message>
+        <source>Open or save a session first: the report is of a visit&apos;s session.</source>
+        <translation>Aprire o salvare prima una sessione: il rapporto riguarda la sessione di una visita.</translation>
+    </message>
+    <message>
+        <source>Report printed to %1</source>
+        <translation>Referto stampato in %1</translation>
+    </message>
+    <message>
+        <source>Report sent to the printer %1</source>
+        <translation>Rapporto inviato alla stampante %1</translation>
+    </message>
+    <message>
+        <source>Report as PDF</source>
+        <translation>Rapporto in PDF</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>Rapporto</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>Rapporto scritto in %1</translation>
+    </message>
+    <message>
+        <source>Print report</source>
+        <translation>Stampa rapporto</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::SessionController</name>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Salvataggio automatico non riuscito: %1</translation>
+    </message>
+    <message>
+        <source>Recover unsaved changes?</source>
+        <translation>Recuperare le modifiche non salvate?</translation>
+    </message>
+    <message>
+        <source>Pedis found changes autosaved at %1 (UTC) that were never saved, to %2.
+
+Recover them? The saved session stays as it is until you save.</source>
+        <translation>Pedis ha trovato modifiche salvate automaticamente alle %1 (UTC) e mai salvate, per %2.
+
+Recuperarle? La sessione salvata resta invariata finché non si salva.</translation>
+    </message>
+    <message>
+        <source>a session never saved</source>
+        <translation>una sessione mai salvata</translation>
+    </message>
+    <message>
+        <source>the session in %1</source>
+        <translation>la sessione in %1</translation>
+    </message>
+    <message>
+        <source>Recover</source>
+        <translation>Recupera</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>Scarta</translation>
+    </message>
+    <message>
+        <source>Later</source>
+        <translation>Più tardi</translation>
+    </message>
+    <message>
+        <source>An autosave was not read: %1</source>
+        <translation>Un salvataggio automatico non è stato letto: %1</translation>
+    </message>
+    <message>
+        <source>Recovered an autosaved session that was never saved; save it to keep it.</source>
+        <translation>Recuperata una sessione mai salvata dal salvataggio automatico; salvarla per conservarla.</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>Apri sessione</translation>
+    </message>
+    <message>
+        <source>Recovered the autosaved changes; save the session to keep them.</source>
+        <translation>Modifiche salvate automaticamente recuperate; salvare la sessione per conservarle.</translation>
+    </message>
+    <message>
+        <source>Opened session %1</source>
+        <translation>Sessione %1 aperta</translation>
+    </message>
+    <message>
+        <source>Save session</source>
+        <translation>Salva sessione</translation>
+    </message>
+    <message>
+        <source>Replace session?</source>
+        <translation>Sostituire la sessione?</translation>
+    </message>
+    <message>
+        <source>%1
+
+Replace the session in this folder? This cannot be undone.</source>
+        <translation>%1
+
+Sostituire la sessione in questa cartella? L&apos;operazione non può essere annullata.</translation>
+    </message>
+    <message>
+        <source>Saved session %1</source>
+        <translation>Sessione %1 salvata</translation>
+    </message>
+    <message>
+        <source>Open session folder</source>
+        <translation>Apri cartella della sessione</translation>
+    </message>
+    <message>
+        <source>Save session in folder</source>
+        <translation>Salva sessione nella cartella</translation>
+    </message>
+    <message>
+        <source>The saved landmarks were not read: %1</source>
+        <translation>I punti di repere salvati non sono stati letti: %1</translation>
     </message>
 </context>
 <context>

@@ -141,13 +141,6 @@
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
-    <message>
-        <source>The report has no follow-up plot: %1</source>
-        <translation>报告中没有随访图：%1</translation>
-    </message>
-</context>
-<context>
     <name>Measurement</name>
     <message numerus="yes">
         <source> (%n warning(s))</source>
@@ -912,10 +905,6 @@ Drag to move it on the surface.</source>
         <translation>打开会话(&amp;O)...</translation>
     </message>
     <message>
-        <source>Open session folder</source>
-        <translation>打开会话文件夹</translation>
-    </message>
-    <message>
         <source>Open &amp;mesh...</source>
         <translation>打开网格(&amp;M)...</translation>
     </message>
@@ -936,44 +925,12 @@ Drag to move it on the surface.</source>
         <translation>保存会话(&amp;S)</translation>
     </message>
     <message>
-        <source>Save session in folder</source>
-        <translation>将会话保存到文件夹</translation>
-    </message>
-    <message>
         <source>&amp;Report as PDF...</source>
         <translation>导出报告为 PDF(&amp;R)...</translation>
     </message>
     <message>
         <source>&amp;Print report...</source>
         <translation>打印报告(&amp;P)...</translation>
-    </message>
-    <message>
-        <source>Report as PDF</source>
-        <translation>导出报告为 PDF</translation>
-    </message>
-    <message>
-        <source>PDF (*.pdf)</source>
-        <translation>PDF (*.pdf)</translation>
-    </message>
-    <message>
-        <source>Report</source>
-        <translation>报告</translation>
-    </message>
-    <message>
-        <source>Report written to %1</source>
-        <translation>报告已写入 %1</translation>
-    </message>
-    <message>
-        <source>Open or save a session first: the report is of a visit&apos;s session.</source>
-        <translation>请先打开或保存会话：报告针对一次就诊的会话。</translation>
-    </message>
-    <message>
-        <source>Print report</source>
-        <translation>打印报告</translation>
-    </message>
-    <message>
-        <source>Report sent to the printer %1</source>
-        <translation>报告已发送到打印机 %1</translation>
     </message>
     <message>
         <source>Save session &amp;as...</source>
@@ -1046,34 +1003,6 @@ Drag to move it on the surface.</source>
     <message>
         <source>Opening %1</source>
         <translation>正在打开 %1</translation>
-    </message>
-    <message>
-        <source>Open session</source>
-        <translation>打开会话</translation>
-    </message>
-    <message>
-        <source>Opened session %1</source>
-        <translation>已打开会话 %1</translation>
-    </message>
-    <message>
-        <source>Replace session?</source>
-        <translation>替换会话？</translation>
-    </message>
-    <message>
-        <source>%1
-
-Replace the session in this folder? This cannot be undone.</source>
-        <translation>%1
-
-要替换此文件夹中的会话吗？此操作无法撤销。</translation>
-    </message>
-    <message>
-        <source>Save session</source>
-        <translation>保存会话</translation>
-    </message>
-    <message>
-        <source>Saved session %1</source>
-        <translation>已保存会话 %1</translation>
     </message>
     <message>
         <source>About Pedis</source>
@@ -1190,48 +1119,8 @@ Replace them?</source>
         <translation>请选择以 .csv 或 .json 结尾的文件。</translation>
     </message>
     <message>
-        <source>The saved landmarks were not read: %1</source>
-        <translation>未读取已保存的标志点：%1</translation>
-    </message>
-    <message>
         <source>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;Foot scanning and skin-ulcer review workstation.&lt;/p&gt;&lt;p&gt;Built with Qt %2, VTK %3, PCL %4, OpenCV %5 and Eigen %6.&lt;/p&gt;&lt;p&gt;The default wound segmentation is learned from the Foot Ulcer Segmentation Challenge data (Wang et al., FUSeg, MICCAI 2021), licensed CC BY-NC 4.0: non-commercial use.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Pedis %1&lt;/h3&gt;&lt;p&gt;足部扫描与皮肤溃疡评估工作站。&lt;/p&gt;&lt;p&gt;基于 Qt %2、VTK %3、PCL %4、OpenCV %5 和 Eigen %6 构建。&lt;/p&gt;&lt;p&gt;默认的伤口分割模型学习自足部溃疡分割挑战赛数据（Wang 等，FUSeg，MICCAI 2021），采用 CC BY-NC 4.0 许可：仅限非商业用途。&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>Recover unsaved changes?</source>
-        <translation>恢复未保存的更改？</translation>
-    </message>
-    <message>
-        <source>Pedis found changes autosaved at %1 (UTC) that were never saved, to %2.
-
-Recover them? The saved session stays as it is until you save.</source>
-        <translation>Pedis 发现于 %1（UTC）自动保存但从未保存的更改，属于%2。
-
-要恢复吗？在您保存之前，已保存的会话保持不变。</translation>
-    </message>
-    <message>
-        <source>a session never saved</source>
-        <translation>一个从未保存的会话</translation>
-    </message>
-    <message>
-        <source>the session in %1</source>
-        <translation>%1 中的会话</translation>
-    </message>
-    <message>
-        <source>Recover</source>
-        <translation>恢复</translation>
-    </message>
-    <message>
-        <source>Discard</source>
-        <translation>丢弃</translation>
-    </message>
-    <message>
-        <source>Later</source>
-        <translation>稍后</translation>
-    </message>
-    <message>
-        <source>Autosave failed: %1</source>
-        <translation>自动保存失败：%1</translation>
     </message>
     <message>
         <source>Records</source>
@@ -1240,22 +1129,6 @@ Recover them? The saved session stays as it is until you save.</source>
     <message>
         <source>&amp;Preferences...</source>
         <translation>首选项(&amp;P)...</translation>
-    </message>
-    <message>
-        <source>Recovered the autosaved changes; save the session to keep them.</source>
-        <translation>已恢复自动保存的更改；请保存会话以保留它们。</translation>
-    </message>
-    <message>
-        <source>Report printed to %1</source>
-        <translation>报告已打印到 %1</translation>
-    </message>
-    <message>
-        <source>An autosave was not read: %1</source>
-        <translation>未能读取自动保存：%1</translation>
-    </message>
-    <message>
-        <source>Recovered an autosaved session that was never saved; save it to keep it.</source>
-        <translation>已恢复一个从未保存的自动保存会话；请保存以保留它。</translation>
     </message>
     <message>
         <source>Records: %1</source>
@@ -1770,6 +1643,136 @@ Recover them? The saved session stays as it is until you save.</source>
     <message>
         <source>Records: connecting to %1...</source>
         <translation>记录：正在连接到 %1...</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::ReportController</name>
+    <message>
+        <source>The report has no follow-up plot: %1</source>
+        <translation>报告中没有随访图：%1</translation>
+    </message>
+    <message>
+        <source>Open or save a session first: the report is of a visit&apos;s session.</source>
+        <translation>请先打开或保存会话：报告针对一次就诊的会话。</translation>
+    </message>
+    <message>
+        <source>Report printed to %1</source>
+        <translation>报告已打印到 %1</translation>
+    </message>
+    <message>
+        <source>Report sent to the printer %1</source>
+        <translation>报告已发送到打印机 %1</translation>
+    </message>
+    <message>
+        <source>Report as PDF</source>
+        <translation>导出报告为 PDF</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>报告</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>报告已写入 %1</translation>
+    </message>
+    <message>
+        <source>Print report</source>
+        <translation>打印报告</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::app::SessionController</name>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>自动保存失败：%1</translation>
+    </message>
+    <message>
+        <source>Recover unsaved changes?</source>
+        <translation>恢复未保存的更改？</translation>
+    </message>
+    <message>
+        <source>Pedis found changes autosaved at %1 (UTC) that were never saved, to %2.
+
+Recover them? The saved session stays as it is until you save.</source>
+        <translation>Pedis 发现于 %1（UTC）自动保存但从未保存的更改，属于%2。
+
+要恢复吗？在您保存之前，已保存的会话保持不变。</translation>
+    </message>
+    <message>
+        <source>a session never saved</source>
+        <translation>一个从未保存的会话</translation>
+    </message>
+    <message>
+        <source>the session in %1</source>
+        <translation>%1 中的会话</translation>
+    </message>
+    <message>
+        <source>Recover</source>
+        <translation>恢复</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>丢弃</translation>
+    </message>
+    <message>
+        <source>Later</source>
+        <translation>稍后</translation>
+    </message>
+    <message>
+        <source>An autosave was not read: %1</source>
+        <translation>未能读取自动保存：%1</translation>
+    </message>
+    <message>
+        <source>Recovered an autosaved session that was never saved; save it to keep it.</source>
+        <translation>已恢复一个从未保存的自动保存会话；请保存以保留它。</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>打开会话</translation>
+    </message>
+    <message>
+        <source>Recovered the autosaved changes; save the session to keep them.</source>
+        <translation>已恢复自动保存的更改；请保存会话以保留它们。</translation>
+    </message>
+    <message>
+        <source>Opened session %1</source>
+        <translation>已打开会话 %1</translation>
+    </message>
+    <message>
+        <source>Save session</source>
+        <translation>保存会话</translation>
+    </message>
+    <message>
+        <source>Replace session?</source>
+        <translation>替换会话？</translation>
+    </message>
+    <message>
+        <source>%1
+
+Replace the session in this folder? This cannot be undone.</source>
+        <translation>%1
+
+要替换此文件夹中的会话吗？此操作无法撤销。</translation>
+    </message>
+    <message>
+        <source>Saved session %1</source>
+        <translation>已保存会话 %1</translation>
+    </message>
+    <message>
+        <source>Open session folder</source>
+        <translation>打开会话文件夹</translation>
+    </message>
+    <message>
+        <source>Save session in folder</source>
+        <translation>将会话保存到文件夹</translation>
+    </message>
+    <message>
+        <source>The saved landmarks were not read: %1</source>
+        <translation>未读取已保存的标志点：%1</translation>
     </message>
 </context>
 <context>
