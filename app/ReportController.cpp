@@ -1,5 +1,6 @@
 #include "ReportController.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileDialog>
 #include <QMessageBox>
@@ -39,7 +40,9 @@ report::ReportFollowUps recordsFollowUps(RecordsPage* records, const core::Sessi
         if (const auto link = records::scanOfSession(*records->db(), s.folder()))
             return report::followUpsForKind(*records->db(), link->patientId, s.kind());
     } catch (const Error& e) {
-        log(ReportController::tr("The report has no follow-up plot: %1").arg(e.message()));
+        log(QCoreApplication::translate("pedis::app::ReportController",
+                                        "The report has no follow-up plot: %1")
+                .arg(e.message()));
     }
     return {};
 }
