@@ -47,6 +47,29 @@
 #include "core/SessionFiles.h"
 
 namespace pedis::cli {
+void applyStageAssignments(core::Pipeline& pipeline, const QStringList& assignments, const QString& command) {
+    for (const QString& a : assignments) {
+        const int dot = int(a.indexOf('.')), eq = int(a.indexOf('='));
+        if (dot <= 0 || eq < dot)
+            throw UsageError_{QStringLiteral("%1: --set '%2' must look like stage.key=value").arg(command, a)};
+        const QString stageId = a.left(dot);
+        if (!pipeline.hasStage(stageId))
+            throw UsageError_{QStringLiteral("%1: no stage '%2' (stages: %3)")
+                                  .arg(command, stageId, pipeline.stageIds().join(", "))};
+        if (const QString err = pipeline.setOptions(stageId, {{a.mid(dot + 1, eq - dot - 1), a.mid(eq + 1)}});
+            !err.isEmpty())
+            throw UsageError_{command + QStringLiteral(": ") + err};
+    }
+}
+
+void throwOnUnfinishedStage(const core::Pipeline& pipeline) {
+    for (const QString& id : pipeline.stageIds()) {
+        const core::StageState st = pipeline.state(id);
+        if (st.status != core::StageStatus::Done)
+            throw Error(QStringLiteral("stage '%1' %2: %3").arg(id, core::statusName(st.status), st.message));
+    }
+}
+
 void parseOrThrow(QCommandLineParser& parser, const QString& name, const QStringList& args) {
     QStringList full = args;
     full.prepend(QStringLiteral("pedis-cli ") + name);
@@ -248,19 +271,7 @@ int runPipeline(const QCommandLineParser& p, const QString& workflow, const QStr
             if (key == "session")
                 pipeline.setOptions(stage, {{key, QFileInfo(dir).absoluteFilePath()}});
     }
-    for (const QString& assignment : p.values("set")) {
-        const int dot = int(assignment.indexOf('.')), eq = int(assignment.indexOf('='));
-        if (dot <= 0 || eq < dot)
-            throw UsageError_{QStringLiteral("run: --set '%1' must look like stage.key=value")
-                                  .arg(assignment)};
-        const QString stageId = assignment.left(dot);
-        if (!pipeline.hasStage(stageId))
-            throw UsageError_{QStringLiteral("run: workflow '%1' has no stage '%2' (stages: %3)")
-                                  .arg(workflow, stageId, pipeline.stageIds().join(", "))};
-        const QString err = pipeline.setOptions(
-            stageId, {{assignment.mid(dot + 1, eq - dot - 1), assignment.mid(eq + 1)}});
-        if (!err.isEmpty()) throw UsageError_{QStringLiteral("run: ") + err};
-    }
+    applyStageAssignments(pipeline, p.values("set"), QStringLiteral("run"));
     QObject::connect(&pipeline, &core::Pipeline::logMessage,
                      [&](const QString& m) { if (!p.isSet("json")) out(m); });
     {
@@ -393,11 +404,7 @@ int cmdMeasure(const QStringList& args) {
         pipeline.run();
         pipeline.waitForFinished();
     }
-    for (const QString& id : pipeline.stageIds()) {
-        const core::StageState st = pipeline.state(id);
-        if (st.status != core::StageStatus::Done)
-            throw Error(QStringLiteral("stage '%1' %2: %3").arg(id, core::statusName(st.status), st.message));
-    }
+    throwOnUnfinishedStage(pipeline);
     const auto m = std::dynamic_pointer_cast<const measurement::FootMeasurementData>(pipeline.result(workflows::ids::kMeasure));
     if (p.isSet("review")) {  // the orthotist's edits, recomputed on this mesh
         const QString side = measurement::footSideName(m->measurements.landmarks.side);

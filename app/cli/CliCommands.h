@@ -5,6 +5,9 @@
 #include <functional>
 
 class QCommandLineParser;
+namespace pedis::core {
+class Pipeline;
+}
 
 namespace pedis::cli {
 
@@ -39,5 +42,10 @@ void printLine(const QString& text);  ///< one line on stdout
 /// Parses `args` of subcommand `name` with `parser`; throws UsageError_ with the parser's message.
 void parseOrThrow(QCommandLineParser& parser, const QString& name, const QStringList& args);
 QString helpText();
+/// Applies --set assignments "stage.key=value" of subcommand `command` to `pipeline`; throws
+/// UsageError_ naming the assignment, an unknown stage (with the stages there are) or a bad value.
+void applyStageAssignments(core::Pipeline& pipeline, const QStringList& assignments, const QString& command);
+/// Throws pedis::Error naming the first stage that did not finish ("stage 'ID' STATUS: why").
+void throwOnUnfinishedStage(const core::Pipeline& pipeline);
 
 }  // namespace pedis::cli

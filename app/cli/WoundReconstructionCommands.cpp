@@ -99,25 +99,15 @@ int cmdMeasureWound(const QStringList& args) {
     for (const auto& [stage, key] : workflows::inputOptions(QStringLiteral("wound")))
         pipeline.setOptions(stage, {{key, session}});
     if (p.isSet("camera")) pipeline.setOptions(workflows::ids::kCalibration, {{"camera_file", p.value("camera")}});
-    for (const QString& a : p.values("set")) {
-        const int dot = int(a.indexOf('.')), eq = int(a.indexOf('='));
-        if (dot <= 0 || eq < dot)
-            throw UsageError_{QStringLiteral("measure-wound: --set '%1' must look like stage.key=value").arg(a)};
-        const QString stage = a.left(dot);
-        if (!pipeline.hasStage(stage))
-            throw UsageError_{QStringLiteral("measure-wound: no stage '%1' (stages: %2)").arg(stage, pipeline.stageIds().join(", "))};
-        if (const QString err = pipeline.setOptions(stage, {{a.mid(dot + 1, eq - dot - 1), a.mid(eq + 1)}}); !err.isEmpty())
-            throw UsageError_{QStringLiteral("measure-wound: ") + err};
-    }
+    applyStageAssignments(pipeline, p.values("set"), QStringLiteral("measure-wound"));
     pipeline.run();
     pipeline.waitForFinished();
-    for (const QString& id : pipeline.stageIds()) {
-        const core::StageState st = pipeline.state(id);
-        if (st.status != core::StageStatus::Done)
-            throw Error(QStringLiteral("stage '%1' %2: %3").arg(id, core::statusName(st.status), st.message));
-        if (!p.isSet("json"))
-            printLine(QStringLiteral("%1: %2 (%3 ms)").arg(id, st.message).arg(st.durationMs));
-    }
+    throwOnUnfinishedStage(pipeline);
+    if (!p.isSet("json"))
+        for (const QString& id : pipeline.stageIds())
+            printLine(QStringLiteral("%1: %2 (%3 ms)")
+                          .arg(id, pipeline.state(id).message)
+                          .arg(pipeline.state(id).durationMs));
     // A failed run writes nothing: the results of an earlier good run stay as they were.
     if (p.isSet("out")) workflows::writeWoundResults(pipeline, p.value("out"));
     const auto m = std::dynamic_pointer_cast<const wound::WoundMeasurements>(pipeline.result(workflows::ids::kMeasure));

@@ -7,6 +7,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/JsonFile.h"
 #include "core/Session.h"
 #include "core/SessionFiles.h"
 
@@ -50,14 +51,7 @@ const Field kFoot[] = {
 };
 
 QJsonObject readJson(const QString& path) {
-    QJsonParseError e;
-    const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(path), &e);
-    if (e.error != QJsonParseError::NoError || !doc.isObject())
-        throw Error(QStringLiteral("'%1' is damaged: %2 at byte %3; run the pipeline again to "
-                                   "rewrite it")
-                        .arg(path, e.errorString())
-                        .arg(e.offset));
-    return doc.object();
+    return core::readRequiredJsonObjectFile(path, QStringLiteral("run the pipeline again to rewrite it"));
 }
 
 void take(const QJsonObject& o, const Field& f, const QString& side, QList<Measurement>& out) {

@@ -7,20 +7,15 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/JsonFile.h"
 #include "core/SessionFiles.h"
 
 namespace pedis::exports {
 namespace {
 
 QJsonObject readJson(const QString& path) {
-    QJsonParseError err{};
-    const QJsonDocument doc = QJsonDocument::fromJson(readWholeFile(path), &err);
-    if (err.error != QJsonParseError::NoError || !doc.isObject())
-        throw Error(QStringLiteral("'%1' is not valid JSON (%2 at offset %3); rewrite it with "
-                                   "'pedis-cli run SESSION --out DIR'")
-                        .arg(path, err.errorString())
-                        .arg(err.offset));
-    return doc.object();
+    return core::readRequiredJsonObjectFile(
+        path, QStringLiteral("rewrite it with 'pedis-cli run SESSION --out DIR'"));
 }
 
 void addRows(SessionRecord& r, const QString& group, const QJsonObject& values,
