@@ -137,7 +137,11 @@ QString writePointsOverlay(const wound::TwoViewReconstruction& r, const QString&
 
 }  // namespace
 
-QJsonObject footMeasurementsJson(const core::Pipeline& pipeline, const FootReviews* review) {
+namespace {
+
+/// footMeasurementsJson with the IR masks already computed (writeFootResults writes them too).
+QJsonObject footJson(const core::Pipeline& pipeline, const FootReviews* review,
+                     const std::vector<reconstruction::IrMaskOverlay>& masks) {
     QJsonObject m{{"units", "mm"}};
     for (const MeasuredFoot& f : measuredFeet(pipeline)) {
         if (review && review->contains(f.side) && measurement::isEdited(review->value(f.side)))
@@ -165,7 +169,7 @@ QJsonObject footMeasurementsJson(const core::Pipeline& pipeline, const FootRevie
                                      {"background_hue_deg", v.backgroundHue_deg}});
         m["silhouettes"] = files;
     }
-    if (const auto masks = irMaskOverlays(pipeline); !masks.empty()) {
+    if (!masks.empty()) {
         // RGB-D rig: each camera's IR mask (document 001 §4.2) with the fractions of its depth
         // pixels (overlays/<camera>.png).
         QJsonArray files;
@@ -181,6 +185,12 @@ QJsonObject footMeasurementsJson(const core::Pipeline& pipeline, const FootRevie
     }
     addTimings(pipeline, m);
     return m;
+}
+
+}  // namespace
+
+QJsonObject footMeasurementsJson(const core::Pipeline& pipeline, const FootReviews* review) {
+    return footJson(pipeline, review, irMaskOverlays(pipeline));
 }
 
 QStringList writeFootResults(const core::Pipeline& pipeline, const QString& dir, const FootReviews* review) {
@@ -211,7 +221,8 @@ QStringList writeFootResults(const core::Pipeline& pipeline, const QString& dir,
         }
     }
     // RGB-D rig: IR grey, removed reflections red, band-pass-rejected blue.
-    if (const auto masks = irMaskOverlays(pipeline); !masks.empty()) {
+    const auto masks = irMaskOverlays(pipeline);
+    if (!masks.empty()) {
         makeSubfolder(dir, QStringLiteral("overlays"));
         for (const auto& o : masks) {
             io::writePng(d.filePath("overlays/" + o.camera + ".png"), o.overlay);
@@ -221,7 +232,7 @@ QStringList writeFootResults(const core::Pipeline& pipeline, const QString& dir,
     // The review first: measurements.json, which names it, last.
     if (review && !review->isEmpty())
         write(QString::fromLatin1(kLandmarks), measurement::landmarksJson(*review));
-    write(QString::fromLatin1(kMeasurements), resultBytes(footMeasurementsJson(pipeline, review)));
+    write(QString::fromLatin1(kMeasurements), resultBytes(footJson(pipeline, review, masks)));
     return written;
 }
 

@@ -22,6 +22,7 @@
 #include "calibration/chessboard/ChessboardCalibration.h"
 #include "core/Error.h"
 #include "core/Pipeline.h"
+#include "SimulatedCapture.h"
 #include "core/Progress.h"
 #include "reconstruction/colour/VisualHull.h"
 #include "reconstruction/rgbd/FeetRegistration.h"
@@ -138,43 +139,13 @@ geometry::CameraClouds simulatedFeetClouds() {
     const measurement::FootPair feet = simulation::makeFootPair(p);
     const simulation::RgbdSimulator sim(simulation::defaultRgbdRig(), simulation::RgbdScene::withFeet(feet),
                                         simulation::RgbdNoiseModel{});
-    constexpr int kFrames = 6;
-    acquisition::AveragedCapture cap;
-    cap.session = QStringLiteral("memory");
-    for (int c = 0; c < int(sim.rig().cameras.size()); ++c) {
-        acquisition::AveragedView v;
-        v.camera = sim.rig().cameras[std::size_t(c)];
-        std::vector<double> sum, irSum;
-        for (int k = 0; k < kFrames; ++k) {
-            const simulation::RgbdFrame f = sim.frame(c, 11, k);
-            if (k == 0) {
-                v.width = f.width, v.height = f.height;
-                sum.assign(f.depth_mm.size(), 0), irSum.assign(f.depth_mm.size(), 0);
-                v.validFrames.assign(f.depth_mm.size(), 0);
-            }
-            for (std::size_t i = 0; i < f.depth_mm.size(); ++i) {
-                irSum[i] += f.ir[i];
-                if (f.depth_mm[i] == 0) continue;
-                sum[i] += f.depth_mm[i];
-                ++v.validFrames[i];
-            }
-        }
-        v.frames = kFrames;
-        v.depth_mm.resize(sum.size());
-        v.ir.resize(sum.size());
-        for (std::size_t i = 0; i < sum.size(); ++i) {
-            v.depth_mm[i] = v.validFrames[i] >= kFrames / 2 ? float(sum[i] / v.validFrames[i]) : 0.f;
-            if (v.depth_mm[i] == 0) v.validFrames[i] = 0;
-            v.ir[i] = std::uint8_t(std::lround(irSum[i] / kFrames));
-        }
-        if (c > 0) {
-            Eigen::Isometry3d d = Eigen::Isometry3d::Identity();
-            d.linear() = Eigen::AngleAxisd(M_PI / 180, Eigen::Vector3d(double(c % 2), 1.0, double(c / 2)).normalized())
-                             .toRotationMatrix();
-            d.translation() = Eigen::Vector3d(2.0, -1.0, c == 2 ? 2.0 : -2.5);
-            v.camera.T_world_camera = d * v.camera.T_world_camera;
-        }
-        cap.views.push_back(std::move(v));
+    acquisition::AveragedCapture cap = pedis::test::averagedCapture(sim, 11, 6);
+    for (std::size_t c = 1; c < cap.views.size(); ++c) {
+        Eigen::Isometry3d d = Eigen::Isometry3d::Identity();
+        d.linear() = Eigen::AngleAxisd(M_PI / 180, Eigen::Vector3d(double(c % 2), 1.0, double(c / 2)).normalized())
+                         .toRotationMatrix();
+        d.translation() = Eigen::Vector3d(2.0, -1.0, c == 2 ? 2.0 : -2.5);
+        cap.views[c].camera.T_world_camera = d * cap.views[c].camera.T_world_camera;
     }
     return reconstruction::depthToClouds(reconstruction::filterReflections(cap, {}), {});
 }

@@ -11,6 +11,7 @@
 #include "reconstruction/rgbd/FeetRegistration.h"
 #include "reconstruction/rgbd/ReflectionFilter.h"
 #include "render/VtkConvert.h"
+#include "SimulatedCapture.h"
 #include "simulation/RgbdRig.h"
 
 using namespace pedis;
@@ -22,40 +23,6 @@ namespace {
 
 constexpr int kFrames = 10;
 
-/// averageCapture's rule in memory: per pixel the mean over the frames with a valid value.
-acquisition::AveragedCapture averaged(const RgbdSimulator& sim, std::uint64_t seed) {
-    acquisition::AveragedCapture cap;
-    cap.session = QStringLiteral("memory");
-    for (int c = 0; c < int(sim.rig().cameras.size()); ++c) {
-        acquisition::AveragedView v;
-        v.camera = sim.rig().cameras[std::size_t(c)];
-        std::vector<double> sum, irSum;
-        for (int k = 0; k < kFrames; ++k) {
-            const RgbdFrame f = sim.frame(c, seed, k);
-            if (k == 0) {
-                v.width = f.width, v.height = f.height;
-                sum.assign(f.depth_mm.size(), 0), irSum.assign(f.depth_mm.size(), 0);
-                v.validFrames.assign(f.depth_mm.size(), 0);
-            }
-            for (std::size_t i = 0; i < f.depth_mm.size(); ++i) {
-                irSum[i] += f.ir[i];
-                if (f.depth_mm[i] == 0) continue;
-                sum[i] += f.depth_mm[i];
-                ++v.validFrames[i];
-            }
-        }
-        v.frames = kFrames;
-        v.depth_mm.resize(sum.size());
-        v.ir.resize(sum.size());
-        for (std::size_t i = 0; i < sum.size(); ++i) {
-            v.depth_mm[i] = v.validFrames[i] >= kFrames / 2 ? float(sum[i] / v.validFrames[i]) : 0.f;
-            if (v.depth_mm[i] == 0) v.validFrames[i] = 0;
-            v.ir[i] = std::uint8_t(std::lround(irSum[i] / kFrames));
-        }
-        cap.views.push_back(std::move(v));
-    }
-    return cap;
-}
 
 /// The calibration error applied to camera index c (world -> world).
 Eigen::Isometry3d perturbation(std::size_t c) {
@@ -117,7 +84,7 @@ private slots:
         p.voxel_mm = 2;
         feet_ = makeFootPair(p);
         sim_ = std::make_unique<RgbdSimulator>(defaultRgbdRig(), RgbdScene::withFeet(feet_), RgbdNoiseModel{});
-        exact_ = averaged(*sim_, 11);
+        exact_ = pedis::test::averagedCapture(*sim_, 11, kFrames);
         perturbed_ = perturbed(exact_);
         clouds_ = depthToClouds(filterReflections(perturbed_, {}), {});
         // The anatomy: the left foot stands on +X.
