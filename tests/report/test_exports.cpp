@@ -144,6 +144,25 @@ private slots:
         QVERIFY(rows[2].toObject()["definition"].toString().contains("metatarsal"));
     }
 
+    void reviewedFootExportsTheClinicianValues() {
+        // A foot the clinician reviewed (workflows/Results: "reported" beside the computed
+        // values): the exports, the report and the records take the reported values.
+        const QString dir = tmp_.filePath("reviewed-visit");
+        makeFootSession(dir);
+        QJsonObject m = QJsonDocument::fromJson(readWholeFile(dir + "/results/measurements.json")).object();
+        QJsonObject left = m["left"].toObject();
+        left["reported"] = QJsonObject{{"ball_girth", 244.5}};
+        left["overrides"] = QJsonObject{{"ball_girth", 244.5}};
+        m["left"] = left;
+        writeJson(dir + "/results/measurements.json", m);
+        const QString csv = tmp_.filePath("reviewed.csv");
+        const Run r = cli({"export", "measurements", dir, "--out", csv});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QStringList lines = QString::fromUtf8(readWholeFile(csv)).split('\n', Qt::SkipEmptyParts);
+        QVERIFY(lines.contains("PID-4711-XY,VIS-0042-QZ,left,ball_girth,Ball girth,244.5,mm"));
+        QVERIFY(lines.contains("PID-4711-XY,VIS-0042-QZ,right,ball_girth,Ball girth,241,mm"));
+    }
+
     void fhirCarriesLoincCodes() {
         const QString out = tmp_.filePath("wound.fhir.json");
         const Run r = cli({"export", "fhir", wound_, "--out", out});
