@@ -1,4 +1,5 @@
 #include "acquisition/SequentialCapture.h"
+#include "core/SessionFiles.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -125,7 +126,7 @@ void writeRgbdCaptureSession(const QString& dir, const QString& rigDescription,
         throw Error(QStringLiteral("cannot create the folder '%1'; check the path and your rights").arg(dir));
     const bool existing = QFileInfo::exists(QDir(dir).filePath(core::Session::kFileName));
     core::Session s = existing ? core::Session::load(dir) : core::Session::create("foot-rgbd");
-    writeRgbdFrames(dir, "frames", cameras, frames);
+    writeRgbdFrames(dir, core::files::kFramesFolder, cameras, frames);
     QJsonArray rig;
     for (const auto& c : cameras) rig.append(geometry::toJson(c));
     s.json()["kind"] = "foot-rgbd";
@@ -184,7 +185,7 @@ void writeColourCaptureSession(const QString& dir, const QString& rigDescription
             mean.pixels[i] = std::uint8_t((sum[i] + n / 2) / n);
         const QString name = cameras[c].name + ".png";
         io::writePng(QDir(dir).filePath(partial + "/" + name), mean);
-        frameFiles[cameras[c].name] = "frames/" + name;
+        frameFiles[cameras[c].name] = QString::fromLatin1(core::files::kFramesFolder) + QLatin1Char('/') + name;
         calibrationFiles[cameras[c].name] =
             QStringLiteral("calibration/linegrid_%1.png").arg(cameras[c].name);
         rig.append(geometry::toJson(cameras[c]));
@@ -192,8 +193,8 @@ void writeColourCaptureSession(const QString& dir, const QString& rigDescription
     }
     const bool existing = QFileInfo::exists(QDir(dir).filePath(core::Session::kFileName));
     core::Session s = existing ? core::Session::load(dir) : core::Session::create("foot-color");
-    keepPrevious(dir, "frames");
-    if (!QDir().rename(QDir(dir).filePath(partial), QDir(dir).filePath("frames")))
+    keepPrevious(dir, core::files::kFramesFolder);
+    if (!QDir().rename(QDir(dir).filePath(partial), QDir(dir).filePath(core::files::kFramesFolder)))
         throw Error(
             QStringLiteral("cannot rename '%1' to 'frames'").arg(QDir(dir).filePath(partial)));
     s.json()["kind"] = "foot-color";
@@ -206,7 +207,7 @@ void writeColourCaptureSession(const QString& dir, const QString& rigDescription
     QJsonObject files = s.json().value("files").toObject();
     files["frames"] = frameFiles;
     files["calibration"] = calibrationFiles;
-    files["linegrid_points"] = "calibration/linegrid_points.json";
+    files["linegrid_points"] = core::files::kLineGridPoints;
     s.json()["files"] = files;
     if (existing) {
         const QString path = QDir(dir).filePath(core::Session::kFileName);

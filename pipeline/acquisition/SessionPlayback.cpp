@@ -1,4 +1,5 @@
 #include "acquisition/SessionPlayback.h"
+#include "core/SessionFiles.h"
 
 #include <QDir>
 #include <QJsonArray>
@@ -30,7 +31,7 @@ QString SessionPlaybackSource::description() const {
 Frame SessionPlaybackSource::produce(int cameraIndex, qint64 sequence) {
     const QString cam = cameras_[cameraIndex].name;
     const QString n = QStringLiteral("%1").arg(sequence % frames_, 3, 10, QLatin1Char('0'));
-    const QDir d(QDir(dir_).filePath("frames/" + cam));
+    const QDir d(QDir(dir_).filePath(QString::fromLatin1(core::files::kFramesFolder) + QLatin1Char('/') + cam));
     Frame f;
     f.depth = io::readDepthPng(d.filePath("depth_" + n + ".png"));
     f.ir = io::readGrayImage(d.filePath("ir_" + n + ".png"));

@@ -1,4 +1,5 @@
 #include "calibration/RigCalibration.h"
+#include "core/SessionFiles.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -113,7 +114,7 @@ std::optional<LastCalibration> lastCalibration(const QString& sessionDir, const 
     std::optional<LastCalibration> best;
     for (const QString method : {QStringLiteral("tower"), QStringLiteral("linegrid")}) {
         if (!only.isEmpty() && method != only) continue;
-        const QString rel = "calibration/" + method + "_calibration.json";
+        const QString rel = core::files::calibrationFile(method);
         const QString path = QDir(sessionDir).filePath(rel);
         if (!QFileInfo::exists(path)) continue;
         try {
@@ -174,16 +175,16 @@ void adoptCalibration(const LastCalibration& last, const QString& toDir) {
     if (QFileInfo(from.absolutePath()).canonicalFilePath() ==
         QFileInfo(to.absolutePath()).canonicalFilePath())
         return;
-    if (!QDir().mkpath(to.filePath("calibration")))
+    if (!QDir().mkpath(to.filePath(core::files::kCalibrationFolder)))
         throw Error(QStringLiteral("cannot create the folder %1; check the path and your rights")
-                        .arg(to.filePath("calibration")));
+                        .arg(to.filePath(core::files::kCalibrationFolder)));
     QJsonObject j = core::readRequiredJsonObjectFile(from.filePath(last.file), QStringLiteral("fix or remove it"));
     j["copied_from"] = from.absolutePath();
     QStringList extra;  // the line grid's pattern and images: the calibration can be redone here
     if (last.method == "linegrid") {
-        extra << "calibration/linegrid_points.json";
+        extra << core::files::kLineGridPoints;
         for (const auto& [camera, r] : last.residuals)
-            extra << QStringLiteral("calibration/linegrid_%1.png").arg(camera);
+            extra << core::files::lineGridImage(camera);
     }
     for (const QString& rel : extra) {
         if (!QFileInfo::exists(from.filePath(rel))) continue;
@@ -305,19 +306,19 @@ QString CalibrationRun::save(const QString& dir) {
                 for (const auto& m : cal.cameras.back().marks) sum += m.residual_mm, ++n;
             }
             cal.meanResidual_mm = n ? sum / n : 0;
-            acquisition::writeRgbdFrames(dir, "calibration/tower", cams, frames);
+            acquisition::writeRgbdFrames(dir, core::files::kTowerFramesFolder, cams, frames);
             QJsonObject j = calibration::toJson(cal);
             j["date"] = date;
             j["threshold_mm"] = threshold_;
             j["frames_per_camera"] = capture_.framesPerCamera();
-            writeJson(dir, "calibration/tower_calibration.json", j);
+            writeJson(dir, core::files::calibrationFile(QStringLiteral("tower")), j);
         } else {
             calibration::ColourCalibration cal;
             double sum = 0;
             std::size_t n = 0;
             for (int i = 0; i < cams.size(); ++i) {
                 const CameraCheck& c = *checks_[std::size_t(i)];
-                const QString rel = QStringLiteral("calibration/linegrid_%1.png").arg(cams[i].name);
+                const QString rel = core::files::lineGridImage(cams[i].name);
                 acquisition::keepPrevious(dir, rel);
                 io::writePng(QDir(dir).filePath(rel), c.image);
                 cal.cameras.push_back(*c.lineGrid);
@@ -325,11 +326,11 @@ QString CalibrationRun::save(const QString& dir) {
                 n += c.lineGrid->matches.size();
             }
             cal.rms_px = n ? std::sqrt(sum / double(n)) : 0.0;
-            writeJson(dir, "calibration/linegrid_points.json", patternFile_);
+            writeJson(dir, core::files::kLineGridPoints, patternFile_);
             QJsonObject j = cal.toJson();
             j["date"] = date;
             j["threshold_px"] = threshold_;
-            writeJson(dir, "calibration/linegrid_calibration.json", j);
+            writeJson(dir, core::files::calibrationFile(QStringLiteral("linegrid")), j);
         }
     } catch (const Error& e) {
         return e.message();

@@ -20,8 +20,29 @@ inline constexpr char kWoundMesh[] = "wound_mesh.ply";
 inline constexpr char kWoundCloud[] = "wound_cloud.ply";
 inline constexpr char kWoundTissue[] = "wound_tissue.png";
 inline constexpr char kWoundPointsOverlay[] = "wound_points_overlay.png";
+// The capture: what the rigs, the imports and the simulators write, and the stages read.
+inline constexpr char kFramesFolder[] = "frames";  ///< RGB-D: frames/<camera>/depth_<k>.png, ir_<k>.png
+inline constexpr char kCalibrationFolder[] = "calibration";
+inline constexpr char kTowerFramesFolder[] = "calibration/tower";  ///< the tower block's frames
+inline constexpr char kLineGridPoints[] = "calibration/linegrid_points.json";
+inline constexpr char kPhotosFolder[] = "photos";
+inline constexpr char kMasksFolder[] = "masks";
 inline constexpr char kAutomaticOutline[] = "masks/photo_1_outline.png";
 inline constexpr char kEditedOutline[] = "masks/photo_1_outline_edited.png";
+
+/// "calibration/<method>_calibration.json" (method "tower" or "linegrid").
+QString calibrationFile(const QString& method);
+/// "calibration/linegrid_<camera>.png": a colour camera's image of the line grid.
+QString lineGridImage(const QString& camera);
+/// "frames/<camera>.png": a colour camera's frame of the feet.
+QString colourFrame(const QString& camera);
+/// "photos/photo_<number>.<ext>" (number from 1).
+QString woundPhoto(int number, const QString& extension);
+/// "masks/photo_<number>_outline.png" and "_tissue.png": a photo's wound outline and tissue masks.
+QString outlineMask(int number);
+QString tissueMask(int number);
+/// "calibration/chessboard_<nn>.jpg" (number from 1, two digits).
+QString chessboardPhoto(int number);
 
 /// "<side>.<ext>": a foot's mesh in a results folder (side "left" or "right").
 QString footMeshFile(const QString& side, const QString& extension);

@@ -1,4 +1,5 @@
 #include "segmentation/HsiSegmentation.h"
+#include "core/SessionFiles.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -213,7 +214,7 @@ std::shared_ptr<const SilhouetteSet> HsiSegmentationStage::compute(core::StageCo
     for (int i = 0; i < names.size(); ++i) {
         ctx.throwIfCancelled();
         ctx.report(double(i) / names.size(), QStringLiteral("segmenting %1").arg(names[i]));
-        const QString rel = frames.value(names[i]).toString(QStringLiteral("frames/%1.png").arg(names[i]));
+        const QString rel = frames.value(names[i]).toString(core::files::colourFrame(names[i]));
         if (!QFileInfo::exists(dir.filePath(rel)))
             throw Error(QStringLiteral("camera %1: the foot image '%2' is missing; capture again with every camera")
                             .arg(names[i], rel));

@@ -1,4 +1,5 @@
 #include "simulation/RgbdSession.h"
+#include "core/SessionFiles.h"
 
 #include <Eigen/Geometry>
 #include <QDir>
@@ -114,12 +115,12 @@ void writeRgbdSession(const QString& dir, const RgbdSimOptions& o, std::uint64_t
     const RgbdScene towerScene = RgbdScene::withTower({}, rig);
     {
         const RgbdSimulator towerSim(rig, towerScene, o.noise);
-        captureAll(towerSim, QDir(dir).filePath("calibration/tower"), o.frames, seed ^ 0x7077e4ULL,
+        captureAll(towerSim, QDir(dir).filePath(core::files::kTowerFramesFolder), o.frames, seed ^ 0x7077e4ULL,
                    step(0));
     }
     {
         const RgbdSimulator feetSim(rig, RgbdScene::withFeet(feet, rig), o.noise);
-        captureAll(feetSim, QDir(dir).filePath("frames"), o.frames, seed,
+        captureAll(feetSim, QDir(dir).filePath(core::files::kFramesFolder), o.frames, seed,
                    step(int(rig.cameras.size()) * o.frames));
     }
 

@@ -1,4 +1,5 @@
 #include "wound/WoundData.h"
+#include "core/SessionFiles.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -255,7 +256,7 @@ WoundSessionFiles readWoundSession(const QString& folder) {
         w.markerId = marker.value("id").toInt();
         w.markerSide_mm = marker.value("side_mm").toDouble();
     }
-    const QString outline = dir.absoluteFilePath("masks/photo_1_outline.png");
+    const QString outline = dir.absoluteFilePath(core::files::kAutomaticOutline);
     if (QFileInfo::exists(outline)) w.outline1 = outline;
     return w;
 }

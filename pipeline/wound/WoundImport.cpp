@@ -1,4 +1,5 @@
 #include "wound/WoundImport.h"
+#include "core/SessionFiles.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -65,7 +66,7 @@ QString createWoundSession(const QString& folder, const WoundImportOptions& o) {
                                    "wound is in view and in focus, or choose another method")
                         .arg(o.photos[0], so.method));
 
-    if (!dir.mkpath("photos") || !dir.mkpath("masks"))
+    if (!dir.mkpath(core::files::kPhotosFolder) || !dir.mkpath(core::files::kMasksFolder))
         throw Error(QStringLiteral("import wound photos: cannot create folders in '%1'; check that "
                                    "you may write there")
                         .arg(QDir::toNativeSeparators(folder)));
@@ -78,7 +79,7 @@ QString createWoundSession(const QString& folder, const WoundImportOptions& o) {
         photos.append(
             QJsonObject{{"file", name}, {"source", QFileInfo(o.photos[i]).absoluteFilePath()}});
     }
-    io::writePng(dir.filePath("masks/photo_1_outline.png"), mask);
+    io::writePng(dir.filePath(core::files::kAutomaticOutline), mask);
 
     core::Session s = core::Session::create(QStringLiteral("wound"));
     QJsonObject capture{{"photos", photos}, {"source", "import"}, {"outline_method", so.method}};

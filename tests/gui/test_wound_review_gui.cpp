@@ -6,9 +6,12 @@
 // the automatic outline untouched), and a capture without a marker shows "relative only".
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
+#include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTableWidget>
@@ -36,7 +39,7 @@ using namespace pedis;
 
 namespace {
 
-QString gSession, gNoMarker;
+QString gSession, gNoMarker, gCliCopy;
 
 int countInside(const QImage& mask) {
     int n = 0;
@@ -152,6 +155,43 @@ class TestWoundReviewGui : public QObject {
         capture.remove("marker");
         s["capture"] = capture;
         writeFileAtomically(gNoMarker + "/session.json", QJsonDocument(s).toJson());
+        // A copy the GUI and the CLI both measure (guiAndCliWriteTheSameResults).
+        gCliCopy = dir.filePath("wound-cli");
+        QVERIFY(QDir().mkpath(gCliCopy));
+        QVERIFY(QFile::copy(gSession + "/session.json", gCliCopy + "/session.json"));
+        for (const QString& sub : {"photos", "calibration", "masks"}) {
+            QVERIFY(QDir(gCliCopy).mkpath(sub));
+            for (const QString& f : QDir(QDir(gSession).filePath(sub)).entryList(QDir::Files))
+                QVERIFY(QFile::copy(QDir(gSession).filePath(sub + "/" + f),
+                                    QDir(gCliCopy).filePath(sub + "/" + f)));
+        }
+    }
+
+    void guiAndCliWriteTheSameResults() {
+        // One owner of wound.json (workflows/Results): the GUI's Save of an unedited review and
+        // `pedis-cli run --out` write the same measurements and mesh for the same session.
+        app::MainWindow w;
+        w.resize(1600, 1000);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY2(openAndMeasure(w, gCliCopy), "the wound pipeline did not deliver a measured wound");
+        QVERIFY(!w.woundReview()->isEdited());
+        QVERIFY(w.saveSessionTo(gCliCopy));
+        QTemporaryDir out;
+        QProcess cli;
+        cli.start(PEDIS_CLI, {"run", gCliCopy, "--out", out.filePath("cli")});
+        QVERIFY(cli.waitForFinished(240000));
+        QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+        QJsonObject guiJson = QJsonDocument::fromJson(readWholeFile(gCliCopy + "/wound.json")).object();
+        QJsonObject cliJson = QJsonDocument::fromJson(readWholeFile(out.filePath("cli/wound.json"))).object();
+        QVERIFY(!guiJson.isEmpty() && !cliJson.isEmpty());
+        for (QJsonObject* o : {&guiJson, &cliJson}) {
+            o->remove("timings_ms");
+            o->remove("timeline_ms");
+        }
+        QCOMPARE(QJsonDocument(guiJson).toJson(QJsonDocument::Indented),
+                 QJsonDocument(cliJson).toJson(QJsonDocument::Indented));
+        QCOMPARE(readWholeFile(gCliCopy + "/wound_mesh.ply"), readWholeFile(out.filePath("cli/wound_mesh.ply")));
     }
 
     void reviewEndToEnd() {

@@ -1,4 +1,5 @@
 #include "simulation/colour/ColourSession.h"
+#include "core/SessionFiles.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -69,9 +70,9 @@ ColourSessionSummary writeColourSession(const QString& dir, const geometry::Tria
     QJsonObject frameFiles, calibrationFiles, silhouetteFiles;
     for (int i = 0; i < int(rig.cameras.size()); ++i) {
         const geometry::Camera& cam = rig.cameras[std::size_t(i)];
-        const QString frame = QStringLiteral("frames/%1.png").arg(cam.name);
+        const QString frame = core::files::colourFrame(cam.name);
         const QString silhouette = QStringLiteral("ground_truth/silhouette_%1.png").arg(cam.name);
-        const QString grid = QStringLiteral("calibration/linegrid_%1.png").arg(cam.name);
+        const QString grid = core::files::lineGridImage(cam.name);
 
         const FeetView view = renderFeetView(feet, cam, o, seed, i);
         io::writePng(folder.filePath(frame), view.image);
@@ -113,7 +114,7 @@ ColourSessionSummary writeColourSession(const QString& dir, const geometry::Tria
     }
 
     writeFileAtomically(
-        folder.filePath("calibration/linegrid_points.json"),
+        folder.filePath(core::files::kLineGridPoints),
         jsonBytes(QJsonObject{
             {"pattern", toJson(pattern)},
             {"pixel_convention",
@@ -173,7 +174,7 @@ ColourSessionSummary writeColourSession(const QString& dir, const geometry::Tria
     doc["files"] = QJsonObject{
         {"frames", frameFiles},
         {"calibration", calibrationFiles},
-        {"linegrid_points", "calibration/linegrid_points.json"},
+        {"linegrid_points", core::files::kLineGridPoints},
         {"silhouettes", silhouetteFiles},
         {"projection_matrices", "ground_truth/projection_matrices.json"},
     };

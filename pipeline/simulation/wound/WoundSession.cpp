@@ -1,4 +1,5 @@
 #include "simulation/wound/WoundSession.h"
+#include "core/SessionFiles.h"
 
 #include <Eigen/Geometry>
 #include <QDir>
@@ -52,9 +53,9 @@ QJsonObject groundTruthJson(const WoundPhantom& ph, const std::vector<geometry::
     QJsonArray cams;
     for (int i = 0; i < int(cameras.size()); ++i) {
         QJsonObject c = geometry::toJson(cameras[std::size_t(i)]);
-        c["photo"] = QStringLiteral("photos/photo_%1.jpg").arg(i + 1);
-        c["outline_mask"] = QStringLiteral("masks/photo_%1_outline.png").arg(i + 1);
-        c["tissue_mask"] = QStringLiteral("masks/photo_%1_tissue.png").arg(i + 1);
+        c["photo"] = core::files::woundPhoto(int(i) + 1, QStringLiteral("jpg"));
+        c["outline_mask"] = core::files::outlineMask(int(i) + 1);
+        c["tissue_mask"] = core::files::tissueMask(int(i) + 1);
         c["distance_to_wound_mm"] =
             (cameras[std::size_t(i)].T_world_camera.translation() - ph.woundCentre()).norm();
         cams.append(c);
@@ -62,7 +63,7 @@ QJsonObject groundTruthJson(const WoundPhantom& ph, const std::vector<geometry::
     QJsonArray boards;
     for (std::size_t i = 0; i < chessboardCameras.size(); ++i) {
         QJsonObject c = geometry::toJson(chessboardCameras[i]);
-        c["photo"] = QStringLiteral("calibration/chessboard_%1.jpg").arg(int(i) + 1, 2, 10, QLatin1Char('0'));
+        c["photo"] = core::files::chessboardPhoto(int(i) + 1);
         boards.append(c);
     }
     const ChessboardTarget target;
@@ -168,11 +169,11 @@ WoundSessionResult writeWoundSession(const QString& dir, const WoundSimOptions& 
     QStringList photos, masks;
     for (int i = 0; i < int(cameras.size()); ++i) {
         const WoundPhoto photo = renderWoundPhoto(phantom, cameras[std::size_t(i)], noise::subSeed(seed, 300 + i));
-        const QString name = QStringLiteral("photos/photo_%1.jpg").arg(i + 1);
+        const QString name = core::files::woundPhoto(int(i) + 1, QStringLiteral("jpg"));
         write(name, io::encodeJpeg(photo.rgb, options.jpegQuality));
         photos << name;
-        const QString outline = QStringLiteral("masks/photo_%1_outline.png").arg(i + 1);
-        const QString tissue = QStringLiteral("masks/photo_%1_tissue.png").arg(i + 1);
+        const QString outline = core::files::outlineMask(int(i) + 1);
+        const QString tissue = core::files::tissueMask(int(i) + 1);
         write(outline, io::encodePng(photo.outlineMask));
         write(tissue, io::encodePng(photo.tissueLabels));
         masks << outline << tissue;
@@ -182,7 +183,7 @@ WoundSessionResult writeWoundSession(const QString& dir, const WoundSimOptions& 
     for (std::size_t i = 0; i < boardCameras.size(); ++i) {
         const io::RgbImage img = renderChessboardPhoto(options, boardCameras[i], noise::subSeed(seed, 400 + i));
         // Phone photos are JPEG, as the camera writes them (a 12 MP noisy PNG is ~18 MB).
-        const QString name = QStringLiteral("calibration/chessboard_%1.jpg").arg(int(i) + 1, 2, 10, QLatin1Char('0'));
+        const QString name = core::files::chessboardPhoto(int(i) + 1);
         write(name, io::encodeJpeg(img, options.jpegQuality));
         boards << name;
     }
