@@ -44,6 +44,7 @@
 #include "surface/MeshStages.h"
 #include "workflows/Workflows.h"
 #include "workflows/Results.h"
+#include "workflows/FootQualityChecks.h"
 #include "core/SessionFiles.h"
 
 namespace pedis::cli {
@@ -87,6 +88,14 @@ void out(const QString& text) {
 QString jsonText(const QJsonValue& v) {
     return v.isObject() ? QString::fromUtf8(QJsonDocument(v.toObject()).toJson(QJsonDocument::Indented))
                         : QString::fromUtf8(QJsonDocument(v.toArray()).toJson(QJsonDocument::Indented));
+}
+
+/// The plausibility flags of a foot result (issue 19 part 6), one warning line each on stderr:
+/// the result is written all the same, never silently.
+void warnQuality(const measurement::QualityReport& quality) {
+    for (const measurement::QualityFlag& f : quality.flags)
+        QTextStream(stderr) << QStringLiteral("warning: %1 [%2; %3]").arg(f.message, f.code, f.figures())
+                            << Qt::endl;
 }
 
 /// Sends the process's stdout to stderr while alive (when `active`).
@@ -303,7 +312,15 @@ int runPipeline(const QCommandLineParser& p, const QString& workflow, const QStr
             firstFailure = QStringLiteral("stage '%1' %2: %3")
                                .arg(id, core::statusName(st.status), st.message);
     }
-    if (p.isSet("json")) out(jsonText(QJsonObject{{"workflow", workflow}, {"stages", rows}}));
+    // The foot pipelines' plausibility checks; --json carries them, stderr warns of each flag.
+    std::optional<measurement::QualityReport> quality;
+    if (firstFailure.isEmpty() && workflow != QLatin1String(workflows::ids::kWoundPipeline))
+        if (measurement::QualityReport q = workflows::footQuality(pipeline); !q.feet.isEmpty()) quality = q;
+    if (p.isSet("json")) {
+        QJsonObject json{{"workflow", workflow}, {"stages", rows}};
+        if (quality) json["quality"] = measurement::toJson(*quality);
+        out(jsonText(json));
+    }
     if (session) {
         for (const QString& id : pipeline.stageIds())
             session->setStageOptions(id, pipeline.stage(id).options());
@@ -322,6 +339,7 @@ int runPipeline(const QCommandLineParser& p, const QString& workflow, const QStr
     // measurements.json and the feet's meshes, or wound.json and the wound's mesh and cloud.
     if (p.isSet("out")) workflows::writeResults(workflow, pipeline, p.value("out"));
     if (p.isSet("out") && p.isSet("clouds")) writeClouds(pipeline, p.value("out"));
+    if (quality) warnQuality(*quality);
     if (p.isSet("snapshot")) {
         // Meshes when the pipeline made them, otherwise the clouds.
         std::vector<geometry::TriangleMesh> meshes;
@@ -422,24 +440,34 @@ int cmdMeasure(const QStringList& args) {
         measurement::FootReview review = measurement::FootReview::fromAutomatic(m->measurements);
         measurement::applySavedReview(review, mesh->mesh, l.value(side).toObject(),
                                       r.value(side).toObject(), options);
-        const QByteArray json = measurement::reviewMeasurementsJson({{side, review}});
+        const workflows::FootReviews reviews{{side, review}};
+        const measurement::QualityReport quality = workflows::footQuality(pipeline, &reviews);
         if (p.isSet("json")) {
-            out(QString::fromUtf8(json).trimmed());
+            QJsonObject json = QJsonDocument::fromJson(measurement::reviewMeasurementsJson(reviews)).object();
+            QJsonObject foot = json.value(side).toObject();
+            foot["quality"] = measurement::toJson(quality.flagsOf(side));
+            json[side] = foot;
+            json["quality"] = measurement::toJson(quality);
+            out(jsonText(json));
         } else {
             for (const auto& d : measurement::footMeasurementDefinitions())
                 out(QStringLiteral("%1 %2: %3 mm%4").arg(side, d.key).arg(review.value(d.key), 0, 'f', 1)
                         .arg(review.isOverridden(d.key) ? " (edited)" : review.isRecomputed(d.key) ? " (recomputed)" : ""));
         }
+        warnQuality(quality);
         return Success;
     }
+    const measurement::QualityReport quality = workflows::footQuality(pipeline);
     if (p.isSet("json")) {
-        out(jsonText(QJsonObject{{"units", "mm"},
-                                 {measurement::footSideName(m->measurements.landmarks.side),
-                                  measurement::toJson(m->measurements)}}));
+        const QString side = measurement::footSideName(m->measurements.landmarks.side);
+        QJsonObject foot = measurement::toJson(m->measurements);
+        foot["quality"] = measurement::toJson(quality.flagsOf(side));
+        out(jsonText(QJsonObject{{"units", "mm"}, {side, foot}, {"quality", measurement::toJson(quality)}}));
     } else {
         out(m->summary());
         out(m->sideReason);
     }
+    warnQuality(quality);
     return Success;
 }
 

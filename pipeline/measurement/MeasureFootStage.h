@@ -12,11 +12,14 @@
 #include "core/Stage.h"
 #include "geometry/Mesh.h"
 #include "measurement/FootMeasurement.h"
+#include "measurement/FootQuality.h"
 
 namespace pedis::measurement {
 
-/// Options of MeasureFootStage: which foot, plus every landmark and measurement option.
-struct MeasureFootOptions : LandmarkOptions, MeasureOptions {
+/// Options of MeasureFootStage: which foot, plus every landmark and measurement option, and the
+/// thresholds of the plausibility checks on this foot's result (issue 19 part 6; read when the
+/// results are written, workflows/FootQualityChecks.h).
+struct MeasureFootOptions : LandmarkOptions, MeasureOptions, FootQualityOptions {
     /// "left", "right" or "auto". Auto follows the document's split by the sign of X: with X
     /// towards the subject's left, the LEFT foot stands on the +X half of the platform; a foot
     /// within ±autoCentreMargin_mm of x = 0 is decided by its longest toe (medial side).
@@ -31,6 +34,7 @@ struct MeasureFootOptions : LandmarkOptions, MeasureOptions {
                "Auto side: a foot this close to the centre line is decided by its toes");
         LandmarkOptions::describe(b);
         MeasureOptions::describe(b);
+        FootQualityOptions::describe(b);
     }
 };
 

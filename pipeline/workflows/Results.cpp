@@ -28,6 +28,7 @@
 #include "reconstruction/colour/VisualHull.h"
 #include "segmentation/HsiSegmentation.h"
 #include "segmentation/wound/WoundTissue.h"
+#include "workflows/FootQualityChecks.h"
 #include "workflows/StageIds.h"
 #include "workflows/Workflows.h"
 #include "wound/WoundCv.h"
@@ -143,12 +144,18 @@ namespace {
 QJsonObject footJson(const core::Pipeline& pipeline, const FootReviews* review,
                      const std::vector<reconstruction::IrMaskOverlay>& masks) {
     QJsonObject m{{"units", "mm"}};
+    // Plausibility (issue 19 part 6) on the values written here: the pair's and every foot's
+    // flags in "quality", each foot's own also in its object.
+    const measurement::QualityReport quality = footQuality(pipeline, review);
     for (const MeasuredFoot& f : measuredFeet(pipeline)) {
-        if (review && review->contains(f.side) && measurement::isEdited(review->value(f.side)))
-            m[f.side] = measurement::reviewFootJson(review->value(f.side));
-        else
-            m[f.side] = measurement::toJson(f.data->measurements);
+        QJsonObject foot =
+            review && review->contains(f.side) && measurement::isEdited(review->value(f.side))
+                ? measurement::reviewFootJson(review->value(f.side))
+                : measurement::toJson(f.data->measurements);
+        foot["quality"] = measurement::toJson(quality.flagsOf(f.side));
+        m[f.side] = foot;
     }
+    if (!quality.feet.isEmpty()) m["quality"] = measurement::toJson(quality);
     if (auto cal = resultAs<calibration::TowerCalibration>(pipeline, ids::kCalibration))
         m["calibration"] = calibration::toJson(*cal);
     if (auto cal = resultAs<calibration::ColourCalibration>(pipeline, ids::kCalibration))
