@@ -66,6 +66,29 @@ class OverrideCommand : public QUndoCommand {
 
 }  // namespace
 
+QList<widgets::QualityBanner::Row> qualityBannerRows(const measurement::QualityReport& quality,
+                                                     const QStringList& shownFeet) {
+    QList<widgets::QualityBanner::Row> rows;
+    const bool both = shownFeet.contains("left") && shownFeet.contains("right");
+    for (const QString foot : {QStringLiteral("both"), QStringLiteral("left"), QStringLiteral("right")}) {
+        if (foot == QLatin1String("both") ? !both : !shownFeet.contains(foot)) continue;
+        const QList<measurement::QualityFlag> flags = quality.flagsOf(foot);
+        if (flags.isEmpty()) continue;
+        widgets::QualityBanner::Row row;
+        row.heading = foot == QLatin1String("both")   ? FootReviewController::tr("Both feet")
+                      : foot == QLatin1String("left") ? FootReviewController::tr("Left foot")
+                                                      : FootReviewController::tr("Right foot");
+        QStringList tips;
+        for (const measurement::QualityFlag& f : flags) {
+            row.messages << f.message;
+            tips << QStringLiteral("%1 (%2): %3").arg(f.code, f.severity, f.figures());
+        }
+        row.toolTip = tips.join(QLatin1Char('\n'));
+        rows << row;
+    }
+    return rows;
+}
+
 FootReviewController::FootReviewController(widgets::VtkView* view, widgets::MeasurementTable* table,
                                            QUndoStack* undo, QObject* parent)
     : QObject(parent), view_(view), table_(table), undo_(undo) {

@@ -11,7 +11,9 @@
 #include <memory>
 #include <optional>
 
+#include "QualityBanner.h"
 #include "geometry/Mesh.h"
+#include "measurement/FootQuality.h"
 #include "measurement/FootReview.h"
 
 class QUndoStack;
@@ -22,6 +24,12 @@ class VtkView;
 }  // namespace pedis::widgets
 
 namespace pedis::app {
+
+/// The banner's rows for the plausibility flags of `quality` (issue 19 part 6): one per foot in
+/// `shownFeet` with flags, and one for the pair's when both are shown; the figures of every
+/// flag in its row's tooltip.
+QList<widgets::QualityBanner::Row> qualityBannerRows(const measurement::QualityReport& quality,
+                                                     const QStringList& shownFeet);
 
 class FootReviewController : public QObject {
     Q_OBJECT

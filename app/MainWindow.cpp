@@ -26,6 +26,7 @@
 #include <QToolBar>
 #include <QUndoCommand>
 #include <QUndoStack>
+#include <QVBoxLayout>
 #include <algorithm>
 
 #include "AcquisitionController.h"
@@ -36,6 +37,7 @@
 #include "ImageConvert.h"
 #include "MeasurementTable.h"
 #include "OptionsForm.h"
+#include "QualityBanner.h"
 #include "SegmentationView.h"
 #include "SessionController.h"
 #include "StageListView.h"
@@ -67,6 +69,7 @@
 #include "records/RecordsPage.h"
 #include "render/VtkConvert.h"
 #include "report/Report.h"
+#include "workflows/FootQualityChecks.h"
 #include "workflows/Results.h"
 #include "workflows/StageIds.h"
 #include "workflows/Workflows.h"
@@ -167,7 +170,15 @@ void MainWindow::buildDocks() {
     table_->setObjectName("measurementTable");
     auto* tableDock = new QDockWidget(tr("Measurements"), this);
     tableDock->setObjectName("measurementsDock");
-    tableDock->setWidget(table_);
+    // The plausibility flags (issue 19 part 6) above the table.
+    auto* qualityBanner = new widgets::QualityBanner(this);
+    qualityBanner->setObjectName("qualityBanner");
+    auto* tablePane = new QWidget(this);
+    auto* tablePaneLayout = new QVBoxLayout(tablePane);
+    tablePaneLayout->setContentsMargins(0, 0, 0, 0);
+    tablePaneLayout->addWidget(qualityBanner);
+    tablePaneLayout->addWidget(table_, 1);
+    tableDock->setWidget(tablePane);
     addDockWidget(Qt::RightDockWidgetArea, tableDock);
     records_ = new RecordsPage(this);
     auto* recordsDock = new QDockWidget(tr("Records"), this);
@@ -194,6 +205,12 @@ void MainWindow::buildDocks() {
     });
     connect(review_, &FootReviewController::status, this,
             [this](const QString& text) { statusLabel_->setText(text); });
+    // The flags follow the reviewed values, as the saved measurements.json and the report do.
+    connect(review_, &FootReviewController::changed, qualityBanner, [this, qualityBanner] {
+        const workflows::FootReviews feet = review_->feet();
+        qualityBanner->setRows(pipeline_ ? qualityBannerRows(workflows::footQuality(*pipeline_, &feet), feet.keys())
+                                         : QList<widgets::QualityBanner::Row>());
+    });
 
     // Wound review: photo 1 with the outline tools, and the wound's measurements.
     auto* woundPanel = new widgets::WoundReviewPanel(this);

@@ -8,7 +8,8 @@ target_link_libraries(pedis_qimage PUBLIC Qt6::Gui pedis_io)
 add_library(pedis_widgets STATIC VtkView.cpp VtkViewContext.cpp StageListView.cpp MeasurementTable.cpp OptionsForm.cpp
   CameraPreviewGrid.cpp CalibrationWizard.cpp CaptureDialog.cpp ChessboardWizard.cpp
   WoundCaptureDialog.cpp SegmentationView.cpp
-  WoundImageView.cpp WoundMeasurementsPanel.cpp WoundReviewPanel.cpp WoundImportDialog.cpp ScalarBar.cpp)
+  WoundImageView.cpp WoundMeasurementsPanel.cpp WoundReviewPanel.cpp WoundImportDialog.cpp ScalarBar.cpp
+  QualityBanner.cpp)
 target_include_directories(pedis_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pedis_widgets
   PUBLIC Qt6::Widgets pedis_pipeline pedis_qimage
