@@ -56,10 +56,11 @@ struct FootQualityOptions {
     double maxViewRms_mm = 2.0;
     /// Sole test (soleCoverage): near-horizontal surface within this height of the floor ...
     double soleBand_mm = 5;
-    /// ... must cover at least this fraction of L x W seen from above. A footprint covers about
-    /// 0.45-0.7 of L x W (heel, lateral border, forefoot, toes; a high-arched foot the least);
-    /// a mesh open or domed underneath covers almost nothing.
-    double minSoleFraction = 0.2;
+    /// ... must cover at least this fraction of L x W seen from above. A weight-bearing
+    /// footprint (heel, lateral border, forefoot, toes) covers roughly half of L x W, a
+    /// high-arched or unloaded foot (the parametric phantom's rounded heel and toes) less; a
+    /// mesh open or domed underneath covers almost nothing. The default keeps far from both.
+    double minSoleFraction = 0.15;
     double soleCell_mm = 2;  ///< grid of the coverage raster
 
     template <class O>

@@ -13,3 +13,6 @@ target_compile_definitions(bench_girth PRIVATE PEDIS_SHARED_DATA="${PEDIS_SHARED
 pedis_vtk_autoinit(bench_girth)
 # The foot review: definitions, recomputation from moved landmarks, overrides, session files.
 pedis_add_test(test_foot_review SOURCES measurement/test_foot_review.cpp LIBS pedis_pipeline LABEL unit)
+# Plausibility checks of every foot result (issue 19 part 6): each flag on constructed values,
+# registration fits and meshes.
+pedis_add_test(test_foot_quality SOURCES measurement/test_foot_quality.cpp LIBS pedis_pipeline LABEL unit)
