@@ -94,7 +94,7 @@ QString jsonText(const QJsonValue& v) {
 /// the result is written all the same, never silently.
 void warnQuality(const measurement::QualityReport& quality) {
     for (const measurement::QualityFlag& f : quality.flags)
-        QTextStream(stderr) << QStringLiteral("warning: %1 [%2; %3]").arg(f.message, f.code, f.figures())
+        QTextStream(stderr) << QStringLiteral("quality warning: %1 [%2; %3]").arg(f.message, f.code, f.figures())
                             << Qt::endl;
 }
 

@@ -139,6 +139,14 @@ private slots:
         QVERIFY(m["left"].toObject()["foot_length"].toDouble() > 200);
         QVERIFY(m["calibration"].toObject().contains("cameras"));
         QVERIFY(m["timings_ms"].toObject().contains("register"));
+        // Plausibility (issue 19 part 6): a normal simulated pair passes every check, in the file
+        // (the pair and each foot) and in --json, and nothing is warned of.
+        QVERIFY2(m["quality"].toObject()["ok"].toBool(), QJsonDocument(m["quality"].toObject()).toJson().constData());
+        QVERIFY(m["quality"].toObject()["flags"].toArray().isEmpty());
+        QVERIFY(m["right"].toObject()["quality"].toObject()["ok"].toBool());
+        const QJsonObject quality = QJsonDocument::fromJson(run.out.toUtf8()).object()["quality"].toObject();
+        QVERIFY2(quality["ok"].toBool() && quality.contains("flags"), qPrintable(run.out.left(2000)));
+        QVERIFY2(!run.err.contains("quality warning:"), qPrintable(run.err));
     }
     void measuresAFootMeshInAnyFrame() {
         const QString path = PEDIS_SHARED_DATA "/feet/average_foot_size10.5_mean_minus_1sd.stl";
@@ -150,6 +158,9 @@ private slots:
         const QJsonObject right = o["right"].toObject();  // the file holds a right foot
         QVERIFY2(std::abs(right["foot_length"].toDouble() - 270) < 3, qPrintable(r.out));
         QVERIFY(right["landmarks"].toObject().contains("P8"));
+        // The plausibility checks of the one foot, in its object and for the result.
+        QVERIFY(right["quality"].toObject().contains("ok"));
+        QVERIFY(o["quality"].toObject().contains("flags"));
         QCOMPARE(cli({"measure", path, "--foot", "middle"}).code, 2);
         QCOMPARE(cli({"measure", "/no/such.stl"}).code, 1);
     }
