@@ -58,3 +58,6 @@ set_tests_properties(test_calibration_status_gui PROPERTIES TIMEOUT 600)
 # The Records page's cosmetics: values at the panels' precision, readable headers in every
 # language, no rig calibration in the status bar beside the records (issue #6).
 pedis_add_test(test_records_view_gui SOURCES gui/test_records_view_gui.cpp LIBS pedis_app LABEL gui)
+# The plausibility flags' banner beside the measurement table (issue 19 part 6): hidden for a
+# clean foot, the flag's text and figures for a typed width and a stricter option, gone on undo.
+pedis_add_test(test_quality_banner_gui SOURCES gui/test_quality_banner_gui.cpp LIBS pedis_app LABEL gui)
