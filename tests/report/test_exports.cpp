@@ -163,6 +163,33 @@ private slots:
         QVERIFY(lines.contains("PID-4711-XY,VIS-0042-QZ,right,ball_girth,Ball girth,241,mm"));
     }
 
+    void flaggedFootSaysSoInTheExport() {
+        // A result written with plausibility flags (issue 19 part 6): the export's notes (and
+        // the report's, which prints the same SessionRecord notes) carry each message.
+        const QString dir = tmp_.filePath("flagged-visit");
+        makeFootSession(dir);
+        QJsonObject m = QJsonDocument::fromJson(readWholeFile(dir + "/results/measurements.json")).object();
+        const QString message = "The left and right foot lengths differ by 13.0 mm (more than 8.0 mm)";
+        m["quality"] = QJsonObject{{"ok", false},
+                                   {"flags", QJsonArray{QJsonObject{{"code", "length_asymmetry"},
+                                                                    {"severity", "warning"},
+                                                                    {"foot", "both"},
+                                                                    {"value", 13.0},
+                                                                    {"limit", 8.0},
+                                                                    {"message", message}}}}};
+        writeJson(dir + "/results/measurements.json", m);
+        const QString json = tmp_.filePath("flagged.json");
+        const Run r = cli({"export", "measurements", dir, "--out", json});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonArray notes = QJsonDocument::fromJson(readWholeFile(json)).object()["notes"].toArray();
+        QCOMPARE(notes.size(), 1);
+        QCOMPARE(notes[0].toString(), "Plausibility warning: " + message);
+        // A clean result has no such note.
+        const Run clean = cli({"export", "measurements", foot_, "--out", tmp_.filePath("clean.json")});
+        QVERIFY2(clean.code == 0, qPrintable(clean.err));
+        QVERIFY(!QJsonDocument::fromJson(readWholeFile(tmp_.filePath("clean.json"))).object().contains("notes"));
+    }
+
     void fhirCarriesLoincCodes() {
         const QString out = tmp_.filePath("wound.fhir.json");
         const Run r = cli({"export", "fhir", wound_, "--out", out});

@@ -92,6 +92,10 @@ SessionRecord loadSessionRecord(const QString& sessionFolder, const QString& res
                     break;
                 }
         }
+        // The plausibility warnings written with the values (issue 19 part 6): a report or an
+        // export of a flagged result says so.
+        for (const auto& f : m.value("quality").toObject().value("flags").toArray())
+            r.notes << QStringLiteral("Plausibility warning: %1").arg(f.toObject().value("message").toString());
         if (r.rows.isEmpty())
             throw Error(QStringLiteral("'%1' has no foot measurements; run 'pedis-cli run %2 --out "
                                        "%2/results' again")
