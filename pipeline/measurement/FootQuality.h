@@ -58,7 +58,7 @@ struct FootQualityOptions {
     double soleBand_mm = 5;
     /// ... must cover at least this fraction of L x W seen from above. A weight-bearing
     /// footprint (heel, lateral border, forefoot, toes) covers roughly half of L x W, a
-    /// high-arched or unloaded foot (the parametric phantom's rounded heel and toes) less; a
+    /// high-arched or unloaded foot less (the parametric phantom's flat contact alone: 0.30); a
     /// mesh open or domed underneath covers almost nothing. The default keeps far from both.
     double minSoleFraction = 0.15;
     double soleCell_mm = 2;  ///< grid of the coverage raster
