@@ -1,5 +1,6 @@
 #include "measurement/FootQuality.h"
 
+#include <Eigen/Geometry>
 #include <QCoreApplication>
 #include <QJsonArray>
 #include <algorithm>
