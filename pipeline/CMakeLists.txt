@@ -36,7 +36,17 @@ pedis_add_domain(pedis_render render DEPENDS pedis_geometry VTK::CommonCore VTK:
 get_target_property(_render_sources pedis_render SOURCES)
 list(FILTER _render_sources EXCLUDE REGEX "OffscreenRenderer\\.cpp$")
 set_target_properties(pedis_render PROPERTIES SOURCES "${_render_sources}")
-pedis_add_domain(pedis_io io DEPENDS pedis_render PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS})
+# io/formats: the hand-written PLY/PCD/STL/OBJ parsers (issues 18 and 19), std + Eigen only so
+# that the libFuzzer harnesses of tests/fuzz link them alone.
+option(PEDIS_FUZZ "Build tests/fuzz as libFuzzer fuzzers (clang; -fsanitize=fuzzer,address,undefined)" OFF)
+file(GLOB _formats_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/formats/*.cpp)
+add_library(pedis_formats STATIC ${_formats_sources})
+target_include_directories(pedis_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pedis_formats PUBLIC Eigen3::Eigen)
+if(PEDIS_FUZZ)
+  target_compile_options(pedis_formats PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+endif()
+pedis_add_domain(pedis_io io DEPENDS pedis_render pedis_formats PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS})
 pedis_add_domain(pedis_measurement measurement DEPENDS pedis_io
   PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS})
 pedis_add_domain(pedis_surface surface DEPENDS pedis_io pedis_measurement

@@ -1,12 +1,9 @@
 #include "io/MeshIO.h"
 
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
 #include <vtkOBJWriter.h>
-#include <vtkPLYReader.h>
 #include <vtkPLYWriter.h>
 #include <vtkPolyData.h>
-#include <vtkSTLReader.h>
 #include <vtkSTLWriter.h>
 
 #include <Eigen/LU>
@@ -18,6 +15,8 @@
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "io/FileBytes.h"
+#include "io/formats/Formats.h"
 #include "render/VtkConvert.h"
 
 namespace pedis::io {
@@ -54,34 +53,35 @@ geometry::TriangleMesh readMesh(const QString& path, double scaleToMm) {
     if (!(scaleToMm > 0))
         throw Error(QStringLiteral("mesh scale %1 must be positive").arg(scaleToMm));
     const QString ext = info.suffix().toLower();
-    const QByteArray file = QFile::encodeName(path);
-    vtkSmartPointer<vtkPolyData> pd;
-    if (ext == "stl") {
-        vtkNew<vtkSTLReader> r;
-        r->SetFileName(file.constData());
-        r->Update();
-        pd = r->GetOutput();
-    } else if (ext == "ply") {
-        vtkNew<vtkPLYReader> r;
-        if (!r->CanReadFile(file.constData()))
-            throw Error(QStringLiteral("'%1' is not a valid PLY file").arg(path));
-        r->SetFileName(file.constData());
-        r->Update();
-        pd = r->GetOutput();
-    } else if (ext == "obj") {
-        vtkNew<vtkOBJReader> r;
-        r->SetFileName(file.constData());
-        r->Update();
-        pd = r->GetOutput();
-    } else {
+    if (!meshExtensions().contains(ext))
         throw Error(QStringLiteral("'%1': unknown mesh format '.%2'; use one of .%3")
                         .arg(path, ext, meshExtensions().join(", .")));
+    formats::RawGeometry raw;
+    {
+        const FileBytes bytes(path);
+        try {  // io/formats (issue 18 part 1): checked against the file size, fuzzed
+            raw = ext == "stl"   ? formats::parseStl(bytes.data(), bytes.size())
+                  : ext == "ply" ? formats::parsePly(bytes.data(), bytes.size())
+                                 : formats::parseObj(bytes.data(), bytes.size());
+        } catch (const formats::FormatError& e) {
+            throw Error(QStringLiteral("'%1' cannot be read as a %2 mesh: %3; check that the file is "
+                                       "complete, or export it again")
+                            .arg(path, ext.toUpper(), QString::fromStdString(e.what())));
+        }
     }
-    geometry::TriangleMesh mesh = render::toTriangleMesh(pd);
+    if (ext == "ply" && !raw.hasFaces)
+        throw Error(QStringLiteral("'%1' is a point cloud (%2 vertices, no faces), not a mesh; "
+                                   "reconstruct a surface from it (pedis-cli reconstruct --cloud) first")
+                        .arg(path)
+                        .arg(raw.points.size()));
+    geometry::TriangleMesh mesh;
+    mesh.vertices_mm.reserve(raw.points.size());
+    for (const Eigen::Vector3d& p : raw.points) mesh.vertices_mm.push_back((scaleToMm * p).cast<float>());
+    mesh.triangles = std::move(raw.triangles);
+    if (raw.normals.size() == raw.points.size()) mesh.normals = std::move(raw.normals);
+    if (raw.colors.size() == raw.points.size()) mesh.colors = std::move(raw.colors);
     if (mesh.triangles.empty())
         throw Error(QStringLiteral("'%1' contains no triangles (empty or damaged file)").arg(path));
-    if (scaleToMm != 1.0)
-        for (auto& v : mesh.vertices_mm) v *= float(scaleToMm);
     return mesh;
 }
 
