@@ -342,7 +342,8 @@ int cmdReconstruct(const QStringList& args) {
     QCommandLineParser p;
     p.addOption({"cloud", "A view: a PLY or PCD cloud, optionally ',POSE' (4x4 T_world_view file). Repeat per view.",
                  "file[,pose]"});
-    p.addOption({"units", "Units of the cloud and pose files: mm (default) or m.", "mm|m", "mm"});
+    p.addOption({"units", "Units of the cloud and pose files: auto (default: inferred from the clouds' extent), mm or m.",
+                 "auto|mm|m", "auto"});
     p.addOption({"foot", "Which feet the clouds hold: both (split at x = 0, the left foot on +X), left or right.",
                  "both|left|right", "both"});
     p.addOption({"set", "Set a stage option (repeatable), e.g. register.voxel_mm=3.", "stage.key=value"});
@@ -357,8 +358,8 @@ int cmdReconstruct(const QStringList& args) {
     const QString feet = p.value("foot"), units = p.value("units");
     if (!QStringList{"both", "left", "right"}.contains(feet))
         throw UsageError_{QStringLiteral("reconstruct: --foot must be both, left or right")};
-    if (units != "mm" && units != "m")
-        throw UsageError_{QStringLiteral("reconstruct: --units must be mm or m")};
+    if (units != "auto" && units != "mm" && units != "m")
+        throw UsageError_{QStringLiteral("reconstruct: --units must be auto, mm or m")};
     return runPipeline(p, QStringLiteral("clouds"), p.value("session"), [&](core::Pipeline& pipeline) {
         // The foot issue's stages 5-8 on clouds from another rig ("clouds" workflow; one branch
         // when the clouds hold one foot).
@@ -374,7 +375,8 @@ int cmdMeasure(const QStringList& args) {
     QCommandLineParser p;
     p.addPositionalArgument("mesh", "one foot mesh (STL, PLY or OBJ)");
     p.addOption({"foot", "Which foot: left, right or auto.", "side", "auto"});
-    p.addOption({"scale-to-mm", "Factor from the file's unit to mm (1000 for metres).", "factor", "1"});
+    p.addOption({"scale-to-mm", "Factor from the file's unit to mm (1000 for metres); wins over --units.", "factor", "1"});
+    p.addOption({"units", "Units of the mesh file: auto (default: inferred from its extent), mm or m.", "auto|mm|m", "auto"});
     p.addOption({"place", "auto: stand the mesh on the platform first; none: already in the world frame.",
                  "mode", "auto"});
     p.addOption({"set", "Landmark or measurement option, e.g. instep_fraction=0.55.", "key=value"});
@@ -391,7 +393,9 @@ int cmdMeasure(const QStringList& args) {
         const QString err = pipeline.setOptions(stage, values);
         if (!err.isEmpty()) throw UsageError_{QStringLiteral("measure: ") + err};
     };
-    set("load", {{"path", p.positionalArguments().first()}, {"scale_to_mm", p.value("scale-to-mm")}});
+    // An explicit --scale-to-mm wins over --units (issue 19 part 1).
+    set("load", {{"path", p.positionalArguments().first()}, {"scale_to_mm", p.value("scale-to-mm")},
+                 {"units", p.isSet("scale-to-mm") ? QStringLiteral("mm") : p.value("units")}});
     set("place", {{"mode", p.value("place")}});
     set("measure", {{"side", p.value("foot")}});
     for (const QString& a : p.values("set")) {
@@ -433,9 +437,11 @@ int cmdMeasure(const QStringList& args) {
         return Success;
     }
     if (p.isSet("json")) {
-        out(jsonText(QJsonObject{{"units", "mm"},
-                                 {measurement::footSideName(m->measurements.landmarks.side),
-                                  measurement::toJson(m->measurements)}}));
+        QJsonObject json{{"units", "mm"},
+                         {measurement::footSideName(m->measurements.landmarks.side), measurement::toJson(m->measurements)}};
+        if (auto load = std::dynamic_pointer_cast<const geometry::MeshData>(pipeline.result(workflows::ids::kLoad)))
+            json["input_units"] = QJsonObject{{"units", load->inputUnits}, {"inferred", load->unitsInferred}};
+        out(jsonText(json));
     } else {
         out(m->summary());
         out(m->sideReason);
@@ -581,14 +587,14 @@ const QList<Command>& commands() {
         {"run", "Run a pipeline (foot, mesh, wound) headless, as the GUI does.",
          "PIPELINE [--set stage.key=value]... [--session DIR] [--out DIR] [--snapshot PNG] [--json]", cmdRun},
         {"reconstruct", "Register, close, mesh and measure foot point clouds from another rig.",
-         "--cloud FILE[,POSE] [--cloud ...] [--units mm|m] [--foot both|left|right] --out DIR [--set stage.key=value]... [--json]",
+         "--cloud FILE[,POSE] [--cloud ...] [--units auto|mm|m] [--foot both|left|right] --out DIR [--set stage.key=value]... [--json]",
          cmdReconstruct},
         {"simulate", "Write a simulated capture (phantom, rig, noise, ground truth) as a session.",
          "foot-rgbd|foot-color|wound --out DIR [--seed N] [--frames N] [--phantom MESH [--phantom-pose 4x4]] "
          "[--foot-length-mm L] [--set key=value]...",
          cmdSimulate},
         {"measure", "Landmarks P1-P8 and the eight foot measurements of one foot mesh.",
-         "MESH [--foot left|right|auto] [--scale-to-mm F] [--place auto|none] [--set key=value]... [--json]",
+         "MESH [--foot left|right|auto] [--units auto|mm|m] [--scale-to-mm F] [--place auto|none] [--set key=value]... [--json]",
          cmdMeasure},
         {"snapshot", "Render a mesh to a PNG with no display.",
          "MESH --out PNG [--width PX] [--height PX]", cmdSnapshot},

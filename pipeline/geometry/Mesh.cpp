@@ -18,12 +18,15 @@ Bounds boundsOf(const std::vector<Eigen::Vector3f>& points_mm) {
 
 QString MeshData::summary() const {
     const Eigen::Vector3f s = boundsOf(mesh.vertices_mm).size_mm();
-    return QStringLiteral("mesh: %1 vertices, %2 triangles, %3 x %4 x %5 mm")
-        .arg(mesh.vertices_mm.size())
-        .arg(mesh.triangles.size())
-        .arg(s.x(), 0, 'f', 1)
-        .arg(s.y(), 0, 'f', 1)
-        .arg(s.z(), 0, 'f', 1);
+    QString line = QStringLiteral("mesh: %1 vertices, %2 triangles, %3 x %4 x %5 mm")
+                       .arg(mesh.vertices_mm.size())
+                       .arg(mesh.triangles.size())
+                       .arg(s.x(), 0, 'f', 1)
+                       .arg(s.y(), 0, 'f', 1)
+                       .arg(s.z(), 0, 'f', 1);
+    if (!inputUnits.isEmpty())
+        line += QStringLiteral(" (file in %1, %2)").arg(inputUnits, unitsInferred ? "inferred" : "given");
+    return line;
 }
 
 QString CloudData::summary() const {
@@ -33,7 +36,13 @@ QString CloudData::summary() const {
 QString CameraClouds::summary() const {
     std::size_t n = 0;
     for (const auto& c : clouds) n += c.size();
-    return QCoreApplication::translate("Stages", "%1 clouds, %2 points").arg(clouds.size()).arg(n);
+    if (inputUnits.isEmpty())
+        return QCoreApplication::translate("Stages", "%1 clouds, %2 points").arg(clouds.size()).arg(n);
+    return (unitsInferred ? QCoreApplication::translate("Stages", "%1 clouds, %2 points; files in %3 (inferred from their extent)")
+                          : QCoreApplication::translate("Stages", "%1 clouds, %2 points; files in %3 (given)"))
+        .arg(clouds.size())
+        .arg(n)
+        .arg(inputUnits);
 }
 
 }  // namespace pedis::geometry

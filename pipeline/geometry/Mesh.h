@@ -42,6 +42,8 @@ Bounds boundsOf(const std::vector<Eigen::Vector3f>& points_mm);
 struct MeshData : core::Data {
     TriangleMesh mesh;
     QString source;  ///< file or stage it came from
+    QString inputUnits;          ///< io.load_mesh: the file's units ("m", "mm"); empty otherwise
+    bool unitsInferred = false;  ///< inputUnits chosen from the extent (--units auto)
     QString summary() const override;
 };
 
@@ -59,6 +61,8 @@ struct CameraClouds : core::Data {
     std::vector<geometry::PointCloud> clouds;  ///< one per camera, world frame (mm)
     std::vector<QString> cameras;
     std::vector<Eigen::Vector3f> viewpoints_mm;  ///< camera centres, world mm (normal orientation)
+    QString inputUnits;          ///< io.load_clouds: the files' units ("m", "mm"); empty for a rig
+    bool unitsInferred = false;  ///< inputUnits chosen from the extent (--units auto)
     QString summary() const override;
 };
 

@@ -10,20 +10,18 @@
 namespace pedis::io {
 
 geometry::CameraClouds loadClouds(const LoadCloudsOptions& o) {
-    const double toMm = o.units == QLatin1String("m") ? 1000.0 : 1.0;
     geometry::CameraClouds out;
     bool allPosed = true;
+    // The views in the files' units, posed; scaled to mm once the units are known.
     for (const QString& item : o.files.split(QLatin1Char(';'), Qt::SkipEmptyParts)) {
         const QStringList parts = item.trimmed().split(QLatin1Char(','));
         if (parts.size() > 2)
             throw Error(QStringLiteral("'%1': give a view as FILE or FILE,POSE").arg(item));
-        geometry::PointCloud cloud = io::readCloud(parts[0].trimmed(), toMm);
+        geometry::PointCloud cloud = io::readCloud(parts[0].trimmed());
         Eigen::Vector3f centre = Eigen::Vector3f::Zero();
         if (parts.size() == 2) {
-            // T_world_view, translation in the file's units.
-            Eigen::Matrix4d T = io::readPose4x4(parts[1].trimmed());
-            T.topRightCorner<3, 1>() *= toMm;
-            const Eigen::Matrix4f Tf = T.cast<float>();
+            // T_world_view, translation in the file's units (as the cloud's).
+            const Eigen::Matrix4f Tf = io::readPose4x4(parts[1].trimmed()).cast<float>();
             for (auto& p : cloud.points_mm) p = Tf.topLeftCorner<3, 3>() * p + Tf.topRightCorner<3, 1>();
             for (auto& n : cloud.normals) n = Tf.topLeftCorner<3, 3>() * n;
             centre = Tf.topRightCorner<3, 1>();
@@ -37,6 +35,18 @@ geometry::CameraClouds loadClouds(const LoadCloudsOptions& o) {
     }
     if (out.clouds.empty())
         throw Error(QStringLiteral("no cloud files given; name one PLY or PCD file per view"));
+    std::vector<const std::vector<Eigen::Vector3f>*> sets;
+    for (const auto& c : out.clouds) sets.push_back(&c.points_mm);
+    const InputUnits units = resolveUnits(o.units, o.units == QLatin1String("auto") ? robustExtent(sets) : 0.0,
+                                          QStringLiteral("the clouds (%1 files)").arg(out.clouds.size()));
+    if (units.toMm != 1.0) {
+        const float s = float(units.toMm);
+        for (auto& c : out.clouds)
+            for (auto& p : c.points_mm) p *= s;
+        for (auto& v : out.viewpoints_mm) v *= s;
+    }
+    out.inputUnits = units.units;
+    out.unitsInferred = units.inferred;
     // Without a pose for every view the view centres are unknown: the registration then orients
     // normals away from the foot's centre instead of towards the cameras.
     if (!allPosed) out.viewpoints_mm.clear();
@@ -53,7 +63,7 @@ QString LoadCloudsStage::validate() const {
 
 std::shared_ptr<const geometry::CameraClouds> LoadCloudsStage::compute(core::StageContext& ctx) const {
     auto out = std::make_shared<geometry::CameraClouds>(loadClouds(options_));
-    ctx.report(1.0);
+    ctx.report(1.0, out->summary());  // says the units chosen (issue 19 part 1)
     return out;
 }
 

@@ -11,19 +11,23 @@ namespace pedis::io {
 
 struct LoadCloudsOptions {
     QString files;                       ///< "FILE[,POSE]" per view, separated by ';'
-    QString units = QStringLiteral("mm");  ///< "mm" or "m": of the cloud and pose files
+    QString units = QStringLiteral("auto");  ///< "auto", "mm" or "m": of the cloud and pose files
     static void describe(core::OptionBinder<LoadCloudsOptions>& b) {
         b.text("files", &LoadCloudsOptions::files,
                "Cloud files (PLY or PCD), one per view, each optionally followed by ',POSE' (a 4x4 "
                "T_world_view file); separated by ';'");
-        b.choice("units", &LoadCloudsOptions::units, {QStringLiteral("mm"), QStringLiteral("m")},
-                 "Units of the cloud and pose files (millimetres or metres)");
+        b.choice("units", &LoadCloudsOptions::units,
+                 {QStringLiteral("auto"), QStringLiteral("mm"), QStringLiteral("m")},
+                 "Units of the cloud and pose files: auto (inferred from the clouds' extent), "
+                 "millimetres or metres");
     }
 };
 
 /// Reads the views: clouds in the world frame (mm) after their poses, named by their files,
-/// with the view centres (pose translations) when every view has a pose. Throws pedis::Error
-/// naming the file: missing, unreadable, no finite point, a bad pose, or no file at all.
+/// with the view centres (pose translations) when every view has a pose. Units "auto" infers
+/// m or mm from the robust extent of all posed views (io::resolveUnits); the choice is recorded
+/// in inputUnits/unitsInferred. Throws pedis::Error naming the file: missing, unreadable, no
+/// finite point, a bad pose, or no file at all; or naming --units for an ambiguous extent.
 geometry::CameraClouds loadClouds(const LoadCloudsOptions& options);
 
 /// Stage "io.load_clouds": no input, output geometry::CameraClouds.

@@ -183,6 +183,11 @@ QJsonObject footJson(const core::Pipeline& pipeline, const FootReviews* review,
                                      {"band_rejected_fraction", o.bandRejectedFraction}});
         m["ir_masks"] = files;
     }
+    // Issue 19 part 1: the input files' units, given or inferred (--units auto).
+    if (auto c = resultAs<geometry::CameraClouds>(pipeline, ids::kClouds); c && !c->inputUnits.isEmpty())
+        m["input_units"] = QJsonObject{{"units", c->inputUnits}, {"inferred", c->unitsInferred}};
+    if (auto l = resultAs<geometry::MeshData>(pipeline, ids::kLoad); l && !l->inputUnits.isEmpty())
+        m["input_units"] = QJsonObject{{"units", l->inputUnits}, {"inferred", l->unitsInferred}};
     addTimings(pipeline, m);
     return m;
 }
