@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 # ccache hits across clones: paths below the checkout's parent are hashed relative to it.
 export CCACHE_BASEDIR ?= $(abspath $(CURDIR)/..)
 
-.PHONY: all deps configure build run test package screenshots clean format
+.PHONY: all deps configure build run test package screenshots clean format fuzz
 
 all: build
 
@@ -38,6 +38,26 @@ run: build
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure --timeout 600 -j 2
+
+# Issue 18 part 2: each io/formats parser under libFuzzer (clang, ASan, UBSan) for FUZZ_SECONDS,
+# in its own build folder, over a copy of its seed corpus (tests/fuzz/corpus/<format>). Crashes
+# are written to $(FUZZ_BUILD_DIR)/crash-<format>-*: add each to the corpus as a regression file.
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD_DIR ?= build-fuzz
+FUZZ_FORMATS ?= ply pcd stl obj
+fuzz: deps
+	@if [ ! -f $(FUZZ_BUILD_DIR)/build.ninja ]; then \
+	  cmake -S . -B $(FUZZ_BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DPEDIS_FUZZ=ON $(CMAKE_FLAGS) || exit 1; \
+	fi
+	cmake --build $(FUZZ_BUILD_DIR) -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_FORMATS))
+	@for f in $(FUZZ_FORMATS); do \
+	  rm -rf $(FUZZ_BUILD_DIR)/corpus/$$f && mkdir -p $(FUZZ_BUILD_DIR)/corpus/$$f && \
+	  cp tests/fuzz/corpus/$$f/* $(FUZZ_BUILD_DIR)/corpus/$$f/ && \
+	  echo "make fuzz: $$f for $(FUZZ_SECONDS) s" && \
+	  $(FUZZ_BUILD_DIR)/tests/fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 -timeout=10 \
+	    -print_final_stats=1 -artifact_prefix=$(FUZZ_BUILD_DIR)/crash-$$f- $(FUZZ_BUILD_DIR)/corpus/$$f || exit 1; \
+	done
 
 # The README's pictures of each workflow, drawn under Xvfb from simulated captures.
 screenshots: build
