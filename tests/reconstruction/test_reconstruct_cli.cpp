@@ -125,9 +125,11 @@ private slots:
                 QVERIFY2(std::abs(b[foot].toObject()[k].toDouble() - a[foot].toObject()[k].toDouble()) < 0.5,
                          qPrintable(foot + " " + k));
         }
+        QCOMPARE(b["input_units"].toObject(), (QJsonObject{{"units", "m"}, {"inferred", false}}));
     }
     void oneFootAlone() {
-        QStringList args{"reconstruct", "--units", "m", "--foot", "left", "--out", tmp_.filePath("c")};
+        // --units left at auto: the clouds in metres are found to be in metres (issue 19 part 1).
+        QStringList args{"reconstruct", "--foot", "left", "--out", tmp_.filePath("c")};
         for (const QString& v : leftViews_) args << "--cloud" << v;
         const Run r = cli(args);
         QVERIFY2(r.code == 0, qPrintable(r.err));
@@ -135,6 +137,7 @@ private slots:
         QVERIFY(!QFile::exists(tmp_.filePath("c/right.ply")));
         const QJsonObject a = readJson(reference_ + "/measurements.json"), c = readJson(tmp_.filePath("c/measurements.json"));
         QVERIFY(!c.contains("right"));
+        QCOMPARE(c["input_units"].toObject(), (QJsonObject{{"units", "m"}, {"inferred", true}}));
         for (const QString& k : kKeys)
             QVERIFY2(std::abs(c["left"].toObject()[k].toDouble() - a["left"].toObject()[k].toDouble()) < 0.5, qPrintable(k));
         // Both feet asked of clouds that hold one: the message says which foot is missing.

@@ -259,8 +259,9 @@ RawGeometry parsePly(const char* data, std::size_t size) {
         const bool isVertex = &e == vertex;
         const bool isFace = e.name == "face";
         int indexProp = -1;
+        if (isFace && e.count == 0) continue;  // PCL writes "element face 0" with no property
         if (isFace) {
-            out.hasFaces = e.count > 0;
+            out.hasFaces = true;
             for (std::size_t k = 0; k < e.props.size(); ++k)
                 if (e.props[k].list && (e.props[k].name == "vertex_indices" || e.props[k].name == "vertex_index"))
                     indexProp = int(k);
