@@ -129,7 +129,12 @@ public:
         return true;
     }
     std::size_t remaining() const { return ascii() ? words_.remaining() : std::size_t(end_ - p_); }
-    void skipBytes(std::size_t n) { p_ += n; }
+    /// Skips n bytes of a binary body; false when fewer are left.
+    bool skipBytes(std::size_t n) {
+        if (std::size_t(end_ - p_) < n) return false;
+        p_ += n;
+        return true;
+    }
 
 private:
     const unsigned char* p_;
@@ -271,8 +276,9 @@ RawGeometry parsePly(const char* data, std::size_t size) {
         }
         if (!isVertex && !isFace) {
             if (e.props.empty()) continue;
-            if (format != 0 && !e.hasList()) {  // fixed size: checked above
-                body.skipBytes(e.count * e.minBytes());
+            if (format != 0 && !e.hasList()) {  // fixed size (elements with lists before may have used more)
+                if (!body.skipBytes(e.count * e.minBytes()))
+                    fail("the file ends before the " + num(e.count) + " " + plural(e.name) + " (truncated file)");
                 continue;
             }
         }
@@ -322,6 +328,8 @@ RawGeometry parsePly(const char* data, std::size_t size) {
                              (isFloat(prop.type) ? ", outside 0-1 (a float colour)" : ", not a colour value"));
                     break;
                 case Role::Packed:
+                    if (format == 0 && !(v >= -2147483648.0 && v <= 4294967295.0 && std::floor(v) == v) && !isFloat(prop.type))
+                        fail(where() + " is " + std::to_string(v) + ", not a packed colour");
                     if (prop.type == Scalar::I32 && format == 0 && v < 0) bits = std::uint32_t(std::int32_t(v));
                     c = unpackRgb(std::uint32_t(bits));
                     break;
