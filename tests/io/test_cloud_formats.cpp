@@ -273,8 +273,11 @@ private slots:
         QCOMPARE(back.vertices_mm.size(), sphere.vertices_mm.size());
         for (std::size_t i = 0; i < sphere.vertices_mm.size(); ++i)
             QVERIFY2((back.vertices_mm[i] - sphere.vertices_mm[i]).norm() <= tol, qPrintable(QString::number(i)));
-        QCOMPARE(back.normals.size(), sphere.normals.size());
-        for (std::size_t i = 0; i < sphere.normals.size(); ++i)
+        // VTK's OBJ writer writes normals; its PLY writer only in some versions: when the file
+        // holds them, they read back.
+        const bool written = ext == "obj" || readWholeFile(path).contains("property float nx");
+        QCOMPARE(back.normals.size(), written ? sphere.normals.size() : std::size_t(0));
+        for (std::size_t i = 0; i < back.normals.size(); ++i)
             QVERIFY((back.normals[i] - sphere.normals[i]).norm() <= 1e-4f);
         if (ext == "ply") QCOMPARE(back.colors, sphere.colors);
     }
