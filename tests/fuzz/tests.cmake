@@ -1,5 +1,6 @@
 # libFuzzer harnesses of the io/formats parsers (issue 18 part 2), one per format, each with a
-# seed corpus of small valid files in fuzz/corpus/<format>. In the normal build each links
+# seed corpus of small valid files in fuzz/corpus/<format> (regress_*: the crash signatures of
+# issue 18 against VTK's and PCL's readers, each refused cleanly now). In the normal build each links
 # CorpusDriver.cpp and CTest fuzz_corpus_<format> runs its corpus (whole and truncated); with
 # -DPEDIS_FUZZ=ON and clang they are real fuzzers (`make fuzz`).
 foreach(_format ply pcd stl obj)
