@@ -45,6 +45,7 @@ target_include_directories(pedis_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pedis_formats PUBLIC Eigen3::Eigen)
 if(PEDIS_FUZZ)
   target_compile_options(pedis_formats PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  target_link_options(pedis_formats INTERFACE -fsanitize=address,undefined)  # its other users link too
 endif()
 pedis_add_domain(pedis_io io DEPENDS pedis_render pedis_formats PRIVATE_LIBS ${PEDIS_VTK_PRIVATE} ${PEDIS_PCL_PRIVATE} ${OpenCV_LIBS})
 pedis_add_domain(pedis_measurement measurement DEPENDS pedis_io
