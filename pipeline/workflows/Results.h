@@ -10,7 +10,8 @@
 //   mm); a foot the clinician changed (moved landmarks, typed values) also carries "reported"
 //   {key: mm}, "overrides" {key: mm} and "edited_landmarks" [P1..P8]; "calibration" (tower or
 //   line grid), "hull", "fusion", "surface", "silhouettes", "ir_masks" when the pipeline has
-//   them; "timings_ms" and "timeline_ms" (stage times, ms).
+//   them; "input_units" {"units": "m"|"mm", "inferred": bool} for clouds or a mesh read from
+//   files (--units); "timings_ms" and "timeline_ms" (stage times, ms).
 // wound.json (pipeline "wound"): wound::WoundMeasurements::toJson() (cm², cm³, mm; or relative
 //   only), "camera", "frame" (camera 1, mm), "tissue" shares, "wbp_tissue", "exudate_score"
 //   (0 = not assessed) and, for an outline the clinician edited, "review" {"outline_mask",
