@@ -6,12 +6,14 @@
 #include "core/Error.h"
 #include "io/CloudIO.h"
 #include "io/MeshIO.h"
+#include "io/formats/Formats.h"
 
 namespace pedis::io {
 
 geometry::CameraClouds loadClouds(const LoadCloudsOptions& o) {
     geometry::CameraClouds out;
     bool allPosed = true;
+    std::size_t total = 0;
     // The views in the files' units, posed; scaled to mm once the units are known.
     for (const QString& item : o.files.split(QLatin1Char(';'), Qt::SkipEmptyParts)) {
         const QStringList parts = item.trimmed().split(QLatin1Char(','));
@@ -29,6 +31,10 @@ geometry::CameraClouds loadClouds(const LoadCloudsOptions& o) {
             allPosed = false;
         }
         cloud.frame = QStringLiteral("world");
+        total += cloud.size();
+        if (total > formats::kMaxPoints)  // issue 18 part 5
+            throw Error(QStringLiteral("the clouds hold more than 50 M points (%1 after '%2'); "
+                                       "downsample them first").arg(total).arg(parts[0].trimmed()));
         out.cameras.push_back(QFileInfo(parts[0].trimmed()).completeBaseName());
         out.clouds.push_back(std::move(cloud));
         out.viewpoints_mm.push_back(centre);
