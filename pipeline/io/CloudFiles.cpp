@@ -15,7 +15,10 @@ geometry::CameraClouds loadClouds(const LoadCloudsOptions& o) {
     bool allPosed = true;
     std::size_t total = 0;
     // The views in the files' units, posed; scaled to mm once the units are known.
-    for (const QString& item : o.files.split(QLatin1Char(';'), Qt::SkipEmptyParts)) {
+    const QStringList items = o.files.split(QLatin1Char(';'), Qt::SkipEmptyParts);
+    if (items.size() > 64)  // issue 18 part 5
+        throw Error(QStringLiteral("%1 cloud files given; at most 64 views are read").arg(items.size()));
+    for (const QString& item : items) {
         const QStringList parts = item.trimmed().split(QLatin1Char(','));
         if (parts.size() > 2)
             throw Error(QStringLiteral("'%1': give a view as FILE or FILE,POSE").arg(item));
