@@ -358,6 +358,19 @@ private slots:
         meshRefused("lying.stl", stl, {"claims 1000 triangles", "234 bytes"});
         meshRefused("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n", {"line 5", "face vertex index 9", "out of range"});
     }
+    void moreThan64ViewsAreRefused() {
+        // Issue 18 part 5: refused before any file is read (these do not exist).
+        QStringList files;
+        for (int i = 0; i < 65; ++i) files << tmp_.filePath(QString("view%1.ply").arg(i));
+        io::LoadCloudsOptions o;
+        o.files = files.join(';');
+        try {
+            io::loadClouds(o);
+            QFAIL("65 views accepted");
+        } catch (const Error& e) {
+            QVERIFY2(e.message().contains("65 cloud files") && e.message().contains("64 views"), qPrintable(e.message()));
+        }
+    }
     void unitsAreInferredFromTheExtent() {
         // A capture in metres: two feet on a 0.6 m floor, plus a few stray points far away.
         std::vector<Eigen::Vector3f> m;
