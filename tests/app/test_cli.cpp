@@ -150,7 +150,10 @@ private slots:
         const QJsonObject right = o["right"].toObject();  // the file holds a right foot
         QVERIFY2(std::abs(right["foot_length"].toDouble() - 270) < 3, qPrintable(r.out));
         QVERIFY(right["landmarks"].toObject().contains("P8"));
+        // --units auto (the default): the file's extent says millimetres (issue 19 part 1).
+        QCOMPARE(o["input_units"].toObject(), (QJsonObject{{"units", "mm"}, {"inferred", true}}));
         QCOMPARE(cli({"measure", path, "--foot", "middle"}).code, 2);
+        QCOMPARE(cli({"measure", path, "--units", "inch"}).code, 2);
         QCOMPARE(cli({"measure", "/no/such.stl"}).code, 1);
     }
 };
