@@ -6,8 +6,10 @@
 
 namespace pedis::io {
 
-/// Reads a triangle mesh. `scaleToMm` multiplies coordinates (e.g. 1000 for a file in metres).
-/// Throws pedis::Error naming the file: missing, unknown extension, unreadable, or no triangles.
+/// Reads a triangle mesh (io/formats: binary or ascii STL, merged by position; PLY with faces,
+/// polygons fan-triangulated; OBJ). `scaleToMm` multiplies coordinates (e.g. 1000 for a file in
+/// metres). Throws pedis::Error naming the file: missing, unknown extension, damaged or truncated
+/// (with the parser's reason), a PLY point cloud without faces, or no triangles.
 geometry::TriangleMesh readMesh(const QString& path, double scaleToMm = 1.0);
 
 /// Writes a mesh (binary STL/PLY, text OBJ) atomically. Throws pedis::Error.
