@@ -6,6 +6,7 @@
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
 
+#include <QDir>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
@@ -357,6 +358,34 @@ private slots:
         stl.append(reinterpret_cast<const char*>(&claimed), 4).append(QByteArray(3 * 50, '\0'));
         meshRefused("lying.stl", stl, {"claims 1000 triangles", "234 bytes"});
         meshRefused("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n", {"line 5", "face vertex index 9", "out of range"});
+    }
+    void fuzzSeedsAreReadAndRegressionsRefused() {
+        // tests/fuzz/corpus: every seed is a valid file (big-endian faces with CRLF, packed rgb,
+        // LZF back references, organised double PCD with padding, a binary STL that begins with
+        // "solid", OBJ colours and relative indices); every regress_* file is refused cleanly.
+        const QDir root(QStringLiteral(PEDIS_SOURCE_DIR "/tests/fuzz/corpus"));
+        int seeds = 0, regressions = 0;
+        for (const QString format : {"ply", "pcd", "stl", "obj"}) {
+            for (const QFileInfo& f : QDir(root.filePath(format)).entryInfoList(QDir::Files, QDir::Name)) {
+                const bool mesh = format == "stl" || format == "obj";
+                const auto read = [&] {
+                    if (mesh) QVERIFY(!io::readMesh(f.filePath()).triangles.empty());
+                    else QVERIFY(io::readCloud(f.filePath()).size() > 0);
+                };
+                if (f.fileName().startsWith("regress_")) {
+                    refused(read, f.filePath(), {"cannot be read as a " + format.toUpper()});
+                    ++regressions;
+                } else {
+                    try {
+                        read();
+                    } catch (const Error& e) {
+                        QFAIL(qPrintable(e.message()));
+                    }
+                    ++seeds;
+                }
+            }
+        }
+        QVERIFY2(seeds >= 15 && regressions >= 15, qPrintable(QString("%1 seeds, %2 regressions").arg(seeds).arg(regressions)));
     }
     void moreThan64ViewsAreRefused() {
         // Issue 18 part 5: refused before any file is read (these do not exist).
