@@ -43,6 +43,7 @@ file(GLOB _formats_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/form
 add_library(pedis_formats STATIC ${_formats_sources})
 target_include_directories(pedis_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pedis_formats PUBLIC Eigen3::Eigen)
+set_target_properties(pedis_formats PROPERTIES AUTOMOC OFF AUTORCC OFF)  # no Qt
 if(PEDIS_FUZZ)
   target_compile_options(pedis_formats PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   target_link_options(pedis_formats INTERFACE -fsanitize=address,undefined)  # its other users link too

@@ -15,4 +15,5 @@ foreach(_format ply pcd stl obj)
     set_tests_properties(fuzz_corpus_${_format} PROPERTIES LABELS unit TIMEOUT 120)
   endif()
   target_link_libraries(fuzz_${_format} PRIVATE pedis_formats)
+  set_target_properties(fuzz_${_format} PROPERTIES AUTOMOC OFF AUTORCC OFF)  # no Qt
 endforeach()
