@@ -161,7 +161,10 @@ private slots:
         // The plausibility checks of the one foot, in its object and for the result.
         QVERIFY(right["quality"].toObject().contains("ok"));
         QVERIFY(o["quality"].toObject().contains("flags"));
+        // --units auto (the default): the file's extent says millimetres (issue 19 part 1).
+        QCOMPARE(o["input_units"].toObject(), (QJsonObject{{"units", "mm"}, {"inferred", true}}));
         QCOMPARE(cli({"measure", path, "--foot", "middle"}).code, 2);
+        QCOMPARE(cli({"measure", path, "--units", "inch"}).code, 2);
         QCOMPARE(cli({"measure", "/no/such.stl"}).code, 1);
     }
 };
