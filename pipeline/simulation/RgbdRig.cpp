@@ -1,5 +1,6 @@
 #include "simulation/RgbdRig.h"
 
+#include "core/Error.h"
 #include "geometry/MeshBuilders.h"
 
 #include "simulation/Random.h"
@@ -45,7 +46,28 @@ private:
     bool hasSpare_ = false;
 };
 
-constexpr float kAlbedoFoot = 0.75f, kAlbedoPlatform = 0.12f, kAlbedoRig = 0.25f;
+constexpr float kAlbedoFoot = 0.75f, kAlbedoPlatform = 0.12f, kAlbedoRig = 0.25f,
+                kAlbedoBackground = 0.4f;
+
+// IR speckle holes of one frame (issue 19 part 5): discs of random radius with a ragged rim,
+// from their own stream so that the other noise of the frame does not change with them.
+std::vector<std::uint8_t> speckleHoles(const RgbdSensorFaults& f, int width, int height, std::uint64_t seed) {
+    std::vector<std::uint8_t> mask(std::size_t(width) * height, 0);
+    Rng rng(seed);
+    const double expected = f.speckleHolesPer100kPixels * double(width) * height / 1e5;
+    const int count = int(std::floor(expected + rng.uniform()));
+    for (int k = 0; k < count; ++k) {
+        const double cx = rng.uniform() * width, cy = rng.uniform() * height;
+        const double R = 1 + rng.uniform() * (f.speckleHoleRadius_px - 1);
+        const int r = int(std::ceil(1.3 * R));
+        for (int y = std::max(0, int(cy) - r); y <= std::min(height - 1, int(cy) + r); ++y)
+            for (int x = std::max(0, int(cx) - r); x <= std::min(width - 1, int(cx) + r); ++x) {
+                const double d = std::hypot(x + 0.5 - cx, y + 0.5 - cy);
+                if (d <= R || (d <= 1.3 * R && rng.uniform() < 0.5)) mask[std::size_t(y) * width + x] = 1;
+            }
+    }
+    return mask;
+}
 
 }  // namespace
 
@@ -62,6 +84,22 @@ RgbdRig defaultRgbdRig() {
         c.intrinsics = geometry::Intrinsics::fromFov(640, 480, 71.5, 55.0);
         const Eigen::Vector3d target(0, positions[i].y(), 0);  // horizontal optical axis
         c.T_world_camera = geometry::lookAt(positions[i], target);
+        rig.cameras.push_back(c);
+    }
+    return rig;
+}
+
+RgbdRig turntableRig(int width_px, int height_px, double radius_mm, double height_mm, double target_mm,
+                     int stations) {
+    RgbdRig rig;
+    for (int k = 0; k < stations; ++k) {
+        const double a = 2 * M_PI * k / stations;
+        geometry::Camera c;
+        c.name = QStringLiteral("camera_%1").arg(k + 1);
+        c.serial = QStringLiteral("sim-d435-%1").arg(k + 1);
+        c.intrinsics = geometry::Intrinsics::fromFov(width_px, height_px, 87.0, 58.0);
+        const Eigen::Vector3d eye(radius_mm * std::sin(a), height_mm, -radius_mm * std::cos(a));
+        c.T_world_camera = geometry::lookAt(eye, Eigen::Vector3d(0, target_mm, 0));
         rig.cameras.push_back(c);
     }
     return rig;
@@ -111,18 +149,36 @@ RgbdScene RgbdScene::withTower(const calibration::TowerBlock& tower, const RgbdR
 }
 
 RgbdSimulator::RgbdSimulator(RgbdRig rig, RgbdScene scene, RgbdNoiseModel noise)
-    : rig_(std::move(rig)), scene_(std::move(scene)), noise_(noise) {
+    : rig_(std::move(rig)), noise_(noise) {
+    scenes_.push_back(std::move(scene));
+    build();
+}
+
+RgbdSimulator::RgbdSimulator(RgbdRig rig, std::vector<RgbdScene> scenePerCamera, RgbdNoiseModel noise,
+                             RgbdSensorFaults faults)
+    : rig_(std::move(rig)), scenes_(std::move(scenePerCamera)), noise_(noise), faults_(faults) {
+    if (scenes_.size() != 1 && scenes_.size() != rig_.cameras.size())
+        throw Error(QStringLiteral("RGB-D simulator: %1 scenes for %2 cameras; give one scene or one per camera")
+                        .arg(scenes_.size())
+                        .arg(rig_.cameras.size()));
+    build();
+}
+
+void RgbdSimulator::build() {
     const double cosGrazing = std::cos(noise_.grazingLimit_deg * M_PI / 180);
-    for (const auto& cam : rig_.cameras) {
+    for (std::size_t camIndex = 0; camIndex < rig_.cameras.size(); ++camIndex) {
+        const auto& cam = rig_.cameras[camIndex];
+        const RgbdScene& scene = scenes_.size() == 1 ? scenes_[0] : scenes_[camIndex];
         View v;
-        v.raster = render::rasterize(scene_.mesh, cam);
+        v.raster = render::rasterize(scene.mesh, cam);
         const render::RasterFrame& r = v.raster;
         const std::size_t n = std::size_t(r.width) * r.height;
         v.depth.assign(n, 0.f);
         v.irIdeal.assign(n, 3.f);  // dark room
         render::RasterFrame mirror;
-        if (!scene_.mirroredFeet.triangles.empty()) mirror = render::rasterize(scene_.mirroredFeet, cam);
+        if (!scene.mirroredFeet.triangles.empty()) mirror = render::rasterize(scene.mirroredFeet, cam);
         const Eigen::Matrix3f R_world_camera = cam.T_world_camera.rotation().cast<float>();
+        if (faults_.multipath_mm > 0) v.multipath.assign(n, 0.f);
         for (int y = 0; y < r.height; ++y)
             for (int x = 0; x < r.width; ++x) {
                 const std::size_t i = r.index(x, y);
@@ -131,19 +187,20 @@ RgbdSimulator::RgbdSimulator(RgbdRig rig, RgbdScene scene, RgbdNoiseModel noise)
                 const Eigen::Vector3f ray = cam.backProject(x, y, 1.0).normalized().cast<float>();
                 Eigen::Vector3f nrm = r.normal_camera[i];
                 const float cosIncidence = std::abs(nrm.dot(ray));
-                const std::uint8_t part = scene_.part[std::size_t(r.triangle[i])];
+                const std::uint8_t part = scene.part[std::size_t(r.triangle[i])];
                 float albedo = part == RgbdScene::Foot ? kAlbedoFoot
                                : part == RgbdScene::Platform ? kAlbedoPlatform
                                : part == RgbdScene::Rig ? kAlbedoRig
+                               : part == RgbdScene::Background ? kAlbedoBackground
                                                         : 0.85f;
                 if (part == RgbdScene::Tower)
-                    albedo = scene_.tower.albedoAt(r.worldPointAt(scene_.mesh, x, y), R_world_camera * nrm);
+                    albedo = scene.tower.albedoAt(r.worldPointAt(scene.mesh, x, y), R_world_camera * nrm);
                 // The "inverted image" under the contact surface (§4.2): the glossy platform
                 // mirrors the parts of the feet near it; depth sees them below the platform,
                 // darker in IR.
                 if (part == RgbdScene::Platform && !mirror.depth_mm.empty() && mirror.triangle[i] >= 0 &&
                     mirror.depth_mm[i] > z) {
-                    const Eigen::Vector3f pm = mirror.worldPointAt(scene_.mirroredFeet, x, y);
+                    const Eigen::Vector3f pm = mirror.worldPointAt(scene.mirroredFeet, x, y);
                     if (-pm.y() < noise_.reflectionHeight_mm) {
                         z = mirror.depth_mm[i];
                         albedo = kAlbedoFoot * float(noise_.reflectionIrFactor);
@@ -151,6 +208,12 @@ RgbdSimulator::RgbdSimulator(RgbdRig rig, RgbdScene scene, RgbdNoiseModel noise)
                 }
                 if (cosIncidence < cosGrazing || z < noise_.minRange_mm || z > noise_.maxRange_mm) continue;
                 v.depth[i] = z;
+                // Multipath (issue 19 part 5): the floor's second bounce lengthens the path of
+                // the foot surface near it, decaying with the height above the floor.
+                if (!v.multipath.empty() && part == RgbdScene::Foot) {
+                    const float h = std::max(0.f, r.worldPointAt(scene.mesh, x, y).y());
+                    v.multipath[i] = float(faults_.multipath_mm * std::exp(-h / faults_.multipathDecay_mm));
+                }
                 // Active IR: reflectance x incidence, falling with the square of the distance;
                 // the sensor gain saturates the nearest skin.
                 v.irIdeal[i] = std::min(255.f, 3.f + 360.f * albedo * std::sqrt(cosIncidence) *
@@ -212,13 +275,23 @@ RgbdFrame RgbdSimulator::frame(int camera, std::uint64_t seed, int frameIndex) c
     const std::size_t n = v.depth.size();
     f.depth_mm.assign(n, 0);
     f.ir.assign(n, 0);
+    const std::vector<std::uint8_t> holes =
+        faults_.speckleHolesPer100kPixels > 0
+            ? speckleHoles(faults_, f.width, f.height,
+                           mix(seed ^ 0x5bec71e5ULL) ^ mix(std::uint64_t(camera) * 1000003ULL + std::uint64_t(frameIndex)))
+            : std::vector<std::uint8_t>{};
+    const double fb = (faults_.stereoFocal_px > 0 ? faults_.stereoFocal_px
+                                                  : rig_.cameras[std::size_t(camera)].intrinsics.fx) *
+                      faults_.stereoBaseline_mm;
     for (std::size_t i = 0; i < n; ++i) {
         double ir = v.irIdeal[i] + noise_.irNoiseSigma * rng.normal();
         f.ir[i] = std::uint8_t(std::clamp(std::lround(ir), 0L, 255L));
         double z = v.depth[i];
         if (z == 0) continue;
         if (rng.uniform() < noise_.dropoutProbability) continue;
-        double sigma = noise_.axialSigmaAt500_mm * (z / 500.0) * (z / 500.0);
+        if (!v.multipath.empty()) z += v.multipath[i];
+        double sigma = faults_.depthSigmaAt1m_mm > 0 ? faults_.depthSigmaAt1m_mm * (z / 1000.0) * (z / 1000.0)
+                                                     : noise_.axialSigmaAt500_mm * (z / 500.0) * (z / 500.0);
         if (v.sharedLight[i]) {  // two patterns overlap: holes and much larger noise
             if (rng.uniform() < 0.15) continue;
             sigma *= 4;
@@ -226,6 +299,12 @@ RgbdFrame RgbdSimulator::frame(int camera, std::uint64_t seed, int frameIndex) c
         if (v.edge[i] && rng.uniform() < noise_.flyingPixelProbability)
             z += rng.uniform() * (v.edgeOther[i] - z);  // a mix of foreground and background
         z += sigma * rng.normal();
+        if (!holes.empty() && holes[i]) continue;
+        if (faults_.disparitySubpixel_px > 0) {  // z = f b / (k s), k whole
+            const double k = std::round(fb / (z * faults_.disparitySubpixel_px));
+            if (k < 1) continue;
+            z = fb / (k * faults_.disparitySubpixel_px);
+        }
         if (z < noise_.minRange_mm || z > noise_.maxRange_mm) continue;
         f.depth_mm[i] = std::uint16_t(std::lround(z));  // whole millimetres
     }

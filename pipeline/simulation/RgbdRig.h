@@ -57,16 +57,68 @@ struct RgbdNoiseModel {
     }
 };
 
+/// Faults of an active-stereo sensor like the Intel RealSense D435 (issue 19 part 5), added to
+/// RgbdNoiseModel's. Every default is "off": a simulator without them is today's, frame for frame.
+struct RgbdSensorFaults {
+    /// When > 0, the axial depth noise is σ(z) = σ1m (z / 1000 mm)² (stereo: the error grows with
+    /// the square of the depth; D435 about 1 % of the depth at 1 m) instead of the SR300 model.
+    double depthSigmaAt1m_mm = 0;
+    /// Disparity quantisation: depth comes from a disparity d = f b / z counted in steps of
+    /// `disparity_subpixel` px, so z takes the values f b / (k s); the step is dz = z² s / (f b).
+    /// 0 = off. D435: s = 0.08 px, b = 50 mm, f = the depth camera's focal length.
+    double disparitySubpixel_px = 0;
+    double stereoBaseline_mm = 50;
+    double stereoFocal_px = 0;  ///< 0 = the camera's own fx
+    /// IR speckle holes: clustered invalid blobs (not single pixels) per frame, per 100 000
+    /// pixels, each a disc of radius uniform in [1, speckle_hole_radius_px] with a ragged rim.
+    double speckleHolesPer100kPixels = 0;
+    double speckleHoleRadius_px = 4;
+    /// Multipath near the floor: foot surface at height h above the floor is seen farther along
+    /// its ray by multipath_mm · exp(-h / multipath_decay_mm) (the floor's second bounce).
+    double multipath_mm = 0;
+    double multipathDecay_mm = 10;
+
+    bool any() const {
+        return depthSigmaAt1m_mm > 0 || disparitySubpixel_px > 0 || speckleHolesPer100kPixels > 0 ||
+               multipath_mm > 0;
+    }
+    static void describe(core::OptionBinder<RgbdSensorFaults>& b) {
+        b.real("depth_sigma_at_1m_mm", &RgbdSensorFaults::depthSigmaAt1m_mm, "mm", 0, 50,
+               "Stereo depth noise at 1 m, growing with depth squared (0: the SR300 model)");
+        b.real("disparity_subpixel_px", &RgbdSensorFaults::disparitySubpixel_px, "px", 0, 1,
+               "Disparity quantisation step (D435: 0.08 px; 0: off)");
+        b.real("stereo_baseline_mm", &RgbdSensorFaults::stereoBaseline_mm, "mm", 10, 200,
+               "Stereo baseline of the depth quantisation");
+        b.real("stereo_focal_px", &RgbdSensorFaults::stereoFocal_px, "px", 0, 5000,
+               "Focal length of the depth quantisation (0: the camera's fx)");
+        b.real("speckle_holes_per_100k_px", &RgbdSensorFaults::speckleHolesPer100kPixels, "", 0, 200,
+               "IR speckle holes (invalid blobs) per frame and 100 000 pixels (0: off)");
+        b.real("speckle_hole_radius_px", &RgbdSensorFaults::speckleHoleRadius_px, "px", 1, 30,
+               "Largest radius of a speckle hole");
+        b.real("multipath_mm", &RgbdSensorFaults::multipath_mm, "mm", 0, 20,
+               "Multipath depth bias of the foot at the floor (0: off)");
+        b.real("multipath_decay_mm", &RgbdSensorFaults::multipathDecay_mm, "mm", 1, 100,
+               "Height over which the multipath bias decays (exponential)");
+    }
+};
+
 struct RgbdRig {
     std::vector<geometry::Camera> cameras;  ///< exact poses (the ground truth)
 };
 /// The document's layout; camera i is named "camera_<i+1>", serial "sim-rgbd-<i+1>".
 RgbdRig defaultRgbdRig();
 
+/// A D435-like camera turned around the subject (issue 19): `stations` views evenly spaced on a
+/// circle of `radius_mm` about the world Y axis, at `height_mm`, each aimed at (0, target_mm, 0);
+/// depth FOV 87° x 58°. Station 1 is behind the heels (-Z), then counter-clockwise seen from
+/// above. Cameras "camera_<k>", serials "sim-d435-<k>".
+RgbdRig turntableRig(int width_px = 848, int height_px = 480, double radius_mm = 490,
+                     double height_mm = 400, double target_mm = 40, int stations = 8);
+
 /// The scene the cameras see: platform, the other cameras and their brackets, and either the
 /// feet or the tower block. Triangles carry a part label and the IR albedo comes from it.
 struct RgbdScene {
-    enum Part : std::uint8_t { Platform, Foot, Rig, Tower };
+    enum Part : std::uint8_t { Platform, Foot, Rig, Tower, Background };
     geometry::TriangleMesh mesh;           ///< world mm
     std::vector<std::uint8_t> part;        ///< per triangle
     geometry::TriangleMesh mirroredFeet;   ///< the feet mirrored in the platform (reflections)
@@ -86,12 +138,17 @@ struct RgbdFrame {
 class RgbdSimulator {
 public:
     RgbdSimulator(RgbdRig rig, RgbdScene scene, RgbdNoiseModel noise);
+    /// One scene per camera (a subject that sways between views) and the sensor faults.
+    RgbdSimulator(RgbdRig rig, std::vector<RgbdScene> scenePerCamera, RgbdNoiseModel noise,
+                  RgbdSensorFaults faults);
     const RgbdRig& rig() const { return rig_; }
     /// Noise-free depth (float mm, 0 = invalid after range and grazing checks) of camera `i`.
     const std::vector<float>& idealDepth(int camera) const { return views_[std::size_t(camera)].depth; }
     const render::RasterFrame& raster(int camera) const { return views_[std::size_t(camera)].raster; }
     /// One captured frame: independent noise for every (seed, camera, frameIndex).
     RgbdFrame frame(int camera, std::uint64_t seed, int frameIndex) const;
+    /// Multipath bias (mm along z, 0 where none) of camera `i`; empty when multipath is off.
+    const std::vector<float>& multipathBias(int camera) const { return views_[std::size_t(camera)].multipath; }
 
 private:
     struct View {
@@ -101,10 +158,13 @@ private:
         std::vector<std::uint8_t> edge;       // 1 at depth edges
         std::vector<float> edgeOther;  // depth across the edge (for flying pixels)
         std::vector<std::uint8_t> sharedLight;  // lit by another projector too
+        std::vector<float> multipath;  // depth bias (mm), empty when off
     };
+    void build();
     RgbdRig rig_;
-    RgbdScene scene_;
+    std::vector<RgbdScene> scenes_;  // one, or one per camera
     RgbdNoiseModel noise_;
+    RgbdSensorFaults faults_;
     std::vector<View> views_;
 };
 
