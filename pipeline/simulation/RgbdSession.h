@@ -7,7 +7,8 @@
 //   frames/camera_<i>/ir_<k>.png      8-bit IR
 //   calibration/tower/camera_<i>/...  the same for the tower block
 //   ground_truth.json                 exact camera poses, tower marks, feet landmarks and the
-//                                     eight measurements (schema of measurements.json)
+//                                     eight measurements (schema of measurements.json), and
+//                                     with realism on, "realism": the faults' actual values
 #include <QJsonObject>
 #include <QString>
 #include <cstdint>
@@ -15,6 +16,7 @@
 
 #include "core/Progress.h"
 #include "simulation/FootPhantom.h"
+#include "simulation/RgbdRealism.h"
 #include "simulation/RgbdRig.h"
 
 namespace pedis::simulation {
@@ -25,6 +27,13 @@ struct RgbdSimOptions {
     QString phantomPose;        ///< optional 4x4 T_world_file (mm) for it; empty: found by itself
     FootPhantomParams phantom;  ///< the parametric foot
     RgbdNoiseModel noise;
+    /// A real rig's and sensor's faults (issue 19 part 5); all off by default (today's session,
+    /// byte for byte). When any is on, ground_truth.json gets "realism" (RgbdRealism.h).
+    RgbdRealism realism;
+    /// When set, also write per view the cloud of its averaged depth frame as another rig exports
+    /// it: view_<k>.ply (Open3D-style binary PLY, doubles, metres, the view's camera frame) and
+    /// view_<k>.pose.txt (the NOMINAL T_world_view, 4x4 row-major, translation in metres).
+    QString exportCloudsDir;
 };
 
 /// Writes the session into `dir` (created; must not already hold a session). Throws pedis::Error.
