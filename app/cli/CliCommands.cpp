@@ -487,7 +487,10 @@ int cmdSimulate(const QStringList& args) {
     p.addOption({"phantom", "A foot mesh (STL/PLY/OBJ, mm) instead of the parametric foot.", "mesh"});
     p.addOption({"phantom-pose", "4x4 pose T_world_file (mm) for --phantom instead of finding it.", "file"});
     p.addOption({"foot-length-mm", "Length of the parametric foot.", "mm"});
-    p.addOption({"set", "Phantom or noise option, e.g. foot_width_mm=98 (see --help).", "key=value"});
+    p.addOption({"set", "Phantom, noise or realism option, e.g. foot_width_mm=98 (see --help).", "key=value"});
+    p.addOption({"realism", "foot-rgbd: none (default, today's simulator) or d435 (a D435 turntable rig "
+                            "with all of a real capture's faults); --set overrides each fault.", "preset", "none"});
+    p.addOption({"export-clouds", "foot-rgbd: also write per view an Open3D-style PLY (m) and its nominal pose.", "dir"});
     parseOrThrow(p, "simulate", args);
     if (p.positionalArguments().size() != 1 || !p.isSet("out"))
         throw UsageError_{QStringLiteral("simulate: give the kind (foot-rgbd, foot-color, wound) and --out DIR")};
@@ -515,10 +518,18 @@ int cmdSimulate(const QStringList& args) {
             const QString err = core::applyVariantMap(o.phantom, {{"foot_length_mm", p.value("foot-length-mm")}});
             if (!err.isEmpty()) throw UsageError_{QStringLiteral("simulate: ") + err};
         }
-        QStringList rest;
+        try {
+            simulation::applyRealismPreset(p.value("realism"), o.realism, o.noise);
+        } catch (const Error& e) {
+            throw UsageError_{QStringLiteral("simulate: --realism: ") + e.message()};
+        }
+        o.exportCloudsDir = p.value("export-clouds");
+        QStringList rest, rest2, rest3;
         applySets(o.phantom, p.values("set"), "", &rest);
+        applySets(o.noise, rest, "", &rest2);
+        applySets(o.realism, rest2, "", &rest3);
         QStringList unknown;
-        applySets(o.noise, rest, "", &unknown);
+        applySets(o.realism.sensor, rest3, "", &unknown);
         if (!unknown.isEmpty())
             throw UsageError_{QStringLiteral("simulate: unknown option(s) %1; see 'pedis-cli stages' "
                                              "and the phantom/noise options in the README")
@@ -585,7 +596,7 @@ const QList<Command>& commands() {
          cmdReconstruct},
         {"simulate", "Write a simulated capture (phantom, rig, noise, ground truth) as a session.",
          "foot-rgbd|foot-color|wound --out DIR [--seed N] [--frames N] [--phantom MESH [--phantom-pose 4x4]] "
-         "[--foot-length-mm L] [--set key=value]...",
+         "[--foot-length-mm L] [--realism none|d435] [--export-clouds DIR] [--set key=value]...",
          cmdSimulate},
         {"measure", "Landmarks P1-P8 and the eight foot measurements of one foot mesh.",
          "MESH [--foot left|right|auto] [--scale-to-mm F] [--place auto|none] [--set key=value]... [--json]",
