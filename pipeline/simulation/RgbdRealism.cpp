@@ -253,7 +253,6 @@ RealisticScene makeRealisticScene(const measurement::FootPair& canonical, const 
         transform(*mesh[f], M);
         T[f] = M * T[f];
     }
-    s.gap_mm = feetGapAlongX(s.feet.left, s.feet.right);
     // Stance offset: the pair off the centre.
     s.stanceOffset_mm = r.stanceOffsetMax_mm * Eigen::Vector2d(u(kOffset), u(kOffset + 1));
     Isometry3d O = Isometry3d::Identity();
@@ -263,6 +262,7 @@ RealisticScene makeRealisticScene(const measurement::FootPair& canonical, const 
         T[f] = O * T[f];
         s.T_world_canonical[f] = T[f];
     }
+    s.gap_mm = feetGapAlongX(s.feet.left, s.feet.right);  // of the true feet (the Z shift re-slices)
     if (r.legHeight_mm > 0) {
         s.legs = legOver(s.feet.left, r.legHeight_mm);
         geometry::appendMesh(s.legs, legOver(s.feet.right, r.legHeight_mm));
