@@ -134,6 +134,8 @@ void writeRgbdSession(const QString& dir, const RgbdSimOptions& o, std::uint64_t
         throw Error(QStringLiteral("'%1' already holds a session; choose an empty folder").arg(dir));
     if (o.frames < 1 || o.frames > 600)
         throw Error(QStringLiteral("frames per camera must be 1-600 (got %1)").arg(o.frames));
+    if (!o.exportCloudsDir.isEmpty() && QFileInfo::exists(QDir(o.exportCloudsDir).filePath("view_01.ply")))
+        throw Error(QStringLiteral("'%1' already holds exported clouds; choose an empty folder").arg(o.exportCloudsDir));
     const auto report = [&](double f, const QString& m) {
         progress.report(f, m);
         return !progress.isCancelled();
@@ -146,8 +148,6 @@ void writeRgbdSession(const QString& dir, const RgbdSimOptions& o, std::uint64_t
                                               io::readPose4x4(o.phantomPose));
     const bool realistic = o.realism.any();
     const RgbdRig rig = realistic ? realismRig(o.realism) : defaultRgbdRig();
-    if (!o.exportCloudsDir.isEmpty() && QFileInfo::exists(QDir(o.exportCloudsDir).filePath("view_01.ply")))
-        throw Error(QStringLiteral("'%1' already holds exported clouds; choose an empty folder").arg(o.exportCloudsDir));
     if (!QDir().mkpath(dir)) throw Error(QStringLiteral("cannot create the folder '%1'; check the path and that you may write there").arg(dir));
 
     // Calibration capture of the tower block, then the feet (cameras one after another).
@@ -232,6 +232,10 @@ void writeRgbdSession(const QString& dir, const RgbdSimOptions& o, std::uint64_t
     if (realistic && !real.legs.triangles.empty()) {
         io::writeMesh(real.legs, QDir(dir).filePath("ground_truth/legs.ply"));
         surfaces["legs"] = "ground_truth/legs.ply";
+    }
+    if (realistic && !real.background.triangles.empty()) {  // fixed: no sway
+        io::writeMesh(real.background, QDir(dir).filePath("ground_truth/background.ply"));
+        surfaces["background"] = "ground_truth/background.ply";
     }
     gt["surfaces"] = surfaces;
     if (realistic) gt["realism"] = realismTruth(real, o.realism, viewErrors);
