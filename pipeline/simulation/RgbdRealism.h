@@ -106,7 +106,7 @@ struct SwayOfView {
 
 struct RealisticScene {
     measurement::FootPair feet;            ///< the TRUE feet (world mm, as view 1 sees them)
-    Eigen::Isometry3d T_world_canonical[2];  ///< left, right: true = T canonical
+    Eigen::Isometry3d T_world_canonical[2] = {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};  ///< left, right: true = T canonical
     double yaw_deg[2] = {0, 0};            ///< left, right: about +Y (world)
     double gap_mm = 0;                     ///< smallest X gap over 1 mm Z slices
     Eigen::Vector2d stanceOffset_mm = Eigen::Vector2d::Zero();  ///< (x, z)
