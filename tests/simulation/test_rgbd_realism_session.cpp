@@ -23,6 +23,7 @@
 #include "geometry/MeshBuilders.h"
 #include "io/MeshIO.h"
 #include "render/VtkConvert.h"
+#include "simulation/RgbdSession.h"
 
 using namespace pedis;
 
@@ -176,9 +177,16 @@ private slots:
         QCOMPARE(cli({"simulate", "foot-rgbd", "--out", a, "--seed", "4", "--frames", "1", "--set", "voxel_mm=2"}, &err), 0);
         QCOMPARE(cli({"simulate", "foot-rgbd", "--realism", "none", "--out", b, "--seed", "4", "--frames", "1", "--set",
                       "voxel_mm=2"}, &err), 0);
-        const auto da = digests(a), db = digests(b);
+        // And the library's defaults, no preset applied (the simulator the other tests use).
+        const QString lib = tmp_.filePath("library");
+        simulation::RgbdSimOptions o;
+        o.frames = 1;
+        o.phantom.voxel_mm = 2;
+        simulation::writeRgbdSession(lib, o, 4);
+        const auto da = digests(a), db = digests(b), dl = digests(lib);
         QVERIFY(da.contains("ground_truth.json") && da.contains("frames/camera_1/depth_000.png"));
         QCOMPARE(da, db);
+        QCOMPARE(da, dl);
         QVERIFY(!readJson(a + "/ground_truth.json").contains("realism"));
         QVERIFY(!readJson(a + "/session.json")["capture"].toObject().contains("realism"));
         // An unknown preset is refused and writes nothing.
