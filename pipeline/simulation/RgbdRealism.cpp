@@ -54,6 +54,11 @@ Vector3d floorCentre(const geometry::TriangleMesh& m) {
 geometry::TriangleMesh legOver(const geometry::TriangleMesh& foot, double top_mm) {
     float cut = -1e9f;
     for (const auto& v : foot.vertices_mm) cut = std::max(cut, v.y());
+    if (top_mm < cut + 20)
+        throw Error(QStringLiteral("leg_height_mm %1 is not above the foot's ankle cut at %2 mm; give at least %3 mm, or 0 for no legs")
+                        .arg(top_mm)
+                        .arg(double(cut), 0, 'f', 0)
+                        .arg(std::ceil(cut + 20)));
     constexpr int kSectors = 48;
     Eigen::Vector2d c(0, 0);
     int count = 0;
