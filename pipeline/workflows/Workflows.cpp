@@ -52,6 +52,7 @@ void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
     if (id == "clouds") {  // point clouds from another rig: registration to measurements
         pipeline.addStage("clouds", createStage("io.load_clouds"));
         pipeline.addStage("register", createStage("reconstruction.register_feet"), {{"clouds", "clouds"}});
+        pipeline.setOptions("register", {{"global", true}});  // another rig's rough poses (issue 19)
         addFootBranches(pipeline, {QStringLiteral("left"), QStringLiteral("right")});
         return;
     }

@@ -20,6 +20,7 @@
 #include "core/Progress.h"
 #include "geometry/PclPointSearch.h"
 #include "geometry/PointIndex.h"
+#include "reconstruction/rgbd/GlobalRegistration.h"
 
 namespace pedis::reconstruction {
 
@@ -150,10 +151,11 @@ std::vector<Eigen::Vector3f> transformed(const std::vector<Eigen::Vector3f>& pts
 
 /// Registers the views of one foot and merges them.
 // ICP at the coarse, then the fine correspondence distance, starting from and updating T.
+// With wideIterations > 0, a first round at max_pose_error_mm (rough poses, issue 19).
 template <class Icp, class CloudPtr>
 bool alignCoarseThenFine(Icp& icp, const CloudPtr& source, const CloudPtr& target,
                          const RegisterFeetOptions& o, Eigen::Matrix4f& T,
-                         const core::Progress& progress) {
+                         const core::Progress& progress, int wideIterations = 0) {
     using Point = typename std::remove_reference_t<decltype(*source)>::PointType;
     icp.setCorrespondenceEstimation(std::make_shared<BoundedCorrespondences<Point>>(&progress));
     icp.setInputSource(source);
@@ -168,14 +170,17 @@ bool alignCoarseThenFine(Icp& icp, const CloudPtr& source, const CloudPtr& targe
     icp.setTransformationRotationEpsilon(1 - 1e-4);
     icp.setEuclideanFitnessEpsilon(1e-6);
     bool converged = true;
-    for (const auto& [d, iterations] : {std::pair{o.maxCorrespondence_mm, o.coarseIterations},
+    int round = 0;
+    for (const auto& [d, iterations] : {std::pair{o.maxPoseError_mm, wideIterations},
+                                        std::pair{o.maxCorrespondence_mm, o.coarseIterations},
                                         std::pair{o.fineCorrespondence_mm, o.maxIterations}}) {
+        const bool wide = round++ == 0;
         if (iterations <= 0) continue;
         icp.setMaximumIterations(iterations);
         icp.setMaxCorrespondenceDistance(d);
         typename std::remove_reference_t<decltype(*source)> aligned;
         icp.align(aligned, T);
-        converged = converged && icp.hasConverged();
+        if (!wide) converged = converged && icp.hasConverged();  // the wide round only brings it near
         T = icp.getFinalTransformation();
     }
     return converged;
@@ -220,9 +225,19 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
     {
         ViewRegistration r;
         r.foot = foot, r.camera = cameras[ref], r.registeredTo = tr("reference");
-        r.points = views[ref].size(), r.overlap = 1;
+        r.points = views[ref].size(), r.overlap = 1, r.start = QStringLiteral("reference");
         diag.push_back(r);
     }
+    // Rough poses (issue 19 part 3): the features' normals point away from the centroid of all
+    // of the foot's views (inside the foot even with poses 30 mm off).
+    Eigen::Vector3f inside = Eigen::Vector3f::Zero();
+    std::size_t insideCount = 0;
+    if (o.global)
+        for (const auto& d : down)
+            for (const auto& p : *d) inside += Eigen::Vector3f(p.x, p.y, p.z), ++insideCount;
+    if (insideCount > 0) inside /= float(insideCount);
+    std::vector<bool> refused(n, false);
+    QStringList refusals;  // "camera_3 (why)", for the error when too few views fit
     for (std::size_t step = 1; step < n; ++step) {
         progress.throwIfCancelled();
         const geometry::PointIndex modelTree = geometry::PointIndex::of(*model);
@@ -238,62 +253,160 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
         ViewRegistration r;
         r.foot = foot, r.camera = cameras[next], r.registeredTo = merged.join(QLatin1Char('+'));
         r.points = views[next].size();
+        const auto refuse = [&](const QString& why) {
+            r.refused = true, r.reason = why, refused[next] = true;  // not merged, not in the model
+            r.correction = Eigen::Matrix4d::Identity();
+            refusals << QStringLiteral("%1 (%2)").arg(r.camera, why);
+            diag.push_back(r);
+        };
         if (down[next]->size() < 10) {
             r.converged = false;
-            diag.push_back(r);
+            refuse(down[next]->empty() ? tr("no points of this foot")
+                                       : tr("only %1 points at the %2 mm voxel grid").arg(down[next]->size()).arg(o.voxel_mm));
             continue;
         }
-        Eigen::Matrix4f T = Eigen::Matrix4f::Identity();
-        bool converged = true;
-        if (o.pointToPlane) {
-            pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal> icp;
-            converged = alignCoarseThenFine(icp, downN[next], modelN, o, T, progress);
-        } else {
-            pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
-            converged = alignCoarseThenFine(icp, down[next], model, o, T, progress);
-        }
-        Xyz moved;
-        pcl::transformPointCloud(*down[next], moved, T);
-        r.overlap = overlapOf(moved, modelTree, o.fineCorrespondence_mm);
-        {
+        // ICP from a start; the fit is scored by the overlap and rms within fine_correspondence_mm.
+        Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+        for (const auto& p : *down[next]) centre += Eigen::Vector3f(p.x, p.y, p.z);
+        centre /= float(down[next]->size());
+        struct Fit {
+            Eigen::Matrix4f T = Eigen::Matrix4f::Identity();
+            bool converged = false, inBounds = false;
+            double overlap = 0, rms_mm = 0;
+            PoseChange change;
+            QString start;
+        };
+        const auto fitFrom = [&](const Eigen::Matrix4f& start, int wideIterations, const QString& name) {
+            Fit f;
+            f.T = start, f.start = name;
+            if (o.pointToPlane) {
+                pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal> icp;
+                f.converged = alignCoarseThenFine(icp, downN[next], modelN, o, f.T, progress, wideIterations);
+            } else {
+                pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
+                f.converged = alignCoarseThenFine(icp, down[next], model, o, f.T, progress, wideIterations);
+            }
+            if (!f.T.allFinite()) {
+                f.converged = false;
+                return f;
+            }
+            Xyz moved;
+            pcl::transformPointCloud(*down[next], moved, f.T);
+            f.overlap = overlapOf(moved, modelTree, o.fineCorrespondence_mm);
             double sum = 0;
             std::size_t k = 0;
             float d2 = 0;
             for (const auto& p : moved)
-                if (modelTree.nearest({p.x, p.y, p.z}, float(o.fineCorrespondence_mm), &d2) >= 0)
-                    sum += d2, ++k;
-            r.rms_mm = k ? std::sqrt(sum / double(k)) : 0;
+                if (modelTree.nearest({p.x, p.y, p.z}, float(o.fineCorrespondence_mm), &d2) >= 0) sum += d2, ++k;
+            f.rms_mm = k ? std::sqrt(sum / double(k)) : 0;
+            f.change = poseChange(f.T.cast<double>(), centre.cast<double>());
+            // Without the global step ICP cannot move a view far (calibrated rig): no bound.
+            f.inBounds = !o.global || withinPoseBounds(f.change, o.maxPoseError_mm, o.maxPoseError_deg);
+            return f;
+        };
+        const auto fits = [&](const Fit& f) {
+            return f.T.allFinite() && f.inBounds && f.overlap >= o.minOverlap && f.rms_mm <= o.maxRms_mm;
+        };
+        Fit kept = fitFrom(Eigen::Matrix4f::Identity(), 0, QStringLiteral("nominal"));
+        QString globalWhy;
+        if (o.global) {
+            // Other starts: the nominal pose with a wide first round, the global step's match, and
+            // when none of these fits, the nominal pose turned about the vertical. The best of them
+            // replaces the nominal fit only when it fits and the nominal does not, or raises the
+            // overlap by min_gain: a calibrated rig keeps exactly its ICP result.
+            std::vector<Fit> others;
+            if (o.wideIterations > 0) others.push_back(fitFrom(Eigen::Matrix4f::Identity(), o.wideIterations, QStringLiteral("wide")));
+            GlobalRegistrationOptions g;
+            g.voxel_mm = o.globalVoxel_mm;
+            g.normalRadius_mm = 2 * o.globalVoxel_mm, g.featureRadius_mm = 5 * o.globalVoxel_mm;
+            g.inlierDistance_mm = 1.5 * o.globalVoxel_mm;
+            g.iterations = o.globalIterations;
+            g.maxPoseError_mm = o.maxPoseError_mm, g.maxPoseError_deg = o.maxPoseError_deg;
+            g.seed = unsigned(o.globalSeed);
+            std::vector<Eigen::Vector3f> viewPts, modelPts;
+            viewPts.reserve(down[next]->size());
+            for (const auto& p : *down[next]) viewPts.emplace_back(p.x, p.y, p.z);
+            modelPts.reserve(model->size());
+            for (const auto& p : *model) modelPts.emplace_back(p.x, p.y, p.z);
+            progress.throwIfCancelled();
+            const GlobalCandidate gc = alignGlobally(viewPts, modelPts, inside, g);
+            if (gc.found) others.push_back(fitFrom(gc.correction.cast<float>(), 0, QStringLiteral("global")));
+            else globalWhy = gc.reason;
+            const auto anyFits = [&] {
+                if (fits(kept)) return true;
+                for (const Fit& f : others)
+                    if (fits(f)) return true;
+                return false;
+            };
+            if (!anyFits())
+                for (const Eigen::Matrix4d& yaw : yawStarts(centre.cast<double>(), o.yawStep_deg, 2)) {
+                    const double deg = std::copysign(poseChange(yaw, centre.cast<double>()).turn_deg, yaw(0, 2));
+                    others.push_back(fitFrom(yaw.cast<float>(), o.wideIterations,
+                                             QStringLiteral("yaw %1").arg(deg, 0, 'f', 0)));
+                }
+            const Fit* challenger = nullptr;
+            for (const Fit& f : others)
+                if (fits(f) && (!challenger || f.overlap > challenger->overlap)) challenger = &f;
+            if (challenger && (!fits(kept) || challenger->overlap >= kept.overlap + o.minGain)) kept = *challenger;
         }
-        r.converged = converged && T.allFinite();
-        if (r.converged && r.overlap >= o.minOverlap) {
-            corr[next] = T.cast<double>();
-            *model += moved;
-            if (o.pointToPlane) {
-                Pn movedN;
-                pcl::transformPointCloudWithNormals(*downN[next], movedN, T);
-                *modelN += movedN;
-            }
-        } else {
-            r.converged = false;  // left where the calibration put it
-            *model += *down[next];
-            if (o.pointToPlane) *modelN += *downN[next];
+        r.overlap = kept.overlap, r.rms_mm = kept.rms_mm, r.start = kept.start;
+        r.converged = kept.converged;
+        if (!fits(kept)) {
+            QString why;
+            if (!kept.T.allFinite())
+                why = tr("ICP diverged");
+            else if (!kept.inBounds)
+                why = tr("its best fit moves it by %1 mm and %2 degrees, beyond max_pose_error_mm %3 and "
+                         "max_pose_error_deg %4")
+                          .arg(kept.change.shift_mm, 0, 'f', 1)
+                          .arg(kept.change.turn_deg, 0, 'f', 1)
+                          .arg(o.maxPoseError_mm)
+                          .arg(o.maxPoseError_deg);
+            else if (kept.overlap < o.minOverlap)
+                why = tr("overlap %1 after ICP, below min_overlap %2").arg(kept.overlap, 0, 'f', 2).arg(o.minOverlap);
+            else
+                why = tr("rms %1 mm after ICP, above max_rms_mm %2").arg(kept.rms_mm, 0, 'f', 2).arg(o.maxRms_mm);
+            if (!globalWhy.isEmpty()) why += tr("; global step: %1").arg(globalWhy);
+            refuse(why);
+            continue;
+        }
+        corr[next] = kept.T.cast<double>();
+        Xyz moved;
+        pcl::transformPointCloud(*down[next], moved, kept.T);
+        *model += moved;
+        if (o.pointToPlane) {
+            Pn movedN;
+            pcl::transformPointCloudWithNormals(*downN[next], movedN, kept.T);
+            *modelN += movedN;
         }
         r.correction = corr[next];
         merged << cameras[next];
         diag.push_back(r);
     }
+    // Issue 19: the foot needs min_views fitting views (the reference included).
+    if (std::size_t(merged.size()) < std::size_t(std::max(1, o.minViews)))
+        throw Error(tr("Register the %1 foot: only %2 of its %3 views fit (at least %4 needed; refused: "
+                       "%5). Check the clouds' poses and units, raise max_pose_error_mm or "
+                       "max_pose_error_deg with register.global on, or lower register.min_views.")
+                        .arg(foot == QLatin1String("left") ? tr("left") : tr("right"))
+                        .arg(merged.size())
+                        .arg(n)
+                        .arg(o.minViews)
+                        .arg(refusals.isEmpty() ? tr("none") : refusals.join(QStringLiteral(", "))));
 
     // Merge the full-resolution views with their corrections; the platform and reflections
     // are cut again in the corrected (reference) frame.
     progress.throwIfCancelled();
     Xyz::Ptr all(new Xyz);
     std::vector<int> viewOf;  // which view each merged point came from (normal orientation)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (refused[i]) continue;  // a view that does not fit would smear the foot (issue 19)
         for (const auto& p : transformed(views[i].points_mm, corr[i]))
             if (p.y() >= o.minHeight_mm) {
                 all->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
                 viewOf.push_back(int(i));
             }
+    }
     Xyz::Ptr thin = voxel(all, o.outputVoxel_mm);
     progress.throwIfCancelled();
     if (o.outlierMinNeighbours > 0 && !thin->empty()) {
@@ -499,11 +612,20 @@ FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeet
 
 QString FeetClouds::summary() const {
     double worst = 0;
-    for (const auto& d : diagnostics) worst = std::max(worst, d.rms_mm);
-    return tr("left foot %1 points, right foot %2 points, ICP rms up to %3 mm")
-        .arg(left.size())
-        .arg(right.size())
-        .arg(worst, 0, 'f', 2);
+    QStringList refused;
+    for (const auto& d : diagnostics) {
+        if (d.refused) {
+            refused << QStringLiteral("%1 %2 (%3)").arg(d.foot == QLatin1String("left") ? tr("left") : tr("right"), d.camera, d.reason);
+            continue;
+        }
+        worst = std::max(worst, d.rms_mm);
+    }
+    QString s = tr("left foot %1 points, right foot %2 points, ICP rms up to %3 mm")
+                    .arg(left.size())
+                    .arg(right.size())
+                    .arg(worst, 0, 'f', 2);
+    if (!refused.isEmpty()) s += tr("; views refused (not merged): %1").arg(refused.join(QStringLiteral("; ")));
+    return s;
 }
 
 QString RegisterFeetStage::title() const { return tr("Split and register the feet (ICP, MLS)"); }

@@ -68,13 +68,25 @@ struct RegisterFeetOptions : SplitFeetOptions {
     int coarseIterations = 10;       ///< first round (calibration already close)
     int maxIterations = 50;          ///< second (fine) round
     double convergedStep_mm = 0.05;  ///< an ICP round ends when a step moves the view less
-    double minOverlap = 0.1;         ///< fraction of a view within fine distance of the model after ICP
+    double minOverlap = 0.1;         ///< fraction of a view within fine distance of the model after ICP (less: refused)
     double outputVoxel_mm = 1.5;     ///< merged cloud leaf before MLS (0: none): the mesh's leaf
     double outlierRadius_mm = 3;     ///< isolated points: fewer neighbours than this within it
     int outlierMinNeighbours = 6;    ///< (0: keep every point)
     bool smooth = true;              ///< MLS smoothing of the merged foot
     double mlsRadius_mm = 5.0;       ///< MLS search radius
     int mlsOrder = 2;                ///< MLS polynomial order
+    // Registration from rough poses (issue 19 part 3; GlobalRegistration.h).
+    bool global = false;             ///< global step (FPFH + sample consensus) before ICP
+    double maxPoseError_mm = 40;     ///< a correction moves a view's centroid by at most this
+    double maxPoseError_deg = 15;    ///< and turns it by at most this
+    double globalVoxel_mm = 5;       ///< leaf of the feature clouds
+    int globalIterations = 10000;    ///< sample consensus iterations per view
+    int globalSeed = 19;             ///< seed of the sample consensus (deterministic)
+    int wideIterations = 20;         ///< ICP round at max_pose_error_mm before the coarse one (global only)
+    double yawStep_deg = 8;          ///< fallback ICP starts turned by +-this about the vertical (global only)
+    double minGain = 0.02;           ///< a start other than the nominal pose must raise the overlap by this
+    double maxRms_mm = 2.0;          ///< a view fitting worse after ICP is refused
+    int minViews = 3;                ///< fewer fitting views of a foot: error
 
     static void describe(core::OptionBinder<RegisterFeetOptions>& b) {
         b.choice("feet", &RegisterFeetOptions::feet,
@@ -113,7 +125,7 @@ struct RegisterFeetOptions : SplitFeetOptions {
         b.real("converged_step_mm", &RegisterFeetOptions::convergedStep_mm, "mm", 1e-4, 1,
                "An ICP round ends when an iteration moves the view by less than this");
         b.real("min_overlap", &RegisterFeetOptions::minOverlap, "", 0, 1,
-               "Fewer of a view's points close to the model after ICP: the view is not corrected");
+               "Fewer of a view's points close to the model after ICP: the view is refused (not merged)");
         b.real("output_voxel_mm", &RegisterFeetOptions::outputVoxel_mm, "mm", 0, 10,
                "Voxel-grid leaf of the merged foot before smoothing (0: none)");
         b.real("outlier_radius_mm", &RegisterFeetOptions::outlierRadius_mm, "mm", 0.5, 50,
@@ -126,6 +138,33 @@ struct RegisterFeetOptions : SplitFeetOptions {
                "Search radius of the moving least squares");
         b.integer("mls_order", &RegisterFeetOptions::mlsOrder, "", 0, 4,
                   "Polynomial order of the moving least squares");
+        // Registration from rough poses (issue 19 part 3).
+        b.flag("global", &RegisterFeetOptions::global,
+               "Global step before ICP: FPFH features matched by sample consensus, for views whose "
+               "poses are off by more than ICP converges from (clouds from another rig)");
+        b.real("max_pose_error_mm", &RegisterFeetOptions::maxPoseError_mm, "mm", 1, 200,
+               "Largest shift of a view's centroid a correction may make (a false match cannot move a view farther)");
+        b.real("max_pose_error_deg", &RegisterFeetOptions::maxPoseError_deg, "deg", 0.5, 90,
+               "Largest rotation a correction may make");
+        b.real("global_voxel_mm", &RegisterFeetOptions::globalVoxel_mm, "mm", 1, 20,
+               "Voxel-grid leaf of the clouds the features are computed on (normals within 2 leaves, "
+               "FPFH within 5)");
+        b.integer("global_iterations", &RegisterFeetOptions::globalIterations, "", 100, 1000000,
+                  "Sample consensus iterations of the global step per view");
+        b.integer("global_seed", &RegisterFeetOptions::globalSeed, "", 0, 2147483647,
+                  "Seed of the global step's sample consensus (the same seed gives the same result)");
+        b.integer("wide_iterations", &RegisterFeetOptions::wideIterations, "", 0, 1000,
+                  "With global: ICP iterations at max_pose_error_mm before the first round, from "
+                  "the nominal pose (0: none)");
+        b.real("yaw_step_deg", &RegisterFeetOptions::yawStep_deg, "deg", 0, 45,
+               "With global: when no start fits, ICP again from the nominal pose turned by +-this "
+               "and +-twice this about the vertical (0: none)");
+        b.real("min_gain", &RegisterFeetOptions::minGain, "", 0, 1,
+               "The nominal pose is kept unless another start raises the overlap by this much");
+        b.real("max_rms_mm", &RegisterFeetOptions::maxRms_mm, "mm", 0.05, 100,
+               "A view whose rms distance to the model after ICP is larger is refused (not merged)");
+        b.integer("min_views", &RegisterFeetOptions::minViews, "", 1, 64,
+                  "Fewest views that must fit for a foot (fewer: the registration fails, naming the refused views)");
     }
 };
 
@@ -139,6 +178,9 @@ struct ViewRegistration {
     double overlap = 0;          ///< fraction of the view's points within fine_correspondence_mm
     bool converged = true;
     std::size_t points = 0;
+    bool refused = false;        ///< did not fit: not merged, not part of the model (issue 19)
+    QString reason;              ///< why it was refused (one sentence)
+    QString start;               ///< the ICP start kept: nominal, wide, global or yaw +-deg
 };
 
 struct FeetClouds : core::Data {

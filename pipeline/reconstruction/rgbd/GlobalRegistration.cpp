@@ -1,5 +1,6 @@
 #include "reconstruction/rgbd/GlobalRegistration.h"
 
+#include <QCoreApplication>
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
@@ -15,6 +16,8 @@
 namespace pedis::reconstruction {
 
 namespace {
+
+QString tr(const char* s) { return QCoreApplication::translate("Stages", s); }
 
 using Pn = pcl::PointCloud<pcl::PointNormal>;
 using Features = pcl::PointCloud<pcl::FPFHSignature33>;
@@ -114,7 +117,7 @@ GlobalCandidate alignGlobally(const std::vector<Eigen::Vector3f>& view_mm,
                               const GlobalRegistrationOptions& o) {
     GlobalCandidate out;
     if (view_mm.empty() || model_mm.empty()) {
-        out.reason = QStringLiteral("no points to match");
+        out.reason = tr("no points to match");
         return out;
     }
     // The view's centroid and reach; the model near enough for a correction within the bounds
@@ -136,7 +139,7 @@ GlobalCandidate alignGlobally(const std::vector<Eigen::Vector3f>& view_mm,
     featuresOf(view_mm, inside_mm, o, *source, *sourceF);
     featuresOf(near, inside_mm, o, *target, *targetF);
     if (source->size() < 20 || target->size() < 20) {
-        out.reason = QStringLiteral("too few points for features at a %1 mm leaf (view %2, model %3)")
+        out.reason = tr("too few points for features at a %1 mm leaf (view %2, model %3)")
                          .arg(o.voxel_mm)
                          .arg(source->size())
                          .arg(target->size());
@@ -161,7 +164,7 @@ GlobalCandidate alignGlobally(const std::vector<Eigen::Vector3f>& view_mm,
         sac.align(aligned);
     }
     if (!sac.hasConverged()) {
-        out.reason = QStringLiteral("no feature match puts %1 % of the view within %2 mm of the model")
+        out.reason = tr("no feature match puts %1 % of the view within %2 mm of the model")
                          .arg(100 * o.minInlierFraction)
                          .arg(o.inlierDistance_mm);
         return out;
@@ -171,8 +174,8 @@ GlobalCandidate alignGlobally(const std::vector<Eigen::Vector3f>& view_mm,
     out.change = poseChange(out.correction, centre.cast<double>());
     if (!out.correction.allFinite() ||
         !withinPoseBounds(out.change, o.maxPoseError_mm, o.maxPoseError_deg)) {
-        out.reason = QStringLiteral("the best feature match moves the view by %1 mm and %2 degrees, beyond "
-                                    "the bounds (%3 mm, %4 degrees)")
+        out.reason = tr("the best feature match moves the view by %1 mm and %2 degrees, beyond the "
+                            "bounds (%3 mm, %4 degrees)")
                          .arg(out.change.shift_mm, 0, 'f', 1)
                          .arg(out.change.turn_deg, 0, 'f', 1)
                          .arg(o.maxPoseError_mm)

@@ -49,7 +49,7 @@ struct GlobalCandidate {
     Eigen::Matrix4d correction = Eigen::Matrix4d::Identity();  ///< world -> world, applied to the view
     double inlierFraction = 0;  ///< of the view's feature points within inlierDistance_mm
     PoseChange change;          ///< of the view's centroid (also when out of bounds)
-    QString reason;             ///< why no candidate (empty when found), one English sentence
+    QString reason;             ///< why no candidate (empty when found), translated ("Stages")
 };
 
 /// The best feature match of `view_mm` onto `model_mm` (both world mm). `inside_mm` is a point
