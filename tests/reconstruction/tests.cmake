@@ -1,6 +1,9 @@
 pedis_add_test(test_feet_registration SOURCES reconstruction/test_feet_registration.cpp
   LIBS pedis_pipeline VTK::FiltersCore VTK::CommonDataModel LABEL integration)
 pedis_add_test(test_split_feet SOURCES reconstruction/test_split_feet.cpp LIBS pedis_pipeline LABEL unit)
+# Registration from rough poses (#19 part 3): global step, refused views, sway, determinism.
+pedis_add_test(test_global_registration SOURCES reconstruction/test_global_registration.cpp
+  LIBS pedis_pipeline LABEL integration)
 # The foot issue's acceptance over 10 seeds through pedis-cli (about 3 minutes on 2 cores).
 pedis_add_test(test_foot_rgbd_accuracy SOURCES reconstruction/test_foot_rgbd_accuracy.cpp
   LIBS pedis_pipeline pedis_pcl LABEL integration)

@@ -311,7 +311,8 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
         QString globalWhy;
         if (o.global) {
             // Other starts: the nominal pose with a wide first round, the global step's match, and
-            // when none of these fits, the nominal pose turned about the vertical. The best of them
+            // when the global step finds no match or nothing fits, the nominal pose turned about
+            // the vertical. The best of them
             // replaces the nominal fit only when it fits and the nominal does not, or raises the
             // overlap by min_gain: a calibrated rig keeps exactly its ICP result.
             std::vector<Fit> others;
@@ -338,7 +339,7 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
                     if (fits(f)) return true;
                 return false;
             };
-            if (!anyFits())
+            if (!gc.found || !anyFits())
                 for (const Eigen::Matrix4d& yaw : yawStarts(centre.cast<double>(), o.yawStep_deg, 2)) {
                     const double deg = std::copysign(poseChange(yaw, centre.cast<double>()).turn_deg, yaw(0, 2));
                     others.push_back(fitFrom(yaw.cast<float>(), o.wideIterations,

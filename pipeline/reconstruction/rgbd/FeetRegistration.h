@@ -157,8 +157,8 @@ struct RegisterFeetOptions : SplitFeetOptions {
                   "With global: ICP iterations at max_pose_error_mm before the first round, from "
                   "the nominal pose (0: none)");
         b.real("yaw_step_deg", &RegisterFeetOptions::yawStep_deg, "deg", 0, 45,
-               "With global: when no start fits, ICP again from the nominal pose turned by +-this "
-               "and +-twice this about the vertical (0: none)");
+               "With global: when the global step finds no match or no start fits, ICP again from "
+               "the nominal pose turned by +-this and +-twice this about the vertical (0: none)");
         b.real("min_gain", &RegisterFeetOptions::minGain, "", 0, 1,
                "The nominal pose is kept unless another start raises the overlap by this much");
         b.real("max_rms_mm", &RegisterFeetOptions::maxRms_mm, "mm", 0.05, 100,

@@ -1,0 +1,325 @@
+// Registration from rough poses (issue 19 part 3) against ground truth: the phantom foot's surface
+// sampled as seen from 5 viewpoints around it, with 0.3 mm noise; each view but the reference
+// (camera_1) moved by a pose error of 10-30 mm and 3-10 degrees about the foot's centre and the
+// foot swayed by 0-5 mm between views (seeded). registerFeet with the global step must undo the
+// error of every view; without it the same cases fail. A view that is an unrelated object is
+// refused and named; too few fitting views are a clear error; the result is deterministic,
+// also with both feet registered in parallel threads.
+#include <QThreadPool>
+#include <QtTest>
+#include <cmath>
+#include <random>
+
+#include "core/Error.h"
+#include "core/Progress.h"
+#include "reconstruction/rgbd/FeetRegistration.h"
+#include "reconstruction/rgbd/GlobalRegistration.h"
+#include "simulation/FootPhantom.h"
+
+using namespace pedis;
+using namespace pedis::reconstruction;
+
+namespace {
+
+constexpr int kViews = 5;
+constexpr double kMaxError_mm = 1.0, kMaxError_deg = 0.5;
+
+/// A rigid move (world mm): turned by minDeg..maxDeg about a random axis through `centre`, then
+/// shifted by minMm..maxMm in a random direction.
+Eigen::Isometry3d randomMove(std::mt19937& rng, double minMm, double maxMm, double minDeg, double maxDeg,
+                             const Eigen::Vector3d& centre) {
+    std::normal_distribution<double> g(0, 1);
+    std::uniform_real_distribution<double> u(0, 1);
+    const Eigen::Vector3d axis = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    const Eigen::Vector3d dir = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    const double deg = minDeg + (maxDeg - minDeg) * u(rng), mm = minMm + (maxMm - minMm) * u(rng);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T = Eigen::Translation3d(dir * mm + centre) * Eigen::AngleAxisd(deg * M_PI / 180, axis) * Eigen::Translation3d(-centre);
+    return T;
+}
+
+struct Errors {
+    double poseMinMm = 10, poseMaxMm = 30, poseMinDeg = 3, poseMaxDeg = 10;
+    double swayMinMm = 0, swayMaxMm = 5, swayMaxDeg = 1;
+};
+
+/// The views of `feet` from kViews cameras on a circle (radius 450 mm, 400 mm up) around
+/// `centre`: per visible triangle (facing the camera) random surface points, 0.35 per mm^2, with
+/// isotropic noise of sd 0.3 mm. View i's points are moved by truth[i] = pose error * sway
+/// (truth[0] = identity: the reference camera_1 defines the frame).
+struct Scene {
+    geometry::CameraClouds clouds;
+    std::vector<Eigen::Isometry3d> truth;
+    std::vector<std::vector<Eigen::Vector3f>> exact;  ///< each view's points before the move
+    std::vector<double> sway_mm;                      ///< the sway's shift of each view
+};
+
+Scene makeScene(const std::vector<const geometry::TriangleMesh*>& feet, const Eigen::Vector3d& centre,
+                const Errors& e, unsigned seed) {
+    Scene s;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::normal_distribution<float> noise(0, 0.3f);
+    for (int v = 0; v < kViews; ++v) {
+        const double phi = 2 * M_PI * v / kViews + 0.3;
+        const Eigen::Vector3f cam(float(centre.x() + 450 * std::cos(phi)), 400.f, float(centre.z() + 450 * std::sin(phi)));
+        Eigen::Isometry3d sway = Eigen::Isometry3d::Identity(), pose = Eigen::Isometry3d::Identity();
+        if (v > 0) {
+            sway = randomMove(rng, e.swayMinMm, e.swayMaxMm, 0, e.swayMaxDeg, centre);
+            pose = randomMove(rng, e.poseMinMm, e.poseMaxMm, e.poseMinDeg, e.poseMaxDeg, centre);
+        }
+        const Eigen::Isometry3d T = pose * sway;
+        std::vector<Eigen::Vector3f> pts;
+        for (const geometry::TriangleMesh* mesh : feet)
+            for (const Eigen::Vector3i& t : mesh->triangles) {
+                const Eigen::Vector3f a = mesh->vertices_mm[t[0]], b = mesh->vertices_mm[t[1]], c = mesh->vertices_mm[t[2]];
+                const Eigen::Vector3f n = (b - a).cross(c - a);
+                const float area = 0.5f * n.norm();
+                if (area <= 0) continue;
+                const Eigen::Vector3f mid = (a + b + c) / 3;
+                if (n.normalized().dot((cam - mid).normalized()) < 0.15f) continue;  // faces away
+                const int k = int(std::floor(0.35 * area + u(rng)));
+                for (int i = 0; i < k; ++i) {
+                    const float r1 = float(std::sqrt(u(rng))), r2 = float(u(rng));
+                    const Eigen::Vector3f p = (1 - r1) * a + r1 * (1 - r2) * b + r1 * r2 * c;
+                    pts.push_back(p + Eigen::Vector3f(noise(rng), noise(rng), noise(rng)));
+                }
+            }
+        geometry::PointCloud cloud;
+        const Eigen::Matrix4f Tf = T.matrix().cast<float>();
+        for (const auto& p : pts) cloud.points_mm.push_back(Tf.topLeftCorner<3, 3>() * p + Tf.topRightCorner<3, 1>());
+        s.clouds.clouds.push_back(std::move(cloud));
+        s.clouds.cameras.push_back(QStringLiteral("camera_%1").arg(v + 1));
+        s.clouds.viewpoints_mm.push_back((T * cam.cast<double>()).cast<float>());
+        s.truth.push_back(T);
+        s.exact.push_back(std::move(pts));
+        s.sway_mm.push_back((sway * centre - centre).norm());
+    }
+    return s;
+}
+
+/// The box an unrelated view sees (three faces of 80 x 60 x 80 mm standing on the floor, 4 mm
+/// grid), 60 mm beside the left foot's medial border: farther than max_pose_error_mm.
+geometry::PointCloud box() {
+    geometry::PointCloud c;
+    for (float a = 0; a <= 80; a += 4)
+        for (float b = 0; b <= 60; b += 4) {
+            c.points_mm.emplace_back(-90 + a, 2 + b, -40.f);       // front face
+            c.points_mm.emplace_back(-10.f, 2 + b, -40 + a);       // side face
+        }
+    for (float a = 0; a <= 80; a += 4)
+        for (float b = 0; b <= 80; b += 4) c.points_mm.emplace_back(-90 + a, 62.f, -40 + b);  // top face
+    return c;
+}
+
+struct Residual {
+    double mm = 0, deg = 0;
+};
+
+/// How far the registered view i is from the truth: the largest displacement of its true points
+/// (every 10th) and the rotation angle of correction * truth[i] (identity when exact).
+Residual residualOf(const ViewRegistration& d, const Scene& s) {
+    const std::size_t i = std::size_t(d.camera.mid(7).toInt() - 1);
+    const Eigen::Isometry3d R = Eigen::Isometry3d(d.correction) * s.truth[i];
+    Residual r;
+    r.deg = Eigen::AngleAxisd(R.rotation()).angle() * 180 / M_PI;
+    for (std::size_t k = 0; k < s.exact[i].size(); k += 10) {
+        const Eigen::Vector3d p = s.exact[i][k].cast<double>();
+        r.mm = std::max(r.mm, (R * p - p).norm());
+    }
+    return r;
+}
+
+RegisterFeetOptions leftOnly(bool global) {
+    RegisterFeetOptions o;
+    o.feet = QStringLiteral("left");
+    o.global = global;
+    o.smooth = false;  // MLS is not what is tested here (speed)
+    o.voxel_mm = 3;    // speed: the ICP clouds of about 3000 points per view
+    return o;
+}
+
+}  // namespace
+
+class TestGlobalRegistration : public QObject {
+    Q_OBJECT
+    measurement::FootPair feet_;
+    Eigen::Vector3d leftCentre_ = Eigen::Vector3d::Zero();
+    const std::vector<unsigned> seeds_{1, 2, 3, 4, 5};
+
+    Scene leftScene(unsigned seed, const Errors& e = {}) const {
+        return makeScene({&feet_.left}, leftCentre_, e, seed);
+    }
+
+private slots:
+    void initTestCase() {
+        simulation::FootPhantomParams p;
+        p.voxel_mm = 2;
+        feet_ = simulation::makeFootPair(p);
+        for (const auto& v : feet_.left.vertices_mm) leftCentre_ += v.cast<double>();
+        leftCentre_ /= double(feet_.left.vertices_mm.size());
+        QVERIFY(leftCentre_.x() > 40);  // the left foot stands on +X
+    }
+
+    void poseHelpers() {
+        const Eigen::Vector3d c(100, 40, 0);
+        const std::vector<Eigen::Matrix4d> yaw = yawStarts(c, 8, 2);
+        QCOMPARE(int(yaw.size()), 4);
+        for (std::size_t k = 0; k < yaw.size(); ++k) {
+            const PoseChange ch = poseChange(yaw[k], c);
+            QVERIFY(ch.shift_mm < 1e-9);  // about a vertical axis through the centre
+            QVERIFY(std::abs(ch.turn_deg - (k < 2 ? 8 : 16)) < 1e-9);
+            QVERIFY(std::abs(yaw[k](1, 1) - 1) < 1e-12);
+        }
+        Eigen::Matrix4d shift = Eigen::Matrix4d::Identity();
+        shift(0, 3) = 30;
+        QVERIFY(withinPoseBounds(poseChange(shift, c), 40, 15));
+        shift(0, 3) = 41;
+        QVERIFY(!withinPoseBounds(poseChange(shift, c), 40, 15));
+    }
+
+    /// The acceptance over 5 seeds: every view within 1 mm and 0.5 degrees of the truth.
+    void roughPosesRegisterWithTheGlobalStep() {
+        for (const unsigned seed : seeds_) {
+            const Scene s = leftScene(seed);
+            const FeetClouds feet = registerFeet(s.clouds, leftOnly(true));
+            QCOMPARE(int(feet.diagnostics.size()), kViews);
+            for (const ViewRegistration& d : feet.diagnostics) {
+                const std::size_t i = std::size_t(d.camera.mid(7).toInt() - 1);
+                const Eigen::Isometry3d truth = s.truth[i];
+                const Residual r = residualOf(d, s);
+                qInfo("seed %u %s: pose error %.1f mm / %.1f deg, sway %.1f mm; start %s, overlap %.2f, rms "
+                      "%.2f mm; residual %.3f mm / %.3f deg%s",
+                      seed, qPrintable(d.camera), (truth * leftCentre_ - leftCentre_).norm(),
+                      Eigen::AngleAxisd(truth.rotation()).angle() * 180 / M_PI, s.sway_mm[i], qPrintable(d.start),
+                      d.overlap, d.rms_mm, r.mm, r.deg, d.refused ? qPrintable(" REFUSED: " + d.reason) : "");
+                QVERIFY2(!d.refused, qPrintable(d.camera + ": " + d.reason));
+                QVERIFY2(r.mm <= kMaxError_mm, qPrintable(QStringLiteral("seed %1 %2: %3 mm").arg(seed).arg(d.camera).arg(r.mm)));
+                QVERIFY2(r.deg <= kMaxError_deg, qPrintable(QStringLiteral("seed %1 %2: %3 deg").arg(seed).arg(d.camera).arg(r.deg)));
+            }
+            QVERIFY(feet.left.size() > 5000);
+            QVERIFY(feet.right.size() == 0);
+        }
+    }
+
+    /// The test can fail: ICP alone (global off, the calibrated rig's default) does not undo
+    /// these errors in every view.
+    void withoutTheGlobalStepTheSameCasesFail() {
+        int views = 0, failed = 0;
+        for (const unsigned seed : seeds_) {
+            const Scene s = leftScene(seed);
+            try {
+                const FeetClouds feet = registerFeet(s.clouds, leftOnly(false));
+                for (const ViewRegistration& d : feet.diagnostics) {
+                    if (d.camera == QLatin1String("camera_1")) continue;
+                    const Residual r = residualOf(d, s);
+                    ++views;
+                    failed += d.refused || r.mm > kMaxError_mm || r.deg > kMaxError_deg;
+                }
+            } catch (const Error& e) {  // too few views fit
+                qInfo("seed %u: %s", seed, e.what());
+                views += kViews - 1, failed += kViews - 1;
+            }
+        }
+        qInfo("without the global step %d of %d views are off by more than %.1f mm / %.1f deg or refused",
+              failed, views, kMaxError_mm, kMaxError_deg);
+        QVERIFY(failed > 0);
+    }
+
+    /// RGB-D document §6's limitation: the foot moves by 4-5 mm (and up to 1 degree) between views
+    /// on a calibrated rig (exact poses). Registered with and without the global step; the
+    /// residual is printed.
+    void swayOfFiveMillimetresRegisters() {
+        Errors sway;
+        sway.poseMinMm = sway.poseMaxMm = sway.poseMinDeg = sway.poseMaxDeg = 0;
+        sway.swayMinMm = 4, sway.swayMaxMm = 5, sway.swayMaxDeg = 1;
+        for (const bool global : {false, true}) {
+            double worstMm = 0, worstDeg = 0, largestSway = 0;
+            for (const unsigned seed : {11u, 12u}) {
+                const Scene s = leftScene(seed, sway);
+                const FeetClouds feet = registerFeet(s.clouds, leftOnly(global));
+                for (const ViewRegistration& d : feet.diagnostics) {
+                    QVERIFY2(!d.refused, qPrintable(d.camera + ": " + d.reason));
+                    const Residual r = residualOf(d, s);
+                    worstMm = std::max(worstMm, r.mm), worstDeg = std::max(worstDeg, r.deg);
+                }
+                for (const double m : s.sway_mm) largestSway = std::max(largestSway, m);
+            }
+            qInfo("sway up to %.2f mm, global %s: residual up to %.3f mm / %.3f deg", largestSway,
+                  global ? "on" : "off", worstMm, worstDeg);
+            QVERIFY(largestSway >= 4);  // every view but the reference swayed by 4-5 mm
+            QVERIFY(worstMm <= kMaxError_mm);
+            QVERIFY(worstDeg <= kMaxError_deg);
+        }
+    }
+
+    void anUnrelatedViewIsRefusedAndNamed() {
+        Scene s = leftScene(1);
+        s.clouds.clouds[2] = box();  // camera_3 sees a box instead of the foot
+        const FeetClouds feet = registerFeet(s.clouds, leftOnly(true));
+        qInfo("%s", qPrintable(feet.summary()));
+        int refused = 0;
+        for (const ViewRegistration& d : feet.diagnostics) {
+            if (d.camera == QLatin1String("camera_3")) {
+                QVERIFY(d.refused);
+                QVERIFY(!d.reason.isEmpty());
+                QVERIFY(d.correction == Eigen::Matrix4d::Identity());
+                ++refused;
+                continue;
+            }
+            QVERIFY2(!d.refused, qPrintable(d.camera + ": " + d.reason));
+            const Residual r = residualOf(d, s);
+            QVERIFY(r.mm <= kMaxError_mm && r.deg <= kMaxError_deg);
+        }
+        QCOMPARE(refused, 1);
+        QVERIFY(feet.summary().contains("camera_3"));
+        // Its points are not merged: nothing of the box (x < -10) is in the foot.
+        for (const auto& p : feet.left.points_mm) QVERIFY(p.x() > 0);
+    }
+
+    void tooFewFittingViewsAreAClearError() {
+        Scene s = leftScene(1);
+        s.clouds.clouds.resize(3), s.clouds.cameras.resize(3), s.clouds.viewpoints_mm.resize(3);
+        s.clouds.clouds[2] = box();
+        try {
+            registerFeet(s.clouds, leftOnly(true));
+            QFAIL("two fitting views of three must be an error (min_views 3)");
+        } catch (const Error& e) {
+            const QString m = e.message();
+            qInfo("%s", qPrintable(m));
+            QVERIFY2(m.contains("left foot") && m.contains("camera_3") && m.contains("min_views"), qPrintable(m));
+        }
+        // With min_views 2 the same views register (the box still refused).
+        RegisterFeetOptions o = leftOnly(true);
+        o.minViews = 2;
+        const FeetClouds feet = registerFeet(s.clouds, o);
+        for (const ViewRegistration& d : feet.diagnostics) QCOMPARE(d.refused, d.camera == QLatin1String("camera_3"));
+    }
+
+    /// The same input gives the same output, run after run, and with both feet registered at once
+    /// on a pool (the sample consensus's std::rand is serialised and seeded per call).
+    void deterministic() {
+        const Eigen::Vector3d platform(0, 35, 0);
+        Errors e;
+        e.poseMinMm = 5, e.poseMaxMm = 15, e.poseMinDeg = 2, e.poseMaxDeg = 4;  // both feet stay on their side
+        const Scene s = makeScene({&feet_.left, &feet_.right}, platform, e, 7);
+        RegisterFeetOptions o;
+        o.global = true, o.smooth = false, o.voxel_mm = 3;
+        QThreadPool pool;
+        pool.setMaxThreadCount(2);
+        core::CallbackProgress serial, onPool({}, {}, &pool);
+        const FeetClouds a = registerFeet(s.clouds, o, serial), b = registerFeet(s.clouds, o, onPool);
+        QCOMPARE(a.diagnostics.size(), b.diagnostics.size());
+        QCOMPARE(int(a.diagnostics.size()), 2 * kViews);
+        for (std::size_t i = 0; i < a.diagnostics.size(); ++i) {
+            QCOMPARE(a.diagnostics[i].camera, b.diagnostics[i].camera);
+            QVERIFY(a.diagnostics[i].correction == b.diagnostics[i].correction);
+            QCOMPARE(a.diagnostics[i].start, b.diagnostics[i].start);
+        }
+        QVERIFY(a.left.points_mm == b.left.points_mm && a.right.points_mm == b.right.points_mm);
+        QVERIFY(a.left.size() > 5000 && a.right.size() > 5000);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestGlobalRegistration)
+#include "test_global_registration.moc"
