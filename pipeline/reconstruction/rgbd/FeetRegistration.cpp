@@ -330,7 +330,7 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
             modelPts.reserve(model->size());
             for (const auto& p : *model) modelPts.emplace_back(p.x, p.y, p.z);
             progress.throwIfCancelled();
-            const GlobalCandidate gc = alignGlobally(viewPts, modelPts, inside, g);
+            const GlobalCandidate gc = alignGlobally(viewPts, modelPts, inside, g, progress);
             if (gc.found) others.push_back(fitFrom(gc.correction.cast<float>(), 0, QStringLiteral("global")));
             else globalWhy = gc.reason;
             const auto anyFits = [&] {

@@ -1,8 +1,10 @@
 #include "reconstruction/rgbd/GlobalRegistration.h"
 
 #include <QCoreApplication>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <mutex>
 
 #include <pcl/features/fpfh.h>
@@ -12,6 +14,8 @@
 #include <pcl/point_types.h>
 #include <pcl/registration/sample_consensus_prerejective.h>
 #include <pcl/search/kdtree.h>
+
+#include "core/Error.h"
 
 namespace pedis::reconstruction {
 
@@ -114,7 +118,7 @@ std::vector<Eigen::Matrix4d> yawStarts(const Eigen::Vector3d& centre_mm, double 
 
 GlobalCandidate alignGlobally(const std::vector<Eigen::Vector3f>& view_mm,
                               const std::vector<Eigen::Vector3f>& model_mm, const Eigen::Vector3f& inside_mm,
-                              const GlobalRegistrationOptions& o) {
+                              const GlobalRegistrationOptions& o, core::Progress& progress) {
     GlobalCandidate out;
     if (view_mm.empty() || model_mm.empty()) {
         out.reason = tr("no points to match");
@@ -151,26 +155,60 @@ GlobalCandidate alignGlobally(const std::vector<Eigen::Vector3f>& view_mm,
     sac.setSourceFeatures(sourceF);
     sac.setInputTarget(target);
     sac.setTargetFeatures(targetF);
-    sac.setMaximumIterations(o.iterations);
     sac.setNumberOfSamples(3);
     sac.setCorrespondenceRandomness(o.correspondenceRandomness);
     sac.setSimilarityThreshold(float(o.edgeSimilarity));
     sac.setMaxCorrespondenceDistance(o.inlierDistance_mm);
     sac.setInlierFraction(float(o.minInlierFraction));
-    Pn aligned;
-    {
-        const std::lock_guard<std::mutex> lock(randMutex());
-        std::srand(o.seed);
-        sac.align(aligned);
+    // PCL's own criterion, to keep the best of the chunks: at least minInlierFraction of the view
+    // within inlierDistance_mm of the model, then the lowest mean squared inlier distance.
+    pcl::search::KdTree<pcl::PointNormal> targetTree(false);
+    targetTree.setInputCloud(target);
+    const auto score = [&](const Eigen::Matrix4f& T, std::size_t& inliers) {
+        pcl::Indices idx(1);
+        std::vector<float> d2(1);
+        const float limit = float(o.inlierDistance_mm * o.inlierDistance_mm);
+        double sum = 0;
+        inliers = 0;
+        for (const auto& p : *source) {
+            pcl::PointNormal q = p;
+            q.getVector3fMap() = T.topLeftCorner<3, 3>() * p.getVector3fMap() + T.topRightCorner<3, 1>();
+            if (targetTree.nearestKSearch(q, 1, idx, d2) > 0 && d2[0] < limit) sum += d2[0], ++inliers;
+        }
+        return inliers ? sum / double(inliers) : std::numeric_limits<double>::infinity();
+    };
+    // In chunks of iterations with a cancel check between (core/Progress.h), each chunk seeded
+    // from the seed and its number: the same sequence whatever runs in other threads.
+    constexpr int kChunk = 1000;
+    bool converged = false;
+    double lowest = std::numeric_limits<double>::infinity();
+    std::size_t bestInliers = 0;
+    Eigen::Matrix4f best = Eigen::Matrix4f::Identity();
+    for (int done = 0, chunk = 0; done < o.iterations; done += kChunk, ++chunk) {
+        progress.throwIfCancelled();
+        sac.setMaximumIterations(std::min(kChunk, o.iterations - done));
+        Pn aligned;
+        {
+            const std::lock_guard<std::mutex> lock(randMutex());
+            std::srand(o.seed + 7919u * unsigned(chunk));
+            sac.align(aligned);
+        }
+        if (!sac.hasConverged()) continue;
+        std::size_t inliers = 0;
+        const Eigen::Matrix4f T = sac.getFinalTransformation();
+        const double error = score(T, inliers);
+        if (T.allFinite() && double(inliers) >= o.minInlierFraction * double(source->size()) && error < lowest)
+            lowest = error, best = T, bestInliers = inliers, converged = true;
     }
-    if (!sac.hasConverged()) {
+    progress.throwIfCancelled();
+    if (!converged) {
         out.reason = tr("no feature match puts %1 % of the view within %2 mm of the model")
                          .arg(100 * o.minInlierFraction)
                          .arg(o.inlierDistance_mm);
         return out;
     }
-    out.correction = sac.getFinalTransformation().cast<double>();
-    out.inlierFraction = double(sac.getInliers().size()) / double(source->size());
+    out.correction = best.cast<double>();
+    out.inlierFraction = double(bestInliers) / double(source->size());
     out.change = poseChange(out.correction, centre.cast<double>());
     if (!out.correction.allFinite() ||
         !withinPoseBounds(out.change, o.maxPoseError_mm, o.maxPoseError_deg)) {

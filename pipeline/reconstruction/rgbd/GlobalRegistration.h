@@ -9,13 +9,15 @@
 // Frames: every point is in world mm (platform centre, Y up); a correction is a world -> world
 // rigid transform applied to the view's points (like ViewRegistration::correction).
 //
-// Deterministic and thread-safe: PCL's sample consensus draws its samples with std::rand; the
-// call seeds it (std::srand(seed)) inside a process-wide mutex, so the two feet registered in
-// parallel threads neither share nor reorder the sequence. (No other code of the pipeline calls
-// std::rand.)
+// Deterministic and thread-safe: PCL's sample consensus draws its samples with std::rand; it runs
+// in chunks of 1000 iterations, each seeded (std::srand of the seed and the chunk's number) and
+// run inside a process-wide mutex, so the two feet registered in parallel threads neither share
+// nor reorder a sequence. (No other code of the pipeline calls std::rand.)
 #include <Eigen/Geometry>
 #include <QString>
 #include <vector>
+
+#include "core/Progress.h"
 
 namespace pedis::reconstruction {
 
@@ -30,7 +32,7 @@ struct GlobalRegistrationOptions {
     double minInlierFraction = 0.2;  ///< of the view (a view overlaps the model only in part)
     double maxPoseError_mm = 40;     ///< bound on the correction's shift of the view's centroid
     double maxPoseError_deg = 15;    ///< bound on the correction's rotation angle
-    unsigned seed = 19;              ///< std::srand seed of the sample consensus
+    unsigned seed = 19;              ///< std::srand seed of the sample consensus (per chunk: + 7919 k)
 };
 
 /// How far a correction (world -> world) moves a view: the shift of `centre_mm` (world mm, e.g.
@@ -58,9 +60,11 @@ struct GlobalCandidate {
 /// view's bounding box grown by how far the bounds can move it: a match beyond the bounds is
 /// never sought. Returns found = false with a reason when either cloud is too small, no sample
 /// reaches minInlierFraction, or the match leaves the bounds (a symmetric false match).
+/// Cancel: polled every 1000 sample consensus iterations (core/Progress.h).
 GlobalCandidate alignGlobally(const std::vector<Eigen::Vector3f>& view_mm,
                               const std::vector<Eigen::Vector3f>& model_mm, const Eigen::Vector3f& inside_mm,
-                              const GlobalRegistrationOptions& options);
+                              const GlobalRegistrationOptions& options,
+                              core::Progress& progress = core::Progress::none());
 
 /// Rotations about the vertical (world Y) axis through `centre_mm` by +-step_deg, +-2 step_deg,
 /// ... (`count` each way): extra ICP starts for a view turned about the vertical by its rig.
