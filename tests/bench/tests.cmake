@@ -11,3 +11,9 @@ add_executable(bench_wound bench/bench_wound.cpp)
 target_link_libraries(bench_wound PRIVATE pedis_simulators)
 target_include_directories(bench_wound PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 pedis_vtk_autoinit(bench_wound)
+# The global step of the registration from rough poses per view, and registerFeet with it on and
+# off, on 8 simulated views with poses off by 10-30 mm and 3-10 degrees (issue 19 part 3).
+add_executable(bench_global_registration bench/bench_global_registration.cpp)
+target_link_libraries(bench_global_registration PRIVATE pedis_simulators)
+target_include_directories(bench_global_registration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+pedis_vtk_autoinit(bench_global_registration)
