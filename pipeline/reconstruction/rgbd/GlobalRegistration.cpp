@@ -36,6 +36,9 @@ std::mutex& randMutex() {
 /// histograms; points without a normal or a finite histogram (too few neighbours) are dropped.
 void featuresOf(const std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3f& inside,
                 const GlobalRegistrationOptions& o, Pn& cloud, Features& features) {
+    cloud.clear();
+    features.clear();
+    if (pts.empty()) return;
     pcl::PointCloud<pcl::PointXYZ>::Ptr raw(new pcl::PointCloud<pcl::PointXYZ>);
     raw->reserve(pts.size());
     for (const auto& p : pts) raw->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
@@ -54,7 +57,7 @@ void featuresOf(const std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3f& 
     ne.compute(normals);
     Pn::Ptr withNormals(new Pn);
     withNormals->reserve(down->size());
-    for (std::size_t i = 0; i < down->size(); ++i) {
+    for (std::size_t i = 0; i < down->size() && i < normals.size(); ++i) {
         Eigen::Vector3f n(normals[i].normal_x, normals[i].normal_y, normals[i].normal_z);
         if (!n.allFinite() || n.norm() < 1e-6f) continue;
         const Eigen::Vector3f p((*down)[i].x, (*down)[i].y, (*down)[i].z);
@@ -66,8 +69,6 @@ void featuresOf(const std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3f& 
         q.curvature = normals[i].curvature;
         withNormals->push_back(q);
     }
-    cloud.clear();
-    features.clear();
     if (withNormals->size() < 10) return;
 
     pcl::FPFHEstimation<pcl::PointNormal, pcl::PointNormal, pcl::FPFHSignature33> fpfh;
@@ -79,7 +80,7 @@ void featuresOf(const std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3f& 
     fpfh.compute(all);
     cloud.reserve(withNormals->size());
     features.reserve(withNormals->size());
-    for (std::size_t i = 0; i < all.size(); ++i) {
+    for (std::size_t i = 0; i < all.size() && i < withNormals->size(); ++i) {
         bool finite = true;
         for (const float h : all[i].histogram) finite = finite && std::isfinite(h);
         if (!finite) continue;
