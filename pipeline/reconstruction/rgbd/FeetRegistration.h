@@ -162,7 +162,8 @@ struct RegisterFeetOptions : SplitFeetOptions {
         b.real("min_gain", &RegisterFeetOptions::minGain, "", 0, 1,
                "The nominal pose is kept unless another start raises the overlap by this much");
         b.real("max_rms_mm", &RegisterFeetOptions::maxRms_mm, "mm", 0.05, 100,
-               "A view whose rms distance to the model after ICP is larger is refused (not merged)");
+               "A view whose rms distance to the model after ICP (pairs within fine_correspondence_mm) "
+               "is larger is refused (not merged)");
         b.integer("min_views", &RegisterFeetOptions::minViews, "", 1, 64,
                   "Fewest views that must fit for a foot (fewer: the registration fails, naming the refused views)");
     }
