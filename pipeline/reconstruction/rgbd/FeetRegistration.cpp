@@ -312,9 +312,9 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
         if (o.global) {
             // Other starts: the nominal pose with a wide first round, the global step's match, and
             // when the global step finds no match or nothing fits, the nominal pose turned about
-            // the vertical. The best of them
-            // replaces the nominal fit only when it fits and the nominal does not, or raises the
-            // overlap by min_gain: a calibrated rig keeps exactly its ICP result.
+            // the vertical. The best of them replaces the nominal fit only when it fits and the
+            // nominal does not, or raises the overlap by min_gain: a calibrated rig keeps exactly
+            // its ICP result.
             std::vector<Fit> others;
             if (o.wideIterations > 0) others.push_back(fitFrom(Eigen::Matrix4f::Identity(), o.wideIterations, QStringLiteral("wide")));
             GlobalRegistrationOptions g;
