@@ -61,6 +61,7 @@ void buildWorkflow(const QString& pipelineId, core::Pipeline& pipeline) {
     if (pipelineId == QLatin1String(ids::kCloudsPipeline)) {  // point clouds from another rig: registration to measurements
         pipeline.addStage(id(ids::kClouds), createStage("io.load_clouds"));
         pipeline.addStage(id(ids::kRegister), createStage("reconstruction.register_feet"), {{"clouds", id(ids::kClouds)}});
+        pipeline.setOptions(id(ids::kRegister), {{"global", true}});  // another rig's rough poses (issue 19)
         addFootBranches(pipeline, ids::feet());
         return;
     }
