@@ -63,9 +63,10 @@ void SessionController::setAutosaveInterval(int seconds) {
     autosaveSeconds_ = seconds;
     createAutosave(seconds);
     autosaving_ = nullptr;
-    const bool edited = editedSinceSave_;
+    const bool edited = editedSinceSave_, modified = modified_;
     sessionOpened();
     editedSinceSave_ = edited;
+    setModified(modified);
 }
 
 QJsonObject SessionController::sessionEdits() const {
@@ -100,21 +101,65 @@ void SessionController::applyRecoveredEdits(const QJsonObject& edits) {
     if (!wound.isEmpty()) window_.woundReview->restoreEdits(wound);
 }
 
+void SessionController::setModified(bool modified) {
+    if (modified == modified_) return;
+    modified_ = modified;
+    emit modifiedChanged(modified);
+}
+
 void SessionController::sessionOpened() {
     editedSinceSave_ = false;
+    setModified(false);
     autosaving_ = session_ ? &*session_ : nullptr;
     if (autosave_) autosave_->setSession(autosaving_);
     emit openSessionChanged(folder());
 }
 
 void SessionController::noteEdit() {
-    if (!session_) return;  // nothing to autosave before a session is opened or saved
+    if (!session_) {  // nothing to autosave before a session is opened or saved; still unsaved
+        setModified(true);
+        return;
+    }
     core::Pipeline* pipeline = window_.pipeline();
     for (const QString& id : pipeline->stageIds())
         session_->setStageOptions(id, pipeline->stage(id).options());
     if (autosaving_ != &*session_) sessionOpened();
     editedSinceSave_ = true;
+    setModified(true);
     if (autosaveSeconds_ > 0) autosave_->markChanged();
+}
+
+bool SessionController::maybeSave(const QString& action) {
+    if (!modified_) return true;
+    QMessageBox box(QMessageBox::Warning, tr("Save changes?"),
+                    tr("The session has changes that are not saved (%1).\n\nSave them before %2?")
+                        .arg(session_ && !session_->folder().isEmpty()
+                                 ? QDir::toNativeSeparators(session_->folder())
+                                 : tr("never saved"),
+                             action),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                    window_.dialogParent);
+    box.setObjectName("saveChangesBox");
+    box.setDefaultButton(QMessageBox::Save);
+    const int answer = box.exec();
+    if (answer == QMessageBox::Save) return save();
+    if (answer != QMessageBox::Discard) return false;
+    // Discarded: no recovery is offered for them at the next start.
+    window_.footReview->waitForRemeasure();
+    if (autosave_) autosave_->setSession(nullptr);
+    autosaving_ = nullptr;
+    if (session_) {
+        const QString path = core::SessionAutosave::pathFor(*session_);
+        try {
+            if (QFileInfo::exists(path)) core::SessionAutosave::discard(path);
+        } catch (const Error& e) {
+            emit message(e.message());
+        }
+    }
+    editedSinceSave_ = false;
+    setModified(false);
+    emit message(tr("Unsaved changes discarded."));
+    return true;
 }
 
 void SessionController::closeSession() {
@@ -178,6 +223,7 @@ bool SessionController::offerRecovery() {
         applyRecoveredEdits(r.edits);
         sessionOpened();
         editedSinceSave_ = true;
+        setModified(true);
         if (autosaveSeconds_ > 0) autosave_->markChanged();
         emit message(tr("Recovered an autosaved session that was never saved; save it to keep it."));
         return true;
@@ -223,6 +269,7 @@ bool SessionController::open(const QString& folder) {
     sessionOpened();
     if (recovered) {
         editedSinceSave_ = true;
+        setModified(true);
         if (autosaveSeconds_ > 0) autosave_->markChanged();  // still unsaved: the files untouched
         emit message(tr("Recovered the autosaved changes; save the session to keep them."));
     }
@@ -290,18 +337,15 @@ void SessionController::openWithDialog() {
     if (!dir.isEmpty()) open(dir);
 }
 
-void SessionController::save() {
-    if (session_ && !session_->folder().isEmpty()) {
-        saveTo(session_->folder());
-        return;
-    }
-    saveAs();
+bool SessionController::save() {
+    if (session_ && !session_->folder().isEmpty()) return saveTo(session_->folder());
+    return saveAs();
 }
 
-void SessionController::saveAs() {
+bool SessionController::saveAs() {
     const QString dir =
         QFileDialog::getExistingDirectory(window_.dialogParent, tr("Save session in folder"));
-    if (!dir.isEmpty()) saveTo(dir);
+    return !dir.isEmpty() && saveTo(dir);
 }
 
 void SessionController::saveReview(const QString& folder) {

@@ -47,7 +47,8 @@ class SessionController : public QObject {
     using RecoveryPrompt =
         std::function<RecoveryChoice(const QString& folder, const QString& autosavedUtc)>;
 
-    /// Autosaves `autosaveSeconds` after an edit (0: never).
+    /// Autosaves `autosaveSeconds` after an edit (0: never; the preferences' default is 1 s, so
+    /// that a crash a second after an edit loses nothing: issue 20, item 2).
     SessionController(Window window, int autosaveSeconds, QObject* parent = nullptr);
     ~SessionController() override;
 
@@ -63,10 +64,20 @@ class SessionController : public QObject {
     bool saveTo(const QString& folder);
     /// File > Open session...: a folder dialog, then open().
     void openWithDialog();
-    /// File > Save session: in place when the session has a folder, else as saveAs().
-    void save();
-    /// File > Save session as...: a folder dialog, then saveTo().
-    void saveAs();
+    /// File > Save session: in place when the session has a folder, else as saveAs(). Returns
+    /// whether it saved.
+    bool save();
+    /// File > Save session as...: a folder dialog, then saveTo(). Returns whether it saved.
+    bool saveAs();
+    /// Edits not saved yet (the window's title shows "*"): an edit since the session was opened
+    /// or saved, or an edit of a review never saved (issue 20, item 2).
+    bool isModified() const { return modified_; }
+    /// Before what would drop unsaved edits (quit, open, another workflow, a new session):
+    /// "Save changes?" with Save, Discard and Cancel when isModified(). Returns true when the
+    /// caller may go on (saved, discarded: the autosave removed, or nothing to save), false on
+    /// Cancel or a failed save. `action` names what follows (e.g. "quitting"). Tests answer the
+    /// message box (QApplication::activeModalWidget()).
+    bool maybeSave(const QString& action);
     /// No session open (File > New session, another workflow): the pipeline is rebuilt with
     /// its default options and nothing is autosaved.
     void closeSession();
@@ -96,8 +107,11 @@ class SessionController : public QObject {
     void recentSessionsChanged();
     /// For the log.
     void message(const QString& text);
+    /// isModified() changed.
+    void modifiedChanged(bool modified);
 
   private:
+    void setModified(bool modified);
     void createAutosave(int seconds);
     /// The open session's edits beside session.json, as the autosave keeps them: "foot"
     /// {"landmarks", "measurements"} (the objects Save writes), "wound" {"exudate_score",
@@ -120,6 +134,7 @@ class SessionController : public QObject {
     int autosaveSeconds_ = 30;
     bool recoverOnOpen_ = false;    ///< offerRecovery() chose to recover the session being opened
     bool editedSinceSave_ = false;  ///< an edit of the open session since it was opened or saved
+    bool modified_ = false;         ///< isModified()
 };
 
 }  // namespace pedis::app

@@ -25,7 +25,8 @@ namespace pedis::app {
 class PreferencesDialog : public QDialog {
     Q_OBJECT
   public:
-    static constexpr int kDefaultAutosaveSeconds = 30;
+    /// 1 s: a crash (kill -9) a second after an edit loses nothing (issue 20, item 2).
+    static constexpr int kDefaultAutosaveSeconds = 1;
     /// The autosave interval in the settings, s (0 = off).
     static int autosaveSeconds(QSettings& settings);
 
