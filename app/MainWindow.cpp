@@ -19,6 +19,8 @@
 #include <QPrinter>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStandardPaths>
@@ -83,6 +85,24 @@ namespace pedis::app {
 namespace {
 
 /// A change of a stage's options (the form's "Apply and re-run"), undoable.
+/// `content` in a frameless scroll area that it fills: the dock's minimum size no longer adds
+/// the content's, so that the window fits a 1366x768 screen (issue 20, item 3).
+QWidget* scrolled(QWidget* content, QWidget* parent) {
+    auto* area = new QScrollArea(parent);
+    area->setObjectName(content->objectName() + QStringLiteral("Scroll"));
+    area->setFrameShape(QFrame::NoFrame);
+    area->setWidgetResizable(true);
+    area->setWidget(content);
+    return area;
+}
+
+/// The docks and toolbars that only one workflow uses (issue 20, items 3 and 9), by object name.
+const QStringList kFootOnly{"measurementsDock", "segmentationDock", "previewsDock", "viewItemsBar"};
+const QStringList kWoundOnly{"woundPhotoDock", "woundMeasurementsDock"};
+/// The Workflow menu's foot-rig entries (AcquisitionController), hidden in the wound workflow.
+const QStringList kFootOnlyActions{"actionNewVisit", "actionPreviews", "actionCalibrate",
+                                   "actionCapture"};
+
 class OptionsCommand : public QUndoCommand {
   public:
     OptionsCommand(MainWindow* w, QString stage, QVariantMap before, QVariantMap after)
@@ -127,13 +147,64 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     statusBar()->addPermanentWidget(cancelButton_);
     connect(cancelButton_, &QPushButton::clicked, this, [this] { pipeline_->cancel(); });
 
+    connect(sessions_, &SessionController::modifiedChanged, this, &QWidget::setWindowModified);
+    connect(sessions_, &SessionController::openSessionChanged, this, [this] { updateTitle(); });
+    updateTitle();
+
     QSettings settings;
-    setWorkflow(settings.value("workflow", "foot").toString());
-    resize(1200, 800);
+    // At first start the window fits the screen (1366x768 included; issue 20, item 3).
+    QSize size(1200, 800);
+    if (const QScreen* screen = QGuiApplication::primaryScreen())
+        size = size.boundedTo(screen->availableGeometry().size() * 0.95);
+    resize(size);
     restoreGeometry(settings.value("window/geometry").toByteArray());
-    restoreState(settings.value("window/state").toByteArray());
+    setWorkflow(settings.value("workflow", "foot").toString());  // its docks (showWorkflowLayout)
     refreshRecentMenu();
     statusLabel_->setText(tr("Open a mesh or a session to begin."));
+}
+
+void MainWindow::updateTitle() {
+    // "<session> - Pedis*" while there are unsaved edits (issue 20, item 2; "[*]" is Qt's
+    // placeholder for isWindowModified()).
+    const QString folder = sessions_->folder();
+    setWindowTitle(folder.isEmpty() ? tr("Pedis") + QStringLiteral("[*]")
+                                    : tr("%1 - Pedis").arg(QFileInfo(folder).fileName()) +
+                                          QStringLiteral("[*]"));
+    setWindowModified(sessions_->isModified());
+}
+
+bool MainWindow::maybeSave(const QString& question) { return sessions_->maybeSave(question); }
+
+void MainWindow::showWorkflowLayout(const QString& previous) {
+    QSettings settings;
+    if (!previous.isEmpty()) settings.setValue("window/state/" + previous, saveState());
+    const bool wound = workflow_ == QLatin1String("wound");
+    const QStringList& other = wound ? kFootOnly : kWoundOnly;
+    const QStringList& own = wound ? kWoundOnly : kFootOnly;
+    const QByteArray state = settings.value("window/state/" + workflow_).toByteArray();
+    if (state.isEmpty() || !restoreState(state)) {
+        // The workflow's first start: its own docks shown, the 3D view the largest area.
+        for (const QString& name : own)
+            if (auto* w = findChild<QWidget*>(name, Qt::FindDirectChildrenOnly)) w->show();
+        auto* stages = findChild<QDockWidget*>("stagesDock");
+        auto* log = findChild<QDockWidget*>("logDock");
+        auto* right = findChild<QDockWidget*>(wound ? "woundPhotoDock" : "measurementsDock");
+        if (stages && right) resizeDocks({stages, right}, {240, wound ? 420 : 330}, Qt::Horizontal);
+        if (log) resizeDocks({log}, {110}, Qt::Vertical);
+        // The workflow's table in front, unless the user has the records there.
+        auto* records = findChild<QDockWidget*>("recordsDock");
+        auto* table = findChild<QDockWidget*>(wound ? "woundMeasurementsDock" : "measurementsDock");
+        if (table && (!records || records->visibleRegion().isEmpty())) table->raise();
+    }
+    // The other workflow's docks, toolbars and menu entries do nothing here (item 9).
+    for (const QString& name : other)
+        if (auto* w = findChild<QWidget*>(name, Qt::FindDirectChildrenOnly)) w->hide();
+    for (QDockWidget* dock : findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly))
+        dock->toggleViewAction()->setVisible(!other.contains(dock->objectName()));
+    for (const QString& name : kFootOnlyActions)
+        if (auto* a = findChild<QAction*>(name)) a->setVisible(!wound);
+    if (auto* rigs = findChild<QMenu*>("rigMenu")) rigs->menuAction()->setVisible(!wound);
+    if (auto* items = findChild<QMenu*>("items3dMenu")) items->menuAction()->setVisible(!wound);
 }
 
 MainWindow::~MainWindow() {
@@ -172,20 +243,22 @@ void MainWindow::buildDocks() {
     records_ = new RecordsPage(this);
     auto* recordsDock = new QDockWidget(tr("Records"), this);
     recordsDock->setObjectName("recordsDock");
-    recordsDock->setWidget(records_);
+    recordsDock->setWidget(scrolled(records_, recordsDock));
     addDockWidget(Qt::RightDockWidgetArea, recordsDock);
     tabifyDockWidget(tableDock, recordsDock);
     segmentation_ = new widgets::SegmentationView(this);
     auto* segmentationDock = new QDockWidget(tr("Segmentation"), this);
     segmentationDock->setObjectName("segmentationDock");
-    segmentationDock->setWidget(segmentation_);
+    segmentationDock->setWidget(scrolled(segmentation_, segmentationDock));
     addDockWidget(Qt::RightDockWidgetArea, segmentationDock);
     tabifyDockWidget(tableDock, segmentationDock);
     tableDock->raise();
     connect(recordsDock, &QDockWidget::visibilityChanged, records_, [this](bool shown) {
         if (shown) records_->ensureConnectedInBackground();
     });
-    connect(records_, &RecordsPage::openSessionRequested, this, [this](const QString& f) { openSession(f); });
+    connect(records_, &RecordsPage::openSessionRequested, this, [this](const QString& f) {
+        if (maybeSave(tr("Save the changes before opening another session?"))) openSession(f);
+    });
     connect(records_, &RecordsPage::message, this, &MainWindow::log);
     review_ = new FootReviewController(view_, table_, undo_, this);
     connect(review_, &FootReviewController::message, this, [this](const QString& text) {
@@ -199,13 +272,17 @@ void MainWindow::buildDocks() {
     auto* woundPanel = new widgets::WoundReviewPanel(this);
     auto* woundDock = new QDockWidget(tr("Wound photo"), this);
     woundDock->setObjectName("woundPhotoDock");
-    woundDock->setWidget(woundPanel);
+    woundDock->setWidget(scrolled(woundPanel, woundDock));
     addDockWidget(Qt::RightDockWidgetArea, woundDock);
     auto* woundTable = new widgets::WoundMeasurementsPanel(this);
     auto* woundTableDock = new QDockWidget(tr("Wound measurements"), this);
     woundTableDock->setObjectName("woundMeasurementsDock");
-    woundTableDock->setWidget(woundTable);
+    woundTableDock->setWidget(scrolled(woundTable, woundTableDock));
     addDockWidget(Qt::RightDockWidgetArea, woundTableDock);
+    // With the foot table and the records: one tab group, so that the window's minimum height
+    // holds one dock's in the right area (issue 20, item 3); the photo has its own.
+    tabifyDockWidget(tableDock, woundTableDock);
+    tableDock->raise();
     wound_ = new WoundReviewController(woundPanel, woundTable, view_, undo_, this);
 
     // The open session (it keeps the exudate score in session.json and autosaves every edit).
@@ -229,7 +306,12 @@ void MainWindow::buildDocks() {
             [this](const QString& folder) { acquisition_->refreshCalibrationStatus(folder); });
     connect(sessions_, &SessionController::recentSessionsChanged, this, &MainWindow::refreshRecentMenu);
     reports_ = new ReportController(this, view_, sessions_, records_, this);
-    connect(reports_, &ReportController::message, this, &MainWindow::log);
+    connect(reports_, &ReportController::message, this, [this](const QString& text) {
+        statusLabel_->setText(text);
+        log(text);
+    });
+    reports_->setReviews(review_, wound_, [this] { return pipeline_.get(); },
+                         [this] { return pipelineId_; });
 
     connect(wound_, &WoundReviewController::message, this, [this](const QString& text) {
         statusLabel_->setText(text);
@@ -247,18 +329,25 @@ void MainWindow::buildDocks() {
 void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->setObjectName("fileMenu");
+    // What would drop unsaved edits asks first (issue 20, item 2).
     file->addAction(tr("&New session"), QKeySequence::New, this, [this] {
+        if (!maybeSave(tr("Save the changes before starting a new session?"))) return;
         sessions_->closeSession();
         log(tr("New session"));
     });
-    file->addAction(tr("&Open session..."), QKeySequence::Open, sessions_, &SessionController::openWithDialog);
+    file->addAction(tr("&Open session..."), QKeySequence::Open, this, [this] {
+        if (maybeSave(tr("Save the changes before opening another session?")))
+            sessions_->openWithDialog();
+    });
     file->addAction(tr("Open &mesh..."), this, [this] {
+        if (!maybeSave(tr("Save the changes before opening a mesh?"))) return;
         const QString path = QFileDialog::getOpenFileName(this, tr("Open mesh"), {},
                                                           tr("Meshes (*.stl *.ply *.obj)"));
         if (!path.isEmpty()) openMesh(path);
+    })->setObjectName("actionOpenMesh");
+    file->addAction(tr("&Import wound photos..."), QKeySequence(Qt::CTRL | Qt::Key_I), this, [this] {
+        if (maybeSave(tr("Save the changes before importing wound photos?"))) importWoundPhotos();
     });
-    file->addAction(tr("&Import wound photos..."), QKeySequence(Qt::CTRL | Qt::Key_I), this,
-                    [this] { importWoundPhotos(); });
     recentMenu_ = file->addMenu(tr("Recent sessions"));
     file->addSeparator();
     file->addAction(tr("&Save session"), QKeySequence::Save, sessions_, &SessionController::save);
@@ -288,7 +377,7 @@ void MainWindow::buildMenus() {
                               if (!path.isEmpty()) exportMeasurements(path);
                           });
     file->addSeparator();
-    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close)->setObjectName("actionQuit");
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     edit->setObjectName("editMenu");
@@ -309,7 +398,15 @@ void MainWindow::buildMenus() {
         a->setData(w.id);
         a->setToolTip(w.description);
         workflowGroup_->addAction(a);
-        connect(a, &QAction::triggered, this, [this, id = w.id] { setWorkflow(id); });
+        connect(a, &QAction::triggered, this, [this, id = w.id] {
+            if (id == workflow_ ||
+                maybeSave(tr("Save the changes before switching to another workflow?"))) {
+                setWorkflow(id);
+                return;
+            }
+            for (QAction* other : workflowGroup_->actions())  // cancelled: the menu says so
+                other->setChecked(other->data().toString() == workflow_);
+        });
     }
     acquisition_ = new AcquisitionController(
         this, wf, [this] { return sessions_->folder(); },
@@ -349,6 +446,7 @@ void MainWindow::buildMenus() {
     // The foot review's 3D items (issue #6, part 6), in the View menu and a toolbar: each camera's
     // cloud (one colour each), the fused clouds, the meshes, and either foot.
     QMenu* items3d = viewMenu->addMenu(tr("3D &items"));
+    items3d->setObjectName("items3dMenu");
     QToolBar* itemsBar = addToolBar(tr("3D items"));
     itemsBar->setObjectName("viewItemsBar");
     const struct {
@@ -404,15 +502,19 @@ void MainWindow::buildMenus() {
 void MainWindow::setWorkflow(const QString& id) {
     const auto all = workflows::workflows();
     const bool known = std::any_of(all.begin(), all.end(), [&](const auto& w) { return w.id == id; });
+    const QString previous = workflow_;
     workflow_ = known ? id : QStringLiteral("foot");
     pipelineId_ = workflow_;  // foot: the RGB-D capture pipeline; wound: the wound pipeline
     for (QAction* a : workflowGroup_->actions()) a->setChecked(a->data().toString() == workflow_);
     QSettings().setValue("workflow", workflow_);
+    if (previous != workflow_) showWorkflowLayout(previous);
     sessions_->closeSession();  // no session: the workflow's pipeline with its default options
 }
 
 void MainWindow::showSessionKind(const QString& kind) {
+    const QString previous = workflow_;
     workflow_ = kind == "wound" ? QStringLiteral("wound") : QStringLiteral("foot");
+    if (previous != workflow_) showWorkflowLayout(previous);
     pipelineId_ = workflows::pipelineForSessionKind(kind);
     for (QAction* a : workflowGroup_->actions()) a->setChecked(a->data().toString() == workflow_);
     rebuildPipeline();
@@ -864,8 +966,10 @@ void MainWindow::refreshRecentMenu() {
     recentMenu_->clear();
     const QStringList list = recentSessions();
     for (const QString& folder : list)
-        recentMenu_->addAction(QDir::toNativeSeparators(folder), this,
-                               [this, folder] { openSession(folder); });
+        recentMenu_->addAction(QDir::toNativeSeparators(folder), this, [this, folder] {
+            if (maybeSave(tr("Save the changes before opening another session?")))
+                openSession(folder);
+        });
     recentMenu_->setEnabled(!list.isEmpty());
 }
 
@@ -893,9 +997,17 @@ void MainWindow::chooseLanguage(const QString& code) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    // Unsaved edits (a run going on or not): Save, Discard or Cancel (issue 20, item 2).
+    if (!maybeSave(pipeline_->isRunning()
+                       ? tr("A pipeline is running. Save the changes before quitting? The run is "
+                            "stopped.")
+                       : tr("Save the changes before quitting?"))) {
+        event->ignore();
+        return;
+    }
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
-    settings.setValue("window/state", saveState());
+    settings.setValue("window/state/" + workflow_, saveState());  // per workflow
     pipeline_->cancel();
     event->accept();
 }

@@ -129,10 +129,23 @@ public:
     /// The segmentation overlays dock (colour rig: HSI silhouettes; RGB-D rig: IR masks).
     widgets::SegmentationView* segmentation() const { return segmentation_; }
 
+    /// "Save changes?" (Save, Discard, Cancel) when there are unsaved edits: before quitting,
+    /// opening another session or a mesh, switching workflow (SessionController::maybeSave).
+    /// Returns whether to go on.
+    bool maybeSave(const QString& question);
+
   protected:
+    /// Asks to save unsaved edits (Cancel keeps the window open); saves the window's layout
+    /// for the current workflow.
     void closeEvent(QCloseEvent* event) override;
 
 private:
+    /// "<session> - Pedis" with the modified flag (issue 20, item 2).
+    void updateTitle();
+    /// The current workflow's docks, toolbars and menu entries (the other's hidden), in the
+    /// layout saved for it (QSettings "window/state/<workflow>"), after saving `previous`'s
+    /// ("" at start). Issue 20, items 3 and 9.
+    void showWorkflowLayout(const QString& previous);
     void buildMenus();
     void buildDocks();
     void rebuildPipeline();

@@ -8,15 +8,29 @@
 #include <QPrinter>
 #include <QWidget>
 
+#include <cmath>
+
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include <QJsonArray>
+#include <QJsonDocument>
+
+#include "FootReviewController.h"
 #include "ImageConvert.h"
 #include "SessionController.h"
 #include "VtkView.h"
+#include "WoundReviewController.h"
 #include "core/Error.h"
+#include "core/Pipeline.h"
+#include "core/SessionFiles.h"
+#include "measurement/FootReview.h"
+#include "measurement/MeasurementDefinitions.h"
+#include "wound/WoundData.h"
+#include "wound/WoundReview.h"
+#include "workflows/StageIds.h"
 #include "io/export/SessionRecord.h"
 #include "records/RecordsDb.h"
 #include "records/RecordsPage.h"
@@ -47,7 +61,104 @@ report::ReportFollowUps recordsFollowUps(RecordsPage* records, const core::Sessi
     return {};
 }
 
+/// The patient and visit of session.json (as exports::loadSessionRecord reads them).
+exports::PatientInfo patientOf(const QJsonObject& s) {
+    const QJsonObject patient = s.value("patient").toObject(), visit = s.value("visit").toObject();
+    return {s.value("patient_id").toString(), s.value("visit_id").toString(),
+            patient.value("name").toString(), patient.value("birth_date").toString(),
+            patient.value("sex").toString(), visit.value("date").toString()};
+}
+
+/// Rows of `group` from `values` (keys of `table`), in the table's order; those differing from
+/// `automatic` (by more than the shown resolution's tenth) go into `edited` as "group/key".
+void addRows(exports::SessionRecord& r, const QString& group, const QJsonObject& values,
+             const QJsonObject& automatic, const QList<measurement::MeasurementDefinition>& table,
+             QSet<QString>& edited) {
+    for (const auto& d : table) {
+        if (!values.value(d.key).isDouble()) continue;
+        const double v = values.value(d.key).toDouble();
+        r.rows.append(exports::MeasurementRow{group, d, v});
+        const QJsonValue a = automatic.value(d.key);
+        if (!a.isDouble() || std::abs(a.toDouble() - v) > 0.1 * std::pow(10.0, -d.decimals))
+            edited.insert(group + QLatin1Char('/') + d.key);
+    }
+}
+
 }  // namespace
+
+void ReportController::setReviews(FootReviewController* foot, const WoundReviewController* wound,
+                                  std::function<core::Pipeline*()> pipeline,
+                                  std::function<QString()> pipelineId) {
+    foot_ = foot;
+    wound_ = wound;
+    pipeline_ = std::move(pipeline);
+    pipelineId_ = std::move(pipelineId);
+}
+
+exports::SessionRecord ReportController::currentRecord(report::ReportOptions& o) const {
+    const core::Session* session = sessions_->session();
+    const bool saved = session && !session->folder().isEmpty();
+    const bool woundShown = pipelineId_ && pipelineId_() == QLatin1String(workflows::ids::kWoundPipeline);
+    const bool footShown = !woundShown && foot_ && !foot_->feet().isEmpty();
+    const bool woundMeasured = woundShown && wound_ && wound_->result();
+    if (!footShown && !woundMeasured) {
+        // Nothing measured on screen (the pipeline not run): the session's saved results.
+        if (!saved)
+            throw Error(tr("Nothing to report yet: open a session or a mesh and run its pipeline "
+                           "(Pipeline > Run)."));
+        if (!core::files::holdsResults(core::files::resultsFolderOf(session->folder())))
+            throw Error(tr("The session has no results yet: run its pipeline (Pipeline > Run), "
+                           "then make the report."));
+        return exports::loadSessionRecord(session->folder());
+    }
+    exports::SessionRecord r;
+    if (session) {
+        r.folder = session->folder();
+        r.kind = session->kind();
+        r.sessionId = session->id();
+        r.patient = patientOf(session->json());
+    }
+    if (footShown) {
+        if (r.kind.isEmpty() || r.kind == QLatin1String("wound"))
+            r.kind = pipelineId_ && pipelineId_() == QLatin1String("foot-mesh") ? QStringLiteral("mesh")
+                                                                               : QStringLiteral("foot-rgbd");
+        // The values on screen: a reviewed foot's reported values (core::files::reportedFootValues,
+        // as Save writes them), against the pipeline's.
+        for (const QString side : {QStringLiteral("left"), QStringLiteral("right")}) {
+            if (!foot_->feet().contains(side)) continue;
+            const measurement::FootReview& review = foot_->feet()[side];
+            addRows(r, side, core::files::reportedFootValues(measurement::reviewFootJson(review)),
+                    measurement::toJson(review.automatic), measurement::footMeasurementDefinitions(), o.editedRows);
+            if (const auto mesh = foot_->mesh(side)) o.meshes.push_back(mesh->mesh);
+        }
+        return r;
+    }
+    r.kind = QStringLiteral("wound");
+    const wound::WoundMeasurements& m = wound_->result()->measurements;
+    if (!m.metric)
+        r.notes << QStringLiteral("Relative shape only: no metric scale (%1). No value in mm, "
+                                  "cm2 or cm3 is given.")
+                       .arg(m.message);
+    QJsonObject automatic;
+    if (pipeline_)
+        if (const auto a = std::dynamic_pointer_cast<const wound::WoundMeasurements>(
+                pipeline_()->result(workflows::ids::kMeasure)))
+            automatic = a->toJson();
+    addRows(r, QStringLiteral("wound"), m.toJson(), automatic,
+            measurement::woundMeasurementDefinitions(), o.editedRows);
+    if (session) {
+        const QJsonArray photos = session->json().value("capture").toObject().value("photos").toArray();
+        if (!photos.isEmpty() && saved) {
+            const QJsonValue p = photos.first();
+            const QString file = p.isObject() ? p.toObject().value("file").toString() : p.toString();
+            if (!file.isEmpty() && QDir(session->folder()).exists(file))
+                r.photo = QDir(session->folder()).absoluteFilePath(file);
+        }
+    }
+    if (!wound_->mask().isNull()) o.outlineMask = widgets::fromQImage(wound_->mask(), 1);
+    if (const auto mesh = wound_->mesh()) o.meshes.push_back(mesh->mesh);
+    return r;
+}
 
 ReportController::ReportController(QWidget* dialogParent, widgets::VtkView* view,
                                    const SessionController* sessions, RecordsPage* records,
@@ -80,20 +191,25 @@ QImage ReportController::viewSnapshot(const std::vector<geometry::TriangleMesh>&
 
 QString ReportController::writeReport(const QString& pdfPath, bool anonymise) {
     const core::Session* session = sessions_->session();
-    if (!session || session->folder().isEmpty())
-        return tr("Open or save a session first: the report is of a visit's session.");
     const report::SnapshotFunction snapshot = [this](const auto& meshes, const report::SnapshotView& v, int, int) {
         return widgets::fromQImage(viewSnapshot(meshes, v.direction, v.up), 4);
     };
     try {
+        if (foot_) foot_->waitForRemeasure();  // the last drag's values
         report::ReportOptions o;
         o.anonymise = anonymise;
         o.overwrite = true;  // the file dialog already asked before replacing a file
-        const report::ReportFollowUps f =
-            recordsFollowUps(records_, *session, [this](const QString& m) { emit message(m); });
-        o.followUps = f.series;
-        o.followUpAsTable = f.asTable;
-        report::writeVisitReport(exports::loadSessionRecord(session->folder()), o, snapshot, pdfPath);
+        const exports::SessionRecord record = currentRecord(o);
+        if (session && !session->folder().isEmpty()) {
+            const report::ReportFollowUps f =
+                recordsFollowUps(records_, *session, [this](const QString& m) { emit message(m); });
+            o.followUps = f.series;
+            o.followUpAsTable = f.asTable;
+        }
+        report::writeVisitReport(record, o, snapshot, pdfPath);
+        if (sessions_->isModified())
+            emit message(tr("The report shows the review on screen, with its unsaved changes; the "
+                            "session's files are unchanged until you save."));
     } catch (const Error& e) {
         return e.message();
     }
@@ -102,18 +218,19 @@ QString ReportController::writeReport(const QString& pdfPath, bool anonymise) {
 
 QString ReportController::printReportTo(QPrinter& printer) {
     const core::Session* session = sessions_->session();
-    if (!session || session->folder().isEmpty())
-        return tr("Open or save a session first: the report is of a visit's session.");
     try {
-        const exports::SessionRecord record = exports::loadSessionRecord(session->folder());
+        if (foot_) foot_->waitForRemeasure();
+        report::ReportOptions o;
+        const exports::SessionRecord record = currentRecord(o);
         const report::SnapshotFunction snapshot = [this](const auto& meshes, const report::SnapshotView& v, int, int) {
             return widgets::fromQImage(viewSnapshot(meshes, v.direction, v.up), 4);
         };
-        report::ReportOptions o;
-        const report::ReportFollowUps f =
-            recordsFollowUps(records_, *session, [this](const QString& m) { emit message(m); });
-        o.followUps = f.series;
-        o.followUpAsTable = f.asTable;
+        if (session && !session->folder().isEmpty()) {
+            const report::ReportFollowUps f =
+                recordsFollowUps(records_, *session, [this](const QString& m) { emit message(m); });
+            o.followUps = f.series;
+            o.followUpAsTable = f.asTable;
+        }
         report::paintVisitReport(printer, record, o, snapshot);
         emit message(printer.outputFormat() == QPrinter::PdfFormat
                          ? tr("Report printed to %1").arg(QDir::toNativeSeparators(printer.outputFileName()))
@@ -134,10 +251,11 @@ void ReportController::reportAsPdf() {
 }
 
 void ReportController::printReport() {
-    const core::Session* session = sessions_->session();
-    if (!session || session->folder().isEmpty()) {
-        QMessageBox::warning(dialogParent_, tr("Print report"),
-                             tr("Open or save a session first: the report is of a visit's session."));
+    try {
+        report::ReportOptions o;
+        currentRecord(o);  // something to print, before the print dialog
+    } catch (const Error& e) {
+        QMessageBox::warning(dialogParent_, tr("Print report"), e.message());
         return;
     }
     QPrinter printer(QPrinter::HighResolution);

@@ -11,18 +11,27 @@
 #include <vector>
 
 #include "geometry/Mesh.h"
+#include "io/export/SessionRecord.h"
 
 class QPrinter;
 class QWidget;
 
+namespace pedis::core {
+class Pipeline;
+}
+namespace pedis::report {
+struct ReportOptions;
+}
 namespace pedis::widgets {
 class VtkView;
 }
 
 namespace pedis::app {
 
+class FootReviewController;
 class RecordsPage;
 class SessionController;
+class WoundReviewController;
 
 class ReportController : public QObject {
     Q_OBJECT
@@ -31,8 +40,21 @@ class ReportController : public QObject {
     ReportController(QWidget* dialogParent, widgets::VtkView* view, const SessionController* sessions,
                      RecordsPage* records, QObject* parent = nullptr);
 
-    /// Writes the open session's visit report to `pdfPath` (replacing it: the file dialog asked).
-    /// Returns "" or, when there is no session or no results, what to do.
+    /// The reviews whose state on screen the report takes (issue 20, item 1), the current
+    /// pipeline (the automatic results, to mark the edited values) and its id.
+    void setReviews(FootReviewController* foot, const WoundReviewController* wound,
+                    std::function<core::Pipeline*()> pipeline, std::function<QString()> pipelineId);
+
+    /// The report's record as on screen: the open session's patient and visit with the review's
+    /// current values (moved landmarks, typed values, the edited outline), saved or not; fills
+    /// `options` with the in-memory meshes and outline and the rows that differ from the
+    /// pipeline's result. Without a measured review: the session's saved results. Throws
+    /// pedis::Error saying what to do when there is nothing to report.
+    exports::SessionRecord currentRecord(report::ReportOptions& options) const;
+
+    /// Writes the visit report of what is on screen to `pdfPath` (replacing it: the file dialog
+    /// asked); an unsaved session's report is of its in-memory review (said in the log and the
+    /// status bar). Returns "" or, when there is nothing to report, what to do.
     QString writeReport(const QString& pdfPath, bool anonymise = false);
     /// Prints the open session's report on `printer`. Returns "" or why not.
     QString printReportTo(QPrinter& printer);
@@ -59,6 +81,10 @@ class ReportController : public QObject {
     const SessionController* sessions_;
     RecordsPage* records_;
     std::function<bool(QPrinter&)> printSetup_;
+    FootReviewController* foot_ = nullptr;
+    const WoundReviewController* wound_ = nullptr;
+    std::function<core::Pipeline*()> pipeline_;
+    std::function<QString()> pipelineId_;
 };
 
 }  // namespace pedis::app

@@ -129,17 +129,17 @@ void SessionController::noteEdit() {
     if (autosaveSeconds_ > 0) autosave_->markChanged();
 }
 
-bool SessionController::maybeSave(const QString& action) {
+bool SessionController::maybeSave(const QString& question) {
     if (!modified_) return true;
-    QMessageBox box(QMessageBox::Warning, tr("Save changes?"),
-                    tr("The session has changes that are not saved (%1).\n\nSave them before %2?")
-                        .arg(session_ && !session_->folder().isEmpty()
-                                 ? QDir::toNativeSeparators(session_->folder())
-                                 : tr("never saved"),
-                             action),
+    QMessageBox box(QMessageBox::Warning, tr("Save changes?"), question,
                     QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
                     window_.dialogParent);
     box.setObjectName("saveChangesBox");
+    box.setInformativeText(
+        session_ && !session_->folder().isEmpty()
+            ? tr("The session in %1 has changes that are not saved. Discard loses them.")
+                  .arg(QDir::toNativeSeparators(session_->folder()))
+            : tr("The review on screen was never saved. Discard loses it."));
     box.setDefaultButton(QMessageBox::Save);
     const int answer = box.exec();
     if (answer == QMessageBox::Save) return save();

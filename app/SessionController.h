@@ -75,9 +75,10 @@ class SessionController : public QObject {
     /// Before what would drop unsaved edits (quit, open, another workflow, a new session):
     /// "Save changes?" with Save, Discard and Cancel when isModified(). Returns true when the
     /// caller may go on (saved, discarded: the autosave removed, or nothing to save), false on
-    /// Cancel or a failed save. `action` names what follows (e.g. "quitting"). Tests answer the
-    /// message box (QApplication::activeModalWidget()).
-    bool maybeSave(const QString& action);
+    /// Cancel or a failed save. `question` says what follows ("Save the changes before
+    /// quitting?"). Tests answer the message box (QApplication::activeModalWidget(), object
+    /// name "saveChangesBox").
+    bool maybeSave(const QString& question);
     /// No session open (File > New session, another workflow): the pipeline is rebuilt with
     /// its default options and nothing is autosaved.
     void closeSession();

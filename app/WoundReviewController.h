@@ -64,6 +64,8 @@ class WoundReviewController : public QObject {
     void restoreEdits(const QJsonObject& edits);
 
     bool hasWound() const { return remeasurer_ != nullptr; }
+    /// The wound mesh reviewed (camera_1 frame, mm); null before the pipeline delivered it.
+    std::shared_ptr<const geometry::MeshData> mesh() const { return mesh_; }
     bool isEdited() const;
     QImage mask() const { return mask_; }
     QImage automaticMask() const { return automatic_; }

@@ -114,11 +114,12 @@ void drawHeader(Layout& l, QPainter& p, const exports::SessionRecord& r) {
     l.skip(l.px(3));
 }
 
-void drawSnapshots(Layout& l, QPainter& p, const exports::SessionRecord& r, const SnapshotFunction& snapshot,
-                   ReportSummary& summary) {
-    if (r.meshFiles.isEmpty() || !snapshot) return;
-    std::vector<geometry::TriangleMesh> meshes;
-    for (const QString& f : r.meshFiles) meshes.push_back(io::readMesh(f));
+void drawSnapshots(Layout& l, QPainter& p, const exports::SessionRecord& r, const ReportOptions& o,
+                   const SnapshotFunction& snapshot, ReportSummary& summary) {
+    if ((r.meshFiles.isEmpty() && o.meshes.empty()) || !snapshot) return;
+    std::vector<geometry::TriangleMesh> meshes = o.meshes;  // the review in memory, else the files
+    if (meshes.empty())
+        for (const QString& f : r.meshFiles) meshes.push_back(io::readMesh(f));
     const QList<SnapshotView> views = snapshotViews(r);
     const int gap = l.px(3);
     const int w = (l.width() - gap * (int(views.size()) - 1)) / int(views.size());
@@ -142,7 +143,8 @@ void drawSnapshots(Layout& l, QPainter& p, const exports::SessionRecord& r, cons
     l.skip(h + l.px(8));
 }
 
-void drawTable(Layout& l, QPainter& p, const exports::SessionRecord& r, ReportSummary& summary) {
+void drawTable(Layout& l, QPainter& p, const exports::SessionRecord& r, const ReportOptions& o,
+               ReportSummary& summary) {
     l.text(QStringLiteral("Measurements"), 12, true);
     l.skip(l.px(1));
     for (const QString& note : r.notes) l.text(note, 10, false);
@@ -180,7 +182,11 @@ void drawTable(Layout& l, QPainter& p, const exports::SessionRecord& r, ReportSu
         for (const QString& g : groups) {
             QString v = QStringLiteral("-");
             for (const auto& row : r.rows)
-                if (row.group == g && row.definition.key == d.key) v = measurement::formatMeasurementValue(row.value, d);
+                if (row.group == g && row.definition.key == d.key) {
+                    v = measurement::formatMeasurementValue(row.value, d);
+                    if (o.editedRows.contains(g + QLatin1Char('/') + d.key))
+                        v += QStringLiteral(" (edited)");
+                }
             cells << v;
         }
         cells << d.unit;
@@ -188,6 +194,11 @@ void drawTable(Layout& l, QPainter& p, const exports::SessionRecord& r, ReportSu
         summary.measurementNames << d.name;
     }
     l.skip(l.px(3));
+    if (!o.editedRows.isEmpty())
+        l.text(QStringLiteral("(edited): the clinician's value, which differs from the pipeline's "
+                              "result (a moved landmark, a typed value or an edited outline)."),
+               9);
+    l.skip(l.px(1));
     l.text(QStringLiteral("Definitions"), 11, true);
     for (const auto& d : defs) {
         const QString loinc = d.loinc.isEmpty() ? QString() : QStringLiteral(" (LOINC %1)").arg(d.loinc);
@@ -204,11 +215,12 @@ void drawTable(Layout& l, QPainter& p, const exports::SessionRecord& r, ReportSu
     l.skip(l.px(4));
 }
 
-void drawWoundImages(Layout& l, QPainter& p, const exports::SessionRecord& r, ReportSummary& summary) {
+void drawWoundImages(Layout& l, QPainter& p, const exports::SessionRecord& r, const ReportOptions& o,
+                     ReportSummary& summary) {
     if (r.photo.isEmpty()) return;
     const io::RgbImage photo = io::readRgbImage(r.photo);
-    io::GrayImage mask;
-    if (!r.outlineMask.isEmpty()) mask = io::readGrayImage(r.outlineMask);
+    io::GrayImage mask = o.outlineMask;  // the edited outline in memory, else the file's
+    if (mask.empty() && !r.outlineMask.isEmpty()) mask = io::readGrayImage(r.outlineMask);
     if (!mask.empty() && (mask.width != photo.width || mask.height != photo.height))
         throw Error(QStringLiteral("the outline '%1' is %2 x %3 px but the photo is %4 x %5 px; draw "
                                    "the outline on the first photo again")
@@ -422,9 +434,9 @@ ReportSummary paintVisitReport(QPagedPaintDevice& device, const exports::Session
         throw Error(QStringLiteral("cannot start painting the report (printer or PDF not ready)"));
     Layout layout(device, painter);
     drawHeader(layout, painter, r);
-    drawSnapshots(layout, painter, r, snapshot, summary);
-    drawTable(layout, painter, r, summary);
-    drawWoundImages(layout, painter, r, summary);
+    drawSnapshots(layout, painter, r, options, snapshot, summary);
+    drawTable(layout, painter, r, options, summary);
+    drawWoundImages(layout, painter, r, options, summary);
     if (options.followUpAsTable)
         drawFollowUpTable(layout, painter, options.followUps, summary);
     else

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <QList>
 #include <QRectF>
+#include <QSet>
 #include <QString>
 #include <functional>
 #include <optional>
@@ -45,6 +46,16 @@ struct ReportOptions {
     /// table (a row per series: its value at each visit date and the change from the first).
     QList<exports::FollowUpSeries> followUps;
     bool followUpAsTable = false;
+    /// The rows ("group/key", e.g. "right/instep_girth") whose value differs from the pipeline's
+    /// result (a moved landmark, a typed value, an edited outline): marked "(edited)" in the
+    /// table, with a note saying so (issue 20, item 1).
+    QSet<QString> editedRows;
+    /// The meshes to draw (mm, the record's frame) instead of reading record.meshFiles: the GUI's
+    /// review in memory (issue 20, item 1).
+    std::vector<geometry::TriangleMesh> meshes;
+    /// The outline (photo 1 px, 255 inside) instead of reading record.outlineMask (the GUI's
+    /// edited outline in memory).
+    io::GrayImage outlineMask;
 };
 
 /// Where a figure landed: page (1-based) and its rectangle as fractions of the page (0-1, from
