@@ -305,6 +305,18 @@ void MainWindow::buildDocks() {
     connect(sessions_, &SessionController::opened, this,
             [this](const QString& folder) { acquisition_->refreshCalibrationStatus(folder); });
     connect(sessions_, &SessionController::recentSessionsChanged, this, &MainWindow::refreshRecentMenu);
+    // The records keep the saved files' values: unsaved edits are saved before an attach
+    // (issue 20, item 1), said in the log.
+    records_->setSaveBeforeAttach([this] {
+        const QString folder = sessions_->folder();
+        const bool measured = !review_->feet().isEmpty() || wound_->result();
+        if (!sessions_->isModified() && !folder.isEmpty() &&
+            (!measured || core::files::holdsResults(core::files::resultsFolderOf(folder))))
+            return true;
+        if (!sessions_->save()) return false;
+        log(tr("The session was saved before attaching it: the records keep the values on screen."));
+        return true;
+    });
     reports_ = new ReportController(this, view_, sessions_, records_, this);
     connect(reports_, &ReportController::message, this, [this](const QString& text) {
         statusLabel_->setText(text);

@@ -25,6 +25,7 @@
 
 #include "FollowUpChart.h"
 #include "core/Error.h"
+#include "core/SessionFiles.h"
 #include "measurement/MeasurementDefinitions.h"
 #include "records/SessionImport.h"
 
@@ -326,11 +327,19 @@ QString RecordsPage::addNote(const QString& text) {
 }
 
 QString RecordsPage::attachOpenSession(const QString& site) {
-    if (openSession_.isEmpty())
-        return fail(tr("Attach session"), tr("open or save a session first"));
     const QString visit = currentVisitId();
     if (!db_ || visit.isEmpty())
         return fail(tr("Attach session"), tr("select the visit the session belongs to"));
+    // What is on screen is what the records keep: unsaved edits are saved first.
+    if (saveBeforeAttach_ && !saveBeforeAttach_())
+        return fail(tr("Attach session"),
+                    tr("the session was not saved; save it to attach the values on screen"));
+    if (openSession_.isEmpty())
+        return fail(tr("Attach session"), tr("open or save a session first"));
+    if (!core::files::holdsResults(core::files::resultsFolderOf(openSession_)))
+        return fail(tr("Attach session"),
+                    tr("the session has no measurements yet: run its pipeline (Pipeline > Run) "
+                       "and save the session, then attach it"));
     try {
         // Results written by `pedis-cli run --out SESSION/results` or saved into the session
         // (readSessionResults takes the session's results folder).
@@ -340,7 +349,8 @@ QString RecordsPage::attachOpenSession(const QString& site) {
     } catch (const Error& e) {
         return fail(tr("Attach session"), e.message());
     }
-    emit message(tr("Session attached to the visit."));
+    status_->setText(tr("Session attached to the visit."));  // no failure of before stays
+    emit message(status_->text());
     return {};
 }
 

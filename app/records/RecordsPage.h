@@ -12,6 +12,7 @@
 #include <QDate>
 #include <QThreadPool>
 #include <QWidget>
+#include <functional>
 #include <memory>
 
 #include "records/FollowUp.h"
@@ -57,6 +58,10 @@ class RecordsPage : public QWidget {
 
     /// The session open in the main window ("" for none): what "Attach open session" attaches.
     void setOpenSession(const QString& folder);
+    /// Called before the open session is attached: saves its unsaved edits (the records keep
+    /// the saved files' values, which are then those on screen: issue 20, item 1). Returns false
+    /// when it was not saved (cancelled); the attach then stops.
+    void setSaveBeforeAttach(std::function<bool()> save) { saveBeforeAttach_ = std::move(save); }
 
     // The buttons' work (the buttons ask with a dialog first). Each returns "" or the error.
     /// Adds a patient and selects it.
@@ -66,7 +71,8 @@ class RecordsPage : public QWidget {
     /// A note on the selected visit, or on the patient when no visit is selected.
     QString addNote(const QString& text);
     /// Imports the open session's results (measurements.json or wound.json, in the session
-    /// folder or its results/ folder) as a scan of the selected visit.
+    /// folder or its results/ folder) as a scan of the selected visit, after saving the
+    /// session's unsaved edits (setSaveBeforeAttach).
     QString attachOpenSession(const QString& site = {});
 
     bool selectPatient(const QString& idOrIdentifier);
@@ -122,6 +128,7 @@ class RecordsPage : public QWidget {
     records::Timeline timelineData_;
     records::Series series_;
     QString openSession_;
+    std::function<bool()> saveBeforeAttach_;
     QLabel* status_ = nullptr;
     QLineEdit* search_ = nullptr;
     QListWidget* patients_ = nullptr;
