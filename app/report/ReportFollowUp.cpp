@@ -52,7 +52,7 @@ exports::FollowUpSeries followUpFromRecords(const records::RecordsDb& db, const 
     const records::Series s = records::series(db, p.id, records::resolveMetric(metric), side);
     if (s.points.isEmpty())
         throw Error(QStringLiteral("the patient's records hold no %1 yet; attach the visits' "
-                                   "sessions first (pedis-cli records scan add)")
+                                   "sessions to the patient's visits first")
                         .arg(s.metric));
     return followUpFromSeries(s);
 }
@@ -82,7 +82,7 @@ ReportFollowUps followUpsForKind(const records::RecordsDb& db, const QString& pa
         }
     if (out.series.isEmpty())
         throw Error(QStringLiteral("the patient's records hold no %1 measurements yet; attach the "
-                                   "visits' sessions first (pedis-cli records scan add)")
+                                   "visits' sessions to the patient's visits first")
                         .arg(wound ? QStringLiteral("wound") : QStringLiteral("foot")));
     return out;
 }
