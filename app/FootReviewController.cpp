@@ -96,6 +96,13 @@ bool FootReviewController::waitForRemeasure(int timeoutMs) {
     return pending_ == 0;
 }
 
+QMap<QString, measurement::FootReview> FootReviewController::feetWithPendingLandmarks() const {
+    QMap<QString, measurement::FootReview> feet = feet_;
+    for (auto it = pendingLandmarks_.begin(); it != pendingLandmarks_.end(); ++it)
+        if (feet.contains(it.key())) feet[it.key()].measurements.landmarks = it.value();
+    return feet;
+}
+
 measurement::FootLandmarks FootReviewController::currentLandmarks(const QString& side) const {
     if (pendingLandmarks_.contains(side)) return pendingLandmarks_.value(side);
     return feet_.value(side).measurements.landmarks;

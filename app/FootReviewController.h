@@ -44,6 +44,10 @@ class FootReviewController : public QObject {
     void setSavedReview(const QJsonObject& landmarks, const QJsonObject& measurements);
 
     const QMap<QString, measurement::FootReview>& feet() const { return feet_; }
+    /// feet() with the landmarks of an edit whose exact re-measure is still running (its
+    /// measurements are still the previous ones): what the autosave keeps, so that a crash
+    /// during the re-measure loses no landmark (issue 20, item 2).
+    QMap<QString, measurement::FootReview> feetWithPendingLandmarks() const;
     std::shared_ptr<const geometry::MeshData> mesh(const QString& side) const;
 
     /// Undoable edits (QUndoStack). Positions are world mm; values mm. A move after a drag

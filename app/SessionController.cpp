@@ -50,7 +50,9 @@ QString SessionController::folder() const {
 }
 
 void SessionController::createAutosave(int seconds) {
-    autosave_ = new core::SessionAutosave(1000 * std::max(1, seconds), this);
+    // The default, 1 s, autosaves half a second after an edit (at most that after the first of
+    // a burst): a crash (kill -9) a second after an edit loses nothing (issue 20, item 2).
+    autosave_ = new core::SessionAutosave(seconds <= 1 ? 500 : 1000 * seconds, this);
     autosave_->setEdits([this] { return sessionEdits(); });
     connect(autosave_, &core::SessionAutosave::failed, this,
             [this](const QString& m) { emit message(tr("Autosave failed: %1").arg(m)); });
@@ -71,11 +73,12 @@ void SessionController::setAutosaveInterval(int seconds) {
 
 QJsonObject SessionController::sessionEdits() const {
     QJsonObject edits;
-    const FootReviewController* review = window_.footReview;
+    // With the landmarks of an edit still being re-measured (recovery re-measures them).
+    const QMap<QString, measurement::FootReview> feet = window_.footReview->feetWithPendingLandmarks();
     // Only reviews the user edited: automatic landmarks come again from the (possibly changed)
     // options, so they are no edit to recover.
     bool footEdited = false;
-    for (const measurement::FootReview& f : review->feet()) {
+    for (const measurement::FootReview& f : feet) {
         footEdited = footEdited || !f.overrides_mm.isEmpty();
         for (const auto& d : measurement::footLandmarkDefinitions())
             footEdited = footEdited || f.isLandmarkEdited(d.key);
@@ -83,10 +86,9 @@ QJsonObject SessionController::sessionEdits() const {
     if (footEdited)
         edits["foot"] = QJsonObject{
             {"landmarks",
-             QJsonDocument::fromJson(measurement::landmarksJson(review->feet())).object()},
+             QJsonDocument::fromJson(measurement::landmarksJson(feet)).object()},
             {"measurements",
-             QJsonDocument::fromJson(measurement::reviewMeasurementsJson(review->feet()))
-                 .object()}};
+             QJsonDocument::fromJson(measurement::reviewMeasurementsJson(feet)).object()}};
     const QJsonObject wound = window_.woundReview->edits();
     if (!wound.isEmpty()) edits["wound"] = wound;
     return edits;

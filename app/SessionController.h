@@ -47,8 +47,8 @@ class SessionController : public QObject {
     using RecoveryPrompt =
         std::function<RecoveryChoice(const QString& folder, const QString& autosavedUtc)>;
 
-    /// Autosaves `autosaveSeconds` after an edit (0: never; the preferences' default is 1 s, so
-    /// that a crash a second after an edit loses nothing: issue 20, item 2).
+    /// Autosaves `autosaveSeconds` after an edit (0: never; 1, the preferences' default: half a
+    /// second after it, so that a crash a second after an edit loses nothing: issue 20, item 2).
     SessionController(Window window, int autosaveSeconds, QObject* parent = nullptr);
     ~SessionController() override;
 
