@@ -141,6 +141,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     cancelButton_->setToolTip(tr("Stop the running stages (Esc); finished results are kept"));
     cancelButton_->setEnabled(false);
     statusLabel_ = new QLabel(this);
+    // A long message is cut, not widening the window past the screen (issue 20, item 3).
+    statusLabel_->setMinimumWidth(80);
+    acquisition_->calibrationLabel()->setMinimumWidth(60);
     statusBar()->addWidget(statusLabel_, 1);
     statusBar()->addPermanentWidget(acquisition_->calibrationLabel());
     statusBar()->addPermanentWidget(progress_);
@@ -421,8 +424,10 @@ void MainWindow::buildMenus() {
         });
     }
     acquisition_ = new AcquisitionController(
-        this, wf, [this] { return sessions_->folder(); },
-        [this](const QString& folder) { openSession(folder); });
+        this, wf, [this] { return sessions_->folder(); }, [this](const QString& folder) {
+            // A new capture (kept in its folder) replaces the open session: unsaved edits first.
+            if (maybeSave(tr("Save the changes before opening the new capture?"))) openSession(folder);
+        });
     // The Records page has nothing to do with the rig's calibration: not shown beside it while
     // it takes the window's place (docked and shown); floated, the workspace stays beside it.
     if (auto* recordsDock = findChild<QDockWidget*>("recordsDock")) {
