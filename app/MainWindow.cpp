@@ -187,8 +187,10 @@ void MainWindow::showWorkflowLayout(const QString& previous) {
     const QByteArray state = settings.value("window/state/" + workflow_).toByteArray();
     if (state.isEmpty() || !restoreState(state)) {
         // The workflow's first start: its own docks shown, the 3D view the largest area.
-        for (const QString& name : own)
-            if (auto* w = findChild<QWidget*>(name, Qt::FindDirectChildrenOnly)) w->show();
+        for (const QString& name : own)  // (the live previews only when asked for)
+            if (auto* w = findChild<QWidget*>(name, Qt::FindDirectChildrenOnly);
+                w && name != QLatin1String("previewsDock"))
+                w->show();
         auto* stages = findChild<QDockWidget*>("stagesDock");
         auto* log = findChild<QDockWidget*>("logDock");
         auto* right = findChild<QDockWidget*>(wound ? "woundPhotoDock" : "measurementsDock");
