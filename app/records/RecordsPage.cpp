@@ -327,15 +327,15 @@ QString RecordsPage::addNote(const QString& text) {
 }
 
 QString RecordsPage::attachOpenSession(const QString& site) {
+    if (openSession_.isEmpty())
+        return fail(tr("Attach session"), tr("open or save a session first"));
     const QString visit = currentVisitId();
     if (!db_ || visit.isEmpty())
         return fail(tr("Attach session"), tr("select the visit the session belongs to"));
-    // What is on screen is what the records keep: unsaved edits are saved first.
+    // What is on screen is what the records keep: unsaved edits are saved first (in place).
     if (saveBeforeAttach_ && !saveBeforeAttach_())
         return fail(tr("Attach session"),
                     tr("the session was not saved; save it to attach the values on screen"));
-    if (openSession_.isEmpty())
-        return fail(tr("Attach session"), tr("open or save a session first"));
     if (!core::files::holdsResults(core::files::resultsFolderOf(openSession_)))
         return fail(tr("Attach session"),
                     tr("the session has no measurements yet: run its pipeline (Pipeline > Run) "

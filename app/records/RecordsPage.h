@@ -58,7 +58,7 @@ class RecordsPage : public QWidget {
 
     /// The session open in the main window ("" for none): what "Attach open session" attaches.
     void setOpenSession(const QString& folder);
-    /// Called before the open session is attached: saves its unsaved edits (the records keep
+    /// Called before the open session (a saved folder) is attached: saves its unsaved edits (the records keep
     /// the saved files' values, which are then those on screen: issue 20, item 1). Returns false
     /// when it was not saved (cancelled); the attach then stops.
     void setSaveBeforeAttach(std::function<bool()> save) { saveBeforeAttach_ = std::move(save); }
