@@ -191,11 +191,8 @@ void MainWindow::showWorkflowLayout(const QString& previous) {
             if (auto* w = findChild<QWidget*>(name, Qt::FindDirectChildrenOnly);
                 w && name != QLatin1String("previewsDock"))
                 w->show();
-        auto* stages = findChild<QDockWidget*>("stagesDock");
-        auto* log = findChild<QDockWidget*>("logDock");
-        auto* right = findChild<QDockWidget*>(wound ? "woundPhotoDock" : "measurementsDock");
-        if (stages && right) resizeDocks({stages, right}, {240, wound ? 420 : 330}, Qt::Horizontal);
-        if (log) resizeDocks({log}, {110}, Qt::Vertical);
+        if (isVisible()) applyDefaultDockSizes();
+        else defaultDockSizesPending_ = true;  // once the window is laid out (showEvent)
         // The workflow's table in front, unless the user has the records there.
         auto* records = findChild<QDockWidget*>("recordsDock");
         auto* table = findChild<QDockWidget*>(wound ? "woundMeasurementsDock" : "measurementsDock");
@@ -210,6 +207,23 @@ void MainWindow::showWorkflowLayout(const QString& previous) {
         if (auto* a = findChild<QAction*>(name)) a->setVisible(!wound);
     if (auto* rigs = findChild<QMenu*>("rigMenu")) rigs->menuAction()->setVisible(!wound);
     if (auto* items = findChild<QMenu*>("items3dMenu")) items->menuAction()->setVisible(!wound);
+}
+
+void MainWindow::applyDefaultDockSizes() {
+    const bool wound = workflow_ == QLatin1String("wound");
+    auto* stages = findChild<QDockWidget*>("stagesDock");
+    auto* log = findChild<QDockWidget*>("logDock");
+    auto* right = findChild<QDockWidget*>(wound ? "woundPhotoDock" : "measurementsDock");
+    if (stages && right) resizeDocks({stages, right}, {240, wound ? 420 : 330}, Qt::Horizontal);
+    if (log) resizeDocks({log}, {110}, Qt::Vertical);
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (defaultDockSizesPending_) {
+        defaultDockSizesPending_ = false;
+        applyDefaultDockSizes();
+    }
 }
 
 MainWindow::~MainWindow() {

@@ -138,6 +138,8 @@ public:
     /// Asks to save unsaved edits (Cancel keeps the window open); saves the window's layout
     /// for the current workflow.
     void closeEvent(QCloseEvent* event) override;
+    /// The first start's dock sizes, once the window is laid out.
+    void showEvent(QShowEvent* event) override;
 
 private:
     /// "<session> - Pedis" with the modified flag (issue 20, item 2).
@@ -146,6 +148,9 @@ private:
     /// layout saved for it (QSettings "window/state/<workflow>"), after saving `previous`'s
     /// ("" at start). Issue 20, items 3 and 9.
     void showWorkflowLayout(const QString& previous);
+    /// The first start's dock sizes: the 3D view gets the largest area (item 3).
+    void applyDefaultDockSizes();
+    bool defaultDockSizesPending_ = false;
     void buildMenus();
     void buildDocks();
     void rebuildPipeline();
