@@ -161,6 +161,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         size = size.boundedTo(screen->availableGeometry().size() * 0.95);
     resize(size);
     restoreGeometry(settings.value("window/geometry").toByteArray());
+    defaultState_ = saveState();  // every dock where buildDocks put it: each workflow's first start
     setWorkflow(settings.value("workflow", "foot").toString());  // its docks (showWorkflowLayout)
     refreshRecentMenu();
     statusLabel_->setText(tr("Open a mesh or a session to begin."));
@@ -186,7 +187,9 @@ void MainWindow::showWorkflowLayout(const QString& previous) {
     const QStringList& own = wound ? kWoundOnly : kFootOnly;
     const QByteArray state = settings.value("window/state/" + workflow_).toByteArray();
     if (state.isEmpty() || !restoreState(state)) {
-        // The workflow's first start: its own docks shown, the 3D view the largest area.
+        // The workflow's first start: the docks where buildDocks put them, its own shown, the 3D
+        // view the largest area.
+        restoreState(defaultState_);
         for (const QString& name : own)  // (the live previews only when asked for)
             if (auto* w = findChild<QWidget*>(name, Qt::FindDirectChildrenOnly);
                 w && name != QLatin1String("previewsDock"))

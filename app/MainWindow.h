@@ -151,6 +151,7 @@ private:
     /// The first start's dock sizes: the 3D view gets the largest area (item 3).
     void applyDefaultDockSizes();
     bool defaultDockSizesPending_ = false;
+    QByteArray defaultState_;  ///< the layout of buildDocks (saveState), before any restore
     void buildMenus();
     void buildDocks();
     void rebuildPipeline();
