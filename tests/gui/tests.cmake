@@ -58,3 +58,10 @@ set_tests_properties(test_calibration_status_gui PROPERTIES TIMEOUT 600)
 # The Records page's cosmetics: values at the panels' precision, readable headers in every
 # language, no rig calibration in the status bar beside the records (issue #6).
 pedis_add_test(test_records_view_gui SOURCES gui/test_records_view_gui.cpp LIBS pedis_app LABEL gui)
+# Issue 20 (items 1-3, 9): the report, the CSV export and the records attach take the review on
+# screen (a drag, a typed value), marked edited; the title's "*", "Save changes?" on quit and
+# workflow switch; the autosave a second after an edit and its recovery; each workflow's docks,
+# its own saved layout, and a minimum size that fits 1366x768.
+pedis_add_test(test_document_model_gui SOURCES gui/test_document_model_gui.cpp LIBS pedis_app LABEL gui)
+add_dependencies(test_document_model_gui pedis-cli)
+set_tests_properties(test_document_model_gui PROPERTIES TIMEOUT 900)
