@@ -185,6 +185,9 @@ void MainWindow::showWorkflowLayout(const QString& previous) {
     const bool wound = workflow_ == QLatin1String("wound");
     const QStringList& other = wound ? kFootOnly : kWoundOnly;
     const QStringList& own = wound ? kWoundOnly : kFootOnly;
+    // The records (both workflows have them) on screen stay there.
+    auto* records = findChild<QDockWidget*>("recordsDock");
+    const bool recordsOnScreen = records && !records->visibleRegion().isEmpty();
     const QByteArray state = settings.value("window/state/" + workflow_).toByteArray();
     if (state.isEmpty() || !restoreState(state)) {
         // The workflow's first start: the docks where buildDocks put them, its own shown, the 3D
@@ -196,11 +199,11 @@ void MainWindow::showWorkflowLayout(const QString& previous) {
                 w->show();
         if (isVisible()) applyDefaultDockSizes();
         else defaultDockSizesPending_ = true;  // once the window is laid out (showEvent)
-        // The workflow's table in front, unless the user has the records there.
-        auto* records = findChild<QDockWidget*>("recordsDock");
-        auto* table = findChild<QDockWidget*>(wound ? "woundMeasurementsDock" : "measurementsDock");
-        if (table && (!records || records->visibleRegion().isEmpty())) table->raise();
+        // The workflow's table in front.
+        if (auto* table = findChild<QDockWidget*>(wound ? "woundMeasurementsDock" : "measurementsDock"))
+            table->raise();
     }
+    if (recordsOnScreen) records->raise();
     // The other workflow's docks, toolbars and menu entries do nothing here (item 9).
     for (const QString& name : other)
         if (auto* w = findChild<QWidget*>(name, Qt::FindDirectChildrenOnly)) w->hide();

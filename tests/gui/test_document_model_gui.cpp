@@ -39,12 +39,14 @@
 #include "core/AtomicFile.h"
 #include "core/Pipeline.h"
 #include "core/SessionAutosave.h"
+#include "io/MeshIO.h"
 #include "measurement/FootDefinitions.h"
 #include "measurement/MeasurementDefinitions.h"
 #include "records/Connection.h"
 #include "records/FollowUp.h"
 #include "records/RecordsDb.h"
 #include "records/RecordsPage.h"
+#include "simulation/FootPhantom.h"
 
 using namespace pedis;
 
@@ -329,12 +331,15 @@ class TestDocumentModelGui : public QObject {
         QCOMPARE(ball.points.size(), 1);
         QCOMPARE(ball.points[0].value, 231.5);
 
-        // A mesh opened and never saved as a session is reported from memory.
+        // A foot mesh opened and never saved as a session is reported from memory.
+        simulation::FootPhantomParams phantom;
+        phantom.voxel_mm = 3;
+        io::writeMesh(simulation::makeRightFootLocal(phantom), tmp.filePath("foot.stl"));
         app::MainWindow m;
         m.resize(1400, 900);
         m.show();
         QVERIFY(QTest::qWaitForWindowExposed(&m));
-        m.openMesh(session + "/right.ply");
+        m.openMesh(tmp.filePath("foot.stl"));
         QVERIFY(m.pipeline()->waitForFinished(240000));
         QTRY_VERIFY_WITH_TIMEOUT(!m.review()->feet().isEmpty(), 10000);
         QVERIFY(m.sessions()->session() == nullptr);

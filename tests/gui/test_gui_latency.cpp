@@ -409,6 +409,7 @@ class TestGuiLatency : public QObject {
         QVERIFY(showIdle(w));
         LatencyProbe probe(10);
         for (auto* view : w.findChildren<widgets::VtkView*>()) probe.watchFrames(view);
+        w.setWorkflow("wound");  // its docks (the foot workflow hides the wound photo)
         if (auto* dock = w.findChild<QDockWidget*>("woundPhotoDock"))
             w.resizeDocks({dock}, {700}, Qt::Horizontal);
         app::WoundReviewController* review = w.woundReview();

@@ -161,6 +161,7 @@ class TestWoundReviewGui : public QObject {
         w.resize(1600, 1000);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.setWorkflow("wound");  // its docks (the foot workflow hides the wound photo)
         if (auto* dock = w.findChild<QDockWidget*>("woundPhotoDock"))
             w.resizeDocks({dock}, {800}, Qt::Horizontal);
         QVERIFY2(openAndMeasure(w, gSession),
