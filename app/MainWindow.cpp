@@ -372,19 +372,20 @@ void MainWindow::buildMenus() {
         sessions_->closeSession();
         log(tr("New session"));
     });
+    // (The file chosen first: a cancelled dialog keeps the edits as they are.)
     file->addAction(tr("&Open session..."), QKeySequence::Open, this, [this] {
-        if (maybeSave(tr("Save the changes before opening another session?")))
-            sessions_->openWithDialog();
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Open session folder"));
+        if (!dir.isEmpty() && maybeSave(tr("Save the changes before opening another session?")))
+            openSession(dir);
     });
     file->addAction(tr("Open &mesh..."), this, [this] {
-        if (!maybeSave(tr("Save the changes before opening a mesh?"))) return;
         const QString path = QFileDialog::getOpenFileName(this, tr("Open mesh"), {},
                                                           tr("Meshes (*.stl *.ply *.obj)"));
-        if (!path.isEmpty()) openMesh(path);
+        if (!path.isEmpty() && maybeSave(tr("Save the changes before opening a mesh?")))
+            openMesh(path);
     })->setObjectName("actionOpenMesh");
-    file->addAction(tr("&Import wound photos..."), QKeySequence(Qt::CTRL | Qt::Key_I), this, [this] {
-        if (maybeSave(tr("Save the changes before importing wound photos?"))) importWoundPhotos();
-    });
+    file->addAction(tr("&Import wound photos..."), QKeySequence(Qt::CTRL | Qt::Key_I), this,
+                    [this] { importWoundPhotos(); });
     recentMenu_ = file->addMenu(tr("Recent sessions"));
     file->addSeparator();
     file->addAction(tr("&Save session"), QKeySequence::Save, sessions_, &SessionController::save);
@@ -996,7 +997,7 @@ void MainWindow::importWoundPhotos() {
         return;
     }
     log(tr("Wound session created in %1").arg(QDir::toNativeSeparators(folder)));
-    openSession(folder);
+    if (maybeSave(tr("Save the changes before opening the new wound session?"))) openSession(folder);
 }
 
 QStringList MainWindow::recentSessions() const { return sessions_->recentSessions(); }
