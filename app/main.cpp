@@ -70,7 +70,8 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setApplicationName("pedis");
     QApplication::setOrganizationName("pedis");
-    QApplication::setApplicationDisplayName("Pedis");
+    // No application display name: the platform would append it to the main window's title,
+    // which is already "<session> - Pedis*" (issue 20, item 2).
     QApplication::setApplicationVersion(PEDIS_VERSION);
     pedis::app::installTranslations(QSettings().value("language").toString());
     pedis::app::MainWindow window;
