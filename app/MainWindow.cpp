@@ -900,7 +900,13 @@ bool MainWindow::exportMeasurements(const QString& path) {
         QMessageBox::warning(this, tr("Export measurements"), e.message());
         return false;
     }
-    log(tr("Exported %1").arg(QDir::toNativeSeparators(path)));
+    const QString exported = tr("Exported %1").arg(QDir::toNativeSeparators(path));
+    // The values on screen (issue 20, item 1), said when the saved session differs.
+    statusLabel_->setText(sessions_->isModified()
+                              ? exported + QStringLiteral(" ") +
+                                    tr("(the values on screen, with their unsaved changes)")
+                              : exported);
+    log(statusLabel_->text());
     return true;
 }
 

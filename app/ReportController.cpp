@@ -86,6 +86,19 @@ void addRows(exports::SessionRecord& r, const QString& group, const QJsonObject&
 
 }  // namespace
 
+QString ReportController::sourceNote() const {
+    // The report is always of the review on screen (issue 20, item 1): say so when the saved
+    // files differ from it.
+    const core::Session* session = sessions_->session();
+    if (!session || session->folder().isEmpty())
+        return QStringLiteral(" ") + tr("(the review on screen; it is not saved as a session)");
+    if (sessions_->isModified())
+        return QStringLiteral(" ") +
+               tr("(the review on screen, with its unsaved changes; the session's files are "
+                  "unchanged until you save)");
+    return {};
+}
+
 void ReportController::setReviews(FootReviewController* foot, const WoundReviewController* wound,
                                   std::function<core::Pipeline*()> pipeline,
                                   std::function<QString()> pipelineId) {
@@ -207,9 +220,6 @@ QString ReportController::writeReport(const QString& pdfPath, bool anonymise) {
             o.followUpAsTable = f.asTable;
         }
         report::writeVisitReport(record, o, snapshot, pdfPath);
-        if (sessions_->isModified())
-            emit message(tr("The report shows the review on screen, with its unsaved changes; the "
-                            "session's files are unchanged until you save."));
     } catch (const Error& e) {
         return e.message();
     }
@@ -232,9 +242,10 @@ QString ReportController::printReportTo(QPrinter& printer) {
             o.followUpAsTable = f.asTable;
         }
         report::paintVisitReport(printer, record, o, snapshot);
-        emit message(printer.outputFormat() == QPrinter::PdfFormat
-                         ? tr("Report printed to %1").arg(QDir::toNativeSeparators(printer.outputFileName()))
-                         : tr("Report sent to the printer %1").arg(printer.printerName()));
+        emit message((printer.outputFormat() == QPrinter::PdfFormat
+                          ? tr("Report printed to %1").arg(QDir::toNativeSeparators(printer.outputFileName()))
+                          : tr("Report sent to the printer %1").arg(printer.printerName())) +
+                     sourceNote());
     } catch (const Error& e) {
         return e.message();
     }
@@ -247,7 +258,7 @@ void ReportController::reportAsPdf() {
     if (path.isEmpty()) return;
     const QString error = writeReport(path);
     if (!error.isEmpty()) QMessageBox::warning(dialogParent_, tr("Report"), error);
-    else emit message(tr("Report written to %1").arg(QDir::toNativeSeparators(path)));
+    else emit message(tr("Report written to %1").arg(QDir::toNativeSeparators(path)) + sourceNote());
 }
 
 void ReportController::printReport() {

@@ -53,8 +53,9 @@ class ReportController : public QObject {
     exports::SessionRecord currentRecord(report::ReportOptions& options) const;
 
     /// Writes the visit report of what is on screen to `pdfPath` (replacing it: the file dialog
-    /// asked); an unsaved session's report is of its in-memory review (said in the log and the
-    /// status bar). Returns "" or, when there is nothing to report, what to do.
+    /// asked); an unsaved session's report is of its in-memory review (File > Report as PDF
+    /// says so in the log and the status bar). Returns "" or, when there is nothing to report,
+    /// what to do.
     QString writeReport(const QString& pdfPath, bool anonymise = false);
     /// Prints the open session's report on `printer`. Returns "" or why not.
     QString printReportTo(QPrinter& printer);
@@ -76,6 +77,9 @@ class ReportController : public QObject {
     void message(const QString& text);
 
   private:
+    /// " (the review on screen...)" when the saved session differs from it, else "".
+    QString sourceNote() const;
+
     QWidget* dialogParent_;
     widgets::VtkView* view_;
     const SessionController* sessions_;
