@@ -152,8 +152,10 @@ exports::SessionRecord ReportController::currentRecord(report::ReportOptions& o)
         r.notes << QStringLiteral("Relative shape only: no metric scale (%1). No value in mm, "
                                   "cm2 or cm3 is given.")
                        .arg(m.message);
-    QJsonObject automatic;
-    if (pipeline_)
+    // Edited: the outline is the clinician's and the value differs from the pipeline's (the
+    // review's own measure of the automatic outline is no edit).
+    QJsonObject automatic = m.toJson();
+    if (wound_->isEdited() && pipeline_)
         if (const auto a = std::dynamic_pointer_cast<const wound::WoundMeasurements>(
                 pipeline_()->result(workflows::ids::kMeasure)))
             automatic = a->toJson();
