@@ -16,6 +16,7 @@
 #include <QJsonObject>
 #include <QMenu>
 #include <QMessageBox>
+#include <QPainter>
 #include <QProcess>
 #include <QPushButton>
 #include <QSettings>
@@ -34,8 +35,10 @@
 #include "GuiTestMain.h"
 #include "MainWindow.h"
 #include "MeasurementTable.h"
+#include "TestWound.h"
 #include "ViewTestUtil.h"
 #include "VtkView.h"
+#include "WoundReviewController.h"
 #include "core/AtomicFile.h"
 #include "core/Pipeline.h"
 #include "core/SessionAutosave.h"
@@ -47,6 +50,7 @@
 #include "records/RecordsDb.h"
 #include "records/RecordsPage.h"
 #include "simulation/FootPhantom.h"
+#include "simulation/wound/WoundSession.h"
 
 using namespace pedis;
 
@@ -155,6 +159,17 @@ QString fits1366x768(app::MainWindow& w) {
     if (!cancel || cancel->mapTo(&w, QPoint(0, cancel->height())).y() > w.height())
         return "Cancel is outside the window";
     return {};
+}
+
+/// Opens the wound session `folder`, runs its pipeline and waits for the review's measurement.
+bool woundMeasured(app::MainWindow& w, const QString& folder) {
+    QSignalSpy spy(w.woundReview(), &app::WoundReviewController::measured);
+    if (!w.openSession(folder) || !w.pipeline()->waitForFinished(300000)) return false;
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < 120000 && (spy.isEmpty() || w.woundReview()->isMeasuring()))
+        QTest::qWait(20);
+    return w.woundReview()->result() && w.woundReview()->result()->seconds > 0;
 }
 
 }  // namespace
@@ -476,6 +491,85 @@ class TestDocumentModelGui : public QObject {
         QVERIFY2(std::abs(right.value("instep_girth") - instep) < 1e-6,
                  qPrintable(QString("instep %1, before the crash %2").arg(right.value("instep_girth")).arg(instep)));
         QVERIFY(w.isWindowModified());  // recovered, still to be saved
+    }
+
+    // Items 1 and 2 in the wound workflow: an outline edit is reported (marked edited) before
+    // it is saved; Ctrl+Q asks (Cancel keeps it); Discard quits and no recovery is offered then.
+    void woundOutlineEditReportedAndAskedOnQuit() {
+        QSettings().clear();
+        QTemporaryDir tmp;
+        const QString session = tmp.filePath("wound");
+        simulation::wound::writeWoundSession(session, test::smallWoundPhotos(), 31);
+        const QString autosave = QDir(session).filePath(core::SessionAutosave::kFileName);
+        auto* w = new app::MainWindow;
+        w->resize(1400, 900);
+        w->show();
+        QVERIFY(QTest::qWaitForWindowExposed(w));
+        QVERIFY2(woundMeasured(*w, session), "the wound pipeline did not measure the wound");
+        QCOMPARE(w->workflow(), QString("wound"));
+        QVERIFY(!w->isWindowModified());
+        app::WoundReviewController* c = w->woundReview();
+        const double area0 = c->result()->measurements.area_cm2;
+        // The outline grown by a 60 x 40 px rectangle at its right edge (as the brush does).
+        QSignalSpy spy(c, &app::WoundReviewController::measured);
+        const QImage before = c->mask();
+        QImage edited = before.copy();
+        int right = 0, top = edited.height(), bottom = 0;
+        for (int y = 0; y < edited.height(); ++y)
+            for (int x = 0; x < edited.width(); ++x)
+                if (edited.constScanLine(y)[x]) {
+                    right = std::max(right, x);
+                    top = std::min(top, y);
+                    bottom = std::max(bottom, y);
+                }
+        {
+            QPainter p(&edited);
+            p.fillRect(QRect(right - 20, (top + bottom) / 2 - 20, 60, 40), Qt::white);
+        }
+        c->editMask(before, edited, "test");
+        QTRY_VERIFY_WITH_TIMEOUT(!spy.isEmpty() && !c->isMeasuring(), 60000);
+        QVERIFY(c->result()->measurements.area_cm2 > area0 + 0.05);
+        const QImage shownMask = c->mask();
+        QVERIFY(w->isWindowModified());
+        QTRY_VERIFY2(shownTitle(*w).endsWith("Pedis*"), qPrintable(shownTitle(*w)));
+
+        // The report: the edited outline's values, marked edited; nothing saved.
+        const QString pdf = tmp.filePath("wound.pdf");
+        const QString error = w->writeReport(pdf);
+        QVERIFY2(error.isEmpty(), qPrintable(error));
+        const QString text = pdfText(pdf);
+        const auto areaDef = *measurement::findMeasurementDefinition("area_cm2");
+        const QString shownArea =
+            measurement::formatMeasurementValue(c->result()->measurements.area_cm2, areaDef);
+        QVERIFY2(text.contains(shownArea + " (edited)"),
+                 qPrintable(QString("no '%1 (edited)' in: %2").arg(shownArea, text)));
+        QVERIFY(!QFileInfo::exists(session + "/masks/photo_1_outline_edited.png"));
+
+        // Ctrl+Q: asked; Cancel keeps the window and the outline.
+        QAction* quit = w->findChild<QAction*>("actionQuit");
+        auto asked = answerSaveChanges(QMessageBox::Cancel);
+        quit->trigger();
+        QVERIFY2(!asked->isEmpty(), "quitting did not ask");
+        QVERIFY(w->isVisible());
+        QCOMPARE(c->mask(), shownMask);
+        QVERIFY(c->isEdited());
+        // Discard: the window closes, the autosave goes, no recovery is offered at the next open.
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(autosave), 5000);
+        asked = answerSaveChanges(QMessageBox::Discard);
+        quit->trigger();
+        QVERIFY2(!asked->isEmpty(), "quitting did not ask");
+        QTRY_VERIFY(!w->isVisible());
+        QVERIFY(!QFileInfo::exists(autosave));
+        delete w;
+        app::MainWindow again;
+        bool offered = false;
+        again.setRecoveryPrompt([&offered](const QString&, const QString&) {
+            offered = true;
+            return app::MainWindow::RecoveryChoice::Recover;
+        });
+        QVERIFY(again.openSession(session));
+        QVERIFY(!offered);
+        QVERIFY(again.pipeline()->waitForFinished(300000));
     }
 };
 
