@@ -567,6 +567,9 @@ class TestDocumentModelGui : public QObject {
             offered = true;
             return app::MainWindow::RecoveryChoice::Recover;
         });
+        again.resize(1400, 900);
+        again.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&again));
         QVERIFY(again.openSession(session));
         QVERIFY(!offered);
         QVERIFY(again.pipeline()->waitForFinished(300000));
