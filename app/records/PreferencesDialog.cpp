@@ -90,6 +90,9 @@ PreferencesDialog::PreferencesDialog(QWidget* parent) : QDialog(parent) {
     autosave_->setRange(0, 3600);
     autosave_->setSuffix(tr(" s"));
     autosave_->setSpecialValueText(tr("off"));
+    autosave_->setToolTip(tr("After each edit of the open session, its autosave is written this "
+                             "long after it (1 s, the default: half a second after it), so that "
+                             "a crash loses no edit. Off: only Save keeps the edits."));
     auto* generalForm = new QFormLayout(general);
     generalForm->addRow(tr("Language (at the next start)"), language_);
     generalForm->addRow(tr("Autosave the open session after"), autosave_);
