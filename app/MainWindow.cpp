@@ -19,6 +19,8 @@
 #include <QPrinter>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStandardPaths>
@@ -86,6 +88,24 @@ namespace pedis::app {
 namespace {
 
 /// A change of a stage's options (the form's "Apply and re-run"), undoable.
+/// `content` in a frameless scroll area that it fills: the dock's minimum size no longer adds
+/// the content's, so that the window fits a 1366x768 screen (issue 20, item 3).
+QWidget* scrolled(QWidget* content, QWidget* parent) {
+    auto* area = new QScrollArea(parent);
+    area->setObjectName(content->objectName() + QStringLiteral("Scroll"));
+    area->setFrameShape(QFrame::NoFrame);
+    area->setWidgetResizable(true);
+    area->setWidget(content);
+    return area;
+}
+
+/// The docks and toolbars that only one workflow uses (issue 20, items 3 and 9), by object name.
+const QStringList kFootOnly{"measurementsDock", "segmentationDock", "previewsDock", "viewItemsBar"};
+const QStringList kWoundOnly{"woundPhotoDock", "woundMeasurementsDock"};
+/// The Workflow menu's foot-rig entries (AcquisitionController), hidden in the wound workflow.
+const QStringList kFootOnlyActions{"actionNewVisit", "actionPreviews", "actionCalibrate",
+                                   "actionCapture"};
+
 class OptionsCommand : public QUndoCommand {
   public:
     OptionsCommand(MainWindow* w, QString stage, QVariantMap before, QVariantMap after)
@@ -124,19 +144,95 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     cancelButton_->setToolTip(tr("Stop the running stages (Esc); finished results are kept"));
     cancelButton_->setEnabled(false);
     statusLabel_ = new QLabel(this);
+    // A long message is cut, not widening the window past the screen (issue 20, item 3).
+    statusLabel_->setMinimumWidth(80);
+    acquisition_->calibrationLabel()->setMinimumWidth(60);
     statusBar()->addWidget(statusLabel_, 1);
     statusBar()->addPermanentWidget(acquisition_->calibrationLabel());
     statusBar()->addPermanentWidget(progress_);
     statusBar()->addPermanentWidget(cancelButton_);
     connect(cancelButton_, &QPushButton::clicked, this, [this] { pipeline_->cancel(); });
 
+    connect(sessions_, &SessionController::modifiedChanged, this, &QWidget::setWindowModified);
+    connect(sessions_, &SessionController::openSessionChanged, this, [this] { updateTitle(); });
+    updateTitle();
+
     QSettings settings;
-    setWorkflow(settings.value("workflow", "foot").toString());
-    resize(1200, 800);
+    // At first start the window fits the screen (1366x768 included; issue 20, item 3).
+    QSize size(1200, 800);
+    if (const QScreen* screen = QGuiApplication::primaryScreen())
+        size = size.boundedTo(screen->availableGeometry().size() * 0.95);
+    resize(size);
     restoreGeometry(settings.value("window/geometry").toByteArray());
-    restoreState(settings.value("window/state").toByteArray());
+    defaultState_ = saveState();  // every dock where buildDocks put it: each workflow's first start
+    setWorkflow(settings.value("workflow", "foot").toString());  // its docks (showWorkflowLayout)
     refreshRecentMenu();
     statusLabel_->setText(tr("Open a mesh or a session to begin."));
+}
+
+void MainWindow::updateTitle() {
+    // "<session> - Pedis*" while there are unsaved edits (issue 20, item 2; "[*]" is Qt's
+    // placeholder for isWindowModified()).
+    const QString folder = sessions_->folder();
+    setWindowTitle(folder.isEmpty() ? tr("Pedis") + QStringLiteral("[*]")
+                                    : tr("%1 - Pedis").arg(QFileInfo(folder).fileName()) +
+                                          QStringLiteral("[*]"));
+    setWindowModified(sessions_->isModified());
+}
+
+bool MainWindow::maybeSave(const QString& question) { return sessions_->maybeSave(question); }
+
+void MainWindow::showWorkflowLayout(const QString& previous) {
+    QSettings settings;
+    if (!previous.isEmpty()) settings.setValue("window/state/" + previous, saveState());
+    const bool wound = workflow_ == QLatin1String("wound");
+    const QStringList& other = wound ? kFootOnly : kWoundOnly;
+    const QStringList& own = wound ? kWoundOnly : kFootOnly;
+    // The records (both workflows have them) on screen stay there.
+    auto* records = findChild<QDockWidget*>("recordsDock");
+    const bool recordsOnScreen = records && !records->visibleRegion().isEmpty();
+    const QByteArray state = settings.value("window/state/" + workflow_).toByteArray();
+    if (state.isEmpty() || !restoreState(state)) {
+        // The workflow's first start: the docks where buildDocks put them, its own shown, the 3D
+        // view the largest area.
+        restoreState(defaultState_);
+        for (const QString& name : own)  // (the live previews only when asked for)
+            if (auto* w = findChild<QWidget*>(name, Qt::FindDirectChildrenOnly);
+                w && name != QLatin1String("previewsDock"))
+                w->show();
+        if (isVisible()) applyDefaultDockSizes();
+        else defaultDockSizesPending_ = true;  // once the window is laid out (showEvent)
+        // The workflow's table in front.
+        if (auto* table = findChild<QDockWidget*>(wound ? "woundMeasurementsDock" : "measurementsDock"))
+            table->raise();
+    }
+    if (recordsOnScreen) records->raise();
+    // The other workflow's docks, toolbars and menu entries do nothing here (item 9).
+    for (const QString& name : other)
+        if (auto* w = findChild<QWidget*>(name, Qt::FindDirectChildrenOnly)) w->hide();
+    for (QDockWidget* dock : findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly))
+        dock->toggleViewAction()->setVisible(!other.contains(dock->objectName()));
+    for (const QString& name : kFootOnlyActions)
+        if (auto* a = findChild<QAction*>(name)) a->setVisible(!wound);
+    if (auto* rigs = findChild<QMenu*>("rigMenu")) rigs->menuAction()->setVisible(!wound);
+    if (auto* items = findChild<QMenu*>("items3dMenu")) items->menuAction()->setVisible(!wound);
+}
+
+void MainWindow::applyDefaultDockSizes() {
+    const bool wound = workflow_ == QLatin1String("wound");
+    auto* stages = findChild<QDockWidget*>("stagesDock");
+    auto* log = findChild<QDockWidget*>("logDock");
+    auto* right = findChild<QDockWidget*>(wound ? "woundPhotoDock" : "measurementsDock");
+    if (stages && right) resizeDocks({stages, right}, {240, wound ? 420 : 330}, Qt::Horizontal);
+    if (log) resizeDocks({log}, {110}, Qt::Vertical);
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (defaultDockSizesPending_) {
+        defaultDockSizesPending_ = false;
+        applyDefaultDockSizes();
+    }
 }
 
 MainWindow::~MainWindow() {
@@ -183,20 +279,22 @@ void MainWindow::buildDocks() {
     records_ = new RecordsPage(this);
     auto* recordsDock = new QDockWidget(tr("Records"), this);
     recordsDock->setObjectName("recordsDock");
-    recordsDock->setWidget(records_);
+    recordsDock->setWidget(scrolled(records_, recordsDock));
     addDockWidget(Qt::RightDockWidgetArea, recordsDock);
     tabifyDockWidget(tableDock, recordsDock);
     segmentation_ = new widgets::SegmentationView(this);
     auto* segmentationDock = new QDockWidget(tr("Segmentation"), this);
     segmentationDock->setObjectName("segmentationDock");
-    segmentationDock->setWidget(segmentation_);
+    segmentationDock->setWidget(scrolled(segmentation_, segmentationDock));
     addDockWidget(Qt::RightDockWidgetArea, segmentationDock);
     tabifyDockWidget(tableDock, segmentationDock);
     tableDock->raise();
     connect(recordsDock, &QDockWidget::visibilityChanged, records_, [this](bool shown) {
         if (shown) records_->ensureConnectedInBackground();
     });
-    connect(records_, &RecordsPage::openSessionRequested, this, [this](const QString& f) { openSession(f); });
+    connect(records_, &RecordsPage::openSessionRequested, this, [this](const QString& f) {
+        if (maybeSave(tr("Save the changes before opening another session?"))) openSession(f);
+    });
     connect(records_, &RecordsPage::message, this, &MainWindow::log);
     review_ = new FootReviewController(view_, table_, undo_, this);
     connect(review_, &FootReviewController::message, this, [this](const QString& text) {
@@ -216,13 +314,17 @@ void MainWindow::buildDocks() {
     auto* woundPanel = new widgets::WoundReviewPanel(this);
     auto* woundDock = new QDockWidget(tr("Wound photo"), this);
     woundDock->setObjectName("woundPhotoDock");
-    woundDock->setWidget(woundPanel);
+    woundDock->setWidget(scrolled(woundPanel, woundDock));
     addDockWidget(Qt::RightDockWidgetArea, woundDock);
     auto* woundTable = new widgets::WoundMeasurementsPanel(this);
     auto* woundTableDock = new QDockWidget(tr("Wound measurements"), this);
     woundTableDock->setObjectName("woundMeasurementsDock");
-    woundTableDock->setWidget(woundTable);
+    woundTableDock->setWidget(scrolled(woundTable, woundTableDock));
     addDockWidget(Qt::RightDockWidgetArea, woundTableDock);
+    // With the foot table and the records: one tab group, so that the window's minimum height
+    // holds one dock's in the right area (issue 20, item 3); the photo has its own.
+    tabifyDockWidget(tableDock, woundTableDock);
+    tableDock->raise();
     wound_ = new WoundReviewController(woundPanel, woundTable, view_, undo_, this);
 
     // The open session (it keeps the exudate score in session.json and autosaves every edit).
@@ -245,8 +347,25 @@ void MainWindow::buildDocks() {
     connect(sessions_, &SessionController::opened, this,
             [this](const QString& folder) { acquisition_->refreshCalibrationStatus(folder); });
     connect(sessions_, &SessionController::recentSessionsChanged, this, &MainWindow::refreshRecentMenu);
+    // The records keep the saved files' values: unsaved edits are saved before an attach
+    // (issue 20, item 1), said in the log.
+    records_->setSaveBeforeAttach([this] {
+        const QString folder = sessions_->folder();
+        const bool measured = !review_->feet().isEmpty() || wound_->result();
+        if (!sessions_->isModified() && !folder.isEmpty() &&
+            (!measured || core::files::holdsResults(core::files::resultsFolderOf(folder))))
+            return true;
+        if (!sessions_->save()) return false;
+        log(tr("The session was saved before attaching it: the records keep the values on screen."));
+        return true;
+    });
     reports_ = new ReportController(this, view_, sessions_, records_, this);
-    connect(reports_, &ReportController::message, this, &MainWindow::log);
+    connect(reports_, &ReportController::message, this, [this](const QString& text) {
+        statusLabel_->setText(text);
+        log(text);
+    });
+    reports_->setReviews(review_, wound_, [this] { return pipeline_.get(); },
+                         [this] { return pipelineId_; });
 
     connect(wound_, &WoundReviewController::message, this, [this](const QString& text) {
         statusLabel_->setText(text);
@@ -264,16 +383,24 @@ void MainWindow::buildDocks() {
 void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->setObjectName("fileMenu");
+    // What would drop unsaved edits asks first (issue 20, item 2).
     file->addAction(tr("&New session"), QKeySequence::New, this, [this] {
+        if (!maybeSave(tr("Save the changes before starting a new session?"))) return;
         sessions_->closeSession();
         log(tr("New session"));
     });
-    file->addAction(tr("&Open session..."), QKeySequence::Open, sessions_, &SessionController::openWithDialog);
+    // (The file chosen first: a cancelled dialog keeps the edits as they are.)
+    file->addAction(tr("&Open session..."), QKeySequence::Open, this, [this] {
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Open session folder"));
+        if (!dir.isEmpty() && maybeSave(tr("Save the changes before opening another session?")))
+            openSession(dir);
+    });
     file->addAction(tr("Open &mesh..."), this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open mesh"), {},
                                                           tr("Meshes (*.stl *.ply *.obj)"));
-        if (!path.isEmpty()) openMesh(path);
-    });
+        if (!path.isEmpty() && maybeSave(tr("Save the changes before opening a mesh?")))
+            openMesh(path);
+    })->setObjectName("actionOpenMesh");
     file->addAction(tr("&Import wound photos..."), QKeySequence(Qt::CTRL | Qt::Key_I), this,
                     [this] { importWoundPhotos(); });
     recentMenu_ = file->addMenu(tr("Recent sessions"));
@@ -305,7 +432,7 @@ void MainWindow::buildMenus() {
                               if (!path.isEmpty()) exportMeasurements(path);
                           });
     file->addSeparator();
-    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close)->setObjectName("actionQuit");
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     edit->setObjectName("editMenu");
@@ -326,11 +453,21 @@ void MainWindow::buildMenus() {
         a->setData(w.id);
         a->setToolTip(w.description);
         workflowGroup_->addAction(a);
-        connect(a, &QAction::triggered, this, [this, id = w.id] { setWorkflow(id); });
+        connect(a, &QAction::triggered, this, [this, id = w.id] {
+            if (id == workflow_ ||
+                maybeSave(tr("Save the changes before switching to another workflow?"))) {
+                setWorkflow(id);
+                return;
+            }
+            for (QAction* other : workflowGroup_->actions())  // cancelled: the menu says so
+                other->setChecked(other->data().toString() == workflow_);
+        });
     }
     acquisition_ = new AcquisitionController(
-        this, wf, [this] { return sessions_->folder(); },
-        [this](const QString& folder) { openSession(folder); });
+        this, wf, [this] { return sessions_->folder(); }, [this](const QString& folder) {
+            // A new capture (kept in its folder) replaces the open session: unsaved edits first.
+            if (maybeSave(tr("Save the changes before opening the new capture?"))) openSession(folder);
+        });
     // The Records page has nothing to do with the rig's calibration: not shown beside it while
     // it takes the window's place (docked and shown); floated, the workspace stays beside it.
     if (auto* recordsDock = findChild<QDockWidget*>("recordsDock")) {
@@ -366,6 +503,7 @@ void MainWindow::buildMenus() {
     // The foot review's 3D items (issue #6, part 6), in the View menu and a toolbar: each camera's
     // cloud (one colour each), the fused clouds, the meshes, and either foot.
     QMenu* items3d = viewMenu->addMenu(tr("3D &items"));
+    items3d->setObjectName("items3dMenu");
     QToolBar* itemsBar = addToolBar(tr("3D items"));
     itemsBar->setObjectName("viewItemsBar");
     const struct {
@@ -421,15 +559,19 @@ void MainWindow::buildMenus() {
 void MainWindow::setWorkflow(const QString& id) {
     const auto all = workflows::workflows();
     const bool known = std::any_of(all.begin(), all.end(), [&](const auto& w) { return w.id == id; });
+    const QString previous = workflow_;
     workflow_ = known ? id : QStringLiteral("foot");
     pipelineId_ = workflow_;  // foot: the RGB-D capture pipeline; wound: the wound pipeline
     for (QAction* a : workflowGroup_->actions()) a->setChecked(a->data().toString() == workflow_);
     QSettings().setValue("workflow", workflow_);
+    if (previous != workflow_) showWorkflowLayout(previous);
     sessions_->closeSession();  // no session: the workflow's pipeline with its default options
 }
 
 void MainWindow::showSessionKind(const QString& kind) {
+    const QString previous = workflow_;
     workflow_ = kind == "wound" ? QStringLiteral("wound") : QStringLiteral("foot");
+    if (previous != workflow_) showWorkflowLayout(previous);
     pipelineId_ = workflows::pipelineForSessionKind(kind);
     for (QAction* a : workflowGroup_->actions()) a->setChecked(a->data().toString() == workflow_);
     rebuildPipeline();
@@ -775,7 +917,13 @@ bool MainWindow::exportMeasurements(const QString& path) {
         QMessageBox::warning(this, tr("Export measurements"), e.message());
         return false;
     }
-    log(tr("Exported %1").arg(QDir::toNativeSeparators(path)));
+    const QString exported = tr("Exported %1").arg(QDir::toNativeSeparators(path));
+    // The values on screen (issue 20, item 1), said when the saved session differs.
+    statusLabel_->setText(sessions_->isModified()
+                              ? exported + QStringLiteral(" ") +
+                                    tr("(the values on screen, with their unsaved changes)")
+                              : exported);
+    log(statusLabel_->text());
     return true;
 }
 
@@ -872,7 +1020,7 @@ void MainWindow::importWoundPhotos() {
         return;
     }
     log(tr("Wound session created in %1").arg(QDir::toNativeSeparators(folder)));
-    openSession(folder);
+    if (maybeSave(tr("Save the changes before opening the new wound session?"))) openSession(folder);
 }
 
 QStringList MainWindow::recentSessions() const { return sessions_->recentSessions(); }
@@ -881,8 +1029,10 @@ void MainWindow::refreshRecentMenu() {
     recentMenu_->clear();
     const QStringList list = recentSessions();
     for (const QString& folder : list)
-        recentMenu_->addAction(QDir::toNativeSeparators(folder), this,
-                               [this, folder] { openSession(folder); });
+        recentMenu_->addAction(QDir::toNativeSeparators(folder), this, [this, folder] {
+            if (maybeSave(tr("Save the changes before opening another session?")))
+                openSession(folder);
+        });
     recentMenu_->setEnabled(!list.isEmpty());
 }
 
@@ -910,9 +1060,17 @@ void MainWindow::chooseLanguage(const QString& code) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    // Unsaved edits (a run going on or not): Save, Discard or Cancel (issue 20, item 2).
+    if (!maybeSave(pipeline_->isRunning()
+                       ? tr("A pipeline is running. Save the changes before quitting? The run is "
+                            "stopped.")
+                       : tr("Save the changes before quitting?"))) {
+        event->ignore();
+        return;
+    }
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
-    settings.setValue("window/state", saveState());
+    settings.setValue("window/state/" + workflow_, saveState());  // per workflow
     pipeline_->cancel();
     event->accept();
 }

@@ -50,7 +50,9 @@ QString SessionController::folder() const {
 }
 
 void SessionController::createAutosave(int seconds) {
-    autosave_ = new core::SessionAutosave(1000 * std::max(1, seconds), this);
+    // The default, 1 s, autosaves half a second after an edit (at most that after the first of
+    // a burst): a crash (kill -9) a second after an edit loses nothing (issue 20, item 2).
+    autosave_ = new core::SessionAutosave(seconds <= 1 ? 500 : 1000 * seconds, this);
     autosave_->setEdits([this] { return sessionEdits(); });
     connect(autosave_, &core::SessionAutosave::failed, this,
             [this](const QString& m) { emit message(tr("Autosave failed: %1").arg(m)); });
@@ -63,18 +65,20 @@ void SessionController::setAutosaveInterval(int seconds) {
     autosaveSeconds_ = seconds;
     createAutosave(seconds);
     autosaving_ = nullptr;
-    const bool edited = editedSinceSave_;
+    const bool edited = editedSinceSave_, modified = modified_;
     sessionOpened();
     editedSinceSave_ = edited;
+    setModified(modified);
 }
 
 QJsonObject SessionController::sessionEdits() const {
     QJsonObject edits;
-    const FootReviewController* review = window_.footReview;
+    // With the landmarks of an edit still being re-measured (recovery re-measures them).
+    const QMap<QString, measurement::FootReview> feet = window_.footReview->feetWithPendingLandmarks();
     // Only reviews the user edited: automatic landmarks come again from the (possibly changed)
     // options, so they are no edit to recover.
     bool footEdited = false;
-    for (const measurement::FootReview& f : review->feet()) {
+    for (const measurement::FootReview& f : feet) {
         footEdited = footEdited || !f.overrides_mm.isEmpty();
         for (const auto& d : measurement::footLandmarkDefinitions())
             footEdited = footEdited || f.isLandmarkEdited(d.key);
@@ -82,10 +86,9 @@ QJsonObject SessionController::sessionEdits() const {
     if (footEdited)
         edits["foot"] = QJsonObject{
             {"landmarks",
-             QJsonDocument::fromJson(measurement::landmarksJson(review->feet())).object()},
+             QJsonDocument::fromJson(measurement::landmarksJson(feet)).object()},
             {"measurements",
-             QJsonDocument::fromJson(measurement::reviewMeasurementsJson(review->feet()))
-                 .object()}};
+             QJsonDocument::fromJson(measurement::reviewMeasurementsJson(feet)).object()}};
     const QJsonObject wound = window_.woundReview->edits();
     if (!wound.isEmpty()) edits["wound"] = wound;
     return edits;
@@ -100,21 +103,65 @@ void SessionController::applyRecoveredEdits(const QJsonObject& edits) {
     if (!wound.isEmpty()) window_.woundReview->restoreEdits(wound);
 }
 
+void SessionController::setModified(bool modified) {
+    if (modified == modified_) return;
+    modified_ = modified;
+    emit modifiedChanged(modified);
+}
+
 void SessionController::sessionOpened() {
     editedSinceSave_ = false;
+    setModified(false);
     autosaving_ = session_ ? &*session_ : nullptr;
     if (autosave_) autosave_->setSession(autosaving_);
     emit openSessionChanged(folder());
 }
 
 void SessionController::noteEdit() {
-    if (!session_) return;  // nothing to autosave before a session is opened or saved
+    if (!session_) {  // nothing to autosave before a session is opened or saved; still unsaved
+        setModified(true);
+        return;
+    }
     core::Pipeline* pipeline = window_.pipeline();
     for (const QString& id : pipeline->stageIds())
         session_->setStageOptions(id, pipeline->stage(id).options());
     if (autosaving_ != &*session_) sessionOpened();
     editedSinceSave_ = true;
+    setModified(true);
     if (autosaveSeconds_ > 0) autosave_->markChanged();
+}
+
+bool SessionController::maybeSave(const QString& question) {
+    if (!modified_) return true;
+    QMessageBox box(QMessageBox::Warning, tr("Save changes?"), question,
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                    window_.dialogParent);
+    box.setObjectName("saveChangesBox");
+    box.setInformativeText(
+        session_ && !session_->folder().isEmpty()
+            ? tr("The session in %1 has changes that are not saved. Discard loses them.")
+                  .arg(QDir::toNativeSeparators(session_->folder()))
+            : tr("The review on screen was never saved. Discard loses it."));
+    box.setDefaultButton(QMessageBox::Save);
+    const int answer = box.exec();
+    if (answer == QMessageBox::Save) return save();
+    if (answer != QMessageBox::Discard) return false;
+    // Discarded: no recovery is offered for them at the next start.
+    window_.footReview->waitForRemeasure();
+    if (autosave_) autosave_->setSession(nullptr);
+    autosaving_ = nullptr;
+    if (session_) {
+        const QString path = core::SessionAutosave::pathFor(*session_);
+        try {
+            if (QFileInfo::exists(path)) core::SessionAutosave::discard(path);
+        } catch (const Error& e) {
+            emit message(e.message());
+        }
+    }
+    editedSinceSave_ = false;
+    setModified(false);
+    emit message(tr("Unsaved changes discarded."));
+    return true;
 }
 
 void SessionController::closeSession() {
@@ -178,6 +225,7 @@ bool SessionController::offerRecovery() {
         applyRecoveredEdits(r.edits);
         sessionOpened();
         editedSinceSave_ = true;
+        setModified(true);
         if (autosaveSeconds_ > 0) autosave_->markChanged();
         emit message(tr("Recovered an autosaved session that was never saved; save it to keep it."));
         return true;
@@ -223,6 +271,7 @@ bool SessionController::open(const QString& folder) {
     sessionOpened();
     if (recovered) {
         editedSinceSave_ = true;
+        setModified(true);
         if (autosaveSeconds_ > 0) autosave_->markChanged();  // still unsaved: the files untouched
         emit message(tr("Recovered the autosaved changes; save the session to keep them."));
     }
@@ -290,18 +339,15 @@ void SessionController::openWithDialog() {
     if (!dir.isEmpty()) open(dir);
 }
 
-void SessionController::save() {
-    if (session_ && !session_->folder().isEmpty()) {
-        saveTo(session_->folder());
-        return;
-    }
-    saveAs();
+bool SessionController::save() {
+    if (session_ && !session_->folder().isEmpty()) return saveTo(session_->folder());
+    return saveAs();
 }
 
-void SessionController::saveAs() {
+bool SessionController::saveAs() {
     const QString dir =
         QFileDialog::getExistingDirectory(window_.dialogParent, tr("Save session in folder"));
-    if (!dir.isEmpty()) saveTo(dir);
+    return !dir.isEmpty() && saveTo(dir);
 }
 
 void SessionController::saveReview(const QString& folder) {

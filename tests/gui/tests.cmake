@@ -61,3 +61,10 @@ pedis_add_test(test_records_view_gui SOURCES gui/test_records_view_gui.cpp LIBS 
 # The plausibility flags' banner beside the measurement table (issue 19 part 6): hidden for a
 # clean foot, the flag's text and figures for a typed width and a stricter option, gone on undo.
 pedis_add_test(test_quality_banner_gui SOURCES gui/test_quality_banner_gui.cpp LIBS pedis_app LABEL gui)
+# Issue 20 (items 1-3, 9): the report, the CSV export and the records attach take the review on
+# screen (a drag, a typed value), marked edited; the title's "*", "Save changes?" on quit and
+# workflow switch; the autosave a second after an edit and its recovery; each workflow's docks,
+# its own saved layout, and a minimum size that fits 1366x768.
+pedis_add_test(test_document_model_gui SOURCES gui/test_document_model_gui.cpp LIBS pedis_app LABEL gui)
+add_dependencies(test_document_model_gui pedis-cli)
+set_tests_properties(test_document_model_gui PROPERTIES TIMEOUT 900)
