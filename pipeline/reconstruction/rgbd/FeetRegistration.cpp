@@ -388,44 +388,79 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
         throw Error(tr("Split into feet: there are no camera clouds; run the depth-to-clouds stage "
                        "on a capture first."));
     SplitFeet out;
-    const double half = o.effectiveArea_mm / 2, outer = half + o.areaMargin_mm;
-    std::size_t total = 0, kept = 0, mid = 0, leftOutside = 0, rightOutside = 0;
-    for (std::size_t c = 0; c < clouds.clouds.size(); ++c) {
+    out.subject.floorMode = o.floor, out.subject.sideBy = o.sideBy;
+    const bool rig = o.sideBy == QLatin1String("rig");
+    const std::size_t n = clouds.clouds.size();
+    std::size_t total = 0;
+    for (std::size_t c = 0; c < n; ++c) {
         const auto& cloud = clouds.clouds[c];
-        const QString name = c < clouds.cameras.size() ? clouds.cameras[c] : QStringLiteral("camera_%1").arg(c + 1);
-        out.cameras.push_back(name);
-        geometry::PointCloud l, r;
-        for (std::size_t i = 0; i < cloud.size(); ++i) {
-            const Eigen::Vector3f& p = cloud.points_mm[i];
-            ++total;
-            if (!p.allFinite())
+        out.cameras.push_back(c < clouds.cameras.size() ? clouds.cameras[c] : QStringLiteral("camera_%1").arg(c + 1));
+        for (std::size_t i = 0; i < cloud.size(); ++i)
+            if (!cloud.points_mm[i].allFinite())
                 throw Error(tr("Split into feet: the cloud of %1 holds a point that is not a number "
                                "(point %2); check the depth images and the camera calibration.")
-                                .arg(name).arg(i));
-            if (p.y() < o.minHeight_mm) { ++out.droppedBelow; continue; }
-            if (std::abs(p.x()) > outer || std::abs(p.z()) > outer) { ++out.droppedOutside; continue; }
-            ++kept;
-            if (std::abs(p.x()) < o.midGap_mm / 2) ++mid;
-            const bool outside = std::abs(p.x()) > half || std::abs(p.z()) > half;
-            const bool toLeft = o.feet == QLatin1String("both") ? p.x() >= 0 : o.feet == QLatin1String("left");
-            auto& dst = toLeft ? l : r;
-            if (outside) ++(toLeft ? leftOutside : rightOutside);
-            dst.points_mm.push_back(p);
-            if (cloud.colors.size() == cloud.size()) dst.colors.push_back(cloud.colors[i]);
-        }
-        out.left.push_back(std::move(l));
-        out.right.push_back(std::move(r));
+                                .arg(out.cameras[c]).arg(i));
+        total += cloud.size();
     }
     if (total == 0)
         throw Error(tr("Split into feet: the camera clouds are empty; check that the cameras see "
                        "the platform and that the band-pass range suits the rig."));
-    std::size_t nl = 0, nr = 0;
-    for (const auto& c : out.left) nl += c.size();
-    for (const auto& c : out.right) nr += c.size();
-    if (nl < std::size_t(o.minFootPoints) && nr < std::size_t(o.minFootPoints))
+
+    // Floor per view (issue 19 part 2): levelled onto its own floor, or y = 0 as given.
+    std::vector<Eigen::Isometry3f> T_level_world(n, Eigen::Isometry3f::Identity());
+    out.subject.floors.resize(n);
+    if (o.floor == QLatin1String("fit")) {
+        std::vector<Eigen::Vector3f> common;
+        bool any = false;
+        for (std::size_t c = 0; c < n; ++c) {
+            FloorPlane& f = out.subject.floors[c];
+            f = fitFloor(clouds.clouds[c].points_mm, o);
+            if (f.found) {
+                any = true;
+                T_level_world[c] = levelling(f);
+                common.insert(common.end(), clouds.clouds[c].points_mm.begin(), clouds.clouds[c].points_mm.end());
+            } else {
+                out.subject.notes << tr("%1: no floor found (%2); the view keeps its nominal pose")
+                                         .arg(out.cameras[c], f.note);
+            }
+        }
+        if (!any)
+            throw Error(tr("Split into feet: no floor found in any view within %1 mm and %2 degrees of "
+                           "the nominal floor y = 0; for clouds without a floor set "
+                           "register.floor=nominal (the floor is then y = 0 as given).")
+                            .arg(o.floorSearch_mm).arg(o.floorMaxTilt_deg));
+        out.subject.commonFloor = fitFloor(common, o);
+    } else {
+        for (auto& f : out.subject.floors) f.note = tr("nominal (y = 0 as given)");
+    }
+
+    // Levelled points above the floor; the rig's effective area keeps its background out.
+    const double half = o.effectiveArea_mm / 2, outer = half + o.areaMargin_mm;
+    std::vector<geometry::PointCloud> level(n);
+    std::size_t kept = 0;
+    for (std::size_t c = 0; c < n; ++c) {
+        const auto& cloud = clouds.clouds[c];
+        const bool colours = cloud.colors.size() == cloud.size();
+        for (std::size_t i = 0; i < cloud.size(); ++i) {
+            const Eigen::Vector3f p = T_level_world[c] * cloud.points_mm[i];
+            if (p.y() < o.minHeight_mm) { ++out.droppedBelow; continue; }
+            if (rig && (std::abs(p.x()) > outer || std::abs(p.z()) > outer)) { ++out.droppedOutside; continue; }
+            ++kept;
+            level[c].points_mm.push_back(p);
+            if (colours) level[c].colors.push_back(cloud.colors[i]);
+        }
+    }
+    out.subject.droppedFloor = out.droppedBelow;
+    if (kept < std::size_t(o.minFootPoints))
         throw Error(tr("Split into feet: no foot found on the platform (%1 points above it inside "
                        "the effective area); ask the subject to stand on the platform's centre.")
                         .arg(kept));
+    // Clutter, feet, leg cut, sides (SubjectSegmentation.h).
+    segmentFeet(level, o.feet, o, o.minFootPoints, out.left, out.right, out.subject);
+
+    std::size_t nl = 0, nr = 0;
+    for (const auto& c : out.left) nl += c.size();
+    for (const auto& c : out.right) nr += c.size();
     if (o.feet != QLatin1String("both")) {
         if (std::max(nl, nr) < std::size_t(o.minFootPoints))
             throw Error(tr("Split into feet: the %1 foot has only %2 points (at least %3 needed); "
@@ -440,11 +475,21 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
                         .arg(nl < nr ? tr("left") : tr("right"))
                         .arg(std::min(nl, nr))
                         .arg(o.minFootPoints));
-    if (double(mid) > o.maxMidFraction * double(kept))
+    if (!rig) return out;  // another rig: no platform mid-line, no effective area
+
+    // Our rig's convention (side_by=rig): the feet on their halves, inside the effective area.
+    std::size_t mid = 0, leftOutside = 0, rightOutside = 0, assigned = nl + nr;
+    for (int side = 0; side < 2; ++side)
+        for (const auto& c : side == 0 ? out.left : out.right)
+            for (const auto& p : c.points_mm) {
+                if (std::abs(p.x()) < o.midGap_mm / 2) ++mid;
+                if (std::abs(p.x()) > half || std::abs(p.z()) > half) ++(side == 0 ? leftOutside : rightOutside);
+            }
+    if (double(mid) > o.maxMidFraction * double(assigned))
         throw Error(tr("Split into feet: the feet touch or cross the platform's mid-line (%1 of %2 "
                        "points within %3 mm of x = 0); ask the subject to stand with the feet apart, "
                        "one on each side of the mid-line.")
-                        .arg(mid).arg(kept).arg(o.midGap_mm / 2));
+                        .arg(mid).arg(assigned).arg(o.midGap_mm / 2));
     const auto checkOutside = [&](std::size_t outside, std::size_t count, const QString& foot) {
         if (double(outside) > o.maxOutsideFraction * double(count))
             throw Error(tr("Split into feet: the %1 foot reaches outside the %2 mm effective area "
@@ -461,6 +506,7 @@ FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeet
     const SplitFeet split = splitFeet(clouds, o);
     progress.report(0.1);
     FeetClouds out;
+    out.subject = split.subject;
     // Camera centres in the order of split.cameras (for normal orientation).
     std::vector<Eigen::Vector3f> viewpoints;
     for (const QString& cam : split.cameras)
@@ -500,10 +546,26 @@ FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeet
 QString FeetClouds::summary() const {
     double worst = 0;
     for (const auto& d : diagnostics) worst = std::max(worst, d.rms_mm);
-    return tr("left foot %1 points, right foot %2 points, ICP rms up to %3 mm")
-        .arg(left.size())
-        .arg(right.size())
-        .arg(worst, 0, 'f', 2);
+    QString text = tr("left foot %1 points, right foot %2 points, ICP rms up to %3 mm")
+                       .arg(left.size())
+                       .arg(right.size())
+                       .arg(worst, 0, 'f', 2);
+    // The floor and the sides (issue 19 part 2), briefly.
+    int found = 0;
+    double tilt = 0, height = 0;
+    for (const auto& f : subject.floors)
+        if (f.found) ++found, tilt = std::max(tilt, f.tilt_deg), height = std::max(height, std::abs(f.height_mm));
+    if (subject.floorMode == QLatin1String("fit"))
+        text += tr("; floor fitted in %1 of %2 views (tilt up to %3 deg, height up to %4 mm)")
+                    .arg(found)
+                    .arg(subject.floors.size())
+                    .arg(tilt, 0, 'f', 1)
+                    .arg(height, 0, 'f', 1);
+    else if (!subject.floorMode.isEmpty())
+        text += tr("; floor y = 0 as given");
+    for (const auto& f : subject.feet)
+        text += tr("; %1 foot by %2 (confidence %3)").arg(f.side, subject.sideBy).arg(f.sideConfidence, 0, 'f', 2);
+    return text;
 }
 
 QString RegisterFeetStage::title() const { return tr("Split and register the feet (ICP, MLS)"); }

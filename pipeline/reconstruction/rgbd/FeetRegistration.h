@@ -4,15 +4,19 @@
 // views of each foot by ICP, then moving-least-squares smoothing of the merged foot.
 //
 // Frames: world mm (platform centre, Y up, Z heel to toe, X = Y x Z pointing to the subject's
-// LEFT): the left foot stands on +X, the right foot on -X.
+// LEFT): the left foot stands on +X, the right foot on -X. Before the split each view is levelled
+// onto its own floor and the feet are found as clusters standing on it (issue 19 part 2,
+// SubjectSegmentation.h); the split views are in that levelled world frame.
 #include <Eigen/Geometry>
 #include <vector>
 
 #include "reconstruction/rgbd/DepthClouds.h"
+#include "reconstruction/rgbd/SubjectSegmentation.h"
 
 namespace pedis::reconstruction {
 
-struct SplitFeetOptions {
+/// The floor and subject options (SubjectOptions) plus the rig's own.
+struct SplitFeetOptions : SubjectOptions {
     double minHeight_mm = 1.5;      ///< points below are the platform or its reflection
     double effectiveArea_mm = 360;  ///< side of the square effective area, centred on the platform
     double areaMargin_mm = 30;      ///< points farther outside the area are background (dropped)
@@ -20,29 +24,31 @@ struct SplitFeetOptions {
     double maxMidFraction = 0.01;   ///< fraction of the points tolerated inside that band
     double maxOutsideFraction = 0.01;  ///< fraction of a foot tolerated in the margin band
     int minFootPoints = 500;        ///< fewer points on one side: that foot is missing
-    /// "both": the rig's two feet, split at x = 0; "left" or "right": every point is that foot
-    /// (clouds of one foot from another rig); no split, no mid-line check.
+    /// "both": the two feet (the two largest clusters standing on the floor); "left" or "right":
+    /// the largest is that foot (clouds of one foot from another rig); no mid-line check.
     QString feet = QStringLiteral("both");
 
     static void describe(core::OptionBinder<SplitFeetOptions>& b) {
         b.choice("feet", &SplitFeetOptions::feet,
                  {QStringLiteral("both"), QStringLiteral("left"), QStringLiteral("right")},
-                 "both: two feet split at the platform's mid-plane x = 0; left or right: the clouds "
-                 "hold that foot only (e.g. from another rig)");
+                 "both: the two feet standing on the floor (side_by tells them apart); left or "
+                 "right: the clouds hold that foot only (e.g. from another rig)");
         b.real("min_height_mm", &SplitFeetOptions::minHeight_mm, "mm", -50, 50,
                "Points below this height are the platform or its reflection and are dropped");
         b.real("effective_area_mm", &SplitFeetOptions::effectiveArea_mm, "mm", 100, 1000,
-               "Side of the platform's square effective area (RGB-D document: 360 mm)");
+               "Side of the platform's square effective area (RGB-D document: 360 mm; side_by=rig)");
         b.real("area_margin_mm", &SplitFeetOptions::areaMargin_mm, "mm", 0, 500,
                "Points farther than this outside the effective area are background and dropped");
         b.real("mid_gap_mm", &SplitFeetOptions::midGap_mm, "mm", 0, 100,
-               "Width of the band around the mid-plane x = 0 that must be free (feet apart)");
+               "Width of the band around the mid-plane x = 0 that must be free (feet apart; side_by=rig)");
         b.real("max_mid_fraction", &SplitFeetOptions::maxMidFraction, "", 0, 1,
                "Fraction of the points tolerated in the mid-plane band before the feet count as touching");
         b.real("max_outside_fraction", &SplitFeetOptions::maxOutsideFraction, "", 0, 1,
                "Fraction of a foot's points tolerated in the margin outside the effective area");
         b.integer("min_foot_points", &SplitFeetOptions::minFootPoints, "points", 1, 10000000,
                   "Fewest points a foot needs (fewer: the foot is missing)");
+        // Floor and subject (issue 19 part 2, SubjectSegmentation.h).
+        SubjectOptions::describeSubject(b);
     }
 };
 
@@ -51,11 +57,14 @@ struct SplitFeet {
     std::vector<geometry::PointCloud> left, right;  ///< world mm; left on +X
     std::vector<QString> cameras;
     std::size_t droppedBelow = 0, droppedOutside = 0;
+    SubjectDiagnostics subject;  ///< floors per view, clutter and leg dropped, the feet's sides
 };
 
+/// Input: the cameras' clouds in the nominal world frame (mm). Output views: levelled world mm.
 /// Throws pedis::Error (sentences saying what to do) for: no clouds or no points at all, a
-/// non-finite point, fewer than min_foot_points on one side (one foot only), the mid-plane band
-/// populated (feet touching), a foot reaching outside the effective area.
+/// non-finite point, no floor in any view (floor=fit), no foot, one foot only (feet=both), feet
+/// touching, and with side_by=rig the mid-plane band populated or a foot reaching outside the
+/// effective area.
 SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions& options);
 
 /// The split options plus the registration's own (one flat option list for the stage).
@@ -79,22 +88,24 @@ struct RegisterFeetOptions : SplitFeetOptions {
     static void describe(core::OptionBinder<RegisterFeetOptions>& b) {
         b.choice("feet", &RegisterFeetOptions::feet,
                  {QStringLiteral("both"), QStringLiteral("left"), QStringLiteral("right")},
-                 "both: two feet split at the platform's mid-plane x = 0; left or right: the clouds "
-                 "hold that foot only (e.g. from another rig)");
+                 "both: the two feet standing on the floor (side_by tells them apart); left or "
+                 "right: the clouds hold that foot only (e.g. from another rig)");
         b.real("min_height_mm", &RegisterFeetOptions::minHeight_mm, "mm", -50, 50,
                "Points below this height are the platform or its reflection and are dropped");
         b.real("effective_area_mm", &RegisterFeetOptions::effectiveArea_mm, "mm", 100, 1000,
-               "Side of the platform's square effective area (RGB-D document: 360 mm)");
+               "Side of the platform's square effective area (RGB-D document: 360 mm; side_by=rig)");
         b.real("area_margin_mm", &RegisterFeetOptions::areaMargin_mm, "mm", 0, 500,
                "Points farther than this outside the effective area are background and dropped");
         b.real("mid_gap_mm", &RegisterFeetOptions::midGap_mm, "mm", 0, 100,
-               "Width of the band around the mid-plane x = 0 that must be free (feet apart)");
+               "Width of the band around the mid-plane x = 0 that must be free (feet apart; side_by=rig)");
         b.real("max_mid_fraction", &RegisterFeetOptions::maxMidFraction, "", 0, 1,
                "Fraction of the points tolerated in the mid-plane band before the feet count as touching");
         b.real("max_outside_fraction", &RegisterFeetOptions::maxOutsideFraction, "", 0, 1,
                "Fraction of a foot's points tolerated in the margin outside the effective area");
         b.integer("min_foot_points", &RegisterFeetOptions::minFootPoints, "points", 1, 10000000,
                   "Fewest points a foot needs (fewer: the foot is missing)");
+        // Floor and subject (issue 19 part 2, SubjectSegmentation.h).
+        SubjectOptions::describeSubject(b);
         b.integer("reference_camera", &RegisterFeetOptions::referenceCamera, "", 1, 16,
                   "Camera number whose view anchors each foot; the other views are aligned to it");
         b.real("voxel_mm", &RegisterFeetOptions::voxel_mm, "mm", 0.2, 20,
@@ -144,6 +155,7 @@ struct ViewRegistration {
 struct FeetClouds : core::Data {
     geometry::PointCloud left, right;  ///< merged, smoothed, with unit normals, world mm
     std::vector<ViewRegistration> diagnostics;
+    SubjectDiagnostics subject;  ///< the split's floors, dropped points and sides
     QString summary() const override;
 };
 

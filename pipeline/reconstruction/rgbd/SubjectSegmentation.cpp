@@ -1,0 +1,431 @@
+#include "reconstruction/rgbd/SubjectSegmentation.h"
+
+#include <Eigen/Eigenvalues>
+#include <QCoreApplication>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include <pcl/ModelCoefficients.h>
+#include <pcl/PointIndices.h>
+#include <pcl/filters/statistical_outlier_removal.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include "core/Error.h"
+#include "geometry/PointIndex.h"
+
+namespace pedis::reconstruction {
+
+namespace {
+
+QString tr(const char* s) { return QCoreApplication::translate("Stages", s); }
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+using Xyz = pcl::PointCloud<pcl::PointXYZ>;
+
+double clamp1(double v) { return std::clamp(v, -1.0, 1.0); }
+double sign(double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; }
+
+/// The q-quantile (0..1) of `v` (reordered); NaN when empty.
+double quantile(std::vector<double> v, double q) {
+    if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+    const auto k = std::size_t(std::clamp(q, 0.0, 1.0) * double(v.size() - 1));
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+    return v[k];
+}
+
+/// One cluster's shape in the floor plane (level frame mm): the sole outline's axis, which end
+/// is the heel, and the anatomical side evidence (header comment, step 4).
+struct Shape {
+    double lowest_mm = 0;
+    double length_mm = 0, breadth_mm = 0;
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< outline mean (x, z)
+    Eigen::Vector2d u = Eigen::Vector2d(0, 1);         ///< heel to toe (x, z), unit
+    double leftEvidence = 0;                           ///< -1 (right) .. +1 (left)
+    QString cues;
+    bool hasOutline = false;
+};
+
+Shape shapeOf(const std::vector<Eigen::Vector3f>& pts, const SubjectOptions& o) {
+    Shape s;
+    s.lowest_mm = std::numeric_limits<double>::infinity();
+    std::vector<Eigen::Vector2d> outline;
+    for (const auto& p : pts) {
+        s.lowest_mm = std::min(s.lowest_mm, double(p.y()));
+        if (p.y() < o.outlineHeight_mm) outline.emplace_back(p.x(), p.z());
+    }
+    if (outline.size() < 10) return s;
+    s.hasOutline = true;
+    // PCA of the outline in the floor plane: its long axis, whatever the foot's yaw.
+    Eigen::Vector2d m = Eigen::Vector2d::Zero();
+    for (const auto& q : outline) m += q;
+    m /= double(outline.size());
+    Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
+    for (const auto& q : outline) C += (q - m) * (q - m).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C);
+    Eigen::Vector2d u = es.eigenvectors().col(1).normalized();  // largest eigenvalue
+    if (u.y() < 0 || (u.y() == 0 && u.x() < 0)) u = -u;          // deterministic start
+    const auto along = [&](const Eigen::Vector2d& q) { return (q - m).dot(u); };
+    double smin = std::numeric_limits<double>::infinity(), smax = -smin;
+    for (const auto& q : outline) smin = std::min(smin, along(q)), smax = std::max(smax, along(q));
+    double L = smax - smin;
+    // Heel end: the ankle and leg stand over the heel (points above a quarter of the length);
+    // without them (a foot cut low) the forefoot is the wider end of the outline.
+    double sumHigh = 0;
+    std::size_t nHigh = 0;
+    for (const auto& p : pts)
+        if (p.y() > 0.25 * L) sumHigh += along({p.x(), p.z()}), ++nHigh;
+    bool flip = false;
+    if (nHigh >= 10) {
+        flip = sumHigh / double(nHigh) > 0.5 * (smin + smax);
+    } else {
+        const Eigen::Vector2d w(u.y(), -u.x());
+        const auto breadthIn = [&](double a, double b) {
+            double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+            for (const auto& q : outline) {
+                const double t = along(q);
+                if (t >= a && t <= b) lo = std::min(lo, (q - m).dot(w)), hi = std::max(hi, (q - m).dot(w));
+            }
+            return hi > lo ? hi - lo : 0.0;
+        };
+        flip = breadthIn(smin, smin + 0.25 * L) > breadthIn(smax - 0.25 * L, smax);
+    }
+    if (flip) {
+        u = -u;
+        std::swap(smin, smax);
+        smin = -smin, smax = -smax;
+    }
+    // Foot frame: s from the heel (0) to the toe (L), w = Y x u (a right foot's medial side).
+    const Eigen::Vector2d w(u.y(), -u.x());
+    const auto sOf = [&](const Eigen::Vector2d& q) { return (q - m).dot(u) - smin; };
+    const auto wOf = [&](const Eigen::Vector2d& q) { return (q - m).dot(w); };
+    double wmin = std::numeric_limits<double>::infinity(), wmax = -wmin;
+    for (const auto& q : outline) wmin = std::min(wmin, wOf(q)), wmax = std::max(wmax, wOf(q));
+    s.length_mm = L;
+    s.breadth_mm = wmax - wmin;
+    s.centre = m;
+    s.u = u;
+
+    // Hallux: the most distal toe points lie medial of the ball's mid-line.
+    double vote = 0, weights = 0;
+    {
+        double toeW = 0, ballLo = std::numeric_limits<double>::infinity(), ballHi = -ballLo;
+        std::size_t nToe = 0;
+        for (const auto& q : outline) {
+            const double sq = sOf(q);
+            if (sq > 0.93 * L) toeW += wOf(q), ++nToe;
+            if (sq > 0.62 * L && sq < 0.78 * L) ballLo = std::min(ballLo, wOf(q)), ballHi = std::max(ballHi, wOf(q));
+        }
+        if (nToe >= 3 && ballHi > ballLo) {
+            const double off = toeW / double(nToe) - 0.5 * (ballLo + ballHi);
+            const double c = std::min(1.0, std::abs(off) / (0.1 * (ballHi - ballLo)));
+            vote += sign(off) * c, weights += 1;
+            s.cues += QStringLiteral("hallux %1 mm %2").arg(std::abs(off), 0, 'f', 1).arg(off > 0 ? "+w" : "-w");
+        }
+    }
+    // Arch: along the midfoot the lateral border rests on the floor, the medial one is lifted.
+    {
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (const auto& q : outline) {
+            const double sq = sOf(q);
+            if (sq > 0.35 * L && sq < 0.6 * L) lo = std::min(lo, wOf(q)), hi = std::max(hi, wOf(q));
+        }
+        std::vector<double> plus, minus;
+        if (hi > lo) {
+            const double mid = 0.5 * (lo + hi), band = 0.25 * (hi - lo);
+            for (const auto& p : pts) {
+                if (p.y() >= o.outlineHeight_mm) continue;
+                const Eigen::Vector2d q(p.x(), p.z());
+                const double sq = sOf(q), wq = wOf(q);
+                if (sq <= 0.35 * L || sq >= 0.6 * L) continue;
+                if (wq > mid + band) plus.push_back(p.y());
+                if (wq < mid - band) minus.push_back(p.y());
+            }
+        }
+        if (plus.size() >= 5 && minus.size() >= 5) {
+            const double diff = quantile(plus, 0.1) - quantile(minus, 0.1);  // + : +w side higher
+            const double c = std::min(1.0, std::abs(diff) / 4.0);
+            vote += sign(diff) * c, weights += 1;
+            if (!s.cues.isEmpty()) s.cues += QStringLiteral(", ");
+            s.cues += QStringLiteral("arch %1 mm %2").arg(std::abs(diff), 0, 'f', 1).arg(diff > 0 ? "+w" : "-w");
+        }
+    }
+    // +w medial is a right foot: the left evidence is the opposite of the mean vote.
+    s.leftEvidence = weights > 0 ? -vote / weights : 0.0;
+    return s;
+}
+
+}  // namespace
+
+FloorPlane fitFloor(const std::vector<Eigen::Vector3f>& points_world_mm, const SubjectOptions& o) {
+    FloorPlane f;
+    Xyz::Ptr band(new Xyz);
+    for (const auto& p : points_world_mm)
+        if (p.allFinite() && std::abs(p.y()) <= o.floorSearch_mm) band->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    const std::size_t needed = std::size_t(std::max(3, o.floorMinPoints));
+    if (band->size() < needed) {
+        f.note = tr("%1 points within %2 mm of y = 0, at least %3 needed").arg(band->size()).arg(o.floorSearch_mm).arg(needed);
+        return f;
+    }
+    // Fixed seed (12345, PCL's default when not random) and no threads: deterministic.
+    pcl::SACSegmentation<pcl::PointXYZ> seg(false);
+    seg.setOptimizeCoefficients(true);
+    seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);  // normal within eps of the axis
+    seg.setMethodType(pcl::SAC_RANSAC);
+    seg.setAxis(Eigen::Vector3f::UnitY());
+    seg.setEpsAngle(o.floorMaxTilt_deg * kDeg);
+    seg.setDistanceThreshold(o.floorDistance_mm);
+    seg.setMaxIterations(1000);
+    seg.setNumberOfThreads(-1);
+    seg.setInputCloud(band);
+    pcl::PointIndices inliers;
+    pcl::ModelCoefficients c;
+    seg.segment(inliers, c);
+    if (c.values.size() != 4 || inliers.indices.size() < needed) {
+        f.note = tr("no plane with %1 points within %2 mm (best: %3)")
+                     .arg(needed).arg(o.floorDistance_mm).arg(inliers.indices.size());
+        return f;
+    }
+    Eigen::Vector3d n(c.values[0], c.values[1], c.values[2]);
+    double d = c.values[3];
+    const double norm = n.norm();
+    if (!(norm > 0) || !std::isfinite(d)) {
+        f.note = tr("degenerate plane");
+        return f;
+    }
+    n /= norm, d /= norm;
+    if (n.y() < 0) n = -n, d = -d;
+    f.normal = n, f.d_mm = d;
+    f.inliers = inliers.indices.size();
+    f.tilt_deg = std::acos(std::clamp(n.y(), -1.0, 1.0)) / kDeg;
+    f.height_mm = -d / n.y();
+    if (f.tilt_deg > o.floorMaxTilt_deg + 1e-6 || std::abs(f.height_mm) > o.floorSearch_mm) {
+        f.note = tr("the best plane (tilt %1 deg, height %2 mm) is outside the tolerance")
+                     .arg(f.tilt_deg, 0, 'f', 2).arg(f.height_mm, 0, 'f', 1);
+        return f;
+    }
+    f.found = true;
+    return f;
+}
+
+Eigen::Isometry3f levelling(const FloorPlane& floor) {
+    Eigen::Isometry3f T = Eigen::Isometry3f::Identity();
+    if (!floor.found) return T;
+    const Eigen::Matrix3f R =
+        Eigen::Quaternionf::FromTwoVectors(floor.normal.cast<float>(), Eigen::Vector3f::UnitY()).toRotationMatrix();
+    T.linear() = R;
+    // A floor point p0 = -d n goes to y = -d after R; shift it to 0 along Y only.
+    const Eigen::Vector3f p0 = (-floor.d_mm * floor.normal).cast<float>();
+    T.translation() = Eigen::Vector3f(0, -(R * p0).y(), 0);
+    return T;
+}
+
+void segmentFeet(const std::vector<geometry::PointCloud>& views, const QString& feet, const SubjectOptions& o,
+                 int minFootPoints, std::vector<geometry::PointCloud>& left,
+                 std::vector<geometry::PointCloud>& right, SubjectDiagnostics& diag) {
+    left.assign(views.size(), {});
+    right.assign(views.size(), {});
+    // Legs joined higher up (knees) must not join the feet: cluster below the highest cut a
+    // foot can have; what lies above is leg.
+    const double clip_mm = o.ankleCutFraction * o.maxFootLength_mm;
+    Xyz::Ptr all(new Xyz);
+    std::size_t total = 0;
+    for (const auto& v : views)
+        for (const auto& p : v.points_mm) {
+            ++total;
+            if (p.y() <= clip_mm) all->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+        }
+    const auto noFoot = [&](const QString& why) {
+        return Error(tr("Split into feet: no foot found on the platform (%1 points above it; %2); ask the "
+                        "subject to stand on the floor in view of the cameras, and check the clouds' units.")
+                         .arg(total).arg(why));
+    };
+    if (all->empty()) throw noFoot(tr("none below the ankle cut"));
+
+    // Clutter: voxel grid, statistical outliers, Euclidean clusters of all views together.
+    Xyz::Ptr vox(new Xyz);
+    pcl::VoxelGrid<pcl::PointXYZ> vg;
+    vg.setInputCloud(all);
+    vg.setLeafSize(float(o.clusterVoxel_mm), float(o.clusterVoxel_mm), float(o.clusterVoxel_mm));
+    vg.filter(*vox);
+    Xyz::Ptr seeds = vox;
+    if (o.outlierNeighbours > 0 && int(vox->size()) > o.outlierNeighbours) {
+        seeds.reset(new Xyz);
+        pcl::StatisticalOutlierRemoval<pcl::PointXYZ> sor;
+        sor.setInputCloud(vox);
+        sor.setMeanK(o.outlierNeighbours);
+        sor.setStddevMulThresh(o.outlierStddev);
+        sor.filter(*seeds);
+    }
+    std::vector<pcl::PointIndices> clusters;
+    if (!seeds->empty()) {
+        pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+        ec.setClusterTolerance(o.clusterTolerance_mm);
+        ec.setMinClusterSize(1);
+        ec.setMaxClusterSize(std::numeric_limits<int>::max());
+        ec.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+        ec.setInputCloud(seeds);
+        ec.extract(clusters);  // largest first
+    }
+    std::vector<int> labelOf(seeds->size(), -1);
+    for (std::size_t k = 0; k < clusters.size(); ++k)
+        for (const auto i : clusters[k].indices) labelOf[std::size_t(i)] = int(k);
+
+    // Each view point's cluster: the nearest seed within the tolerance (-1: none, clutter).
+    const geometry::PointIndex index = geometry::PointIndex::of(*seeds);
+    std::vector<std::vector<int>> pointLabel(views.size());
+    std::vector<std::size_t> count(clusters.size(), 0);
+    for (std::size_t v = 0; v < views.size(); ++v) {
+        pointLabel[v].assign(views[v].size(), -1);
+        for (std::size_t i = 0; i < views[v].size(); ++i) {
+            const Eigen::Vector3f& p = views[v].points_mm[i];
+            if (p.y() > clip_mm) continue;
+            const int j = index.nearest(p, float(o.clusterTolerance_mm));
+            if (j < 0) continue;
+            pointLabel[v][i] = labelOf[std::size_t(j)];
+            if (pointLabel[v][i] >= 0) ++count[std::size_t(pointLabel[v][i])];
+        }
+    }
+
+    // Feet: clusters standing on the floor with a foot-long sole outline, largest first.
+    struct Candidate {
+        int cluster;
+        Shape shape;
+    };
+    std::vector<Candidate> foot;
+    int standing = 0;
+    for (std::size_t k = 0; k < clusters.size(); ++k) {
+        if (count[k] < std::size_t(std::max(1, minFootPoints))) continue;
+        std::vector<Eigen::Vector3f> pts;
+        pts.reserve(clusters[k].indices.size());
+        for (const auto i : clusters[k].indices) {
+            const auto& q = (*seeds)[std::size_t(i)];
+            pts.emplace_back(q.x, q.y, q.z);
+        }
+        Shape sh = shapeOf(pts, o);
+        if (!sh.hasOutline || sh.lowest_mm > o.standing_mm) continue;  // not on the floor
+        ++standing;
+        if (sh.length_mm < o.minFootLength_mm) continue;               // a small object
+        const bool wide = sh.breadth_mm > o.maxBreadthRatio * sh.length_mm;
+        if (wide || sh.length_mm > o.maxFootLength_mm) {
+            // Two feet in one cluster when it is bigger than any foot found so far.
+            if (foot.empty())
+                throw Error(tr("Split into feet: the feet touch - one cluster on the floor is %1 x %2 mm, "
+                               "too wide for one foot (breadth over length above %3); ask the subject "
+                               "to stand with the feet apart (at least %4 mm between them).")
+                                .arg(sh.length_mm, 0, 'f', 0)
+                                .arg(sh.breadth_mm, 0, 'f', 0)
+                                .arg(o.maxBreadthRatio)
+                                .arg(std::ceil(o.clusterTolerance_mm)));
+            continue;  // a large object next to the feet
+        }
+        foot.push_back({int(k), sh});
+    }
+    const bool both = feet == QLatin1String("both");
+    if (foot.empty())
+        throw noFoot(tr("%1 clusters, %2 standing on the floor, none with a sole outline %3-%4 mm long")
+                         .arg(clusters.size()).arg(standing).arg(o.minFootLength_mm).arg(o.maxFootLength_mm));
+    if (foot.size() > (both ? 2u : 1u)) foot.resize(both ? 2 : 1);
+    const bool rig = o.sideBy == QLatin1String("rig");
+
+    // Sides (header comment, step 4).
+    std::vector<FootSegment> seg(foot.size());
+    std::vector<bool> isLeft(foot.size(), false);
+    for (std::size_t f = 0; f < foot.size(); ++f) {
+        const Shape& sh = foot[f].shape;
+        seg[f].length_mm = sh.length_mm, seg[f].breadth_mm = sh.breadth_mm;
+        seg[f].yaw_deg = std::atan2(sh.u.x(), sh.u.y()) / kDeg;
+        seg[f].ankleCut_mm = o.ankleCutFraction * sh.length_mm;
+    }
+    if (foot.size() == 1) {
+        const Shape& sh = foot[0].shape;
+        if (both) {
+            const bool anatomicallyLeft = sh.leftEvidence >= 0;
+            const bool thisLeft = rig ? sh.centre.x() >= 0 : anatomicallyLeft;
+            throw Error(tr("Split into feet: only one foot found - the %1 foot is missing (one cluster "
+                           "standing on the floor, %2 mm long, taken for the %3 foot); ask the subject "
+                           "to stand with both feet on the platform, the left foot on the +X half, or "
+                           "set register.feet=left or right for clouds of one foot.")
+                            .arg(thisLeft ? tr("right") : tr("left"))
+                            .arg(sh.length_mm, 0, 'f', 0)
+                            .arg(thisLeft ? tr("left") : tr("right")));
+        }
+        isLeft[0] = feet == QLatin1String("left");
+        const double own = isLeft[0] ? sh.leftEvidence : -sh.leftEvidence;
+        seg[0].sideConfidence = rig ? 1.0 : std::clamp(0.5 + 0.5 * own, 0.0, 1.0);
+        seg[0].sideReason = tr("given (feet=%1); anatomy: %2").arg(feet, sh.cues);
+        if (!rig && own < 0)
+            diag.notes << tr("the %1 foot's anatomy (%2) suggests the other side; kept as given (feet=%1)")
+                              .arg(feet, sh.cues);
+    } else {
+        const Shape &A = foot[0].shape, &B = foot[1].shape;
+        if (rig) {
+            isLeft[0] = A.centre.x() > B.centre.x();
+            isLeft[1] = !isLeft[0];
+            for (std::size_t f = 0; f < 2; ++f) {
+                seg[f].sideConfidence = 1.0;
+                seg[f].sideReason = tr("rig convention: the left foot is the one on +X");
+            }
+        } else {
+            // Pair vote: the left foot lies to the left (Y x d) of the other, d their mean
+            // heel-to-toe direction (none when they point opposite ways).
+            double p = 0;
+            if (A.u.dot(B.u) > -0.2) {
+                const Eigen::Vector2d d = (A.u + B.u).normalized();
+                const Eigen::Vector2d leftDir(d.y(), -d.x());
+                p = clamp1((A.centre - B.centre).dot(leftDir) / (0.5 * (A.breadth_mm + B.breadth_mm)));
+            }
+            const double T = A.leftEvidence - B.leftEvidence + 2 * p;
+            isLeft[0] = T >= 0;
+            isLeft[1] = !isLeft[0];
+            const double sA = isLeft[0] ? 1 : -1;
+            for (std::size_t f = 0; f < 2; ++f) {
+                const double own = (isLeft[f] ? 1 : -1) * foot[f].shape.leftEvidence;
+                seg[f].sideConfidence = std::clamp(0.5 + (own + sA * p) / 4.0, 0.0, 1.0);
+                seg[f].sideReason = tr("anatomy (%1), pair %2").arg(foot[f].shape.cues).arg(sA * p, 0, 'f', 2);
+            }
+            if ((A.leftEvidence > 0) == (B.leftEvidence > 0) && A.leftEvidence != 0 && B.leftEvidence != 0)
+                diag.notes << tr("both feet's anatomy points to the same side; the pair decided");
+        }
+    }
+    for (std::size_t f = 0; f < foot.size(); ++f) seg[f].side = isLeft[f] ? QStringLiteral("left") : QStringLiteral("right");
+
+    // Every view point to its foot, below the foot's cut.
+    std::vector<int> footOf(clusters.size(), -1);
+    for (std::size_t f = 0; f < foot.size(); ++f) footOf[std::size_t(foot[f].cluster)] = int(f);
+    for (std::size_t v = 0; v < views.size(); ++v) {
+        const auto& cloud = views[v];
+        const bool colours = cloud.colors.size() == cloud.size();
+        for (std::size_t i = 0; i < cloud.size(); ++i) {
+            const Eigen::Vector3f& p = cloud.points_mm[i];
+            const int label = pointLabel[v][i];
+            const int f = label >= 0 ? footOf[std::size_t(label)] : -1;
+            if (p.y() > clip_mm || (f >= 0 && p.y() > seg[std::size_t(f)].ankleCut_mm)) {
+                ++diag.droppedLeg;  // above its foot's cut, or above the highest possible cut
+                continue;
+            }
+            if (f < 0) {
+                ++diag.droppedClutter;
+                continue;
+            }
+            auto& dst = isLeft[std::size_t(f)] ? left[v] : right[v];
+            dst.points_mm.push_back(p);
+            if (colours) dst.colors.push_back(cloud.colors[i]);
+            ++seg[std::size_t(f)].points;
+        }
+    }
+    diag.clustersDropped = int(clusters.size() - foot.size());
+    diag.feet.clear();
+    for (std::size_t f = 0; f < foot.size(); ++f)
+        if (isLeft[f]) diag.feet.push_back(seg[f]);
+    for (std::size_t f = 0; f < foot.size(); ++f)
+        if (!isLeft[f]) diag.feet.push_back(seg[f]);
+}
+
+}  // namespace pedis::reconstruction
