@@ -26,11 +26,11 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # PCL and OpenCV: only the components without Qt5 (no pcl_visualization, no opencv_highgui).
 find_package(PCL 1.12 REQUIRED COMPONENTS common filters kdtree search features surface
-  registration sample_consensus octree io)
+  registration sample_consensus segmentation octree io)
 # PCL's imported targets carry all of PCL's VTK modules in their link interface, GUISupportQt
 # (Qt5) among them. Link PCL's own shared libraries instead (none of them loads Qt5).
 add_library(pedis_pcl INTERFACE)
-foreach(_c COMMON FILTERS KDTREE SEARCH FEATURES SURFACE REGISTRATION SAMPLE_CONSENSUS OCTREE IO)
+foreach(_c COMMON FILTERS KDTREE SEARCH FEATURES SURFACE REGISTRATION SAMPLE_CONSENSUS SEGMENTATION OCTREE IO)
   target_link_libraries(pedis_pcl INTERFACE ${PCL_${_c}_LIBRARY})
 endforeach()
 target_include_directories(pedis_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})

@@ -365,7 +365,7 @@ int cmdReconstruct(const QStringList& args) {
         pipeline.addStage(workflows::ids::kClouds, workflows::createStage("io.load_clouds"));
         pipeline.setOptions(workflows::ids::kClouds, {{"files", p.values("cloud").join(';')}, {"units", units}});
         pipeline.addStage(workflows::ids::kRegister, workflows::createStage("reconstruction.register_feet"), {{"clouds", "clouds"}});
-        pipeline.setOptions(workflows::ids::kRegister, {{"feet", feet}});
+        pipeline.setOptions(workflows::ids::kRegister, {{"feet", feet}, {"side_by", "anatomy"}});  // no rig convention (#19)
         workflows::addFootBranches(pipeline, feet == "both" ? QStringList{"left", "right"} : QStringList{feet});
     });
 }

@@ -46,12 +46,15 @@ void buildWorkflow(const QString& id, core::Pipeline& pipeline) {
         pipeline.addStage("clouds", createStage("reconstruction.depth_to_clouds"),
                           {{"capture", "reflections"}});
         pipeline.addStage("register", createStage("reconstruction.register_feet"), {{"clouds", "clouds"}});
+        // The tower calibration puts the platform at y = 0 and the IR mask removes it (#19).
+        pipeline.setOptions("register", {{"floor", "nominal"}});
         addFootBranches(pipeline, {QStringLiteral("left"), QStringLiteral("right")});
         return;
     }
     if (id == "clouds") {  // point clouds from another rig: registration to measurements
         pipeline.addStage("clouds", createStage("io.load_clouds"));
         pipeline.addStage("register", createStage("reconstruction.register_feet"), {{"clouds", "clouds"}});
+        pipeline.setOptions("register", {{"side_by", "anatomy"}});  // no rig convention (#19)
         addFootBranches(pipeline, {QStringLiteral("left"), QStringLiteral("right")});
         return;
     }

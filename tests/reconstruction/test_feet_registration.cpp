@@ -23,6 +23,14 @@ namespace {
 
 constexpr int kFrames = 10;
 
+/// Our rig's options: its clouds have no platform left (the IR mask removes it) and the tower
+/// calibration puts it at y = 0, as the "foot" workflow sets it (issue 19).
+RegisterFeetOptions rigOptions() {
+    RegisterFeetOptions o;
+    o.floor = QStringLiteral("nominal");
+    return o;
+}
+
 
 /// The calibration error applied to camera index c (world -> world).
 Eigen::Isometry3d perturbation(std::size_t c) {
@@ -123,7 +131,7 @@ private slots:
     void registrationBringsTheFeetOntoThePhantom() {
         QElapsedTimer timer;
         timer.start();
-        const FeetClouds feet = registerFeet(clouds_, {});
+        const FeetClouds feet = registerFeet(clouds_, rigOptions());
         qInfo("registration took %lld ms; %s", timer.elapsed(), qPrintable(feet.summary()));
         for (const auto& d : feet.diagnostics) {
             const Eigen::Affine3d T(d.correction);
@@ -144,8 +152,8 @@ private slots:
             QVERIFY(d.converged);
             QVERIFY(worst < 1.0);
         }
-        const SplitFeet split = splitFeet(clouds_, {});
-        const RegisterFeetOptions o;
+        const SplitFeet split = splitFeet(clouds_, rigOptions());
+        const RegisterFeetOptions o = rigOptions();
         for (int side = 0; side < 2; ++side) {
             const auto& mesh = side == 0 ? feet_.left : feet_.right;
             const auto& views = side == 0 ? split.left : split.right;
@@ -170,7 +178,7 @@ private slots:
         const auto a = filterReflections(perturbed_, {}), b = filterReflections(perturbed_, {});
         for (std::size_t c = 0; c < a.views.size(); ++c)
             QVERIFY(a.views[c].depth_mm == b.views[c].depth_mm);
-        const FeetClouds x = registerFeet(clouds_, {}), y = registerFeet(clouds_, {});
+        const FeetClouds x = registerFeet(clouds_, rigOptions()), y = registerFeet(clouds_, rigOptions());
         QVERIFY(x.left.points_mm == y.left.points_mm && x.right.points_mm == y.right.points_mm);
         QVERIFY(x.left.normals == y.left.normals && x.right.normals == y.right.normals);
         QCOMPARE(x.diagnostics.size(), y.diagnostics.size());

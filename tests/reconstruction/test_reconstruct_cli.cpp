@@ -1,7 +1,8 @@
 // pedis-cli reconstruct (foot issue): clouds from "another rig" (the simulated rig's camera
 // clouds moved into their camera frames, in metres, with pose files) give the measurements of
 // `run foot` on the same capture; one foot alone; and the capture's bad inputs end with a clear
-// message and leave earlier results untouched.
+// message and leave earlier results untouched. The rig's clouds hold no floor (its IR mask removes
+// the platform): register.floor=nominal, as the "foot" workflow sets it (issue 19).
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -114,7 +115,7 @@ private slots:
         QVERIFY2(removedAll > 0, "the simulated rig's platform reflections are not removed");
     }
     void cloudsFromAnotherRigMeasureLikeTheRig() {
-        QStringList args{"reconstruct", "--units", "m", "--out", tmp_.filePath("b")};
+        QStringList args{"reconstruct", "--units", "m", "--set", "register.floor=nominal", "--out", tmp_.filePath("b")};
         for (const QString& v : views_) args << "--cloud" << v;
         const Run r = cli(args);
         QVERIFY2(r.code == 0, qPrintable(r.err));
@@ -127,7 +128,7 @@ private slots:
         }
     }
     void oneFootAlone() {
-        QStringList args{"reconstruct", "--units", "m", "--foot", "left", "--out", tmp_.filePath("c")};
+        QStringList args{"reconstruct", "--units", "m", "--set", "register.floor=nominal", "--foot", "left", "--out", tmp_.filePath("c")};
         for (const QString& v : leftViews_) args << "--cloud" << v;
         const Run r = cli(args);
         QVERIFY2(r.code == 0, qPrintable(r.err));
@@ -138,7 +139,7 @@ private slots:
         for (const QString& k : kKeys)
             QVERIFY2(std::abs(c["left"].toObject()[k].toDouble() - a["left"].toObject()[k].toDouble()) < 0.5, qPrintable(k));
         // Both feet asked of clouds that hold one: the message says which foot is missing.
-        QStringList both{"reconstruct", "--units", "m", "--out", tmp_.filePath("d")};
+        QStringList both{"reconstruct", "--units", "m", "--set", "register.floor=nominal", "--out", tmp_.filePath("d")};
         for (const QString& v : leftViews_) both << "--cloud" << v;
         const Run rb = cli(both);
         QCOMPARE(rb.code, 1);

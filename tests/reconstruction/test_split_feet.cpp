@@ -1,5 +1,6 @@
 // splitFeet on crafted clouds: the clear errors (one foot only, feet touching, a foot outside the
-// effective area, empty and NaN clouds) and the sides (left foot on +X).
+// effective area, empty and NaN clouds) and the sides (left foot on +X). The crafted clouds have
+// no floor: floor=nominal (y = 0 as given), as our rig's "foot" workflow sets it.
 #include <QtTest>
 #include <limits>
 
@@ -25,9 +26,14 @@ geometry::CameraClouds make(const std::function<void(geometry::PointCloud&)>& fi
     }
     return cc;
 }
+SplitFeetOptions nominal() {
+    SplitFeetOptions o;
+    o.floor = QStringLiteral("nominal");
+    return o;
+}
 bool throwsContaining(const geometry::CameraClouds& cc, const QString& word) {
     try {
-        splitFeet(cc, {});
+        splitFeet(cc, nominal());
     } catch (const Error& e) {
         qInfo("%s", qPrintable(e.message()));
         return e.message().contains(word);
@@ -46,7 +52,7 @@ private slots:
             c.points_mm.emplace_back(100, -10, 0);   // reflection: dropped
             c.points_mm.emplace_back(400, 30, 0);    // background: dropped
         });
-        const SplitFeet s = splitFeet(cc, {});
+        const SplitFeet s = splitFeet(cc, nominal());
         QCOMPARE(int(s.left.size()), 4);
         for (int i = 0; i < 4; ++i) {
             QVERIFY(s.left[i].size() > 1000 && s.left[i].size() == s.right[i].size());

@@ -9,3 +9,6 @@ set_tests_properties(test_foot_rgbd_accuracy PROPERTIES TIMEOUT 1200 ENVIRONMENT
 # pedis-cli reconstruct on clouds from another rig, one foot alone, and the bad inputs.
 pedis_add_test(test_reconstruct_cli SOURCES reconstruction/test_reconstruct_cli.cpp
   LIBS pedis_pipeline LABEL integration)
+# Floor, clutter, leg cut and sides found in synthetic camera clouds (issue 19 part 2).
+pedis_add_test(test_subject_segmentation SOURCES reconstruction/test_subject_segmentation.cpp
+  LIBS pedis_pipeline LABEL integration)

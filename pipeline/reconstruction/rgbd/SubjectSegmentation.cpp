@@ -210,6 +210,20 @@ FloorPlane fitFloor(const std::vector<Eigen::Vector3f>& points_world_mm, const S
                      .arg(f.tilt_deg, 0, 'f', 2).arg(f.height_mm, 0, 'f', 1);
         return f;
     }
+    // A floor is an area, not a line: the rim of the soles is a plane of many points too.
+    std::vector<std::pair<long, long>> cells;
+    cells.reserve(inliers.indices.size());
+    for (const auto i : inliers.indices) {
+        const auto& q = (*band)[std::size_t(i)];
+        cells.emplace_back(long(std::floor(q.x / 10.0)), long(std::floor(q.z / 10.0)));
+    }
+    std::sort(cells.begin(), cells.end());
+    const double area_cm2 = double(std::unique(cells.begin(), cells.end()) - cells.begin());
+    if (area_cm2 < o.floorMinArea_cm2) {
+        f.note = tr("the best plane covers %1 cm2, at least %2 cm2 needed (no floor in view?)")
+                     .arg(area_cm2).arg(o.floorMinArea_cm2);
+        return f;
+    }
     f.found = true;
     return f;
 }

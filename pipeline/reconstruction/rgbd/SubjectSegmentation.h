@@ -4,7 +4,7 @@
 //
 //  1. Floor, per view: RANSAC plane (pcl::SACSegmentation, SACMODEL_PERPENDICULAR_PLANE about
 //     +Y) among the view's points within floor_search_mm of the nominal y = 0, tilted at most
-//     floor_max_tilt_deg. Each view is levelled onto its own floor (its height, pitch and roll
+//     floor_max_tilt_deg, with floor_min_points inliers covering floor_min_area_cm2. Each view is levelled onto its own floor (its height, pitch and roll
 //     pose errors: 3 of 6). A view without a floor keeps its nominal pose (noted); no floor in
 //     any view is refused (register.floor=nominal for clouds without a floor). PCL's SAC seeds
 //     its generators with the fixed 12345 unless asked for a random seed, and runs single-threaded
@@ -59,7 +59,8 @@ struct SubjectOptions {
     double floorSearch_mm = 60;       ///< floor searched within this of the nominal y = 0
     double floorMaxTilt_deg = 15;     ///< and tilted at most this from the nominal floor
     double floorDistance_mm = 3;      ///< RANSAC inlier distance
-    int floorMinPoints = 300;         ///< fewer inliers: that view has no floor
+    int floorMinPoints = 500;         ///< fewer inliers: that view has no floor
+    double floorMinArea_cm2 = 500;    ///< inliers covering less (1 cm cells): no floor (a sole's rim)
     QString sideBy = QStringLiteral("rig");  ///< "rig": left foot on +X; "anatomy": medial side
     double clusterVoxel_mm = 3;       ///< voxel leaf of the clustered cloud (all views)
     double clusterTolerance_mm = 7;   ///< Euclidean cluster tolerance on that cloud
@@ -86,6 +87,9 @@ struct SubjectOptions {
                "Points within this distance of the floor plane are its inliers (sensor noise)");
         b.integer("floor_min_points", &O::floorMinPoints, "points", 3, 10000000,
                   "Fewest inliers a view's floor needs (fewer: the view keeps its nominal pose)");
+        b.real("floor_min_area_cm2", &O::floorMinArea_cm2, "cm2", 0, 100000,
+               "Least floor area a view's floor inliers cover, counted in 1 cm cells (the rim of "
+               "the soles alone is a plane too, but a thin one)");
         b.choice("side_by", &O::sideBy, {QStringLiteral("rig"), QStringLiteral("anatomy")},
                  "rig: the left foot stands on +X (our rig's convention); anatomy: each foot's "
                  "medial side (arch and hallux) and the pair decide");
