@@ -94,8 +94,8 @@ struct Scene {
     double footLength_mm = 0;
 };
 
-/// Two feet (heels at z = -130 + shift) placed `gap_mm` apart (closest approach), then the whole
-/// stance moved by `offset`.
+/// Two feet (pternions at z = -130, each foot yawed about its pternion) placed `gap_mm` apart
+/// (closest approach; negative: pressed into each other), then the whole stance moved by `offset`.
 Scene makeScene(const Sample& local, double footLength, double yawRight, double yawLeft, double gap_mm,
                 const Eigen::Vector3f& offset, bool withLeft = true, bool withRight = true) {
     Scene s;
@@ -104,13 +104,15 @@ Scene makeScene(const Sample& local, double footLength, double yawRight, double 
         return std::pair{placed(local, true, yawLeft, Eigen::Vector3f(float(dx), 0, -130) + offset),
                          placed(local, false, yawRight, Eigen::Vector3f(float(-dx), 0, -130) + offset)};
     };
-    double lo = 0, hi = 200;  // half separation of the pternions
+    // Half separation of the pternions for the gap; a negative gap presses the feet that far
+    // into each other from their first contact.
+    double lo = 0, hi = 200;
     for (int i = 0; i < 30; ++i) {
         const double mid = 0.5 * (lo + hi);
         const auto [l, r] = at(mid);
-        (gapOf(l, r) < gap_mm ? lo : hi) = mid;
+        (gapOf(l, r) < std::max(gap_mm, 0.5) ? lo : hi) = mid;
     }
-    auto [l, r] = at(hi);
+    auto [l, r] = at(gap_mm < 0 ? hi + gap_mm / 2 : hi);
     if (withLeft) s.left = l;
     if (withRight) s.right = r;
     // Background: a 100 mm box standing on the floor, a floating object, stray points.
@@ -283,6 +285,32 @@ private slots:
         QVERIFY(top <= std::max(split.subject.feet[0].ankleCut_mm, split.subject.feet[1].ankleCut_mm) + 1e-3);
     }
 
+    void heelsTogetherAreSplitByTheLegs() {
+        // Heels 1 mm apart, toes out: one cluster; the legs split it.
+        const Scene s = makeScene(local_, L_, -25, 30, 1, Eigen::Vector3f(30, 0, 0));
+        SplitFeetOptions o;
+        o.sideBy = QStringLiteral("anatomy");
+        const SplitFeet split = splitFeet(camerasOf(s), o);
+        QCOMPARE(int(split.subject.feet.size()), 2);
+        QVERIFY(split.subject.notes.join(' ').contains("split by their legs"));
+        std::vector<Eigen::Vector3f> truth = s.left.p;
+        truth.insert(truth.end(), s.right.p.begin(), s.right.p.end());
+        const geometry::PointIndex index(truth);
+        std::size_t wrong = 0, kept = 0;
+        for (int side = 0; side < 2; ++side)
+            for (const auto& view : side == 0 ? split.left : split.right)
+                for (const auto& p : view.points_mm) {
+                    ++kept;
+                    const int j = index.nearest(p, 3.f);
+                    if (j >= 0 && (std::size_t(j) < s.left.p.size()) != (side == 0)) ++wrong;
+                }
+        qInfo("heels together: %zu points kept, %zu on the wrong foot", kept, wrong);
+        QVERIFY(kept > 20000);
+        QVERIFY(double(wrong) < 0.005 * double(kept));  // only at the contact
+        QCOMPARE(split.subject.feet[0].side, QStringLiteral("left"));
+        for (const FootSegment& f : split.subject.feet) QVERIFY(std::abs(f.ankleCut_mm - 0.5 * L_) < 4);
+    }
+
     void viewWithoutFloorKeepsItsPose() {
         const Scene s = makeScene(local_, L_, -25, 30, 60, Eigen::Vector3f(0, 0, 0));
         SplitFeetOptions o;
@@ -299,14 +327,18 @@ private slots:
         o.sideBy = QStringLiteral("anatomy");
         // One foot.
         QString m = refusal(camerasOf(makeScene(local_, L_, -25, 30, 60, Eigen::Vector3f::Zero(), false, true)), o);
-        QVERIFY2(m.contains("only one foot"), qPrintable(m));
+        QVERIFY2(m.contains("only one foot") && m.contains("left foot"), qPrintable(m));
         // The same clouds as one foot's: kept.
         o.feet = QStringLiteral("right");
         const SplitFeet one = splitFeet(camerasOf(makeScene(local_, L_, -25, 30, 60, Eigen::Vector3f::Zero(), false, true)), o);
         QVERIFY(!one.right.empty() && !one.right[0].points_mm.empty());
         o.feet = QStringLiteral("both");
-        // Feet touching, side by side.
-        m = refusal(camerasOf(makeScene(local_, L_, 0, 0, 2, Eigen::Vector3f::Zero())), o);
+        // Feet touching side by side (pressed 6 mm together): refused, in rig mode too.
+        const geometry::CameraClouds touching = camerasOf(makeScene(local_, L_, 0, 0, -6, Eigen::Vector3f::Zero()));
+        m = refusal(touching, o);
+        QVERIFY2(m.contains("touch"), qPrintable(m));
+        SplitFeetOptions rig;
+        m = refusal(touching, rig);
         QVERIFY2(m.contains("touch"), qPrintable(m));
         // No floor in fit mode: the message names the option.
         m = refusal(camerasOf(makeScene(local_, L_, -25, 30, 60, Eigen::Vector3f::Zero()), true), o);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <queue>
 
 #include <pcl/ModelCoefficients.h>
 #include <pcl/PointIndices.h>
@@ -291,30 +292,126 @@ void segmentFeet(const std::vector<geometry::PointCloud>& views, const QString& 
     for (std::size_t k = 0; k < clusters.size(); ++k)
         for (const auto i : clusters[k].indices) labelOf[std::size_t(i)] = int(k);
 
-    // Each view point's cluster: the nearest seed within the tolerance (-1: none, clutter).
+    // Each view point's nearest seed within the tolerance (-1: none, clutter); its cluster is
+    // labelOf[seed] (clusters may be split below).
     const geometry::PointIndex index = geometry::PointIndex::of(*seeds);
-    std::vector<std::vector<int>> pointLabel(views.size());
-    std::vector<std::size_t> count(clusters.size(), 0);
+    std::vector<std::vector<int>> pointSeed(views.size());
     for (std::size_t v = 0; v < views.size(); ++v) {
-        pointLabel[v].assign(views[v].size(), -1);
+        pointSeed[v].assign(views[v].size(), -1);
         for (std::size_t i = 0; i < views[v].size(); ++i) {
             const Eigen::Vector3f& p = views[v].points_mm[i];
-            if (p.y() > clip_mm) continue;
-            const int j = index.nearest(p, float(o.clusterTolerance_mm));
-            if (j < 0) continue;
-            pointLabel[v][i] = labelOf[std::size_t(j)];
-            if (pointLabel[v][i] >= 0) ++count[std::size_t(pointLabel[v][i])];
+            if (p.y() <= clip_mm) pointSeed[v][i] = index.nearest(p, float(o.clusterTolerance_mm));
         }
     }
+    const auto labelOfPoint = [&](std::size_t v, std::size_t i) {
+        const int j = pointSeed[v][i];
+        return j >= 0 ? labelOf[std::size_t(j)] : -1;
+    };
+    std::vector<std::size_t> count;
+    const auto recount = [&] {
+        count.assign(clusters.size(), 0);
+        for (std::size_t v = 0; v < views.size(); ++v)
+            for (std::size_t i = 0; i < views[v].size(); ++i)
+                if (const int k = labelOfPoint(v, i); k >= 0) ++count[std::size_t(k)];
+    };
+    recount();
 
-    // Feet: clusters standing on the floor with a foot-long sole outline, largest first.
+    // Two feet touching at a point (heels together, toes out) are one cluster: its two legs
+    // (separate clusters above leg_split_height_mm) grow back down through it, each seed going to
+    // the leg that reaches it by the shorter path within the cluster (multi-source Dijkstra over
+    // the tolerance graph). Refused (false) without two legs, or when the feet touch along more
+    // than max_contact_mm at the sole (side by side): *contact_mm says how far.
+    const auto splitByLegs = [&](std::size_t k, double* contact_mm) {
+        *contact_mm = -1;
+        const pcl::Indices members = clusters[k].indices;
+        pcl::IndicesPtr high(new pcl::Indices);
+        for (const auto i : members)
+            if ((*seeds)[std::size_t(i)].y >= o.legSplitHeight_mm) high->push_back(i);
+        if (high->size() < 20) return false;
+        std::vector<pcl::PointIndices> legs;
+        pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+        ec.setClusterTolerance(o.clusterTolerance_mm);
+        ec.setMinClusterSize(1);
+        ec.setMaxClusterSize(std::numeric_limits<int>::max());
+        ec.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+        ec.setInputCloud(seeds);
+        ec.setIndices(high);
+        ec.extract(legs);
+        if (legs.size() < 2 || legs[1].indices.size() * 5 < legs[0].indices.size()) return false;
+        std::vector<Eigen::Vector3f> pos;
+        std::vector<int> localOf(seeds->size(), -1);
+        for (std::size_t u = 0; u < members.size(); ++u) {
+            const auto& q = (*seeds)[std::size_t(members[u])];
+            pos.emplace_back(q.x, q.y, q.z);
+            localOf[std::size_t(members[u])] = int(u);
+        }
+        const geometry::PointIndex graph(pos);
+        std::vector<float> dist(members.size(), std::numeric_limits<float>::infinity());
+        std::vector<int> part(members.size(), -1);
+        using Item = std::pair<float, int>;
+        std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+        Eigen::Vector2f legCentre[2] = {Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero()};
+        for (int a = 0; a < 2; ++a) {
+            for (const auto i : legs[std::size_t(a)].indices) {
+                const int u = localOf[std::size_t(i)];
+                dist[std::size_t(u)] = 0, part[std::size_t(u)] = a;
+                queue.emplace(0.f, u);
+                legCentre[a] += Eigen::Vector2f(pos[std::size_t(u)].x(), pos[std::size_t(u)].z());
+            }
+            legCentre[a] /= float(legs[std::size_t(a)].indices.size());
+        }
+        std::vector<std::pair<int, float>> near;
+        while (!queue.empty()) {
+            const auto [d, u] = queue.top();
+            queue.pop();
+            if (d > dist[std::size_t(u)]) continue;
+            graph.withinRadius(pos[std::size_t(u)], float(o.clusterTolerance_mm), near, false);
+            for (const auto& [w, d2] : near) {
+                const float nd = d + std::sqrt(d2);
+                if (nd < dist[std::size_t(w)]) {
+                    dist[std::size_t(w)] = nd, part[std::size_t(w)] = part[std::size_t(u)];
+                    queue.emplace(nd, w);
+                }
+            }
+        }
+        // Contact: sole-level seeds of one part next to the other, their extent across the legs.
+        const Eigen::Vector2f across = Eigen::Vector2f(legCentre[1] - legCentre[0]).unitOrthogonal();
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (std::size_t u = 0; u < members.size(); ++u) {
+            if (part[u] != 0 || pos[u].y() >= o.outlineHeight_mm) continue;
+            graph.withinRadius(pos[u], float(o.clusterTolerance_mm), near, false);
+            for (const auto& nb : near)
+                if (part[std::size_t(nb.first)] == 1) {
+                    const double t = across.dot(Eigen::Vector2f(pos[u].x(), pos[u].z()));
+                    lo = std::min(lo, t), hi = std::max(hi, t);
+                    break;
+                }
+        }
+        *contact_mm = hi >= lo ? hi - lo : 0.0;
+        if (*contact_mm > o.maxContact_mm) return false;
+        clusters[k].indices.clear();
+        for (int a = 0; a < 2; ++a) {
+            pcl::PointIndices piece;
+            for (std::size_t u = 0; u < members.size(); ++u)
+                if (part[u] == a) piece.indices.push_back(members[u]);
+            for (const auto i : piece.indices) labelOf[std::size_t(i)] = int(clusters.size());
+            clusters.push_back(std::move(piece));
+        }
+        for (const auto i : members)
+            if (part[std::size_t(localOf[std::size_t(i)])] < 0) labelOf[std::size_t(i)] = -1;
+        recount();
+        return true;
+    };
+
+    // Feet: clusters standing on the floor with a foot-long sole outline.
     struct Candidate {
         int cluster;
         Shape shape;
     };
     std::vector<Candidate> foot;
     int standing = 0;
-    for (std::size_t k = 0; k < clusters.size(); ++k) {
+    bool split = false;
+    for (std::size_t k = 0; k < clusters.size(); ++k) {  // clusters split here are appended
         if (count[k] < std::size_t(std::max(1, minFootPoints))) continue;
         std::vector<Eigen::Vector3f> pts;
         pts.reserve(clusters[k].indices.size());
@@ -329,18 +426,28 @@ void segmentFeet(const std::vector<geometry::PointCloud>& views, const QString& 
         const bool wide = sh.breadth_mm > o.maxBreadthRatio * sh.length_mm;
         if (wide || sh.length_mm > o.maxFootLength_mm) {
             // Two feet in one cluster when it is bigger than any foot found so far.
-            if (foot.empty())
-                throw Error(tr("Split into feet: the feet touch - one cluster on the floor is %1 x %2 mm, "
-                               "too wide for one foot (breadth over length above %3); ask the subject "
-                               "to stand with the feet apart (at least %4 mm between them).")
-                                .arg(sh.length_mm, 0, 'f', 0)
-                                .arg(sh.breadth_mm, 0, 'f', 0)
-                                .arg(o.maxBreadthRatio)
-                                .arg(std::ceil(o.clusterTolerance_mm)));
-            continue;  // a large object next to the feet
+            if (!foot.empty() || split) continue;  // a large object next to the feet
+            double contact = -1;
+            if (feet == QLatin1String("both") && splitByLegs(k, &contact)) {
+                split = true;
+                diag.notes << tr("the feet touch at one place (%1 mm at the sole); split by their legs")
+                                  .arg(contact, 0, 'f', 0);
+                continue;
+            }
+            throw Error(tr("Split into feet: the feet touch - one cluster on the floor is %1 x %2 mm, "
+                           "too wide for one foot (breadth over length above %3)%4; ask the subject "
+                           "to stand with the feet apart (at least %5 mm between them).")
+                            .arg(sh.length_mm, 0, 'f', 0)
+                            .arg(sh.breadth_mm, 0, 'f', 0)
+                            .arg(o.maxBreadthRatio)
+                            .arg(contact >= 0 ? tr(", in contact along %1 mm").arg(contact, 0, 'f', 0) : QString())
+                            .arg(std::ceil(o.clusterTolerance_mm)));
         }
         foot.push_back({int(k), sh});
     }
+    std::stable_sort(foot.begin(), foot.end(), [&](const Candidate& a, const Candidate& b) {
+        return count[std::size_t(a.cluster)] > count[std::size_t(b.cluster)];
+    });
     const bool both = feet == QLatin1String("both");
     if (foot.empty())
         throw noFoot(tr("%1 clusters, %2 standing on the floor, none with a sole outline %3-%4 mm long")
@@ -418,7 +525,7 @@ void segmentFeet(const std::vector<geometry::PointCloud>& views, const QString& 
         const bool colours = cloud.colors.size() == cloud.size();
         for (std::size_t i = 0; i < cloud.size(); ++i) {
             const Eigen::Vector3f& p = cloud.points_mm[i];
-            const int label = pointLabel[v][i];
+            const int label = labelOfPoint(v, i);
             const int f = label >= 0 ? footOf[std::size_t(label)] : -1;
             if (p.y() > clip_mm || (f >= 0 && p.y() > seg[std::size_t(f)].ankleCut_mm)) {
                 ++diag.droppedLeg;  // above its foot's cut, or above the highest possible cut

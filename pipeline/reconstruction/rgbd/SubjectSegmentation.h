@@ -14,7 +14,11 @@
 //     (pcl::StatisticalOutlierRemoval) and Euclidean clusters (pcl::EuclideanClusterExtraction).
 //     A foot is a cluster standing on the floor (its lowest point within standing_mm of y = 0)
 //     whose sole outline is foot-long (min_foot_length_mm..max_foot_length_mm); the subject is the
-//     one or two largest such clusters; every other cluster is clutter.
+//     one or two largest such clusters; every other cluster is clutter. A cluster too wide for one
+//     foot (breadth over length above max_breadth_ratio) is two feet touching: when they touch at
+//     one place (heels together, toes out) their two legs, apart above leg_split_height_mm, grow
+//     back down through it by the shorter path (multi-source Dijkstra) and split it; feet in
+//     contact along more than max_contact_mm at the sole (side by side) are refused.
 //  3. Leg cut: at ankle_cut_fraction x the foot's own length above the floor. The length is the
 //     extent of the sole outline (the points below outline_height_mm, the RGB-D document §4.6
 //     step 1: 20 mm) along its own long axis (PCA in the floor plane), whatever the foot's yaw.
@@ -72,6 +76,8 @@ struct SubjectOptions {
     double minFootLength_mm = 150;    ///< sole outlines shorter than this are not a foot
     double maxFootLength_mm = 380;    ///< nor longer (two feet one behind the other, a box)
     double maxBreadthRatio = 0.62;    ///< outline breadth / length above: two feet touching
+    double legSplitHeight_mm = 90;    ///< two feet in one cluster: split by their legs above this
+    double maxContact_mm = 40;        ///< ... unless they touch along more than this at the sole
 
     /// The options' keys, for SplitFeetOptions::describe and RegisterFeetOptions::describe.
     template <class O>
@@ -113,7 +119,12 @@ struct SubjectOptions {
         b.real("max_foot_length_mm", &O::maxFootLength_mm, "mm", 10, 2000,
                "Clusters whose sole outline is longer are not one foot");
         b.real("max_breadth_ratio", &O::maxBreadthRatio, "", 0.1, 2,
-               "Sole outline breadth over length above this: two feet touching (refused)");
+               "Sole outline breadth over length above this: two feet in one cluster");
+        b.real("leg_split_height_mm", &O::legSplitHeight_mm, "mm", 20, 500,
+               "Two feet in one cluster (touching at one place) are split by their legs, which "
+               "are apart above this height");
+        b.real("max_contact_mm", &O::maxContact_mm, "mm", 0, 500,
+               "Feet touching along more than this at the sole are refused (stand apart)");
     }
 };
 
