@@ -74,13 +74,13 @@ Sample placed(const Sample& local, bool mirror, double yaw_deg, const Eigen::Vec
     return s;
 }
 
-/// Smallest horizontal distance between two feet (every 5th point below 120 mm of each; the legs
-/// stand inside the feet's outlines).
+/// Smallest horizontal distance between two feet (every 9th point below 120 mm of each, about
+/// 5 mm apart; the legs stand inside the feet's outlines).
 double gapOf(const Sample& a, const Sample& b) {
     std::vector<Eigen::Vector2f> pa, pb;
-    for (std::size_t i = 0; i < a.p.size(); i += 5)
+    for (std::size_t i = 0; i < a.p.size(); i += 9)
         if (a.p[i].y() < 120) pa.emplace_back(a.p[i].x(), a.p[i].z());
-    for (std::size_t j = 0; j < b.p.size(); j += 5)
+    for (std::size_t j = 0; j < b.p.size(); j += 9)
         if (b.p[j].y() < 120) pb.emplace_back(b.p[j].x(), b.p[j].z());
     double best = 1e9;
     for (const auto& p : pa)
@@ -107,7 +107,7 @@ Scene makeScene(const Sample& local, double footLength, double yawRight, double 
     // Half separation of the pternions for the gap; a negative gap presses the feet that far
     // into each other from their first contact.
     double lo = 0, hi = 200;
-    for (int i = 0; i < 30; ++i) {
+    for (int i = 0; i < 16; ++i) {  // to 0.003 mm
         const double mid = 0.5 * (lo + hi);
         const auto [l, r] = at(mid);
         (gapOf(l, r) < std::max(gap_mm, 0.5) ? lo : hi) = mid;
@@ -242,7 +242,8 @@ private slots:
             QVERIFY(std::abs(f.tilt_deg - kTilt_deg) < 0.2);
             QVERIFY(std::abs(f.height_mm - kLift_mm) < 0.5);
         }
-        QVERIFY(split.subject.commonFloor.found);
+        QVERIFY(split.subject.common.found);
+        QVERIFY(std::abs(split.subject.common.height_mm - kLift_mm) < 0.5);
 
         // Sides: every kept point's nearest truth point is of its own foot; nothing else kept.
         std::vector<Eigen::Vector3f> truth = s.left.p;

@@ -410,7 +410,6 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
     std::vector<Eigen::Isometry3f> T_level_world(n, Eigen::Isometry3f::Identity());
     out.subject.floors.resize(n);
     if (o.floor == QLatin1String("fit")) {
-        std::vector<Eigen::Vector3f> common;
         bool any = false;
         for (std::size_t c = 0; c < n; ++c) {
             FloorPlane& f = out.subject.floors[c];
@@ -418,7 +417,6 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
             if (f.found) {
                 any = true;
                 T_level_world[c] = levelling(f);
-                common.insert(common.end(), clouds.clouds[c].points_mm.begin(), clouds.clouds[c].points_mm.end());
             } else {
                 out.subject.notes << tr("%1: no floor found (%2); the view keeps its nominal pose")
                                          .arg(out.cameras[c], f.note);
@@ -429,7 +427,7 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
                            "the nominal floor y = 0; for clouds without a floor set "
                            "register.floor=nominal (the floor is then y = 0 as given).")
                             .arg(o.floorSearch_mm).arg(o.floorMaxTilt_deg));
-        out.subject.commonFloor = fitFloor(common, o);
+        out.subject.common = commonFloor(out.subject.floors);
     } else {
         for (auto& f : out.subject.floors) f.note = tr("nominal (y = 0 as given)");
     }

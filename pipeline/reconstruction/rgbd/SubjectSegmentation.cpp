@@ -229,6 +229,25 @@ FloorPlane fitFloor(const std::vector<Eigen::Vector3f>& points_world_mm, const S
     return f;
 }
 
+FloorPlane commonFloor(const std::vector<FloorPlane>& floors) {
+    FloorPlane c;
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    double height = 0;
+    int found = 0;
+    for (const FloorPlane& f : floors)
+        if (f.found) n += f.normal, height += f.height_mm, c.inliers += f.inliers, ++found;
+    if (found == 0 || n.norm() <= 0) {
+        c.note = tr("no view has a floor");
+        return c;
+    }
+    c.found = true;
+    c.normal = n.normalized();
+    c.height_mm = height / found;
+    c.d_mm = -c.height_mm * c.normal.y();
+    c.tilt_deg = std::acos(std::clamp(c.normal.y(), -1.0, 1.0)) / kDeg;
+    return c;
+}
+
 Eigen::Isometry3f levelling(const FloorPlane& floor) {
     Eigen::Isometry3f T = Eigen::Isometry3f::Identity();
     if (!floor.found) return T;

@@ -6,7 +6,8 @@
 //     +Y) among the view's points within floor_search_mm of the nominal y = 0, tilted at most
 //     floor_max_tilt_deg, with floor_min_points inliers covering floor_min_area_cm2. Each view is levelled onto its own floor (its height, pitch and roll
 //     pose errors: 3 of 6). A view without a floor keeps its nominal pose (noted); no floor in
-//     any view is refused (register.floor=nominal for clouds without a floor). PCL's SAC seeds
+//     any view is refused (register.floor=nominal for clouds without a floor); the common floor
+//     reported is the views' mean plane. PCL's SAC seeds
 //     its generators with the fixed 12345 unless asked for a random seed, and runs single-threaded
 //     here: the same clouds give the same planes.
 //  2. Clutter: all views together (their remaining x/z and yaw errors are small next to a foot, so
@@ -143,6 +144,10 @@ struct FloorPlane {
 /// Deterministic. Not found (with a note) when too few points or inliers.
 FloorPlane fitFloor(const std::vector<Eigen::Vector3f>& points_world_mm, const SubjectOptions& o);
 
+/// The views' common floor: the mean of the found planes' unit normals and heights (world mm,
+/// nominal); not found when no view has a floor.
+FloorPlane commonFloor(const std::vector<FloorPlane>& floors);
+
 /// The levelling T_level_world of a floor: the smallest rotation taking n to +Y, then a shift
 /// along Y putting the floor at y = 0 (identity for a floor not found).
 Eigen::Isometry3f levelling(const FloorPlane& floor);
@@ -163,7 +168,7 @@ struct FootSegment {
 struct SubjectDiagnostics {
     QString floorMode, sideBy;
     std::vector<FloorPlane> floors;  ///< per view (input order)
-    FloorPlane commonFloor;          ///< all views' floor points together (nominal frame)
+    FloorPlane common;               ///< the views' mean floor (commonFloor(), nominal frame)
     std::size_t droppedFloor = 0, droppedClutter = 0, droppedLeg = 0;
     int clustersDropped = 0;
     std::vector<FootSegment> feet;   ///< the kept feet (left first)
