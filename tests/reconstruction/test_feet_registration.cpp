@@ -27,7 +27,7 @@ constexpr int kFrames = 10;
 /// calibration puts it at y = 0, as the "foot" workflow sets it (issue 19).
 RegisterFeetOptions rigOptions() {
     RegisterFeetOptions o;
-    o.floor = QStringLiteral("nominal");
+    o.floorMode = QStringLiteral("nominal");
     return o;
 }
 

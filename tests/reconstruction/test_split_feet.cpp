@@ -28,7 +28,7 @@ geometry::CameraClouds make(const std::function<void(geometry::PointCloud&)>& fi
 }
 SplitFeetOptions nominal() {
     SplitFeetOptions o;
-    o.floor = QStringLiteral("nominal");
+    o.floorMode = QStringLiteral("nominal");
     return o;
 }
 bool throwsContaining(const geometry::CameraClouds& cc, const QString& word) {

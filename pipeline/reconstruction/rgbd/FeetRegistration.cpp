@@ -388,7 +388,7 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
         throw Error(tr("Split into feet: there are no camera clouds; run the depth-to-clouds stage "
                        "on a capture first."));
     SplitFeet out;
-    out.subject.floorMode = o.floor, out.subject.sideBy = o.sideBy;
+    out.subject.floorMode = o.floorMode, out.subject.sideBy = o.sideBy;
     const bool rig = o.sideBy == QLatin1String("rig");
     const std::size_t n = clouds.clouds.size();
     std::size_t total = 0;
@@ -409,7 +409,7 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
     // Floor per view (issue 19 part 2): levelled onto its own floor, or y = 0 as given.
     std::vector<Eigen::Isometry3f> T_level_world(n, Eigen::Isometry3f::Identity());
     out.subject.floors.resize(n);
-    if (o.floor == QLatin1String("fit")) {
+    if (o.floorMode == QLatin1String("fit")) {
         bool any = false;
         for (std::size_t c = 0; c < n; ++c) {
             FloorPlane& f = out.subject.floors[c];

@@ -343,20 +343,30 @@ void segmentFeet(const std::vector<geometry::PointCloud>& views, const QString& 
     const auto splitByLegs = [&](std::size_t k, double* contact_mm) {
         *contact_mm = -1;
         const pcl::Indices members = clusters[k].indices;
-        pcl::IndicesPtr high(new pcl::Indices);
-        for (const auto i : members)
-            if ((*seeds)[std::size_t(i)].y >= o.legSplitHeight_mm) high->push_back(i);
-        if (high->size() < 20) return false;
+        // The lowest level above which the cluster falls into two large parts (the feet apart
+        // above their contact, at least their legs), from leg_split_height_mm down in 5 mm
+        // steps: the parts above it are exact, only the contact below is grown into.
         std::vector<pcl::PointIndices> legs;
-        pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-        ec.setClusterTolerance(o.clusterTolerance_mm);
-        ec.setMinClusterSize(1);
-        ec.setMaxClusterSize(std::numeric_limits<int>::max());
-        ec.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
-        ec.setInputCloud(seeds);
-        ec.setIndices(high);
-        ec.extract(legs);
-        if (legs.size() < 2 || legs[1].indices.size() * 5 < legs[0].indices.size()) return false;
+        for (double h = o.legSplitHeight_mm; h >= 0; h -= 5) {
+            pcl::IndicesPtr high(new pcl::Indices);
+            for (const auto i : members)
+                if ((*seeds)[std::size_t(i)].y >= h) high->push_back(i);
+            if (high->size() < 20) continue;
+            std::vector<pcl::PointIndices> parts;
+            pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+            ec.setClusterTolerance(o.clusterTolerance_mm);
+            ec.setMinClusterSize(1);
+            ec.setMaxClusterSize(std::numeric_limits<int>::max());
+            ec.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+            ec.setInputCloud(seeds);
+            ec.setIndices(high);
+            ec.extract(parts);
+            if (parts.size() >= 2 && parts[1].indices.size() * 5 >= parts[0].indices.size())
+                legs = {parts[0], parts[1]};
+            else if (!legs.empty())
+                break;  // joined at this level: the level above was the lowest apart
+        }
+        if (legs.size() != 2) return false;
         std::vector<Eigen::Vector3f> pos;
         std::vector<int> localOf(seeds->size(), -1);
         for (std::size_t u = 0; u < members.size(); ++u) {

@@ -17,9 +17,11 @@
 //     whose sole outline is foot-long (min_foot_length_mm..max_foot_length_mm); the subject is the
 //     one or two largest such clusters; every other cluster is clutter. A cluster too wide for one
 //     foot (breadth over length above max_breadth_ratio) is two feet touching: when they touch at
-//     one place (heels together, toes out) their two legs, apart above leg_split_height_mm, grow
-//     back down through it by the shorter path (multi-source Dijkstra) and split it; feet in
-//     contact along more than max_contact_mm at the sole (side by side) are refused.
+//     one place (heels together, toes out) it is split from above: its two parts above the
+//     lowest level where it is still two (searched from leg_split_height_mm down, 5 mm steps; at
+//     least the legs are apart) grow down through the contact by the shorter path (multi-source
+//     Dijkstra over the tolerance graph); feet in contact along more than max_contact_mm at the
+//     sole (side by side) are refused.
 //  3. Leg cut: at ankle_cut_fraction x the foot's own length above the floor. The length is the
 //     extent of the sole outline (the points below outline_height_mm, the RGB-D document §4.6
 //     step 1: 20 mm) along its own long axis (PCA in the floor plane), whatever the foot's yaw.
@@ -60,7 +62,7 @@ namespace pedis::reconstruction {
 
 /// Options of the floor and subject steps (issue 19 part 2); SplitFeetOptions derives from it.
 struct SubjectOptions {
-    QString floor = QStringLiteral("fit");  ///< "fit": RANSAC per view; "nominal": y = 0 as given
+    QString floorMode = QStringLiteral("fit");  ///< key "floor": "fit": RANSAC per view; "nominal": y = 0 as given
     double floorSearch_mm = 60;       ///< floor searched within this of the nominal y = 0
     double floorMaxTilt_deg = 15;     ///< and tilted at most this from the nominal floor
     double floorDistance_mm = 3;      ///< RANSAC inlier distance
@@ -77,13 +79,13 @@ struct SubjectOptions {
     double minFootLength_mm = 150;    ///< sole outlines shorter than this are not a foot
     double maxFootLength_mm = 380;    ///< nor longer (two feet one behind the other, a box)
     double maxBreadthRatio = 0.62;    ///< outline breadth / length above: two feet touching
-    double legSplitHeight_mm = 90;    ///< two feet in one cluster: split by their legs above this
+    double legSplitHeight_mm = 90;    ///< two feet in one cluster: apart above this (the legs)
     double maxContact_mm = 40;        ///< ... unless they touch along more than this at the sole
 
     /// The options' keys, for SplitFeetOptions::describe and RegisterFeetOptions::describe.
     template <class O>
     static void describeSubject(core::OptionBinder<O>& b) {
-        b.choice("floor", &O::floor, {QStringLiteral("fit"), QStringLiteral("nominal")},
+        b.choice("floor", &O::floorMode, {QStringLiteral("fit"), QStringLiteral("nominal")},
                  "fit: each view's floor found by RANSAC near y = 0 and the view levelled onto it; "
                  "nominal: the floor is y = 0 as given (clouds without a floor)");
         b.real("floor_search_mm", &O::floorSearch_mm, "mm", 1, 500,
