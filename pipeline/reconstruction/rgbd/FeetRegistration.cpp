@@ -428,6 +428,7 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
                            "register.floor=nominal (the floor is then y = 0 as given).")
                             .arg(o.floorSearch_mm).arg(o.floorMaxTilt_deg));
         out.subject.common = commonFloor(out.subject.floors);
+        out.T_level_world = T_level_world;
     } else {
         for (auto& f : out.subject.floors) f.note = tr("nominal (y = 0 as given)");
     }
@@ -507,9 +508,11 @@ FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeet
     out.subject = split.subject;
     // Camera centres in the order of split.cameras (for normal orientation).
     std::vector<Eigen::Vector3f> viewpoints;
-    for (const QString& cam : split.cameras)
+    for (std::size_t v = 0; v < split.cameras.size(); ++v)
         for (std::size_t i = 0; i < clouds.cameras.size() && i < clouds.viewpoints_mm.size(); ++i)
-            if (clouds.cameras[i] == cam) viewpoints.push_back(clouds.viewpoints_mm[i]);
+            if (clouds.cameras[i] == split.cameras[v])  // levelled with its view
+                viewpoints.push_back(v < split.T_level_world.size() ? Eigen::Vector3f(split.T_level_world[v] * clouds.viewpoints_mm[i])
+                                                                     : clouds.viewpoints_mm[i]);
     if (viewpoints.size() != split.cameras.size()) viewpoints.clear();
     // The two feet are independent: one chunk each of parallelFor (both at once when the pool
     // has a free thread), each writing only its own results. A foot left out by the `feet`

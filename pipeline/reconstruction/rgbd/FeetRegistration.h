@@ -58,6 +58,7 @@ struct SplitFeet {
     std::vector<QString> cameras;
     std::size_t droppedBelow = 0, droppedOutside = 0;
     SubjectDiagnostics subject;  ///< floors per view, clutter and leg dropped, the feet's sides
+    std::vector<Eigen::Isometry3f> T_level_world;  ///< per view (floor=fit; empty: identity)
 };
 
 /// Input: the cameras' clouds in the nominal world frame (mm). Output views: levelled world mm.
