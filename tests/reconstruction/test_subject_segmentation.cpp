@@ -314,6 +314,29 @@ private slots:
         for (const FootSegment& f : split.subject.feet) QVERIFY(std::abs(f.ankleCut_mm - 0.5 * L_) < 4);
     }
 
+    void levellingPutsTheFloorOnYZero() {
+        // A floor tilted by 3 degrees and lifted by 8 mm (viewError), with 0.3 mm noise.
+        std::mt19937 rng(3);
+        std::normal_distribution<float> noise(0, 0.3f);
+        const Eigen::Isometry3f T = viewError(1);
+        std::vector<Eigen::Vector3f> pts;
+        for (float x = -300; x <= 300; x += 6)
+            for (float z = -300; z <= 300; z += 6) pts.push_back(T * Eigen::Vector3f(x, noise(rng), z));
+        const FloorPlane f = fitFloor(pts, SubjectOptions{});
+        QVERIFY(f.found);
+        QVERIFY(std::abs(f.tilt_deg - kTilt_deg) < 0.05 && std::abs(f.height_mm - kLift_mm) < 0.1);
+        const Eigen::Isometry3f L = levelling(f);
+        for (const Eigen::Vector3f& q : {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(250, 0, -250), Eigen::Vector3f(-250, 0, 100)})
+            QVERIFY(std::abs((L * (T * q)).y()) < 0.2);  // the true floor lands on y = 0
+        // Out of the tolerance (2 degrees allowed, or 80 mm up): not found, with a reason.
+        SubjectOptions narrow;
+        narrow.floorMaxTilt_deg = 2;
+        QVERIFY(!fitFloor(pts, narrow).found && !fitFloor(pts, narrow).note.isEmpty());
+        std::vector<Eigen::Vector3f> high;
+        for (const auto& p : pts) high.push_back(p + Eigen::Vector3f(0, 80, 0));
+        QVERIFY(!fitFloor(high, SubjectOptions{}).found);
+    }
+
     void viewWithoutFloorKeepsItsPose() {
         const Scene s = makeScene(local_, L_, -25, 30, 60, Eigen::Vector3f(0, 0, 0));
         SplitFeetOptions o;
