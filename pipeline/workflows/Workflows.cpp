@@ -55,13 +55,16 @@ void buildWorkflow(const QString& pipelineId, core::Pipeline& pipeline) {
         pipeline.addStage(id(ids::kClouds), createStage("reconstruction.depth_to_clouds"),
                           {{"capture", id(ids::kReflections)}});
         pipeline.addStage(id(ids::kRegister), createStage("reconstruction.register_feet"), {{"clouds", id(ids::kClouds)}});
+        // The tower calibration puts the platform at y = 0 and the IR mask removes it (#19).
+        pipeline.setOptions(id(ids::kRegister), {{"floor", "nominal"}});
         addFootBranches(pipeline, ids::feet());
         return;
     }
     if (pipelineId == QLatin1String(ids::kCloudsPipeline)) {  // point clouds from another rig: registration to measurements
         pipeline.addStage(id(ids::kClouds), createStage("io.load_clouds"));
         pipeline.addStage(id(ids::kRegister), createStage("reconstruction.register_feet"), {{"clouds", id(ids::kClouds)}});
-        pipeline.setOptions(id(ids::kRegister), {{"global", true}});  // another rig's rough poses (issue 19)
+        // Another rig: rough poses, no rig convention for the sides (issue 19).
+        pipeline.setOptions(id(ids::kRegister), {{"global", true}, {"side_by", "anatomy"}});
         addFootBranches(pipeline, ids::feet());
         return;
     }
