@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/Error.h"
+#include "core/Limits.h"
 
 namespace pedis::geometry {
 
@@ -112,8 +113,20 @@ Camera cameraFromJson(const QJsonObject& json) {
     c.serial = json.value("serial").toString();
     const QJsonObject k = json.value("intrinsics").toObject();
     Intrinsics& in = c.intrinsics;
-    in.width = int(number(k, "width_px"));
-    in.height = int(number(k, "height_px"));
+    // The image size bounds every buffer later sized from it (issue 18 part 5: a 20000 x 20000
+    // camera took 14 GB before it was refused): checked here, before any work, in double.
+    const double w = number(k, "width_px"), h = number(k, "height_px");
+    if (!(w >= 1 && h >= 1 && w <= limits::kMaxImageSide_px && h <= limits::kMaxImageSide_px &&
+          w * h <= double(limits::kMaxImagePixels)) || w != std::floor(w) || h != std::floor(h))
+        throw Error(QStringLiteral("camera '%1': an image of %2 x %3 px is outside the limits (1-%4 px per side, "
+                                   "at most %5 MP); correct width_px and height_px in the camera description")
+                        .arg(c.name)
+                        .arg(w, 0, 'g', 10)
+                        .arg(h, 0, 'g', 10)
+                        .arg(limits::kMaxImageSide_px)
+                        .arg(limits::kMaxImagePixels / 1'000'000));
+    in.width = int(w);
+    in.height = int(h);
     in.fx = number(k, "fx_px");
     in.fy = number(k, "fy_px");
     in.cx = number(k, "cx_px");
@@ -133,6 +146,9 @@ Camera cameraFromJson(const QJsonObject& json) {
             throw Error(QStringLiteral("camera '%1': T_world_camera_mm must be 4x4").arg(c.name));
         for (int col = 0; col < 4; ++col) m(r, col) = row[col].toDouble();
     }
+    if (!m.allFinite() || !std::isfinite(in.cx) || !std::isfinite(in.cy) || !(in.fx > 0 && in.fx < 1e9) || !(in.fy > 0 && in.fy < 1e9))
+        throw Error(QStringLiteral("camera '%1': the focal lengths must be positive and every intrinsic and "
+                                   "T_world_camera_mm value finite; correct the camera description").arg(c.name));
     c.T_world_camera.matrix() = m;
     return c;
 }

@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/Limits.h"
 
 namespace pedis::io {
 namespace {
@@ -64,9 +66,52 @@ cv::Mat codecOrder(const Image<std::uint8_t>& image, bool alpha, const char* for
                     .arg(QString::fromLatin1(format), alpha ? QStringLiteral(" or 4 (RGBA)") : QString()));
 }
 
+/// Width and height a PNG or JPEG header announces, {0, 0} for another format (issue 18 part 5:
+/// read before decoding, so that a 100 000 x 100 000 header costs nothing). PNG: the IHDR chunk
+/// at byte 16 (big-endian width, height); JPEG: the first SOF0-SOF15 marker (not DHT C4, JPG C8,
+/// DAC CC), whose segment holds precision, height, width.
+std::pair<std::uint64_t, std::uint64_t> headerSize(const QByteArray& b) {
+    const auto u8 = [&](qsizetype i) { return std::uint64_t(std::uint8_t(b[i])); };
+    const auto be16 = [&](qsizetype i) { return (u8(i) << 8) | u8(i + 1); };
+    const auto be32 = [&](qsizetype i) { return (be16(i) << 16) | be16(i + 2); };
+    if (b.size() >= 24 && b.startsWith("\x89PNG\r\n\x1a\n") && b.mid(12, 4) == "IHDR") return {be32(16), be32(20)};
+    if (b.size() >= 4 && u8(0) == 0xFF && u8(1) == 0xD8) {
+        qsizetype i = 2;
+        while (i + 4 <= b.size()) {
+            if (u8(i) != 0xFF) return {0, 0};  // not a marker: let the decoder judge
+            const std::uint64_t marker = u8(i + 1);
+            if (marker == 0xFF) { ++i; continue; }  // fill byte
+            if (marker == 0xD8 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) { i += 2; continue; }
+            const qsizetype length = qsizetype(be16(i + 2));
+            if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC)
+                return i + 9 <= b.size() ? std::pair{be16(i + 7), be16(i + 5)} : std::pair<std::uint64_t, std::uint64_t>{0, 0};
+            if (length < 2) return {0, 0};
+            i += 2 + length;
+        }
+    }
+    return {0, 0};
+}
+
+/// Refuses an image whose header announces more than limits::kMaxImagePixels or a side over
+/// limits::kMaxImageSide_px, before any pixel is decoded.
+void checkImageHeader(const QByteArray& bytes, const QString& what) {
+    const auto [w, h] = headerSize(bytes);
+    if (w * h > limits::kMaxImagePixels || w > std::uint64_t(limits::kMaxImageSide_px) ||
+        h > std::uint64_t(limits::kMaxImageSide_px))
+        throw Error(QStringLiteral("'%1' is a %2 x %3 image (%4 MP), over the limit of %5 MP and %6 px per side; "
+                                   "scale it down before loading it")
+                        .arg(what)
+                        .arg(w)
+                        .arg(h)
+                        .arg(double(w) * double(h) / 1e6, 0, 'f', 0)
+                        .arg(limits::kMaxImagePixels / 1'000'000)
+                        .arg(limits::kMaxImageSide_px));
+}
+
 cv::Mat readAny(const QString& path, int flags) {
     if (!QFileInfo::exists(path)) throw Error(QStringLiteral("image '%1' does not exist").arg(path));
     const QByteArray bytes = readWholeFile(path);
+    checkImageHeader(bytes, path);
     cv::Mat m = bytes.isEmpty() ? cv::Mat()
                                 : cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8U, const_cast<char*>(bytes.data())), flags);
     if (m.empty()) throw Error(QStringLiteral("'%1' is not a readable image").arg(path));
@@ -120,6 +165,7 @@ QByteArray encodeJpeg(const Image<std::uint8_t>& image, int quality) {
 }
 
 Image<std::uint8_t> decodePng(const QByteArray& bytes, int channels, const QString& what) {
+    checkImageHeader(bytes, what);
     const auto decode = [&](int flags) {
         cv::Mat m = bytes.isEmpty()
                         ? cv::Mat()

@@ -15,6 +15,7 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 #include <QTemporaryDir>
+#include <cmath>
 
 #include "core/AtomicFile.h"
 #include "core/Error.h"
@@ -38,9 +39,17 @@ Eigen::Matrix4d readPose4x4(const QString& path) {
         bool ok = false;
         T(i / 4, i % 4) = words[i].toDouble(&ok);
         if (!ok) throw Error(QStringLiteral("pose file '%1': '%2' is not a number").arg(path, words[i]));
+        // NaN, inf and 1e308 are numbers to toDouble, and NaN passes every comparison below
+        // (issue 18): no pose entry may be non-finite or beyond 1e9 (a km in mm, or 1e9 m).
+        if (!std::isfinite(T(i / 4, i % 4)) || std::abs(T(i / 4, i % 4)) > 1e9)
+            throw Error(QStringLiteral("pose file '%1': the value '%2' (row %3, column %4) is not a finite "
+                                       "coordinate; give a rigid 4x4 pose in mm")
+                            .arg(path, words[i])
+                            .arg(i / 4 + 1)
+                            .arg(i % 4 + 1));
     }
     const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
-    if ((R * R.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-3 || R.determinant() < 0 ||
+    if (!((R * R.transpose() - Eigen::Matrix3d::Identity()).norm() <= 1e-3) || !(R.determinant() > 0) ||
         (T.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-9)
         throw Error(QStringLiteral("pose file '%1' is not a rigid transform (rotation and translation "
                                    "in mm, last row 0 0 0 1)")

@@ -3,11 +3,13 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <algorithm>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/Error.h"
+#include "io/Images.h"
 #include "wound/TwoViewReconstruction.h"
 
 namespace pedis::calibration {
@@ -51,6 +53,22 @@ ChessboardDetection detect(const cv::Mat& gray, const ChessboardOptions& o, cons
     d.photo = photo;
     d.width = gray.cols;
     d.height = gray.rows;
+    // OpenCV's filters assert on images smaller than their kernels (a 1x1 photo, issue 18); a
+    // board of (cols + 1) x (rows + 1) squares needs at least kMinSquare_px per square anyway.
+    constexpr int kMinSquare_px = 4;
+    const int needShort = kMinSquare_px * (std::min(o.cols, o.rows) + 1),
+              needLong = kMinSquare_px * (std::max(o.cols, o.rows) + 1);
+    if (std::min(gray.cols, gray.rows) < needShort || std::max(gray.cols, gray.rows) < needLong) {
+        d.reason = QStringLiteral("the photo is %1 x %2 px, too small for a board of %3 x %4 inner corners "
+                                  "(at least %5 x %6 px); take the photo at the camera's full resolution")
+                       .arg(gray.cols)
+                       .arg(gray.rows)
+                       .arg(o.cols)
+                       .arg(o.rows)
+                       .arg(needLong)
+                       .arg(needShort);
+        return d;
+    }
     d.sharpness = varianceOfLaplacian(gray);
     std::vector<cv::Point2f> corners;
     d.found =
@@ -90,14 +108,18 @@ ChessboardDetection detect(const cv::Mat& gray, const ChessboardOptions& o, cons
 
 ChessboardDetection detectChessboard(const QString& photo, const ChessboardOptions& o) {
     const QString path = photo.isEmpty() ? photo : QFileInfo(photo).absoluteFilePath();
-    const cv::Mat gray = cv::imread(photo.toStdString(), cv::IMREAD_GRAYSCALE);
-    if (gray.empty()) {
+    // io::readGrayImage: the file name through QFile (not toStdString: a non-UTF-8 name is
+    // found) and the image size limits checked on the header before decoding (issue 18).
+    io::GrayImage image;
+    try {
+        image = io::readGrayImage(photo);
+    } catch (const Error& e) {
         ChessboardDetection d;
         d.photo = path;
-        d.reason =
-            QStringLiteral("'%1' is not a readable image; choose a PNG or JPEG photo").arg(photo);
+        d.reason = e.message() + QStringLiteral("; choose a PNG or JPEG photo");
         return d;
     }
+    const cv::Mat gray(image.height, image.width, CV_8UC1, image.pixels.data());
     return detect(gray, o, path);
 }
 

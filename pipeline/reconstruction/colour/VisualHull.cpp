@@ -11,9 +11,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "calibration/linegrid/LineGridCalibration.h"
 #include "core/Error.h"
+#include "core/Limits.h"
 #include "core/Progress.h"
 #include "render/Rasterizer.h"
 
@@ -40,12 +42,20 @@ geometry::VoxelGrid emptyGrid(const std::vector<CarveView>& views, const Eigen::
             throw Error(QStringLiteral("camera %1 has no silhouette; every calibrated camera needs one").arg(v.camera));
     geometry::VoxelGrid g;
     g.voxel_mm = s;
+    // The cell count in double before any int conversion (issue 18 part 5): a huge box or a tiny
+    // voxel must be refused, not overflow an int or allocate what it claims.
     const Eigen::Vector3d size = box.sizes();
-    g.dims = Eigen::Vector3i(std::max(1, int(std::floor(size.x() / s)) + 1), std::max(1, int(std::floor(size.y() / s)) + 1),
-                             std::max(1, int(std::floor(size.z() / s)) + 1));
-    const double total = double(g.dims.x()) * g.dims.y() * g.dims.z();
-    if (total > 4e8)
-        throw Error(QStringLiteral("the carving volume has %1 million voxels; use larger voxels").arg(total / 1e6, 0, 'f', 0));
+    const Eigen::Vector3d n = (size / s).array().floor() + 1.0;
+    const double total = n.allFinite() ? std::max(1.0, n.x()) * std::max(1.0, n.y()) * std::max(1.0, n.z())
+                                       : std::numeric_limits<double>::infinity();
+    // 4e8 cells (400 MB of occupancy) is this carve's own bound, below the product's 2 G.
+    const double maxCells = std::min(4e8, double(limits::kMaxVoxelCells));
+    if (!(total <= maxCells))
+        throw Error(QStringLiteral("the carving volume would have %1 million voxels, over the limit of %2 million; "
+                                   "use larger voxels (--voxel-size) or a smaller bounding volume")
+                        .arg(std::isfinite(total) ? total / 1e6 : std::numeric_limits<double>::infinity(), 0, 'g', 4)
+                        .arg(maxCells / 1e6, 0, 'f', 0));
+    g.dims = Eigen::Vector3i(std::max(1, int(n.x())), std::max(1, int(n.y())), std::max(1, int(n.z())));
     g.origin_mm = box.center() - 0.5 * s * (g.dims - Eigen::Vector3i::Ones()).cast<double>();
     g.filled.assign(std::size_t(total), 0);
     return g;
