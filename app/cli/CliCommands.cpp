@@ -1,4 +1,5 @@
 #include "CliCommands.h"
+#include "OutputFolder.h"
 
 #include <vtkRenderer.h>
 
@@ -21,6 +22,7 @@
 #include "workflows/StageIds.h"
 #include "workflows/StageRegistry.h"
 #include "core/Versions.h"
+#include "io/CloudFiles.h"
 #include "io/CloudIO.h"
 #include "io/Images.h"
 #include "io/MeshIO.h"
@@ -45,6 +47,7 @@
 #include "workflows/Workflows.h"
 #include "workflows/Results.h"
 #include "core/SessionFiles.h"
+#include "core/Limits.h"
 
 namespace pedis::cli {
 void applyStageAssignments(core::Pipeline& pipeline, const QStringList& assignments, const QString& command) {
@@ -253,6 +256,10 @@ int cmdRun(const QStringList& args) {
 /// reports as `run` does (--json, --out, --clouds, --snapshot, --session).
 int runPipeline(const QCommandLineParser& p, const QString& workflow, const QString& sessionDir,
                 const std::function<void(core::Pipeline&)>& build) {
+    // Outputs checked before any work; results staged and moved into place at the end (issue 18).
+    std::optional<OutputFolder> outFolder;
+    if (p.isSet("out")) outFolder.emplace(p.value("out"));
+    if (p.isSet("snapshot")) checkOutputFile(p.value("snapshot"), QStringLiteral("--snapshot"));
     core::Pipeline pipeline;
     build(pipeline);
     std::optional<core::Session> session;
@@ -320,8 +327,8 @@ int runPipeline(const QCommandLineParser& p, const QString& workflow, const QStr
     // A failed run writes nothing: the results of an earlier good run stay as they were.
     if (!firstFailure.isEmpty()) throw Error(firstFailure);
     // measurements.json and the feet's meshes, or wound.json and the wound's mesh and cloud.
-    if (p.isSet("out")) workflows::writeResults(workflow, pipeline, p.value("out"));
-    if (p.isSet("out") && p.isSet("clouds")) writeClouds(pipeline, p.value("out"));
+    if (outFolder) workflows::writeResults(workflow, pipeline, outFolder->path());
+    if (outFolder && p.isSet("clouds")) writeClouds(pipeline, outFolder->path());
     if (p.isSet("snapshot")) {
         // Meshes when the pipeline made them, otherwise the clouds.
         std::vector<geometry::TriangleMesh> meshes;
@@ -335,13 +342,48 @@ int runPipeline(const QCommandLineParser& p, const QString& workflow, const QStr
         snapshot(meshes, clouds, p.value("snapshot"), 800, 600);
         if (!p.isSet("json")) out(QStringLiteral("snapshot written to %1").arg(p.value("snapshot")));
     }
+    if (outFolder) outFolder->commit();
     return Success;
+}
+
+/// The views of `reconstruct` in io::LoadCloudsOptions::files syntax, in the order of `args`:
+/// "--cloud FILE --pose POSE" (the file taken as it is: it may hold commas), or "--cloud
+/// FILE[,POSE]" (issue 18). Throws UsageError_ for a --pose without its --cloud.
+QStringList cloudViews(const QStringList& args) {
+    QStringList views;
+    bool posed = false;  // the last view has its --pose
+    for (int i = 0; i < args.size(); ++i) {
+        const QString& a = args[i];
+        const auto value = [&](const QString& name) -> std::optional<QString> {
+            if (a == "--" + name) {
+                if (i + 1 >= args.size()) return std::nullopt;  // the parser said so already
+                return args[++i];
+            }
+            if (a.startsWith("--" + name + "=")) return a.mid(name.size() + 3);
+            return std::nullopt;
+        };
+        if (const auto cloud = value(QStringLiteral("cloud"))) {
+            // A following --pose makes it a plain path; else FILE[,POSE]. ';' separates views.
+            const bool plain = i + 1 < args.size() && (args[i + 1] == "--pose" || args[i + 1].startsWith("--pose="));
+            views << (plain ? io::escapeViewFile(*cloud) : QString(*cloud).replace(';', "\\;"));
+            posed = false;
+        } else if (const auto pose = value(QStringLiteral("pose"))) {
+            if (views.isEmpty() || posed)
+                throw UsageError_{QStringLiteral("reconstruct: --pose '%1' must follow its --cloud FILE (one pose per cloud)")
+                                      .arg(*pose)};
+            views.last() += ',' + io::escapeViewFile(*pose);
+            posed = true;
+        }
+    }
+    return views;
 }
 
 int cmdReconstruct(const QStringList& args) {
     QCommandLineParser p;
     p.addOption({"cloud", "A view: a PLY or PCD cloud, optionally ',POSE' (4x4 T_world_view file). Repeat per view.",
                  "file[,pose]"});
+    p.addOption({"pose", "The 4x4 pose file T_world_view of the --cloud before it (a file name may then hold commas).",
+                 "file"});
     p.addOption({"units", "Units of the cloud and pose files: mm (default) or m.", "mm|m", "mm"});
     p.addOption({"foot", "Which feet the clouds hold: both (split at x = 0, the left foot on +X), left or right.",
                  "both|left|right", "both"});
@@ -354,6 +396,11 @@ int cmdReconstruct(const QStringList& args) {
     parseOrThrow(p, "reconstruct", args);
     if (!p.isSet("cloud") || !p.isSet("out"))
         throw UsageError_{QStringLiteral("reconstruct: give one --cloud FILE[,POSE] per view and --out DIR")};
+    const QStringList views = cloudViews(args);
+    if (views.size() > limits::kMaxViews)  // before any work (issue 18 part 5)
+        throw Error(QStringLiteral("%1 views given, over the limit of %2; merge or leave out views")
+                        .arg(views.size())
+                        .arg(limits::kMaxViews));
     const QString feet = p.value("foot"), units = p.value("units");
     if (!QStringList{"both", "left", "right"}.contains(feet))
         throw UsageError_{QStringLiteral("reconstruct: --foot must be both, left or right")};
@@ -363,7 +410,7 @@ int cmdReconstruct(const QStringList& args) {
         // The foot issue's stages 5-8 on clouds from another rig ("clouds" workflow; one branch
         // when the clouds hold one foot).
         pipeline.addStage(workflows::ids::kClouds, workflows::createStage("io.load_clouds"));
-        pipeline.setOptions(workflows::ids::kClouds, {{"files", p.values("cloud").join(';')}, {"units", units}});
+        pipeline.setOptions(workflows::ids::kClouds, {{"files", views.join(';')}, {"units", units}});
         pipeline.addStage(workflows::ids::kRegister, workflows::createStage("reconstruction.register_feet"), {{"clouds", "clouds"}});
         pipeline.setOptions(workflows::ids::kRegister, {{"feet", feet}});
         workflows::addFootBranches(pipeline, feet == "both" ? QStringList{"left", "right"} : QStringList{feet});
@@ -456,6 +503,7 @@ int cmdSnapshot(const QStringList& args) {
     const int w = p.value("width").toInt(&okW), h = p.value("height").toInt(&okH);
     if (!okW || !okH || w < 16 || h < 16 || w > 8192 || h > 8192)
         throw UsageError_{QStringLiteral("snapshot: --width and --height must be 16-8192 px")};
+    checkOutputFile(p.value("out"));
     snapshot({io::readMesh(p.positionalArguments().first())}, {}, p.value("out"), w, h);
     out(QStringLiteral("snapshot written to %1").arg(p.value("out")));
     return Success;
@@ -498,6 +546,10 @@ int cmdSimulate(const QStringList& args) {
     const int frames = p.value("frames").toInt(&ok);
     if (!ok || frames < 1 || frames > 600)
         throw UsageError_{QStringLiteral("simulate: --frames must be 1-600")};
+    // The folder checked before any work; the session staged beside it and moved into place.
+    if (QFileInfo::exists(QDir(p.value("out")).filePath(core::Session::kFileName)))
+        throw Error(QStringLiteral("'%1' already holds a session; choose an empty folder").arg(p.value("out")));
+    OutputFolder outFolder(p.value("out"));
     QElapsedTimer timer;
     timer.start();
     core::CallbackProgress progress([](double f, const QString& m) {
@@ -523,7 +575,7 @@ int cmdSimulate(const QStringList& args) {
             throw UsageError_{QStringLiteral("simulate: unknown option(s) %1; see 'pedis-cli stages' "
                                              "and the phantom/noise options in the README")
                                   .arg(unknown.join(", "))};
-        simulation::writeRgbdSession(p.value("out"), o, seed, progress);
+        simulation::writeRgbdSession(outFolder.path(), o, seed, progress);
     } else if (kind == "foot-color" || kind == "foot-color-rgbd") {
         simulation::FootPhantomParams phantom;
         if (p.isSet("foot-length-mm")) phantom.footLength_mm = p.value("foot-length-mm").toDouble();
@@ -545,8 +597,8 @@ int cmdSimulate(const QStringList& args) {
                                       : measurement::placeFootMesh(io::readMesh(p.value("phantom")), p.value("phantom"),
                                                                   phantom.feetGap_mm);
         progress.report(0.3, QStringLiteral("rendering five colour cameras"));
-        if (kind == "foot-color-rgbd") simulation::colour::writeColourRgbdSession(p.value("out"), feet, o, fusion, seed);
-        else simulation::colour::writeColourFeetSession(p.value("out"), feet, o, seed);
+        if (kind == "foot-color-rgbd") simulation::colour::writeColourRgbdSession(outFolder.path(), feet, o, fusion, seed);
+        else simulation::colour::writeColourFeetSession(outFolder.path(), feet, o, seed);
         progress.report(1.0, QStringLiteral("done"));
     } else if (kind == "wound") {
         simulation::wound::WoundSimOptions o;
@@ -555,11 +607,12 @@ int cmdSimulate(const QStringList& args) {
         if (!unknown.isEmpty())
             throw UsageError_{QStringLiteral("simulate: unknown option(s) %1").arg(unknown.join(", "))};
         progress.report(0.0, QStringLiteral("rendering the wound photos and the chessboard"));
-        simulation::wound::writeWoundSession(p.value("out"), o, seed);
+        simulation::wound::writeWoundSession(outFolder.path(), o, seed);
         progress.report(1.0, QStringLiteral("done"));
     } else {
         throw UsageError_{QStringLiteral("simulate: unknown kind '%1'; choose foot-rgbd, foot-color, foot-color-rgbd or wound").arg(kind)};
     }
+    outFolder.commit();
     QTextStream err(stderr);
     err << Qt::endl;
     out(QStringLiteral("%1 session written to %2 in %3 s")

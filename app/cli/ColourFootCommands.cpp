@@ -8,6 +8,7 @@
 //     overlays/<image>.png, reprojection/<image>.png (grey: silhouette and hull; red: silhouette
 //     only; blue: hull only) and carve.json {"views", "iou", "iou_min", "voxels", ...}.
 #include "CliCommands.h"
+#include "OutputFolder.h"
 
 #include <QCommandLineParser>
 #include <QDir>
@@ -74,10 +75,13 @@ int cmdCarve(const QStringList& args) {
         throw UsageError_{QStringLiteral("carve: --background-below goes with --threshold T and must lie in [0, T]")};
     const int tolerance = p.isSet("tolerance") ? p.value("tolerance").toInt(&ok) : 0;
     if (!ok || tolerance < 0) throw UsageError_{QStringLiteral("carve: --tolerance must be a whole number of views, 0 or more")};
+    // --out checked before any work; every file staged and moved into place only when the
+    // whole carve succeeded: a failed carve writes nothing (issue 18).
+    OutputFolder outFolder(p.value("out"));
     QElapsedTimer timer;
     timer.start();
     const std::vector<io::ParCamera> cams = io::readMiddleburyPar(p.value("par"));
-    const QDir images(p.value("images")), out(p.value("out"));
+    const QDir images(p.value("images")), out(outFolder.path());
     if (!QDir().mkpath(out.filePath("silhouettes")) || !QDir().mkpath(out.filePath("overlays")))
         throw Error(QStringLiteral("cannot create the output folder '%1'; check the path and that you may write there")
                         .arg(p.value("out")));
@@ -174,6 +178,7 @@ int cmdCarve(const QStringList& args) {
     json["total_s"] = timer.elapsed() / 1000.0;
     const QByteArray bytes = QJsonDocument(json).toJson(QJsonDocument::Indented);
     writeFileAtomically(out.filePath("carve.json"), bytes);
+    outFolder.commit();
     if (p.isSet("json")) {
         printLine(QString::fromUtf8(bytes).trimmed());
     } else {

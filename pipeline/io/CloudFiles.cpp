@@ -4,19 +4,87 @@
 #include <QFileInfo>
 
 #include "core/Error.h"
+#include "core/Limits.h"
 #include "io/CloudIO.h"
 #include "io/MeshIO.h"
 
 namespace pedis::io {
 
+namespace {
+
+// `files` syntax (issue 18): a backslash escapes ',', ';' and itself in a file name; any other
+// backslash is literal. Splits at the unescaped `sep`, escapes kept.
+QStringList splitUnescaped(const QString& text, QChar sep) {
+    QStringList parts{QString()};
+    for (qsizetype i = 0; i < text.size(); ++i) {
+        const QChar c = text[i];
+        if (c == QLatin1Char('\\') && i + 1 < text.size()) {
+            parts.last() += c;
+            parts.last() += text[++i];
+        } else if (c == sep) {
+            parts << QString();
+        } else {
+            parts.last() += c;
+        }
+    }
+    return parts;
+}
+
+QString unescaped(const QString& text) {
+    QString out;
+    for (qsizetype i = 0; i < text.size(); ++i) {
+        const QChar n = i + 1 < text.size() ? text[i + 1] : QChar();
+        if (text[i] == QLatin1Char('\\') && (n == QLatin1Char(',') || n == QLatin1Char(';') || n == QLatin1Char('\\')))
+            ++i;
+        out += text[i];
+    }
+    return out;
+}
+
+struct View {
+    QString cloud, pose;  ///< pose empty: none
+};
+
+/// One "FILE[,POSE]" item. A comma in a file name: escaped (`a\,b.ply`), or unescaped when the
+/// whole item names an existing file, or the part before the last comma does (`a,b.ply,pose.txt`).
+View parseView(const QString& item) {
+    const QStringList parts = splitUnescaped(item, QLatin1Char(','));
+    if (parts.size() == 1) return {unescaped(item).trimmed(), {}};
+    const QString whole = unescaped(item).trimmed();
+    if (QFileInfo(whole).isFile()) return {whole, {}};
+    const QString cloud = unescaped(parts.mid(0, parts.size() - 1).join(QLatin1Char(','))).trimmed();
+    if (parts.size() > 2 && !QFileInfo(cloud).isFile())
+        throw Error(QStringLiteral("'%1': give a view as FILE or FILE,POSE; write a comma in a file name as '\\,' "
+                                   "(or give the pose with --pose FILE after its --cloud)").arg(item));
+    return {cloud, unescaped(parts.last()).trimmed()};
+}
+
+}  // namespace
+
+QString escapeViewFile(const QString& path) {
+    QString out;
+    for (const QChar c : path) {
+        if (c == QLatin1Char('\\') || c == QLatin1Char(',') || c == QLatin1Char(';')) out += QLatin1Char('\\');
+        out += c;
+    }
+    return out;
+}
+
 geometry::CameraClouds loadClouds(const LoadCloudsOptions& o) {
     const double toMm = o.units == QLatin1String("m") ? 1000.0 : 1.0;
     geometry::CameraClouds out;
     bool allPosed = true;
-    for (const QString& item : o.files.split(QLatin1Char(';'), Qt::SkipEmptyParts)) {
-        const QStringList parts = item.trimmed().split(QLatin1Char(','));
-        if (parts.size() > 2)
-            throw Error(QStringLiteral("'%1': give a view as FILE or FILE,POSE").arg(item));
+    QStringList items;
+    for (const QString& item : splitUnescaped(o.files, QLatin1Char(';')))
+        if (!item.trimmed().isEmpty()) items << item;
+    // Resource limit (issue 18 part 5), before any file is read.
+    if (items.size() > limits::kMaxViews)
+        throw Error(QStringLiteral("%1 cloud files given, over the limit of %2 views; merge or leave out views")
+                        .arg(items.size())
+                        .arg(limits::kMaxViews));
+    for (const QString& item : items) {
+        const View view = parseView(item);
+        const QStringList parts = view.pose.isEmpty() ? QStringList{view.cloud} : QStringList{view.cloud, view.pose};
         geometry::PointCloud cloud = io::readCloud(parts[0].trimmed(), toMm);
         Eigen::Vector3f centre = Eigen::Vector3f::Zero();
         if (parts.size() == 2) {

@@ -10,7 +10,9 @@
 namespace pedis::io {
 
 struct LoadCloudsOptions {
-    QString files;                       ///< "FILE[,POSE]" per view, separated by ';'
+    /// "FILE[,POSE]" per view, separated by ';'; a backslash escapes ',', ';' and '\\' in a file
+    /// name (escapeViewFile); an unescaped comma is kept in a name when the file exists.
+    QString files;
     QString units = QStringLiteral("mm");  ///< "mm" or "m": of the cloud and pose files
     static void describe(core::OptionBinder<LoadCloudsOptions>& b) {
         b.text("files", &LoadCloudsOptions::files,
@@ -24,7 +26,11 @@ struct LoadCloudsOptions {
 /// Reads the views: clouds in the world frame (mm) after their poses, named by their files,
 /// with the view centres (pose translations) when every view has a pose. Throws pedis::Error
 /// naming the file: missing, unreadable, no finite point, a bad pose, or no file at all.
+/// More than limits::kMaxViews views are refused before any file is read.
 geometry::CameraClouds loadClouds(const LoadCloudsOptions& options);
+
+/// `path` with ',', ';' and '\\' escaped by a backslash, for LoadCloudsOptions::files.
+QString escapeViewFile(const QString& path);
 
 /// Stage "io.load_clouds": no input, output geometry::CameraClouds.
 class LoadCloudsStage : public core::TypedStage<LoadCloudsStage, LoadCloudsOptions, geometry::CameraClouds> {
