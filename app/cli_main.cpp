@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/CliCommands.h"
+#include "cli/NativeArguments.h"
 #include "core/Error.h"
 
 int main(int argc, char** argv) {
@@ -22,7 +23,8 @@ int main(int argc, char** argv) {
     QCoreApplication::setApplicationName("pedis");
     QCoreApplication::setOrganizationName("pedis");
     QCoreApplication::setApplicationVersion(PEDIS_VERSION);
-    QStringList args = app.arguments().mid(1);
+    // File names that are not UTF-8 reach the commands as links to the files (issue 18).
+    QStringList args = pedis::cli::withNativeFileNames(app.arguments(), argc, argv).mid(1);
     QTextStream err(stderr);
     using namespace pedis::cli;
     if (args.isEmpty() || args.first() == "--help" || args.first() == "-h" || args.first() == "help") {

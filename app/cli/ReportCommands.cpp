@@ -15,6 +15,7 @@
 #include <QUrl>
 
 #include "CliCommands.h"
+#include "OutputFolder.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/JsonFile.h"
@@ -89,6 +90,7 @@ int cmdReport(const QStringList& args) {
             throw UsageError_{QStringLiteral("report: --%1 goes with --db").arg(o)};
     if (!p.isSet("out")) throw UsageError_{QStringLiteral("report: give --out FILE.pdf")};
     if (p.positionalArguments().size() != 1) throw UsageError_{QStringLiteral("report: name one session folder")};
+    checkOutputFile(p.value("out"));  // before any work (issue 18)
     const exports::SessionRecord record = recordFrom(p, "report");
     report::ReportOptions o;
     o.anonymise = p.isSet("anonymise");
@@ -150,6 +152,8 @@ int cmdExport(const QStringList& args) {
         throw UsageError_{QStringLiteral("export: give one of %1 and a session folder, e.g. 'pedis-cli "
                                          "export fhir visit-1 --out visit-1.fhir.json'").arg(kinds.join(", "))};
     if (!p.isSet("out")) throw UsageError_{QStringLiteral("export %1: give --out").arg(pos.first())};
+    if (pos.first() == "mesh") checkOutputFolder(p.value("out"));  // before any work (issue 18)
+    else checkOutputFile(p.value("out"));
     const exports::SessionRecord record = recordFrom(p, "export", 1);
     exports::ExportOptions o;
     o.anonymise = p.isSet("anonymise");

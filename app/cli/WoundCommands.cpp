@@ -1,5 +1,6 @@
 // pedis-cli commands of the wound review (ulcer document).
 #include "CliCommands.h"
+#include "OutputFolder.h"
 
 // --- wound segmentation and tissue (segmentation) ---
 #include <QCommandLineParser>
@@ -77,6 +78,7 @@ int woundTrain(const QStringList& args) {
     parseWoundArgs(p, "train", args);
     if (!p.isSet("images") || !p.isSet("masks") || !p.isSet("out"))
         throw UsageError_{QStringLiteral("wound train: give --images DIR --masks DIR --out FILE")};
+    checkOutputFile(p.value("out"));  // before the training (issue 18)
     QStringList images, masks;
     segmentation::pairImagesAndMasks(p.value("images"), p.value("masks"), &images, &masks,
                                     intOption(p, "first", "train", 0, 1 << 30),
@@ -160,6 +162,8 @@ int woundSegment(const QStringList& args) {
     parseWoundArgs(p, "segment", args);
     if (p.positionalArguments().size() != 1 || !p.isSet("out"))
         throw UsageError_{QStringLiteral("wound segment: give IMAGE --out MASK.png")};
+    checkOutputFile(p.value("out"));  // before any work (issue 18)
+    if (p.isSet("tissue")) checkOutputFile(p.value("tissue"), QStringLiteral("--tissue"));
     const segmentation::SegmentOptions o = segmentOptionsFrom(p, "segment");
     const auto k = knowledgeFor(o);
     const io::RgbImage photo = io::readRgbImage(p.positionalArguments().first());

@@ -8,8 +8,10 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <optional>
 
 #include "CliCommands.h"
+#include "OutputFolder.h"
 #include "core/Error.h"
 #include "core/Pipeline.h"
 #include "calibration/chessboard/ChessboardCalibration.h"
@@ -39,6 +41,7 @@ int cmdCalibrate(const QStringList& args) {
         throw UsageError_{QStringLiteral("calibrate: the only pattern is 'chessboard' (pedis-cli calibrate chessboard --images DIR --out camera.json)")};
     if (!p.isSet("images") || !p.isSet("out"))
         throw UsageError_{QStringLiteral("calibrate chessboard: give --images DIR and --out camera.json")};
+    checkOutputFile(p.value("out"));  // before any work (issue 18)
     calibration::ChessboardOptions o;
     QVariantMap values{{"images", p.value("images")}, {"square_mm", p.value("squares-mm")},
                        {"cols", p.value("cols")}, {"rows", p.value("rows")},
@@ -93,6 +96,9 @@ int cmdMeasureWound(const QStringList& args) {
     parseOrThrow(p, "measure-wound", args);
     if (!p.isSet("session"))
         throw UsageError_{QStringLiteral("measure-wound: give --session DIR (a wound session folder)")};
+    // --out checked before any work; the results staged and moved into place (issue 18).
+    std::optional<OutputFolder> outFolder;
+    if (p.isSet("out")) outFolder.emplace(p.value("out"));
     core::Pipeline pipeline;
     workflows::buildWorkflow(QStringLiteral("wound"), pipeline);
     const QString session = QFileInfo(p.value("session")).absoluteFilePath();
@@ -109,7 +115,10 @@ int cmdMeasureWound(const QStringList& args) {
                           .arg(id, pipeline.state(id).message)
                           .arg(pipeline.state(id).durationMs));
     // A failed run writes nothing: the results of an earlier good run stay as they were.
-    if (p.isSet("out")) workflows::writeWoundResults(pipeline, p.value("out"));
+    if (outFolder) {
+        workflows::writeWoundResults(pipeline, outFolder->path());
+        outFolder->commit();
+    }
     const auto m = std::dynamic_pointer_cast<const wound::WoundMeasurements>(pipeline.result(workflows::ids::kMeasure));
     if (p.isSet("json")) {
         printLine(json(m->toJson()));

@@ -92,8 +92,8 @@ std::pair<std::uint64_t, std::uint64_t> headerSize(const QByteArray& b) {
     return {0, 0};
 }
 
-/// Refuses an image whose header announces more than limits::kMaxImagePixels or a side over
-/// limits::kMaxImageSide_px, before any pixel is decoded.
+}  // namespace
+
 void checkImageHeader(const QByteArray& bytes, const QString& what) {
     const auto [w, h] = headerSize(bytes);
     if (w * h > limits::kMaxImagePixels || w > std::uint64_t(limits::kMaxImageSide_px) ||
@@ -107,6 +107,8 @@ void checkImageHeader(const QByteArray& bytes, const QString& what) {
                         .arg(limits::kMaxImagePixels / 1'000'000)
                         .arg(limits::kMaxImageSide_px));
 }
+
+namespace {
 
 cv::Mat readAny(const QString& path, int flags) {
     if (!QFileInfo::exists(path)) throw Error(QStringLiteral("image '%1' does not exist").arg(path));

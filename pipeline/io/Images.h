@@ -38,6 +38,12 @@ Image<std::uint8_t> decodePng(const QByteArray& bytes, int channels, const QStri
 void writePng(const QString& path, const DepthImage& image);
 void writePng(const QString& path, const Image<std::uint8_t>& image);  ///< 1, 3 or 4 channels
 
+/// Refuses (pedis::Error naming `what`, the size and the limit) a PNG or JPEG whose header
+/// announces more than limits::kMaxImagePixels or a side over limits::kMaxImageSide_px, before
+/// any pixel is decoded (issue 18 part 5). decodePng and every read* function call it; other
+/// formats pass (the decoder judges them).
+void checkImageHeader(const QByteArray& bytes, const QString& what);
+
 /// Reads a 16-bit single-channel PNG (depth in mm). Throws pedis::Error when the file is missing,
 /// not a PNG, or not 16-bit single-channel (says what it found).
 DepthImage readDepthPng(const QString& path);

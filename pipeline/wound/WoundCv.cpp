@@ -4,14 +4,17 @@
 #include <Eigen/SVD>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <mutex>
 
 #include <QDateTime>
+#include <QFile>
 #include <QFileInfo>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/Error.h"
+#include "io/Images.h"
 
 namespace pedis::wound {
 
@@ -27,6 +30,22 @@ cv::Mat cameraMatrix(const geometry::Intrinsics& c) {
 cv::Mat distortion(const geometry::Intrinsics& c) {
     return (cv::Mat_<double>(1, 5) << c.k1, c.k2, c.p1, c.p2, c.k3);
 }
+
+namespace {
+
+/// The image file decoded with `flags` (empty when it is not an image): its bytes read through
+/// QFile (a non-UTF-8 name is found, unlike imread(path.toStdString())), the header's size
+/// checked against the limits before decoding (issue 18).
+cv::Mat decodeFile(const QString& path, int flags) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    const QByteArray bytes = f.readAll();
+    io::checkImageHeader(bytes, path);
+    if (bytes.isEmpty() || bytes.size() > std::numeric_limits<int>::max()) return {};
+    return cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8UC1, const_cast<char*>(bytes.constData())), flags);
+}
+
+}  // namespace
 
 cv::Mat readPhoto(const QString& path) {
     const QFileInfo info(path);
@@ -46,7 +65,7 @@ cv::Mat readPhoto(const QString& path) {
         for (const Entry& e : cache)
             if (e.path == key && e.bytes == bytes && e.modified == modified) return e.image.clone();
     }
-    cv::Mat img = cv::imread(path.toStdString(), cv::IMREAD_COLOR);
+    cv::Mat img = decodeFile(path, cv::IMREAD_COLOR);
     if (img.empty()) throw Error(QStringLiteral("the photo '%1' is not a readable image (JPEG or PNG)").arg(path));
     std::lock_guard<std::mutex> g(lock);
     cache.push_front({key, bytes, modified, img.clone()});
@@ -94,7 +113,7 @@ cv::Mat reduceMask(const cv::Mat& mask, int f) {
 cv::Mat readMask(const QString& path, const cv::Size& size) {
     if (!QFileInfo::exists(path))
         throw Error(QStringLiteral("the wound outline '%1' does not exist; segment photo 1 first").arg(path));
-    cv::Mat m = cv::imread(path.toStdString(), cv::IMREAD_GRAYSCALE);
+    cv::Mat m = decodeFile(path, cv::IMREAD_GRAYSCALE);
     if (m.empty()) throw Error(QStringLiteral("the wound outline '%1' is not a readable image").arg(path));
     if (m.size() != size)
         throw Error(QStringLiteral("the wound outline '%1' is %2x%3 px, photo 1 is %4x%5 px; use the mask of photo 1")
