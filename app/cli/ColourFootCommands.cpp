@@ -46,6 +46,8 @@ io::GrayImage withUndecided(const io::GrayImage& silhouette, const io::RgbImage&
     return m;
 }
 
+constexpr int kMinView_px = 16;  // smaller images carve nothing meaningful (issue 18: 1x1 photos)
+
 int cmdCarve(const QStringList& args) {
     QCommandLineParser p;
     p.addOption({"images", "Folder holding the set's images.", "dir"});
@@ -97,6 +99,12 @@ int cmdCarve(const QStringList& args) {
         if (!QFileInfo::exists(path))
             throw Error(QStringLiteral("camera %1: the image '%2' listed in '%3' is missing").arg(c.image, path, p.value("par")));
         const io::RgbImage img = io::readRgbImage(path);
+        if (img.width < kMinView_px || img.height < kMinView_px)
+            throw Error(QStringLiteral("camera %1: the image '%2' is %3 x %4 px; a view needs at least %5 x %5 px")
+                            .arg(c.image, path)
+                            .arg(img.width)
+                            .arg(img.height)
+                            .arg(kMinView_px));
         masks.push_back(threshold >= 0 ? segmentation::segmentBrightness(img, threshold, so, c.image)
                                        : segmentation::segmentHsi(img, so, c.image));
         carveMasks.push_back(threshold >= 0 ? withUndecided(masks.back(), img, backgroundBelow) : masks.back());

@@ -170,16 +170,26 @@ wound::CameraCalibration calibrateFromDetections(const std::vector<ChessboardDet
         objectPoints.push_back(board);
         result.images << d.photo;
     }
-    if (int(imagePoints.size()) < kChessboardMinViews)
+    if (int(imagePoints.size()) < kChessboardMinViews) {
+        // The first rejected photo's reason, when it is not the board search's (a photo too
+        // small for the board, issue 18): otherwise the advice below would mislead.
+        QString why;
+        for (const ChessboardDetection& d : detections)
+            if (!d.found && !d.reason.isEmpty() && d.sharpness == 0) {
+                why = QStringLiteral(" ('%1': %2)").arg(QFileInfo(d.photo).fileName(), d.reason);
+                break;
+            }
         throw Error(QStringLiteral(
                         "chessboard calibration: the %1x%2 inner corners were found in %3 of %4 "
-                        "photos; at least %5 are needed. Check --cols/--rows (inner corners, not "
+                        "photos%6; at least %5 are needed. Check --cols/--rows (inner corners, not "
                         "squares) and take photos that show the whole board, in focus")
                         .arg(o.cols)
                         .arg(o.rows)
                         .arg(imagePoints.size())
                         .arg(detections.size())
-                        .arg(kChessboardMinViews));
+                        .arg(kChessboardMinViews)
+                        .arg(why));
+    }
     cv::Mat K = cv::Mat::eye(3, 3, CV_64F), D, perView;
     std::vector<cv::Mat> rvecs, tvecs;
     int flags = 0;
