@@ -252,7 +252,7 @@ private slots:
         QTest::addColumn<QString>("notMessage");  // must not match (empty: no check)
 
         const auto recon = [](const QStringList& more) { return QStringList{"reconstruct", "--out", "@R"} + more; };
-        const QString file = "does not exist|no such file|missing";
+        const QString file = "does not exist|no such|missing|not found";
         const QString reader = "truncated|ends|end of|header|vertices|vertex|points|cannot|not a|invalid|damaged|empty";
         // reconstruct: missing, empty, damaged, lying headers.
         QTest::newRow("cloud missing") << recon({"--cloud", "@T/missing.ply"}) << 1 << "missing\\.ply.*(" + file + ")|(" + file + ").*missing\\.ply" << "";

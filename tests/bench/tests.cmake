@@ -11,3 +11,9 @@ add_executable(bench_wound bench/bench_wound.cpp)
 target_link_libraries(bench_wound PRIVATE pedis_simulators)
 target_include_directories(bench_wound PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 pedis_vtk_autoinit(bench_wound)
+# pedis-cli's peak memory (ru_maxrss of the child) reading clouds of 1-10 M points, extrapolated
+# to the 50 M-point limit (issue 18 part 5); --points N for other sizes.
+add_executable(bench_peak_memory bench/bench_peak_memory.cpp)
+target_link_libraries(bench_peak_memory PRIVATE Qt6::Core)
+target_compile_definitions(bench_peak_memory PRIVATE PEDIS_CLI="$<TARGET_FILE:pedis-cli>")
+add_dependencies(bench_peak_memory pedis-cli)
