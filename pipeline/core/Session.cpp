@@ -5,6 +5,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QUuid>
 #include <functional>
@@ -13,6 +14,7 @@
 #include "core/AtomicFile.h"
 #include "core/Error.h"
 #include "core/JsonFile.h"
+#include "core/Limits.h"
 #include "core/SessionAutosave.h"
 
 namespace pedis::core {
@@ -87,6 +89,14 @@ Session Session::load(const QString& folder) {
     migrate(s.doc_);
     if (s.doc_.value("session_id").toString().isEmpty())
         throw Error(QStringLiteral("'%1' has no session_id; it is not a Pedis session").arg(path));
+    // Resource limit (issue 18 part 5): a rig of more views is refused before any work.
+    if (const qsizetype views = s.doc_.value("rig").toObject().value("cameras").toArray().size();
+        views > limits::kMaxViews)
+        throw Error(QStringLiteral("'%1' lists %2 cameras, over the limit of %3 views; remove the extra cameras "
+                                   "from rig.cameras")
+                        .arg(path)
+                        .arg(views)
+                        .arg(limits::kMaxViews));
     s.folder_ = QFileInfo(folder).absoluteFilePath();
     return s;
 }

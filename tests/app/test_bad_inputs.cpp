@@ -239,6 +239,16 @@ private slots:
         QVERIFY(h > 0);
         text.replace(h, int(strlen("\"height_px\": 480")), "\"height_px\": 20000");
         write(f("session_huge_camera/session.json"), text);
+        // A rig of 65 cameras (the session's first camera repeated): over the 64-view limit.
+        QVERIFY(QProcess::execute("cp", {"-r", session_, f("session_65_cameras")}) == 0);
+        QJsonObject doc = QJsonDocument::fromJson(readWholeFile(f("session_65_cameras/session.json"))).object();
+        QJsonObject rig = doc["rig"].toObject();
+        QJsonArray cams = rig["cameras"].toArray();
+        QVERIFY(!cams.isEmpty());
+        while (cams.size() < 65) cams.append(cams.first());
+        rig["cameras"] = cams;
+        doc["rig"] = rig;
+        write(f("session_65_cameras/session.json"), QJsonDocument(doc).toJson());
         QVERIFY(QProcess::execute("cp", {"-r", session_, f("session_truncated")}) == 0);
         const QString depth = f("session_truncated/frames/camera_1/depth_000.png");
         QByteArray d = readWholeFile(depth);
@@ -319,6 +329,7 @@ private slots:
 
         // run: sessions and --out.
         QTest::newRow("run camera of 20000 x 20000") << QStringList{"run", "@T/session_huge_camera", "--out", "@R"} << 1 << "20000 x 20000.*limits" << "";
+        QTest::newRow("run 65 cameras") << QStringList{"run", "@T/session_65_cameras", "--out", "@R"} << 1 << "65 cameras.*limit of 64" << "";
         QTest::newRow("run truncated depth image") << QStringList{"run", "@T/session_truncated", "--out", "@R"} << 1 << "depth_000\\.png" << "";
         QTest::newRow("run --out a file") << QStringList{"run", "@S", "--out", "@T/a_file"} << 1 << "a_file.*is a file" << "";
         QTest::newRow("run --out under /proc") << QStringList{"run", "@S", "--out", "/proc/pedis-test"} << 1 << "/proc/pedis-test.*cannot" << "";
