@@ -634,7 +634,7 @@ const QList<Command>& commands() {
         {"run", "Run a pipeline (foot, mesh, wound) headless, as the GUI does.",
          "PIPELINE [--set stage.key=value]... [--session DIR] [--out DIR] [--snapshot PNG] [--json]", cmdRun},
         {"reconstruct", "Register, close, mesh and measure foot point clouds from another rig.",
-         "--cloud FILE[,POSE] [--cloud ...] [--units mm|m] [--foot both|left|right] --out DIR [--set stage.key=value]... [--json]",
+         "--cloud FILE[,POSE] | --cloud FILE --pose POSE [--cloud ...] [--units mm|m] [--foot both|left|right] --out DIR [--set stage.key=value]... [--json]",
          cmdReconstruct},
         {"simulate", "Write a simulated capture (phantom, rig, noise, ground truth) as a session.",
          "foot-rgbd|foot-color|wound --out DIR [--seed N] [--frames N] [--phantom MESH [--phantom-pose 4x4]] "

@@ -105,7 +105,14 @@ OutputFolder::OutputFolder(const QString& target, const QString& option) {
         staging_ = base + QStringLiteral(".partial-%1").arg(::getpid());
     std::error_code ec;
     fs::remove_all(fsPath(staging_), ec);  // a crashed run of the same pid
-    if (::mkdir(native(staging_).constData(), 0777) != 0)
+    bool made = ::mkdir(native(staging_).constData(), 0777) == 0;
+    if (!made && exists) {
+        // The target's parent is not writable (--out . in a read-only parent): inside the target.
+        staging_ = QDir(target_).filePath(QStringLiteral(".partial-%1").arg(::getpid()));
+        fs::remove_all(fsPath(staging_), ec);
+        made = ::mkdir(native(staging_).constData(), 0777) == 0;
+    }
+    if (!made)
         throw Error(QStringLiteral("%1 '%2': cannot create the staging folder '%3' (%4); give a folder you may write to")
                         .arg(option, target, staging_, lastError()));
 }
