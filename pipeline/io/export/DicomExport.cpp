@@ -5,6 +5,7 @@
 
 #include <QDate>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QTemporaryDir>
 
@@ -117,7 +118,7 @@ void writeDicomPhoto(const SessionRecord& record, const QString& path, const Exp
                                    "may write there")
                         .arg(QFileInfo(path).absolutePath()));
     const QString part = tmp.filePath(QStringLiteral("photo.dcm"));
-    const OFCondition saved = file.saveFile(part.toLocal8Bit().constData(), EXS_LittleEndianExplicit);
+    const OFCondition saved = file.saveFile(QFile::encodeName(part).constData(), EXS_LittleEndianExplicit);
     if (saved.bad())
         throw Error(QStringLiteral("DICOM export: cannot write '%1': %2").arg(path, QString::fromLatin1(saved.text())));
     writeFileAtomically(path, readWholeFile(part));
@@ -125,7 +126,7 @@ void writeDicomPhoto(const SessionRecord& record, const QString& path, const Exp
 
 DicomPhotoSummary readDicomPhoto(const QString& path) {
     DcmFileFormat file;
-    const OFCondition c = file.loadFile(path.toLocal8Bit().constData());
+    const OFCondition c = file.loadFile(QFile::encodeName(path).constData());
     if (c.bad())
         throw Error(QStringLiteral("'%1' is not a readable DICOM file: %2").arg(path, QString::fromLatin1(c.text())));
     DcmDataset& ds = *file.getDataset();
