@@ -186,6 +186,8 @@ private slots:
         write(f("pose_scaled.txt"), "2 0 0 0\n0 2 0 0\n0 0 2 0\n0 0 0 1\n");
         write(f("pose_short.txt"), "1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0\n");
         write(f("a_file"), "not a folder\n");
+        QVERIFY(QDir().mkpath(f("readonly")));
+        QVERIFY(QFile::setPermissions(f("readonly"), QFile::ReadOwner | QFile::ExeOwner));
         // A name that is not UTF-8 (Latin-1 "cafe" with e-acute): an empty cloud, to be found.
         const QByteArray latin1 = QFile::encodeName(tmp_.path()) + "/caf\xe9.ply";
         const int fd = ::open(latin1.constData(), O_CREAT | O_WRONLY | O_TRUNC, 0644);
@@ -301,6 +303,9 @@ private slots:
         QTest::newRow("reconstruct --out a file") << QStringList{"reconstruct", "--cloud", "@T/three.ply", "--out", "@T/a_file"} << 1 << "a_file.*is a file" << "";
         QTest::newRow("reconstruct --out under a file") << QStringList{"reconstruct", "--cloud", "@T/three.ply", "--out", "@T/a_file/sub"} << 1 << "a_file.*is a file" << "";
         QTest::newRow("reconstruct --out under /proc") << QStringList{"reconstruct", "--cloud", "@T/three.ply", "--out", "/proc/pedis-test"} << 1 << "/proc/pedis-test.*cannot" << "";
+        if (::geteuid() != 0)  // no rights (root writes anywhere: the case needs another user)
+            QTest::newRow("reconstruct --out in a read-only folder")
+                << QStringList{"reconstruct", "--cloud", "@T/three.ply", "--out", "@T/readonly/out"} << 1 << "readonly.*cannot" << "";
         QTest::newRow("reconstruct --units cm") << recon({"--cloud", "@T/three.ply", "--units", "cm"}) << 2 << "--units" << "";
 
         // measure / snapshot: meshes.
