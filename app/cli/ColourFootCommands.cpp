@@ -8,6 +8,7 @@
 //     overlays/<image>.png, reprojection/<image>.png (grey: silhouette and hull; red: silhouette
 //     only; blue: hull only) and carve.json {"views", "iou", "iou_min", "voxels", ...}.
 #include "CliCommands.h"
+#include "OutputFolder.h"
 
 #include <QCommandLineParser>
 #include <QDir>
@@ -45,6 +46,8 @@ io::GrayImage withUndecided(const io::GrayImage& silhouette, const io::RgbImage&
     return m;
 }
 
+constexpr int kMinView_px = 16;  // smaller images carve nothing meaningful (issue 18: 1x1 photos)
+
 int cmdCarve(const QStringList& args) {
     QCommandLineParser p;
     p.addOption({"images", "Folder holding the set's images.", "dir"});
@@ -74,10 +77,13 @@ int cmdCarve(const QStringList& args) {
         throw UsageError_{QStringLiteral("carve: --background-below goes with --threshold T and must lie in [0, T]")};
     const int tolerance = p.isSet("tolerance") ? p.value("tolerance").toInt(&ok) : 0;
     if (!ok || tolerance < 0) throw UsageError_{QStringLiteral("carve: --tolerance must be a whole number of views, 0 or more")};
+    // --out checked before any work; every file staged and moved into place only when the
+    // whole carve succeeded: a failed carve writes nothing (issue 18).
+    OutputFolder outFolder(p.value("out"));
     QElapsedTimer timer;
     timer.start();
     const std::vector<io::ParCamera> cams = io::readMiddleburyPar(p.value("par"));
-    const QDir images(p.value("images")), out(p.value("out"));
+    const QDir images(p.value("images")), out(outFolder.path());
     if (!QDir().mkpath(out.filePath("silhouettes")) || !QDir().mkpath(out.filePath("overlays")))
         throw Error(QStringLiteral("cannot create the output folder '%1'; check the path and that you may write there")
                         .arg(p.value("out")));
@@ -93,6 +99,12 @@ int cmdCarve(const QStringList& args) {
         if (!QFileInfo::exists(path))
             throw Error(QStringLiteral("camera %1: the image '%2' listed in '%3' is missing").arg(c.image, path, p.value("par")));
         const io::RgbImage img = io::readRgbImage(path);
+        if (img.width < kMinView_px || img.height < kMinView_px)
+            throw Error(QStringLiteral("camera %1: the image '%2' is %3 x %4 px; a view needs at least %5 x %5 px")
+                            .arg(c.image, path)
+                            .arg(img.width)
+                            .arg(img.height)
+                            .arg(kMinView_px));
         masks.push_back(threshold >= 0 ? segmentation::segmentBrightness(img, threshold, so, c.image)
                                        : segmentation::segmentHsi(img, so, c.image));
         carveMasks.push_back(threshold >= 0 ? withUndecided(masks.back(), img, backgroundBelow) : masks.back());
@@ -174,6 +186,7 @@ int cmdCarve(const QStringList& args) {
     json["total_s"] = timer.elapsed() / 1000.0;
     const QByteArray bytes = QJsonDocument(json).toJson(QJsonDocument::Indented);
     writeFileAtomically(out.filePath("carve.json"), bytes);
+    outFolder.commit();
     if (p.isSet("json")) {
         printLine(QString::fromUtf8(bytes).trimmed());
     } else {

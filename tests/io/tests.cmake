@@ -6,3 +6,6 @@ pedis_add_test(test_images SOURCES io/test_images.cpp LIBS pedis_qimage LABEL un
 # test clouds (../shared/data/clouds/pcl_test) with PCL's reader.
 pedis_add_test(test_cloud_formats SOURCES io/test_cloud_formats.cpp LIBS pedis_pipeline pedis_pcl LABEL unit)
 pedis_add_test(test_cloud_formats_data SOURCES io/test_cloud_formats_data.cpp LIBS pedis_pipeline pedis_pcl LABEL data)
+# Issue 18: inputs checked before work (image headers, poses, Middlebury and session cameras,
+# commas in cloud names, the view limit) and pedis-cli's staged output folder.
+pedis_add_test(test_input_checks SOURCES io/test_input_checks.cpp LIBS pedis_pipeline pedis_cli_commands LABEL unit)

@@ -3,11 +3,13 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <algorithm>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/Error.h"
+#include "io/Images.h"
 #include "wound/TwoViewReconstruction.h"
 
 namespace pedis::calibration {
@@ -51,6 +53,22 @@ ChessboardDetection detect(const cv::Mat& gray, const ChessboardOptions& o, cons
     d.photo = photo;
     d.width = gray.cols;
     d.height = gray.rows;
+    // OpenCV's filters assert on images smaller than their kernels (a 1x1 photo, issue 18); a
+    // board of (cols + 1) x (rows + 1) squares needs at least kMinSquare_px per square anyway.
+    constexpr int kMinSquare_px = 4;
+    const int needShort = kMinSquare_px * (std::min(o.cols, o.rows) + 1),
+              needLong = kMinSquare_px * (std::max(o.cols, o.rows) + 1);
+    if (std::min(gray.cols, gray.rows) < needShort || std::max(gray.cols, gray.rows) < needLong) {
+        d.reason = QStringLiteral("the photo is %1 x %2 px, too small for a board of %3 x %4 inner corners "
+                                  "(at least %5 x %6 px); take the photo at the camera's full resolution")
+                       .arg(gray.cols)
+                       .arg(gray.rows)
+                       .arg(o.cols)
+                       .arg(o.rows)
+                       .arg(needLong)
+                       .arg(needShort);
+        return d;
+    }
     d.sharpness = varianceOfLaplacian(gray);
     std::vector<cv::Point2f> corners;
     d.found =
@@ -90,14 +108,18 @@ ChessboardDetection detect(const cv::Mat& gray, const ChessboardOptions& o, cons
 
 ChessboardDetection detectChessboard(const QString& photo, const ChessboardOptions& o) {
     const QString path = photo.isEmpty() ? photo : QFileInfo(photo).absoluteFilePath();
-    const cv::Mat gray = cv::imread(photo.toStdString(), cv::IMREAD_GRAYSCALE);
-    if (gray.empty()) {
+    // io::readGrayImage: the file name through QFile (not toStdString: a non-UTF-8 name is
+    // found) and the image size limits checked on the header before decoding (issue 18).
+    io::GrayImage image;
+    try {
+        image = io::readGrayImage(photo);
+    } catch (const Error& e) {
         ChessboardDetection d;
         d.photo = path;
-        d.reason =
-            QStringLiteral("'%1' is not a readable image; choose a PNG or JPEG photo").arg(photo);
+        d.reason = e.message() + QStringLiteral("; choose a PNG or JPEG photo");
         return d;
     }
+    const cv::Mat gray(image.height, image.width, CV_8UC1, image.pixels.data());
     return detect(gray, o, path);
 }
 
@@ -148,16 +170,26 @@ wound::CameraCalibration calibrateFromDetections(const std::vector<ChessboardDet
         objectPoints.push_back(board);
         result.images << d.photo;
     }
-    if (int(imagePoints.size()) < kChessboardMinViews)
+    if (int(imagePoints.size()) < kChessboardMinViews) {
+        // The first rejected photo's reason, when it is not the board search's (a photo too
+        // small for the board, issue 18): otherwise the advice below would mislead.
+        QString why;
+        for (const ChessboardDetection& d : detections)
+            if (!d.found && !d.reason.isEmpty() && d.sharpness == 0) {
+                why = QStringLiteral(" ('%1': %2)").arg(QFileInfo(d.photo).fileName(), d.reason);
+                break;
+            }
         throw Error(QStringLiteral(
                         "chessboard calibration: the %1x%2 inner corners were found in %3 of %4 "
-                        "photos; at least %5 are needed. Check --cols/--rows (inner corners, not "
+                        "photos%6; at least %5 are needed. Check --cols/--rows (inner corners, not "
                         "squares) and take photos that show the whole board, in focus")
                         .arg(o.cols)
                         .arg(o.rows)
                         .arg(imagePoints.size())
                         .arg(detections.size())
-                        .arg(kChessboardMinViews));
+                        .arg(kChessboardMinViews)
+                        .arg(why));
+    }
     cv::Mat K = cv::Mat::eye(3, 3, CV_64F), D, perView;
     std::vector<cv::Mat> rvecs, tvecs;
     int flags = 0;
