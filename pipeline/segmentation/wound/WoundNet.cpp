@@ -1,7 +1,13 @@
 #include "segmentation/wound/WoundNet.h"
 
+#include <QCryptographicHash>
 #include <QDateTime>
+#include <QDir>
+#include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <mutex>
 #include <opencv2/dnn.hpp>
@@ -10,36 +16,91 @@
 #include "segmentation/wound/CvInternal.h"
 #include "segmentation/wound/WoundKnowledge.h"
 #include "core/Error.h"
+#include "core/JsonFile.h"
 
 namespace pedis::segmentation {
 
+namespace {
+
+// The sidecar FILE.json of FILE.onnx (issue #21), or the defaults of a network without one.
+WoundNetInfo readSidecar(const QString& onnxPath) {
+    WoundNetInfo info;
+    const QFileInfo fi(onnxPath);
+    const QString side = fi.dir().filePath(fi.completeBaseName() + QStringLiteral(".json"));
+    const QString todo = QStringLiteral(
+        "export the network again with tools/wound/train_segmenter.py --export-only (it writes "
+        "FILE.onnx and FILE.json together)");
+    const std::optional<QJsonObject> j = core::readJsonObjectFile(side, todo);
+    if (!j) return info;
+    info.sidecarPath = side;
+    const auto bad = [&](const QString& what) {
+        return Error(QStringLiteral("wound network sidecar '%1': %2; %3").arg(side, what, todo));
+    };
+    if (j->value("format").toString() != QLatin1String("pedis-wound-net"))
+        throw bad(QStringLiteral("its format is not \"pedis-wound-net\""));
+    if (j->value("version").toInt() != 1)
+        throw bad(QStringLiteral("version %1 is not 1 (a newer Pedis wrote it?)")
+                      .arg(j->value("version").toVariant().toString()));
+    info.inputPx = j->value("input_px").toInt();
+    info.multipleOf = j->value("multiple_of").toInt(8);
+    info.members = j->value("members").toInt(1);
+    if (info.multipleOf < 1 || info.multipleOf > 256 || info.inputPx < 8 || info.inputPx > 4096 ||
+        info.inputPx % info.multipleOf != 0 || info.members < 1)
+        throw bad(QStringLiteral("input_px %1, multiple_of %2 or members %3 is out of range")
+                      .arg(info.inputPx)
+                      .arg(info.multipleOf)
+                      .arg(info.members));
+    const QString flips = j->value("flips").toString(QStringLiteral("hv"));
+    if (flips != QLatin1String("hv") && flips != QLatin1String("h") && flips != QLatin1String("none"))
+        throw bad(QStringLiteral("flips \"%1\" is not hv, h or none").arg(flips));
+    info.horizontalFlip = flips != QLatin1String("none");
+    info.verticalFlip = flips == QLatin1String("hv");
+    QFile f(onnxPath);
+    if (!f.open(QIODevice::ReadOnly))
+        throw Error(QStringLiteral("wound network file '%1' cannot be read (%2); check its permissions")
+                        .arg(onnxPath, f.errorString()));
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    hash.addData(&f);
+    if (QString::fromLatin1(hash.result().toHex()) != j->value("onnx_sha256").toString())
+        throw bad(QStringLiteral("its onnx_sha256 is not the SHA-256 of '%1' (the sidecar belongs to "
+                                 "another network)")
+                      .arg(onnxPath));
+    return info;
+}
+
+}  // namespace
+
 struct WoundNet::Impl {
     QString path;
+    WoundNetInfo info;
     mutable cv::dnn::Net net;  // forward() is not const and not re-entrant: guarded by mutex
     mutable std::mutex mutex;
 
-    // Probability at inputPx x inputPx; with `flips`, the mean over the photo and its
-    // horizontal, vertical and double flips (the network was trained on flipped photos).
+    // Probability of the photo's pixels at the scaled size (the longer side inputPx, see the
+    // header); with `flips`, the mean over the padded square and its flips the sidecar names
+    // (default: horizontal, vertical and double; the network was trained on flipped photos).
     cv::Mat run(const cv::Mat& rgb, int inputPx, bool flips) const {
-        cv::Mat f, small;
+        cv::Mat f, small, square;
         rgb.convertTo(f, CV_32FC3);  // RGB 0-255, as in training
-        const bool shrink = rgb.cols >= inputPx && rgb.rows >= inputPx;
-        cv::resize(f, small, cv::Size(inputPx, inputPx), 0, 0,
-                   shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
-        const std::vector<int> codes = flips ? std::vector<int>{2, 1, 0, -1} : std::vector<int>{2};
-        std::vector<cv::Mat> views;  // code 2 = as is, otherwise cv::flip's code
-        for (int c : codes) {
-            cv::Mat v;  // a new buffer: flipping into a view of `small` would flip it too
-            if (c == 2)
-                v = small;
-            else
-                cv::flip(small, v, c);
-            views.push_back(v);
-        }
+        const double scale = double(inputPx) / std::max(rgb.cols, rgb.rows);
+        const cv::Size scaled(std::clamp(int(std::lround(rgb.cols * scale)), 1, inputPx),
+                              std::clamp(int(std::lround(rgb.rows * scale)), 1, inputPx));
+        cv::resize(f, small, scaled, 0, 0, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+        cv::copyMakeBorder(small, square, 0, inputPx - scaled.height, 0, inputPx - scaled.width,
+                           scaled.width > 1 && scaled.height > 1 ? cv::BORDER_REFLECT_101
+                                                                 : cv::BORDER_REPLICATE);
+        std::vector<int> codes{2};  // code 2 = as is, otherwise cv::flip's code
+        if (flips && info.horizontalFlip) codes.push_back(1);
+        if (flips && info.verticalFlip) codes.insert(codes.end(), {0, -1});
         cv::Mat sum = cv::Mat::zeros(inputPx, inputPx, CV_32F);
-        for (std::size_t i = 0; i < views.size(); ++i) {  // batch 1: the exported graph's shape
-            const cv::Mat blob = cv::dnn::blobFromImage(views[i], 1.0, cv::Size(), cv::Scalar(),
-                                                        false, false, CV_32F);
+        for (int c : codes) {  // batch 1: the exported graph's shape
+            cv::Mat v;  // a new buffer: flipping into a view of `square` would flip it too
+            if (c == 2)
+                v = square;
+            else
+                cv::flip(square, v, c);
+            const cv::Mat blob =
+                cv::dnn::blobFromImage(v, 1.0, cv::Size(), cv::Scalar(), false, false, CV_32F);
             cv::Mat out;
             {
                 std::lock_guard<std::mutex> lock(mutex);
@@ -50,19 +111,19 @@ struct WoundNet::Impl {
                 out.size[3] != inputPx)
                 throw Error(
                     QStringLiteral("wound network '%1' does not output one %2x%2 probability map; "
-                                   "give a network written by tools/wound/train_unet.py (or set "
-                                   "net_input_px to the size it was trained at)")
+                                   "give a network written by tools/wound/train_segmenter.py (or "
+                                   "set net_input_px to the size it was trained at)")
                         .arg(path)
                         .arg(inputPx));
             const cv::Mat p(inputPx, inputPx, CV_32F, out.ptr<float>());
             cv::Mat back;
-            if (codes[i] == 2)
+            if (c == 2)
                 back = p;
             else
-                cv::flip(p, back, codes[i]);
+                cv::flip(p, back, c);
             sum += back;
         }
-        return sum / double(views.size());
+        return cv::Mat(sum / double(codes.size()))(cv::Rect(0, 0, scaled.width, scaled.height)).clone();
     }
 };
 
@@ -73,15 +134,20 @@ QString WoundNet::path() const {
     return impl_->path;
 }
 
+const WoundNetInfo& WoundNet::info() const {
+    return impl_->info;
+}
+
 std::shared_ptr<const WoundNet> WoundNet::load(const QString& path) {
     if (!QFileInfo(path).isFile())
         throw Error(
             QStringLiteral("wound network file '%1' does not exist; give the ONNX file written "
-                           "by tools/wound/train_unet.py (option net_file) or choose another "
+                           "by tools/wound/train_segmenter.py (option net_file) or choose another "
                            "method")
                 .arg(path));
     auto impl = std::make_unique<Impl>();
     impl->path = path;
+    impl->info = readSidecar(path);
     try {
         impl->net = cv::dnn::readNetFromONNX(QFile::encodeName(path).toStdString());
     } catch (const cv::Exception& e) {
@@ -104,8 +170,13 @@ std::vector<float> WoundNet::probability(const io::RgbImage& photo, int inputPx,
     if (photo.empty() || photo.channels != 3)
         throw Error(QStringLiteral(
             "wound network: the photo is empty or not RGB; load a colour PNG or JPEG"));
-    if (inputPx < 8 || inputPx % 8 != 0)
-        throw Error(QStringLiteral("wound network: net_input_px must be a multiple of 8 (got %1)")
+    if (inputPx == 0) inputPx = impl_->info.inputPx;
+    const int multiple = impl_->info.multipleOf;
+    if (inputPx < 8 || inputPx % multiple != 0)
+        throw Error(QStringLiteral("wound network '%1': net_input_px must be a multiple of %2 of "
+                                   "at least 8 (got %3); use 0, the network's own size")
+                        .arg(impl_->path)
+                        .arg(multiple)
                         .arg(inputPx));
     cv::Mat prob;
     try {

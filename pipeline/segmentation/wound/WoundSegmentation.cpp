@@ -25,12 +25,14 @@ void SegmentOptions::describe(core::OptionBinder<SegmentOptions>& b) {
            "Knowledge file from 'pedis-cli wound train'; empty = the shipped FUSeg knowledge");
     b.text("net_file", &SegmentOptions::netFile,
            "Net: ONNX network from tools/wound/train_unet.py; empty = the shipped FUSeg U-Net");
-    b.integer("net_input_px", &SegmentOptions::netInputPx, "px", 8, 2048,
-              "Net: side of the square input the network was trained at (multiple of 8)");
+    b.integer("net_input_px", &SegmentOptions::netInputPx, "px", 0, 2048,
+              "Net: side of the square input (multiple of 8); 0 = the size in the network's "
+              "sidecar FILE.json, 256 without one");
     b.real("net_threshold", &SegmentOptions::netThreshold, "", 0, 1,
            "Net: wound where the network's probability exceeds it");
     b.flag("net_flips", &SegmentOptions::netFlips,
-           "Net: average the probability over the photo and its three flips (4x the run time)");
+           "Net: average the probability over the photo and its flips (the three flips, or those "
+           "the network's sidecar names)");
     b.real("net_min_area_percent", &SegmentOptions::netMinAreaPercent, "%", 0, 50,
            "Net: clean-up drops wound components smaller than this share of the photo");
     b.integer("neighbourhood_n", &SegmentOptions::neighbourhoodN, "px", 1, 51,
@@ -62,8 +64,9 @@ void SegmentOptions::describe(core::OptionBinder<SegmentOptions>& b) {
 QString SegmentOptions::validate() const {
     if (neighbourhoodN % 2 == 0)
         return QStringLiteral("neighbourhood_n must be odd (got %1); use %2").arg(neighbourhoodN).arg(neighbourhoodN + 1);
-    if (netInputPx % 8 != 0)
-        return QStringLiteral("net_input_px must be a multiple of 8 (got %1)").arg(netInputPx);
+    if (netInputPx % 8 != 0 || (netInputPx > 0 && netInputPx < 8))
+        return QStringLiteral("net_input_px must be 0 (the network's size) or a multiple of 8 (got %1)")
+            .arg(netInputPx);
     if (rho >= neighbourhoodN * neighbourhoodN)
         return QStringLiteral("rho (%1) must be below neighbourhood_n^2 (%2), otherwise no pixel can be wound")
             .arg(rho).arg(neighbourhoodN * neighbourhoodN);

@@ -40,9 +40,9 @@ struct SegmentOptions {
     QString method = QStringLiteral("net");  ///< net, forest, knowledge, gradient or combined
     QString knowledgeFile;      ///< "" = the shipped resources/wound/fuseg_knowledge.json
     QString netFile;            ///< net: ONNX file; "" = the shipped resources/wound/fuseg_unet.onnx
-    int netInputPx = 256;       ///< net: input side the network was trained at (px, multiple of 8)
+    int netInputPx = 0;         ///< net: input side (px, multiple of 8); 0 = the network's sidecar, else 256
     double netThreshold = 0.5;  ///< net: wound where the probability exceeds it
-    bool netFlips = true;       ///< net: average the photo's four flips (4x the run time)
+    bool netFlips = true;       ///< net: average the photo's flips (four, or the sidecar's)
     double netMinAreaPercent = 0.02;  ///< net: clean-up drops smaller components (% of the photo)
     int neighbourhoodN = 5;     ///< eq. 1.1 N (odd); the document gives no value
     double theta = 0.5;         ///< eq. 1.1 cell threshold on g (membership in [0, 1])
