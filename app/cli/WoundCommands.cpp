@@ -7,6 +7,7 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QJsonValue>
 #include <QTextStream>
 
 #include "core/Error.h"
@@ -116,17 +117,30 @@ int woundEval(const QStringList& args) {
     p.addOption({"knowledge", "Knowledge file (default: the shipped one).", "file"});
     p.addOption({"net", "Method net: ONNX network (default: the shipped one).", "file"});
     p.addOption({"set", "Segmentation option, e.g. theta=0.6.", "key=value"});
+    p.addOption({"names", "Evaluate exactly the photos named in FILE, one a line (e.g. "
+                 "tools/wound/fuseg_report_split.txt); not with --first/--count.", "file"});
+    p.addOption({"fp-min-area-percent", "Photos without wound: a prediction larger than this share "
+                 "of the photo is a false positive.", "percent", "0"});
     p.addOption({"json", "Print JSON."});
     parseWoundArgs(p, "eval", args);
     if (!p.isSet("images") || !p.isSet("masks"))
         throw UsageError_{QStringLiteral("wound eval: give --images DIR --masks DIR")};
+    if (p.isSet("names") && (p.isSet("first") || p.isSet("count")))
+        throw UsageError_{QStringLiteral("wound eval: give either --names FILE or --first/--count")};
     const segmentation::SegmentOptions o = segmentOptionsFrom(p, "eval");
     QStringList images, masks;
     segmentation::pairImagesAndMasks(p.value("images"), p.value("masks"), &images, &masks,
                                     intOption(p, "first", "eval", 0, 1 << 30),
                                     intOption(p, "count", "eval", -1, 1 << 30));
+    if (p.isSet("names"))
+        segmentation::selectPairsByName(&images, &masks, segmentation::readNameList(p.value("names")),
+                                        p.value("names"));
     const auto k = knowledgeFor(o);
     segmentation::EvaluationSummary s;
+    bool ok = false;
+    s.falsePositiveMinPercent = p.value("fp-min-area-percent").toDouble(&ok);
+    if (!ok || s.falsePositiveMinPercent < 0 || s.falsePositiveMinPercent > 100)
+        throw UsageError_{QStringLiteral("wound eval: --fp-min-area-percent must be a number in 0-100")};
     QElapsedTimer timer;
     timer.start();
     for (int i = 0; i < images.size(); ++i) {
@@ -135,14 +149,30 @@ int woundEval(const QStringList& args) {
     }
     s.finish();
     s.secondsPerImage = timer.elapsed() / 1000.0 / images.size();
+    // Issue #21: small wounds (reference under 1 % of the photo) and photos without wound; null
+    // when the set has none.
+    const auto orNull = [](int n, double v) { return n ? QJsonValue(v) : QJsonValue(); };
     const QJsonObject j{{"dice_mean", s.diceMean}, {"dice_pooled", s.dicePooled}, {"iou_mean", s.iouMean},
                         {"precision", s.precision}, {"recall", s.recall}, {"images", s.images},
+                        {"small_images", s.smallImages},
+                        {"small_below_percent", s.smallBelowPercent},
+                        {"small_dice_mean", orNull(s.smallImages, s.smallDiceMean)},
+                        {"small_dice_pooled", orNull(s.smallImages, s.smallDicePooled)},
+                        {"empty_images", s.emptyImages},
+                        {"empty_false_positive_rate", orNull(s.emptyImages, s.emptyFalsePositiveRate)},
+                        {"empty_mean_predicted_percent", orNull(s.emptyImages, s.emptyMeanPredictedPercent)},
+                        {"fp_min_area_percent", s.falsePositiveMinPercent},
                         {"method", o.method}, {"seconds_per_image", s.secondsPerImage}};
     if (p.isSet("json")) printLine(QString::fromUtf8(QJsonDocument(j).toJson(QJsonDocument::Compact)));
     else
-        printLine(QStringLiteral("%1 on %2 photos: dice_mean %3, dice_pooled %4, iou_mean %5, precision %6, recall %7")
+        printLine(QStringLiteral("%1 on %2 photos: dice_mean %3, dice_pooled %4, iou_mean %5, precision %6, recall %7; "
+                                 "small wounds (%8 photos): dice_mean %9, dice_pooled %10; "
+                                 "no wound (%11 photos): false-positive rate %12, mean predicted area %13 %")
                       .arg(o.method).arg(s.images).arg(s.diceMean, 0, 'f', 3).arg(s.dicePooled, 0, 'f', 3)
-                      .arg(s.iouMean, 0, 'f', 3).arg(s.precision, 0, 'f', 3).arg(s.recall, 0, 'f', 3));
+                      .arg(s.iouMean, 0, 'f', 3).arg(s.precision, 0, 'f', 3).arg(s.recall, 0, 'f', 3)
+                      .arg(s.smallImages).arg(s.smallDiceMean, 0, 'f', 3).arg(s.smallDicePooled, 0, 'f', 3)
+                      .arg(s.emptyImages).arg(s.emptyFalsePositiveRate, 0, 'f', 3)
+                      .arg(s.emptyMeanPredictedPercent, 0, 'f', 3));
     return Success;
 }
 
@@ -202,7 +232,8 @@ QList<Command> woundCommands() {
     return woundReconstructionCommands() + QList<Command>{
         {"wound", "2D wound segmentation and tissue: learn the knowledge, evaluate, segment a photo.",
          "train --images DIR --masks DIR --out FILE [--first N] [--count N] [--no-forest] | "
-         "eval --images DIR --masks DIR [--method M] [--knowledge FILE] [--net FILE.onnx] [--json] | "
+         "eval --images DIR --masks DIR [--first N --count N | --names FILE] [--method M] "
+         "[--knowledge FILE] [--net FILE.onnx] [--fp-min-area-percent P] [--json] | "
          "segment IMAGE --out MASK.png [--tissue LABELS.png] [--method M] [--exudate 1-3] [--json]",
          cmdWoundSegmentation},
     };

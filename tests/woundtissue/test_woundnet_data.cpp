@@ -39,6 +39,13 @@ class TestWoundNetData : public QObject {
         pairImagesAndMasks(kData + "/images", kData + "/labels", &all, &allMasks);
         QCOMPARE(all.size(), 600);
         QCOMPARE(images.first(), all[500]);
+        // tools/wound/fuseg_report_split.txt, the report split of train_segmenter.py and of
+        // `pedis-cli wound eval --names`, names exactly these pairs.
+        QStringList listed = images, listedMasks = masks;
+        const QString list = QStringLiteral(PEDIS_SOURCE_DIR "/tools/wound/fuseg_report_split.txt");
+        selectPairsByName(&listed, &listedMasks, readNameList(list), list);
+        QCOMPARE(listed, images);
+        QCOMPARE(listedMasks, masks);
         SegmentOptions o;
         o.method = "net";
         o.netFile = kShippedNet;
@@ -57,6 +64,12 @@ class TestWoundNetData : public QObject {
             "recall %.3f, %d images, %.3f s/image",
             s.diceMean, s.dicePooled, s.iouMean, s.precision, s.recall, s.images,
             s.secondsPerImage);
+        qInfo("small wounds (under 1 %%, %d photos): dice_mean %.3f, dice_pooled %.3f; no wound (%d "
+              "photos): false-positive rate %.2f, mean predicted area %.3f %%",
+              s.smallImages, s.smallDiceMean, s.smallDicePooled, s.emptyImages,
+              s.emptyFalsePositiveRate, s.emptyMeanPredictedPercent);
+        QCOMPARE(s.smallImages, 58);  // counted on the labels (tools/wound/train_segmenter.py)
+        QCOMPARE(s.emptyImages, 3);
         QVERIFY2(s.diceMean >= NET_DICE_BAR, qPrintable(QString::number(s.diceMean)));
         QVERIFY2(s.dicePooled >= NET_POOLED_BAR, qPrintable(QString::number(s.dicePooled)));
     }

@@ -13,5 +13,8 @@ target_compile_definitions(bench_woundtissue_fuseg PRIVATE PEDIS_SHARED_DATA="${
 # The learned U-Net (method net, resources/wound/fuseg_unet.onnx from tools/wound/train_unet.py).
 pedis_add_test(test_woundnet SOURCES woundtissue/test_woundnet.cpp
   LIBS pedis_segmentation LABEL unit)
+# wound eval's figures (issue #21): small wounds, photos without wound, the report split's names.
+pedis_add_test(test_woundeval SOURCES woundtissue/test_woundeval.cpp
+  LIBS pedis_segmentation LABEL unit)
 pedis_add_test(test_woundnet_data SOURCES woundtissue/test_woundnet_data.cpp
   LIBS pedis_segmentation LABEL data)

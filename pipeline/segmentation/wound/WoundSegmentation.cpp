@@ -1,6 +1,7 @@
 #include "segmentation/wound/WoundSegmentation.h"
 
 #include <QCoreApplication>
+#include <QFile>
 #include <QFileInfo>
 #include <algorithm>
 #include <cmath>
@@ -106,6 +107,21 @@ void EvaluationSummary::add(const MaskScores& s) {
     sum_.fp += s.fp;
     sum_.fn += s.fn;
     sum_.tn += s.tn;
+    const double total = double(s.tp + s.fp + s.fn + s.tn);
+    const std::uint64_t reference = s.tp + s.fn;
+    if (reference == 0) {  // no wound on the photo: any predicted area is a false positive
+        ++emptyImages;
+        const double predictedPercent = total > 0 ? 100.0 * double(s.fp) / total : 0;
+        emptyPredictedSum_ += predictedPercent;
+        if (s.fp > 0 && predictedPercent > falsePositiveMinPercent) ++emptyPositives_;
+    } else if (100.0 * double(reference) < smallBelowPercent * total) {
+        ++smallImages;
+        smallDiceSum_ += s.dice();
+        smallSum_.tp += s.tp;
+        smallSum_.fp += s.fp;
+        smallSum_.fn += s.fn;
+        smallSum_.tn += s.tn;
+    }
 }
 
 void EvaluationSummary::finish() {
@@ -114,6 +130,45 @@ void EvaluationSummary::finish() {
     dicePooled = sum_.dice();
     precision = sum_.tp + sum_.fp ? double(sum_.tp) / double(sum_.tp + sum_.fp) : 0;
     recall = sum_.tp + sum_.fn ? double(sum_.tp) / double(sum_.tp + sum_.fn) : 0;
+    smallDiceMean = smallImages ? smallDiceSum_ / smallImages : 0;
+    smallDicePooled = smallImages ? smallSum_.dice() : 0;
+    emptyFalsePositiveRate = emptyImages ? double(emptyPositives_) / emptyImages : 0;
+    emptyMeanPredictedPercent = emptyImages ? emptyPredictedSum_ / emptyImages : 0;
+}
+
+void selectPairsByName(QStringList* images, QStringList* masks, const QStringList& names,
+                       const QString& origin) {
+    QStringList im, ma;
+    for (const QString& n : names) {
+        int found = -1;
+        for (int i = 0; i < images->size() && found < 0; ++i)
+            if (QFileInfo((*images)[i]).fileName() == n) found = i;
+        if (found < 0)
+            throw Error(QStringLiteral("'%1' names the photo '%2', which has no photo and mask pair; "
+                                       "give the folders of the data set the list was made for")
+                            .arg(origin, n));
+        im << (*images)[found];
+        ma << (*masks)[found];
+    }
+    *images = im;
+    *masks = ma;
+}
+
+QStringList readNameList(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly | QIODevice::Text))
+        throw Error(QStringLiteral("name list '%1' cannot be read (%2); give a text file of photo "
+                                   "names, one a line (e.g. tools/wound/fuseg_report_split.txt)")
+                        .arg(path, f.errorString()));
+    QStringList names;
+    for (const QByteArray& raw : f.readAll().split('\n')) {
+        const QString line = QString::fromUtf8(raw).section('#', 0, 0).trimmed();
+        if (!line.isEmpty()) names << line;
+    }
+    if (names.isEmpty())
+        throw Error(QStringLiteral("name list '%1' lists no photo; give photo names, one a line")
+                        .arg(path));
+    return names;
 }
 
 namespace {

@@ -27,6 +27,7 @@
 // The output mask is 8-bit, 255 inside the wound, in the photo's pixel frame (same width and
 // height as the input photo): the wound measurement stages take it as the 2D outline.
 #include <QString>
+#include <QStringList>
 #include <memory>
 
 #include "core/Stage.h"
@@ -70,18 +71,40 @@ struct MaskScores {
 /// Compares two masks (non-zero = wound) of the same size; throws pedis::Error otherwise.
 MaskScores compareMasks(const io::GrayImage& predicted, const io::GrayImage& reference);
 
-/// Scores over a set of photos, as `pedis-cli wound eval` prints them.
+/// Scores over a set of photos, as `pedis-cli wound eval` prints them (issue #21 adds the small
+/// wounds and the photos without wound).
 struct EvaluationSummary {
+    /// A photo's wound is small when its reference covers more than 0 and under this share of the
+    /// photo (%; issue #21: "most FUSeg wounds cover under 1 % of the photo").
+    double smallBelowPercent = 1.0;
+    /// On a photo whose reference has no wound, the prediction is a false positive when it covers
+    /// more than this share of the photo (%; 0 = any wound pixel).
+    double falsePositiveMinPercent = 0.0;
+
     int images = 0;
     double diceMean = 0, iouMean = 0;       ///< means over photos
     double dicePooled = 0, precision = 0, recall = 0;  ///< from the summed counts
+    int smallImages = 0;                    ///< photos with a small reference wound
+    double smallDiceMean = 0, smallDicePooled = 0;     ///< Dice over those photos (0 when none)
+    int emptyImages = 0;                    ///< photos whose reference has no wound
+    double emptyFalsePositiveRate = 0;      ///< share of those with a false positive (0 when none)
+    double emptyMeanPredictedPercent = 0;   ///< mean predicted wound area there (% of the photo)
     double secondsPerImage = 0;
     void add(const MaskScores& s);
     void finish();
 private:
-    MaskScores sum_;
-    double diceSum_ = 0, iouSum_ = 0;
+    MaskScores sum_, smallSum_;
+    double diceSum_ = 0, iouSum_ = 0, smallDiceSum_ = 0, emptyPredictedSum_ = 0;
+    int emptyPositives_ = 0;
 };
+
+/// Keeps the pairs whose photo file name (without folder, e.g. "0630.png") is in `names`, in the
+/// order of `names`. Throws pedis::Error naming `origin` and the first name without a pair.
+void selectPairsByName(QStringList* images, QStringList* masks, const QStringList& names,
+                       const QString& origin);
+/// The names of a name-list file (one per line; blank lines and lines from '#' ignored), e.g.
+/// tools/wound/fuseg_report_split.txt. Throws pedis::Error when it is missing or lists nothing.
+QStringList readNameList(const QString& path);
 
 /// True when `method` needs the knowledge file (every method but net).
 bool methodUsesKnowledge(const QString& method);
