@@ -4,9 +4,13 @@
 // unreadable file; the stage and segmentWound select it by option.
 #include <QtTest>
 
+#include <QCryptographicHash>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <algorithm>
+#include <tuple>
 
 #include "core/Error.h"
 #include "core/Pipeline.h"
@@ -73,6 +77,51 @@ class TestWoundNet : public QObject {
             const auto [lo, hi] = std::minmax_element(a.begin(), a.end());
             QVERIFY(*lo >= 0.f && *hi <= 1.f);
             QVERIFY2(*hi - *lo > 0.01f, "the network output does not depend on the photo");
+        }
+    }
+
+    void sidecarGivesTheInputSizeAndIsChecked() {
+        // Issue #21: FILE.json beside FILE.onnx gives the input size and the flips; without one a
+        // network is read as the 256 px U-Net; a sidecar of another network is refused.
+        QTemporaryDir dir;
+        const QString onnx = dir.filePath("net.onnx"), side = dir.filePath("net.json");
+        QVERIFY(QFile::copy(kShippedNet, onnx));
+        QCOMPARE(WoundNet::load(onnx)->info().inputPx, 256);
+        QVERIFY(WoundNet::load(onnx)->info().sidecarPath.isEmpty());
+        QFile f(onnx);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QString sha =
+            QString::fromLatin1(QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex());
+        const auto writeSidecar = [&](const QString& format, const QString& digest) {
+            QFile s(side);
+            QVERIFY(s.open(QIODevice::WriteOnly | QIODevice::Truncate));
+            s.write(QJsonDocument(QJsonObject{{"format", format}, {"version", 1}, {"input_px", 128},
+                                              {"multiple_of", 8}, {"members", 1}, {"flips", "h"},
+                                              {"onnx_sha256", digest}})
+                        .toJson());
+        };
+        writeSidecar("pedis-wound-net", sha);
+        const auto net = WoundNet::load(onnx);
+        QCOMPARE(net->info().inputPx, 128);
+        QCOMPARE(net->info().sidecarPath, side);
+        QVERIFY(net->info().horizontalFlip && !net->info().verticalFlip);
+        const io::RgbImage photo = syntheticPhoto(200, 150);
+        const std::vector<float> own = net->probability(photo, 0, true);
+        QCOMPARE(own.size(), std::size_t(200) * 150);
+        QVERIFY(own == net->probability(photo, 128, true));  // 0 = the sidecar's size
+        QVERIFY(own != net->probability(photo, 256, true));
+        QVERIFY_THROWS_EXCEPTION(Error, net->probability(photo, 100, false));  // not a multiple of 8
+        for (const auto& [format, digest, message] :
+             {std::tuple{QString("pedis-wound-net"), QString(64, '0'), QString("belongs to another network")},
+              std::tuple{QString("something-else"), sha, QString("pedis-wound-net")}}) {
+            writeSidecar(format, digest);
+            try {
+                WoundNet::load(onnx);
+                QFAIL("a wrong sidecar was accepted");
+            } catch (const Error& e) {
+                QVERIFY2(e.message().contains(message) && e.message().contains(side),
+                         qPrintable(e.message()));
+            }
         }
     }
 
