@@ -27,7 +27,7 @@ epoch and every --checkpoint-minutes within one; --resume continues from it, als
 
     nice -n 19 /usr/bin/python3 tools/wound/train_segmenter.py \\
         --data ../shared/data/wounds/fuseg_train_subset --checkpoint /work/ckpt/woundseg \\
-        --members 3 --epochs 60 --resume --out resources/wound/fuseg_unet.onnx
+        --members 3 --epochs 40 --resume --out resources/wound/fuseg_unet.onnx
     /usr/bin/python3 tools/wound/train_segmenter.py --smoke --data ... --checkpoint /tmp/smoke
 
 Only the export writes --out (and its .json sidecar), and only once every member has finished;
@@ -243,14 +243,17 @@ def loss_fn(logit, y):
     return bce + dice.mean()
 
 
-def predict(net, x, flips=True):
-    """Probability of whole photos (uint8 N x 3 x H x W), one at a time; with flips the mean over
-    the photo and its horizontal, vertical and double flips (as the runtime's net_flips)."""
+FLIP_DIMS = {"none": [[]], "h": [[], [3]], "hv": [[], [3], [2], [2, 3]]}
+
+
+def predict(net, x, flips="h"):
+    """Probability of whole photos (uint8 N x 3 x H x W), one at a time, averaged over the flips
+    named (none, h = horizontal, hv = horizontal, vertical and both: as the runtime's net_flips)."""
     out = []
     with torch.no_grad():
         for i in range(len(x)):
             xi = x[i:i + 1].float()
-            dims = [[], [3], [2], [2, 3]] if flips else [[]]
+            dims = FLIP_DIMS[flips]
             p = sum(net(xi.flip(d)).flip(d) if d else net(xi) for d in dims) / len(dims)
             out.append(p)
     return torch.cat(out)
@@ -381,7 +384,10 @@ def train_member(k, a, xt, yt, xv, yv, names_val, t_start):
               f"dice_pooled {sc['dice_pooled']:.4f} dice_mean {sc['dice_mean']:.4f} (small wounds, "
               f"{sc['small_images']} photos: pooled {sc['small_dice_pooled']:.4f} mean {sc['small_dice_mean']:.4f})"
               f"{' *best*' if improved else ''}; train {t_train:.0f} s ({per_step:.2f} s/step), "
-              f"validation {t_val:.0f} s, epoch {t_train + t_val:.0f} s", flush=True)
+              f"validation {t_val:.0f} s, epoch {t_train + t_val:.0f} s; at this pace {a.epochs - epoch - 1} more "
+              f"epochs and {a.members - k - 1} more members take "
+              f"{((a.epochs - epoch - 1) + (a.members - k - 1) * a.epochs) * (per_step * steps + t_val) / 3600:.1f} h",
+              flush=True)
         state.update(epoch=epoch + 1, step=0, order=None, loss_sum=0.0)
         state["done"] = state["epoch"] >= a.epochs
         checkpoint()
@@ -474,7 +480,7 @@ def main():
     ap.add_argument("--out", default="", help="ONNX file to write once every member is done (and FILE.json)")
     ap.add_argument("--resume", action="store_true", help="continue from the checkpoints in --checkpoint")
     ap.add_argument("--members", type=int, default=3, help="ensemble size K (seeds seed + 1000 k)")
-    ap.add_argument("--epochs", type=int, default=60)
+    ap.add_argument("--epochs", type=int, default=40)
     ap.add_argument("--steps-per-epoch", type=int, default=0, help="0 = train pairs / batch")
     ap.add_argument("--time-budget-minutes", type=float, default=0, help="stop at an epoch boundary before it")
     ap.add_argument("--checkpoint-minutes", type=float, default=10, help="also write last.pt this often in an epoch")
@@ -488,13 +494,16 @@ def main():
     ap.add_argument("--expand", type=int, default=4, help="inverted-residual expansion")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--no-val-flips", dest="val_flips", action="store_false", help="validate without flips")
+    ap.add_argument("--val-flips", default="h", choices=["none", "h", "hv"],
+                    help="flips averaged in the per-epoch validation (h: 2 runs per photo)")
     ap.add_argument("--export-size", type=int, default=512, help="input side of the exported graph")
-    ap.add_argument("--runtime-flips", default="hv", choices=["none", "h", "hv"],
-                    help="flips the runtime averages with net_flips on (sidecar; hv = 4 runs, h = 2)")
+    ap.add_argument("--runtime-flips", default="none", choices=["none", "h", "hv"],
+                    help="flips the runtime averages with net_flips on (sidecar; hv = 4 network "
+                         "calls, h = 2, none = 1: the ensemble is in the graph); choose with bench_woundnet")
     ap.add_argument("--export-only", action="store_true", help="export the members' best.pt, no training")
     ap.add_argument("--write-splits", default="", help="write train/validation/report name lists into DIR")
     ap.add_argument("--smoke", action="store_true", help="2 steps on 4 photos, 2 validation photos")
+    ap.add_argument("--census", action="store_true", help="print the wound-area census of all pairs and stop")
     a = ap.parse_args()
 
     torch.set_num_threads(a.threads)
@@ -510,6 +519,16 @@ def main():
             with open(os.path.join(a.write_splits, f"fuseg_{s}_split.txt"), "w") as f:
                 f.write("".join(n + "\n" for n, t in zip(names, split) if t == s))
         print(f"split name lists written to {a.write_splits}")
+    if a.census:  # reads the labels only (also the report split's: counting, not training)
+        share = torch.tensor([float((np.asarray(Image.open(os.path.join(a.data, "labels", n)).convert("L")) > 127)
+                                    .mean()) for n in names])
+        for name, sel in (("all", range(len(names))), ("report", [i for i in range(len(names)) if split[i] == "report"])):
+            sh = share[list(sel)]
+            wound = sh > 0
+            print(f"{name} ({len(sh)} pairs): {int((~wound).sum())} without wound, "
+                  f"{int((wound & (sh < SMALL_SHARE)).sum())} with a wound under 1 % of the photo, "
+                  f"median wound share {100 * float(sh[wound].median()):.2f} %")
+        return 0
     if a.export_only:
         return export(a, names, split, a.runtime_flips)
     tr = [i for i, s in enumerate(split) if s == "train"]
