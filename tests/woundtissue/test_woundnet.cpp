@@ -5,6 +5,7 @@
 #include <QtTest>
 
 #include <QCryptographicHash>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -122,6 +123,45 @@ class TestWoundNet : public QObject {
                 QVERIFY2(e.message().contains(message) && e.message().contains(side),
                          qPrintable(e.message()));
             }
+        }
+    }
+
+    void successorArchitectureRunsInOpenCvAsInTorch() {
+        // tests/woundtissue/woundnet_test.onnx: a tiny random 2-member ensemble of the
+        // architecture of tools/wound/train_segmenter.py (inverted residuals, depthwise
+        // convolutions, transposed convolutions, the members' mean in the graph), written by
+        // `train_segmenter.py --export-test-net`, with PyTorch's output on a probe photo in its
+        // sidecar: OpenCV dnn must read the graph and give the same probabilities.
+        const QString onnx = QStringLiteral(PEDIS_SOURCE_DIR "/tests/woundtissue/woundnet_test.onnx");
+        const auto net = WoundNet::load(onnx);
+        QCOMPARE(net->info().inputPx, 64);
+        QCOMPARE(net->info().multipleOf, 16);
+        QCOMPARE(net->info().members, 2);
+        QVERIFY(!net->info().horizontalFlip && !net->info().verticalFlip);
+        QFile f(net->info().sidecarPath);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject probe = QJsonDocument::fromJson(f.readAll()).object()["probe"].toObject();
+        io::RgbImage photo;
+        photo.width = photo.height = 64;
+        photo.channels = 3;
+        photo.pixels.resize(64 * 64 * 3);
+        for (int v = 0; v < 64; ++v)
+            for (int u = 0; u < 64; ++u)
+                for (int c = 0; c < 3; ++c) photo.at(u, v, c) = std::uint8_t((37 * u + 11 * v + 73 * c) % 256);
+        const std::vector<float> p = net->probability(photo, 0, true);  // the sidecar: no flips
+        QCOMPARE(p.size(), std::size_t(64 * 64));
+        double mean = 0;
+        for (float x : p) mean += x / p.size();
+        QVERIFY2(std::abs(mean - probe["mean"].toDouble()) < 1e-4,
+                 qPrintable(QString("mean %1, PyTorch %2").arg(mean).arg(probe["mean"].toDouble())));
+        const QJsonArray pixels = probe["pixels_u_v_p"].toArray();
+        QCOMPARE(pixels.size(), 6);
+        for (const QJsonValue& q : pixels) {
+            const QJsonArray a = q.toArray();
+            const float got = p[std::size_t(a[1].toInt()) * 64 + a[0].toInt()];
+            QVERIFY2(std::abs(got - a[2].toDouble()) < 1e-4,
+                     qPrintable(QString("pixel (%1, %2): OpenCV %3, PyTorch %4")
+                                    .arg(a[0].toInt()).arg(a[1].toInt()).arg(got).arg(a[2].toDouble())));
         }
     }
 

@@ -220,13 +220,15 @@ class Ensemble(nn.Module):
     def __init__(self, members):
         super().__init__()
         self.members = nn.ModuleList(members)
+        # A 1x1x1x1 initializer like the normalisation's (a 0-d Constant node is riskier in 4.6).
+        self.register_buffer("inv_k", torch.full((1, 1, 1, 1), 1.0 / len(members)))
 
     def forward(self, x):
         z = self.members[0].normalise(x)  # once: shared constants would become Identity nodes
         p = torch.sigmoid(self.members[0].logits(z, True))
         for m in self.members[1:]:
             p = p + torch.sigmoid(m.logits(z, True))
-        return p * (1.0 / len(self.members)) if len(self.members) > 1 else p
+        return p * self.inv_k if len(self.members) > 1 else p
 
 
 def build(a):
@@ -430,7 +432,7 @@ def export(a, names, split, flips_runtime):
     m = onnx.load(tmp)
     onnx.checker.check_model(m)
     ops = sorted({n.op_type for n in m.graph.node})
-    allowed = {"Conv", "Relu", "Add", "Mul", "Sub", "Concat", "ConvTranspose", "Sigmoid", "Constant"}
+    allowed = {"Conv", "Relu", "Add", "Mul", "Sub", "Concat", "ConvTranspose", "Sigmoid"}
     if set(ops) - allowed:
         os.remove(tmp)
         raise SystemExit(f"the graph uses {sorted(set(ops) - allowed)}, which OpenCV 4.6 dnn may lack")
@@ -473,8 +475,58 @@ def export(a, names, split, flips_runtime):
           f"{time.time() - t:.2f} s per call")
 
 
+def probe_input(size):
+    """The deterministic probe photo of the test network: RGB (37 u + 11 v + 73 c) mod 256."""
+    c, v, u = np.meshgrid(np.arange(3), np.arange(size), np.arange(size), indexing="ij")
+    return ((37 * u + 11 * v + 73 * c) % 256).astype(np.float32)[None]
+
+
+def export_test_net(path, seed):
+    """A tiny random 2-member ensemble of the same architecture (64 px) with the torch output on
+    the probe photo in its sidecar: tests/woundtissue/test_woundnet.cpp checks that OpenCV dnn
+    reads the architecture's graph and computes the same numbers (no training data involved)."""
+    torch.manual_seed(seed)
+    members = []
+    for _ in range(2):
+        net = IRUNet([4, 8, 8, 8, 8], [1, 1, 1, 1, 1], 2)
+        for m in net.modules():  # non-trivial BatchNorm statistics, folded by the exporter
+            if isinstance(m, nn.BatchNorm2d):
+                m.running_mean.uniform_(-0.2, 0.2)
+                m.running_var.uniform_(0.5, 1.5)
+                m.weight.data.uniform_(0.5, 1.5)
+                m.bias.data.uniform_(-0.2, 0.2)
+        net.eval()
+        with torch.no_grad():  # logits on the probe scaled to median 0, deviation 2: spread over (0, 1)
+            z = net.logits(torch.from_numpy(probe_input(64)))
+            net.head.weight.mul_(2 / float(z.std()))
+            net.head.bias.mul_(2 / float(z.std()))
+            net.head.bias.sub_(float(net.logits(torch.from_numpy(probe_input(64))).median()))
+        members.append(net)
+    ens = Ensemble(members).eval()
+    size = 64
+    tmp = path + ".tmp"
+    torch.onnx.export(ens, torch.zeros(1, 3, size, size), tmp, opset_version=11, input_names=["rgb"],
+                      output_names=["wound"], do_constant_folding=True)
+    out = ens(torch.from_numpy(probe_input(size))).detach().numpy()[0, 0]
+    with open(tmp, "rb") as f:
+        digest = hashlib.sha256(f.read()).hexdigest()
+    order = np.argsort(out.ravel())  # the least and most probable pixels, and the median one
+    picks = [int(order[0]), int(order[len(order) // 2]), int(order[-1]), 0, size * size - 1, 17 * size + 31]
+    probes = [[i % size, i // size, float(out.ravel()[i])] for i in picks]
+    side = {"format": FORMAT, "version": 1, "input_px": size, "multiple_of": 16, "members": 2, "flips": "none",
+            "threshold": 0.5, "architecture": "test network: random weights, widths 4,8,8,8,8",
+            "probe": {"input": "RGB (37 u + 11 v + 73 c) mod 256", "mean": float(out.mean()), "pixels_u_v_p": probes},
+            "onnx_sha256": digest}
+    with open(os.path.splitext(path)[0] + ".json", "w") as f:
+        json.dump(side, f, indent=1)
+        f.write("\n")
+    os.replace(tmp, path)
+    print(f"wrote the test network {path} ({os.path.getsize(path)} bytes), probe mean {out.mean():.6f}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--export-test-net", default="", help="write the tiny random test network (no data) and stop")
     ap.add_argument("--data", required=True, help="folder with images/ and labels/ (the 600-pair FUSeg subset)")
     ap.add_argument("--checkpoint", required=True, help="folder of the members' last.pt and best.pt")
     ap.add_argument("--out", default="", help="ONNX file to write once every member is done (and FILE.json)")
@@ -504,6 +556,10 @@ def main():
     ap.add_argument("--write-splits", default="", help="write train/validation/report name lists into DIR")
     ap.add_argument("--smoke", action="store_true", help="2 steps on 4 photos, 2 validation photos")
     ap.add_argument("--census", action="store_true", help="print the wound-area census of all pairs and stop")
+    if "--export-test-net" in sys.argv:  # needs neither data nor checkpoints
+        i = sys.argv.index("--export-test-net")
+        torch.set_num_threads(1)
+        return export_test_net(sys.argv[i + 1], 21)
     a = ap.parse_args()
 
     torch.set_num_threads(a.threads)

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Trains the wound segmentation network of `segmentation.wound` method "net" (issue #8 item 5).
+"""(Superseded by tools/wound/train_segmenter.py, issue #21; kept: it wrote the shipped 256 px network.)
+Trains the wound segmentation network of `segmentation.wound` method "net" (issue #8 item 5).
 
 A compact U-Net on the photo resized to SIZE x SIZE RGB (box/area averaging), output the wound
 probability. The normalisation is inside the network, so the runtime (OpenCV dnn, see
