@@ -16,8 +16,10 @@
 //   finds the edge zone where the colour is less typical).
 // - forest: a random forest (OpenCV ml RTrees) on colour (CIELAB, HSV) and texture features at
 //   several scales plus the colour membership g, learned by `pedis-cli wound train`.
-// - net (default): a compact U-Net (WoundNet.h) trained by tools/wound/train_unet.py, shipped as
-//   resources/wound/fuseg_unet.onnx and run through OpenCV dnn; probability > net_threshold.
+// - net (default): a U-Net (WoundNet.h) trained by tools/wound/train_unet.py (256 px) or its
+//   successor tools/wound/train_segmenter.py (512 px ensemble, issue #21; the input size from the
+//   network's sidecar FILE.json), shipped as resources/wound/fuseg_unet.onnx and run through
+//   OpenCV dnn; probability > net_threshold.
 //   The document's colour knowledge alone scores far below the target on full-foot photos
 //   (README, resources/wound/ATTRIBUTION.md).
 // Every method ends with the same morphological clean-up (OpenCV): opening, closing, holes
