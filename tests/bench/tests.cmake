@@ -23,3 +23,9 @@ add_executable(bench_peak_memory bench/bench_peak_memory.cpp)
 target_link_libraries(bench_peak_memory PRIVATE Qt6::Core)
 target_compile_definitions(bench_peak_memory PRIVATE PEDIS_CLI="$<TARGET_FILE:pedis-cli>")
 add_dependencies(bench_peak_memory pedis-cli)
+# The wound network on one 512 px photo (issue #21: < 1.5 s per photo): prints the time per call
+# and per segmentWound with the network's sidecar size and flips.
+add_executable(bench_woundnet bench/bench_woundnet.cpp)
+target_link_libraries(bench_woundnet PRIVATE pedis_segmentation)
+target_include_directories(bench_woundnet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(bench_woundnet PRIVATE PEDIS_SHARED_DATA="${PEDIS_SHARED_DATA}")

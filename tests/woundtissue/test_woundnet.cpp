@@ -4,9 +4,14 @@
 // unreadable file; the stage and segmentWound select it by option.
 #include <QtTest>
 
+#include <QCryptographicHash>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <algorithm>
+#include <tuple>
 
 #include "core/Error.h"
 #include "core/Pipeline.h"
@@ -73,6 +78,90 @@ class TestWoundNet : public QObject {
             const auto [lo, hi] = std::minmax_element(a.begin(), a.end());
             QVERIFY(*lo >= 0.f && *hi <= 1.f);
             QVERIFY2(*hi - *lo > 0.01f, "the network output does not depend on the photo");
+        }
+    }
+
+    void sidecarGivesTheInputSizeAndIsChecked() {
+        // Issue #21: FILE.json beside FILE.onnx gives the input size and the flips; without one a
+        // network is read as the 256 px U-Net; a sidecar of another network is refused.
+        QTemporaryDir dir;
+        const QString onnx = dir.filePath("net.onnx"), side = dir.filePath("net.json");
+        QVERIFY(QFile::copy(kShippedNet, onnx));
+        QCOMPARE(WoundNet::load(onnx)->info().inputPx, 256);
+        QVERIFY(WoundNet::load(onnx)->info().sidecarPath.isEmpty());
+        QFile f(onnx);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QString sha =
+            QString::fromLatin1(QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex());
+        const auto writeSidecar = [&](const QString& format, const QString& digest) {
+            QFile s(side);
+            QVERIFY(s.open(QIODevice::WriteOnly | QIODevice::Truncate));
+            s.write(QJsonDocument(QJsonObject{{"format", format}, {"version", 1}, {"input_px", 128},
+                                              {"multiple_of", 8}, {"members", 1}, {"flips", "h"},
+                                              {"onnx_sha256", digest}})
+                        .toJson());
+        };
+        writeSidecar("pedis-wound-net", sha);
+        const auto net = WoundNet::load(onnx);
+        QCOMPARE(net->info().inputPx, 128);
+        QCOMPARE(net->info().sidecarPath, side);
+        QVERIFY(net->info().horizontalFlip && !net->info().verticalFlip);
+        const io::RgbImage photo = syntheticPhoto(200, 150);
+        const std::vector<float> own = net->probability(photo, 0, true);
+        QCOMPARE(own.size(), std::size_t(200) * 150);
+        QVERIFY(own == net->probability(photo, 128, true));  // 0 = the sidecar's size
+        QVERIFY(own != net->probability(photo, 256, true));
+        QVERIFY_THROWS_EXCEPTION(Error, net->probability(photo, 100, false));  // not a multiple of 8
+        for (const auto& [format, digest, message] :
+             {std::tuple{QString("pedis-wound-net"), QString(64, '0'), QString("belongs to another network")},
+              std::tuple{QString("something-else"), sha, QString("pedis-wound-net")}}) {
+            writeSidecar(format, digest);
+            try {
+                WoundNet::load(onnx);
+                QFAIL("a wrong sidecar was accepted");
+            } catch (const Error& e) {
+                QVERIFY2(e.message().contains(message) && e.message().contains(side),
+                         qPrintable(e.message()));
+            }
+        }
+    }
+
+    void successorArchitectureRunsInOpenCvAsInTorch() {
+        // tests/woundtissue/woundnet_test.onnx: a tiny random 2-member ensemble of the
+        // architecture of tools/wound/train_segmenter.py (inverted residuals, depthwise
+        // convolutions, transposed convolutions, the members' mean in the graph), written by
+        // `train_segmenter.py --export-test-net`, with PyTorch's output on a probe photo in its
+        // sidecar: OpenCV dnn must read the graph and give the same probabilities.
+        const QString onnx = QStringLiteral(PEDIS_SOURCE_DIR "/tests/woundtissue/woundnet_test.onnx");
+        const auto net = WoundNet::load(onnx);
+        QCOMPARE(net->info().inputPx, 64);
+        QCOMPARE(net->info().multipleOf, 16);
+        QCOMPARE(net->info().members, 2);
+        QVERIFY(!net->info().horizontalFlip && !net->info().verticalFlip);
+        QFile f(net->info().sidecarPath);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject probe = QJsonDocument::fromJson(f.readAll()).object()["probe"].toObject();
+        io::RgbImage photo;
+        photo.width = photo.height = 64;
+        photo.channels = 3;
+        photo.pixels.resize(64 * 64 * 3);
+        for (int v = 0; v < 64; ++v)
+            for (int u = 0; u < 64; ++u)
+                for (int c = 0; c < 3; ++c) photo.at(u, v, c) = std::uint8_t((37 * u + 11 * v + 73 * c) % 256);
+        const std::vector<float> p = net->probability(photo, 0, true);  // the sidecar: no flips
+        QCOMPARE(p.size(), std::size_t(64 * 64));
+        double mean = 0;
+        for (float x : p) mean += x / p.size();
+        QVERIFY2(std::abs(mean - probe["mean"].toDouble()) < 1e-4,
+                 qPrintable(QString("mean %1, PyTorch %2").arg(mean).arg(probe["mean"].toDouble())));
+        const QJsonArray pixels = probe["pixels_u_v_p"].toArray();
+        QCOMPARE(pixels.size(), 6);
+        for (const QJsonValue& q : pixels) {
+            const QJsonArray a = q.toArray();
+            const float got = p[std::size_t(a[1].toInt()) * 64 + a[0].toInt()];
+            QVERIFY2(std::abs(got - a[2].toDouble()) < 1e-4,
+                     qPrintable(QString("pixel (%1, %2): OpenCV %3, PyTorch %4")
+                                    .arg(a[0].toInt()).arg(a[1].toInt()).arg(got).arg(a[2].toDouble())));
         }
     }
 

@@ -16,8 +16,10 @@
 //   finds the edge zone where the colour is less typical).
 // - forest: a random forest (OpenCV ml RTrees) on colour (CIELAB, HSV) and texture features at
 //   several scales plus the colour membership g, learned by `pedis-cli wound train`.
-// - net (default): a compact U-Net (WoundNet.h) trained by tools/wound/train_unet.py, shipped as
-//   resources/wound/fuseg_unet.onnx and run through OpenCV dnn; probability > net_threshold.
+// - net (default): a U-Net (WoundNet.h) trained by tools/wound/train_unet.py (256 px) or its
+//   successor tools/wound/train_segmenter.py (512 px ensemble, issue #21; the input size from the
+//   network's sidecar FILE.json), shipped as resources/wound/fuseg_unet.onnx and run through
+//   OpenCV dnn; probability > net_threshold.
 //   The document's colour knowledge alone scores far below the target on full-foot photos
 //   (README, resources/wound/ATTRIBUTION.md).
 // Every method ends with the same morphological clean-up (OpenCV): opening, closing, holes
@@ -27,6 +29,7 @@
 // The output mask is 8-bit, 255 inside the wound, in the photo's pixel frame (same width and
 // height as the input photo): the wound measurement stages take it as the 2D outline.
 #include <QString>
+#include <QStringList>
 #include <memory>
 
 #include "core/Stage.h"
@@ -40,9 +43,9 @@ struct SegmentOptions {
     QString method = QStringLiteral("net");  ///< net, forest, knowledge, gradient or combined
     QString knowledgeFile;      ///< "" = the shipped resources/wound/fuseg_knowledge.json
     QString netFile;            ///< net: ONNX file; "" = the shipped resources/wound/fuseg_unet.onnx
-    int netInputPx = 256;       ///< net: input side the network was trained at (px, multiple of 8)
+    int netInputPx = 0;         ///< net: input side (px, multiple of 8); 0 = the network's sidecar, else 256
     double netThreshold = 0.5;  ///< net: wound where the probability exceeds it
-    bool netFlips = true;       ///< net: average the photo's four flips (4x the run time)
+    bool netFlips = true;       ///< net: average the photo's flips (four, or the sidecar's)
     double netMinAreaPercent = 0.02;  ///< net: clean-up drops smaller components (% of the photo)
     int neighbourhoodN = 5;     ///< eq. 1.1 N (odd); the document gives no value
     double theta = 0.5;         ///< eq. 1.1 cell threshold on g (membership in [0, 1])
@@ -70,18 +73,40 @@ struct MaskScores {
 /// Compares two masks (non-zero = wound) of the same size; throws pedis::Error otherwise.
 MaskScores compareMasks(const io::GrayImage& predicted, const io::GrayImage& reference);
 
-/// Scores over a set of photos, as `pedis-cli wound eval` prints them.
+/// Scores over a set of photos, as `pedis-cli wound eval` prints them (issue #21 adds the small
+/// wounds and the photos without wound).
 struct EvaluationSummary {
+    /// A photo's wound is small when its reference covers more than 0 and under this share of the
+    /// photo (%; issue #21: "most FUSeg wounds cover under 1 % of the photo").
+    double smallBelowPercent = 1.0;
+    /// On a photo whose reference has no wound, the prediction is a false positive when it covers
+    /// more than this share of the photo (%; 0 = any wound pixel).
+    double falsePositiveMinPercent = 0.0;
+
     int images = 0;
     double diceMean = 0, iouMean = 0;       ///< means over photos
     double dicePooled = 0, precision = 0, recall = 0;  ///< from the summed counts
+    int smallImages = 0;                    ///< photos with a small reference wound
+    double smallDiceMean = 0, smallDicePooled = 0;     ///< Dice over those photos (0 when none)
+    int emptyImages = 0;                    ///< photos whose reference has no wound
+    double emptyFalsePositiveRate = 0;      ///< share of those with a false positive (0 when none)
+    double emptyMeanPredictedPercent = 0;   ///< mean predicted wound area there (% of the photo)
     double secondsPerImage = 0;
     void add(const MaskScores& s);
     void finish();
 private:
-    MaskScores sum_;
-    double diceSum_ = 0, iouSum_ = 0;
+    MaskScores sum_, smallSum_;
+    double diceSum_ = 0, iouSum_ = 0, smallDiceSum_ = 0, emptyPredictedSum_ = 0;
+    int emptyPositives_ = 0;
 };
+
+/// Keeps the pairs whose photo file name (without folder, e.g. "0630.png") is in `names`, in the
+/// order of `names`. Throws pedis::Error naming `origin` and the first name without a pair.
+void selectPairsByName(QStringList* images, QStringList* masks, const QStringList& names,
+                       const QString& origin);
+/// The names of a name-list file (one per line; blank lines and lines from '#' ignored), e.g.
+/// tools/wound/fuseg_report_split.txt. Throws pedis::Error when it is missing or lists nothing.
+QStringList readNameList(const QString& path);
 
 /// True when `method` needs the knowledge file (every method but net).
 bool methodUsesKnowledge(const QString& method);
