@@ -543,6 +543,54 @@
         <source>Bundle adjustment of all photos</source>
         <translation>Ajustement de faisceaux de toutes les photos</translation>
     </message>
+    <message>
+        <source>%1 clouds, %2 points; files in %3 (inferred from their extent)</source>
+        <translation>%1 nuages, %2 points ; fichiers en %3 (déduit de leur étendue)</translation>
+    </message>
+    <message>
+        <source>%1 clouds, %2 points; files in %3 (given)</source>
+        <translation>%1 nuages, %2 points ; fichiers en %3 (indiqué)</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>gauche</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>droit</translation>
+    </message>
+    <message>
+        <source>%1: value %2%4, limit %3%4</source>
+        <translation>%1 : valeur %2%4, limite %3%4</translation>
+    </message>
+    <message>
+        <source>The left and right foot lengths differ by %1 mm (more than %2 mm): check the capture or the landmarks of both feet</source>
+        <translation>Les longueurs des pieds gauche et droit diffèrent de %1 mm (plus de %2 mm) : vérifiez l&apos;acquisition ou les repères des deux pieds</translation>
+    </message>
+    <message>
+        <source>%1 foot: %2 / foot length is %3, below the adult range (at least %4): check the mesh and the landmarks</source>
+        <translation>pied %1 : %2 / longueur du pied vaut %3, sous la plage adulte (au moins %4) : vérifiez le maillage et les repères</translation>
+    </message>
+    <message>
+        <source>%1 foot: %2 / foot length is %3, above the adult range (at most %4): check the mesh and the landmarks</source>
+        <translation>pied %1 : %2 / longueur du pied vaut %3, au-dessus de la plage adulte (au plus %4) : vérifiez le maillage et les repères</translation>
+    </message>
+    <message>
+        <source>%1 foot: only %2 of %3 views registered (at least %4 must cover the foot): parts of the surface are guessed; capture again</source>
+        <translation>pied %1 : seulement %2 vues sur %3 recalées (au moins %4 doivent couvrir le pied) : des parties de la surface sont devinées ; refaites l&apos;acquisition</translation>
+    </message>
+    <message>
+        <source>%1 foot: view %2 fits the others with a residual of %3 mm (more than %4 mm): the foot may have moved or the calibration is off</source>
+        <translation>pied %1 : la vue %2 s&apos;accorde aux autres avec un résidu de %3 mm (plus de %4 mm) : le pied a pu bouger ou l&apos;étalonnage est faux</translation>
+    </message>
+    <message>
+        <source>%1 foot: the sole is missing (floor contact covers %2 % of length x width, at least %3 % expected): the girths round the sole are not reliable</source>
+        <translation>pied %1 : la plante manque (le contact avec le sol couvre %2 % de longueur x largeur, au moins %3 % attendus) : les tours autour de la plante ne sont pas fiables</translation>
+    </message>
+    <message>
+        <source>The registration kept none of the %1 points of the %2 foot: the platform cut and the isolated-point filter removed them all. The cloud may be too sparse (see register.outlier_radius_mm and register.outlier_min_neighbours), below the platform or in other units (--units); check the cloud files.</source>
+        <translation>Le recalage n&apos;a gardé aucun des %1 points du pied %2 : la coupe de la plateforme et le filtre des points isolés les ont tous supprimés. Le nuage est peut-être trop clairsemé (voir register.outlier_radius_mm et register.outlier_min_neighbours), sous la plateforme ou dans d&apos;autres unités (--units) ; vérifiez les fichiers de nuages.</translation>
+    </message>
 </context>
 <context>
     <name>Tissue</name>
@@ -588,6 +636,50 @@
         <source>reference</source>
         <translation>référence</translation>
     </message>
+    <message>
+        <source>no points of this foot</source>
+        <translation>aucun point de ce pied</translation>
+    </message>
+    <message>
+        <source>only %1 points at the %2 mm voxel grid</source>
+        <translation>seulement %1 points sur la grille de voxels de %2 mm</translation>
+    </message>
+    <message>
+        <source>ICP diverged</source>
+        <translation>l&apos;ICP a divergé</translation>
+    </message>
+    <message>
+        <source>its best fit moves it by %1 mm and %2 degrees, beyond max_pose_error_mm %3 and max_pose_error_deg %4</source>
+        <translation>son meilleur ajustement la déplace de %1 mm et %2 degrés, au-delà de max_pose_error_mm %3 et max_pose_error_deg %4</translation>
+    </message>
+    <message>
+        <source>overlap %1 after ICP, below min_overlap %2</source>
+        <translation>recouvrement %1 après l&apos;ICP, sous min_overlap %2</translation>
+    </message>
+    <message>
+        <source>rms %1 mm after ICP, above max_rms_mm %2</source>
+        <translation>rms %1 mm après l&apos;ICP, au-dessus de max_rms_mm %2</translation>
+    </message>
+    <message>
+        <source>; global step: %1</source>
+        <translation> ; étape globale : %1</translation>
+    </message>
+    <message>
+        <source>Register the %1 foot: only %2 of its %3 views fit (at least %4 needed; refused: %5). Check the clouds&apos; poses and units, raise max_pose_error_mm or max_pose_error_deg with register.global on, or lower register.min_views.</source>
+        <translation>Recalage du pied %1 : seulement %2 de ses %3 vues s&apos;accordent (au moins %4 nécessaires ; refusées : %5). Vérifiez les poses et les unités des nuages, augmentez max_pose_error_mm ou max_pose_error_deg avec register.global activé, ou baissez register.min_views.</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>gauche</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>droit</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>aucune</translation>
+    </message>
 </context>
 <context>
     <name>pedis::acquisition::OpenNI2Source</name>
@@ -612,38 +704,6 @@
     <message>
         <source>Recorded session %1 (%2 frames per camera, looped)</source>
         <translation>Session enregistrée %1 (%2 images par caméra, en boucle)</translation>
-    </message>
-</context>
-<context>
-    <name>pedis::simulation::SimulatedColourSource</name>
-    <message>
-        <source>Simulated colour rig (5 cameras, %1 x %2, blue booth)</source>
-        <translation>Dispositif couleur simulé (5 caméras, %1 x %2, cabine bleue)</translation>
-    </message>
-</context>
-<context>
-    <name>pedis::simulation::SimulatedLineGridSource</name>
-    <message>
-        <source>Simulated colour rig (5 cameras) facing the line-grid pattern</source>
-        <translation>Dispositif couleur simulé (5 caméras) face à la mire à lignes</translation>
-    </message>
-</context>
-<context>
-    <name>pedis::simulation::SimulatedRgbdSource</name>
-    <message>
-        <source>Simulated RGB-D rig (4 x SR300, 640 x 480, 30 fps per camera)</source>
-        <translation>Dispositif RGB-D simulé (4 x SR300, 640 x 480, 30 fps par caméra)</translation>
-    </message>
-</context>
-<context>
-    <name>pedis::simulation::SimulatedWoundCamera</name>
-    <message>
-        <source>Simulated wound camera (leg with an ulcer and a marker)</source>
-        <translation>Caméra de plaie simulée (jambe avec un ulcère et un marqueur)</translation>
-    </message>
-    <message>
-        <source>Simulated wound camera (printed chessboard)</source>
-        <translation>Caméra de plaie simulée (damier imprimé)</translation>
     </message>
 </context>
 <context>
@@ -866,6 +926,18 @@ Faites-le glisser pour le déplacer sur la surface.</translation>
         <source>%1 foot re-measured.</source>
         <translation>Pied %1 mesuré à nouveau.</translation>
     </message>
+    <message>
+        <source>Both feet</source>
+        <translation>Les deux pieds</translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation>Pied gauche</translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation>Pied droit</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::MainWindow</name>
@@ -1020,10 +1092,6 @@ Faites-le glisser pour le déplacer sur la surface.</translation>
     <message>
         <source>Change options of %1</source>
         <translation>Modifier les options de %1</translation>
-    </message>
-    <message>
-        <source>%1 is not a JSON object (%2 at offset %3); fix or remove it.</source>
-        <translation>%1 n&apos;est pas un objet JSON (%2 à la position %3) ; corrigez-le ou supprimez-le.</translation>
     </message>
     <message>
         <source>Stage options</source>
@@ -1235,6 +1303,54 @@ Les remplacer ?</translation>
         <source>Stop the running stages (Esc); finished results are kept</source>
         <translation>Arrêter les étapes en cours (Échap) ; les résultats terminés sont conservés</translation>
     </message>
+    <message>
+        <source>%1 - Pedis</source>
+        <translation>%1 - Pedis</translation>
+    </message>
+    <message>
+        <source>Save the changes before opening another session?</source>
+        <translation>Enregistrer les modifications avant d&apos;ouvrir une autre session ?</translation>
+    </message>
+    <message>
+        <source>The session was saved before attaching it: the records keep the values on screen.</source>
+        <translation>La session a été enregistrée avant d&apos;être rattachée : les dossiers gardent les valeurs affichées.</translation>
+    </message>
+    <message>
+        <source>Save the changes before starting a new session?</source>
+        <translation>Enregistrer les modifications avant de commencer une nouvelle session ?</translation>
+    </message>
+    <message>
+        <source>Open session folder</source>
+        <translation>Ouvrir le dossier de session</translation>
+    </message>
+    <message>
+        <source>Save the changes before opening a mesh?</source>
+        <translation>Enregistrer les modifications avant d&apos;ouvrir un maillage ?</translation>
+    </message>
+    <message>
+        <source>Save the changes before switching to another workflow?</source>
+        <translation>Enregistrer les modifications avant de changer de flux de travail ?</translation>
+    </message>
+    <message>
+        <source>Save the changes before opening the new capture?</source>
+        <translation>Enregistrer les modifications avant d&apos;ouvrir la nouvelle acquisition ?</translation>
+    </message>
+    <message>
+        <source>(the values on screen, with their unsaved changes)</source>
+        <translation>(les valeurs affichées, avec leurs modifications non enregistrées)</translation>
+    </message>
+    <message>
+        <source>Save the changes before opening the new wound session?</source>
+        <translation>Enregistrer les modifications avant d&apos;ouvrir la nouvelle session de plaie ?</translation>
+    </message>
+    <message>
+        <source>A pipeline is running. Save the changes before quitting? The run is stopped.</source>
+        <translation>Un pipeline est en cours. Enregistrer les modifications avant de quitter ? Le calcul est arrêté.</translation>
+    </message>
+    <message>
+        <source>Save the changes before quitting?</source>
+        <translation>Enregistrer les modifications avant de quitter ?</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::PreferencesDialog</name>
@@ -1341,6 +1457,10 @@ Les remplacer ?</translation>
     <message>
         <source>Cannot connect: %1</source>
         <translation>Connexion impossible : %1</translation>
+    </message>
+    <message>
+        <source>After each edit of the open session, its autosave is written this long after it (1 s, the default: half a second after it), so that a crash loses no edit. Off: only Save keeps the edits.</source>
+        <translation>Après chaque modification de la session ouverte, sa sauvegarde automatique est écrite après ce délai (1 s, la valeur par défaut : une demi-seconde après), afin qu&apos;un plantage ne perde aucune modification. Désactivé : seul Enregistrer conserve les modifications.</translation>
     </message>
 </context>
 <context>
@@ -1646,16 +1766,20 @@ Les remplacer ?</translation>
         <source>Records: connecting to %1...</source>
         <translation>Dossiers : connexion à %1...</translation>
     </message>
+    <message>
+        <source>the session was not saved; save it to attach the values on screen</source>
+        <translation>la session n&apos;a pas été enregistrée ; enregistrez-la pour rattacher les valeurs affichées</translation>
+    </message>
+    <message>
+        <source>the session has no measurements yet: run its pipeline (Pipeline &gt; Run) and save the session, then attach it</source>
+        <translation>la session n&apos;a pas encore de mesures : lancez son pipeline (Pipeline &gt; Lancer) et enregistrez la session, puis rattachez-la</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::ReportController</name>
     <message>
         <source>The report has no follow-up plot: %1</source>
         <translation>Le rapport n&apos;a pas de courbe de suivi : %1</translation>
-    </message>
-    <message>
-        <source>Open or save a session first: the report is of a visit&apos;s session.</source>
-        <translation>Ouvrez ou enregistrez d&apos;abord une session : le rapport porte sur la session d&apos;une visite.</translation>
     </message>
     <message>
         <source>Report printed to %1</source>
@@ -1684,6 +1808,22 @@ Les remplacer ?</translation>
     <message>
         <source>Print report</source>
         <translation>Imprimer le rapport</translation>
+    </message>
+    <message>
+        <source>(the review on screen; it is not saved as a session)</source>
+        <translation>(la revue affichée ; elle n&apos;est pas enregistrée comme session)</translation>
+    </message>
+    <message>
+        <source>(the review on screen, with its unsaved changes; the session&apos;s files are unchanged until you save)</source>
+        <translation>(la revue affichée, avec ses modifications non enregistrées ; les fichiers de la session restent inchangés jusqu&apos;à l&apos;enregistrement)</translation>
+    </message>
+    <message>
+        <source>Nothing to report yet: open a session or a mesh and run its pipeline (Pipeline &gt; Run).</source>
+        <translation>Rien à rapporter pour l&apos;instant : ouvrez une session ou un maillage et lancez son pipeline (Pipeline &gt; Lancer).</translation>
+    </message>
+    <message>
+        <source>The session has no results yet: run its pipeline (Pipeline &gt; Run), then make the report.</source>
+        <translation>La session n&apos;a pas encore de résultats : lancez son pipeline (Pipeline &gt; Lancer), puis faites le rapport.</translation>
     </message>
 </context>
 <context>
@@ -1775,6 +1915,22 @@ Remplacer la session contenue dans ce dossier ? Cette action est irréversible.<
     <message>
         <source>The saved landmarks were not read: %1</source>
         <translation>Les repères enregistrés n&apos;ont pas été lus : %1</translation>
+    </message>
+    <message>
+        <source>Save changes?</source>
+        <translation>Enregistrer les modifications ?</translation>
+    </message>
+    <message>
+        <source>The session in %1 has changes that are not saved. Discard loses them.</source>
+        <translation>La session dans %1 a des modifications non enregistrées. Abandonner les perd.</translation>
+    </message>
+    <message>
+        <source>The review on screen was never saved. Discard loses it.</source>
+        <translation>La revue affichée n&apos;a jamais été enregistrée. Abandonner la perd.</translation>
+    </message>
+    <message>
+        <source>Unsaved changes discarded.</source>
+        <translation>Modifications non enregistrées abandonnées.</translation>
     </message>
 </context>
 <context>
@@ -1928,7 +2084,26 @@ Remplacer la session contenue dans ce dossier ? Cette action est irréversible.<
     </message>
     <message>
         <source>The saved wound review was not read: %1</source>
-        <translation>La revue de plaie enregistrée n'a pas été lue : %1</translation>
+        <translation>La revue de plaie enregistrée n&apos;a pas été lue : %1</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::calibration::CalibrationRun</name>
+    <message>
+        <source>no line-grid pattern description was given</source>
+        <translation>aucune description de la mire à lignes n&apos;a été fournie</translation>
+    </message>
+    <message>
+        <source>The calibration is still running; wait for it to finish.</source>
+        <translation>L&apos;étalonnage est en cours ; attendez qu&apos;il se termine.</translation>
+    </message>
+    <message>
+        <source>%1 is not calibrated; retry this camera before saving.</source>
+        <translation>%1 n&apos;est pas étalonnée ; refaites cette caméra avant d&apos;enregistrer.</translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1; check the path and your rights</source>
+        <translation>impossible de créer le dossier %1 ; vérifiez le chemin et vos droits</translation>
     </message>
 </context>
 <context>
@@ -2173,12 +2348,136 @@ Remplacer la session contenue dans ce dossier ? Cette action est irréversible.<
         <source>Split into feet: the %1 foot has only %2 points (at least %3 needed); check the clouds and their units.</source>
         <translation>Séparation des pieds : le pied %1 n&apos;a que %2 points (au moins %3 nécessaires) ; vérifiez les nuages et leurs unités.</translation>
     </message>
+    <message>
+        <source>%1: no floor found (%2); the view keeps its nominal pose</source>
+        <translation>%1 : aucun sol trouvé (%2) ; la vue garde sa pose nominale</translation>
+    </message>
+    <message>
+        <source>Split into feet: no floor found in any view within %1 mm and %2 degrees of the nominal floor y = 0; for clouds without a floor set register.floor=nominal (the floor is then y = 0 as given).</source>
+        <translation>Séparation des pieds : aucun sol trouvé dans aucune vue à moins de %1 mm et %2 degrés du sol nominal y = 0 ; pour des nuages sans sol, réglez register.floor=nominal (le sol est alors y = 0 tel que donné).</translation>
+    </message>
+    <message>
+        <source>nominal (y = 0 as given)</source>
+        <translation>nominal (y = 0 tel que donné)</translation>
+    </message>
+    <message>
+        <source>no points to match</source>
+        <translation>aucun point à apparier</translation>
+    </message>
+    <message>
+        <source>too few points for features at a %1 mm leaf (view %2, model %3)</source>
+        <translation>trop peu de points pour les descripteurs avec une maille de %1 mm (vue %2, modèle %3)</translation>
+    </message>
+    <message>
+        <source>no feature match puts %1 % of the view within %2 mm of the model</source>
+        <translation>aucune correspondance de descripteurs ne place %1 % de la vue à moins de %2 mm du modèle</translation>
+    </message>
+    <message>
+        <source>the best feature match moves the view by %1 mm and %2 degrees, beyond the bounds (%3 mm, %4 degrees)</source>
+        <translation>la meilleure correspondance de descripteurs déplace la vue de %1 mm et %2 degrés, au-delà des bornes (%3 mm, %4 degrés)</translation>
+    </message>
+    <message>
+        <source>%1 points within %2 mm of y = 0, at least %3 needed</source>
+        <translation>%1 points à moins de %2 mm de y = 0, au moins %3 nécessaires</translation>
+    </message>
+    <message>
+        <source>no plane with %1 points within %2 mm (best: %3)</source>
+        <translation>aucun plan avec %1 points à moins de %2 mm (meilleur : %3)</translation>
+    </message>
+    <message>
+        <source>degenerate plane</source>
+        <translation>plan dégénéré</translation>
+    </message>
+    <message>
+        <source>the best plane (tilt %1 deg, height %2 mm) is outside the tolerance</source>
+        <translation>le meilleur plan (inclinaison %1°, hauteur %2 mm) est hors de la tolérance</translation>
+    </message>
+    <message>
+        <source>the best plane covers %1 cm2, at least %2 cm2 needed (no floor in view?)</source>
+        <translation>le meilleur plan couvre %1 cm2, au moins %2 cm2 nécessaires (pas de sol dans la vue ?)</translation>
+    </message>
+    <message>
+        <source>no view has a floor</source>
+        <translation>aucune vue n&apos;a de sol</translation>
+    </message>
+    <message>
+        <source>Split into feet: no foot found on the platform (%1 points above it; %2); ask the subject to stand on the floor in view of the cameras, and check the clouds&apos; units.</source>
+        <translation>Séparation des pieds : aucun pied trouvé sur la plateforme (%1 points au-dessus ; %2) ; demandez au sujet de se tenir sur le sol dans le champ des caméras, et vérifiez les unités des nuages.</translation>
+    </message>
+    <message>
+        <source>none below the ankle cut</source>
+        <translation>aucun sous la coupe de la cheville</translation>
+    </message>
+    <message>
+        <source>the feet touch at one place (%1 mm at the sole); split by their legs</source>
+        <translation>les pieds se touchent en un endroit (%1 mm à la plante) ; séparés par leurs jambes</translation>
+    </message>
+    <message>
+        <source>Split into feet: the feet touch - one cluster on the floor is %1 x %2 mm, too wide for one foot (breadth over length above %3)%4; ask the subject to stand with the feet apart (at least %5 mm between them).</source>
+        <translation>Séparation des pieds : les pieds se touchent - un amas sur le sol mesure %1 x %2 mm, trop large pour un pied (largeur sur longueur au-dessus de %3)%4 ; demandez au sujet d&apos;écarter les pieds (au moins %5 mm entre eux).</translation>
+    </message>
+    <message>
+        <source>, in contact along %1 mm</source>
+        <translation>, en contact sur %1 mm</translation>
+    </message>
+    <message>
+        <source>%1 clusters, %2 standing on the floor, none with a sole outline %3-%4 mm long</source>
+        <translation>%1 amas, %2 posés sur le sol, aucun avec un contour plantaire de %3-%4 mm de long</translation>
+    </message>
+    <message>
+        <source>Split into feet: only one foot found - the %1 foot is missing (one cluster standing on the floor, %2 mm long, taken for the %3 foot); ask the subject to stand with both feet on the platform, the left foot on the +X half, or set register.feet=left or right for clouds of one foot.</source>
+        <translation>Séparation des pieds : un seul pied trouvé - le pied %1 manque (un amas posé sur le sol, long de %2 mm, pris pour le pied %3) ; demandez au sujet de se tenir les deux pieds sur la plateforme, le pied gauche sur la moitié +X, ou réglez register.feet=left ou right pour des nuages d&apos;un seul pied.</translation>
+    </message>
+    <message>
+        <source>given (feet=%1); anatomy: %2</source>
+        <translation>donné (feet=%1) ; anatomie : %2</translation>
+    </message>
+    <message>
+        <source>the %1 foot&apos;s anatomy (%2) suggests the other side; kept as given (feet=%1)</source>
+        <translation>l&apos;anatomie du pied %1 (%2) suggère l&apos;autre côté ; gardé tel que donné (feet=%1)</translation>
+    </message>
+    <message>
+        <source>rig convention: the left foot is the one on +X</source>
+        <translation>convention du dispositif : le pied gauche est celui sur +X</translation>
+    </message>
+    <message>
+        <source>anatomy (%1), pair %2</source>
+        <translation>anatomie (%1), paire %2</translation>
+    </message>
+    <message>
+        <source>both feet&apos;s anatomy points to the same side; the pair decided</source>
+        <translation>l&apos;anatomie des deux pieds désigne le même côté ; la paire a décidé</translation>
+    </message>
 </context>
 <context>
     <name>pedis::reconstruction::FeetClouds</name>
     <message>
         <source>left foot %1 points, right foot %2 points, ICP rms up to %3 mm</source>
         <translation>pied gauche %1 points, pied droit %2 points, rms ICP jusqu&apos;à %3 mm</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>gauche</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>droit</translation>
+    </message>
+    <message>
+        <source>; views refused (not merged): %1</source>
+        <translation> ; vues refusées (non fusionnées) : %1</translation>
+    </message>
+    <message>
+        <source>; floor fitted in %1 of %2 views (tilt up to %3 deg, height up to %4 mm)</source>
+        <translation> ; sol ajusté dans %1 vues sur %2 (inclinaison jusqu&apos;à %3°, hauteur jusqu&apos;à %4 mm)</translation>
+    </message>
+    <message>
+        <source>; floor y = 0 as given</source>
+        <translation> ; sol y = 0 tel que donné</translation>
+    </message>
+    <message>
+        <source>; %1 foot by %2 (confidence %3)</source>
+        <translation> ; pied %1 par %2 (confiance %3)</translation>
     </message>
 </context>
 <context>
@@ -2194,6 +2493,38 @@ Remplacer la session contenue dans ce dossier ? Cette action est irréversible.<
     <message>
         <source>mls_radius_mm must be at least twice output_voxel_mm</source>
         <translation>mls_radius_mm doit être au moins le double de output_voxel_mm</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::simulation::SimulatedColourSource</name>
+    <message>
+        <source>Simulated colour rig (5 cameras, %1 x %2, blue booth)</source>
+        <translation>Dispositif couleur simulé (5 caméras, %1 x %2, cabine bleue)</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::simulation::SimulatedLineGridSource</name>
+    <message>
+        <source>Simulated colour rig (5 cameras) facing the line-grid pattern</source>
+        <translation>Dispositif couleur simulé (5 caméras) face à la mire à lignes</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::simulation::SimulatedRgbdSource</name>
+    <message>
+        <source>Simulated RGB-D rig (4 x SR300, 640 x 480, 30 fps per camera)</source>
+        <translation>Dispositif RGB-D simulé (4 x SR300, 640 x 480, 30 fps par caméra)</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::simulation::SimulatedWoundCamera</name>
+    <message>
+        <source>Simulated wound camera (leg with an ulcer and a marker)</source>
+        <translation>Caméra de plaie simulée (jambe avec un ulcère et un marqueur)</translation>
+    </message>
+    <message>
+        <source>Simulated wound camera (printed chessboard)</source>
+        <translation>Caméra de plaie simulée (damier imprimé)</translation>
     </message>
 </context>
 <context>
@@ -3170,25 +3501,6 @@ Remplacer la session contenue dans ce dossier ? Cette action est irréversible.<
     <message>
         <source>3D: boundary</source>
         <translation>3D : contour</translation>
-    </message>
-</context>
-<context>
-    <name>pedis::calibration::CalibrationRun</name>
-    <message>
-        <source>no line-grid pattern description was given</source>
-        <translation>aucune description de la mire à lignes n&apos;a été fournie</translation>
-    </message>
-    <message>
-        <source>The calibration is still running; wait for it to finish.</source>
-        <translation>L&apos;étalonnage est en cours ; attendez qu&apos;il se termine.</translation>
-    </message>
-    <message>
-        <source>%1 is not calibrated; retry this camera before saving.</source>
-        <translation>%1 n&apos;est pas étalonnée ; refaites cette caméra avant d&apos;enregistrer.</translation>
-    </message>
-    <message>
-        <source>cannot create the folder %1; check the path and your rights</source>
-        <translation>impossible de créer le dossier %1 ; vérifiez le chemin et vos droits</translation>
     </message>
 </context>
 </TS>

@@ -543,6 +543,54 @@
         <source>Bundle adjustment of all photos</source>
         <translation>Compensazione a fasci (bundle adjustment) di tutte le foto</translation>
     </message>
+    <message>
+        <source>%1 clouds, %2 points; files in %3 (inferred from their extent)</source>
+        <translation>%1 nuvole, %2 punti; file in %3 (dedotto dalla loro estensione)</translation>
+    </message>
+    <message>
+        <source>%1 clouds, %2 points; files in %3 (given)</source>
+        <translation>%1 nuvole, %2 punti; file in %3 (indicato)</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>sinistro</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>destro</translation>
+    </message>
+    <message>
+        <source>%1: value %2%4, limit %3%4</source>
+        <translation>%1: valore %2%4, limite %3%4</translation>
+    </message>
+    <message>
+        <source>The left and right foot lengths differ by %1 mm (more than %2 mm): check the capture or the landmarks of both feet</source>
+        <translation>Le lunghezze del piede sinistro e destro differiscono di %1 mm (più di %2 mm): controllare l&apos;acquisizione o i punti di repere di entrambi i piedi</translation>
+    </message>
+    <message>
+        <source>%1 foot: %2 / foot length is %3, below the adult range (at least %4): check the mesh and the landmarks</source>
+        <translation>piede %1: %2 / lunghezza del piede è %3, sotto l&apos;intervallo adulto (almeno %4): controllare la mesh e i punti di repere</translation>
+    </message>
+    <message>
+        <source>%1 foot: %2 / foot length is %3, above the adult range (at most %4): check the mesh and the landmarks</source>
+        <translation>piede %1: %2 / lunghezza del piede è %3, sopra l&apos;intervallo adulto (al massimo %4): controllare la mesh e i punti di repere</translation>
+    </message>
+    <message>
+        <source>%1 foot: only %2 of %3 views registered (at least %4 must cover the foot): parts of the surface are guessed; capture again</source>
+        <translation>piede %1: solo %2 di %3 viste registrate (almeno %4 devono coprire il piede): parti della superficie sono stimate; ripetere l&apos;acquisizione</translation>
+    </message>
+    <message>
+        <source>%1 foot: view %2 fits the others with a residual of %3 mm (more than %4 mm): the foot may have moved or the calibration is off</source>
+        <translation>piede %1: la vista %2 si adatta alle altre con un residuo di %3 mm (più di %4 mm): il piede potrebbe essersi mosso o la calibrazione è errata</translation>
+    </message>
+    <message>
+        <source>%1 foot: the sole is missing (floor contact covers %2 % of length x width, at least %3 % expected): the girths round the sole are not reliable</source>
+        <translation>piede %1: manca la pianta (il contatto con il suolo copre il %2 % di lunghezza x larghezza, almeno il %3 % atteso): le circonferenze attorno alla pianta non sono affidabili</translation>
+    </message>
+    <message>
+        <source>The registration kept none of the %1 points of the %2 foot: the platform cut and the isolated-point filter removed them all. The cloud may be too sparse (see register.outlier_radius_mm and register.outlier_min_neighbours), below the platform or in other units (--units); check the cloud files.</source>
+        <translation>La registrazione non ha mantenuto nessuno dei %1 punti del piede %2: il taglio della piattaforma e il filtro dei punti isolati li hanno rimossi tutti. La nuvola potrebbe essere troppo rada (vedere register.outlier_radius_mm e register.outlier_min_neighbours), sotto la piattaforma o in altre unità (--units); controllare i file delle nuvole.</translation>
+    </message>
 </context>
 <context>
     <name>Tissue</name>
@@ -588,6 +636,50 @@
         <source>reference</source>
         <translation>riferimento</translation>
     </message>
+    <message>
+        <source>no points of this foot</source>
+        <translation>nessun punto di questo piede</translation>
+    </message>
+    <message>
+        <source>only %1 points at the %2 mm voxel grid</source>
+        <translation>solo %1 punti sulla griglia di voxel di %2 mm</translation>
+    </message>
+    <message>
+        <source>ICP diverged</source>
+        <translation>l&apos;ICP è divergente</translation>
+    </message>
+    <message>
+        <source>its best fit moves it by %1 mm and %2 degrees, beyond max_pose_error_mm %3 and max_pose_error_deg %4</source>
+        <translation>il suo miglior adattamento la sposta di %1 mm e %2 gradi, oltre max_pose_error_mm %3 e max_pose_error_deg %4</translation>
+    </message>
+    <message>
+        <source>overlap %1 after ICP, below min_overlap %2</source>
+        <translation>sovrapposizione %1 dopo l&apos;ICP, sotto min_overlap %2</translation>
+    </message>
+    <message>
+        <source>rms %1 mm after ICP, above max_rms_mm %2</source>
+        <translation>rms %1 mm dopo l&apos;ICP, sopra max_rms_mm %2</translation>
+    </message>
+    <message>
+        <source>; global step: %1</source>
+        <translation>; passo globale: %1</translation>
+    </message>
+    <message>
+        <source>Register the %1 foot: only %2 of its %3 views fit (at least %4 needed; refused: %5). Check the clouds&apos; poses and units, raise max_pose_error_mm or max_pose_error_deg with register.global on, or lower register.min_views.</source>
+        <translation>Registrazione del piede %1: solo %2 delle sue %3 viste si adattano (almeno %4 necessarie; rifiutate: %5). Controllare le pose e le unità delle nuvole, aumentare max_pose_error_mm o max_pose_error_deg con register.global attivo, oppure ridurre register.min_views.</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>sinistro</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>destro</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>nessuna</translation>
+    </message>
 </context>
 <context>
     <name>pedis::acquisition::OpenNI2Source</name>
@@ -612,38 +704,6 @@
     <message>
         <source>Recorded session %1 (%2 frames per camera, looped)</source>
         <translation>Sessione registrata %1 (%2 fotogrammi per telecamera, in ciclo continuo)</translation>
-    </message>
-</context>
-<context>
-    <name>pedis::simulation::SimulatedColourSource</name>
-    <message>
-        <source>Simulated colour rig (5 cameras, %1 x %2, blue booth)</source>
-        <translation>Sistema a colori simulato (5 telecamere, %1 x %2, cabina blu)</translation>
-    </message>
-</context>
-<context>
-    <name>pedis::simulation::SimulatedLineGridSource</name>
-    <message>
-        <source>Simulated colour rig (5 cameras) facing the line-grid pattern</source>
-        <translation>Sistema a colori simulato (5 telecamere) davanti al modello a linee</translation>
-    </message>
-</context>
-<context>
-    <name>pedis::simulation::SimulatedRgbdSource</name>
-    <message>
-        <source>Simulated RGB-D rig (4 x SR300, 640 x 480, 30 fps per camera)</source>
-        <translation>Sistema RGB-D simulato (4 x SR300, 640 x 480, 30 fps per telecamera)</translation>
-    </message>
-</context>
-<context>
-    <name>pedis::simulation::SimulatedWoundCamera</name>
-    <message>
-        <source>Simulated wound camera (leg with an ulcer and a marker)</source>
-        <translation>Fotocamera per ferite simulata (gamba con un&apos;ulcera e un marcatore)</translation>
-    </message>
-    <message>
-        <source>Simulated wound camera (printed chessboard)</source>
-        <translation>Fotocamera per ferite simulata (scacchiera stampata)</translation>
     </message>
 </context>
 <context>
@@ -866,6 +926,18 @@ Trascinalo per spostarlo sulla superficie.</translation>
         <source>%1 foot re-measured.</source>
         <translation>Piede %1 misurato di nuovo.</translation>
     </message>
+    <message>
+        <source>Both feet</source>
+        <translation>Entrambi i piedi</translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation>Piede sinistro</translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation>Piede destro</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::MainWindow</name>
@@ -1020,10 +1092,6 @@ Trascinalo per spostarlo sulla superficie.</translation>
     <message>
         <source>Change options of %1</source>
         <translation>Modifica le opzioni di %1</translation>
-    </message>
-    <message>
-        <source>%1 is not a JSON object (%2 at offset %3); fix or remove it.</source>
-        <translation>%1 non è un oggetto JSON (%2 alla posizione %3); correggilo o eliminalo.</translation>
     </message>
     <message>
         <source>Stage options</source>
@@ -1235,6 +1303,54 @@ Sostituirli?</translation>
         <source>Stop the running stages (Esc); finished results are kept</source>
         <translation>Interrompe le fasi in corso (Esc); i risultati già ottenuti sono conservati</translation>
     </message>
+    <message>
+        <source>%1 - Pedis</source>
+        <translation>%1 - Pedis</translation>
+    </message>
+    <message>
+        <source>Save the changes before opening another session?</source>
+        <translation>Salvare le modifiche prima di aprire un&apos;altra sessione?</translation>
+    </message>
+    <message>
+        <source>The session was saved before attaching it: the records keep the values on screen.</source>
+        <translation>La sessione è stata salvata prima di essere allegata: le cartelle cliniche conservano i valori sullo schermo.</translation>
+    </message>
+    <message>
+        <source>Save the changes before starting a new session?</source>
+        <translation>Salvare le modifiche prima di iniziare una nuova sessione?</translation>
+    </message>
+    <message>
+        <source>Open session folder</source>
+        <translation>Apri cartella della sessione</translation>
+    </message>
+    <message>
+        <source>Save the changes before opening a mesh?</source>
+        <translation>Salvare le modifiche prima di aprire una mesh?</translation>
+    </message>
+    <message>
+        <source>Save the changes before switching to another workflow?</source>
+        <translation>Salvare le modifiche prima di passare a un altro flusso di lavoro?</translation>
+    </message>
+    <message>
+        <source>Save the changes before opening the new capture?</source>
+        <translation>Salvare le modifiche prima di aprire la nuova acquisizione?</translation>
+    </message>
+    <message>
+        <source>(the values on screen, with their unsaved changes)</source>
+        <translation>(i valori sullo schermo, con le loro modifiche non salvate)</translation>
+    </message>
+    <message>
+        <source>Save the changes before opening the new wound session?</source>
+        <translation>Salvare le modifiche prima di aprire la nuova sessione della lesione?</translation>
+    </message>
+    <message>
+        <source>A pipeline is running. Save the changes before quitting? The run is stopped.</source>
+        <translation>È in corso una pipeline. Salvare le modifiche prima di uscire? L&apos;elaborazione viene interrotta.</translation>
+    </message>
+    <message>
+        <source>Save the changes before quitting?</source>
+        <translation>Salvare le modifiche prima di uscire?</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::PreferencesDialog</name>
@@ -1341,6 +1457,10 @@ Sostituirli?</translation>
     <message>
         <source>Cannot connect: %1</source>
         <translation>Connessione impossibile: %1</translation>
+    </message>
+    <message>
+        <source>After each edit of the open session, its autosave is written this long after it (1 s, the default: half a second after it), so that a crash loses no edit. Off: only Save keeps the edits.</source>
+        <translation>Dopo ogni modifica della sessione aperta, il suo salvataggio automatico viene scritto dopo questo intervallo (1 s, il valore predefinito: mezzo secondo dopo), così che un arresto anomalo non perda alcuna modifica. Disattivato: solo Salva conserva le modifiche.</translation>
     </message>
 </context>
 <context>
@@ -1646,16 +1766,20 @@ Sostituirli?</translation>
         <source>Records: connecting to %1...</source>
         <translation>Cartelle: connessione a %1...</translation>
     </message>
+    <message>
+        <source>the session was not saved; save it to attach the values on screen</source>
+        <translation>la sessione non è stata salvata; salvarla per allegare i valori sullo schermo</translation>
+    </message>
+    <message>
+        <source>the session has no measurements yet: run its pipeline (Pipeline &gt; Run) and save the session, then attach it</source>
+        <translation>la sessione non ha ancora misure: eseguire la sua pipeline (Pipeline &gt; Esegui) e salvare la sessione, poi allegarla</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::ReportController</name>
     <message>
         <source>The report has no follow-up plot: %1</source>
         <translation>Il referto non ha il grafico di follow-up: %1</translation>
-    </message>
-    <message>
-        <source>Open or save a session first: the report is of a visit&apos;s session.</source>
-        <translation>Aprire o salvare prima una sessione: il rapporto riguarda la sessione di una visita.</translation>
     </message>
     <message>
         <source>Report printed to %1</source>
@@ -1684,6 +1808,22 @@ Sostituirli?</translation>
     <message>
         <source>Print report</source>
         <translation>Stampa rapporto</translation>
+    </message>
+    <message>
+        <source>(the review on screen; it is not saved as a session)</source>
+        <translation>(la revisione sullo schermo; non è salvata come sessione)</translation>
+    </message>
+    <message>
+        <source>(the review on screen, with its unsaved changes; the session&apos;s files are unchanged until you save)</source>
+        <translation>(la revisione sullo schermo, con le modifiche non salvate; i file della sessione restano invariati finché non si salva)</translation>
+    </message>
+    <message>
+        <source>Nothing to report yet: open a session or a mesh and run its pipeline (Pipeline &gt; Run).</source>
+        <translation>Ancora nulla da riportare: aprire una sessione o una mesh ed eseguirne la pipeline (Pipeline &gt; Esegui).</translation>
+    </message>
+    <message>
+        <source>The session has no results yet: run its pipeline (Pipeline &gt; Run), then make the report.</source>
+        <translation>La sessione non ha ancora risultati: eseguirne la pipeline (Pipeline &gt; Esegui), poi creare il rapporto.</translation>
     </message>
 </context>
 <context>
@@ -1775,6 +1915,22 @@ Sostituire la sessione in questa cartella? L&apos;operazione non può essere ann
     <message>
         <source>The saved landmarks were not read: %1</source>
         <translation>I punti di repere salvati non sono stati letti: %1</translation>
+    </message>
+    <message>
+        <source>Save changes?</source>
+        <translation>Salvare le modifiche?</translation>
+    </message>
+    <message>
+        <source>The session in %1 has changes that are not saved. Discard loses them.</source>
+        <translation>La sessione in %1 ha modifiche non salvate. Scartare le perde.</translation>
+    </message>
+    <message>
+        <source>The review on screen was never saved. Discard loses it.</source>
+        <translation>La revisione sullo schermo non è mai stata salvata. Scartare la perde.</translation>
+    </message>
+    <message>
+        <source>Unsaved changes discarded.</source>
+        <translation>Modifiche non salvate scartate.</translation>
     </message>
 </context>
 <context>
@@ -1929,6 +2085,25 @@ Sostituire la sessione in questa cartella? L&apos;operazione non può essere ann
     <message>
         <source>The saved wound review was not read: %1</source>
         <translation>La revisione della ferita salvata non è stata letta: %1</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::calibration::CalibrationRun</name>
+    <message>
+        <source>no line-grid pattern description was given</source>
+        <translation>non è stata fornita alcuna descrizione del modello a linee</translation>
+    </message>
+    <message>
+        <source>The calibration is still running; wait for it to finish.</source>
+        <translation>La calibrazione è in corso; attendere che finisca.</translation>
+    </message>
+    <message>
+        <source>%1 is not calibrated; retry this camera before saving.</source>
+        <translation>%1 non è calibrata; ripetere questa telecamera prima di salvare.</translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1; check the path and your rights</source>
+        <translation>impossibile creare la cartella %1; verificare il percorso e i permessi</translation>
     </message>
 </context>
 <context>
@@ -2173,12 +2348,136 @@ Sostituire la sessione in questa cartella? L&apos;operazione non può essere ann
         <source>Split into feet: the %1 foot has only %2 points (at least %3 needed); check the clouds and their units.</source>
         <translation>Separazione dei piedi: il piede %1 ha solo %2 punti (ne servono almeno %3); controlla le nuvole e le loro unità.</translation>
     </message>
+    <message>
+        <source>%1: no floor found (%2); the view keeps its nominal pose</source>
+        <translation>%1: nessun pavimento trovato (%2); la vista mantiene la posa nominale</translation>
+    </message>
+    <message>
+        <source>Split into feet: no floor found in any view within %1 mm and %2 degrees of the nominal floor y = 0; for clouds without a floor set register.floor=nominal (the floor is then y = 0 as given).</source>
+        <translation>Separazione dei piedi: nessun pavimento trovato in alcuna vista entro %1 mm e %2 gradi dal pavimento nominale y = 0; per nuvole senza pavimento impostare register.floor=nominal (il pavimento è allora y = 0 come dato).</translation>
+    </message>
+    <message>
+        <source>nominal (y = 0 as given)</source>
+        <translation>nominale (y = 0 come dato)</translation>
+    </message>
+    <message>
+        <source>no points to match</source>
+        <translation>nessun punto da abbinare</translation>
+    </message>
+    <message>
+        <source>too few points for features at a %1 mm leaf (view %2, model %3)</source>
+        <translation>troppo pochi punti per i descrittori con una maglia di %1 mm (vista %2, modello %3)</translation>
+    </message>
+    <message>
+        <source>no feature match puts %1 % of the view within %2 mm of the model</source>
+        <translation>nessuna corrispondenza di descrittori porta il %1 % della vista entro %2 mm dal modello</translation>
+    </message>
+    <message>
+        <source>the best feature match moves the view by %1 mm and %2 degrees, beyond the bounds (%3 mm, %4 degrees)</source>
+        <translation>la migliore corrispondenza di descrittori sposta la vista di %1 mm e %2 gradi, oltre i limiti (%3 mm, %4 gradi)</translation>
+    </message>
+    <message>
+        <source>%1 points within %2 mm of y = 0, at least %3 needed</source>
+        <translation>%1 punti entro %2 mm da y = 0, almeno %3 necessari</translation>
+    </message>
+    <message>
+        <source>no plane with %1 points within %2 mm (best: %3)</source>
+        <translation>nessun piano con %1 punti entro %2 mm (migliore: %3)</translation>
+    </message>
+    <message>
+        <source>degenerate plane</source>
+        <translation>piano degenere</translation>
+    </message>
+    <message>
+        <source>the best plane (tilt %1 deg, height %2 mm) is outside the tolerance</source>
+        <translation>il piano migliore (inclinazione %1°, altezza %2 mm) è fuori tolleranza</translation>
+    </message>
+    <message>
+        <source>the best plane covers %1 cm2, at least %2 cm2 needed (no floor in view?)</source>
+        <translation>il piano migliore copre %1 cm2, almeno %2 cm2 necessari (nessun pavimento nella vista?)</translation>
+    </message>
+    <message>
+        <source>no view has a floor</source>
+        <translation>nessuna vista ha un pavimento</translation>
+    </message>
+    <message>
+        <source>Split into feet: no foot found on the platform (%1 points above it; %2); ask the subject to stand on the floor in view of the cameras, and check the clouds&apos; units.</source>
+        <translation>Separazione dei piedi: nessun piede trovato sulla piattaforma (%1 punti sopra di essa; %2); chiedere al soggetto di stare sul pavimento nel campo delle telecamere e controllare le unità delle nuvole.</translation>
+    </message>
+    <message>
+        <source>none below the ankle cut</source>
+        <translation>nessuno sotto il taglio della caviglia</translation>
+    </message>
+    <message>
+        <source>the feet touch at one place (%1 mm at the sole); split by their legs</source>
+        <translation>i piedi si toccano in un punto (%1 mm alla pianta); separati dalle gambe</translation>
+    </message>
+    <message>
+        <source>Split into feet: the feet touch - one cluster on the floor is %1 x %2 mm, too wide for one foot (breadth over length above %3)%4; ask the subject to stand with the feet apart (at least %5 mm between them).</source>
+        <translation>Separazione dei piedi: i piedi si toccano - un gruppo sul pavimento misura %1 x %2 mm, troppo largo per un piede (larghezza su lunghezza sopra %3)%4; chiedere al soggetto di tenere i piedi separati (almeno %5 mm tra loro).</translation>
+    </message>
+    <message>
+        <source>, in contact along %1 mm</source>
+        <translation>, in contatto per %1 mm</translation>
+    </message>
+    <message>
+        <source>%1 clusters, %2 standing on the floor, none with a sole outline %3-%4 mm long</source>
+        <translation>%1 gruppi, %2 appoggiati al pavimento, nessuno con un contorno plantare lungo %3-%4 mm</translation>
+    </message>
+    <message>
+        <source>Split into feet: only one foot found - the %1 foot is missing (one cluster standing on the floor, %2 mm long, taken for the %3 foot); ask the subject to stand with both feet on the platform, the left foot on the +X half, or set register.feet=left or right for clouds of one foot.</source>
+        <translation>Separazione dei piedi: trovato un solo piede - manca il piede %1 (un gruppo appoggiato al pavimento, lungo %2 mm, preso per il piede %3); chiedere al soggetto di stare con entrambi i piedi sulla piattaforma, il sinistro sulla metà +X, oppure impostare register.feet=left o right per nuvole di un solo piede.</translation>
+    </message>
+    <message>
+        <source>given (feet=%1); anatomy: %2</source>
+        <translation>dato (feet=%1); anatomia: %2</translation>
+    </message>
+    <message>
+        <source>the %1 foot&apos;s anatomy (%2) suggests the other side; kept as given (feet=%1)</source>
+        <translation>l&apos;anatomia del piede %1 (%2) suggerisce l&apos;altro lato; mantenuto come dato (feet=%1)</translation>
+    </message>
+    <message>
+        <source>rig convention: the left foot is the one on +X</source>
+        <translation>convenzione del sistema: il piede sinistro è quello su +X</translation>
+    </message>
+    <message>
+        <source>anatomy (%1), pair %2</source>
+        <translation>anatomia (%1), coppia %2</translation>
+    </message>
+    <message>
+        <source>both feet&apos;s anatomy points to the same side; the pair decided</source>
+        <translation>l&apos;anatomia di entrambi i piedi indica lo stesso lato; ha deciso la coppia</translation>
+    </message>
 </context>
 <context>
     <name>pedis::reconstruction::FeetClouds</name>
     <message>
         <source>left foot %1 points, right foot %2 points, ICP rms up to %3 mm</source>
         <translation>piede sinistro %1 punti, piede destro %2 punti, rms ICP fino a %3 mm</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>sinistro</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>destro</translation>
+    </message>
+    <message>
+        <source>; views refused (not merged): %1</source>
+        <translation>; viste rifiutate (non unite): %1</translation>
+    </message>
+    <message>
+        <source>; floor fitted in %1 of %2 views (tilt up to %3 deg, height up to %4 mm)</source>
+        <translation>; pavimento adattato in %1 di %2 viste (inclinazione fino a %3°, altezza fino a %4 mm)</translation>
+    </message>
+    <message>
+        <source>; floor y = 0 as given</source>
+        <translation>; pavimento y = 0 come dato</translation>
+    </message>
+    <message>
+        <source>; %1 foot by %2 (confidence %3)</source>
+        <translation>; piede %1 per %2 (confidenza %3)</translation>
     </message>
 </context>
 <context>
@@ -2194,6 +2493,38 @@ Sostituire la sessione in questa cartella? L&apos;operazione non può essere ann
     <message>
         <source>mls_radius_mm must be at least twice output_voxel_mm</source>
         <translation>mls_radius_mm deve essere almeno il doppio di output_voxel_mm</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::simulation::SimulatedColourSource</name>
+    <message>
+        <source>Simulated colour rig (5 cameras, %1 x %2, blue booth)</source>
+        <translation>Sistema a colori simulato (5 telecamere, %1 x %2, cabina blu)</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::simulation::SimulatedLineGridSource</name>
+    <message>
+        <source>Simulated colour rig (5 cameras) facing the line-grid pattern</source>
+        <translation>Sistema a colori simulato (5 telecamere) davanti al modello a linee</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::simulation::SimulatedRgbdSource</name>
+    <message>
+        <source>Simulated RGB-D rig (4 x SR300, 640 x 480, 30 fps per camera)</source>
+        <translation>Sistema RGB-D simulato (4 x SR300, 640 x 480, 30 fps per telecamera)</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::simulation::SimulatedWoundCamera</name>
+    <message>
+        <source>Simulated wound camera (leg with an ulcer and a marker)</source>
+        <translation>Fotocamera per ferite simulata (gamba con un&apos;ulcera e un marcatore)</translation>
+    </message>
+    <message>
+        <source>Simulated wound camera (printed chessboard)</source>
+        <translation>Fotocamera per ferite simulata (scacchiera stampata)</translation>
     </message>
 </context>
 <context>
@@ -3170,25 +3501,6 @@ Sostituire la sessione in questa cartella? L&apos;operazione non può essere ann
     <message>
         <source>3D: boundary</source>
         <translation>3D: bordo</translation>
-    </message>
-</context>
-<context>
-    <name>pedis::calibration::CalibrationRun</name>
-    <message>
-        <source>no line-grid pattern description was given</source>
-        <translation>non è stata fornita alcuna descrizione del modello a linee</translation>
-    </message>
-    <message>
-        <source>The calibration is still running; wait for it to finish.</source>
-        <translation>La calibrazione è in corso; attendere che finisca.</translation>
-    </message>
-    <message>
-        <source>%1 is not calibrated; retry this camera before saving.</source>
-        <translation>%1 non è calibrata; ripetere questa telecamera prima di salvare.</translation>
-    </message>
-    <message>
-        <source>cannot create the folder %1; check the path and your rights</source>
-        <translation>impossibile creare la cartella %1; verificare il percorso e i permessi</translation>
     </message>
 </context>
 </TS>

@@ -542,6 +542,54 @@
         <source>Bundle adjustment of all photos</source>
         <translation>所有照片的光束法平差</translation>
     </message>
+    <message>
+        <source>%1 clouds, %2 points; files in %3 (inferred from their extent)</source>
+        <translation>%1 个点云，%2 个点；文件单位为 %3（由其范围推断）</translation>
+    </message>
+    <message>
+        <source>%1 clouds, %2 points; files in %3 (given)</source>
+        <translation>%1 个点云，%2 个点；文件单位为 %3（已指定）</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>左</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>右</translation>
+    </message>
+    <message>
+        <source>%1: value %2%4, limit %3%4</source>
+        <translation>%1：值 %2%4，限值 %3%4</translation>
+    </message>
+    <message>
+        <source>The left and right foot lengths differ by %1 mm (more than %2 mm): check the capture or the landmarks of both feet</source>
+        <translation>左右脚长相差 %1 mm（超过 %2 mm）：请检查采集或双脚的标志点</translation>
+    </message>
+    <message>
+        <source>%1 foot: %2 / foot length is %3, below the adult range (at least %4): check the mesh and the landmarks</source>
+        <translation>%1脚：%2 / 脚长为 %3，低于成人范围（至少 %4）：请检查网格和标志点</translation>
+    </message>
+    <message>
+        <source>%1 foot: %2 / foot length is %3, above the adult range (at most %4): check the mesh and the landmarks</source>
+        <translation>%1脚：%2 / 脚长为 %3，高于成人范围（至多 %4）：请检查网格和标志点</translation>
+    </message>
+    <message>
+        <source>%1 foot: only %2 of %3 views registered (at least %4 must cover the foot): parts of the surface are guessed; capture again</source>
+        <translation>%1脚：%3 个视图中仅 %2 个完成配准（至少需 %4 个覆盖脚部）：部分表面为推测；请重新采集</translation>
+    </message>
+    <message>
+        <source>%1 foot: view %2 fits the others with a residual of %3 mm (more than %4 mm): the foot may have moved or the calibration is off</source>
+        <translation>%1脚：视图 %2 与其他视图的残差为 %3 mm（超过 %4 mm）：脚可能移动过或标定有误</translation>
+    </message>
+    <message>
+        <source>%1 foot: the sole is missing (floor contact covers %2 % of length x width, at least %3 % expected): the girths round the sole are not reliable</source>
+        <translation>%1脚：缺少足底（地面接触仅覆盖长×宽的 %2 %，预期至少 %3 %）：足底周围的围度不可靠</translation>
+    </message>
+    <message>
+        <source>The registration kept none of the %1 points of the %2 foot: the platform cut and the isolated-point filter removed them all. The cloud may be too sparse (see register.outlier_radius_mm and register.outlier_min_neighbours), below the platform or in other units (--units); check the cloud files.</source>
+        <translation>配准未保留%2脚的 %1 个点中的任何一个：平台裁切和孤立点滤波将其全部移除。点云可能过于稀疏（参见 register.outlier_radius_mm 和 register.outlier_min_neighbours）、位于平台下方或使用其他单位（--units）；请检查点云文件。</translation>
+    </message>
 </context>
 <context>
     <name>Tissue</name>
@@ -587,6 +635,50 @@
         <source>reference</source>
         <translation>参考</translation>
     </message>
+    <message>
+        <source>no points of this foot</source>
+        <translation>此脚没有点</translation>
+    </message>
+    <message>
+        <source>only %1 points at the %2 mm voxel grid</source>
+        <translation>在 %2 mm 体素网格上仅有 %1 个点</translation>
+    </message>
+    <message>
+        <source>ICP diverged</source>
+        <translation>ICP 发散</translation>
+    </message>
+    <message>
+        <source>its best fit moves it by %1 mm and %2 degrees, beyond max_pose_error_mm %3 and max_pose_error_deg %4</source>
+        <translation>其最佳拟合将其移动 %1 mm 和 %2 度，超出 max_pose_error_mm %3 和 max_pose_error_deg %4</translation>
+    </message>
+    <message>
+        <source>overlap %1 after ICP, below min_overlap %2</source>
+        <translation>ICP 后重叠度 %1，低于 min_overlap %2</translation>
+    </message>
+    <message>
+        <source>rms %1 mm after ICP, above max_rms_mm %2</source>
+        <translation>ICP 后 rms %1 mm，高于 max_rms_mm %2</translation>
+    </message>
+    <message>
+        <source>; global step: %1</source>
+        <translation>；全局步骤：%1</translation>
+    </message>
+    <message>
+        <source>Register the %1 foot: only %2 of its %3 views fit (at least %4 needed; refused: %5). Check the clouds&apos; poses and units, raise max_pose_error_mm or max_pose_error_deg with register.global on, or lower register.min_views.</source>
+        <translation>配准%1脚：其 %3 个视图中仅 %2 个吻合（至少需要 %4 个；被拒绝：%5）。请检查点云的位姿和单位，在开启 register.global 时提高 max_pose_error_mm 或 max_pose_error_deg，或降低 register.min_views。</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>左</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>右</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
 </context>
 <context>
     <name>pedis::acquisition::OpenNI2Source</name>
@@ -611,38 +703,6 @@
     <message>
         <source>Recorded session %1 (%2 frames per camera, looped)</source>
         <translation>已录制的会话 %1（每台相机 %2 帧，循环播放）</translation>
-    </message>
-</context>
-<context>
-    <name>pedis::simulation::SimulatedColourSource</name>
-    <message>
-        <source>Simulated colour rig (5 cameras, %1 x %2, blue booth)</source>
-        <translation>模拟彩色采集装置（5 台相机，%1 x %2，蓝色拍摄舱）</translation>
-    </message>
-</context>
-<context>
-    <name>pedis::simulation::SimulatedLineGridSource</name>
-    <message>
-        <source>Simulated colour rig (5 cameras) facing the line-grid pattern</source>
-        <translation>模拟彩色装置（5 台相机）对准线网格图案</translation>
-    </message>
-</context>
-<context>
-    <name>pedis::simulation::SimulatedRgbdSource</name>
-    <message>
-        <source>Simulated RGB-D rig (4 x SR300, 640 x 480, 30 fps per camera)</source>
-        <translation>模拟 RGB-D 采集装置（4 x SR300，640 x 480，每台相机 30 fps）</translation>
-    </message>
-</context>
-<context>
-    <name>pedis::simulation::SimulatedWoundCamera</name>
-    <message>
-        <source>Simulated wound camera (leg with an ulcer and a marker)</source>
-        <translation>模拟伤口相机（带溃疡和标记的腿部）</translation>
-    </message>
-    <message>
-        <source>Simulated wound camera (printed chessboard)</source>
-        <translation>模拟伤口相机（打印的棋盘格）</translation>
     </message>
 </context>
 <context>
@@ -865,6 +925,18 @@ Drag to move it on the surface.</source>
         <source>%1 foot re-measured.</source>
         <translation>%1脚已重新测量。</translation>
     </message>
+    <message>
+        <source>Both feet</source>
+        <translation>双脚</translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation>左脚</translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation>右脚</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::MainWindow</name>
@@ -1019,10 +1091,6 @@ Drag to move it on the surface.</source>
     <message>
         <source>Change options of %1</source>
         <translation>更改 %1 的选项</translation>
-    </message>
-    <message>
-        <source>%1 is not a JSON object (%2 at offset %3); fix or remove it.</source>
-        <translation>%1 不是 JSON 对象（%2，位于偏移 %3）；请修正或删除它。</translation>
     </message>
     <message>
         <source>Stage options</source>
@@ -1234,6 +1302,54 @@ Replace them?</source>
         <source>Stop the running stages (Esc); finished results are kept</source>
         <translation>停止正在运行的阶段（Esc）；已完成的结果会保留</translation>
     </message>
+    <message>
+        <source>%1 - Pedis</source>
+        <translation>%1 - Pedis</translation>
+    </message>
+    <message>
+        <source>Save the changes before opening another session?</source>
+        <translation>打开另一个会话前保存更改吗？</translation>
+    </message>
+    <message>
+        <source>The session was saved before attaching it: the records keep the values on screen.</source>
+        <translation>会话在关联前已保存：记录保留屏幕上的数值。</translation>
+    </message>
+    <message>
+        <source>Save the changes before starting a new session?</source>
+        <translation>开始新会话前保存更改吗？</translation>
+    </message>
+    <message>
+        <source>Open session folder</source>
+        <translation>打开会话文件夹</translation>
+    </message>
+    <message>
+        <source>Save the changes before opening a mesh?</source>
+        <translation>打开网格前保存更改吗？</translation>
+    </message>
+    <message>
+        <source>Save the changes before switching to another workflow?</source>
+        <translation>切换到其他工作流程前保存更改吗？</translation>
+    </message>
+    <message>
+        <source>Save the changes before opening the new capture?</source>
+        <translation>打开新的采集前保存更改吗？</translation>
+    </message>
+    <message>
+        <source>(the values on screen, with their unsaved changes)</source>
+        <translation>（屏幕上的数值，含未保存的更改）</translation>
+    </message>
+    <message>
+        <source>Save the changes before opening the new wound session?</source>
+        <translation>打开新的伤口会话前保存更改吗？</translation>
+    </message>
+    <message>
+        <source>A pipeline is running. Save the changes before quitting? The run is stopped.</source>
+        <translation>流程正在运行。退出前保存更改吗？运行将被停止。</translation>
+    </message>
+    <message>
+        <source>Save the changes before quitting?</source>
+        <translation>退出前保存更改吗？</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::PreferencesDialog</name>
@@ -1340,6 +1456,10 @@ Replace them?</source>
     <message>
         <source>Cannot connect: %1</source>
         <translation>无法连接：%1</translation>
+    </message>
+    <message>
+        <source>After each edit of the open session, its autosave is written this long after it (1 s, the default: half a second after it), so that a crash loses no edit. Off: only Save keeps the edits.</source>
+        <translation>每次编辑打开的会话后，在此时长后写入自动保存（默认 1 s：编辑后半秒），以免崩溃丢失任何编辑。关闭：仅“保存”会保留编辑。</translation>
     </message>
 </context>
 <context>
@@ -1644,16 +1764,20 @@ Replace them?</source>
         <source>Records: connecting to %1...</source>
         <translation>记录：正在连接到 %1...</translation>
     </message>
+    <message>
+        <source>the session was not saved; save it to attach the values on screen</source>
+        <translation>会话尚未保存；请保存以关联屏幕上的数值</translation>
+    </message>
+    <message>
+        <source>the session has no measurements yet: run its pipeline (Pipeline &gt; Run) and save the session, then attach it</source>
+        <translation>会话尚无测量结果：请运行其流程（流程 &gt; 运行）并保存会话，然后再关联</translation>
+    </message>
 </context>
 <context>
     <name>pedis::app::ReportController</name>
     <message>
         <source>The report has no follow-up plot: %1</source>
         <translation>报告中没有随访图：%1</translation>
-    </message>
-    <message>
-        <source>Open or save a session first: the report is of a visit&apos;s session.</source>
-        <translation>请先打开或保存会话：报告针对一次就诊的会话。</translation>
     </message>
     <message>
         <source>Report printed to %1</source>
@@ -1682,6 +1806,22 @@ Replace them?</source>
     <message>
         <source>Print report</source>
         <translation>打印报告</translation>
+    </message>
+    <message>
+        <source>(the review on screen; it is not saved as a session)</source>
+        <translation>（屏幕上的审阅；未保存为会话）</translation>
+    </message>
+    <message>
+        <source>(the review on screen, with its unsaved changes; the session&apos;s files are unchanged until you save)</source>
+        <translation>（屏幕上的审阅，含未保存的更改；保存前会话文件保持不变）</translation>
+    </message>
+    <message>
+        <source>Nothing to report yet: open a session or a mesh and run its pipeline (Pipeline &gt; Run).</source>
+        <translation>尚无可报告内容：请打开会话或网格并运行其流程（流程 &gt; 运行）。</translation>
+    </message>
+    <message>
+        <source>The session has no results yet: run its pipeline (Pipeline &gt; Run), then make the report.</source>
+        <translation>会话尚无结果：请运行其流程（流程 &gt; 运行），然后生成报告。</translation>
     </message>
 </context>
 <context>
@@ -1773,6 +1913,22 @@ Replace the session in this folder? This cannot be undone.</source>
     <message>
         <source>The saved landmarks were not read: %1</source>
         <translation>未读取已保存的标志点：%1</translation>
+    </message>
+    <message>
+        <source>Save changes?</source>
+        <translation>保存更改吗？</translation>
+    </message>
+    <message>
+        <source>The session in %1 has changes that are not saved. Discard loses them.</source>
+        <translation>%1 中的会话有未保存的更改。放弃将丢失这些更改。</translation>
+    </message>
+    <message>
+        <source>The review on screen was never saved. Discard loses it.</source>
+        <translation>屏幕上的审阅从未保存。放弃将丢失它。</translation>
+    </message>
+    <message>
+        <source>Unsaved changes discarded.</source>
+        <translation>已放弃未保存的更改。</translation>
     </message>
 </context>
 <context>
@@ -1927,6 +2083,25 @@ Replace the session in this folder? This cannot be undone.</source>
     <message>
         <source>The saved wound review was not read: %1</source>
         <translation>未能读取已保存的伤口审阅：%1</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::calibration::CalibrationRun</name>
+    <message>
+        <source>no line-grid pattern description was given</source>
+        <translation>未提供线网格图案的描述</translation>
+    </message>
+    <message>
+        <source>The calibration is still running; wait for it to finish.</source>
+        <translation>标定仍在进行；请等待其完成。</translation>
+    </message>
+    <message>
+        <source>%1 is not calibrated; retry this camera before saving.</source>
+        <translation>%1 尚未标定；保存前请重试此相机。</translation>
+    </message>
+    <message>
+        <source>cannot create the folder %1; check the path and your rights</source>
+        <translation>无法创建文件夹 %1；请检查路径和权限</translation>
     </message>
 </context>
 <context>
@@ -2171,12 +2346,136 @@ Replace the session in this folder? This cannot be undone.</source>
         <source>Split into feet: the %1 foot has only %2 points (at least %3 needed); check the clouds and their units.</source>
         <translation>分脚：%1脚只有 %2 个点（至少需要 %3 个）；请检查点云及其单位。</translation>
     </message>
+    <message>
+        <source>%1: no floor found (%2); the view keeps its nominal pose</source>
+        <translation>%1：未找到地面（%2）；该视图保留其标称位姿</translation>
+    </message>
+    <message>
+        <source>Split into feet: no floor found in any view within %1 mm and %2 degrees of the nominal floor y = 0; for clouds without a floor set register.floor=nominal (the floor is then y = 0 as given).</source>
+        <translation>分离双脚：在任何视图中距标称地面 y = 0 的 %1 mm 和 %2 度范围内均未找到地面；对于没有地面的点云，请设置 register.floor=nominal（此时地面为给定的 y = 0）。</translation>
+    </message>
+    <message>
+        <source>nominal (y = 0 as given)</source>
+        <translation>标称（给定的 y = 0）</translation>
+    </message>
+    <message>
+        <source>no points to match</source>
+        <translation>没有可匹配的点</translation>
+    </message>
+    <message>
+        <source>too few points for features at a %1 mm leaf (view %2, model %3)</source>
+        <translation>在 %1 mm 网格下特征点过少（视图 %2，模型 %3）</translation>
+    </message>
+    <message>
+        <source>no feature match puts %1 % of the view within %2 mm of the model</source>
+        <translation>没有特征匹配能使视图的 %1 % 位于模型 %2 mm 以内</translation>
+    </message>
+    <message>
+        <source>the best feature match moves the view by %1 mm and %2 degrees, beyond the bounds (%3 mm, %4 degrees)</source>
+        <translation>最佳特征匹配将视图移动 %1 mm 和 %2 度，超出界限（%3 mm，%4 度）</translation>
+    </message>
+    <message>
+        <source>%1 points within %2 mm of y = 0, at least %3 needed</source>
+        <translation>距 y = 0 在 %2 mm 以内的点有 %1 个，至少需要 %3 个</translation>
+    </message>
+    <message>
+        <source>no plane with %1 points within %2 mm (best: %3)</source>
+        <translation>没有在 %2 mm 内含 %1 个点的平面（最佳：%3）</translation>
+    </message>
+    <message>
+        <source>degenerate plane</source>
+        <translation>退化平面</translation>
+    </message>
+    <message>
+        <source>the best plane (tilt %1 deg, height %2 mm) is outside the tolerance</source>
+        <translation>最佳平面（倾斜 %1 度，高度 %2 mm）超出容差</translation>
+    </message>
+    <message>
+        <source>the best plane covers %1 cm2, at least %2 cm2 needed (no floor in view?)</source>
+        <translation>最佳平面覆盖 %1 cm2，至少需要 %2 cm2（视图中没有地面？）</translation>
+    </message>
+    <message>
+        <source>no view has a floor</source>
+        <translation>没有视图包含地面</translation>
+    </message>
+    <message>
+        <source>Split into feet: no foot found on the platform (%1 points above it; %2); ask the subject to stand on the floor in view of the cameras, and check the clouds&apos; units.</source>
+        <translation>分离双脚：平台上未找到脚（其上方 %1 个点；%2）；请让受试者站在相机视野内的地面上，并检查点云的单位。</translation>
+    </message>
+    <message>
+        <source>none below the ankle cut</source>
+        <translation>踝部裁切以下没有</translation>
+    </message>
+    <message>
+        <source>the feet touch at one place (%1 mm at the sole); split by their legs</source>
+        <translation>双脚在一处接触（足底处 %1 mm）；按腿部分开</translation>
+    </message>
+    <message>
+        <source>Split into feet: the feet touch - one cluster on the floor is %1 x %2 mm, too wide for one foot (breadth over length above %3)%4; ask the subject to stand with the feet apart (at least %5 mm between them).</source>
+        <translation>分离双脚：双脚相互接触——地面上的一个点簇为 %1 x %2 mm，对一只脚来说过宽（宽长比高于 %3）%4；请让受试者分开双脚（两脚间至少 %5 mm）。</translation>
+    </message>
+    <message>
+        <source>, in contact along %1 mm</source>
+        <translation>，接触长度 %1 mm</translation>
+    </message>
+    <message>
+        <source>%1 clusters, %2 standing on the floor, none with a sole outline %3-%4 mm long</source>
+        <translation>%1 个点簇，%2 个站在地面上，没有足底轮廓长度为 %3-%4 mm 的</translation>
+    </message>
+    <message>
+        <source>Split into feet: only one foot found - the %1 foot is missing (one cluster standing on the floor, %2 mm long, taken for the %3 foot); ask the subject to stand with both feet on the platform, the left foot on the +X half, or set register.feet=left or right for clouds of one foot.</source>
+        <translation>分离双脚：仅找到一只脚——缺少%1脚（地面上一个长 %2 mm 的点簇被视为%3脚）；请让受试者双脚站在平台上、左脚位于 +X 半边，或对单脚点云设置 register.feet=left 或 right。</translation>
+    </message>
+    <message>
+        <source>given (feet=%1); anatomy: %2</source>
+        <translation>已指定（feet=%1）；解剖：%2</translation>
+    </message>
+    <message>
+        <source>the %1 foot&apos;s anatomy (%2) suggests the other side; kept as given (feet=%1)</source>
+        <translation>%1脚的解剖特征（%2）提示为另一侧；按指定保留（feet=%1）</translation>
+    </message>
+    <message>
+        <source>rig convention: the left foot is the one on +X</source>
+        <translation>设备约定：左脚位于 +X 侧</translation>
+    </message>
+    <message>
+        <source>anatomy (%1), pair %2</source>
+        <translation>解剖（%1），成对 %2</translation>
+    </message>
+    <message>
+        <source>both feet&apos;s anatomy points to the same side; the pair decided</source>
+        <translation>双脚的解剖特征指向同一侧；由成对关系决定</translation>
+    </message>
 </context>
 <context>
     <name>pedis::reconstruction::FeetClouds</name>
     <message>
         <source>left foot %1 points, right foot %2 points, ICP rms up to %3 mm</source>
         <translation>左足 %1 个点，右足 %2 个点，ICP 均方根误差最大 %3 mm</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>左</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>右</translation>
+    </message>
+    <message>
+        <source>; views refused (not merged): %1</source>
+        <translation>；被拒绝的视图（未合并）：%1</translation>
+    </message>
+    <message>
+        <source>; floor fitted in %1 of %2 views (tilt up to %3 deg, height up to %4 mm)</source>
+        <translation>；在 %2 个视图中的 %1 个拟合了地面（倾斜至多 %3 度，高度至多 %4 mm）</translation>
+    </message>
+    <message>
+        <source>; floor y = 0 as given</source>
+        <translation>；地面为给定的 y = 0</translation>
+    </message>
+    <message>
+        <source>; %1 foot by %2 (confidence %3)</source>
+        <translation>；%1脚依据 %2（置信度 %3）</translation>
     </message>
 </context>
 <context>
@@ -2192,6 +2491,38 @@ Replace the session in this folder? This cannot be undone.</source>
     <message>
         <source>mls_radius_mm must be at least twice output_voxel_mm</source>
         <translation>mls_radius_mm 必须至少为 output_voxel_mm 的两倍</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::simulation::SimulatedColourSource</name>
+    <message>
+        <source>Simulated colour rig (5 cameras, %1 x %2, blue booth)</source>
+        <translation>模拟彩色采集装置（5 台相机，%1 x %2，蓝色拍摄舱）</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::simulation::SimulatedLineGridSource</name>
+    <message>
+        <source>Simulated colour rig (5 cameras) facing the line-grid pattern</source>
+        <translation>模拟彩色装置（5 台相机）对准线网格图案</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::simulation::SimulatedRgbdSource</name>
+    <message>
+        <source>Simulated RGB-D rig (4 x SR300, 640 x 480, 30 fps per camera)</source>
+        <translation>模拟 RGB-D 采集装置（4 x SR300，640 x 480，每台相机 30 fps）</translation>
+    </message>
+</context>
+<context>
+    <name>pedis::simulation::SimulatedWoundCamera</name>
+    <message>
+        <source>Simulated wound camera (leg with an ulcer and a marker)</source>
+        <translation>模拟伤口相机（带溃疡和标记的腿部）</translation>
+    </message>
+    <message>
+        <source>Simulated wound camera (printed chessboard)</source>
+        <translation>模拟伤口相机（打印的棋盘格）</translation>
     </message>
 </context>
 <context>
@@ -3167,25 +3498,6 @@ Replace the session in this folder? This cannot be undone.</source>
     <message>
         <source>3D: boundary</source>
         <translation>3D：边界</translation>
-    </message>
-</context>
-<context>
-    <name>pedis::calibration::CalibrationRun</name>
-    <message>
-        <source>no line-grid pattern description was given</source>
-        <translation>未提供线网格图案的描述</translation>
-    </message>
-    <message>
-        <source>The calibration is still running; wait for it to finish.</source>
-        <translation>标定仍在进行；请等待其完成。</translation>
-    </message>
-    <message>
-        <source>%1 is not calibrated; retry this camera before saving.</source>
-        <translation>%1 尚未标定；保存前请重试此相机。</translation>
-    </message>
-    <message>
-        <source>cannot create the folder %1; check the path and your rights</source>
-        <translation>无法创建文件夹 %1；请检查路径和权限</translation>
     </message>
 </context>
 </TS>
