@@ -431,7 +431,7 @@ int cmdReconstruct(const QStringList& args) {
         pipeline.addStage(workflows::ids::kClouds, workflows::createStage("io.load_clouds"));
         pipeline.setOptions(workflows::ids::kClouds, {{"files", views.join(';')}, {"units", units}});
         pipeline.addStage(workflows::ids::kRegister, workflows::createStage("reconstruction.register_feet"), {{"clouds", "clouds"}});
-        pipeline.setOptions(workflows::ids::kRegister, {{"feet", feet}, {"global", true}, {"side_by", "anatomy"}});  // rough poses, no rig convention (#19)
+        pipeline.setOptions(workflows::ids::kRegister, {{"feet", feet}, {"global", true}, {"side_by", "anatomy"}, {"floor", "fit"}});  // rough poses, no rig convention, the floor in the data (#19)
         workflows::addFootBranches(pipeline, feet == "both" ? QStringList{"left", "right"} : QStringList{feet});
     });
 }

@@ -109,6 +109,14 @@ geometry::CameraClouds loadClouds(const LoadCloudsOptions& o) {
     }
     if (out.clouds.empty())
         throw Error(QStringLiteral("no cloud files given; name one PLY or PCD file per view"));
+    // A capture of a foot holds thousands of points: a handful is a broken export, and too few
+    // to tell the units from.
+    constexpr std::size_t kMinPoints = 100;
+    if (total < kMinPoints)
+        throw Error(QStringLiteral("the clouds (%1 files) hold only %2 finite points in all; a foot scan "
+                                   "has thousands: check that the files are complete")
+                        .arg(out.clouds.size())
+                        .arg(total));
     std::vector<const std::vector<Eigen::Vector3f>*> sets;
     for (const auto& c : out.clouds) sets.push_back(&c.points_mm);
     const InputUnits units = resolveUnits(o.units, o.units == QLatin1String("auto") ? robustExtent(sets) : 0.0,

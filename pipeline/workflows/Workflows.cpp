@@ -64,7 +64,7 @@ void buildWorkflow(const QString& pipelineId, core::Pipeline& pipeline) {
         pipeline.addStage(id(ids::kClouds), createStage("io.load_clouds"));
         pipeline.addStage(id(ids::kRegister), createStage("reconstruction.register_feet"), {{"clouds", id(ids::kClouds)}});
         // Another rig: rough poses, no rig convention for the sides (issue 19).
-        pipeline.setOptions(id(ids::kRegister), {{"global", true}, {"side_by", "anatomy"}});
+        pipeline.setOptions(id(ids::kRegister), {{"global", true}, {"side_by", "anatomy"}, {"floor", "fit"}});
         addFootBranches(pipeline, ids::feet());
         return;
     }

@@ -283,8 +283,8 @@ private slots:
         QTest::newRow("cloud of 1 point") << recon({"--cloud", "@T/one.ply"}) << 1 << "point|foot" << "";
         QTest::newRow("cloud of 3 points") << recon({"--cloud", "@T/three.ply"}) << 1 << "point|foot" << "";
         QTest::newRow("cloud in metres read as mm") << recon({"--units", "mm", "--cloud", "@T/metres.ply"}) << 1 << "no foot|units|points" << "";
-        QTest::newRow("single sparse foot, --foot left") << recon({"--foot", "left", "--cloud", "@T/sparse_left.ply"}) << 1
-                                                          << "kept none.*left foot|sparse|isolated|outlier" << "'feet' option leaves it out";
+        QTest::newRow("single sparse foot, --foot left") << recon({"--foot", "left", "--set", "register.floor=nominal", "--cloud", "@T/sparse_left.ply"}) << 1
+                                                          << "kept none.*left foot|sparse|isolated|outlier|only 1 of its 1 views" << "'feet' option leaves it out";
         // Poses.
         QTest::newRow("pose with NaN") << recon({"--cloud", "@T/sparse_left.ply,@T/pose_nan.txt"}) << 1 << "pose_nan\\.txt.*not a finite" << "depth";
         QTest::newRow("pose with inf (--pose)") << recon({"--cloud", "@T/sparse_left.ply", "--pose", "@T/pose_inf.txt"}) << 1 << "pose_inf\\.txt.*not a finite" << "";

@@ -91,7 +91,7 @@ class TestQualityCli : public QObject {
     }
 
     void normalPairIsOk() {
-        QStringList args{"reconstruct", "--units", "mm", "--json", "--out", tmp_.filePath("normal")};
+        QStringList args{"reconstruct", "--units", "mm", "--set", "register.floor=nominal", "--json", "--out", tmp_.filePath("normal")};
         args << writeViews(feet_, tmp_.filePath("normal_views"));
         const Run r = cli(args);
         QVERIFY2(r.code == 0, qPrintable(r.err));
@@ -109,7 +109,7 @@ class TestQualityCli : public QObject {
     void oneFootScaledRaisesLengthAsymmetry() {
         measurement::FootPair scaled = feet_;
         scaleFoot(scaled.left, 1.05f);  // 260 -> 273 mm
-        QStringList args{"reconstruct", "--units", "mm", "--json", "--out", tmp_.filePath("scaled")};
+        QStringList args{"reconstruct", "--units", "mm", "--set", "register.floor=nominal", "--json", "--out", tmp_.filePath("scaled")};
         args << writeViews(scaled, tmp_.filePath("scaled_views"));
         const Run r = cli(args);
         // Flagged, still written.

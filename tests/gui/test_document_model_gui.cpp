@@ -119,7 +119,8 @@ QString pdfText(const QString& pdf) {
     QProcess text;
     text.start("pdftotext", {pdf, "-"});
     text.waitForFinished(60000);
-    return QString::fromUtf8(text.readAllStandardOutput()).simplified();
+    // NFKC: the PDF's ligatures (U+FB00 "ff", U+FB01 "fi") as plain letters.
+    return QString::fromUtf8(text.readAllStandardOutput()).normalized(QString::NormalizationForm_KC).simplified();
 }
 
 /// The CSV export's row of `side`/`key`, split at commas (the names hold none).

@@ -13,6 +13,7 @@
 #include <QStyle>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QScrollArea>
 #include <QtTest>
 
 #include "FollowUpChart.h"
@@ -117,6 +118,8 @@ class TestRecordsViewGui : public QObject {
         QTest::addColumn<QString>("language");
         for (const char* l : {"en", "fr", "it", "zh_CN"}) QTest::newRow(l) << QString(l);
     }
+    void cleanup() { app::installTranslations("en"); }  // also after a failed row
+
     void followUpHeadersReadable() {
         QFETCH(QString, language);
         app::installTranslations(language);
@@ -128,8 +131,12 @@ class TestRecordsViewGui : public QObject {
         QCOMPARE(page->connectTo(records::ConnectionSettings::sqlite(db_)), QString());
         QVERIFY(page->selectPatient("MRN-1001"));
         auto* dock = w.findChild<QDockWidget*>("recordsDock");
+        dock->show();  // a tab beside the measurement tables, not shown at first start
         dock->raise();
         page->setMetric("wound_area_mm2");
+        // The page scrolls inside its dock (it must fit a 1366x768 screen): scroll to the table.
+        for (QWidget* p = page->seriesTable()->parentWidget(); p; p = p->parentWidget())
+            if (auto* area = qobject_cast<QScrollArea*>(p)) area->ensureWidgetVisible(page->seriesTable());
         QTRY_VERIFY(!page->seriesTable()->visibleRegion().isEmpty());
         QTest::qWait(50);  // the header's layout
         const QStringList cut = cutHeaders(page->seriesTable());

@@ -146,10 +146,11 @@ private slots:
     void cloudNamesWithCommasAndTheViewLimit() {
         const QString dir = tmp_.filePath("clouds");
         QVERIFY(QDir().mkpath(dir));
-        writeFileAtomically(dir + "/a,b.ply", asciiCloud(50));
-        writeFileAtomically(dir + "/plain.ply", asciiCloud(50));
+        writeFileAtomically(dir + "/a,b.ply", asciiCloud(120));
+        writeFileAtomically(dir + "/plain.ply", asciiCloud(120));
         writeFileAtomically(dir + "/shift.txt", "1 0 0 100\n0 1 0 0\n0 0 1 0\n0 0 0 1\n");
         io::LoadCloudsOptions o;
+        o.units = QStringLiteral("mm");  // a small test cloud: its extent tells no units
         // An existing name with a comma, unescaped and escaped; the escaped one with a pose.
         o.files = dir + "/a,b.ply";
         QCOMPARE(io::loadClouds(o).cameras, std::vector<QString>{"a,b"});

@@ -230,6 +230,7 @@ private slots:
         const double measuredGap = gapOf(s.left, s.right);
         QVERIFY2(std::abs(measuredGap - gap) < 1.5, qPrintable(QString::number(measuredGap)));
         SplitFeetOptions o;
+        o.floorMode = QStringLiteral("fit");  // the scenes have a floor
         o.sideBy = sideBy;
         o.effectiveArea_mm = 640;  // rig mode: the splayed stance inside the area
         const SplitFeet split = splitFeet(camerasOf(s), o);
@@ -290,6 +291,7 @@ private slots:
         // Heels 1 mm apart, toes out: one cluster; the legs split it.
         const Scene s = makeScene(local_, L_, -25, 30, 1, Eigen::Vector3f(30, 0, 0));
         SplitFeetOptions o;
+        o.floorMode = QStringLiteral("fit");  // the scenes have a floor
         o.sideBy = QStringLiteral("anatomy");
         const SplitFeet split = splitFeet(camerasOf(s), o);
         QCOMPARE(int(split.subject.feet.size()), 2);
@@ -328,10 +330,15 @@ private slots:
         const Eigen::Isometry3f L = levelling(f);
         for (const Eigen::Vector3f& q : {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(250, 0, -250), Eigen::Vector3f(-250, 0, 100)})
             QVERIFY(std::abs((L * (T * q)).y()) < 0.2);  // the true floor lands on y = 0
-        // Out of the tolerance (2 degrees allowed, or 80 mm up): not found, with a reason.
+        // Out of the tolerance (a floor tilted 12 degrees with 2 allowed, or 80 mm up): not found,
+        // with a reason. (A floor only a little steeper than allowed still holds a strip of
+        // inliers at the allowed tilt, wide enough to count as floor.)
         SubjectOptions narrow;
         narrow.floorMaxTilt_deg = 2;
-        QVERIFY(!fitFloor(pts, narrow).found && !fitFloor(pts, narrow).note.isEmpty());
+        std::vector<Eigen::Vector3f> steep;
+        const Eigen::AngleAxisf tilt12(12 * float(M_PI) / 180, Eigen::Vector3f::UnitX());
+        for (const auto& p : pts) steep.push_back(tilt12 * p);
+        QVERIFY(!fitFloor(steep, narrow).found && !fitFloor(steep, narrow).note.isEmpty());
         std::vector<Eigen::Vector3f> high;
         for (const auto& p : pts) high.push_back(p + Eigen::Vector3f(0, 80, 0));
         QVERIFY(!fitFloor(high, SubjectOptions{}).found);
@@ -340,6 +347,7 @@ private slots:
     void viewWithoutFloorKeepsItsPose() {
         const Scene s = makeScene(local_, L_, -25, 30, 60, Eigen::Vector3f(0, 0, 0));
         SplitFeetOptions o;
+        o.floorMode = QStringLiteral("fit");  // the scenes have a floor
         o.sideBy = QStringLiteral("anatomy");
         const SplitFeet split = splitFeet(camerasOf(s, false, 2), o);
         QVERIFY(!split.subject.floors[2].found);
@@ -350,6 +358,7 @@ private slots:
 
     void refusals() {
         SplitFeetOptions o;
+        o.floorMode = QStringLiteral("fit");  // the scenes have a floor
         o.sideBy = QStringLiteral("anatomy");
         // One foot.
         QString m = refusal(camerasOf(makeScene(local_, L_, -25, 30, 60, Eigen::Vector3f::Zero(), false, true)), o);
@@ -364,6 +373,7 @@ private slots:
         m = refusal(touching, o);
         QVERIFY2(m.contains("touch"), qPrintable(m));
         SplitFeetOptions rig;
+        rig.floorMode = QStringLiteral("fit");
         m = refusal(touching, rig);
         QVERIFY2(m.contains("touch"), qPrintable(m));
         // No floor in fit mode: the message names the option.
@@ -374,6 +384,7 @@ private slots:
     void deterministic() {
         const geometry::CameraClouds cc = camerasOf(makeScene(local_, L_, -25, 30, 60, Eigen::Vector3f(40, 0, 0)));
         SplitFeetOptions o;
+        o.floorMode = QStringLiteral("fit");  // the scenes have a floor
         o.sideBy = QStringLiteral("anatomy");
         const SplitFeet a = splitFeet(cc, o), b = splitFeet(cc, o);
         for (std::size_t v = 0; v < a.left.size(); ++v) {

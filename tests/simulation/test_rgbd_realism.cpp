@@ -324,8 +324,8 @@ private slots:
                     const double expected = 6 * std::exp(-h / 15);
                     worst = std::max(worst, std::abs(offset - expected));
                     if (h < 20) ++low, lowSum += offset, lowExpected += expected;
-                    if (h > 80) {
-                        QVERIFY2(std::abs(offset) <= 0.5 + 1e-3, qPrintable(QString::number(offset)));
+                    if (h > 80) {  // what is left of the multipath there is under 0.03 mm
+                        QVERIFY2(std::abs(offset) <= 0.5 + expected + 1e-3, qPrintable(QString::number(offset)));
                         ++high;
                     }
                 }

@@ -229,7 +229,7 @@ class TestWoundNet : public QObject {
             QFAIL("a missing file was accepted");
         } catch (const Error& e) {
             QVERIFY2(
-                e.message().contains("does not exist") && e.message().contains("train_unet.py"),
+                e.message().contains("does not exist") && e.message().contains("train_segmenter.py"),
                 qPrintable(e.message()));
         }
         const QString junk = tmp_.filePath("junk.onnx");

@@ -28,28 +28,31 @@ struct SplitFeetOptions : SubjectOptions {
     /// the largest is that foot (clouds of one foot from another rig); no mid-line check.
     QString feet = QStringLiteral("both");
 
-    static void describe(core::OptionBinder<SplitFeetOptions>& b) {
-        b.choice("feet", &SplitFeetOptions::feet,
+    /// The split's options, for SplitFeetOptions::describe and RegisterFeetOptions::describe.
+    template <class O>
+    static void describeSplit(core::OptionBinder<O>& b) {
+        b.choice("feet", &O::feet,
                  {QStringLiteral("both"), QStringLiteral("left"), QStringLiteral("right")},
                  "both: the two feet standing on the floor (side_by tells them apart); left or "
                  "right: the clouds hold that foot only (e.g. from another rig)");
-        b.real("min_height_mm", &SplitFeetOptions::minHeight_mm, "mm", -50, 50,
+        b.real("min_height_mm", &O::minHeight_mm, "mm", -50, 50,
                "Points below this height are the platform or its reflection and are dropped");
-        b.real("effective_area_mm", &SplitFeetOptions::effectiveArea_mm, "mm", 100, 1000,
+        b.real("effective_area_mm", &O::effectiveArea_mm, "mm", 100, 1000,
                "Side of the platform's square effective area (RGB-D document: 360 mm; side_by=rig)");
-        b.real("area_margin_mm", &SplitFeetOptions::areaMargin_mm, "mm", 0, 500,
+        b.real("area_margin_mm", &O::areaMargin_mm, "mm", 0, 500,
                "Points farther than this outside the effective area are background and dropped");
-        b.real("mid_gap_mm", &SplitFeetOptions::midGap_mm, "mm", 0, 100,
+        b.real("mid_gap_mm", &O::midGap_mm, "mm", 0, 100,
                "Width of the band around the mid-plane x = 0 that must be free (feet apart; side_by=rig)");
-        b.real("max_mid_fraction", &SplitFeetOptions::maxMidFraction, "", 0, 1,
+        b.real("max_mid_fraction", &O::maxMidFraction, "", 0, 1,
                "Fraction of the points tolerated in the mid-plane band before the feet count as touching");
-        b.real("max_outside_fraction", &SplitFeetOptions::maxOutsideFraction, "", 0, 1,
+        b.real("max_outside_fraction", &O::maxOutsideFraction, "", 0, 1,
                "Fraction of a foot's points tolerated in the margin outside the effective area");
-        b.integer("min_foot_points", &SplitFeetOptions::minFootPoints, "points", 1, 10000000,
+        b.integer("min_foot_points", &O::minFootPoints, "points", 1, 10000000,
                   "Fewest points a foot needs (fewer: the foot is missing)");
         // Floor and subject (issue 19 part 2, SubjectSegmentation.h).
         SubjectOptions::describeSubject(b);
     }
+    static void describe(core::OptionBinder<SplitFeetOptions>& b) { describeSplit(b); }
 };
 
 /// The views of each foot (same order as the input cameras; a view may be empty).
@@ -99,26 +102,7 @@ struct RegisterFeetOptions : SplitFeetOptions {
     int minViews = 3;                ///< fewer fitting views of a foot: error
 
     static void describe(core::OptionBinder<RegisterFeetOptions>& b) {
-        b.choice("feet", &RegisterFeetOptions::feet,
-                 {QStringLiteral("both"), QStringLiteral("left"), QStringLiteral("right")},
-                 "both: the two feet standing on the floor (side_by tells them apart); left or "
-                 "right: the clouds hold that foot only (e.g. from another rig)");
-        b.real("min_height_mm", &RegisterFeetOptions::minHeight_mm, "mm", -50, 50,
-               "Points below this height are the platform or its reflection and are dropped");
-        b.real("effective_area_mm", &RegisterFeetOptions::effectiveArea_mm, "mm", 100, 1000,
-               "Side of the platform's square effective area (RGB-D document: 360 mm; side_by=rig)");
-        b.real("area_margin_mm", &RegisterFeetOptions::areaMargin_mm, "mm", 0, 500,
-               "Points farther than this outside the effective area are background and dropped");
-        b.real("mid_gap_mm", &RegisterFeetOptions::midGap_mm, "mm", 0, 100,
-               "Width of the band around the mid-plane x = 0 that must be free (feet apart; side_by=rig)");
-        b.real("max_mid_fraction", &RegisterFeetOptions::maxMidFraction, "", 0, 1,
-               "Fraction of the points tolerated in the mid-plane band before the feet count as touching");
-        b.real("max_outside_fraction", &RegisterFeetOptions::maxOutsideFraction, "", 0, 1,
-               "Fraction of a foot's points tolerated in the margin outside the effective area");
-        b.integer("min_foot_points", &RegisterFeetOptions::minFootPoints, "points", 1, 10000000,
-                  "Fewest points a foot needs (fewer: the foot is missing)");
-        // Floor and subject (issue 19 part 2, SubjectSegmentation.h).
-        SubjectOptions::describeSubject(b);
+        describeSplit(b);
         b.integer("reference_camera", &RegisterFeetOptions::referenceCamera, "", 1, 16,
                   "Camera number whose view anchors each foot; the other views are aligned to it");
         b.real("voxel_mm", &RegisterFeetOptions::voxel_mm, "mm", 0.2, 20,

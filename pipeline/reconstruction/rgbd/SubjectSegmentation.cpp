@@ -452,7 +452,9 @@ void segmentFeet(const std::vector<geometry::PointCloud>& views, const QString& 
         if (!sh.hasOutline || sh.lowest_mm > o.standing_mm) continue;  // not on the floor
         ++standing;
         if (sh.length_mm < o.minFootLength_mm) continue;               // a small object
-        const bool wide = sh.breadth_mm > o.maxBreadthRatio * sh.length_mm;
+        // Too wide for one foot: two feet touching. Not with feet=left|right (one foot): the
+        // views of one foot on rough poses, before registration, make it look wider.
+        const bool wide = feet == QLatin1String("both") && sh.breadth_mm > o.maxBreadthRatio * sh.length_mm;
         if (wide || sh.length_mm > o.maxFootLength_mm) {
             // Two feet in one cluster when it is bigger than any foot found so far.
             if (!foot.empty() || split) continue;  // a large object next to the feet

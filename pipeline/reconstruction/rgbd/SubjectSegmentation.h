@@ -62,7 +62,10 @@ namespace pedis::reconstruction {
 
 /// Options of the floor and subject steps (issue 19 part 2); SplitFeetOptions derives from it.
 struct SubjectOptions {
-    QString floorMode = QStringLiteral("fit");  ///< key "floor": "fit": RANSAC per view; "nominal": y = 0 as given
+    /// key "floor": "fit": RANSAC per view; "nominal": y = 0 as given. Nominal by default (clouds
+    /// of our rig have no floor: the IR mask removes the platform); the "clouds" workflow and
+    /// `pedis-cli reconstruct` (another rig's captures, floor included) set fit.
+    QString floorMode = QStringLiteral("nominal");
     double floorSearch_mm = 60;       ///< floor searched within this of the nominal y = 0
     double floorMaxTilt_deg = 15;     ///< and tilted at most this from the nominal floor
     double floorDistance_mm = 3;      ///< RANSAC inlier distance
