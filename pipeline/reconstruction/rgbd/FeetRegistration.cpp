@@ -547,7 +547,11 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
         for (auto& f : out.subject.floors) f.note = tr("nominal (y = 0 as given)");
     }
 
-    // Levelled points above the floor; the rig's effective area keeps its background out.
+    // Levelled points above the floor (a fitted floor: above three times its noise, at least
+    // min_height_mm); the rig's effective area keeps its background out.
+    std::vector<double> floorCut_mm(n, o.minHeight_mm);
+    for (std::size_t c = 0; c < n; ++c)
+        if (out.subject.floors[c].found) floorCut_mm[c] = std::max(o.minHeight_mm, 3 * out.subject.floors[c].noise_mm);
     const double half = o.effectiveArea_mm / 2, outer = half + o.areaMargin_mm;
     std::vector<geometry::PointCloud> level(n);
     std::size_t kept = 0;
@@ -556,7 +560,7 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
         const bool colours = cloud.colors.size() == cloud.size();
         for (std::size_t i = 0; i < cloud.size(); ++i) {
             const Eigen::Vector3f p = T_level_world[c] * cloud.points_mm[i];
-            if (p.y() < o.minHeight_mm) { ++out.droppedBelow; continue; }
+            if (p.y() < floorCut_mm[c]) { ++out.droppedBelow; continue; }
             if (rig && (std::abs(p.x()) > outer || std::abs(p.z()) > outer)) { ++out.droppedOutside; continue; }
             ++kept;
             level[c].points_mm.push_back(p);

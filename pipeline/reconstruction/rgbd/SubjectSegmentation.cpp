@@ -225,6 +225,22 @@ FloorPlane fitFloor(const std::vector<Eigen::Vector3f>& points_world_mm, const S
                      .arg(area_cm2).arg(o.floorMinArea_cm2);
         return f;
     }
+    // The depth noise on the floor (a D435 at 0.6 m: about 4 mm): the floor points are cut at
+    // three times it, so that the noisy floor does not join the feet and the background.
+    std::vector<double> r;
+    r.reserve(band->size());
+    for (const auto& q : *band) {
+        const double e = n.dot(Eigen::Vector3d(q.x, q.y, q.z)) + d;
+        if (std::abs(e) < 4 * o.floorDistance_mm + 10) r.push_back(e);
+    }
+    if (!r.empty()) {
+        auto mid = r.begin() + std::ptrdiff_t(r.size() / 2);
+        std::nth_element(r.begin(), mid, r.end());
+        const double median = *mid;
+        for (auto& e : r) e = std::abs(e - median);
+        std::nth_element(r.begin(), mid, r.end());
+        f.noise_mm = 1.4826 * *mid;
+    }
     f.found = true;
     return f;
 }
@@ -452,6 +468,8 @@ void segmentFeet(const std::vector<geometry::PointCloud>& views, const QString& 
         if (!sh.hasOutline || sh.lowest_mm > o.standing_mm) continue;  // not on the floor
         ++standing;
         if (sh.length_mm < o.minFootLength_mm) continue;               // a small object
+        // Longer than two feet end to end: background (a wall, furniture), not touching feet.
+        if (sh.length_mm > 2 * o.maxFootLength_mm) continue;
         // Too wide for one foot: two feet touching. Not with feet=left|right (one foot): the
         // views of one foot on rough poses, before registration, make it look wider.
         const bool wide = feet == QLatin1String("both") && sh.breadth_mm > o.maxBreadthRatio * sh.length_mm;

@@ -142,6 +142,7 @@ struct FloorPlane {
     double tilt_deg = 0;     ///< angle between n and +Y
     double height_mm = 0;    ///< the plane's y at x = z = 0
     std::size_t inliers = 0;
+    double noise_mm = 0;     ///< robust SD (1.4826 MAD) of the floor points about the plane
     QString note;            ///< why not found (empty when found)
 };
 
