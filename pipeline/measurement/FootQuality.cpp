@@ -14,6 +14,17 @@ namespace pedis::measurement {
 
 namespace {
 
+/// A warning flag with its figures; the caller adds the message.
+QualityFlag flagOf(const char* code, const QString& foot, const QString& quantity, double value, double limit) {
+    QualityFlag f;
+    f.code = QString::fromLatin1(code);
+    f.foot = foot;
+    f.quantity = quantity;
+    f.value = value;
+    f.limit = limit;
+    return f;
+}
+
 QString sideWord(const QString& foot) {
     return foot == QLatin1String("left")    ? QCoreApplication::translate("Stages", "left")
            : foot == QLatin1String("right") ? QCoreApplication::translate("Stages", "right")
@@ -80,12 +91,7 @@ std::optional<QualityFlag> lengthAsymmetryFlag(double leftLength_mm, double righ
     if (!(leftLength_mm > 0) || !(rightLength_mm > 0)) return std::nullopt;
     const double d = std::abs(leftLength_mm - rightLength_mm);
     if (!(d > o.maxLengthAsymmetry_mm)) return std::nullopt;
-    QualityFlag f;
-    f.code = QStringLiteral("length_asymmetry");
-    f.foot = QStringLiteral("both");
-    f.quantity = QStringLiteral("length_difference_mm");
-    f.value = d;
-    f.limit = o.maxLengthAsymmetry_mm;
+    QualityFlag f = flagOf("length_asymmetry", QStringLiteral("both"), QStringLiteral("length_difference_mm"), d, o.maxLengthAsymmetry_mm);
     f.message = QCoreApplication::translate(
                     "Stages",
                     "The left and right foot lengths differ by %1 mm (more than %2 mm): check "
@@ -114,12 +120,7 @@ QList<QualityFlag> ratioFlags(const QString& foot, const FootValues& v, const Fo
         const double ratio = r.value_mm / v.length_mm;
         const double lo = r.min * (1 - o.ratioMargin), hi = r.max * (1 + o.ratioMargin);
         if (ratio >= lo && ratio <= hi) continue;
-        QualityFlag f;
-        f.code = QStringLiteral("ratio_out_of_range");
-        f.foot = foot;
-        f.quantity = QString::fromLatin1(r.quantity);
-        f.value = ratio;
-        f.limit = ratio < lo ? lo : hi;
+        QualityFlag f = flagOf("ratio_out_of_range", foot, QString::fromLatin1(r.quantity), ratio, ratio < lo ? lo : hi);
         const QString name = footMeasurementDefinition(QString::fromLatin1(r.key)).name;
         f.message = (ratio < lo ? QCoreApplication::translate(
                                       "Stages",
@@ -146,12 +147,7 @@ QList<QualityFlag> registrationFlags(const QString& foot, const std::vector<View
         if (!worst || v.rms_mm > worst->rms_mm) worst = &v;
     }
     if (kept < o.minViews) {
-        QualityFlag f;
-        f.code = QStringLiteral("few_views");
-        f.foot = foot;
-        f.quantity = QStringLiteral("views");
-        f.value = kept;
-        f.limit = o.minViews;
+        QualityFlag f = flagOf("few_views", foot, QStringLiteral("views"), kept, o.minViews);
         f.message = QCoreApplication::translate(
                         "Stages",
                         "%1 foot: only %2 of %3 views registered (at least %4 must cover the "
@@ -163,12 +159,7 @@ QList<QualityFlag> registrationFlags(const QString& foot, const std::vector<View
         flags << f;
     }
     if (worst && worst->rms_mm > o.maxViewRms_mm) {
-        QualityFlag f;
-        f.code = QStringLiteral("high_residual");
-        f.foot = foot;
-        f.quantity = QStringLiteral("rms_mm");
-        f.value = worst->rms_mm;
-        f.limit = o.maxViewRms_mm;
+        QualityFlag f = flagOf("high_residual", foot, QStringLiteral("rms_mm"), worst->rms_mm, o.maxViewRms_mm);
         f.detail = worst->camera;
         f.message = QCoreApplication::translate(
                         "Stages",
@@ -224,12 +215,7 @@ std::optional<QualityFlag> soleFlag(const QString& foot, const geometry::Triangl
     const double fraction =
         soleCoverage_mm2(mesh, o.soleBand_mm, o.soleCell_mm) / (v.length_mm * v.width_mm);
     if (fraction >= o.minSoleFraction) return std::nullopt;
-    QualityFlag f;
-    f.code = QStringLiteral("sole_missing");
-    f.foot = foot;
-    f.quantity = QStringLiteral("sole_fraction");
-    f.value = fraction;
-    f.limit = o.minSoleFraction;
+    QualityFlag f = flagOf("sole_missing", foot, QStringLiteral("sole_fraction"), fraction, o.minSoleFraction);
     f.message = QCoreApplication::translate(
                     "Stages",
                     "%1 foot: the sole is missing (floor contact covers %2 % of length x width, "

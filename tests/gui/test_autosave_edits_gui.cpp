@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "FootReviewController.h"
+#include "FootReviewTestHelpers.h"
 #include "GuiTestMain.h"
 #include "MainWindow.h"
 #include "TestWound.h"
@@ -30,6 +31,8 @@
 #include "simulation/wound/WoundSession.h"
 
 using namespace pedis;
+using test::at;
+using test::nearestVertex;
 
 namespace {
 
@@ -67,27 +70,6 @@ bool woundMeasured(app::MainWindow& w, const QString& folder) {
     return w.woundReview()->result() && w.woundReview()->result()->seconds > 0;
 }
 
-/// The mesh vertex of `side` nearest to `p` (world mm).
-Eigen::Vector3d nearestVertex(const app::MainWindow& w, const QString& side,
-                              const Eigen::Vector3d& p) {
-    Eigen::Vector3d best = p;
-    double bestD = 1e30;
-    for (const Eigen::Vector3f& v : w.review()->mesh(side)->mesh.vertices_mm) {
-        const double d = (v.cast<double>() - p).squaredNorm();
-        if (d < bestD) {
-            bestD = d;
-            best = v.cast<double>();
-        }
-    }
-    return best;
-}
-
-/// The value at `path` (keys) in `o`; undefined when a key is missing.
-QJsonValue at(const QJsonObject& o, const QStringList& path) {
-    QJsonValue v = o;
-    for (const QString& k : path) v = v.toObject().value(k);
-    return v;
-}
 
 app::MainWindow::RecoveryPrompt answer(QStringList* asked) {
     return [asked](const QString& folder, const QString&) {

@@ -32,6 +32,7 @@
 #include <memory>
 
 #include "FootReviewController.h"
+#include "FootReviewTestHelpers.h"
 #include "GuiTestMain.h"
 #include "MainWindow.h"
 #include "MeasurementTable.h"
@@ -53,6 +54,8 @@
 #include "simulation/wound/WoundSession.h"
 
 using namespace pedis;
+using test::at;
+using test::nearestVertex;
 
 namespace {
 
@@ -130,26 +133,6 @@ QStringList csvRow(const QString& csv, const QString& side, const QString& key) 
     return {};
 }
 
-/// The mesh vertex of `side` nearest to `p` (world mm).
-Eigen::Vector3d nearestVertex(const app::MainWindow& w, const QString& side,
-                              const Eigen::Vector3d& p) {
-    Eigen::Vector3d best = p;
-    double bestD = 1e30;
-    for (const Eigen::Vector3f& v : w.review()->mesh(side)->mesh.vertices_mm) {
-        const double d = (v.cast<double>() - p).squaredNorm();
-        if (d < bestD) {
-            bestD = d;
-            best = v.cast<double>();
-        }
-    }
-    return best;
-}
-
-QJsonValue at(const QJsonObject& o, const QStringList& path) {
-    QJsonValue v = o;
-    for (const QString& k : path) v = v.toObject().value(k);
-    return v;
-}
 
 /// The window fits a 1366x768 screen: minimum size, and the status bar with Cancel inside it.
 QString fits1366x768(app::MainWindow& w) {
