@@ -680,6 +680,14 @@
         <source>none</source>
         <translation>aucune</translation>
     </message>
+    <message>
+        <source>Smoothing the left foot (MLS)</source>
+        <translation>Lissage du pied gauche (MLS)</translation>
+    </message>
+    <message>
+        <source>Smoothing the right foot (MLS)</source>
+        <translation>Lissage du pied droit (MLS)</translation>
+    </message>
 </context>
 <context>
     <name>pedis::acquisition::OpenNI2Source</name>

@@ -680,6 +680,14 @@
         <source>none</source>
         <translation>nessuna</translation>
     </message>
+    <message>
+        <source>Smoothing the left foot (MLS)</source>
+        <translation>Levigatura del piede sinistro (MLS)</translation>
+    </message>
+    <message>
+        <source>Smoothing the right foot (MLS)</source>
+        <translation>Levigatura del piede destro (MLS)</translation>
+    </message>
 </context>
 <context>
     <name>pedis::acquisition::OpenNI2Source</name>

@@ -679,6 +679,14 @@
         <source>none</source>
         <translation>无</translation>
     </message>
+    <message>
+        <source>Smoothing the left foot (MLS)</source>
+        <translation>平滑左脚（MLS）</translation>
+    </message>
+    <message>
+        <source>Smoothing the right foot (MLS)</source>
+        <translation>平滑右脚（MLS）</translation>
+    </message>
 </context>
 <context>
     <name>pedis::acquisition::OpenNI2Source</name>

@@ -57,16 +57,22 @@ struct Run {
 };
 
 /// Runs `algorithm` on a thread of its own, on the stages' pool, and raises the cancel flag
-/// `delayMs` after the start (unless it ended before).
-Run runAndCancel(const Algorithm& algorithm, qint64 delayMs) {
+/// `delayMs` after the start (unless it ended before), or, with `raiseOnMessage`, when the
+/// algorithm first reports a message containing it (and never by the clock).
+Run runAndCancel(const Algorithm& algorithm, qint64 delayMs, const QString& raiseOnMessage = {}) {
     std::atomic_bool flag{false};
-    core::CallbackProgress progress({}, [&] { return flag.load(); }, core::Pipeline::defaultPool());
+    std::atomic<qint64> flagMs{-1};
+    QElapsedTimer clock;
+    const auto raiseOn = [&](double, const QString& message) {
+        if (!raiseOnMessage.isEmpty() && message.contains(raiseOnMessage) && !flag.exchange(true))
+            flagMs = clock.elapsed();
+    };
+    core::CallbackProgress progress(raiseOn, [&] { return flag.load(); }, core::Pipeline::defaultPool());
     std::mutex mutex;
     std::condition_variable ended;
     bool done = false;
     Run run;
     qint64 endMs = 0;
-    QElapsedTimer clock;
     clock.start();
     std::thread worker([&] {
         try {
@@ -81,28 +87,33 @@ Run runAndCancel(const Algorithm& algorithm, qint64 delayMs) {
         done = true;
         ended.notify_all();
     });
-    {
+    if (raiseOnMessage.isEmpty()) {
         std::unique_lock lock(mutex);
         if (!ended.wait_for(lock, std::chrono::milliseconds(delayMs), [&] { return done; })) {
-            run.flagMs = clock.elapsed();
+            flagMs = clock.elapsed();
             flag = true;
         }
     }
     worker.join();
+    run.flagMs = flagMs;
     run.totalMs = endMs;
     run.endedBeforeFlag = run.flagMs < 0;
     run.latencyMs = run.endedBeforeFlag ? -1 : endMs - run.flagMs;
     return run;
 }
 
-/// Cancels `algorithm` `delayMs` into its run (a third of its run when it ends sooner) and checks
+/// Cancels `algorithm` `delayMs` into its run (or on its message; see the retry below) and checks
 /// that it stops with CancelledError within kBoundMs; prints the latency.
-void expectCancelled(const char* what, const Algorithm& algorithm, qint64 delayMs = 100) {
-    Run run = runAndCancel(algorithm, delayMs);
-    if (run.endedBeforeFlag && run.error.isEmpty() && !run.cancelled) {
+void expectCancelled(const char* what, const Algorithm& algorithm, qint64 delayMs = 100,
+                     const QString& raiseOnMessage = {}) {
+    Run run = runAndCancel(algorithm, delayMs, raiseOnMessage);
+    // A run that ended before the flag, or so soon after it that its last check had passed,
+    // is cancelled again at a third of its length; one that ignores that flag too fails.
+    if (raiseOnMessage.isEmpty() && run.error.isEmpty() && !run.cancelled) {
         const qint64 earlier = std::max<qint64>(1, run.totalMs / 3);
-        qInfo("%s: the whole run took %lld ms, before the cancel at %lld ms: cancelling at %lld ms",
-              what, run.totalMs, delayMs, earlier);
+        qInfo("%s: the whole run took %lld ms, the cancel at %lld ms came %s: cancelling at %lld ms",
+              what, run.totalMs, delayMs, run.endedBeforeFlag ? "after its end" : "after its last check",
+              earlier);
         run = runAndCancel(algorithm, earlier);
     }
     QVERIFY2(run.error.isEmpty(), qPrintable(QStringLiteral("%1 failed: %2").arg(what, run.error)));
@@ -307,8 +318,10 @@ private slots:
         qInfo("registration (ICP and MLS of both feet): %lld ms uncancelled", whole);
         expectCancelled("registration, early (ICP)", registration);
         if (QTest::currentTestFailed()) return;
-        // Late in the run the feet are being smoothed (MLS, in chunks of points).
-        expectCancelled("registration, late (MLS)", registration, std::max<qint64>(100, whole * 85 / 100));
+        // Late in the run the feet are smoothed (MLS, in chunks of points): the flag is raised
+        // when the first foot's smoothing begins (its message), not by the clock, so that a run
+        // faster than the measured one cannot end before the flag is seen.
+        expectCancelled("registration, late (MLS)", registration, 0, QStringLiteral("(MLS)"));
     }
 
     void poisson() {

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <numeric>
 
 #include <pcl/common/transforms.h>
@@ -444,6 +445,11 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
         // order are one process() call's output, point for point.
         constexpr int kMlsChunk = 1000;
         const int total = int(thin->size());
+        // A message without a fraction (NaN: the receiver keeps its fraction; the feet run at
+        // once and share the 0.1-1.0 span).
+        progress.report(std::numeric_limits<double>::quiet_NaN(),
+                        foot == QLatin1String("left") ? tr("Smoothing the left foot (MLS)")
+                                                      : tr("Smoothing the right foot (MLS)"));
         for (int begin = 0; begin < total; begin += kMlsChunk) {
             progress.throwIfCancelled();
             pcl::IndicesPtr chunk(new pcl::Indices(std::size_t(std::min(kMlsChunk, total - begin))));
