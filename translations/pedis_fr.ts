@@ -633,38 +633,6 @@
 <context>
     <name>geometry</name>
     <message>
-        <source>reference</source>
-        <translation>référence</translation>
-    </message>
-    <message>
-        <source>no points of this foot</source>
-        <translation>aucun point de ce pied</translation>
-    </message>
-    <message>
-        <source>only %1 points at the %2 mm voxel grid</source>
-        <translation>seulement %1 points sur la grille de voxels de %2 mm</translation>
-    </message>
-    <message>
-        <source>ICP diverged</source>
-        <translation>l&apos;ICP a divergé</translation>
-    </message>
-    <message>
-        <source>its best fit moves it by %1 mm and %2 degrees, beyond max_pose_error_mm %3 and max_pose_error_deg %4</source>
-        <translation>son meilleur ajustement la déplace de %1 mm et %2 degrés, au-delà de max_pose_error_mm %3 et max_pose_error_deg %4</translation>
-    </message>
-    <message>
-        <source>overlap %1 after ICP, below min_overlap %2</source>
-        <translation>recouvrement %1 après l&apos;ICP, sous min_overlap %2</translation>
-    </message>
-    <message>
-        <source>rms %1 mm after ICP, above max_rms_mm %2</source>
-        <translation>rms %1 mm après l&apos;ICP, au-dessus de max_rms_mm %2</translation>
-    </message>
-    <message>
-        <source>; global step: %1</source>
-        <translation> ; étape globale : %1</translation>
-    </message>
-    <message>
         <source>Register the %1 foot: only %2 of its %3 views fit (at least %4 needed; refused: %5). Check the clouds&apos; poses and units, raise max_pose_error_mm or max_pose_error_deg with register.global on, or lower register.min_views.</source>
         <translation>Recalage du pied %1 : seulement %2 de ses %3 vues s&apos;accordent (au moins %4 nécessaires ; refusées : %5). Vérifiez les poses et les unités des nuages, augmentez max_pose_error_mm ou max_pose_error_deg avec register.global activé, ou baissez register.min_views.</translation>
     </message>
@@ -2456,6 +2424,46 @@ Remplacer la session contenue dans ce dossier ? Cette action est irréversible.<
         <source>both feet&apos;s anatomy points to the same side; the pair decided</source>
         <translation>l&apos;anatomie des deux pieds désigne le même côté ; la paire a décidé</translation>
     </message>
+    <message>
+        <source>reference</source>
+        <translation>référence</translation>
+    </message>
+    <message>
+        <source>no points of this foot</source>
+        <translation>aucun point de ce pied</translation>
+    </message>
+    <message>
+        <source>only %1 points at the %2 mm voxel grid</source>
+        <translation>seulement %1 points sur la grille de voxels de %2 mm</translation>
+    </message>
+    <message>
+        <source>ICP diverged</source>
+        <translation>l&apos;ICP a divergé</translation>
+    </message>
+    <message>
+        <source>its best fit moves it by %1 mm and %2 degrees, beyond max_pose_error_mm %3 and max_pose_error_deg %4</source>
+        <translation>son meilleur ajustement la déplace de %1 mm et %2 degrés, au-delà de max_pose_error_mm %3 et max_pose_error_deg %4</translation>
+    </message>
+    <message>
+        <source>overlap %1 after ICP, below min_overlap %2</source>
+        <translation>recouvrement %1 après l&apos;ICP, sous min_overlap %2</translation>
+    </message>
+    <message>
+        <source>rms %1 mm after ICP, above max_rms_mm %2</source>
+        <translation>rms %1 mm après l&apos;ICP, au-dessus de max_rms_mm %2</translation>
+    </message>
+    <message>
+        <source>; global step: %1</source>
+        <translation> ; étape globale : %1</translation>
+    </message>
+    <message>
+        <source>subject aligned before the split: %1 of %2 views</source>
+        <translation>sujet aligné avant la séparation : %1 vues sur %2</translation>
+    </message>
+    <message>
+        <source>subject aligned before the split: %1 of %2 views (refused, nominal pose kept: %3)</source>
+        <translation>sujet aligné avant la séparation : %1 vues sur %2 (refusées, pose nominale conservée : %3)</translation>
+    </message>
 </context>
 <context>
     <name>pedis::reconstruction::FeetClouds</name>
@@ -2486,6 +2494,10 @@ Remplacer la session contenue dans ce dossier ? Cette action est irréversible.<
     <message>
         <source>; %1 foot by %2 (confidence %3)</source>
         <translation> ; pied %1 par %2 (confiance %3)</translation>
+    </message>
+    <message>
+        <source>; subject aligned before the split in %1 of %2 views</source>
+        <translation> ; sujet aligné avant la séparation dans %1 vues sur %2</translation>
     </message>
 </context>
 <context>

@@ -633,38 +633,6 @@
 <context>
     <name>geometry</name>
     <message>
-        <source>reference</source>
-        <translation>riferimento</translation>
-    </message>
-    <message>
-        <source>no points of this foot</source>
-        <translation>nessun punto di questo piede</translation>
-    </message>
-    <message>
-        <source>only %1 points at the %2 mm voxel grid</source>
-        <translation>solo %1 punti sulla griglia di voxel di %2 mm</translation>
-    </message>
-    <message>
-        <source>ICP diverged</source>
-        <translation>l&apos;ICP è divergente</translation>
-    </message>
-    <message>
-        <source>its best fit moves it by %1 mm and %2 degrees, beyond max_pose_error_mm %3 and max_pose_error_deg %4</source>
-        <translation>il suo miglior adattamento la sposta di %1 mm e %2 gradi, oltre max_pose_error_mm %3 e max_pose_error_deg %4</translation>
-    </message>
-    <message>
-        <source>overlap %1 after ICP, below min_overlap %2</source>
-        <translation>sovrapposizione %1 dopo l&apos;ICP, sotto min_overlap %2</translation>
-    </message>
-    <message>
-        <source>rms %1 mm after ICP, above max_rms_mm %2</source>
-        <translation>rms %1 mm dopo l&apos;ICP, sopra max_rms_mm %2</translation>
-    </message>
-    <message>
-        <source>; global step: %1</source>
-        <translation>; passo globale: %1</translation>
-    </message>
-    <message>
         <source>Register the %1 foot: only %2 of its %3 views fit (at least %4 needed; refused: %5). Check the clouds&apos; poses and units, raise max_pose_error_mm or max_pose_error_deg with register.global on, or lower register.min_views.</source>
         <translation>Registrazione del piede %1: solo %2 delle sue %3 viste si adattano (almeno %4 necessarie; rifiutate: %5). Controllare le pose e le unità delle nuvole, aumentare max_pose_error_mm o max_pose_error_deg con register.global attivo, oppure ridurre register.min_views.</translation>
     </message>
@@ -2456,6 +2424,46 @@ Sostituire la sessione in questa cartella? L&apos;operazione non può essere ann
         <source>both feet&apos;s anatomy points to the same side; the pair decided</source>
         <translation>l&apos;anatomia di entrambi i piedi indica lo stesso lato; ha deciso la coppia</translation>
     </message>
+    <message>
+        <source>reference</source>
+        <translation>riferimento</translation>
+    </message>
+    <message>
+        <source>no points of this foot</source>
+        <translation>nessun punto di questo piede</translation>
+    </message>
+    <message>
+        <source>only %1 points at the %2 mm voxel grid</source>
+        <translation>solo %1 punti sulla griglia di voxel di %2 mm</translation>
+    </message>
+    <message>
+        <source>ICP diverged</source>
+        <translation>l&apos;ICP è divergente</translation>
+    </message>
+    <message>
+        <source>its best fit moves it by %1 mm and %2 degrees, beyond max_pose_error_mm %3 and max_pose_error_deg %4</source>
+        <translation>il suo miglior adattamento la sposta di %1 mm e %2 gradi, oltre max_pose_error_mm %3 e max_pose_error_deg %4</translation>
+    </message>
+    <message>
+        <source>overlap %1 after ICP, below min_overlap %2</source>
+        <translation>sovrapposizione %1 dopo l&apos;ICP, sotto min_overlap %2</translation>
+    </message>
+    <message>
+        <source>rms %1 mm after ICP, above max_rms_mm %2</source>
+        <translation>rms %1 mm dopo l&apos;ICP, sopra max_rms_mm %2</translation>
+    </message>
+    <message>
+        <source>; global step: %1</source>
+        <translation>; passo globale: %1</translation>
+    </message>
+    <message>
+        <source>subject aligned before the split: %1 of %2 views</source>
+        <translation>soggetto allineato prima della separazione: %1 viste su %2</translation>
+    </message>
+    <message>
+        <source>subject aligned before the split: %1 of %2 views (refused, nominal pose kept: %3)</source>
+        <translation>soggetto allineato prima della separazione: %1 viste su %2 (rifiutate, posa nominale mantenuta: %3)</translation>
+    </message>
 </context>
 <context>
     <name>pedis::reconstruction::FeetClouds</name>
@@ -2486,6 +2494,10 @@ Sostituire la sessione in questa cartella? L&apos;operazione non può essere ann
     <message>
         <source>; %1 foot by %2 (confidence %3)</source>
         <translation>; piede %1 per %2 (confidenza %3)</translation>
+    </message>
+    <message>
+        <source>; subject aligned before the split in %1 of %2 views</source>
+        <translation>; soggetto allineato prima della separazione in %1 viste su %2</translation>
     </message>
 </context>
 <context>

@@ -632,38 +632,6 @@
 <context>
     <name>geometry</name>
     <message>
-        <source>reference</source>
-        <translation>参考</translation>
-    </message>
-    <message>
-        <source>no points of this foot</source>
-        <translation>此脚没有点</translation>
-    </message>
-    <message>
-        <source>only %1 points at the %2 mm voxel grid</source>
-        <translation>在 %2 mm 体素网格上仅有 %1 个点</translation>
-    </message>
-    <message>
-        <source>ICP diverged</source>
-        <translation>ICP 发散</translation>
-    </message>
-    <message>
-        <source>its best fit moves it by %1 mm and %2 degrees, beyond max_pose_error_mm %3 and max_pose_error_deg %4</source>
-        <translation>其最佳拟合将其移动 %1 mm 和 %2 度，超出 max_pose_error_mm %3 和 max_pose_error_deg %4</translation>
-    </message>
-    <message>
-        <source>overlap %1 after ICP, below min_overlap %2</source>
-        <translation>ICP 后重叠度 %1，低于 min_overlap %2</translation>
-    </message>
-    <message>
-        <source>rms %1 mm after ICP, above max_rms_mm %2</source>
-        <translation>ICP 后 rms %1 mm，高于 max_rms_mm %2</translation>
-    </message>
-    <message>
-        <source>; global step: %1</source>
-        <translation>；全局步骤：%1</translation>
-    </message>
-    <message>
         <source>Register the %1 foot: only %2 of its %3 views fit (at least %4 needed; refused: %5). Check the clouds&apos; poses and units, raise max_pose_error_mm or max_pose_error_deg with register.global on, or lower register.min_views.</source>
         <translation>配准%1脚：其 %3 个视图中仅 %2 个吻合（至少需要 %4 个；被拒绝：%5）。请检查点云的位姿和单位，在开启 register.global 时提高 max_pose_error_mm 或 max_pose_error_deg，或降低 register.min_views。</translation>
     </message>
@@ -2454,6 +2422,46 @@ Replace the session in this folder? This cannot be undone.</source>
         <source>both feet&apos;s anatomy points to the same side; the pair decided</source>
         <translation>双脚的解剖特征指向同一侧；由成对关系决定</translation>
     </message>
+    <message>
+        <source>reference</source>
+        <translation>参考</translation>
+    </message>
+    <message>
+        <source>no points of this foot</source>
+        <translation>此脚没有点</translation>
+    </message>
+    <message>
+        <source>only %1 points at the %2 mm voxel grid</source>
+        <translation>在 %2 mm 体素网格上仅有 %1 个点</translation>
+    </message>
+    <message>
+        <source>ICP diverged</source>
+        <translation>ICP 发散</translation>
+    </message>
+    <message>
+        <source>its best fit moves it by %1 mm and %2 degrees, beyond max_pose_error_mm %3 and max_pose_error_deg %4</source>
+        <translation>其最佳拟合将其移动 %1 mm 和 %2 度，超出 max_pose_error_mm %3 和 max_pose_error_deg %4</translation>
+    </message>
+    <message>
+        <source>overlap %1 after ICP, below min_overlap %2</source>
+        <translation>ICP 后重叠度 %1，低于 min_overlap %2</translation>
+    </message>
+    <message>
+        <source>rms %1 mm after ICP, above max_rms_mm %2</source>
+        <translation>ICP 后 rms %1 mm，高于 max_rms_mm %2</translation>
+    </message>
+    <message>
+        <source>; global step: %1</source>
+        <translation>；全局步骤：%1</translation>
+    </message>
+    <message>
+        <source>subject aligned before the split: %1 of %2 views</source>
+        <translation>分离前已对齐受试者：%2 个视图中的 %1 个</translation>
+    </message>
+    <message>
+        <source>subject aligned before the split: %1 of %2 views (refused, nominal pose kept: %3)</source>
+        <translation>分离前已对齐受试者：%2 个视图中的 %1 个（被拒绝，保留标称位姿：%3）</translation>
+    </message>
 </context>
 <context>
     <name>pedis::reconstruction::FeetClouds</name>
@@ -2484,6 +2492,10 @@ Replace the session in this folder? This cannot be undone.</source>
     <message>
         <source>; %1 foot by %2 (confidence %3)</source>
         <translation>；%1脚依据 %2（置信度 %3）</translation>
+    </message>
+    <message>
+        <source>; subject aligned before the split in %1 of %2 views</source>
+        <translation>；分离前已在 %2 个视图中的 %1 个对齐受试者</translation>
     </message>
 </context>
 <context>

@@ -4,6 +4,7 @@
 // radius; the k nearest; max_nn keeps the nearest), without its per-query OpenMP region.
 // Include only from .cpp files that already use PCL (PCL stays out of the public headers).
 // Coordinates: those of the cloud given, unchanged (mm in Pedis).
+#include <pcl/search/kdtree.h>
 #include <pcl/search/search.h>
 
 #include <algorithm>
@@ -85,6 +86,39 @@ class PclPointSearch : public pcl::search::Search<PointT> {
 
     PointIndex index_;
     pcl::Indices subset_;  ///< cloud index of each indexed point; empty: the whole cloud
+};
+
+/// The same over geometry::PointIndex, for the PCL classes that can only be given a
+/// pcl::search::KdTree (the registrations' setSearchMethodTarget, e.g. SampleConsensusPrerejective,
+/// which searches every view point in every iteration): its FLANN tree is never built.
+template <class PointT>
+class PclKdTree : public pcl::search::KdTree<PointT> {
+    using Base = pcl::search::KdTree<PointT>;
+
+  public:
+    using Ptr = pcl::shared_ptr<PclKdTree>;
+    using Base::nearestKSearch;
+    using Base::radiusSearch;
+
+    explicit PclKdTree(bool sorted = true) : Base(sorted), search_(sorted) {}
+
+    void setInputCloud(const typename Base::PointCloudConstPtr& cloud,
+                       const typename Base::IndicesConstPtr& indices = {}) override {
+        this->input_ = cloud;
+        this->indices_ = indices;
+        search_.setInputCloud(cloud, indices);
+    }
+    int nearestKSearch(const PointT& point, int k, pcl::Indices& indices,
+                       std::vector<float>& d2) const override {
+        return search_.nearestKSearch(point, k, indices, d2);
+    }
+    int radiusSearch(const PointT& point, double radius, pcl::Indices& indices,
+                     std::vector<float>& d2, unsigned int maxCount = 0) const override {
+        return search_.radiusSearch(point, radius, indices, d2, maxCount);
+    }
+
+  private:
+    PclPointSearch<PointT> search_;
 };
 
 }  // namespace pedis::geometry

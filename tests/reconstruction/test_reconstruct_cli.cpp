@@ -12,6 +12,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <Eigen/Geometry>
+#include <cmath>
+#include <utility>
 
 #include "core/AtomicFile.h"
 #include "io/CloudIO.h"
@@ -127,6 +129,46 @@ private slots:
                          qPrintable(foot + " " + k));
         }
         QCOMPARE(b["input_units"].toObject(), (QJsonObject{{"units", "m"}, {"inferred", false}}));
+    }
+    void d435TurntableCaptureMeasuresBothFeet() {
+        // Issue 19: the simulator's D435 turntable capture (8 views, poses 10-30 mm and 3-10 deg
+        // off, splayed and yawed feet, legs, background, sway, depth noise) as Open3D double PLYs
+        // in metres through `reconstruct` with its defaults: the subject is aligned across the
+        // views before the feet are told apart, then each foot is registered. Seed 3, the
+        // suite's D435 seed (test_rgbd_realism_session). The bounds here are a regression guard
+        // of that path, wider than the issue's acceptance (length and width 1.0 mm, girths
+        // 2.0 mm over 20 seeds), which is not reached yet.
+        const QString sim = tmp_.filePath("d435"), clouds = tmp_.filePath("d435-clouds"), out = tmp_.filePath("d435-out");
+        Run r = cli({"simulate", "foot-rgbd", "--realism", "d435", "--out", sim, "--seed", "3", "--frames", "4",
+                     "--export-clouds", clouds});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QStringList args{"reconstruct", "--out", out};
+        for (int v = 1; v <= 8; ++v) {
+            const QString base = QStringLiteral("%1/view_%2").arg(clouds).arg(v, 2, 10, QLatin1Char('0'));
+            args << "--cloud" << base + ".ply," + base + ".pose.txt";
+        }
+        r = cli(args);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject truth = readJson(sim + "/ground_truth.json"), m = readJson(out + "/measurements.json");
+        const auto heelDistance = [&](const QString& measured, const QString& real) {  // floor plane, mm
+            const QJsonArray a = m[measured].toObject()["landmarks"].toObject()["P4"].toArray();
+            const QJsonArray b = truth[real].toObject()["landmarks"].toObject()["P4"].toArray();
+            return std::hypot(a[0].toDouble() - b[0].toDouble(), a[2].toDouble() - b[2].toDouble());
+        };
+        for (const QString foot : {"left", "right"}) {
+            const QJsonObject t = truth[foot].toObject(), f = m[foot].toObject();
+            // The side: the measured heel (P4) is nearer that foot's true heel than the other's
+            // (the result's frame is view 1's levelled nominal frame, some 30 mm off the truth's).
+            const QString other = foot == QLatin1String("left") ? "right" : "left";
+            QVERIFY2(heelDistance(foot, foot) < heelDistance(foot, other), qPrintable(foot + " foot found on the wrong side"));
+            for (const auto& [key, bound] : {std::pair{"foot_length", 3.0}, std::pair{"foot_width", 3.0},
+                                             std::pair{"ball_girth", 6.0}, std::pair{"instep_girth", 8.0},
+                                             std::pair{"short_heel_girth", 6.0}}) {
+                const double error = f[key].toDouble() - t[key].toDouble();
+                qInfo("%s %s: %+.2f mm", qPrintable(foot), key, error);
+                QVERIFY2(std::abs(error) < bound, qPrintable(QStringLiteral("%1 %2 off by %3 mm").arg(foot, key).arg(error)));
+            }
+        }
     }
     void oneFootAlone() {
         // --units left at auto: the clouds in metres are found to be in metres (issue 19 part 1).

@@ -187,12 +187,24 @@ bool alignCoarseThenFine(Icp& icp, const CloudPtr& source, const CloudPtr& targe
     return converged;
 }
 
-geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views,
-                                  const std::vector<QString>& cameras, const QString& foot,
-                                  const RegisterFeetOptions& o, std::vector<ViewRegistration>& diag,
-                                  const std::vector<Eigen::Vector3f>& viewpoints_mm,
-                                  core::Progress& progress) {
+/// The views registered into one model: the reference view first, then, one at a time, the
+/// unregistered view overlapping the model most (ICP from the nominal pose; with `global` also
+/// from the global step's match, a wide round and turns about the vertical). A view that does not
+/// fit is refused (identity correction, not in the model). `maxShift_mm` bounds each view's
+/// centroid shift (empty: max_pose_error_mm for every view).
+struct AlignedViews {
+    std::vector<Eigen::Matrix4d> corr;  ///< world -> world, per view (identity when refused)
+    std::vector<bool> refused;
+    QStringList merged;                 ///< cameras in the model, the reference first
+    QStringList refusals;               ///< "camera_3 (why)"
+};
+
+AlignedViews alignViews(const std::vector<geometry::PointCloud>& views, const std::vector<QString>& cameras,
+                        const QString& foot, const RegisterFeetOptions& options,
+                        const std::vector<double>& maxShift_mm, std::vector<ViewRegistration>& diag,
+                        core::Progress& progress) {
     const std::size_t n = views.size();
+    const auto& o = options;
     std::size_t ref = std::size_t(std::max(0, o.referenceCamera - 1));
     if (ref >= n || views[ref].size() < std::size_t(o.minFootPoints)) {
         // The configured reference does not see this foot well: take the view with most points.
@@ -251,6 +263,8 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
             if (ov > best) best = ov, next = i;
         }
         done[next] = true;
+        RegisterFeetOptions ov = options;  // this view's bounds
+        if (next < maxShift_mm.size()) ov.maxPoseError_mm = maxShift_mm[next];
         ViewRegistration r;
         r.foot = foot, r.camera = cameras[next], r.registeredTo = merged.join(QLatin1Char('+'));
         r.points = views[next].size();
@@ -282,10 +296,10 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
             f.T = start, f.start = name;
             if (o.pointToPlane) {
                 pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal> icp;
-                f.converged = alignCoarseThenFine(icp, downN[next], modelN, o, f.T, progress, wideIterations);
+                f.converged = alignCoarseThenFine(icp, downN[next], modelN, ov, f.T, progress, wideIterations);
             } else {
                 pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
-                f.converged = alignCoarseThenFine(icp, down[next], model, o, f.T, progress, wideIterations);
+                f.converged = alignCoarseThenFine(icp, down[next], model, ov, f.T, progress, wideIterations);
             }
             if (!f.T.allFinite()) {
                 f.converged = false;
@@ -302,7 +316,7 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
             f.rms_mm = k ? std::sqrt(sum / double(k)) : 0;
             f.change = poseChange(f.T.cast<double>(), centre.cast<double>());
             // Without the global step ICP cannot move a view far (calibrated rig): no bound.
-            f.inBounds = !o.global || withinPoseBounds(f.change, o.maxPoseError_mm, o.maxPoseError_deg);
+            f.inBounds = !o.global || withinPoseBounds(f.change, ov.maxPoseError_mm, o.maxPoseError_deg);
             return f;
         };
         const auto fits = [&](const Fit& f) {
@@ -323,7 +337,7 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
             g.normalRadius_mm = 2 * o.globalVoxel_mm, g.featureRadius_mm = 5 * o.globalVoxel_mm;
             g.inlierDistance_mm = 1.5 * o.globalVoxel_mm;
             g.iterations = o.globalIterations;
-            g.maxPoseError_mm = o.maxPoseError_mm, g.maxPoseError_deg = o.maxPoseError_deg;
+            g.maxPoseError_mm = ov.maxPoseError_mm, g.maxPoseError_deg = o.maxPoseError_deg;
             g.seed = unsigned(o.globalSeed);
             std::vector<Eigen::Vector3f> viewPts, modelPts;
             viewPts.reserve(down[next]->size());
@@ -362,7 +376,7 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
                          "max_pose_error_deg %4")
                           .arg(kept.change.shift_mm, 0, 'f', 1)
                           .arg(kept.change.turn_deg, 0, 'f', 1)
-                          .arg(o.maxPoseError_mm)
+                          .arg(ov.maxPoseError_mm, 0, 'f', 0)
                           .arg(o.maxPoseError_deg);
             else if (kept.overlap < o.minOverlap)
                 why = tr("overlap %1 after ICP, below min_overlap %2").arg(kept.overlap, 0, 'f', 2).arg(o.minOverlap);
@@ -385,6 +399,20 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
         merged << cameras[next];
         diag.push_back(r);
     }
+    return {corr, refused, merged, refusals};
+}
+
+geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views,
+                                  const std::vector<QString>& cameras, const QString& foot,
+                                  const RegisterFeetOptions& o, std::vector<ViewRegistration>& diag,
+                                  const std::vector<Eigen::Vector3f>& viewpoints_mm,
+                                  core::Progress& progress) {
+    const std::size_t n = views.size();
+    const AlignedViews aligned = alignViews(views, cameras, foot, o, {}, diag, progress);
+    const std::vector<Eigen::Matrix4d>& corr = aligned.corr;
+    const std::vector<bool>& refused = aligned.refused;
+    const QStringList& merged = aligned.merged;
+    const QStringList& refusals = aligned.refusals;
     // Issue 19: the foot needs min_views fitting views (the reference included).
     if (std::size_t(merged.size()) < std::size_t(std::max(1, o.minViews)))
         throw Error(tr("Register the %1 foot: only %2 of its %3 views fit (at least %4 needed; refused: "
@@ -503,11 +531,15 @@ geometry::PointCloud registerFoot(const std::vector<geometry::PointCloud>& views
 
 }  // namespace
 
-SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions& o) {
+namespace {
+
+/// splitFeet's first half: the views levelled onto their floors (or as given), floor and
+/// background dropped (level frame mm); fills out's cameras, floors and dropped counts.
+std::vector<geometry::PointCloud> levelViews(const geometry::CameraClouds& clouds, const SplitFeetOptions& o,
+                                             SplitFeet& out) {
     if (clouds.clouds.empty())
         throw Error(tr("Split into feet: there are no camera clouds; run the depth-to-clouds stage "
                        "on a capture first."));
-    SplitFeet out;
     out.subject.floorMode = o.floorMode, out.subject.sideBy = o.sideBy;
     const bool rig = o.sideBy == QLatin1String("rig");
     const std::size_t n = clouds.clouds.size();
@@ -554,7 +586,7 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
     }
 
     // Levelled points above the floor (a fitted floor: above three times its noise, at least
-    // min_height_mm); the rig's effective area keeps its background out.
+    // min_height_mm); the rig's effective area (side_by=anatomy: subject_radius_mm) keeps its background out.
     std::vector<double> floorCut_mm(n, o.minHeight_mm);
     for (std::size_t c = 0; c < n; ++c)
         if (out.subject.floors[c].found) floorCut_mm[c] = std::max(o.minHeight_mm, 3 * out.subject.floors[c].noise_mm);
@@ -567,7 +599,10 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
         for (std::size_t i = 0; i < cloud.size(); ++i) {
             const Eigen::Vector3f p = T_level_world[c] * cloud.points_mm[i];
             if (p.y() < floorCut_mm[c]) { ++out.droppedBelow; continue; }
-            if (rig && (std::abs(p.x()) > outer || std::abs(p.z()) > outer)) { ++out.droppedOutside; continue; }
+            if (rig ? std::abs(p.x()) > outer || std::abs(p.z()) > outer : std::hypot(p.x(), p.z()) > o.subjectRadius_mm) {
+                ++out.droppedOutside;
+                continue;
+            }
             ++kept;
             level[c].points_mm.push_back(p);
             if (colours) level[c].colors.push_back(cloud.colors[i]);
@@ -578,7 +613,13 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
         throw Error(tr("Split into feet: no foot found on the platform (%1 points above it inside "
                        "the effective area); ask the subject to stand on the platform's centre.")
                         .arg(kept));
-    // Clutter, feet, leg cut, sides (SubjectSegmentation.h).
+    return level;
+}
+
+/// splitFeet's second half: clutter, feet, leg cut, sides (SubjectSegmentation.h) of the
+/// levelled views, and the checks of the result.
+void segmentLevelled(const std::vector<geometry::PointCloud>& level, const SplitFeetOptions& o, SplitFeet& out) {
+    const bool rig = o.sideBy == QLatin1String("rig");
     segmentFeet(level, o.feet, o, o.minFootPoints, out.left, out.right, out.subject);
 
     std::size_t nl = 0, nr = 0;
@@ -589,7 +630,7 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
             throw Error(tr("Split into feet: the %1 foot has only %2 points (at least %3 needed); "
                            "check the clouds and their units.")
                             .arg(o.feet).arg(std::max(nl, nr)).arg(o.minFootPoints));
-        return out;
+        return;
     }
     if (nl < std::size_t(o.minFootPoints) || nr < std::size_t(o.minFootPoints))
         throw Error(tr("Split into feet: only one foot found - the %1 foot has %2 points (at least "
@@ -598,9 +639,10 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
                         .arg(nl < nr ? tr("left") : tr("right"))
                         .arg(std::min(nl, nr))
                         .arg(o.minFootPoints));
-    if (!rig) return out;  // another rig: no platform mid-line, no effective area
+    if (!rig) return;  // another rig: no platform mid-line, no effective area
 
     // Our rig's convention (side_by=rig): the feet on their halves, inside the effective area.
+    const double half = o.effectiveArea_mm / 2;
     std::size_t mid = 0, leftOutside = 0, rightOutside = 0, assigned = nl + nr;
     for (int side = 0; side < 2; ++side)
         for (const auto& c : side == 0 ? out.left : out.right)
@@ -621,16 +663,11 @@ SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions
     };
     checkOutside(leftOutside, nl, tr("left"));
     checkOutside(rightOutside, nr, tr("right"));
-    return out;
 }
 
-FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeetOptions& o,
-                        core::Progress& progress) {
-    const SplitFeet split = splitFeet(clouds, o);
-    progress.report(0.1);
-    FeetClouds out;
-    out.subject = split.subject;
-    // Camera centres in the order of split.cameras (for normal orientation).
+/// The camera centres in the order of split.cameras, in the level frame (empty when the clouds
+/// have none for some view).
+std::vector<Eigen::Vector3f> levelledViewpoints(const geometry::CameraClouds& clouds, const SplitFeet& split) {
     std::vector<Eigen::Vector3f> viewpoints;
     for (std::size_t v = 0; v < split.cameras.size(); ++v)
         for (std::size_t i = 0; i < clouds.cameras.size() && i < clouds.viewpoints_mm.size(); ++i)
@@ -638,6 +675,80 @@ FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeet
                 viewpoints.push_back(v < split.T_level_world.size() ? Eigen::Vector3f(split.T_level_world[v] * clouds.viewpoints_mm[i])
                                                                      : clouds.viewpoints_mm[i]);
     if (viewpoints.size() != split.cameras.size()) viewpoints.clear();
+    return viewpoints;
+}
+
+/// Rough poses (issue 19 part 3): the whole subject of each levelled view - both feet and the
+/// legs up to align_height_mm (background already dropped by levelViews) - is registered onto
+/// the other views' before the feet are told apart. A pose 10 degrees off moves the feet of a
+/// view seen from 0.6 m by up to 100 mm, as far as the feet stand apart: clustered together,
+/// such views merge the feet or mix them. The feet and legs as one rigid body is the camera's
+/// error alone (a foot's sway between views is left to the per-foot step). A view's centroid
+/// may move by max_pose_error_mm plus what max_pose_error_deg turns it by about its camera
+/// (2 r sin(deg / 2) at r from the camera). The corrections move `level` and are composed into
+/// split.T_level_world; refused views keep their pose.
+void alignSubject(const geometry::CameraClouds& clouds, std::vector<geometry::PointCloud>& level, SplitFeet& split,
+                  const RegisterFeetOptions& o, std::vector<ViewRegistration>& diag, core::Progress& progress) {
+    const std::size_t n = level.size();
+    std::vector<geometry::PointCloud> subject(n);
+    for (std::size_t c = 0; c < n; ++c)
+        for (const Eigen::Vector3f& p : level[c].points_mm)
+            if (p.y() <= o.alignHeight_mm) subject[c].points_mm.push_back(p);
+    const std::vector<Eigen::Vector3f> viewpoints = levelledViewpoints(clouds, split);
+    std::vector<double> maxShift_mm(n, o.maxPoseError_mm);
+    const double turn = 2 * std::sin(o.maxPoseError_deg * M_PI / 360);
+    for (std::size_t c = 0; c < n && c < viewpoints.size(); ++c) {
+        if (subject[c].points_mm.empty()) continue;
+        Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+        for (const auto& p : subject[c].points_mm) centre += p;
+        centre /= float(subject[c].size());
+        maxShift_mm[c] += double((centre - viewpoints[c]).norm()) * turn;
+    }
+    const AlignedViews a = alignViews(subject, split.cameras, QStringLiteral("subject"), o, maxShift_mm, diag, progress);
+    if (split.T_level_world.size() != n) split.T_level_world.assign(n, Eigen::Isometry3f::Identity());
+    for (std::size_t c = 0; c < n; ++c) {
+        if (a.refused[c] || a.corr[c].isIdentity()) continue;
+        const Eigen::Isometry3f T(a.corr[c].cast<float>());
+        for (Eigen::Vector3f& p : level[c].points_mm) p = T * p;
+        split.T_level_world[c] = T * split.T_level_world[c];
+    }
+    split.subject.notes << (a.refusals.isEmpty()
+                                ? tr("subject aligned before the split: %1 of %2 views").arg(a.merged.size()).arg(n)
+                                : tr("subject aligned before the split: %1 of %2 views (refused, nominal pose kept: %3)")
+                                      .arg(a.merged.size())
+                                      .arg(n)
+                                      .arg(a.refusals.join(QStringLiteral("; "))));
+}
+
+}  // namespace
+
+SplitFeet splitFeet(const geometry::CameraClouds& clouds, const SplitFeetOptions& o) {
+    SplitFeet out;
+    const std::vector<geometry::PointCloud> level = levelViews(clouds, o, out);
+    segmentLevelled(level, o, out);
+    return out;
+}
+
+FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeetOptions& o,
+                        core::Progress& progress) {
+    FeetClouds out;
+    SplitFeet split;
+    std::vector<geometry::PointCloud> level = levelViews(clouds, o, split);
+    if (o.global) alignSubject(clouds, level, split, o, out.subjectAlignment, progress);
+    // Views the subject step aligned are close: each foot's views are refined by ICP alone (the
+    // foot's own sway); the rough-pose starts are for views it refused.
+    RegisterFeetOptions perFoot = o;
+    if (o.global) {
+        std::size_t aligned = 0;
+        for (const auto& d : out.subjectAlignment) aligned += d.refused ? 0 : 1;
+        perFoot.global = aligned < out.subjectAlignment.size();
+    }
+    segmentLevelled(level, o, split);
+    level.clear();
+    progress.report(0.1);
+    out.subject = split.subject;
+    // Camera centres in the order of split.cameras (for normal orientation), levelled and aligned.
+    const std::vector<Eigen::Vector3f> viewpoints = levelledViewpoints(clouds, split);
     // The two feet are independent: one chunk each of parallelFor (both at once when the pool
     // has a free thread), each writing only its own results. A foot left out by the `feet`
     // option stays empty. A foot's error is rethrown after both ended, the left foot's first.
@@ -649,10 +760,10 @@ FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeet
         for (int foot = begin; foot < end; ++foot) {
             try {
                 if (foot == 0 && withLeft)
-                    out.left = registerFoot(split.left, split.cameras, QStringLiteral("left"), o,
+                    out.left = registerFoot(split.left, split.cameras, QStringLiteral("left"), perFoot,
                                             out.diagnostics, viewpoints, progress);
                 else if (foot == 1 && withRight)
-                    out.right = registerFoot(split.right, split.cameras, QStringLiteral("right"), o,
+                    out.right = registerFoot(split.right, split.cameras, QStringLiteral("right"), perFoot,
                                              rightDiagnostics, viewpoints, progress);
             } catch (...) {
                 failed[foot] = std::current_exception();
@@ -664,6 +775,11 @@ FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeet
     for (const std::exception_ptr& e : failed)
         if (e) std::rethrow_exception(e);
     out.diagnostics.insert(out.diagnostics.end(), rightDiagnostics.begin(), rightDiagnostics.end());
+    // A merged view's correction is the whole one, from its levelled nominal pose: the foot's
+    // after the subject's.
+    for (ViewRegistration& d : out.diagnostics)
+        for (const ViewRegistration& s : out.subjectAlignment)
+            if (!d.refused && !s.refused && s.camera == d.camera) d.correction = d.correction * s.correction;
     progress.report(1.0);
     return out;
 }
@@ -683,6 +799,12 @@ QString FeetClouds::summary() const {
                        .arg(right.size())
                        .arg(worst, 0, 'f', 2);
     if (!refused.isEmpty()) text += tr("; views refused (not merged): %1").arg(refused.join(QStringLiteral("; ")));
+    if (!subjectAlignment.empty()) {
+        QStringList kept;
+        for (const auto& d : subjectAlignment)
+            if (!d.refused) kept << d.camera;
+        text += tr("; subject aligned before the split in %1 of %2 views").arg(kept.size()).arg(subjectAlignment.size());
+    }
     // The floor and the sides (issue 19 part 2), briefly.
     int found = 0;
     double tilt = 0, height = 0;

@@ -24,6 +24,9 @@ struct SplitFeetOptions : SubjectOptions {
     double maxMidFraction = 0.01;   ///< fraction of the points tolerated inside that band
     double maxOutsideFraction = 0.01;  ///< fraction of a foot tolerated in the margin band
     int minFootPoints = 500;        ///< fewer points on one side: that foot is missing
+    /// side_by=anatomy (another rig): the subject stands within this of the vertical axis through
+    /// the rig's centre; farther points are background (side_by=rig: the effective area)
+    double subjectRadius_mm = 350;
     /// "both": the two feet (the two largest clusters standing on the floor); "left" or "right":
     /// the largest is that foot (clouds of one foot from another rig); no mid-line check.
     QString feet = QStringLiteral("both");
@@ -49,6 +52,9 @@ struct SplitFeetOptions : SubjectOptions {
                "Fraction of a foot's points tolerated in the margin outside the effective area");
         b.integer("min_foot_points", &O::minFootPoints, "points", 1, 10000000,
                   "Fewest points a foot needs (fewer: the foot is missing)");
+        b.real("subject_radius_mm", &O::subjectRadius_mm, "mm", 50, 5000,
+               "side_by=anatomy: the subject stands within this distance of the vertical axis "
+               "through the rig's centre; farther points are background and dropped");
         // Floor and subject (issue 19 part 2, SubjectSegmentation.h).
         SubjectOptions::describeSubject(b);
     }
@@ -90,7 +96,7 @@ struct RegisterFeetOptions : SplitFeetOptions {
     int mlsOrder = 2;                ///< MLS polynomial order
     // Registration from rough poses (issue 19 part 3; GlobalRegistration.h).
     bool global = false;             ///< global step (FPFH + sample consensus) before ICP
-    double maxPoseError_mm = 40;     ///< a correction moves a view's centroid by at most this
+    double maxPoseError_mm = 40;     ///< a correction moves a view's centroid by at most this (the subject step: plus the turn's reach)
     double maxPoseError_deg = 15;    ///< and turns it by at most this
     double globalVoxel_mm = 5;       ///< leaf of the feature clouds
     int globalIterations = 10000;    ///< sample consensus iterations per view
@@ -100,6 +106,7 @@ struct RegisterFeetOptions : SplitFeetOptions {
     double minGain = 0.02;           ///< a start other than the nominal pose must raise the overlap by this
     double maxRms_mm = 2.0;          ///< a view fitting worse after ICP is refused
     int minViews = 3;                ///< fewer fitting views of a foot: error
+    double alignHeight_mm = 250;     ///< with global: the subject aligned up to this height first
 
     static void describe(core::OptionBinder<RegisterFeetOptions>& b) {
         describeSplit(b);
@@ -162,6 +169,9 @@ struct RegisterFeetOptions : SplitFeetOptions {
                "is larger is refused (not merged)");
         b.integer("min_views", &RegisterFeetOptions::minViews, "", 1, 64,
                   "Fewest views that must fit for a foot (fewer: the registration fails, naming the refused views)");
+        b.real("align_height_mm", &RegisterFeetOptions::alignHeight_mm, "mm", 20, 2000,
+               "With global: before the feet are told apart, each view's subject (both feet and the "
+               "legs up to this height above the floor) is registered onto the other views'");
     }
 };
 
@@ -170,7 +180,7 @@ struct ViewRegistration {
     QString foot;      ///< "left" or "right"
     QString camera;
     QString registeredTo;        ///< cameras already merged when this view was registered
-    Eigen::Matrix4d correction = Eigen::Matrix4d::Identity();  ///< world -> world, applied to the view
+    Eigen::Matrix4d correction = Eigen::Matrix4d::Identity();  ///< world -> world, applied to the (levelled) view; with global the foot's after the subject's
     double rms_mm = 0;           ///< sqrt of PCL's fitness score within fine_correspondence_mm
     double overlap = 0;          ///< fraction of the view's points within fine_correspondence_mm
     bool converged = true;
@@ -183,6 +193,7 @@ struct ViewRegistration {
 struct FeetClouds : core::Data {
     geometry::PointCloud left, right;  ///< merged, smoothed, with unit normals, world mm
     std::vector<ViewRegistration> diagnostics;
+    std::vector<ViewRegistration> subjectAlignment;  ///< with global: the whole subject's views (foot "subject")
     SubjectDiagnostics subject;  ///< the split's floors, dropped points and sides
     QString summary() const override;
 };

@@ -16,6 +16,7 @@
 #include <pcl/search/kdtree.h>
 
 #include "core/Error.h"
+#include "geometry/PclPointSearch.h"
 
 namespace pedis::reconstruction {
 
@@ -51,7 +52,7 @@ void featuresOf(const std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3f& 
 
     pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
     ne.setInputCloud(down);
-    ne.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>(false));
+    ne.setSearchMethod(std::make_shared<geometry::PclPointSearch<pcl::PointXYZ>>(false));
     ne.setRadiusSearch(o.normalRadius_mm);
     pcl::PointCloud<pcl::Normal> normals;
     ne.compute(normals);
@@ -74,7 +75,7 @@ void featuresOf(const std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3f& 
     pcl::FPFHEstimation<pcl::PointNormal, pcl::PointNormal, pcl::FPFHSignature33> fpfh;
     fpfh.setInputCloud(withNormals);
     fpfh.setInputNormals(withNormals);
-    fpfh.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointNormal>>(false));
+    fpfh.setSearchMethod(std::make_shared<geometry::PclPointSearch<pcl::PointNormal>>(false));
     fpfh.setRadiusSearch(o.featureRadius_mm);
     Features all;
     fpfh.compute(all);
@@ -155,6 +156,9 @@ GlobalCandidate alignGlobally(const std::vector<Eigen::Vector3f>& view_mm,
     sac.setInputSource(source);
     sac.setSourceFeatures(sourceF);
     sac.setInputTarget(target);
+    // Its fitness searches every view point in every iteration: in a PointIndex (PCL's FLANN
+    // tree enters an OpenMP region per query, most of the time on two cores).
+    sac.setSearchMethodTarget(std::make_shared<geometry::PclKdTree<pcl::PointNormal>>(false));
     sac.setTargetFeatures(targetF);
     sac.setNumberOfSamples(3);
     sac.setCorrespondenceRandomness(o.correspondenceRandomness);
@@ -163,7 +167,7 @@ GlobalCandidate alignGlobally(const std::vector<Eigen::Vector3f>& view_mm,
     sac.setInlierFraction(float(o.minInlierFraction));
     // PCL's own criterion, to keep the best of the chunks: at least minInlierFraction of the view
     // within inlierDistance_mm of the model, then the lowest mean squared inlier distance.
-    pcl::search::KdTree<pcl::PointNormal> targetTree(false);
+    geometry::PclPointSearch<pcl::PointNormal> targetTree(false);
     targetTree.setInputCloud(target);
     const auto score = [&](const Eigen::Matrix4f& T, std::size_t& inliers) {
         pcl::Indices idx(1);

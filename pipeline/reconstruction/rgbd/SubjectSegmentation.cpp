@@ -19,6 +19,7 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include "core/Error.h"
+#include "geometry/PclPointSearch.h"
 #include "geometry/PointIndex.h"
 
 namespace pedis::reconstruction {
@@ -319,7 +320,7 @@ void segmentFeet(const std::vector<geometry::PointCloud>& views, const QString& 
         ec.setClusterTolerance(o.clusterTolerance_mm);
         ec.setMinClusterSize(1);
         ec.setMaxClusterSize(std::numeric_limits<int>::max());
-        ec.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+        ec.setSearchMethod(std::make_shared<geometry::PclPointSearch<pcl::PointXYZ>>());
         ec.setInputCloud(seeds);
         ec.extract(clusters);  // largest first
     }
@@ -373,7 +374,7 @@ void segmentFeet(const std::vector<geometry::PointCloud>& views, const QString& 
             ec.setClusterTolerance(o.clusterTolerance_mm);
             ec.setMinClusterSize(1);
             ec.setMaxClusterSize(std::numeric_limits<int>::max());
-            ec.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+            ec.setSearchMethod(std::make_shared<geometry::PclPointSearch<pcl::PointXYZ>>());
             ec.setInputCloud(seeds);
             ec.setIndices(high);
             ec.extract(parts);
