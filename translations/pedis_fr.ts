@@ -591,6 +591,10 @@
         <source>The registration kept none of the %1 points of the %2 foot: the platform cut and the isolated-point filter removed them all. The cloud may be too sparse (see register.outlier_radius_mm and register.outlier_min_neighbours), below the platform or in other units (--units); check the cloud files.</source>
         <translation>Le recalage n&apos;a gardé aucun des %1 points du pied %2 : la coupe de la plateforme et le filtre des points isolés les ont tous supprimés. Le nuage est peut-être trop clairsemé (voir register.outlier_radius_mm et register.outlier_min_neighbours), sous la plateforme ou dans d&apos;autres unités (--units) ; vérifiez les fichiers de nuages.</translation>
     </message>
+    <message>
+        <source>%1 foot: only %2 of its %3 views registered: the foot may be seen from one side only and the other guessed; capture again</source>
+        <translation>pied %1 : seulement %2 de ses %3 vues recalées : le pied n'est peut-être vu que d'un côté et l'autre est deviné ; refaites la capture</translation>
+    </message>
 </context>
 <context>
     <name>Tissue</name>
@@ -2461,8 +2465,12 @@ Remplacer la session contenue dans ce dossier ? Cette action est irréversible.<
         <translation>sujet aligné avant la séparation : %1 vues sur %2</translation>
     </message>
     <message>
-        <source>subject aligned before the split: %1 of %2 views (refused, nominal pose kept: %3)</source>
-        <translation>sujet aligné avant la séparation : %1 vues sur %2 (refusées, pose nominale conservée : %3)</translation>
+        <source>subject aligned before the split: %1 of %2 views (refused and left out: %3)</source>
+        <translation>sujet aligné avant la séparation : %1 vues sur %2 (refusées et écartées : %3)</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
     </message>
 </context>
 <context>

@@ -591,6 +591,10 @@
         <source>The registration kept none of the %1 points of the %2 foot: the platform cut and the isolated-point filter removed them all. The cloud may be too sparse (see register.outlier_radius_mm and register.outlier_min_neighbours), below the platform or in other units (--units); check the cloud files.</source>
         <translation>La registrazione non ha mantenuto nessuno dei %1 punti del piede %2: il taglio della piattaforma e il filtro dei punti isolati li hanno rimossi tutti. La nuvola potrebbe essere troppo rada (vedere register.outlier_radius_mm e register.outlier_min_neighbours), sotto la piattaforma o in altre unità (--units); controllare i file delle nuvole.</translation>
     </message>
+    <message>
+        <source>%1 foot: only %2 of its %3 views registered: the foot may be seen from one side only and the other guessed; capture again</source>
+        <translation>piede %1: solo %2 delle sue %3 viste registrate: il piede potrebbe essere visto da un solo lato e l'altro stimato; ripetere l'acquisizione</translation>
+    </message>
 </context>
 <context>
     <name>Tissue</name>
@@ -2461,8 +2465,12 @@ Sostituire la sessione in questa cartella? L&apos;operazione non può essere ann
         <translation>soggetto allineato prima della separazione: %1 viste su %2</translation>
     </message>
     <message>
-        <source>subject aligned before the split: %1 of %2 views (refused, nominal pose kept: %3)</source>
-        <translation>soggetto allineato prima della separazione: %1 viste su %2 (rifiutate, posa nominale mantenuta: %3)</translation>
+        <source>subject aligned before the split: %1 of %2 views (refused and left out: %3)</source>
+        <translation>soggetto allineato prima della separazione: %1 viste su %2 (rifiutate ed escluse: %3)</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
     </message>
 </context>
 <context>

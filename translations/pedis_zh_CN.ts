@@ -590,6 +590,10 @@
         <source>The registration kept none of the %1 points of the %2 foot: the platform cut and the isolated-point filter removed them all. The cloud may be too sparse (see register.outlier_radius_mm and register.outlier_min_neighbours), below the platform or in other units (--units); check the cloud files.</source>
         <translation>配准未保留%2脚的 %1 个点中的任何一个：平台裁切和孤立点滤波将其全部移除。点云可能过于稀疏（参见 register.outlier_radius_mm 和 register.outlier_min_neighbours）、位于平台下方或使用其他单位（--units）；请检查点云文件。</translation>
     </message>
+    <message>
+        <source>%1 foot: only %2 of its %3 views registered: the foot may be seen from one side only and the other guessed; capture again</source>
+        <translation>%1脚：%3 个视图中仅 %2 个完成配准：可能只从一侧看到脚，另一侧为推测；请重新采集</translation>
+    </message>
 </context>
 <context>
     <name>Tissue</name>
@@ -2459,8 +2463,12 @@ Replace the session in this folder? This cannot be undone.</source>
         <translation>分离前已对齐受试者：%2 个视图中的 %1 个</translation>
     </message>
     <message>
-        <source>subject aligned before the split: %1 of %2 views (refused, nominal pose kept: %3)</source>
-        <translation>分离前已对齐受试者：%2 个视图中的 %1 个（被拒绝，保留标称位姿：%3）</translation>
+        <source>subject aligned before the split: %1 of %2 views (refused and left out: %3)</source>
+        <translation>分离前已对齐受试者：%2 个视图中的 %1 个（被拒绝并排除：%3）</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
     </message>
 </context>
 <context>

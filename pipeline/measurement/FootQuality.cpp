@@ -142,7 +142,7 @@ QList<QualityFlag> registrationFlags(const QString& foot, const std::vector<View
     int kept = 0;
     const ViewFit* worst = nullptr;
     for (const ViewFit& v : views) {
-        if (!v.converged || !(v.overlap >= minOverlap)) continue;
+        if (v.refused || !v.converged || !(v.overlap >= minOverlap)) continue;
         ++kept;
         if (!worst || v.rms_mm > worst->rms_mm) worst = &v;
     }
@@ -156,6 +156,18 @@ QList<QualityFlag> registrationFlags(const QString& foot, const std::vector<View
                         .arg(kept)
                         .arg(views.size())
                         .arg(o.minViews);
+        flags << f;
+    } else if (2 * std::size_t(kept) <= views.size()) {
+        // A turntable's views each see the foot from their side: most of them refused leaves
+        // the foot seen from one side.
+        QualityFlag f = flagOf("few_views", foot, QStringLiteral("views"), kept, double(views.size() / 2 + 1));
+        f.message = QCoreApplication::translate(
+                        "Stages",
+                        "%1 foot: only %2 of its %3 views registered: the foot may be seen from one "
+                        "side only and the other guessed; capture again")
+                        .arg(sideWord(foot))
+                        .arg(kept)
+                        .arg(views.size());
         flags << f;
     }
     if (worst && worst->rms_mm > o.maxViewRms_mm) {

@@ -150,8 +150,10 @@ struct ViewFit {
     bool converged = true;
     double overlap = 0;  ///< fraction of the view within the fine correspondence distance
     double rms_mm = 0;
+    bool refused = false;  ///< the registration did not merge it (whatever its overlap)
 };
-/// few_views (fewer than min_views views converged with overlap >= minOverlap) and
+/// few_views (fewer than min_views views converged with overlap >= minOverlap and not refused,
+/// or at most half the foot's views: one side of the foot may be missing) and
 /// high_residual (the worst such kept view's rms above max_view_rms_mm; one flag per foot).
 QList<QualityFlag> registrationFlags(const QString& foot, const std::vector<ViewFit>& views,
                                      double minOverlap, const FootQualityOptions& options);

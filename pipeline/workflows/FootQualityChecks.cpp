@@ -56,7 +56,7 @@ measurement::QualityReport footQuality(const core::Pipeline& pipeline, const Foo
         if (registered) {
             std::vector<measurement::ViewFit> views;
             for (const reconstruction::ViewRegistration& d : registered->diagnostics)
-                if (d.foot == side) views.push_back({d.camera, d.converged, d.overlap, d.rms_mm});
+                if (d.foot == side) views.push_back({d.camera, d.converged, d.overlap, d.rms_mm, d.refused});
             report.flags << measurement::registrationFlags(side, views, minOverlap, foot.options);
         }
         checked.push_back(std::move(foot));

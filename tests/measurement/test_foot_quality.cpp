@@ -180,6 +180,24 @@ class TestFootQuality : public QObject {
         refused[0] = {"camera_0", true, 1.0, 0.0};
         refused.push_back({"camera_5", false, 0.3, 2.8});
         QVERIFY(registrationFlags("right", refused, 0.1, o).isEmpty());
+        // A refused view does not cover the foot, whatever its overlap (its fit left the bounds).
+        std::vector<ViewFit> outOfBounds = three;
+        outOfBounds[0].refused = true;
+        flags = registrationFlags("left", outOfBounds, 0.1, o);
+        QCOMPARE(flags.size(), 1);
+        QCOMPARE(flags.first().value, 2.0);
+        // Eight views of a turntable with four refused: enough views, but only half of them.
+        std::vector<ViewFit> eight;
+        for (int i = 1; i <= 8; ++i) eight.push_back({QStringLiteral("view_%1").arg(i), true, 0.6, 1.0, i > 5});
+        QVERIFY(registrationFlags("right", eight, 0.1, o).isEmpty());  // 5 of 8
+        eight[4].refused = true;
+        flags = registrationFlags("right", eight, 0.1, o);
+        QCOMPARE(flags.size(), 1);
+        QCOMPARE(flags.first().code, QString("few_views"));
+        QCOMPARE(flags.first().value, 4.0);
+        QCOMPARE(flags.first().limit, 5.0);
+        QVERIFY2(flags.first().message.contains("4 of its 8") && flags.first().message.contains("one side"),
+                 qPrintable(flags.first().message));
         // The limit is an option.
         FootQualityOptions strict;
         strict.maxViewRms_mm = 1.0;

@@ -686,7 +686,7 @@ std::vector<Eigen::Vector3f> levelledViewpoints(const geometry::CameraClouds& cl
 /// error alone (a foot's sway between views is left to the per-foot step). A view's centroid
 /// may move by max_pose_error_mm plus what max_pose_error_deg turns it by about its camera
 /// (2 r sin(deg / 2) at r from the camera). The corrections move `level` and are composed into
-/// split.T_level_world; refused views keep their pose.
+/// split.T_level_world; refused views are emptied (left out).
 void alignSubject(const geometry::CameraClouds& clouds, std::vector<geometry::PointCloud>& level, SplitFeet& split,
                   const RegisterFeetOptions& o, std::vector<ViewRegistration>& diag, core::Progress& progress) {
     const std::size_t n = level.size();
@@ -707,14 +707,20 @@ void alignSubject(const geometry::CameraClouds& clouds, std::vector<geometry::Po
     const AlignedViews a = alignViews(subject, split.cameras, QStringLiteral("subject"), o, maxShift_mm, diag, progress);
     if (split.T_level_world.size() != n) split.T_level_world.assign(n, Eigen::Isometry3f::Identity());
     for (std::size_t c = 0; c < n; ++c) {
-        if (a.refused[c] || a.corr[c].isIdentity()) continue;
+        if (a.refused[c]) {
+            // A view that does not fit keeps its rough pose: its feet would land beside the
+            // others' and merge them. It is left out (its foot views stay empty, refused there).
+            level[c] = geometry::PointCloud();
+            continue;
+        }
+        if (a.corr[c].isIdentity()) continue;
         const Eigen::Isometry3f T(a.corr[c].cast<float>());
         for (Eigen::Vector3f& p : level[c].points_mm) p = T * p;
         split.T_level_world[c] = T * split.T_level_world[c];
     }
     split.subject.notes << (a.refusals.isEmpty()
                                 ? tr("subject aligned before the split: %1 of %2 views").arg(a.merged.size()).arg(n)
-                                : tr("subject aligned before the split: %1 of %2 views (refused, nominal pose kept: %3)")
+                                : tr("subject aligned before the split: %1 of %2 views (refused and left out: %3)")
                                       .arg(a.merged.size())
                                       .arg(n)
                                       .arg(a.refusals.join(QStringLiteral("; "))));
@@ -735,6 +741,14 @@ FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeet
     SplitFeet split;
     std::vector<geometry::PointCloud> level = levelViews(clouds, o, split);
     if (o.global) alignSubject(clouds, level, split, o, out.subjectAlignment, progress);
+    try {
+        segmentLevelled(level, o, split);
+    } catch (const Error& e) {
+        // Say which views the subject step left out (fewer views may be why no foot is found).
+        if (o.global && split.subject.notes.join(QString()).contains(QLatin1String("refused")))
+            throw Error(tr("%1 (%2)").arg(e.message(), split.subject.notes.last()));
+        throw;
+    }
     // Views the subject step aligned are close: each foot's views are refined by ICP alone (the
     // foot's own sway); the rough-pose starts are for views it refused.
     RegisterFeetOptions perFoot = o;
@@ -743,7 +757,6 @@ FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeet
         for (const auto& d : out.subjectAlignment) aligned += d.refused ? 0 : 1;
         perFoot.global = aligned < out.subjectAlignment.size();
     }
-    segmentLevelled(level, o, split);
     level.clear();
     progress.report(0.1);
     out.subject = split.subject;

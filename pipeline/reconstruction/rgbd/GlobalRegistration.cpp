@@ -221,7 +221,7 @@ GlobalCandidate alignGlobally(const std::vector<Eigen::Vector3f>& view_mm,
                             "bounds (%3 mm, %4 degrees)")
                          .arg(out.change.shift_mm, 0, 'f', 1)
                          .arg(out.change.turn_deg, 0, 'f', 1)
-                         .arg(o.maxPoseError_mm)
+                         .arg(o.maxPoseError_mm, 0, 'f', 0)
                          .arg(o.maxPoseError_deg);
         out.correction = Eigen::Matrix4d::Identity();
         return out;
