@@ -593,7 +593,7 @@
     </message>
     <message>
         <source>%1 foot: only %2 of its %3 views registered: the foot may be seen from one side only and the other guessed; capture again</source>
-        <translation>pied %1 : seulement %2 de ses %3 vues recalées : le pied n'est peut-être vu que d'un côté et l'autre est deviné ; refaites la capture</translation>
+        <translation>pied %1 : seulement %2 de ses %3 vues recalées : le pied n&apos;est peut-être vu que d&apos;un côté et l&apos;autre est deviné ; refaites la capture</translation>
     </message>
 </context>
 <context>
@@ -2329,10 +2329,6 @@ Remplacer la session contenue dans ce dossier ? Cette action est irréversible.<
         <translation>Séparation des pieds : le pied %1 n&apos;a que %2 points (au moins %3 nécessaires) ; vérifiez les nuages et leurs unités.</translation>
     </message>
     <message>
-        <source>%1: no floor found (%2); the view keeps its nominal pose</source>
-        <translation>%1 : aucun sol trouvé (%2) ; la vue garde sa pose nominale</translation>
-    </message>
-    <message>
         <source>Split into feet: no floor found in any view within %1 mm and %2 degrees of the nominal floor y = 0; for clouds without a floor set register.floor=nominal (the floor is then y = 0 as given).</source>
         <translation>Séparation des pieds : aucun sol trouvé dans aucune vue à moins de %1 mm et %2 degrés du sol nominal y = 0 ; pour des nuages sans sol, réglez register.floor=nominal (le sol est alors y = 0 tel que donné).</translation>
     </message>
@@ -2471,6 +2467,10 @@ Remplacer la session contenue dans ce dossier ? Cette action est irréversible.<
     <message>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1: no floor found (%2); the view is left out (its floor could not be told from the feet)</source>
+        <translation>%1 : aucun sol trouvé (%2) ; la vue est écartée (son sol ne se distingue pas des pieds)</translation>
     </message>
 </context>
 <context>

@@ -593,7 +593,7 @@
     </message>
     <message>
         <source>%1 foot: only %2 of its %3 views registered: the foot may be seen from one side only and the other guessed; capture again</source>
-        <translation>piede %1: solo %2 delle sue %3 viste registrate: il piede potrebbe essere visto da un solo lato e l'altro stimato; ripetere l'acquisizione</translation>
+        <translation>piede %1: solo %2 delle sue %3 viste registrate: il piede potrebbe essere visto da un solo lato e l&apos;altro stimato; ripetere l&apos;acquisizione</translation>
     </message>
 </context>
 <context>
@@ -2329,10 +2329,6 @@ Sostituire la sessione in questa cartella? L&apos;operazione non può essere ann
         <translation>Separazione dei piedi: il piede %1 ha solo %2 punti (ne servono almeno %3); controlla le nuvole e le loro unità.</translation>
     </message>
     <message>
-        <source>%1: no floor found (%2); the view keeps its nominal pose</source>
-        <translation>%1: nessun pavimento trovato (%2); la vista mantiene la posa nominale</translation>
-    </message>
-    <message>
         <source>Split into feet: no floor found in any view within %1 mm and %2 degrees of the nominal floor y = 0; for clouds without a floor set register.floor=nominal (the floor is then y = 0 as given).</source>
         <translation>Separazione dei piedi: nessun pavimento trovato in alcuna vista entro %1 mm e %2 gradi dal pavimento nominale y = 0; per nuvole senza pavimento impostare register.floor=nominal (il pavimento è allora y = 0 come dato).</translation>
     </message>
@@ -2471,6 +2467,10 @@ Sostituire la sessione in questa cartella? L&apos;operazione non può essere ann
     <message>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1: no floor found (%2); the view is left out (its floor could not be told from the feet)</source>
+        <translation>%1: nessun pavimento trovato (%2); la vista è esclusa (il suo pavimento non si distingue dai piedi)</translation>
     </message>
 </context>
 <context>

@@ -2327,10 +2327,6 @@ Replace the session in this folder? This cannot be undone.</source>
         <translation>分脚：%1脚只有 %2 个点（至少需要 %3 个）；请检查点云及其单位。</translation>
     </message>
     <message>
-        <source>%1: no floor found (%2); the view keeps its nominal pose</source>
-        <translation>%1：未找到地面（%2）；该视图保留其标称位姿</translation>
-    </message>
-    <message>
         <source>Split into feet: no floor found in any view within %1 mm and %2 degrees of the nominal floor y = 0; for clouds without a floor set register.floor=nominal (the floor is then y = 0 as given).</source>
         <translation>分离双脚：在任何视图中距标称地面 y = 0 的 %1 mm 和 %2 度范围内均未找到地面；对于没有地面的点云，请设置 register.floor=nominal（此时地面为给定的 y = 0）。</translation>
     </message>
@@ -2469,6 +2465,10 @@ Replace the session in this folder? This cannot be undone.</source>
     <message>
         <source>%1 (%2)</source>
         <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <source>%1: no floor found (%2); the view is left out (its floor could not be told from the feet)</source>
+        <translation>%1：未找到地面（%2）；该视图被排除（无法将其地面与脚区分）</translation>
     </message>
 </context>
 <context>

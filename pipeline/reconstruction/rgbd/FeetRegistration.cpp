@@ -570,7 +570,8 @@ std::vector<geometry::PointCloud> levelViews(const geometry::CameraClouds& cloud
                 any = true;
                 T_level_world[c] = levelling(f);
             } else {
-                out.subject.notes << tr("%1: no floor found (%2); the view keeps its nominal pose")
+                out.subject.notes << tr("%1: no floor found (%2); the view is left out (its floor "
+                                        "could not be told from the feet)")
                                          .arg(out.cameras[c], f.note);
             }
         }
@@ -595,6 +596,10 @@ std::vector<geometry::PointCloud> levelViews(const geometry::CameraClouds& cloud
     std::size_t kept = 0;
     for (std::size_t c = 0; c < n; ++c) {
         const auto& cloud = clouds.clouds[c];
+        if (o.floorMode == QLatin1String("fit") && !out.subject.floors[c].found) {
+            out.droppedBelow += cloud.size();
+            continue;
+        }
         const bool colours = cloud.colors.size() == cloud.size();
         for (std::size_t i = 0; i < cloud.size(); ++i) {
             const Eigen::Vector3f p = T_level_world[c] * cloud.points_mm[i];

@@ -5,8 +5,8 @@
 //  1. Floor, per view: RANSAC plane (pcl::SACSegmentation, SACMODEL_PERPENDICULAR_PLANE about
 //     +Y) among the view's points within floor_search_mm of the nominal y = 0, tilted at most
 //     floor_max_tilt_deg, with floor_min_points inliers covering floor_min_area_cm2. Each view is levelled onto its own floor (its height, pitch and roll
-//     pose errors: 3 of 6). A view without a floor keeps its nominal pose (noted); no floor in
-//     any view is refused (register.floor=nominal for clouds without a floor); the common floor
+//     pose errors: 3 of 6). A view without a floor is left out (noted: its floor, tilted by its
+//     pose error, would stand above the cut and join the feet); no floor in any view is refused (register.floor=nominal for clouds without a floor); the common floor
 //     reported is the views' mean plane. PCL's SAC seeds
 //     its generators with the fixed 12345 unless asked for a random seed, and runs single-threaded
 //     here: the same clouds give the same planes.
