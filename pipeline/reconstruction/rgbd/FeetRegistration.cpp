@@ -692,8 +692,9 @@ std::vector<Eigen::Vector3f> levelledViewpoints(const geometry::CameraClouds& cl
 /// may move by max_pose_error_mm plus what max_pose_error_deg turns it by about its camera
 /// (2 r sin(deg / 2) at r from the camera). The corrections move `level` and are composed into
 /// split.T_level_world; refused views are emptied (left out).
-void alignSubject(const geometry::CameraClouds& clouds, std::vector<geometry::PointCloud>& level, SplitFeet& split,
-                  const RegisterFeetOptions& o, std::vector<ViewRegistration>& diag, core::Progress& progress) {
+/// Returns the views it left out, "camera (why); ..." (empty when every view fits).
+QString alignSubject(const geometry::CameraClouds& clouds, std::vector<geometry::PointCloud>& level, SplitFeet& split,
+                     const RegisterFeetOptions& o, std::vector<ViewRegistration>& diag, core::Progress& progress) {
     const std::size_t n = level.size();
     std::vector<geometry::PointCloud> subject(n);
     for (std::size_t c = 0; c < n; ++c)
@@ -729,6 +730,7 @@ void alignSubject(const geometry::CameraClouds& clouds, std::vector<geometry::Po
                                       .arg(a.merged.size())
                                       .arg(n)
                                       .arg(a.refusals.join(QStringLiteral("; "))));
+    return a.refusals.isEmpty() ? QString() : split.subject.notes.last();
 }
 
 }  // namespace
@@ -745,13 +747,12 @@ FeetClouds registerFeet(const geometry::CameraClouds& clouds, const RegisterFeet
     FeetClouds out;
     SplitFeet split;
     std::vector<geometry::PointCloud> level = levelViews(clouds, o, split);
-    if (o.global) alignSubject(clouds, level, split, o, out.subjectAlignment, progress);
+    const QString leftOut = o.global ? alignSubject(clouds, level, split, o, out.subjectAlignment, progress) : QString();
     try {
         segmentLevelled(level, o, split);
     } catch (const Error& e) {
         // Say which views the subject step left out (fewer views may be why no foot is found).
-        if (o.global && split.subject.notes.join(QString()).contains(QLatin1String("refused")))
-            throw Error(tr("%1 (%2)").arg(e.message(), split.subject.notes.last()));
+        if (!leftOut.isEmpty()) throw Error(tr("%1 (%2)").arg(e.message(), leftOut));
         throw;
     }
     // Views the subject step aligned are close: each foot's views are refined by ICP alone (the
